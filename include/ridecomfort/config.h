@@ -1,0 +1,13 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_CONFIG_H
+#define RIDECOMFORT_CONFIG_H
+
+#include "ridecomfort/diag.h"
+#include "ridecomfort/status.h"
+#include "ridecomfort/vehicle.h"
+
+/// Read and validate a vehicle file (following `extends:`), filling *v.
+/// Returns RC_OK, or RC_ERR_INPUT / RC_ERR_IO with every problem in *diags.
+rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *diags);
+
+#endif

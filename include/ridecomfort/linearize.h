@@ -1,0 +1,29 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_LINEARIZE_H
+#define RIDECOMFORT_LINEARIZE_H
+
+#include "ridecomfort/trim.h"
+
+#define RC_MAX_OUTPUTS (2 * RC_MAX_POINTS)
+
+/// M q'' + C q' + K q = C_road f' + K_road f, y = D q, about a trim.
+typedef struct {
+    int n;                           /* RC_NQ */
+    double M[RC_NQ * RC_NQ];         /* n×n row-major */
+    double C[RC_NQ * RC_NQ];         /* n×n row-major */
+    double K[RC_NQ * RC_NQ];         /* n×n row-major */
+    double C_road[RC_NQ * 2];        /* n×2 row-major, column 0 front */
+    double K_road[RC_NQ * 2];        /* n×2 row-major, column 0 front */
+    int n_out;
+    char out_name[RC_MAX_OUTPUTS][RC_NAME_LEN + 2]; /* "saddle_x", "saddle_z", ... */
+    double D[RC_MAX_OUTPUTS * RC_NQ];/* n_out×n row-major, m per coordinate unit */
+} rc_linear;
+
+/// Default relative step of the central differences.
+#define RC_LINEARIZE_STEP 1e-5
+
+/// Linearise about a trim by central differences with steps `step` (m, rad)
+/// for coordinates and 10*step (m/s, rad/s) for rates. Errors: none (RC_OK).
+rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out);
+
+#endif

@@ -1,0 +1,45 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_MODES_H
+#define RIDECOMFORT_MODES_H
+
+#include <stdbool.h>
+#include "ridecomfort/linearize.h"
+
+typedef enum {
+    RC_MODE_BOUNCE, RC_MODE_PITCH, RC_MODE_FRONT_HOP, RC_MODE_REAR_HOP,
+    RC_MODE_SURGE, RC_MODE_FRONT_SPIN, RC_MODE_REAR_SPIN, RC_MODE_OTHER
+} rc_mode_kind;
+
+/// Energy shares of a mode's kinetic energy (sum 1).
+typedef struct {
+    double heave, pitch;   /* frame vertical translation and pitch */
+    double front_unsprung, rear_unsprung; /* vertical motion of fork+front wheel, swingarm+rear wheel */
+    double longitudinal;   /* horizontal motion of all bodies and wheel spin */
+} rc_mode_energy;
+
+typedef struct {
+    char name[32];
+    rc_mode_kind kind;
+    double eigen_re, eigen_im;  /* 1/s, eigenvalue (im >= 0) */
+    double frequency_hz;        /* damped natural frequency; 0 if overdamped */
+    double damping_ratio;       /* -re/|lambda|; 1 if overdamped */
+    bool overdamped;            /* real eigenvalue */
+    double shape_re[RC_NQ], shape_im[RC_NQ]; /* coordinate amplitudes, largest non-cyclic one 1 at phase 0 */
+    rc_mode_energy energy;
+} rc_mode;
+
+#define RC_MAX_MODES (2 * RC_NQ)
+
+typedef struct {
+    int n;
+    rc_mode mode[RC_MAX_MODES]; /* underdamped by frequency, then overdamped by |lambda| */
+} rc_modes;
+
+/// Modal analysis of the first-order form with cyclic coordinates reduced to
+/// their rates; eigenvalues with |lambda| < 1e-9 1/s (free rigid-body motion)
+/// are left out. Errors: RC_ERR_NOT_SPD, RC_ERR_EIGEN, RC_ERR_UNSTABLE (the
+/// table is still filled; unstable modes have eigen_re > 0).
+rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                           rc_modes *out);
+
+#endif

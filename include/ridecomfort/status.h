@@ -1,0 +1,20 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_STATUS_H
+#define RIDECOMFORT_STATUS_H
+
+typedef enum {
+    RC_OK = 0,
+    RC_ERR_INPUT,          /* invalid input: see the diagnostics */
+    RC_ERR_NOMEM,          /* allocation failed */
+    RC_ERR_IO,             /* file could not be read or written */
+    RC_ERR_NO_TRIM,        /* no steady running state found at this speed */
+    RC_ERR_SINGULAR,       /* a matrix that must be invertible is singular */
+    RC_ERR_NOT_SPD,        /* the mass matrix is not symmetric positive definite */
+    RC_ERR_EIGEN,          /* the eigenvalue solver did not converge */
+    RC_ERR_UNSTABLE,       /* the linearised vehicle has an unstable mode */
+} rc_status;
+
+/// Short English name of a status; never NULL, static storage.
+const char *rc_status_str(rc_status s);
+
+#endif

@@ -1,0 +1,22 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_TRIM_H
+#define RIDECOMFORT_TRIM_H
+
+#include "ridecomfort/model.h"
+
+/// Steady straight running at constant speed.
+typedef struct {
+    double speed;          /* m/s */
+    rc_state state;        /* coordinates, rates and drive torque at trim */
+    rc_forces forces;
+    double wheelbase;      /* m, between the contact points at trim */
+    double residual;       /* max |residual| of the equations of motion, N or N m */
+    int iterations;
+    char message[200];     /* why no trim was found, empty on success */
+} rc_trim;
+
+/// Find the trim at `speed` (m/s, > 0). Errors: RC_ERR_NO_TRIM (solver did not
+/// converge, a tyre lifts off, or a suspension is beyond its stops).
+rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out);
+
+#endif

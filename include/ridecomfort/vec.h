@@ -1,0 +1,10 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_VEC_H
+#define RIDECOMFORT_VEC_H
+
+/// A point or vector in the vehicle's plane: x forward, z up, metres.
+typedef struct {
+    double x, z;
+} rc_vec2;
+
+#endif

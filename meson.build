@@ -1,0 +1,78 @@
+project('ridecomfort', 'c',
+  version : '0.1.0',
+  license : 'GPL-3.0-or-later',
+  meson_version : '>= 0.63',
+  default_options : ['c_std=c11', 'warning_level=3', 'buildtype=debugoptimized', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+add_project_arguments(cc.get_supported_arguments([
+  '-D_DEFAULT_SOURCE',
+  '-Werror=implicit-function-declaration',
+  '-Werror=incompatible-pointer-types',
+  '-Werror=int-conversion',
+  '-Werror=return-type',
+  '-Werror=format',
+  '-Wno-format-truncation',
+  '-Werror=shadow',
+  '-Werror=vla',
+  '-Werror=uninitialized',
+  '-Werror=strict-prototypes',
+  '-Werror=missing-prototypes',
+  '-Werror=pointer-arith',
+  '-Werror=sign-compare',
+  '-Wno-unused-parameter',
+]), language : 'c')
+
+m_dep = cc.find_library('m')
+yaml_dep = dependency('yaml-0.1')
+lapacke_dep = dependency('lapacke')
+openblas_dep = dependency('openblas')
+gsl_dep = dependency('gsl')
+
+summary({
+  'libyaml' : yaml_dep.version(),
+  'LAPACKE' : lapacke_dep.version(),
+  'OpenBLAS' : openblas_dep.version(),
+  'GSL' : gsl_dep.version(),
+}, section : 'Dependencies')
+
+inc = include_directories('include', 'src')
+
+conf = configuration_data()
+conf.set_quoted('RC_VERSION', meson.project_version())
+configure_file(output : 'rc_version.h', configuration : conf)
+
+core_src = files(
+  'src/status.c',
+  'src/vehicle.c',
+  'src/model.c',
+  'src/trim.c',
+  'src/linearize.c',
+  'src/modes.c',
+  'src/json.c',
+)
+config_src = files('src/diag.c', 'src/config.c')
+
+# Numerical core: no YAML, Cairo or GL headers.
+core_lib = static_library('rccore', core_src,
+  include_directories : inc,
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep])
+
+ridecomfort_lib = library('ridecomfort', config_src,
+  include_directories : inc,
+  link_whole : core_lib,
+  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep],
+  version : meson.project_version(),
+  install : true)
+ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
+  include_directories : inc,
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep])
+
+install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
+
+ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c'),
+  include_directories : inc,
+  dependencies : [ridecomfort_dep],
+  install : true)
+
+subdir('tests')

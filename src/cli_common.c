@@ -1,0 +1,84 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static void print_source_line(const char *file, int line, int col)
+{
+    FILE *f = fopen(file, "rb");
+    if (!f) return;
+    char buf[512];
+    int n = 1;
+    while (fgets(buf, sizeof buf, f)) {
+        size_t len = strlen(buf);
+        int whole = len > 0 && buf[len - 1] == '\n';
+        if (n == line) {
+            buf[strcspn(buf, "\r\n")] = 0;
+            fprintf(stderr, "  %s\n  ", buf);
+            for (int i = 1; i < col && buf[i - 1]; i++) fputc(buf[i - 1] == '\t' ? '\t' : ' ', stderr);
+            fputs("^\n", stderr);
+            break;
+        }
+        if (whole) n++;
+    }
+    fclose(f);
+}
+
+void rc_cli_print_diags(const rc_diag_list *d)
+{
+    for (size_t i = 0; i < d->n; i++) {
+        char *s = rc_diag_format(d, i);
+        if (!s) continue;
+        fprintf(stderr, "%s\n", s);
+        free(s);
+        if (d->items[i].line > 0)
+            print_source_line(d->items[i].file, d->items[i].line, d->items[i].column);
+    }
+}
+
+int rc_cli_load_vehicle(const char *path, rc_vehicle *v)
+{
+    rc_diag_list d = { 0 };
+    rc_status st = rc_config_load_vehicle(path, v, &d);
+    if (st != RC_OK) {
+        rc_cli_print_diags(&d);
+        rc_diag_list_clear(&d);
+        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
+    }
+    rc_diag_list_clear(&d);
+    return RC_EXIT_OK;
+}
+
+int rc_cli_parse_positive(const char *opt, const char *text, double *out)
+{
+    char *end;
+    errno = 0;
+    double x = text ? strtod(text, &end) : 0;
+    if (!text || end == text || *end || errno || !isfinite(x) || !(x > 0)) {
+        fprintf(stderr, "ridecomfort: error: %s: expected a positive number, found '%s'\n", opt,
+                text ? text : "nothing");
+        return RC_EXIT_INPUT;
+    }
+    *out = x;
+    return RC_EXIT_OK;
+}
+
+int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin)
+{
+    rc_status st = rc_model_create(v, m);
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(st));
+        return RC_EXIT_FAIL;
+    }
+    st = rc_trim_solve(*m, speed, t);
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), t->message);
+        return RC_EXIT_NUMERIC;
+    }
+    rc_linearize(*m, t, RC_LINEARIZE_STEP, lin);
+    return RC_EXIT_OK;
+}

@@ -1,0 +1,223 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `ridecomfort modes` and `ridecomfort linearize`. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "json.h"
+
+typedef struct {
+    const char *vehicle;
+    double speed;
+    int json;
+} options;
+
+static int parse(int argc, char **argv, const char *cmd, int allow_json, options *o)
+{
+    o->vehicle = NULL;
+    o->speed = 20.0;
+    o->json = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--speed")) {
+            int rc = rc_cli_parse_positive("--speed", i + 1 < argc ? argv[i + 1] : NULL, &o->speed);
+            if (rc) return rc;
+            i++;
+        } else if (!strncmp(a, "--speed=", 8)) {
+            int rc = rc_cli_parse_positive("--speed", a + 8, &o->speed);
+            if (rc) return rc;
+        } else if (allow_json && !strcmp(a, "--json")) {
+            o->json = 1;
+        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            printf("Usage: ridecomfort %s VEHICLE.yaml [--speed V]%s\n", cmd, allow_json ? " [--json]" : "");
+            exit(0);
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "ridecomfort %s: error: unknown option '%s'\n", cmd, a);
+            return RC_EXIT_INPUT;
+        } else if (!o->vehicle) {
+            o->vehicle = a;
+        } else {
+            fprintf(stderr, "ridecomfort %s: error: expected one vehicle file, found also '%s'\n", cmd, a);
+            return RC_EXIT_INPUT;
+        }
+    }
+    if (!o->vehicle) {
+        fprintf(stderr, "ridecomfort %s: error: expected a vehicle file (see --help)\n", cmd);
+        return RC_EXIT_INPUT;
+    }
+    return RC_EXIT_OK;
+}
+
+static void write_modes_json(const rc_vehicle *v, double speed, const rc_modes *md)
+{
+    rc_json j;
+    rc_json_init(&j, stdout);
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "vehicle"); rc_json_string(&j, v->name);
+    rc_json_key(&j, "speed_mps"); rc_json_number(&j, speed);
+    rc_json_key(&j, "modes");
+    rc_json_begin_array(&j, false);
+    for (int i = 0; i < md->n; i++) {
+        const rc_mode *m = &md->mode[i];
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "name"); rc_json_string(&j, m->name);
+        rc_json_key(&j, "frequency_hz"); rc_json_number(&j, m->frequency_hz);
+        rc_json_key(&j, "damping_ratio"); rc_json_number(&j, m->damping_ratio);
+        rc_json_key(&j, "eigenvalue");
+        rc_json_begin_array(&j, true);
+        rc_json_number(&j, m->eigen_re);
+        rc_json_number(&j, m->eigen_im);
+        rc_json_end_array(&j);
+        rc_json_key(&j, "overdamped"); rc_json_bool(&j, m->overdamped);
+        rc_json_key(&j, "energy");
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "heave"); rc_json_number(&j, m->energy.heave);
+        rc_json_key(&j, "pitch"); rc_json_number(&j, m->energy.pitch);
+        rc_json_key(&j, "front_unsprung"); rc_json_number(&j, m->energy.front_unsprung);
+        rc_json_key(&j, "rear_unsprung"); rc_json_number(&j, m->energy.rear_unsprung);
+        rc_json_key(&j, "longitudinal"); rc_json_number(&j, m->energy.longitudinal);
+        rc_json_end_object(&j);
+        rc_json_key(&j, "shape");
+        rc_json_begin_object(&j);
+        for (int k = 0; k < RC_NQ; k++) {
+            rc_json_key(&j, rc_coord_name(k));
+            rc_json_begin_array(&j, true);
+            rc_json_number(&j, m->shape_re[k]);
+            rc_json_number(&j, m->shape_im[k]);
+            rc_json_end_array(&j);
+        }
+        rc_json_end_object(&j);
+        rc_json_end_object(&j);
+    }
+    rc_json_end_array(&j);
+    rc_json_end_object(&j);
+    rc_json_finish(&j);
+}
+
+static void write_modes_table(const rc_vehicle *v, const rc_trim *t, const rc_modes *md)
+{
+    printf("%s: modes at %.4g m/s (trim wheelbase %.4f m)\n\n", v->name, t->speed, t->wheelbase);
+    printf("  %-18s %12s %12s   %s\n", "mode", "freq [Hz]", "damping [%]", "eigenvalue [1/s]");
+    for (int i = 0; i < md->n; i++) {
+        const rc_mode *m = &md->mode[i];
+        if (m->overdamped)
+            printf("  %-18s %12s %12s   %.4g (time constant %.3g s)\n", m->name, "overdamped", "",
+                   m->eigen_re, -1.0 / m->eigen_re);
+        else
+            printf("  %-18s %12.2f %12.1f   %.4g +/- %.4gi\n", m->name, m->frequency_hz,
+                   100 * m->damping_ratio, m->eigen_re, m->eigen_im);
+    }
+}
+
+int rc_cli_modes(int argc, char **argv)
+{
+    options o;
+    int rc = parse(argc, argv, "modes", 1, &o);
+    if (rc) return rc;
+    rc_vehicle v;
+    if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
+    rc_model *m = NULL;
+    rc_trim t;
+    rc_linear lin;
+    if ((rc = rc_cli_linear_model(&v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
+    rc_modes md;
+    rc_status st = rc_modes_compute(m, &t, &lin, &md);
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s: %s at %g m/s\n", v.name, rc_status_str(st), o.speed);
+        for (int i = 0; st == RC_ERR_UNSTABLE && i < md.n; i++)
+            if (md.mode[i].eigen_re > 0)
+                fprintf(stderr, "  mode '%s': eigenvalue %.4g%+.4gi 1/s\n", md.mode[i].name,
+                        md.mode[i].eigen_re, md.mode[i].eigen_im);
+        rc_model_destroy(m);
+        return RC_EXIT_NUMERIC;
+    }
+    if (o.json) write_modes_json(&v, o.speed, &md);
+    else write_modes_table(&v, &t, &md);
+    rc_model_destroy(m);
+    return RC_EXIT_OK;
+}
+
+static void coord_object(rc_json *j, const double *x)
+{
+    rc_json_begin_object(j);
+    for (int k = 0; k < RC_NQ; k++) { rc_json_key(j, rc_coord_name(k)); rc_json_number(j, x[k]); }
+    rc_json_end_object(j);
+}
+
+static void pair(rc_json *j, const char *key, const double x[2])
+{
+    rc_json_key(j, key);
+    rc_json_begin_array(j, true);
+    rc_json_number(j, x[0]);
+    rc_json_number(j, x[1]);
+    rc_json_end_array(j);
+}
+
+int rc_cli_linearize(int argc, char **argv)
+{
+    options o;
+    int rc = parse(argc, argv, "linearize", 0, &o);
+    if (rc) return rc;
+    rc_vehicle v;
+    if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
+    rc_model *m = NULL;
+    rc_trim t;
+    rc_linear lin;
+    if ((rc = rc_cli_linear_model(&v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
+    rc_json j;
+    rc_json_init(&j, stdout);
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "vehicle"); rc_json_string(&j, v.name);
+    rc_json_key(&j, "speed_mps"); rc_json_number(&j, t.speed);
+    rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, t.wheelbase);
+    rc_json_key(&j, "coordinates");
+    rc_json_begin_array(&j, true);
+    for (int k = 0; k < RC_NQ; k++) rc_json_string(&j, rc_coord_name(k));
+    rc_json_end_array(&j);
+    rc_json_key(&j, "coordinate_units");
+    rc_json_begin_array(&j, true);
+    for (int k = 0; k < RC_NQ; k++)
+        rc_json_string(&j, (k == RC_Q_X || k == RC_Q_Z || k == RC_Q_FORK) ? "m" : "rad");
+    rc_json_end_array(&j);
+    rc_json_key(&j, "cyclic");
+    rc_json_begin_array(&j, true);
+    for (int k = 0; k < RC_NQ; k++) rc_json_bool(&j, rc_coord_is_cyclic(k));
+    rc_json_end_array(&j);
+    rc_json_key(&j, "trim"); coord_object(&j, t.state.q);
+    rc_json_key(&j, "trim_rates"); coord_object(&j, t.state.qd);
+    rc_json_key(&j, "trim_forces");
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "drive_torque_Nm"); rc_json_number(&j, t.state.drive_torque);
+    pair(&j, "tyre_load_N", t.forces.tyre_load);
+    pair(&j, "tyre_deflection_m", t.forces.tyre_deflection);
+    pair(&j, "tyre_longitudinal_N", t.forces.tyre_long);
+    pair(&j, "suspension_travel_m", t.forces.travel);
+    pair(&j, "spring_force_N", t.forces.spring_force);
+    rc_json_key(&j, "drag_N"); rc_json_number(&j, t.forces.drag);
+    rc_json_key(&j, "lift_N"); rc_json_number(&j, t.forces.lift);
+    rc_json_key(&j, "max_residual"); rc_json_number(&j, t.residual);
+    rc_json_end_object(&j);
+    rc_json_key(&j, "M"); rc_json_matrix(&j, lin.M, RC_NQ, RC_NQ);
+    rc_json_key(&j, "C"); rc_json_matrix(&j, lin.C, RC_NQ, RC_NQ);
+    rc_json_key(&j, "K"); rc_json_matrix(&j, lin.K, RC_NQ, RC_NQ);
+    rc_json_key(&j, "C_road"); rc_json_matrix(&j, lin.C_road, RC_NQ, 2);
+    rc_json_key(&j, "K_road"); rc_json_matrix(&j, lin.K_road, RC_NQ, 2);
+    rc_json_key(&j, "outputs");
+    rc_json_begin_array(&j, false);
+    for (int r = 0; r < lin.n_out; r++) {
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "name"); rc_json_string(&j, lin.out_name[r]);
+        rc_json_key(&j, "row");
+        rc_json_begin_array(&j, true);
+        for (int k = 0; k < RC_NQ; k++) rc_json_number(&j, lin.D[r * RC_NQ + k]);
+        rc_json_end_array(&j);
+        rc_json_end_object(&j);
+    }
+    rc_json_end_array(&j);
+    rc_json_end_object(&j);
+    rc_json_finish(&j);
+    rc_model_destroy(m);
+    return RC_EXIT_OK;
+}

@@ -1,0 +1,817 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Vehicle files: libyaml document -> node tree with marks -> `extends`
+ * deep merge -> strict schema walk into rc_vehicle. Every problem is
+ * collected as "file:line:col: error: key.path: expected ..., found ...". */
+#include "ridecomfort/config.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+#define MAX_EXTENDS 8
+
+typedef enum { N_SCALAR, N_MAP, N_SEQ } node_type;
+
+typedef struct node node;
+struct node {
+    node_type type;
+    const char *file;    /* owned by the loader's file list */
+    int line, col;       /* 1-based */
+    char *text;          /* scalar value */
+    bool plain;          /* unquoted scalar */
+    int n;               /* map pairs or sequence items */
+    node **keys;         /* map keys (scalars) */
+    node **vals;         /* map values or sequence items */
+};
+
+typedef struct {
+    rc_diag_list *diags;
+    char **files;        /* every file name loaded, for node->file */
+    int n_files;
+    int errors;
+} loader;
+
+static void err(loader *L, const node *at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void err(loader *L, const node *at, const char *fmt, ...)
+{
+    char buf[900];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    rc_diag_add(L->diags, at ? at->file : NULL, at ? at->line : 0, at ? at->col : 0, "%s", buf);
+    L->errors++;
+}
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
+}
+
+static void node_free(node *n)
+{
+    if (!n) return;
+    free(n->text);
+    for (int i = 0; i < n->n; i++) {
+        if (n->keys) node_free(n->keys[i]);
+        node_free(n->vals[i]);
+    }
+    free(n->keys);
+    free(n->vals);
+    free(n);
+}
+
+static const char *intern_file(loader *L, const char *path)
+{
+    char **f = realloc(L->files, (size_t)(L->n_files + 1) * sizeof *f);
+    if (!f) return path;
+    L->files = f;
+    f[L->n_files] = dup_str(path);
+    return f[L->n_files++];
+}
+
+/* ---- YAML document to node tree ---- */
+
+static node *convert(loader *L, yaml_document_t *doc, yaml_node_t *yn, const char *file,
+                     const char *path, int depth);
+
+static void join_path(char *out, size_t n, const char *path, const char *key)
+{
+    if (path[0]) snprintf(out, n, "%s.%s", path, key);
+    else snprintf(out, n, "%s", key);
+}
+
+static node *convert(loader *L, yaml_document_t *doc, yaml_node_t *yn, const char *file,
+                     const char *path, int depth)
+{
+    node *n = calloc(1, sizeof *n);
+    if (!n) return NULL;
+    n->file = file;
+    n->line = (int)yn->start_mark.line + 1;
+    n->col = (int)yn->start_mark.column + 1;
+    if (depth > 64) { err(L, n, "%s: expected at most 64 levels of nesting, found more", path); return n; }
+    switch (yn->type) {
+    case YAML_SCALAR_NODE:
+        n->type = N_SCALAR;
+        n->text = malloc(yn->data.scalar.length + 1);
+        if (n->text) {
+            memcpy(n->text, yn->data.scalar.value, yn->data.scalar.length);
+            n->text[yn->data.scalar.length] = 0;
+        }
+        n->plain = yn->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+        break;
+    case YAML_SEQUENCE_NODE: {
+        n->type = N_SEQ;
+        int cnt = (int)(yn->data.sequence.items.top - yn->data.sequence.items.start);
+        n->vals = calloc((size_t)cnt + 1, sizeof *n->vals);
+        for (int i = 0; i < cnt && n->vals; i++) {
+            char p[512];
+            snprintf(p, sizeof p, "%s[%d]", path, i);
+            yaml_node_t *c = yaml_document_get_node(doc, yn->data.sequence.items.start[i]);
+            n->vals[n->n++] = convert(L, doc, c, file, p, depth + 1);
+        }
+        break;
+    }
+    case YAML_MAPPING_NODE: {
+        n->type = N_MAP;
+        int cnt = (int)(yn->data.mapping.pairs.top - yn->data.mapping.pairs.start);
+        n->keys = calloc((size_t)cnt + 1, sizeof *n->keys);
+        n->vals = calloc((size_t)cnt + 1, sizeof *n->vals);
+        if (!n->keys || !n->vals) break;
+        for (int i = 0; i < cnt; i++) {
+            yaml_node_pair_t *pr = &yn->data.mapping.pairs.start[i];
+            yaml_node_t *k = yaml_document_get_node(doc, pr->key);
+            yaml_node_t *v = yaml_document_get_node(doc, pr->value);
+            if (k->type != YAML_SCALAR_NODE) {
+                node tmp = { .file = file, .line = (int)k->start_mark.line + 1,
+                             .col = (int)k->start_mark.column + 1 };
+                err(L, &tmp, "%s: expected a plain key, found a %s as key", path[0] ? path : "(top level)",
+                    k->type == YAML_MAPPING_NODE ? "mapping" : "sequence");
+                continue;
+            }
+            const char *key = (const char *)k->data.scalar.value;
+            char p[512];
+            join_path(p, sizeof p, path, key);
+            int dup = -1;
+            for (int j = 0; j < n->n; j++)
+                if (strcmp(n->keys[j]->text, key) == 0) dup = j;
+            if (dup >= 0) {
+                node tmp = { .file = file, .line = (int)k->start_mark.line + 1,
+                             .col = (int)k->start_mark.column + 1 };
+                err(L, &tmp, "%s: expected a unique key, found a duplicate (first defined at line %d, column %d)",
+                    p, n->keys[dup]->line, n->keys[dup]->col);
+                continue;
+            }
+            n->keys[n->n] = convert(L, doc, k, file, p, depth + 1);
+            n->vals[n->n] = convert(L, doc, v, file, p, depth + 1);
+            n->n++;
+        }
+        break;
+    }
+    default:
+        n->type = N_SCALAR;
+        n->text = dup_str("");
+        break;
+    }
+    return n;
+}
+
+static node *parse_file(loader *L, const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        rc_diag_add(L->diags, path, 0, 0, "cannot open: %s", strerror(errno));
+        L->errors++;
+        return NULL;
+    }
+    const char *file = intern_file(L, path);
+    yaml_parser_t parser;
+    yaml_document_t doc;
+    yaml_parser_initialize(&parser);
+    yaml_parser_set_input_file(&parser, f);
+    node *root = NULL;
+    if (!yaml_parser_load(&parser, &doc)) {
+        node at = { .file = file, .line = (int)parser.problem_mark.line + 1,
+                    .col = (int)parser.problem_mark.column + 1 };
+        if (parser.context)
+            err(L, &at, "syntax: expected valid YAML, found %s (%s at line %d, column %d)",
+                parser.problem, parser.context, (int)parser.context_mark.line + 1,
+                (int)parser.context_mark.column + 1);
+        else
+            err(L, &at, "syntax: expected valid YAML, found %s", parser.problem ? parser.problem : "an error");
+    } else {
+        yaml_node_t *yr = yaml_document_get_root_node(&doc);
+        if (!yr) {
+            node at = { .file = file, .line = 1, .col = 1 };
+            err(L, &at, "(top level): expected a mapping of vehicle data, found an empty document");
+        } else {
+            root = convert(L, &doc, yr, file, "", 0);
+            if (root && root->type != N_MAP) {
+                err(L, root, "(top level): expected a mapping of vehicle data, found a %s",
+                    root->type == N_SEQ ? "sequence" : "scalar");
+                node_free(root);
+                root = NULL;
+            }
+        }
+        yaml_document_delete(&doc);
+    }
+    yaml_parser_delete(&parser);
+    fclose(f);
+    return root;
+}
+
+/* ---- extends: deep merge ---- */
+
+static int map_find(const node *m, const char *key)
+{
+    for (int i = 0; i < m->n; i++)
+        if (strcmp(m->keys[i]->text, key) == 0) return i;
+    return -1;
+}
+
+/* Merge `over` into `base` (both maps); takes ownership of over's children. */
+static void merge(node *base, node *over)
+{
+    for (int i = 0; i < over->n; i++) {
+        int j = map_find(base, over->keys[i]->text);
+        if (j >= 0 && base->vals[j]->type == N_MAP && over->vals[i]->type == N_MAP) {
+            merge(base->vals[j], over->vals[i]);
+            node_free(over->keys[i]);
+        } else if (j >= 0) {
+            node_free(base->vals[j]);
+            node_free(base->keys[j]);
+            base->keys[j] = over->keys[i];
+            base->vals[j] = over->vals[i];
+        } else {
+            node **k = realloc(base->keys, (size_t)(base->n + 1) * sizeof *k);
+            if (k) base->keys = k;
+            node **v = realloc(base->vals, (size_t)(base->n + 1) * sizeof *v);
+            if (v) base->vals = v;
+            if (!k || !v) { node_free(over->keys[i]); node_free(over->vals[i]); continue; }
+            base->keys[base->n] = over->keys[i];
+            base->vals[base->n] = over->vals[i];
+            base->n++;
+        }
+        over->keys[i] = over->vals[i] = NULL;
+    }
+    over->n = 0;
+    node_free(over);
+}
+
+static node *load_tree(loader *L, const char *path, int depth)
+{
+    node *root = parse_file(L, path);
+    if (!root) return NULL;
+    int e = map_find(root, "extends");
+    if (e < 0) return root;
+    node *ext = root->vals[e];
+    if (ext->type != N_SCALAR || !ext->text[0]) {
+        err(L, ext, "extends: expected the path of a vehicle file, found a %s",
+            ext->type == N_SCALAR ? "empty value" : ext->type == N_MAP ? "mapping" : "sequence");
+        return root;
+    }
+    if (depth >= MAX_EXTENDS) {
+        err(L, ext, "extends: expected at most %d nested extends, found more (a cycle?)", MAX_EXTENDS);
+        return root;
+    }
+    char base_path[4096];
+    const char *slash = strrchr(path, '/');
+    if (ext->text[0] == '/' || !slash)
+        snprintf(base_path, sizeof base_path, "%s", ext->text);
+    else
+        snprintf(base_path, sizeof base_path, "%.*s/%s", (int)(slash - path), path, ext->text);
+    int before = L->errors;
+    node *base = load_tree(L, base_path, depth + 1);
+    if (!base) {
+        if (L->errors == before + 1 && L->diags->n > 0) {
+            /* point the unreadable-file error at the extends key */
+            rc_diag *d = &L->diags->items[L->diags->n - 1];
+            if (d->line == 0) {
+                char msg[900];
+                snprintf(msg, sizeof msg, "extends: expected a readable vehicle file, found '%s' (%s)",
+                         base_path, d->message);
+                L->diags->n--;
+                free(d->file); free(d->message); free(d->source);
+                err(L, ext, "%s", msg);
+            }
+        }
+        return root;
+    }
+    /* drop `extends` from the overlay, then merge */
+    node_free(root->keys[e]);
+    node_free(root->vals[e]);
+    for (int i = e + 1; i < root->n; i++) {
+        root->keys[i - 1] = root->keys[i];
+        root->vals[i - 1] = root->vals[i];
+    }
+    root->n--;
+    merge(base, root);
+    return base;
+}
+
+/* ---- schema walk ---- */
+
+typedef struct {
+    loader *L;
+    const node *map;
+    char path[256];
+    const char *const *allowed; /* NULL-terminated */
+} scope;
+
+static int edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 63 || lb > 63) return 99;
+    int d[64][64];
+    for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
+    for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            int c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            if (d[i - 1][j] + 1 < c) c = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < c) c = d[i][j - 1] + 1;
+            d[i][j] = c;
+        }
+    return d[la][lb];
+}
+
+static void check_keys(scope *s)
+{
+    if (!s->map) return;
+    for (int i = 0; i < s->map->n; i++) {
+        const char *k = s->map->keys[i]->text;
+        int ok = 0, best = 99;
+        const char *sugg = NULL;
+        for (const char *const *a = s->allowed; *a; a++) {
+            if (strcmp(*a, k) == 0) { ok = 1; break; }
+            int dd = edit_distance(*a, k);
+            if (dd < best) { best = dd; sugg = *a; }
+        }
+        if (ok) continue;
+        char p[512];
+        join_path(p, sizeof p, s->path, k);
+        int limit = (int)strlen(k) / 3 + 1;
+        if (sugg && best <= limit)
+            err(s->L, s->map->keys[i], "%s: expected a known key (did you mean '%s'?), found unknown key '%s'",
+                p, sugg, k);
+        else {
+            char list[400] = "";
+            for (const char *const *a = s->allowed; *a; a++) {
+                if (strlen(list) + strlen(*a) + 3 >= sizeof list) break;
+                if (list[0]) strcat(list, ", ");
+                strcat(list, *a);
+            }
+            err(s->L, s->map->keys[i], "%s: expected one of %s, found unknown key '%s'", p, list, k);
+        }
+    }
+}
+
+static const char *describe(const node *n, char *buf, size_t sz)
+{
+    if (n->type == N_MAP) return "a mapping";
+    if (n->type == N_SEQ) return "a sequence";
+    if (n->plain && (n->text[0] == 0 || !strcmp(n->text, "~") || !strcmp(n->text, "null")))
+        return "null";
+    snprintf(buf, sz, n->plain ? "'%s'" : "the string \"%s\"", n->text);
+    return buf;
+}
+
+static bool open_scope(scope *parent, scope *child, const char *key, bool required,
+                       const char *const *allowed)
+{
+    memset(child, 0, sizeof *child);
+    child->L = parent->L;
+    child->allowed = allowed;
+    join_path(child->path, sizeof child->path, parent->path, key);
+    int i = parent->map ? map_find(parent->map, key) : -1;
+    if (i < 0) {
+        if (required && parent->map)
+            err(parent->L, parent->map, "%s: expected a mapping, found nothing (missing key)", child->path);
+        return false;
+    }
+    const node *v = parent->map->vals[i];
+    if (v->type != N_MAP) {
+        char b[300];
+        err(parent->L, v, "%s: expected a mapping, found %s", child->path, describe(v, b, sizeof b));
+        return false;
+    }
+    child->map = v;
+    check_keys(child);
+    return true;
+}
+
+typedef enum { ANY, POSITIVE, NONNEG } sign_rule;
+
+/* Parse a plain scalar as a finite number; 0 and a reason otherwise. */
+static int parse_number(const node *n, double *out, const char **why)
+{
+    *why = NULL;
+    if (n->type != N_SCALAR || !n->plain) return 0;
+    const char *t = n->text;
+    static const char *const nonfinite[] = { ".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF",
+                                             "-.inf", "-.Inf", "-.INF", ".nan", ".NaN", ".NAN", NULL };
+    for (const char *const *p = nonfinite; *p; p++)
+        if (strcmp(t, *p) == 0) { *why = "non-finite"; return 0; }
+    if (!*t) return 0;
+    for (const char *p = t; *p; p++)
+        if (!strchr("0123456789+-.eE_", *p)) return 0;
+    char clean[128];
+    size_t k = 0;
+    for (const char *p = t; *p && k + 1 < sizeof clean; p++)
+        if (*p != '_') clean[k++] = *p;
+    clean[k] = 0;
+    char *end;
+    errno = 0;
+    double v = strtod(clean, &end);
+    if (end == clean || *end) return 0;
+    if (errno == ERANGE || !isfinite(v)) { *why = "out of range"; return 0; }
+    *out = v;
+    return 1;
+}
+
+static const node *find(scope *s, const char *key, char *path, size_t n)
+{
+    join_path(path, n, s->path, key);
+    if (!s->map) return NULL;
+    int i = map_find(s->map, key);
+    return i < 0 ? NULL : s->map->vals[i];
+}
+
+static bool number_node(scope *s, const node *v, const char *path, sign_rule rule,
+                        const char *what, double *out)
+{
+    char b[300];
+    const char *why;
+    double x;
+    if (!parse_number(v, &x, &why)) {
+        if (why)
+            err(s->L, v, "%s: expected a finite number (%s), found %s '%s'", path, what, why, v->text);
+        else
+            err(s->L, v, "%s: expected a number (%s), found %s", path, what, describe(v, b, sizeof b));
+        return false;
+    }
+    if (rule == POSITIVE && !(x > 0)) {
+        err(s->L, v, "%s: expected a positive number (%s), found %s", path, what, v->text);
+        return false;
+    }
+    if (rule == NONNEG && !(x >= 0)) {
+        err(s->L, v, "%s: expected a non-negative number (%s), found %s", path, what, v->text);
+        return false;
+    }
+    *out = x;
+    return true;
+}
+
+/* A number at key; missing: error if required, else the default. */
+static double number(scope *s, const char *key, bool required, double def, sign_rule rule,
+                     const char *what)
+{
+    char path[512];
+    const node *v = find(s, key, path, sizeof path);
+    if (!v) {
+        if (required && s->map)
+            err(s->L, s->map, "%s: expected a number (%s), found nothing (missing key)", path, what);
+        return def;
+    }
+    double x = def;
+    number_node(s, v, path, rule, what, &x);
+    return x;
+}
+
+static bool has(scope *s, const char *key) { return s->map && map_find(s->map, key) >= 0; }
+
+static rc_vec2 point2(scope *s, const char *key, bool required, rc_vec2 def)
+{
+    char path[512], b[300];
+    const node *v = find(s, key, path, sizeof path);
+    if (!v) {
+        if (required && s->map)
+            err(s->L, s->map, "%s: expected a point [x, z] in m, found nothing (missing key)", path);
+        return def;
+    }
+    if (v->type != N_SEQ || v->n != 2) {
+        if (v->type == N_SEQ)
+            err(s->L, v, "%s: expected a point [x, z] in m, found a sequence of %d items", path, v->n);
+        else
+            err(s->L, v, "%s: expected a point [x, z] in m, found %s", path, describe(v, b, sizeof b));
+        return def;
+    }
+    rc_vec2 p = def;
+    char ip[540];
+    snprintf(ip, sizeof ip, "%s[0]", path);
+    number_node(s, v->vals[0], ip, ANY, "x in m", &p.x);
+    snprintf(ip, sizeof ip, "%s[1]", path);
+    number_node(s, v->vals[1], ip, ANY, "z in m", &p.z);
+    return p;
+}
+
+static const node *string_node(scope *s, const char *key, bool required, const char *what)
+{
+    char path[512], b[300];
+    const node *v = find(s, key, path, sizeof path);
+    if (!v) {
+        if (required && s->map)
+            err(s->L, s->map, "%s: expected %s, found nothing (missing key)", path, what);
+        return NULL;
+    }
+    if (v->type != N_SCALAR) {
+        err(s->L, v, "%s: expected %s, found %s", path, what, describe(v, b, sizeof b));
+        return NULL;
+    }
+    return v;
+}
+
+static const char *const body_keys[] = { "mass", "center_of_mass", "pitch_inertia", NULL };
+
+static void read_body(scope *parent, const char *key, rc_body *b, bool mass_positive)
+{
+    scope s;
+    open_scope(parent, &s, key, true, body_keys);
+    b->mass = number(&s, "mass", true, 1, mass_positive ? POSITIVE : NONNEG, "mass in kg");
+    b->com = point2(&s, "center_of_mass", true, b->com);
+    b->inertia = number(&s, "pitch_inertia", true, 0, NONNEG, "pitch inertia about the centre of mass in kg m^2");
+}
+
+static void read_wheel(scope *parent, const char *key, rc_wheel *w)
+{
+    static const char *const keys[] = { "radius", "mass", "spin_inertia", NULL };
+    scope s;
+    open_scope(parent, &s, key, true, keys);
+    w->radius = number(&s, "radius", true, 0.3, POSITIVE, "unloaded radius in m");
+    w->mass = number(&s, "mass", true, 1, POSITIVE, "mass in kg");
+    w->spin_inertia = number(&s, "spin_inertia", true, 0.1, POSITIVE, "spin inertia in kg m^2");
+}
+
+static void read_tyre(scope *parent, const char *key, rc_tyre *t)
+{
+    static const char *const keys[] = { "radial_stiffness", "radial_damping", "slip_stiffness",
+                                        "rolling_resistance", NULL };
+    scope s;
+    open_scope(parent, &s, key, true, keys);
+    t->radial_stiffness = number(&s, "radial_stiffness", true, 1e5, POSITIVE, "radial stiffness in N/m");
+    t->radial_damping = number(&s, "radial_damping", false, 0, NONNEG, "radial damping in N s/m");
+    t->slip_stiffness = number(&s, "slip_stiffness", true, 0, NONNEG, "longitudinal slip stiffness in N per unit slip");
+    t->rolling_resistance = number(&s, "rolling_resistance", false, 0, NONNEG, "rolling resistance coefficient");
+}
+
+/* Progressive spring: [[travel m, force N], ...] from travel 0, both increasing. */
+static void read_curve(scope *s, rc_suspension *p)
+{
+    char path[512], b[300];
+    const node *v = find(s, "curve", path, sizeof path);
+    if (!v) return;
+    if (v->type != N_SEQ || v->n < 2 || v->n > RC_MAX_CURVE) {
+        err(s->L, v, "%s: expected a sequence of 2 to %d [travel m, force N] pairs, found %s", path,
+            RC_MAX_CURVE, v->type == N_SEQ ? "a sequence of another length" : describe(v, b, sizeof b));
+        return;
+    }
+    int ok = 1;
+    for (int i = 0; i < v->n; i++) {
+        const node *pr = v->vals[i];
+        char ip[540];
+        snprintf(ip, sizeof ip, "%s[%d]", path, i);
+        if (pr->type != N_SEQ || pr->n != 2) {
+            err(s->L, pr, "%s: expected a [travel m, force N] pair, found %s", ip,
+                pr->type == N_SEQ ? "a sequence of another length" : describe(pr, b, sizeof b));
+            ok = 0;
+            continue;
+        }
+        char jp[560];
+        snprintf(jp, sizeof jp, "%s[0]", ip);
+        ok &= number_node(s, pr->vals[0], jp, NONNEG, "travel in m", &p->curve_travel[i]);
+        snprintf(jp, sizeof jp, "%s[1]", ip);
+        ok &= number_node(s, pr->vals[1], jp, NONNEG, "spring force in N", &p->curve_force[i]);
+        if (ok && i == 0 && p->curve_travel[0] != 0) {
+            err(s->L, pr, "%s: expected the first travel to be 0 (full extension), found %s", ip, pr->vals[0]->text);
+            ok = 0;
+        }
+        if (ok && i > 0 && !(p->curve_travel[i] > p->curve_travel[i - 1] && p->curve_force[i] > p->curve_force[i - 1])) {
+            err(s->L, pr, "%s: expected travel and force to increase, found [%s, %s] after [%g, %g]", ip,
+                pr->vals[0]->text, pr->vals[1]->text, p->curve_travel[i - 1], p->curve_force[i - 1]);
+            ok = 0;
+        }
+    }
+    if (ok) p->n_curve = v->n;
+}
+
+static void read_suspension(scope *parent, const char *key, rc_suspension *p, bool rear)
+{
+    static const char *const front_keys[] = { "stiffness", "preload", "free_length", "installed_length",
+                                              "curve", "damping", "stroke", "bumper_stiffness", NULL };
+    static const char *const rear_keys[] = { "stiffness", "preload", "free_length", "curve", "damping",
+                                             "stroke", "bumper_stiffness", "upper_mount", "lower_mount", NULL };
+    scope s;
+    open_scope(parent, &s, key, true, rear ? rear_keys : front_keys);
+    if (rear) {
+        p->upper_mount = point2(&s, "upper_mount", true, p->upper_mount);
+        p->lower_mount = point2(&s, "lower_mount", true, p->lower_mount);
+    }
+    read_curve(&s, p);
+    bool curve = has(&s, "curve");
+    if (curve) {
+        static const char *const exclusive[] = { "stiffness", "preload", "free_length", NULL };
+        for (const char *const *k = exclusive; *k; k++)
+            if (has(&s, *k)) {
+                char path[512];
+                const node *v = find(&s, *k, path, sizeof path);
+                err(s.L, v, "%s: expected either a curve or a linear spring, found both (%s.curve is given)",
+                    path, s.path);
+            }
+    } else {
+        p->stiffness = number(&s, "stiffness", true, 1e4, POSITIVE, "spring stiffness in N/m");
+        if (has(&s, "preload") && has(&s, "free_length")) {
+            char path[512];
+            const node *v = find(&s, "free_length", path, sizeof path);
+            err(s.L, v, "%s: expected either preload or free_length, found both", path);
+        } else if (has(&s, "free_length")) {
+            double fl = number(&s, "free_length", true, 0, POSITIVE, "spring free length in m");
+            double inst;
+            if (rear) inst = hypot(p->upper_mount.x - p->lower_mount.x, p->upper_mount.z - p->lower_mount.z);
+            else inst = number(&s, "installed_length", true, fl, POSITIVE, "spring length at full extension in m");
+            p->preload = p->stiffness * (fl - inst);
+            if (p->preload < 0) {
+                char path[512];
+                const node *v = find(&s, "free_length", path, sizeof path);
+                err(s.L, v, "%s: expected a free length of at least the installed length %.4g m, found %s",
+                    path, inst, v->text);
+            }
+        } else {
+            p->preload = number(&s, "preload", false, 0, NONNEG, "spring force at full extension in N");
+        }
+    }
+    if (!rear && has(&s, "installed_length") && !has(&s, "free_length")) {
+        char path[512];
+        const node *v = find(&s, "installed_length", path, sizeof path);
+        err(s.L, v, "%s: expected together with free_length, found it alone", path);
+    }
+    p->damping = number(&s, "damping", true, 0, NONNEG, "damping coefficient in N s/m");
+    p->stroke = number(&s, "stroke", true, 0.1, POSITIVE, "travel to the bump stop in m");
+    p->bumper_stiffness = number(&s, "bumper_stiffness", false, 1e6, POSITIVE, "stop stiffness in N/m");
+}
+
+static void read_points(scope *parent, rc_vehicle *v)
+{
+    scope s;
+    static const char *const none[] = { NULL };
+    memset(&s, 0, sizeof s);
+    s.L = parent->L;
+    s.allowed = none;
+    char path[512], b[300];
+    const node *m = find(parent, "comfort_points", path, sizeof path);
+    snprintf(s.path, sizeof s.path, "%s", path);
+    if (!m) {
+        err(parent->L, parent->map, "comfort_points: expected a mapping with at least 'saddle', found nothing (missing key)");
+        return;
+    }
+    if (m->type != N_MAP) {
+        err(parent->L, m, "comfort_points: expected a mapping of named points, found %s", describe(m, b, sizeof b));
+        return;
+    }
+    static const char *const keys[] = { "body", "position", NULL };
+    static const char *const bodies[] = { "frame", "swingarm", "fork", "rear_wheel", "front_wheel", NULL };
+    for (int i = 0; i < m->n; i++) {
+        const char *name = m->keys[i]->text;
+        scope ps;
+        scope holder = { .L = parent->L, .map = m };
+        snprintf(holder.path, sizeof holder.path, "comfort_points");
+        if (!open_scope(&holder, &ps, name, true, keys)) continue;
+        if (v->n_points >= RC_MAX_POINTS) {
+            err(parent->L, m->keys[i], "%s: expected at most %d comfort points, found more", ps.path, RC_MAX_POINTS);
+            break;
+        }
+        if (strlen(name) >= RC_NAME_LEN || !name[0]) {
+            err(parent->L, m->keys[i], "%s: expected a name of 1 to %d characters, found %zu", ps.path,
+                RC_NAME_LEN - 1, strlen(name));
+            continue;
+        }
+        rc_comfort_point *cp = &v->points[v->n_points];
+        snprintf(cp->name, sizeof cp->name, "%s", name);
+        cp->body = RC_BODY_FRAME;
+        const node *bn = string_node(&ps, "body", false, "a body name (frame, swingarm, fork, rear_wheel, front_wheel)");
+        if (bn) {
+            int found = -1;
+            for (int k = 0; bodies[k]; k++)
+                if (strcmp(bodies[k], bn->text) == 0) found = k;
+            if (found < 0) {
+                char bp[600];
+                snprintf(bp, sizeof bp, "%s.body", ps.path);
+                err(parent->L, bn, "%s: expected one of frame, swingarm, fork, rear_wheel, front_wheel, found %s",
+                    bp, describe(bn, b, sizeof b));
+            } else {
+                cp->body = (rc_body_id)found;
+            }
+        }
+        cp->position = point2(&ps, "position", true, cp->position);
+        v->n_points++;
+    }
+    if (rc_vehicle_find_point(v, "saddle") < 0)
+        err(parent->L, m, "comfort_points.saddle: expected a saddle point, found nothing (missing key)");
+}
+
+/* Physical consistency of values that are each valid on their own. */
+static void check_physics(loader *L, const node *root, rc_vehicle *v)
+{
+    if (L->errors) return;
+    char path[512];
+    scope top = { .L = L, .map = root };
+    scope g = top;
+    int gi = map_find(root, "geometry");
+    g.map = root->vals[gi];
+    snprintf(g.path, sizeof g.path, "geometry");
+    if (v->front_wheel.radius + v->rear_wheel.radius >= v->wheelbase) {
+        const node *n = find(&g, "wheelbase", path, sizeof path);
+        err(L, n, "%s: expected more than the sum of the wheel radii (%.4g m), found %s", path,
+            v->front_wheel.radius + v->rear_wheel.radius, n->text);
+    }
+    if (!(v->swingarm_pivot.x > 0 && v->swingarm_pivot.x < v->wheelbase)) {
+        const node *n = find(&g, "swingarm_pivot", path, sizeof path);
+        err(L, n, "%s: expected a pivot between the axles (0 < x < %.4g m), found x = %g", path,
+            v->wheelbase, v->swingarm_pivot.x);
+    }
+    if (fabs(v->fork_offset) >= v->front_wheel.radius) {
+        const node *n = find(&g, "fork_offset", path, sizeof path);
+        err(L, n, "%s: expected less than the front wheel radius (%.4g m), found %s", path,
+            v->front_wheel.radius, n->text);
+    }
+    double len = hypot(v->rear.upper_mount.x - v->rear.lower_mount.x, v->rear.upper_mount.z - v->rear.lower_mount.z);
+    int si = map_find(root, "suspension");
+    const node *sr = root->vals[si]->vals[map_find(root->vals[si], "rear")];
+    scope rs = { .L = L, .map = sr };
+    snprintf(rs.path, sizeof rs.path, "suspension.rear");
+    if (len <= v->rear.stroke) {
+        const node *n = find(&rs, "lower_mount", path, sizeof path);
+        err(L, n, "%s: expected a shock longer than its stroke (%.4g m), found length %.4g m", path,
+            v->rear.stroke, len);
+    }
+}
+
+rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *diags)
+{
+    memset(v, 0, sizeof *v);
+    loader L = { .diags = diags };
+    node *root = load_tree(&L, path, 0);
+    rc_status st = RC_OK;
+    if (!root) {
+        st = (L.diags->n && L.diags->items[L.diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+        goto done;
+    }
+    static const char *const top_keys[] = { "name", "geometry", "bodies", "wheels", "suspension", "tyres",
+                                            "aerodynamics", "drive", "comfort_points", NULL };
+    scope top = { .L = &L, .map = root, .allowed = top_keys };
+    check_keys(&top);
+
+    const node *nm = string_node(&top, "name", false, "a vehicle name");
+    if (nm) snprintf(v->name, sizeof v->name, "%s", nm->text);
+    else {
+        const char *base = strrchr(path, '/');
+        base = base ? base + 1 : path;
+        snprintf(v->name, sizeof v->name, "%.*s", (int)strcspn(base, "."), base);
+    }
+
+    static const char *const geo_keys[] = { "wheelbase", "caster_angle", "fork_offset", "swingarm_pivot", NULL };
+    scope s;
+    open_scope(&top, &s, "geometry", true, geo_keys);
+    v->wheelbase = number(&s, "wheelbase", true, 1.4, POSITIVE, "wheelbase in m");
+    v->caster = number(&s, "caster_angle", true, 0.45, NONNEG, "steering axis angle from vertical in rad");
+    if (v->caster >= 1.2) {
+        char p[512];
+        err(&L, find(&s, "caster_angle", p, sizeof p), "%s: expected an angle in rad below 1.2 (69 deg), found %g", p, v->caster);
+    }
+    v->fork_offset = number(&s, "fork_offset", true, 0.03, ANY, "fork offset in m");
+    v->swingarm_pivot = point2(&s, "swingarm_pivot", true, v->swingarm_pivot);
+
+    static const char *const body_names[] = { "frame", "rider", "swingarm", "fork", NULL };
+    open_scope(&top, &s, "bodies", true, body_names);
+    read_body(&s, "frame", &v->frame, true);
+    read_body(&s, "rider", &v->rider, false);
+    read_body(&s, "swingarm", &v->swingarm, true);
+    read_body(&s, "fork", &v->fork, true);
+
+    static const char *const ends[] = { "front", "rear", NULL };
+    open_scope(&top, &s, "wheels", true, ends);
+    read_wheel(&s, "front", &v->front_wheel);
+    read_wheel(&s, "rear", &v->rear_wheel);
+    open_scope(&top, &s, "suspension", true, ends);
+    read_suspension(&s, "front", &v->front, false);
+    read_suspension(&s, "rear", &v->rear, true);
+    open_scope(&top, &s, "tyres", true, ends);
+    read_tyre(&s, "front", &v->front_tyre);
+    read_tyre(&s, "rear", &v->rear_tyre);
+
+    static const char *const aero_keys[] = { "drag_area", "lift_area", "centre_of_pressure", "air_density", NULL };
+    open_scope(&top, &s, "aerodynamics", false, aero_keys);
+    v->aero.drag_area = number(&s, "drag_area", s.map != NULL, 0, NONNEG, "drag area Cd*A in m^2");
+    v->aero.lift_area = number(&s, "lift_area", false, 0, ANY, "lift area Cl*A in m^2, positive upwards");
+    rc_vec2 cp0 = { v->wheelbase / 2, 0.8 };
+    v->aero.centre_of_pressure = point2(&s, "centre_of_pressure", s.map != NULL, cp0);
+    v->aero.air_density = number(&s, "air_density", false, 1.2, POSITIVE, "air density in kg/m^3");
+
+    static const char *const drive_keys[] = { "reaction", NULL };
+    open_scope(&top, &s, "drive", false, drive_keys);
+    const node *rn = string_node(&s, "reaction", false, "swingarm or frame");
+    if (rn) {
+        if (strcmp(rn->text, "frame") == 0) v->drive_reaction_on_frame = true;
+        else if (strcmp(rn->text, "swingarm") != 0) {
+            char b[300];
+            err(&L, rn, "drive.reaction: expected swingarm or frame, found %s", describe(rn, b, sizeof b));
+        }
+    }
+    read_points(&top, v);
+    check_physics(&L, root, v);
+    if (L.errors) st = RC_ERR_INPUT;
+done:
+    node_free(root);
+    for (int i = 0; i < L.n_files; i++) free(L.files[i]);
+    free(L.files);
+    if (st != RC_OK && L.diags->n == 0) {
+        rc_diag_add(diags, path, 0, 0, "could not be read");
+    }
+    return st;
+}

@@ -1,0 +1,54 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Linearisation about a trim by central differences of the residual
+ * r(q, qd, qdd, f, fd) = M qdd + h - Q. Truncation error is O(step^2 r''')
+ * and rounding O(eps |r| / step); with |r| ~ 1e3 N and r''' ~ 1e6 per unit^3
+ * the default step 1e-5 keeps both below 1e-8 relative (checked by test). */
+#include "ridecomfort/linearize.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* d r / d x for the scalar x at *x, by a central difference of half-width h. */
+static void central(const rc_model *m, rc_state *s, double *x, double h, double *col)
+{
+    double rp[RC_NQ], rm[RC_NQ], x0 = *x;
+    *x = x0 + h;
+    rc_model_residual(m, s, NULL, rp);
+    *x = x0 - h;
+    rc_model_residual(m, s, NULL, rm);
+    *x = x0;
+    for (int i = 0; i < RC_NQ; i++) col[i] = (rp[i] - rm[i]) / (2 * h);
+}
+
+rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out)
+{
+    memset(out, 0, sizeof *out);
+    out->n = RC_NQ;
+    rc_state s = t->state;
+    rc_model_mass_matrix(m, s.q, out->M);
+    double col[RC_NQ];
+    for (int j = 0; j < RC_NQ; j++) {
+        central(m, &s, &s.q[j], step, col);
+        for (int i = 0; i < RC_NQ; i++) out->K[i * RC_NQ + j] = col[i];
+        central(m, &s, &s.qd[j], 10 * step, col);
+        for (int i = 0; i < RC_NQ; i++) out->C[i * RC_NQ + j] = col[i];
+    }
+    for (int w = 0; w < 2; w++) {
+        central(m, &s, &s.road[w], step, col);
+        for (int i = 0; i < RC_NQ; i++) out->K_road[i * 2 + w] = -col[i];
+        central(m, &s, &s.road_rate[w], 10 * step, col);
+        for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + w] = -col[i];
+    }
+    const rc_vehicle *v = rc_model_vehicle(m);
+    for (int p = 0; p < v->n_points; p++) {
+        double pos[2], J[2 * RC_NQ];
+        rc_model_point(m, v->points[p].body, v->points[p].position, s.q, pos, J);
+        for (int a = 0; a < 2; a++) {
+            int row = out->n_out++;
+            snprintf(out->out_name[row], sizeof out->out_name[row], "%s_%c",
+                     v->points[p].name, a ? 'z' : 'x');
+            memcpy(&out->D[row * RC_NQ], &J[a * RC_NQ], RC_NQ * sizeof(double));
+        }
+    }
+    return RC_OK;
+}

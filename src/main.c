@@ -1,0 +1,38 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rc_version.h"
+
+static void usage(FILE *f)
+{
+    fputs("Usage: ridecomfort COMMAND [OPTIONS]\n"
+          "\n"
+          "Ride comfort of motorcycles and scooters by the frequency-domain method of\n"
+          "Cossalter, Doria, Garbin and Lot (2006).\n"
+          "\n"
+          "Commands:\n"
+          "  modes VEHICLE.yaml [--speed V] [--json]   modal table at speed V (m/s, default 20)\n"
+          "  linearize VEHICLE.yaml [--speed V]        trim and linear matrices as JSON on stdout\n"
+          "\n"
+          "Options:\n"
+          "  -h, --help      show this help\n"
+          "  -V, --version   show the version\n"
+          "\n"
+          "Exit status: 0 success, 2 invalid input, 3 numerical failure (no trim,\n"
+          "unstable vehicle, singular system), 1 other errors.\n", f);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) { usage(stderr); return RC_EXIT_INPUT; }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) { usage(stdout); return 0; }
+    if (!strcmp(cmd, "-V") || !strcmp(cmd, "--version")) { printf("ridecomfort %s\n", RC_VERSION); return 0; }
+    if (!strcmp(cmd, "modes")) return rc_cli_modes(argc - 1, argv + 1);
+    if (!strcmp(cmd, "linearize")) return rc_cli_linearize(argc - 1, argv + 1);
+    fprintf(stderr, "ridecomfort: error: unknown command '%s' (try --help)\n", cmd);
+    return RC_EXIT_INPUT;
+}

@@ -1,0 +1,493 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* In-plane multibody model: a kinematic tree of rigid bodies (frame with
+ * rider, swingarm, fork sliders, two wheels), force elements, and the
+ * equations of motion by virtual power. */
+#include "ridecomfort/model.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_interp.h>
+
+#define G_ACCEL 9.80665 /* m/s^2, standard gravity */
+
+enum { JOINT_FLOATING, JOINT_REVOLUTE, JOINT_PRISMATIC };
+
+typedef struct {
+    int parent;      /* body index, -1 for the frame */
+    int type;        /* JOINT_* */
+    int coord;       /* coordinate driving the joint */
+    double sign;     /* revolute: angle = parent angle + sign*q */
+    double a[2];     /* joint point in parent local coordinates */
+    double d[2];     /* prismatic: unit direction in parent local coordinates */
+} joint;
+
+typedef struct {
+    const rc_suspension *p;
+    gsl_interp *curve;    /* NULL for a linear spring */
+    gsl_interp_accel *acc;
+    double length0;       /* m, element length at travel 0 */
+    int body_upper, body_lower;
+    double upper[2], lower[2]; /* local coordinates */
+} spring_damper;
+
+struct rc_model {
+    rc_vehicle v;
+    double mass[RC_NBODY], inertia[RC_NBODY];
+    double com[RC_NBODY][2];        /* local */
+    double origin[RC_NBODY][2];     /* design position of each body's local origin */
+    joint joint[RC_NBODY];
+    spring_damper susp[2];          /* RC_FRONT, RC_REAR */
+    double cp[2];                   /* centre of pressure, frame local */
+    double g;                       /* m/s^2 */
+};
+
+/* Kinematics of every body at (q, qd). */
+typedef struct {
+    double o[RC_NBODY][2];          /* origin, world */
+    double beta[RC_NBODY];          /* angle */
+    double Jo[RC_NBODY][2][RC_NQ];
+    double Jb[RC_NBODY][RC_NQ];
+    double omega[RC_NBODY];         /* angular velocity */
+    double vo[RC_NBODY][2];         /* origin velocity */
+    double ao[RC_NBODY][2];         /* origin acceleration with qdd = 0 */
+} kin;
+
+static const char *const coord_names[RC_NQ] = {
+    "x", "z", "pitch", "swingarm", "fork", "rear_spin", "front_spin"
+};
+
+const char *rc_coord_name(int i) { return (i >= 0 && i < RC_NQ) ? coord_names[i] : "?"; }
+
+bool rc_coord_is_cyclic(int i)
+{
+    return i == RC_Q_X || i == RC_Q_REAR_SPIN || i == RC_Q_FRONT_SPIN;
+}
+
+const rc_vehicle *rc_model_vehicle(const rc_model *m) { return &m->v; }
+
+double rc_model_total_mass(const rc_model *m)
+{
+    double s = 0;
+    for (int b = 0; b < RC_NBODY; b++) s += m->mass[b];
+    return s;
+}
+
+static void rot(double beta, const double p[2], double out[2])
+{
+    double c = cos(beta), s = sin(beta);
+    out[0] = c * p[0] - s * p[1];
+    out[1] = s * p[0] + c * p[1];
+}
+
+/* Counter-clockwise quarter turn: omega x r in the plane is omega * perp(r). */
+static void perp(const double r[2], double out[2])
+{
+    out[0] = -r[1];
+    out[1] = r[0];
+}
+
+static void kinematics(const rc_model *m, const double *q, const double *qd, kin *k)
+{
+    memset(k, 0, sizeof *k);
+    for (int b = 0; b < RC_NBODY; b++) {
+        const joint *j = &m->joint[b];
+        if (j->type == JOINT_FLOATING) {
+            k->o[b][0] = q[RC_Q_X];
+            k->o[b][1] = q[RC_Q_Z];
+            k->beta[b] = q[RC_Q_PITCH];
+            k->Jo[b][0][RC_Q_X] = 1;
+            k->Jo[b][1][RC_Q_Z] = 1;
+            k->Jb[b][RC_Q_PITCH] = 1;
+            k->omega[b] = qd ? qd[RC_Q_PITCH] : 0;
+            if (qd) { k->vo[b][0] = qd[RC_Q_X]; k->vo[b][1] = qd[RC_Q_Z]; }
+            continue;
+        }
+        int p = j->parent, c = j->coord;
+        double wp = k->omega[p];
+        double local[2] = { j->a[0], j->a[1] };
+        if (j->type == JOINT_PRISMATIC) {
+            local[0] += j->d[0] * q[c];
+            local[1] += j->d[1] * q[c];
+        }
+        double r[2], pr[2];
+        rot(k->beta[p], local, r);
+        perp(r, pr);
+        for (int i = 0; i < 2; i++) {
+            k->o[b][i] = k->o[p][i] + r[i];
+            for (int n = 0; n < RC_NQ; n++)
+                k->Jo[b][i][n] = k->Jo[p][i][n] + pr[i] * k->Jb[p][n];
+            k->vo[b][i] = k->vo[p][i] + wp * pr[i];
+            k->ao[b][i] = k->ao[p][i] - wp * wp * r[i];
+        }
+        memcpy(k->Jb[b], k->Jb[p], sizeof k->Jb[b]);
+        k->beta[b] = k->beta[p];
+        k->omega[b] = wp;
+        if (j->type == JOINT_REVOLUTE) {
+            k->beta[b] += j->sign * q[c];
+            k->Jb[b][c] += j->sign;
+            if (qd) k->omega[b] += j->sign * qd[c];
+        } else {
+            double rd[2], prd[2];
+            rot(k->beta[p], j->d, rd);
+            perp(rd, prd);
+            double qdc = qd ? qd[c] : 0;
+            for (int i = 0; i < 2; i++) {
+                k->Jo[b][i][c] += rd[i];
+                k->vo[b][i] += rd[i] * qdc;
+                k->ao[b][i] += 2 * wp * prd[i] * qdc;
+            }
+        }
+    }
+}
+
+/* Point p (local coordinates of body b): position, velocity, Jacobian (2×n),
+ * acceleration with qdd = 0. Any output may be NULL. */
+static void point(const kin *k, int b, const double p[2], double pos[2], double vel[2],
+                  double J[2][RC_NQ], double acc[2])
+{
+    double r[2], pr[2];
+    rot(k->beta[b], p, r);
+    perp(r, pr);
+    double w = k->omega[b];
+    for (int i = 0; i < 2; i++) {
+        if (pos) pos[i] = k->o[b][i] + r[i];
+        if (vel) vel[i] = k->vo[b][i] + w * pr[i];
+        if (acc) acc[i] = k->ao[b][i] - w * w * r[i];
+        if (J)
+            for (int n = 0; n < RC_NQ; n++)
+                J[i][n] = k->Jo[b][i][n] + pr[i] * k->Jb[b][n];
+    }
+}
+
+/* Generalised force of a force F applied at a point with Jacobian J. */
+static void add_force(double *Q, double J[2][RC_NQ], const double F[2])
+{
+    for (int n = 0; n < RC_NQ; n++) Q[n] += J[0][n] * F[0] + J[1][n] * F[1];
+}
+
+static void add_torque(double *Q, const double *Jb, double tau)
+{
+    for (int n = 0; n < RC_NQ; n++) Q[n] += Jb[n] * tau;
+}
+
+/* Spring force (N, compression positive) at travel c, including stops. */
+static double spring_force(const spring_damper *s, double c)
+{
+    const rc_suspension *p = s->p;
+    double f;
+    if (s->curve) {
+        int n = p->n_curve;
+        double c0 = p->curve_travel[0], c1 = p->curve_travel[n - 1];
+        if (c < c0) {
+            double slope = gsl_interp_eval_deriv(s->curve, p->curve_travel, p->curve_force, c0, s->acc);
+            f = p->curve_force[0] + slope * (c - c0);
+        } else if (c > c1) {
+            double slope = gsl_interp_eval_deriv(s->curve, p->curve_travel, p->curve_force, c1, s->acc);
+            f = p->curve_force[n - 1] + slope * (c - c1);
+        } else {
+            f = gsl_interp_eval(s->curve, p->curve_travel, p->curve_force, c, s->acc);
+        }
+    } else {
+        f = p->preload + p->stiffness * c;
+    }
+    if (c > p->stroke) f += p->bumper_stiffness * (c - p->stroke);
+    if (c < 0) f += p->bumper_stiffness * c;
+    return f;
+}
+
+/* Length, rate, travel and gradient d(length)/dq of a suspension element. */
+static double element(const rc_model *m, const kin *k, const spring_damper *s,
+                      double *rate, double dl[RC_NQ])
+{
+    double p1[2], v1[2], J1[2][RC_NQ], p2[2], v2[2], J2[2][RC_NQ];
+    point(k, s->body_upper, s->upper, p1, v1, J1, NULL);
+    point(k, s->body_lower, s->lower, p2, v2, J2, NULL);
+    double e[2] = { p1[0] - p2[0], p1[1] - p2[1] };
+    double l = hypot(e[0], e[1]);
+    e[0] /= l; e[1] /= l;
+    if (rate) *rate = e[0] * (v1[0] - v2[0]) + e[1] * (v1[1] - v2[1]);
+    if (dl)
+        for (int n = 0; n < RC_NQ; n++)
+            dl[n] = e[0] * (J1[0][n] - J2[0][n]) + e[1] * (J1[1][n] - J2[1][n]);
+    (void)m;
+    return l;
+}
+
+typedef struct {
+    double load, deflection, fx;
+} tyre_out;
+
+/* Tyre forces on a wheel: radial (lift-off when unloaded), longitudinal from
+ * slip with the effective rolling radius R - deflection/3, rolling resistance
+ * as a forward shift of the normal force. */
+static void tyre(const rc_model *m, const kin *k, int wb, const rc_wheel *w, const rc_tyre *t,
+                 double road, double road_rate, double *Q, tyre_out *out)
+{
+    const double *o = k->o[wb], *vo = k->vo[wb];
+    double rho = o[1] - road;           /* loaded radius */
+    double defl = w->radius - rho;
+    double defl_rate = -(vo[1] - road_rate);
+    double N = 0, Fx = 0;
+    if (defl > 0) {
+        N = t->radial_stiffness * defl + t->radial_damping * defl_rate;
+        if (N < 0) N = 0;
+        double re = w->radius - defl / 3.0;
+        double vslip = vo[0] + k->omega[wb] * re;
+        double vref = fabs(vo[0]) > 0.1 ? fabs(vo[0]) : 0.1;
+        Fx = -t->slip_stiffness * vslip / vref;
+    }
+    double e = t->rolling_resistance * rho * (vo[0] >= 0 ? 1.0 : -1.0);
+    double F[2] = { Fx, N };
+    double J[2][RC_NQ];
+    memcpy(J, k->Jo[wb], sizeof J);
+    add_force(Q, J, F);
+    add_torque(Q, k->Jb[wb], e * N + rho * Fx);
+    if (out) { out->load = N; out->deflection = defl; out->fx = Fx; }
+}
+
+/* Generalised forces Q(state) and velocity terms h; optional element outputs. */
+static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q, double *h,
+                   rc_forces *fo)
+{
+    memset(Q, 0, RC_NQ * sizeof *Q);
+    if (h) memset(h, 0, RC_NQ * sizeof *h);
+    for (int b = 0; b < RC_NBODY; b++) {
+        double J[2][RC_NQ], acc[2];
+        point(k, b, m->com[b], NULL, NULL, J, acc);
+        double F[2] = { 0, -m->mass[b] * m->g };
+        add_force(Q, J, F);
+        if (h) {
+            /* angular velocity-product acceleration is zero in a planar tree */
+            double mf[2] = { m->mass[b] * acc[0], m->mass[b] * acc[1] };
+            add_force(h, J, mf);
+        }
+    }
+    for (int i = 0; i < 2; i++) {
+        const spring_damper *sd = &m->susp[i];
+        double rate, dl[RC_NQ];
+        double l = element(m, k, sd, &rate, dl);
+        double c = sd->length0 - l;
+        double fs = spring_force(sd, c);
+        double F = fs - sd->p->damping * rate;
+        for (int n = 0; n < RC_NQ; n++) Q[n] += F * dl[n];
+        if (fo) { fo->travel[i] = c; fo->spring_force[i] = fs; }
+    }
+    const rc_vehicle *v = &m->v;
+    tyre_out to[2];
+    tyre(m, k, RC_BODY_FRONT_WHEEL, &v->front_wheel, &v->front_tyre, s->road[RC_FRONT],
+         s->road_rate[RC_FRONT], Q, &to[RC_FRONT]);
+    tyre(m, k, RC_BODY_REAR_WHEEL, &v->rear_wheel, &v->rear_tyre, s->road[RC_REAR],
+         s->road_rate[RC_REAR], Q, &to[RC_REAR]);
+
+    double vcp[2], Jcp[2][RC_NQ];
+    point(k, RC_BODY_FRAME, m->cp, NULL, vcp, Jcp, NULL);
+    double qdyn = 0.5 * v->aero.air_density * vcp[0] * fabs(vcp[0]);
+    double drag = v->aero.drag_area * qdyn;
+    double lift = v->aero.lift_area * fabs(qdyn);
+    double Fa[2] = { -drag, lift };
+    add_force(Q, Jcp, Fa);
+
+    /* drive torque: forward (clockwise) on the wheel, reaction on the carrier */
+    int carrier = v->drive_reaction_on_frame ? RC_BODY_FRAME : RC_BODY_SWINGARM;
+    add_torque(Q, k->Jb[RC_BODY_REAR_WHEEL], -s->drive_torque);
+    add_torque(Q, k->Jb[carrier], s->drive_torque);
+
+    if (fo) {
+        for (int i = 0; i < 2; i++) {
+            fo->tyre_load[i] = to[i].load;
+            fo->tyre_deflection[i] = to[i].deflection;
+            fo->tyre_long[i] = to[i].fx;
+        }
+        fo->drag = drag;
+        fo->lift = lift;
+    }
+}
+
+static void mass_matrix(const rc_model *m, const kin *k, double *M)
+{
+    memset(M, 0, RC_NQ * RC_NQ * sizeof *M);
+    for (int b = 0; b < RC_NBODY; b++) {
+        double J[2][RC_NQ];
+        point(k, b, m->com[b], NULL, NULL, J, NULL);
+        for (int r = 0; r < RC_NQ; r++)
+            for (int c = 0; c < RC_NQ; c++)
+                M[r * RC_NQ + c] += m->mass[b] * (J[0][r] * J[0][c] + J[1][r] * J[1][c])
+                                  + m->inertia[b] * k->Jb[b][r] * k->Jb[b][c];
+    }
+}
+
+void rc_model_mass_matrix(const rc_model *m, const double *q, double *M)
+{
+    kin k;
+    kinematics(m, q, NULL, &k);
+    mass_matrix(m, &k, M);
+}
+
+void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, double *r)
+{
+    kin k;
+    kinematics(m, s->q, s->qd, &k);
+    double Q[RC_NQ], h[RC_NQ];
+    forces(m, s, &k, Q, h, NULL);
+    if (qdd) {
+        double M[RC_NQ * RC_NQ];
+        mass_matrix(m, &k, M);
+        for (int i = 0; i < RC_NQ; i++) {
+            double acc = 0;
+            for (int j = 0; j < RC_NQ; j++) acc += M[i * RC_NQ + j] * qdd[j];
+            h[i] += acc;
+        }
+    }
+    for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+}
+
+void rc_model_forces(const rc_model *m, const rc_state *s, rc_forces *out)
+{
+    kin k;
+    kinematics(m, s->q, s->qd, &k);
+    double Q[RC_NQ];
+    memset(out, 0, sizeof *out);
+    forces(m, s, &k, Q, NULL, out);
+}
+
+void rc_model_bodies(const rc_model *m, const double *q, rc_body_kin out[RC_NBODY])
+{
+    kin k;
+    kinematics(m, q, NULL, &k);
+    for (int b = 0; b < RC_NBODY; b++) {
+        out[b].mass = m->mass[b];
+        out[b].inertia = m->inertia[b];
+        point(&k, b, m->com[b], out[b].com, NULL, out[b].J_com, NULL);
+        memcpy(out[b].J_angle, k.Jb[b], sizeof out[b].J_angle);
+    }
+}
+
+void rc_model_point(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
+                    double pos[2], double *J)
+{
+    kin k;
+    kinematics(m, q, NULL, &k);
+    double p[2] = { design.x - m->origin[b][0], design.z - m->origin[b][1] };
+    double Jp[2][RC_NQ];
+    point(&k, (int)b, p, pos, NULL, Jp, NULL);
+    if (J) memcpy(J, Jp, sizeof Jp);
+}
+
+static void to_local(const rc_model *m, int b, rc_vec2 d, double out[2])
+{
+    out[0] = d.x - m->origin[b][0];
+    out[1] = d.z - m->origin[b][1];
+}
+
+static rc_status setup_spring(rc_model *m, spring_damper *s, const rc_suspension *p)
+{
+    s->p = p;
+    if (p->n_curve > 0) {
+        s->curve = gsl_interp_alloc(gsl_interp_steffen, (size_t)p->n_curve);
+        s->acc = gsl_interp_accel_alloc();
+        if (!s->curve || !s->acc) return RC_ERR_NOMEM;
+        gsl_interp_init(s->curve, p->curve_travel, p->curve_force, (size_t)p->n_curve);
+    }
+    (void)m;
+    return RC_OK;
+}
+
+rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
+{
+    *out = NULL;
+    rc_model *m = calloc(1, sizeof *m);
+    if (!m) return RC_ERR_NOMEM;
+    m->v = *v;
+    v = &m->v;
+    m->g = G_ACCEL;
+
+    rc_vec2 rear_axle = { 0, v->rear_wheel.radius };
+    rc_vec2 front_axle = rc_vehicle_front_axle(v);
+    double up[2] = { -sin(v->caster), cos(v->caster) }; /* along the steering axis, upwards */
+
+    /* design positions of the body origins */
+    double origin[RC_NBODY][2] = {
+        [RC_BODY_FRAME] = { 0, 0 },
+        [RC_BODY_SWINGARM] = { v->swingarm_pivot.x, v->swingarm_pivot.z },
+        [RC_BODY_FORK] = { 0, 0 },
+        [RC_BODY_REAR_WHEEL] = { rear_axle.x, rear_axle.z },
+        [RC_BODY_FRONT_WHEEL] = { front_axle.x, front_axle.z },
+    };
+    memcpy(m->origin, origin, sizeof origin);
+    static const int parent[RC_NBODY] = { -1, RC_BODY_FRAME, RC_BODY_FRAME,
+                                          RC_BODY_SWINGARM, RC_BODY_FORK };
+    static const int type[RC_NBODY] = { JOINT_FLOATING, JOINT_REVOLUTE, JOINT_PRISMATIC,
+                                        JOINT_REVOLUTE, JOINT_REVOLUTE };
+    static const int coord[RC_NBODY] = { -1, RC_Q_SWINGARM, RC_Q_FORK, RC_Q_REAR_SPIN,
+                                         RC_Q_FRONT_SPIN };
+    for (int b = 0; b < RC_NBODY; b++) {
+        joint *j = &m->joint[b];
+        j->parent = parent[b];
+        j->type = type[b];
+        j->coord = coord[b];
+        j->sign = -1; /* swingarm bump and forward wheel spin are clockwise */
+        if (b != RC_BODY_FRAME) {
+            j->a[0] = origin[b][0] - origin[parent[b]][0];
+            j->a[1] = origin[b][1] - origin[parent[b]][1];
+        }
+    }
+    m->joint[RC_BODY_FORK].d[0] = up[0];
+    m->joint[RC_BODY_FORK].d[1] = up[1];
+
+    /* bodies; the rider is rigidly attached to the frame */
+    const rc_body *fr = &v->frame, *ri = &v->rider;
+    double mf = fr->mass + ri->mass;
+    rc_vec2 cf = { (fr->mass * fr->com.x + ri->mass * ri->com.x) / mf,
+                   (fr->mass * fr->com.z + ri->mass * ri->com.z) / mf };
+    double dfx = fr->com.x - cf.x, dfz = fr->com.z - cf.z;
+    double drx = ri->com.x - cf.x, drz = ri->com.z - cf.z;
+    m->mass[RC_BODY_FRAME] = mf;
+    m->inertia[RC_BODY_FRAME] = fr->inertia + fr->mass * (dfx * dfx + dfz * dfz)
+                              + ri->inertia + ri->mass * (drx * drx + drz * drz);
+    to_local(m, RC_BODY_FRAME, cf, m->com[RC_BODY_FRAME]);
+    m->mass[RC_BODY_SWINGARM] = v->swingarm.mass;
+    m->inertia[RC_BODY_SWINGARM] = v->swingarm.inertia;
+    to_local(m, RC_BODY_SWINGARM, v->swingarm.com, m->com[RC_BODY_SWINGARM]);
+    m->mass[RC_BODY_FORK] = v->fork.mass;
+    m->inertia[RC_BODY_FORK] = v->fork.inertia;
+    to_local(m, RC_BODY_FORK, v->fork.com, m->com[RC_BODY_FORK]);
+    m->mass[RC_BODY_REAR_WHEEL] = v->rear_wheel.mass;
+    m->inertia[RC_BODY_REAR_WHEEL] = v->rear_wheel.spin_inertia;
+    m->mass[RC_BODY_FRONT_WHEEL] = v->front_wheel.mass;
+    m->inertia[RC_BODY_FRONT_WHEEL] = v->front_wheel.spin_inertia;
+
+    /* front spring-damper along the steering axis: from the axle's foot on the
+     * axis (fork) to a point 0.5 m above it (frame); its length is l0 - travel */
+    spring_damper *sf = &m->susp[RC_FRONT];
+    double foot[2] = { front_axle.x - v->fork_offset * up[1], front_axle.z + v->fork_offset * up[0] };
+    sf->body_upper = RC_BODY_FRAME;
+    sf->body_lower = RC_BODY_FORK;
+    sf->lower[0] = foot[0]; sf->lower[1] = foot[1];
+    sf->upper[0] = foot[0] + 0.5 * up[0]; sf->upper[1] = foot[1] + 0.5 * up[1];
+    sf->length0 = 0.5;
+    spring_damper *sr = &m->susp[RC_REAR];
+    sr->body_upper = RC_BODY_FRAME;
+    sr->body_lower = RC_BODY_SWINGARM;
+    to_local(m, RC_BODY_FRAME, v->rear.upper_mount, sr->upper);
+    to_local(m, RC_BODY_SWINGARM, v->rear.lower_mount, sr->lower);
+    sr->length0 = hypot(v->rear.upper_mount.x - v->rear.lower_mount.x,
+                        v->rear.upper_mount.z - v->rear.lower_mount.z);
+    to_local(m, RC_BODY_FRAME, v->aero.centre_of_pressure, m->cp);
+
+    rc_status st = setup_spring(m, sf, &v->front);
+    if (st == RC_OK) st = setup_spring(m, sr, &v->rear);
+    if (st != RC_OK) { rc_model_destroy(m); return st; }
+    *out = m;
+    return RC_OK;
+}
+
+void rc_model_destroy(rc_model *m)
+{
+    if (!m) return;
+    for (int i = 0; i < 2; i++) {
+        if (m->susp[i].curve) gsl_interp_free(m->susp[i].curve);
+        if (m->susp[i].acc) gsl_interp_accel_free(m->susp[i].acc);
+    }
+    free(m);
+}
