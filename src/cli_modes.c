@@ -107,7 +107,7 @@ static void write_modes_table(const rc_vehicle *v, const rc_trim *t, const rc_mo
                    m->eigen_re, -1.0 / m->eigen_re);
         else
             printf("  %-18s %12.2f %12.1f   %.4g +/- %.4gi\n", m->name, m->frequency_hz,
-                   100 * m->damping_ratio, m->eigen_re, m->eigen_im);
+                   fabs(m->damping_ratio) < 5e-4 ? 0.0 : 100 * m->damping_ratio, m->eigen_re, m->eigen_im);
     }
 }
 

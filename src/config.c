@@ -181,11 +181,12 @@ static node *parse_file(loader *L, const char *path)
         node at = { .file = file, .line = (int)parser.problem_mark.line + 1,
                     .col = (int)parser.problem_mark.column + 1 };
         if (parser.context)
-            err(L, &at, "syntax: expected valid YAML, found %s (%s at line %d, column %d)",
+            err(L, &at, "YAML syntax: expected well-formed YAML, found '%s' %s started at line %d, column %d",
                 parser.problem, parser.context, (int)parser.context_mark.line + 1,
                 (int)parser.context_mark.column + 1);
         else
-            err(L, &at, "syntax: expected valid YAML, found %s", parser.problem ? parser.problem : "an error");
+            err(L, &at, "YAML syntax: expected well-formed YAML, found '%s'",
+                parser.problem ? parser.problem : "unreadable input");
     } else {
         yaml_node_t *yr = yaml_document_get_root_node(&doc);
         if (!yr) {
@@ -255,11 +256,13 @@ static node *load_tree(loader *L, const char *path, int depth)
     if (ext->type != N_SCALAR || !ext->text[0]) {
         err(L, ext, "extends: expected the path of a vehicle file, found a %s",
             ext->type == N_SCALAR ? "empty value" : ext->type == N_MAP ? "mapping" : "sequence");
-        return root;
+        node_free(root);
+        return NULL;
     }
     if (depth >= MAX_EXTENDS) {
         err(L, ext, "extends: expected at most %d nested extends, found more (a cycle?)", MAX_EXTENDS);
-        return root;
+        node_free(root);
+        return NULL;
     }
     char base_path[4096];
     const char *slash = strrchr(path, '/');
@@ -276,13 +279,14 @@ static node *load_tree(loader *L, const char *path, int depth)
             if (d->line == 0) {
                 char msg[900];
                 snprintf(msg, sizeof msg, "extends: expected a readable vehicle file, found '%s' (%s)",
-                         base_path, d->message);
+                         ext->text, d->message);
                 L->diags->n--;
                 free(d->file); free(d->message); free(d->source);
                 err(L, ext, "%s", msg);
             }
         }
-        return root;
+        node_free(root);
+        return NULL;
     }
     /* drop `extends` from the overlay, then merge */
     node_free(root->keys[e]);
@@ -586,12 +590,19 @@ static void read_suspension(scope *parent, const char *key, rc_suspension *p, bo
     static const char *const front_keys[] = { "stiffness", "preload", "free_length", "installed_length",
                                               "curve", "damping", "stroke", "bumper_stiffness", NULL };
     static const char *const rear_keys[] = { "stiffness", "preload", "free_length", "curve", "damping",
-                                             "stroke", "bumper_stiffness", "upper_mount", "lower_mount", NULL };
+                                             "stroke", "bumper_stiffness", "upper_mount", "lower_mount",
+                                             "damper_upper_mount", "damper_lower_mount", NULL };
     scope s;
     open_scope(parent, &s, key, true, rear ? rear_keys : front_keys);
     if (rear) {
         p->upper_mount = point2(&s, "upper_mount", true, p->upper_mount);
         p->lower_mount = point2(&s, "lower_mount", true, p->lower_mount);
+        bool du = has(&s, "damper_upper_mount"), dl = has(&s, "damper_lower_mount");
+        if (du || dl) {
+            p->separate_damper = true;
+            p->damper_upper_mount = point2(&s, "damper_upper_mount", true, p->upper_mount);
+            p->damper_lower_mount = point2(&s, "damper_lower_mount", true, p->lower_mount);
+        }
     }
     read_curve(&s, p);
     bool curve = has(&s, "curve");

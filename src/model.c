@@ -29,6 +29,8 @@ typedef struct {
     double length0;       /* m, element length at travel 0 */
     int body_upper, body_lower;
     double upper[2], lower[2]; /* local coordinates */
+    bool separate_damper;      /* damper on its own line */
+    double damper_upper[2], damper_lower[2]; /* local coordinates (same bodies) */
 } spring_damper;
 
 struct rc_model {
@@ -197,12 +199,12 @@ static double spring_force(const spring_damper *s, double c)
 }
 
 /* Length, rate, travel and gradient d(length)/dq of a suspension element. */
-static double element(const rc_model *m, const kin *k, const spring_damper *s,
-                      double *rate, double dl[RC_NQ])
+static double element(const kin *k, const spring_damper *s, const double upper[2],
+                      const double lower[2], double *rate, double dl[RC_NQ])
 {
     double p1[2], v1[2], J1[2][RC_NQ], p2[2], v2[2], J2[2][RC_NQ];
-    point(k, s->body_upper, s->upper, p1, v1, J1, NULL);
-    point(k, s->body_lower, s->lower, p2, v2, J2, NULL);
+    point(k, s->body_upper, upper, p1, v1, J1, NULL);
+    point(k, s->body_lower, lower, p2, v2, J2, NULL);
     double e[2] = { p1[0] - p2[0], p1[1] - p2[1] };
     double l = hypot(e[0], e[1]);
     e[0] /= l; e[1] /= l;
@@ -210,7 +212,6 @@ static double element(const rc_model *m, const kin *k, const spring_damper *s,
     if (dl)
         for (int n = 0; n < RC_NQ; n++)
             dl[n] = e[0] * (J1[0][n] - J2[0][n]) + e[1] * (J1[1][n] - J2[1][n]);
-    (void)m;
     return l;
 }
 
@@ -266,10 +267,17 @@ static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q
     for (int i = 0; i < 2; i++) {
         const spring_damper *sd = &m->susp[i];
         double rate, dl[RC_NQ];
-        double l = element(m, k, sd, &rate, dl);
+        double l = element(k, sd, sd->upper, sd->lower, &rate, dl);
         double c = sd->length0 - l;
         double fs = spring_force(sd, c);
-        double F = fs - sd->p->damping * rate;
+        double F = fs;
+        if (sd->separate_damper) {
+            double drate, ddl[RC_NQ];
+            element(k, sd, sd->damper_upper, sd->damper_lower, &drate, ddl);
+            for (int n = 0; n < RC_NQ; n++) Q[n] -= sd->p->damping * drate * ddl[n];
+        } else {
+            F -= sd->p->damping * rate;
+        }
         for (int n = 0; n < RC_NQ; n++) Q[n] += F * dl[n];
         if (fo) { fo->travel[i] = c; fo->spring_force[i] = fs; }
     }
@@ -473,6 +481,11 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     to_local(m, RC_BODY_SWINGARM, v->rear.lower_mount, sr->lower);
     sr->length0 = hypot(v->rear.upper_mount.x - v->rear.lower_mount.x,
                         v->rear.upper_mount.z - v->rear.lower_mount.z);
+    if (v->rear.separate_damper) {
+        sr->separate_damper = true;
+        to_local(m, RC_BODY_FRAME, v->rear.damper_upper_mount, sr->damper_upper);
+        to_local(m, RC_BODY_SWINGARM, v->rear.damper_lower_mount, sr->damper_lower);
+    }
     to_local(m, RC_BODY_FRAME, v->aero.centre_of_pressure, m->cp);
 
     rc_status st = setup_spring(m, sf, &v->front);

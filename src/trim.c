@@ -13,36 +13,82 @@
 
 enum { U_Z, U_PITCH, U_SWINGARM, U_FORK, U_RSPIN, U_FSPIN, U_TORQUE, NU };
 
+/* Unknowns or equations that are structurally absent (a wheel with zero slip
+ * stiffness has no defined spin rate; without longitudinal forces the surge
+ * equation is identically zero) are left out, so the solved system is square. */
 typedef struct {
     const rc_model *m;
     double speed;
+    double full[NU];        /* all unknowns; inactive ones keep their guess */
+    int unknown[NU], nu;    /* active unknowns */
+    int equation[RC_NQ], ne;/* active equations */
 } trim_ctx;
 
-static void unpack(const trim_ctx *c, const gsl_vector *u, rc_state *s)
+static void unpack_full(const trim_ctx *c, const double *u, rc_state *s)
 {
     memset(s, 0, sizeof *s);
-    s->q[RC_Q_Z] = gsl_vector_get(u, U_Z);
-    s->q[RC_Q_PITCH] = gsl_vector_get(u, U_PITCH);
-    s->q[RC_Q_SWINGARM] = gsl_vector_get(u, U_SWINGARM);
-    s->q[RC_Q_FORK] = gsl_vector_get(u, U_FORK);
+    s->q[RC_Q_Z] = u[U_Z];
+    s->q[RC_Q_PITCH] = u[U_PITCH];
+    s->q[RC_Q_SWINGARM] = u[U_SWINGARM];
+    s->q[RC_Q_FORK] = u[U_FORK];
     s->qd[RC_Q_X] = c->speed;
-    s->qd[RC_Q_REAR_SPIN] = gsl_vector_get(u, U_RSPIN);
-    s->qd[RC_Q_FRONT_SPIN] = gsl_vector_get(u, U_FSPIN);
-    s->drive_torque = gsl_vector_get(u, U_TORQUE);
+    s->qd[RC_Q_REAR_SPIN] = u[U_RSPIN];
+    s->qd[RC_Q_FRONT_SPIN] = u[U_FSPIN];
+    s->drive_torque = u[U_TORQUE];
 }
 
-static int residual(const gsl_vector *u, void *params, gsl_vector *f)
+static void unpack(const trim_ctx *c, const gsl_vector *x, rc_state *s)
+{
+    double u[NU];
+    memcpy(u, c->full, sizeof u);
+    for (int i = 0; i < c->nu; i++) u[c->unknown[i]] = gsl_vector_get(x, (size_t)i);
+    unpack_full(c, u, s);
+}
+
+static int residual(const gsl_vector *x, void *params, gsl_vector *f)
 {
     const trim_ctx *c = params;
     rc_state s;
-    unpack(c, u, &s);
+    unpack(c, x, &s);
     double r[RC_NQ];
     rc_model_residual(c->m, &s, NULL, r);
-    for (int i = 0; i < RC_NQ; i++) {
-        if (!isfinite(r[i])) return GSL_EBADFUNC;
-        gsl_vector_set(f, (size_t)i, r[i]);
+    for (int i = 0; i < c->ne; i++) {
+        double ri = r[c->equation[i]];
+        if (!isfinite(ri)) return GSL_EBADFUNC;
+        gsl_vector_set(f, (size_t)i, ri);
     }
     return GSL_SUCCESS;
+}
+
+/* Mark unknowns no equation depends on and equations no unknown enters
+ * (exact zeros of a central-difference Jacobian at the guess). */
+static void find_structure(trim_ctx *c)
+{
+    double J[RC_NQ][NU];
+    for (int j = 0; j < NU; j++) {
+        double u[NU], rp[RC_NQ], rm[RC_NQ];
+        double h = 1e-6 * fmax(1.0, fabs(c->full[j]));
+        rc_state s;
+        memcpy(u, c->full, sizeof u);
+        u[j] += h;
+        unpack_full(c, u, &s);
+        rc_model_residual(c->m, &s, NULL, rp);
+        u[j] -= 2 * h;
+        unpack_full(c, u, &s);
+        rc_model_residual(c->m, &s, NULL, rm);
+        for (int i = 0; i < RC_NQ; i++) J[i][j] = rp[i] - rm[i];
+    }
+    c->nu = c->ne = 0;
+    for (int j = 0; j < NU; j++) {
+        int any = 0;
+        for (int i = 0; i < RC_NQ; i++) any |= J[i][j] != 0;
+        if (any) c->unknown[c->nu++] = j;
+    }
+    for (int i = 0; i < RC_NQ; i++) {
+        int any = 0;
+        for (int j = 0; j < NU; j++) any |= J[i][j] != 0;
+        if (any) c->equation[c->ne++] = i;
+    }
 }
 
 static double max_abs(const gsl_vector *f)
@@ -53,16 +99,21 @@ static double max_abs(const gsl_vector *f)
 }
 
 /* One solve from an initial guess in which the vehicle has sunk by `sink`. */
-static int solve_from(trim_ctx *c, double sink, double tol, gsl_vector *best, int *iters)
+static int solve_from(trim_ctx *c, double sink, double tol, int *iters)
 {
     const rc_vehicle *v = rc_model_vehicle(c->m);
-    gsl_vector *u = gsl_vector_calloc(NU);
-    gsl_multiroot_function fn = { residual, NU, c };
-    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, NU);
+    memset(c->full, 0, sizeof c->full);
+    c->full[U_Z] = -sink;
+    c->full[U_RSPIN] = c->speed / v->rear_wheel.radius;
+    c->full[U_FSPIN] = c->speed / v->front_wheel.radius;
+    find_structure(c);
+    if (c->nu != c->ne || c->nu == 0) return GSL_EINVAL;
+    const size_t n = (size_t)c->nu;
+    gsl_vector *u = gsl_vector_calloc(n);
+    gsl_multiroot_function fn = { residual, n, c };
+    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
     if (!u || !s) { gsl_vector_free(u); gsl_multiroot_fsolver_free(s); return GSL_ENOMEM; }
-    gsl_vector_set(u, U_Z, -sink);
-    gsl_vector_set(u, U_RSPIN, c->speed / v->rear_wheel.radius);
-    gsl_vector_set(u, U_FSPIN, c->speed / v->front_wheel.radius);
+    for (int i = 0; i < c->nu; i++) gsl_vector_set(u, (size_t)i, c->full[c->unknown[i]]);
     int status = gsl_multiroot_fsolver_set(s, &fn, u);
     int it = 0;
     while (status == GSL_SUCCESS && it < 500) {
@@ -72,7 +123,8 @@ static int solve_from(trim_ctx *c, double sink, double tol, gsl_vector *best, in
         if (max_abs(s->f) < tol) break;
     }
     int ok = status == GSL_SUCCESS && max_abs(s->f) < tol;
-    if (ok) gsl_vector_memcpy(best, s->x);
+    if (ok)
+        for (int i = 0; i < c->nu; i++) c->full[c->unknown[i]] = gsl_vector_get(s->x, (size_t)i);
     *iters = it;
     gsl_multiroot_fsolver_free(s);
     gsl_vector_free(u);
@@ -90,25 +142,30 @@ rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out)
     const rc_vehicle *v = rc_model_vehicle(m);
     double weight = rc_model_total_mass(m) * 9.80665;
     double tol = 1e-9 * weight; /* N (and N m for the moment equations) */
-    trim_ctx c = { m, speed };
+    trim_ctx c = { .m = m, .speed = speed };
     gsl_error_handler_t *old = gsl_set_error_handler_off();
-    gsl_vector *u = gsl_vector_alloc(NU);
-    if (!u) { gsl_set_error_handler(old); return RC_ERR_NOMEM; }
     /* initial sink: the static tyre deflection, then deeper guesses */
     double kt = v->front_tyre.radial_stiffness + v->rear_tyre.radial_stiffness;
     double sinks[] = { weight / kt, 0.02, 0.05, 0.1, 0.0 };
-    int found = 0, iters = 0;
-    for (size_t i = 0; i < sizeof sinks / sizeof *sinks && !found; i++)
-        found = solve_from(&c, sinks[i], tol, u, &iters) == GSL_SUCCESS;
+    int found = 0, iters = 0, status = GSL_SUCCESS;
+    for (size_t i = 0; i < sizeof sinks / sizeof *sinks && !found; i++) {
+        status = solve_from(&c, sinks[i], tol, &iters);
+        found = status == GSL_SUCCESS;
+        if (status == GSL_ENOMEM) break;
+    }
     gsl_set_error_handler(old);
+    if (status == GSL_ENOMEM) return RC_ERR_NOMEM;
     if (!found) {
-        gsl_vector_free(u);
-        snprintf(out->message, sizeof out->message,
-                 "the trim solver did not converge at %g m/s", speed);
+        if (status == GSL_EINVAL)
+            snprintf(out->message, sizeof out->message,
+                     "the trim equations are structurally singular at %g m/s (%d unknowns for %d equations)",
+                     speed, c.nu, c.ne);
+        else
+            snprintf(out->message, sizeof out->message,
+                     "the trim solver did not converge at %g m/s", speed);
         return RC_ERR_NO_TRIM;
     }
-    unpack(&c, u, &out->state);
-    gsl_vector_free(u);
+    unpack_full(&c, c.full, &out->state);
     out->iterations = iters;
     double r[RC_NQ];
     rc_model_residual(m, &out->state, NULL, r);

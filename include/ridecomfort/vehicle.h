@@ -36,6 +36,8 @@ typedef struct {
     double bumper_stiffness; /* N/m, bump stop and top-out stop */
     rc_vec2 upper_mount;     /* m, on the frame (rear only) */
     rc_vec2 lower_mount;     /* m, on the swingarm (rear only) */
+    bool separate_damper;    /* rear only: damper on its own mounts */
+    rc_vec2 damper_upper_mount, damper_lower_mount; /* m, frame and swingarm */
 } rc_suspension;
 
 typedef struct {

@@ -1,0 +1,70 @@
+#!/bin/sh
+# CLI contract: exit statuses, diagnostics with file:line:col, JSON output.
+# Usage: cli.sh RIDECOMFORT SOURCE_DIR
+set -u
+rc=$1
+src=$2
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+expect_status() { # want, description, command...
+    want=$1; what=$2; shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    got=$?
+    if [ "$got" -ne "$want" ]; then
+        echo "FAIL: $what: exit status $got, expected $want"; cat "$tmp/err"; fail=1
+    fi
+}
+
+# every bad input: status 2, first line "file:line:col: error: ...", nothing on stdout
+for f in "$src"/tests/data/bad/*.yaml; do
+    expect_status 2 "modes $(basename "$f")" "$rc" modes "$f"
+    if ! head -n 1 "$tmp/err" | grep -Eq "^$f:[0-9]+:[0-9]+: error: "; then
+        echo "FAIL: $(basename "$f"): first diagnostic lacks file:line:col"; head -n 3 "$tmp/err"; fail=1
+    fi
+    [ -s "$tmp/out" ] && { echo "FAIL: $(basename "$f"): output written on error"; fail=1; }
+    expect_status 2 "linearize $(basename "$f")" "$rc" linearize "$f"
+done
+expect_status 2 "missing file" "$rc" modes "$tmp/none.yaml"
+expect_status 2 "no arguments" "$rc"
+expect_status 2 "unknown command" "$rc" frobnicate
+expect_status 2 "bad speed" "$rc" modes "$src/vehicles/scooter150.yaml" --speed -3
+expect_status 2 "non-numeric speed" "$rc" modes "$src/vehicles/scooter150.yaml" --speed fast
+expect_status 2 "unknown option" "$rc" modes "$src/vehicles/scooter150.yaml" --sped 3
+expect_status 0 "help" "$rc" --help
+expect_status 0 "version" "$rc" --version
+grep -q "^ridecomfort [0-9]" "$tmp/out" || { echo "FAIL: --version output"; fail=1; }
+
+# JSON outputs parse and carry the documented keys
+expect_status 0 "modes --json" "$rc" modes "$src/vehicles/scooter150.yaml" --speed 20 --json
+python3 - "$tmp/out" <<'PY' || fail=1
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["speed_mps"] == 20 and d["vehicle"], d.keys()
+names = [m["name"] for m in d["modes"]]
+for n in ("bounce", "pitch", "rear hop", "front hop"):
+    assert n in names, names
+for m in d["modes"]:
+    assert set(("name", "frequency_hz", "damping_ratio", "eigenvalue")) <= set(m), m.keys()
+PY
+expect_status 0 "linearize" "$rc" linearize "$src/vehicles/scooter150.yaml"
+python3 - "$tmp/out" <<'PY' || fail=1
+import json, sys
+d = json.load(open(sys.argv[1]))
+n = len(d["coordinates"])
+for k in ("M", "C", "K"):
+    assert len(d[k]) == n and all(len(r) == n for r in d[k]), k
+for k in ("C_road", "K_road"):
+    assert len(d[k]) == n and all(len(r) == 2 for r in d[k]), k
+outs = {o["name"]: o["row"] for o in d["outputs"]}
+assert "saddle_x" in outs and "saddle_z" in outs and len(outs["saddle_z"]) == n
+assert abs(d["speed_mps"] - 20) < 1e-12 and 1.2 < d["wheelbase_m"] < 1.4
+assert set(d["trim"]) == set(d["coordinates"])
+PY
+# a vehicle with no trim: a numerical error (status 3), named, no output
+sed 's/preload: 265 /preload: 5000 /' "$src/vehicles/scooter150.yaml" > "$tmp/notrim.yaml"
+expect_status 3 "no trim" "$rc" modes "$tmp/notrim.yaml"
+grep -q "no trim" "$tmp/err" || { echo "FAIL: no-trim message"; cat "$tmp/err"; fail=1; }
+[ -s "$tmp/out" ] && { echo "FAIL: output written on numerical error"; fail=1; }
+exit $fail

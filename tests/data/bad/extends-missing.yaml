@@ -1,0 +1,2 @@
+extends: no-such-file.yaml
+name: orphan

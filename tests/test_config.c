@@ -1,0 +1,127 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Vehicle files: the shipped ones load, variants merge, and every bad input
+ * in tests/data/bad/ gives exactly the messages of its .expected file. */
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "ridecomfort/ridecomfort.h"
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) { free(s); s = NULL; }
+    if (s) s[n] = 0;
+    fclose(f);
+    return s;
+}
+
+static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+
+/* All diagnostics, one per line, with the directory prefix removed. */
+static char *messages(const rc_diag_list *d, const char *prefix)
+{
+    size_t cap = 1, pl = strlen(prefix);
+    for (size_t i = 0; i < d->n; i++) cap += strlen(d->items[i].message) + strlen(d->items[i].file) + 32;
+    char *out = calloc(1, cap);
+    for (size_t i = 0; i < d->n; i++) {
+        char *s = rc_diag_format(d, i);
+        const char *t = s;
+        while (strstr(t, prefix) == t) t += pl;
+        strcat(out, t);
+        strcat(out, "\n");
+        free(s);
+    }
+    return out;
+}
+
+static void test_bad_inputs(void)
+{
+    char dir[1024], prefix[1100];
+    snprintf(dir, sizeof dir, "%s/tests/data/bad", RC_SOURCE_DIR);
+    snprintf(prefix, sizeof prefix, "%s/", dir);
+    DIR *dd = opendir(dir);
+    CHECK(dd != NULL, "no %s", dir);
+    if (!dd) return;
+    char *names[256];
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(dd)) && n < 256) {
+        size_t l = strlen(e->d_name);
+        if (l > 5 && !strcmp(e->d_name + l - 5, ".yaml")) names[n++] = strdup(e->d_name);
+    }
+    closedir(dd);
+    qsort(names, (size_t)n, sizeof *names, cmp_str);
+    CHECK(n >= 12, "only %d bad inputs", n);
+    for (int i = 0; i < n; i++) {
+        char path[1400], exp_path[1400];
+        snprintf(path, sizeof path, "%s%s", prefix, names[i]);
+        snprintf(exp_path, sizeof exp_path, "%.*s.expected", (int)(strlen(path) - 5), path);
+        rc_vehicle v;
+        rc_diag_list d = { 0 };
+        rc_status st = rc_config_load_vehicle(path, &v, &d);
+        CHECK(st == RC_ERR_INPUT, "%s: status %s", names[i], rc_status_str(st));
+        char *got = messages(&d, prefix);
+        if (getenv("RC_REGEN_EXPECTED")) {
+            FILE *f = fopen(exp_path, "wb");
+            if (f) { fputs(got, f); fclose(f); }
+        }
+        char *want = slurp(exp_path);
+        CHECK(want != NULL, "%s: no .expected file", names[i]);
+        if (want) CHECK(!strcmp(got, want), "%s:\n--- got\n%s--- expected\n%s", names[i], got, want);
+        free(got);
+        free(want);
+        rc_diag_list_clear(&d);
+        free(names[i]);
+    }
+}
+
+static void load_ok(const char *rel, rc_vehicle *v)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", RC_SOURCE_DIR, rel);
+    rc_diag_list d = { 0 };
+    rc_status st = rc_config_load_vehicle(path, v, &d);
+    CHECK(st == RC_OK, "%s: %s", rel, rc_status_str(st));
+    for (size_t i = 0; i < d.n; i++) fprintf(stderr, "%s\n", rc_diag_format(&d, i));
+    rc_diag_list_clear(&d);
+}
+
+static void test_shipped_vehicles(void)
+{
+    rc_vehicle s, variant, sport;
+    load_ok("vehicles/scooter150.yaml", &s);
+    /* the paper's reference settings at the documented key paths */
+    CHECK_NEAR(s.front.stiffness, 17650, 0, 0);
+    CHECK_NEAR(s.front.damping, 750, 0, 0);
+    CHECK_NEAR(s.rear.stiffness, 16000, 0, 0);
+    CHECK_NEAR(s.rear.damping, 1350, 0, 0);
+    CHECK(s.n_points >= 1 && !strcmp(s.points[0].name, "saddle"), "saddle first");
+    CHECK(!strcmp(s.name, "Reference 150 cc scooter"), "name %s", s.name);
+
+    /* deep merge: the variant changes one key and inherits everything else */
+    load_ok("vehicles/scooter150-soft-front.yaml", &variant);
+    CHECK_NEAR(variant.front.stiffness, 14000, 0, 0);
+    CHECK_NEAR(variant.front.damping, s.front.damping, 0, 0);
+    CHECK_NEAR(variant.front.preload, s.front.preload, 0, 0);
+    CHECK_NEAR(variant.rear.stiffness, s.rear.stiffness, 0, 0);
+    CHECK_NEAR(variant.frame.mass, s.frame.mass, 0, 0);
+    CHECK(strcmp(variant.name, s.name) != 0, "variant keeps its own name");
+
+    load_ok("vehicles/sport-touring.yaml", &sport);
+    CHECK(sport.drive_reaction_on_frame, "sport-touring drive reaction on the frame");
+    CHECK(!sport.rear.separate_damper, "monoshock is a coil-over");
+}
+
+int main(void)
+{
+    test_shipped_vehicles();
+    test_bad_inputs();
+    return CHECK_DONE();
+}

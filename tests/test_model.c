@@ -1,0 +1,161 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Model, trim and linearisation against hand calculations and invariants. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+
+#include "check.h"
+#include "ridecomfort/ridecomfort.h"
+
+#define G 9.80665
+
+static rc_model *load(const char *rel, rc_vehicle *v)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", RC_SOURCE_DIR, rel);
+    rc_diag_list d = { 0 };
+    if (rc_config_load_vehicle(path, v, &d) != RC_OK) {
+        for (size_t i = 0; i < d.n; i++) fprintf(stderr, "%s\n", rc_diag_format(&d, i));
+        exit(1);
+    }
+    rc_diag_list_clear(&d);
+    rc_model *m;
+    if (rc_model_create(v, &m) != RC_OK) exit(1);
+    return m;
+}
+
+/* Static sag of the 2-DOF test vehicle: loads by moment balance about the
+ * axles (b = 0.6 m behind the centre of mass, a = 0.8 m ahead), travel =
+ * load / stiffness (no preload, vertical fork, shock at the axle), tyre
+ * deflection = tyre load / radial stiffness. Unsprung masses (0.01 kg each)
+ * shift these by < 2e-4 relative: tolerance 1e-3. */
+static void test_static_sag(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("tests/data/twodof.yaml", &v);
+    rc_trim t;
+    CHECK(rc_trim_solve(m, 20, &t) == RC_OK, "%s", t.message);
+    double W = 200 * G, a = 0.8, b = 0.6, p = 1.4;
+    double Nf = W * b / p, Nr = W * a / p;
+    CHECK_NEAR(t.forces.travel[RC_FRONT], Nf / 1.0e5, 1e-3, 0);
+    CHECK_NEAR(t.forces.travel[RC_REAR], Nr / 1.2e5, 1e-3, 0);
+    CHECK_NEAR(t.forces.tyre_deflection[RC_FRONT], Nf / 1.0e6, 1e-3, 0);
+    CHECK_NEAR(t.forces.tyre_deflection[RC_REAR], Nr / 1.0e6, 1e-3, 0);
+    /* heave of the frame origin (rear contact): rear sag, tyre and spring */
+    CHECK_NEAR(t.state.q[RC_Q_Z], -(Nr / 1.2e5 + Nr / 1.0e6), 2e-3, 0);
+    rc_model_destroy(m);
+}
+
+/* Equilibrium of the whole scooter at 20 m/s: vertical tyre loads carry
+ * weight minus lift, longitudinal tyre forces balance drag; the solver's
+ * own residual and an independent re-evaluation are both below 1e-9 W. */
+static void test_trim_scooter(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("vehicles/scooter150.yaml", &v);
+    rc_trim t;
+    CHECK(rc_trim_solve(m, 20, &t) == RC_OK, "%s", t.message);
+    double W = rc_model_total_mass(m) * G;
+    CHECK(t.residual < 1e-9 * W, "residual %g N", t.residual);
+    double r[RC_NQ], mx = 0;
+    rc_model_residual(m, &t.state, NULL, r);
+    for (int i = 0; i < RC_NQ; i++) mx = fmax(mx, fabs(r[i]));
+    CHECK(mx < 1e-9 * W, "re-evaluated residual %g N", mx);
+    /* closed forms of the aerodynamic forces: 0.5 rho A V^2 */
+    double q = 0.5 * v.aero.air_density * 20 * 20;
+    CHECK_NEAR(t.forces.drag, q * v.aero.drag_area, 1e-12, 0);
+    CHECK_NEAR(t.forces.lift, q * v.aero.lift_area, 1e-12, 0);
+    CHECK_NEAR(t.forces.tyre_load[0] + t.forces.tyre_load[1], W - t.forces.lift, 1e-6, 0);
+    /* rolling resistance acts as a moment, so tyre forces balance drag */
+    CHECK_NEAR(t.forces.tyre_long[0] + t.forces.tyre_long[1], t.forces.drag, 1e-6, 0);
+    CHECK(t.state.drive_torque > 0, "drive torque %g", t.state.drive_torque);
+    /* speed changes the trim only through aerodynamics: at 5 m/s drag is 1/16 */
+    rc_trim t5;
+    CHECK(rc_trim_solve(m, 5, &t5) == RC_OK, "%s", t5.message);
+    CHECK_NEAR(t5.forces.drag, t.forces.drag / 16, 1e-12, 0);
+    rc_model_destroy(m);
+}
+
+static void test_mass_matrix(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("vehicles/scooter150.yaml", &v);
+    rc_trim t;
+    rc_trim_solve(m, 20, &t);
+    double M[RC_NQ * RC_NQ], L[RC_NQ * RC_NQ];
+    rc_model_mass_matrix(m, t.state.q, M);
+    double mx = 0;
+    for (int i = 0; i < RC_NQ * RC_NQ; i++) mx = fmax(mx, fabs(M[i]));
+    for (int i = 0; i < RC_NQ; i++)
+        for (int j = 0; j < RC_NQ; j++)
+            CHECK_NEAR(M[i * RC_NQ + j], M[j * RC_NQ + i], 0, 1e-14 * mx);
+    memcpy(L, M, sizeof L);
+    CHECK(LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', RC_NQ, L, RC_NQ) == 0, "Cholesky of M failed");
+    /* surge moves every body rigidly: M_xx is the total mass (sum of the file's masses) */
+    double total = 70 + 75 + 20 + 2.5 + 9 + 7;
+    CHECK_NEAR(M[RC_Q_X * RC_NQ + RC_Q_X], total, 1e-14, 0);
+    CHECK_NEAR(M[RC_Q_Z * RC_NQ + RC_Q_Z], total, 1e-14, 0);
+    CHECK_NEAR(M[RC_Q_X * RC_NQ + RC_Q_Z], 0, 0, 1e-12);
+    /* wheel spins relative to their carriers: M_spin,spin is the spin inertia */
+    CHECK_NEAR(M[RC_Q_REAR_SPIN * RC_NQ + RC_Q_REAR_SPIN], v.rear_wheel.spin_inertia, 1e-14, 0);
+    CHECK_NEAR(M[RC_Q_FRONT_SPIN * RC_NQ + RC_Q_FRONT_SPIN], v.front_wheel.spin_inertia, 1e-14, 0);
+    rc_model_destroy(m);
+}
+
+static double max_rel_diff(const double *a, const double *b, int n)
+{
+    double mx = 0, d = 0;
+    for (int i = 0; i < n; i++) { mx = fmax(mx, fabs(a[i])); d = fmax(d, fabs(a[i] - b[i])); }
+    return mx > 0 ? d / mx : d;
+}
+
+/* Central differences converge: quartering the step changes every matrix by
+ * less than 1e-7 of its largest entry (truncation ~ h^2, rounding ~ eps/h). */
+static void test_linearize_convergence(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("vehicles/scooter150.yaml", &v);
+    rc_trim t;
+    rc_trim_solve(m, 20, &t);
+    rc_linear a, b;
+    rc_linearize(m, &t, RC_LINEARIZE_STEP, &a);
+    rc_linearize(m, &t, RC_LINEARIZE_STEP / 4, &b);
+    const int nn = RC_NQ * RC_NQ;
+    CHECK(max_rel_diff(a.K, b.K, nn) < 1e-7, "K changes by %g", max_rel_diff(a.K, b.K, nn));
+    CHECK(max_rel_diff(a.C, b.C, nn) < 1e-7, "C changes by %g", max_rel_diff(a.C, b.C, nn));
+    CHECK(max_rel_diff(a.K_road, b.K_road, 2 * RC_NQ) < 1e-7, "K_road changes");
+    CHECK(max_rel_diff(a.C_road, b.C_road, 2 * RC_NQ) < 1e-7, "C_road changes");
+    /* cyclic coordinates: no force depends on them, so their K columns vanish
+     * up to the rounding of positions shifted by the step (1e-12 of max |K|) */
+    double kmax = 0;
+    for (int i = 0; i < RC_NQ * RC_NQ; i++) kmax = fmax(kmax, fabs(a.K[i]));
+    for (int i = 0; i < RC_NQ; i++)
+        for (int j = 0; j < RC_NQ; j++)
+            if (rc_coord_is_cyclic(j)) CHECK_NEAR(a.K[i * RC_NQ + j], 0, 0, 1e-12 * kmax);
+    /* road input enters only through the tyres: K_road(front) on the heave row
+     * is the front tyre's radial stiffness (the tyre force is vertical) */
+    CHECK_NEAR(a.K_road[RC_Q_Z * 2 + RC_FRONT], v.front_tyre.radial_stiffness, 1e-8, 0);
+    CHECK_NEAR(a.K_road[RC_Q_Z * 2 + RC_REAR], v.rear_tyre.radial_stiffness, 1e-8, 0);
+    CHECK_NEAR(a.C_road[RC_Q_Z * 2 + RC_FRONT], v.front_tyre.radial_damping, 1e-8, 1e-6);
+    /* outputs: saddle x and z rows exist; the saddle rides on the frame, so
+     * d(saddle_x)/dx = 1 and d(saddle_z)/dz = 1 */
+    int sx = -1, sz = -1;
+    for (int r = 0; r < a.n_out; r++) {
+        if (!strcmp(a.out_name[r], "saddle_x")) sx = r;
+        if (!strcmp(a.out_name[r], "saddle_z")) sz = r;
+    }
+    CHECK(sx >= 0 && sz >= 0, "saddle outputs missing");
+    if (sx >= 0) CHECK_NEAR(a.D[sx * RC_NQ + RC_Q_X], 1, 0, 1e-15);
+    if (sz >= 0) CHECK_NEAR(a.D[sz * RC_NQ + RC_Q_Z], 1, 0, 1e-15);
+    rc_model_destroy(m);
+}
+
+int main(void)
+{
+    test_static_sag();
+    test_trim_scooter();
+    test_mass_matrix();
+    test_linearize_convergence();
+    return CHECK_DONE();
+}
