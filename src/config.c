@@ -217,12 +217,28 @@ static int map_find(const node *m, const char *key)
     return -1;
 }
 
-/* Merge `over` into `base` (both maps); takes ownership of over's children. */
+static bool is_null(const node *n)
+{
+    return n->type == N_SCALAR && n->plain && (!n->text[0] || !strcmp(n->text, "~") || !strcmp(n->text, "null"));
+}
+
+/* Merge `over` into `base` (both maps), as JSON merge patch: mappings merge,
+ * null removes the key, anything else replaces. Takes over's children. */
 static void merge(node *base, node *over)
 {
     for (int i = 0; i < over->n; i++) {
         int j = map_find(base, over->keys[i]->text);
-        if (j >= 0 && base->vals[j]->type == N_MAP && over->vals[i]->type == N_MAP) {
+        if (j >= 0 && is_null(over->vals[i])) {
+            node_free(base->keys[j]);
+            node_free(base->vals[j]);
+            for (int k = j + 1; k < base->n; k++) {
+                base->keys[k - 1] = base->keys[k];
+                base->vals[k - 1] = base->vals[k];
+            }
+            base->n--;
+            node_free(over->keys[i]);
+            node_free(over->vals[i]);
+        } else if (j >= 0 && base->vals[j]->type == N_MAP && over->vals[i]->type == N_MAP) {
             merge(base->vals[j], over->vals[i]);
             node_free(over->keys[i]);
         } else if (j >= 0) {

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <lapacke.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "ridecomfort/ridecomfort.h"
@@ -151,8 +152,88 @@ static void test_linearize_convergence(void)
     rc_model_destroy(m);
 }
 
+/* A progressive curve through collinear points is the linear spring (Steffen
+ * interpolation reproduces straight lines exactly), and free_length is
+ * preload = k (free length - installed length): same trim, same K. */
+static void test_spring_forms(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("vehicles/scooter150.yaml", &v);
+    rc_trim t0;
+    rc_trim_solve(m, 20, &t0);
+    rc_linear l0;
+    rc_linearize(m, &t0, RC_LINEARIZE_STEP, &l0);
+    rc_model_destroy(m);
+
+    rc_vehicle vc = v;
+    const rc_suspension *r = &v.rear;
+    vc.rear.n_curve = 3;
+    for (int i = 0; i < 3; i++) {
+        vc.rear.curve_travel[i] = 0.04 * i;
+        vc.rear.curve_force[i] = r->preload + r->stiffness * 0.04 * i;
+    }
+    rc_model *mc;
+    rc_model_create(&vc, &mc);
+    rc_trim tc;
+    CHECK(rc_trim_solve(mc, 20, &tc) == RC_OK, "%s", tc.message);
+    CHECK_NEAR(tc.forces.travel[RC_REAR], t0.forces.travel[RC_REAR], 1e-9, 0);
+    rc_linear lc;
+    rc_linearize(mc, &tc, RC_LINEARIZE_STEP, &lc);
+    CHECK(max_rel_diff(l0.K, lc.K, RC_NQ * RC_NQ) < 1e-8, "curve K differs by %g",
+          max_rel_diff(l0.K, lc.K, RC_NQ * RC_NQ));
+    rc_model_destroy(mc);
+
+    /* a steeper curve is a stiffer rear: the swingarm stiffness rises */
+    for (int i = 0; i < 3; i++) vc.rear.curve_force[i] = r->preload + 1.5 * r->stiffness * 0.04 * i;
+    rc_model_create(&vc, &mc);
+    CHECK(rc_trim_solve(mc, 20, &tc) == RC_OK, "%s", tc.message);
+    rc_linearize(mc, &tc, RC_LINEARIZE_STEP, &lc);
+    CHECK(lc.K[RC_Q_SWINGARM * RC_NQ + RC_Q_SWINGARM] > l0.K[RC_Q_SWINGARM * RC_NQ + RC_Q_SWINGARM],
+          "progressive curve is not stiffer");
+    rc_model_destroy(mc);
+}
+
+/* free_length and installed_length give preload = k (free - installed):
+ * the scooter's front preload written that way loads to the same vehicle;
+ * preload and free_length together are an error. */
+static void test_free_length(void)
+{
+    rc_vehicle v, w;
+    rc_diag_list d = { 0 };
+    char base[1024];
+    snprintf(base, sizeof base, "%s/vehicles/scooter150.yaml", RC_SOURCE_DIR);
+    CHECK(rc_config_load_vehicle(base, &v, &d) == RC_OK, "base");
+    char path[] = "/tmp/rc-freelength-XXXXXX";
+    int fd = mkstemp(path);
+    FILE *f = fdopen(fd, "w");
+    fprintf(f, "extends: %s\nsuspension:\n  front:\n    preload: 0\n    free_length: %.17g\n"
+               "    installed_length: 0.25\n", base, 0.25 + v.front.preload / v.front.stiffness);
+    fclose(f);
+    CHECK(rc_config_load_vehicle(path, &w, &d) == RC_ERR_INPUT, "preload with free_length accepted");
+    rc_diag_list_clear(&d);
+    f = fopen(path, "w");
+    fprintf(f, "extends: %s\nsuspension:\n  front:\n    free_length: %.17g\n"
+               "    installed_length: 0.25\n", base, 0.25 + v.front.preload / v.front.stiffness);
+    fclose(f);
+    /* the base's preload is merged in too */
+    CHECK(rc_config_load_vehicle(path, &w, &d) == RC_ERR_INPUT, "merged preload with free_length accepted");
+    rc_diag_list_clear(&d);
+    /* null removes a key from the base (merge-patch rule) */
+    f = fopen(path, "w");
+    fprintf(f, "extends: %s\nsuspension:\n  front:\n    preload: null\n    free_length: %.17g\n"
+               "    installed_length: 0.25\n", base, 0.25 + v.front.preload / v.front.stiffness);
+    fclose(f);
+    CHECK(rc_config_load_vehicle(path, &w, &d) == RC_OK, "free_length variant rejected");
+    for (size_t i = 0; i < d.n; i++) fprintf(stderr, "%s\n", d.items[i].message);
+    rc_diag_list_clear(&d);
+    CHECK_NEAR(w.front.preload, v.front.preload, 1e-12, 0);
+    unlink(path);
+}
+
 int main(void)
 {
+    test_spring_forms();
+    test_free_length();
     test_static_sag();
     test_trim_scooter();
     test_mass_matrix();
