@@ -48,10 +48,17 @@ core_src = files(
   'src/model.c',
   'src/trim.c',
   'src/linearize.c',
+  'src/statespace.c',
   'src/modes.c',
+  'src/frf.c',
+  'src/road.c',
+  'src/weighting.c',
+  'src/mission.c',
+  'src/comfort.c',
+  'src/analysis.c',
   'src/json.c',
 )
-config_src = files('src/diag.c', 'src/config.c')
+config_src = files('src/diag.c', 'src/config.c', 'src/output.c')
 
 # Numerical core: no YAML, Cairo or GL headers.
 core_lib = static_library('rccore', core_src,
@@ -70,7 +77,7 @@ ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
 
 install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
 
-ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c'),
+ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c', 'src/cli_analyze.c'),
   include_directories : inc,
   dependencies : [ridecomfort_dep],
   install : true)

@@ -842,3 +842,331 @@ done:
     }
     return st;
 }
+
+/* ---- missions ---- */
+
+/* A CSV speed log (m/s) turned into a histogram density. */
+static void read_speed_log(loader *L, const node *at, const char *csv, const char *column, int n_bins,
+                           rc_speed_density *d, bool have_min, bool have_max)
+{
+    FILE *f = fopen(csv, "rb");
+    if (!f) {
+        err(L, at, "speed.file: expected a readable CSV speed log, found '%s' (%s)", at->text, strerror(errno));
+        return;
+    }
+    const char *file = intern_file(L, csv);
+    char line[4096];
+    int ln = 0, col = column ? -1 : 0, n = 0, cap = 0;
+    double *v = NULL;
+    bool header_done = false;
+    while (fgets(line, sizeof line, f)) {
+        ln++;
+        line[strcspn(line, "\r\n")] = 0;
+        if (!line[0] || line[0] == '#') continue;
+        /* split on commas */
+        char *fields[64];
+        int nf = 0;
+        char *p = line;
+        while (nf < 64) {
+            fields[nf++] = p;
+            char *c = strchr(p, ',');
+            if (!c) break;
+            *c = 0;
+            p = c + 1;
+        }
+        if (!header_done) {
+            header_done = true;
+            char *end;
+            strtod(fields[0], &end);
+            bool numeric = end != fields[0];
+            if (!numeric) {
+                if (column) {
+                    for (int i = 0; i < nf; i++) {
+                        char *s = fields[i];
+                        while (*s == ' ' || *s == '"') s++;
+                        size_t l = strcspn(s, "\" ");
+                        if (strlen(column) == l && !strncmp(s, column, l)) col = i;
+                    }
+                    if (col < 0) {
+                        node tmp = { .file = file, .line = ln, .col = 1 };
+                        err(L, &tmp, "speed.column: expected a column named '%s' in the header, found none", column);
+                        break;
+                    }
+                } else {
+                    col = 0;
+                }
+                continue;
+            }
+            if (column) {
+                node tmp = { .file = file, .line = ln, .col = 1 };
+                err(L, &tmp, "speed.column: expected a header line naming '%s', found numbers", column);
+                break;
+            }
+        }
+        if (col >= nf) {
+            node tmp = { .file = file, .line = ln, .col = (int)strlen(line) + 1 };
+            err(L, &tmp, "speed log: expected at least %d columns, found %d", col + 1, nf);
+            break;
+        }
+        char *end;
+        errno = 0;
+        double x = strtod(fields[col], &end);
+        while (*end == ' ') end++;
+        if (end == fields[col] || *end || !isfinite(x) || x < 0) {
+            node tmp = { .file = file, .line = ln, .col = (int)(fields[col] - line) + 1 };
+            err(L, &tmp, "speed log: expected a non-negative speed in m/s, found '%s'", fields[col]);
+            break;
+        }
+        if (n == cap) {
+            cap = cap ? 2 * cap : 256;
+            double *nv = realloc(v, (size_t)cap * sizeof *nv);
+            if (!nv) break;
+            v = nv;
+        }
+        v[n++] = x;
+    }
+    fclose(f);
+    if (L->errors) { free(v); return; }
+    if (n < 2) {
+        node tmp = { .file = file, .line = ln > 0 ? ln : 1, .col = 1 };
+        err(L, &tmp, "speed log: expected at least 2 speeds, found %d", n);
+        free(v);
+        return;
+    }
+    double lo = v[0], hi = v[0];
+    for (int i = 1; i < n; i++) { lo = fmin(lo, v[i]); hi = fmax(hi, v[i]); }
+    if (!have_min) d->vmin = lo;
+    if (!have_max) d->vmax = hi;
+    if (!(d->vmax > d->vmin)) {
+        err(L, at, "speed.file: expected speeds spanning a range, found all at %g m/s", lo);
+        free(v);
+        return;
+    }
+    int outside = 0;
+    for (int i = 0; i < n; i++) outside += v[i] < d->vmin || v[i] > d->vmax;
+    if (outside) {
+        err(L, at, "speed.file: expected speeds within [%g, %g] m/s, found %d outside", d->vmin, d->vmax, outside);
+        free(v);
+        return;
+    }
+    d->kind = RC_SPEED_HISTOGRAM;
+    d->n_bins = n_bins;
+    double h = (d->vmax - d->vmin) / n_bins;
+    for (int i = 0; i <= n_bins; i++) d->edges[i] = d->vmin + i * h;
+    d->edges[n_bins] = d->vmax;
+    for (int i = 0; i < n; i++) {
+        int b = (int)((v[i] - d->vmin) / h);
+        if (b >= n_bins) b = n_bins - 1;
+        d->density[b] += 1.0 / (n * h);
+    }
+    free(v);
+}
+
+static void read_speed(scope *top, const char *mission_path, rc_speed_density *d)
+{
+    static const char *const keys[] = { "min", "max", "distribution", "a", "b", "mean", "std", "edges",
+                                        "weights", "file", "column", "bins", NULL };
+    scope s;
+    open_scope(top, &s, "speed", true, keys);
+    if (!s.map) return;
+    bool have_min = has(&s, "min"), have_max = has(&s, "max");
+    d->vmin = number(&s, "min", false, 5, POSITIVE, "lowest speed in m/s");
+    d->vmax = number(&s, "max", false, 35, POSITIVE, "highest speed in m/s");
+    const node *dn = string_node(&s, "distribution", true, "uniform, beta, histogram or log");
+    if (!dn) return;
+    const char *dist = dn->text;
+    char path[512], b[300];
+    d->kind = RC_SPEED_BETA;
+    d->a = d->b = 1;
+    if (!strcmp(dist, "uniform")) {
+        /* a = b = 1 */
+    } else if (!strcmp(dist, "beta")) {
+        bool ab = has(&s, "a") || has(&s, "b"), ms = has(&s, "mean") || has(&s, "std");
+        if (ab && ms) {
+            err(s.L, dn, "speed: expected either a and b or mean and std, found both");
+            return;
+        }
+        if (!ms) {
+            d->a = number(&s, "a", true, 1, POSITIVE, "beta exponent a");
+            d->b = number(&s, "b", true, 1, POSITIVE, "beta exponent b");
+        } else {
+            double mu = number(&s, "mean", true, 20, POSITIVE, "mean speed in m/s");
+            double sd = number(&s, "std", true, 5, POSITIVE, "speed standard deviation in m/s");
+            double L = d->vmax - d->vmin, m1 = (mu - d->vmin) / L, v1 = sd * sd / (L * L);
+            double nu = m1 * (1 - m1) / v1 - 1;
+            if (s.L->errors) return;
+            if (!(m1 > 0 && m1 < 1)) {
+                const node *n = find(&s, "mean", path, sizeof path);
+                err(s.L, n, "%s: expected a mean inside (%g, %g) m/s, found %s", path, d->vmin, d->vmax, n->text);
+            } else if (!(nu > 0)) {
+                const node *n = find(&s, "std", path, sizeof path);
+                err(s.L, n, "%s: expected a standard deviation below %.4g m/s for this mean and range, found %s",
+                    path, sqrt(m1 * (1 - m1)) * L, n->text);
+            } else {
+                d->a = m1 * nu;
+                d->b = (1 - m1) * nu;
+            }
+        }
+    } else if (!strcmp(dist, "histogram")) {
+        const node *e = find(&s, "edges", path, sizeof path), *w = NULL;
+        char wpath[512];
+        w = find(&s, "weights", wpath, sizeof wpath);
+        if (!e || !w) {
+            err(s.L, s.map, "%s: expected edges and weights for a histogram, found %s missing", s.path,
+                !e ? "edges" : "weights");
+            return;
+        }
+        if (e->type != N_SEQ || e->n < 2 || e->n > RC_MAX_BINS + 1) {
+            err(s.L, e, "%s: expected a sequence of 2 to %d speeds in m/s, found %s", path, RC_MAX_BINS + 1,
+                e->type == N_SEQ ? "another length" : describe(e, b, sizeof b));
+            return;
+        }
+        if (w->type != N_SEQ || w->n != e->n - 1) {
+            err(s.L, w, "%s: expected %d weights (one per bin), found %s", wpath, e->n - 1,
+                w->type == N_SEQ ? "another count" : describe(w, b, sizeof b));
+            return;
+        }
+        d->kind = RC_SPEED_HISTOGRAM;
+        d->n_bins = w->n;
+        double total = 0;
+        for (int i = 0; i < e->n; i++) {
+            char ip[540];
+            snprintf(ip, sizeof ip, "%s[%d]", path, i);
+            if (!number_node(&s, e->vals[i], ip, POSITIVE, "speed in m/s", &d->edges[i])) return;
+            if (i > 0 && !(d->edges[i] > d->edges[i - 1])) {
+                err(s.L, e->vals[i], "%s: expected increasing edges, found %s after %g", ip, e->vals[i]->text,
+                    d->edges[i - 1]);
+                return;
+            }
+        }
+        for (int i = 0; i < w->n; i++) {
+            char ip[540];
+            snprintf(ip, sizeof ip, "%s[%d]", wpath, i);
+            if (!number_node(&s, w->vals[i], ip, NONNEG, "relative time in the bin", &d->density[i])) return;
+            total += d->density[i];
+        }
+        if (!(total > 0)) {
+            err(s.L, w, "%s: expected some positive weight, found all zero", wpath);
+            return;
+        }
+        for (int i = 0; i < d->n_bins; i++) d->density[i] /= total * (d->edges[i + 1] - d->edges[i]);
+        if (have_min && d->vmin != d->edges[0]) {
+            const node *n = find(&s, "min", path, sizeof path);
+            err(s.L, n, "%s: expected the first histogram edge %g, found %s", path, d->edges[0], n->text);
+        }
+        if (have_max && d->vmax != d->edges[d->n_bins]) {
+            const node *n = find(&s, "max", path, sizeof path);
+            err(s.L, n, "%s: expected the last histogram edge %g, found %s", path, d->edges[d->n_bins], n->text);
+        }
+        d->vmin = d->edges[0];
+        d->vmax = d->edges[d->n_bins];
+        return;
+    } else if (!strcmp(dist, "log")) {
+        const node *fn = string_node(&s, "file", true, "the path of a CSV speed log");
+        const node *cn = string_node(&s, "column", false, "a column name");
+        double nb = number(&s, "bins", false, 20, POSITIVE, "number of histogram bins");
+        if (!fn || s.L->errors) return;
+        if (nb != floor(nb) || nb > RC_MAX_BINS) {
+            char p2[512];
+            const node *n = find(&s, "bins", p2, sizeof p2);
+            err(s.L, n, "%s: expected a whole number of bins up to %d, found %g", p2, RC_MAX_BINS, nb);
+            return;
+        }
+        char csv[4096];
+        const char *slash = strrchr(mission_path, '/');
+        if (fn->text[0] == '/' || !slash) snprintf(csv, sizeof csv, "%s", fn->text);
+        else snprintf(csv, sizeof csv, "%.*s/%s", (int)(slash - mission_path), mission_path, fn->text);
+        read_speed_log(s.L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max);
+        return;
+    } else {
+        err(s.L, dn, "speed.distribution: expected uniform, beta, histogram or log, found %s", describe(dn, b, sizeof b));
+        return;
+    }
+    if (!(d->vmax > d->vmin) && !s.L->errors) {
+        const node *n = find(&s, "max", path, sizeof path);
+        err(s.L, n ? n : s.map, "speed.max: expected more than speed.min (%g m/s), found %g", d->vmin, d->vmax);
+    }
+}
+
+static void read_weighting(scope *s, const char *key, rc_weighting *w)
+{
+    char b[300];
+    const node *n = string_node(s, key, false, "a weighting (Wk, Wd, Wc, We, Wh or none)");
+    if (n && !rc_weighting_parse(n->text, w)) {
+        char path[512];
+        join_path(path, sizeof path, s->path, key);
+        err(s->L, n, "%s: expected Wk, Wd, Wc, We, Wh or none, found %s", path, describe(n, b, sizeof b));
+    }
+}
+
+rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list *diags)
+{
+    *ms = rc_mission_defaults();
+    loader L = { .diags = diags };
+    node *root = parse_file(&L, path);
+    rc_status st = RC_OK;
+    if (!root) {
+        st = (L.diags->n && L.diags->items[L.diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+        goto done;
+    }
+    static const char *const top_keys[] = { "name", "speed", "road", "weighting", "factors", "frequency_max",
+                                            "duration", "quadrature_panels", NULL };
+    scope top = { .L = &L, .map = root, .allowed = top_keys };
+    check_keys(&top);
+    const node *nm = string_node(&top, "name", false, "a mission name");
+    if (nm) snprintf(ms->name, sizeof ms->name, "%s", nm->text);
+    else {
+        const char *base = strrchr(path, '/');
+        base = base ? base + 1 : path;
+        snprintf(ms->name, sizeof ms->name, "%.*s", (int)strcspn(base, "."), base);
+    }
+    read_speed(&top, path, &ms->speed);
+
+    static const char *const road_keys[] = { "class", "S0", "n1", "n2", "k0", NULL };
+    scope s;
+    if (open_scope(&top, &s, "road", true, road_keys)) {
+        const node *cn = string_node(&s, "class", false, "a road class");
+        bool explicit_ = has(&s, "S0") || has(&s, "n1") || has(&s, "n2") || has(&s, "k0");
+        char b[300];
+        if (cn && explicit_) {
+            err(&L, cn, "road: expected either class or S0, n1, n2, k0, found both");
+        } else if (cn) {
+            if (rc_road_from_class(cn->text, &ms->road) != RC_OK)
+                err(&L, cn, "road.class: expected very_good, good, average, poor, very_poor or ISO 8608 A-H, found %s",
+                    describe(cn, b, sizeof b));
+        } else {
+            snprintf(ms->road.name, sizeof ms->road.name, "explicit");
+            ms->road.S0 = number(&s, "S0", true, 64e-6, POSITIVE, "road PSD at k0 in m^2/(rad/m)");
+            ms->road.n1 = number(&s, "n1", true, 2, POSITIVE, "exponent below k0");
+            ms->road.n2 = number(&s, "n2", true, 1.5, POSITIVE, "exponent above k0");
+            ms->road.k0 = number(&s, "k0", true, 1, POSITIVE, "corner wavenumber in rad/m");
+        }
+    }
+    static const char *const w_keys[] = { "x", "z", "hand", NULL };
+    if (open_scope(&top, &s, "weighting", false, w_keys)) {
+        read_weighting(&s, "x", &ms->weight_x);
+        read_weighting(&s, "z", &ms->weight_z);
+        read_weighting(&s, "hand", &ms->weight_hand);
+    }
+    static const char *const f_keys[] = { "kx", "kz", NULL };
+    if (open_scope(&top, &s, "factors", false, f_keys)) {
+        ms->kx = number(&s, "kx", false, 1.4, NONNEG, "x-axis multiplying factor");
+        ms->kz = number(&s, "kz", false, 1.0, NONNEG, "z-axis multiplying factor");
+    }
+    ms->freq_max = number(&top, "frequency_max", false, 20, POSITIVE, "upper frequency of the ride range in Hz");
+    ms->duration = number(&top, "duration", false, 0, POSITIVE, "journey duration in s");
+    double qp = number(&top, "quadrature_panels", false, 8, POSITIVE, "Gauss-Legendre panels per speed piece");
+    if (qp != floor(qp) || qp > 256) {
+        char p2[512];
+        const node *n = find(&top, "quadrature_panels", p2, sizeof p2);
+        err(&L, n, "%s: expected a whole number up to 256, found %g", p2, qp);
+    }
+    ms->quad_panels = (int)qp;
+    if (L.errors) st = RC_ERR_INPUT;
+done:
+    node_free(root);
+    for (int i = 0; i < L.n_files; i++) free(L.files[i]);
+    free(L.files);
+    if (st != RC_OK && L.diags->n == 0) rc_diag_add(diags, path, 0, 0, "could not be read");
+    return st;
+}

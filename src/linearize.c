@@ -20,6 +20,19 @@ static void central(const rc_model *m, rc_state *s, double *x, double h, double 
     for (int i = 0; i < RC_NQ; i++) col[i] = (rp[i] - rm[i]) / (2 * h);
 }
 
+/* d(tyre loads)/dx by the same central difference. */
+static void central_load(const rc_model *m, rc_state *s, double *x, double h, double col[2])
+{
+    rc_forces fp, fm;
+    double x0 = *x;
+    *x = x0 + h;
+    rc_model_forces(m, s, &fp);
+    *x = x0 - h;
+    rc_model_forces(m, s, &fm);
+    *x = x0;
+    for (int w = 0; w < 2; w++) col[w] = (fp.tyre_load[w] - fm.tyre_load[w]) / (2 * h);
+}
+
 rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out)
 {
     memset(out, 0, sizeof *out);
@@ -39,6 +52,23 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
         central(m, &s, &s.road_rate[w], 10 * step, col);
         for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + w] = -col[i];
     }
+    double lc[2];
+    for (int j = 0; j < RC_NQ; j++) {
+        central_load(m, &s, &s.q[j], step, lc);
+        for (int w = 0; w < 2; w++) out->Lq[w * RC_NQ + j] = lc[w];
+        central_load(m, &s, &s.qd[j], 10 * step, lc);
+        for (int w = 0; w < 2; w++) out->Lqd[w * RC_NQ + j] = lc[w];
+    }
+    for (int r = 0; r < 2; r++) {
+        central_load(m, &s, &s.road[r], step, lc);
+        for (int w = 0; w < 2; w++) out->Lf[w * 2 + r] = lc[w];
+        central_load(m, &s, &s.road_rate[r], 10 * step, lc);
+        for (int w = 0; w < 2; w++) out->Lfd[w * 2 + r] = lc[w];
+    }
+    out->static_load[0] = t->forces.tyre_load[0];
+    out->static_load[1] = t->forces.tyre_load[1];
+    out->wheelbase = t->wheelbase;
+    out->speed = t->speed;
     const rc_vehicle *v = rc_model_vehicle(m);
     for (int p = 0; p < v->n_points; p++) {
         double pos[2], J[2 * RC_NQ];

@@ -16,6 +16,9 @@ static void usage(FILE *f)
           "Commands:\n"
           "  modes VEHICLE.yaml [--speed V] [--json]   modal table at speed V (m/s, default 20)\n"
           "  linearize VEHICLE.yaml [--speed V]        trim and linear matrices as JSON on stdout\n"
+          "  analyze VEHICLE.yaml --mission M.yaml ... -o DIR\n"
+          "                                            FRFs, PSDs, mission means and comfort indices\n"
+          "                                            (results.json and CSV files; see analyze --help)\n"
           "\n"
           "Options:\n"
           "  -h, --help      show this help\n"
@@ -33,6 +36,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "-V") || !strcmp(cmd, "--version")) { printf("ridecomfort %s\n", RC_VERSION); return 0; }
     if (!strcmp(cmd, "modes")) return rc_cli_modes(argc - 1, argv + 1);
     if (!strcmp(cmd, "linearize")) return rc_cli_linearize(argc - 1, argv + 1);
+    if (!strcmp(cmd, "analyze")) return rc_cli_analyze(argc - 1, argv + 1);
     fprintf(stderr, "ridecomfort: error: unknown command '%s' (try --help)\n", cmd);
     return RC_EXIT_INPUT;
 }

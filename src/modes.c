@@ -1,8 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Modal analysis: eigenvalues of the first-order form
- *   d/dt [q_p; qd] = [0 S; -M^-1 K_p  -M^-1 C] [q_p; qd]
- * where q_p are the non-cyclic coordinates (cyclic ones enter only through
- * their rates), then naming from the distribution of kinetic energy. */
+/* Modal analysis: eigenvalues of the first-order form (statespace.h), then
+ * naming from the distribution of kinetic energy. */
 #include "ridecomfort/modes.h"
 
 #include <complex.h>
@@ -10,9 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <lapacke.h>
 
-#define NS_MAX (2 * RC_NQ)
+#include "statespace.h"
 
 typedef struct {
     double heave, pitch, front, rear, surge, spin_front, spin_rear;
@@ -87,56 +84,32 @@ rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear 
 {
     memset(out, 0, sizeof *out);
     const int n = RC_NQ;
-    int pos[RC_NQ], np = 0;
-    for (int i = 0; i < n; i++)
-        if (!rc_coord_is_cyclic(i)) pos[np++] = i;
-    const int ns = np + n;
-
-    /* M^-1 [K C] by Cholesky: also proves M symmetric positive definite */
-    double L[RC_NQ * RC_NQ], B[RC_NQ * 2 * RC_NQ];
-    memcpy(L, lin->M, sizeof L);
-    for (int r = 0; r < n; r++)
-        for (int c = 0; c < n; c++) {
-            if (fabs(lin->M[r * n + c] - lin->M[c * n + r]) > 1e-12 * (fabs(lin->M[r * n + c]) + 1e-300))
-                return RC_ERR_NOT_SPD;
-            B[r * 2 * n + c] = lin->K[r * n + c];
-            B[r * 2 * n + n + c] = lin->C[r * n + c];
-        }
-    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', n, L, n) != 0) return RC_ERR_NOT_SPD;
-    if (LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'L', n, 2 * n, L, n, B, 2 * n) != 0) return RC_ERR_SINGULAR;
-
-    double A[NS_MAX * NS_MAX] = { 0 };
-    for (int i = 0; i < np; i++) A[i * ns + np + pos[i]] = 1;
-    for (int r = 0; r < n; r++) {
-        for (int c = 0; c < np; c++) A[(np + r) * ns + c] = -B[r * 2 * n + pos[c]];
-        for (int c = 0; c < n; c++) A[(np + r) * ns + np + c] = -B[r * 2 * n + n + c];
-    }
-    double wr[NS_MAX], wi[NS_MAX], vr[NS_MAX * NS_MAX], vl[1];
-    if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', ns, A, ns, wr, wi, vl, 1, vr, ns) != 0)
-        return RC_ERR_EIGEN;
+    rc_statespace ss;
+    rc_status st = rc_statespace_build(lin, &ss);
+    if (st != RC_OK) return st;
+    const int np = ss.np, ns = ss.ns;
+    double complex lam_all[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
+    if ((st = rc_statespace_eigen(&ss, lam_all, V)) != RC_OK) return st;
 
     rc_body_kin bk[RC_NBODY];
     rc_model_bodies(m, t->state.q, bk);
     double scale = 0;
-    for (int j = 0; j < ns; j++) scale = fmax(scale, hypot(wr[j], wi[j]));
+    for (int j = 0; j < ns; j++) scale = fmax(scale, cabs(lam_all[j]));
     bool unstable = false;
     for (int j = 0; j < ns; j++) {
-        if (wi[j] < 0) continue;
-        double complex lam = wr[j] + I * wi[j];
+        double complex lam = lam_all[j];
+        double wr_j = creal(lam), wi_j = cimag(lam);
+        if (wi_j < 0) continue;
         if (cabs(lam) < 1e-9) continue; /* free rigid-body motion */
         double complex v[RC_NQ];
-        for (int k = 0; k < n; k++) {
-            double re = vr[(np + k) * ns + j];
-            double im = wi[j] > 0 ? vr[(np + k) * ns + j + 1] : 0;
-            v[k] = re + I * im;
-        }
+        for (int k = 0; k < n; k++) v[k] = V[(np + k) * ns + j];
         rc_mode *md = &out->mode[out->n++];
-        md->eigen_re = wr[j];
-        md->eigen_im = wi[j];
-        md->overdamped = wi[j] <= 1e-12 * scale;
-        md->frequency_hz = md->overdamped ? 0 : wi[j] / (2 * M_PI);
-        md->damping_ratio = md->overdamped ? 1 : -wr[j] / cabs(lam);
-        if (wr[j] > 1e-9 * scale) unstable = true;
+        md->eigen_re = wr_j;
+        md->eigen_im = wi_j;
+        md->overdamped = wi_j <= 1e-12 * scale;
+        md->frequency_hz = md->overdamped ? 0 : wi_j / (2 * M_PI);
+        md->damping_ratio = md->overdamped ? 1 : -wr_j / cabs(lam);
+        if (wr_j > 1e-9 * scale) unstable = true;
 
         energy_parts e;
         mode_energy(bk, v, &e);

@@ -98,14 +98,9 @@ static double max_abs(const gsl_vector *f)
     return mx;
 }
 
-/* One solve from an initial guess in which the vehicle has sunk by `sink`. */
-static int solve_from(trim_ctx *c, double sink, double tol, int *iters)
+/* One solve from the initial guess in c->full. */
+static int solve_from(trim_ctx *c, double tol, int *iters)
 {
-    const rc_vehicle *v = rc_model_vehicle(c->m);
-    memset(c->full, 0, sizeof c->full);
-    c->full[U_Z] = -sink;
-    c->full[U_RSPIN] = c->speed / v->rear_wheel.radius;
-    c->full[U_FSPIN] = c->speed / v->front_wheel.radius;
     find_structure(c);
     if (c->nu != c->ne || c->nu == 0) return GSL_EINVAL;
     const size_t n = (size_t)c->nu;
@@ -131,7 +126,21 @@ static int solve_from(trim_ctx *c, double sink, double tol, int *iters)
     return ok ? GSL_SUCCESS : GSL_EMAXITER;
 }
 
+static void sunk_guess(trim_ctx *c, double sink)
+{
+    const rc_vehicle *v = rc_model_vehicle(c->m);
+    memset(c->full, 0, sizeof c->full);
+    c->full[U_Z] = -sink;
+    c->full[U_RSPIN] = c->speed / v->rear_wheel.radius;
+    c->full[U_FSPIN] = c->speed / v->front_wheel.radius;
+}
+
 rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out)
+{
+    return rc_trim_solve_from(m, speed, NULL, out);
+}
+
+rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *guess, rc_trim *out)
 {
     memset(out, 0, sizeof *out);
     out->speed = speed;
@@ -148,10 +157,23 @@ rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out)
     double kt = v->front_tyre.radial_stiffness + v->rear_tyre.radial_stiffness;
     double sinks[] = { weight / kt, 0.02, 0.05, 0.1, 0.0 };
     int found = 0, iters = 0, status = GSL_SUCCESS;
-    for (size_t i = 0; i < sizeof sinks / sizeof *sinks && !found; i++) {
-        status = solve_from(&c, sinks[i], tol, &iters);
+    if (guess) {
+        c.full[U_Z] = guess->q[RC_Q_Z];
+        c.full[U_PITCH] = guess->q[RC_Q_PITCH];
+        c.full[U_SWINGARM] = guess->q[RC_Q_SWINGARM];
+        c.full[U_FORK] = guess->q[RC_Q_FORK];
+        /* spin rates scale with speed */
+        double r = guess->qd[RC_Q_X] > 0 ? speed / guess->qd[RC_Q_X] : 1;
+        c.full[U_RSPIN] = guess->qd[RC_Q_REAR_SPIN] * r;
+        c.full[U_FSPIN] = guess->qd[RC_Q_FRONT_SPIN] * r;
+        c.full[U_TORQUE] = guess->drive_torque;
+        status = solve_from(&c, tol, &iters);
         found = status == GSL_SUCCESS;
-        if (status == GSL_ENOMEM) break;
+    }
+    for (size_t i = 0; i < sizeof sinks / sizeof *sinks && !found && status != GSL_ENOMEM; i++) {
+        sunk_guess(&c, sinks[i]);
+        status = solve_from(&c, tol, &iters);
+        found = status == GSL_SUCCESS;
     }
     gsl_set_error_handler(old);
     if (status == GSL_ENOMEM) return RC_ERR_NOMEM;

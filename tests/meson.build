@@ -10,3 +10,4 @@ endforeach
 
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli')
+subdir('bench')

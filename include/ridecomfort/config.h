@@ -3,11 +3,16 @@
 #define RIDECOMFORT_CONFIG_H
 
 #include "ridecomfort/diag.h"
+#include "ridecomfort/mission.h"
 #include "ridecomfort/status.h"
 #include "ridecomfort/vehicle.h"
 
 /// Read and validate a vehicle file (following `extends:`), filling *v.
 /// Returns RC_OK, or RC_ERR_INPUT / RC_ERR_IO with every problem in *diags.
 rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *diags);
+
+/// Read and validate a mission file (and its CSV speed log, if any).
+/// Errors as rc_config_load_vehicle.
+rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag_list *diags);
 
 #endif

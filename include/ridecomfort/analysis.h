@@ -1,0 +1,87 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_ANALYSIS_H
+#define RIDECOMFORT_ANALYSIS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "ridecomfort/comfort.h"
+#include "ridecomfort/frf.h"
+#include "ridecomfort/modes.h"
+
+#define RC_MAX_SPEEDS 16
+#define RC_OUT_NAME 80
+
+/// What to compute besides the indices.
+typedef struct {
+    rc_grid grid;              /* 0-20 Hz in 0.05 Hz steps: 8 points per Hz resolve
+                                  the wheelbase ripple V/p >= 3.8 Hz at 5 m/s */
+    double frf_speed;          /* m/s, linearisation speed of the reported FRF (20) */
+    int n_speeds;              /* correlated FRFs and speed PSDs (5, 20, 35 m/s) */
+    double speeds[RC_MAX_SPEEDS];
+    double nyquist_freq;       /* Hz, marked frequency of the Nyquist plot (13.2) */
+    double nyquist_speed;      /* m/s (20) */
+    bool relinearize;          /* also re-linearise at every quadrature speed */
+    int relin_nodes;           /* fixed speed nodes for that comparison (24) */
+} rc_analysis_options;
+
+rc_analysis_options rc_analysis_defaults(void);
+
+typedef struct {
+    rc_mission mission;
+    double speed_lin;          /* m/s, speed of the linearisation used (mission mean) */
+    double wheelbase;          /* m, at that trim */
+    rc_indices idx;
+    const char *band;          /* ISO 2631-1 comfort reaction for index_I */
+    double vdv;                /* m/s^1.75, estimated; < 0 when no duration */
+    double adhesion[2];        /* rms dynamic tyre load / static load, front, rear */
+    double static_load[2];     /* N */
+    double *point_rms;         /* n_acc: weighted rms of each acceleration output, m/s^2 */
+    double *wa;                /* n_f: mission weight w_a per Hz, m^2/Hz */
+    double _Complex *w;         /* n_f: w_r + i w_i per Hz at the wheelbase, m^2/Hz */
+    double *psd_mean;          /* n_out × n_f, every FRF output, (m/s^2)^2/Hz or N^2/Hz */
+    double *psd_nowb;          /* n_out × n_f, without wheelbase filtering (eq. 29) */
+    double *psd_weighted;      /* 2 × n_f: kx^2 Wx^2 Gxx and kz^2 Wz^2 Gzz at the saddle */
+    bool relinearized;
+    double relin_I0, relin_Q0; /* indices with the FRF re-linearised at each speed node */
+    double fixed_I0, fixed_Q0; /* same speed nodes, FRF at the mission mean speed */
+} rc_mission_result;
+
+typedef struct {
+    int n_f;
+    double df;                 /* Hz */
+    rc_trim trim;              /* at frf_speed */
+    rc_linear lin;
+    rc_modes modes;
+    int n_out, n_acc;          /* FRF outputs: n_acc accelerations, then 2 tyre loads */
+    char out_name[RC_FRF_MAX_OUT][RC_OUT_NAME];
+    int saddle_x, saddle_z;    /* output indices */
+    double _Complex *H;         /* n_f × n_out × 2 at frf_speed */
+    int n_speeds;
+    double speeds[RC_MAX_SPEEDS];
+    double *corr_mag;          /* n_speeds × n_acc × n_f: |H*(f, V)| */
+    rc_road speed_road;        /* road of the speed PSDs (first mission's) */
+    double *road_psd;          /* n_speeds × n_f, m^2/Hz */
+    double *acc_psd;           /* n_speeds × n_acc × n_f */
+    double nyquist_freq, nyquist_speed;
+    int n_missions;
+    rc_mission_result *missions;
+} rc_results;
+
+/// Full frequency-domain analysis of a vehicle over missions. Errors:
+/// RC_ERR_NO_TRIM, RC_ERR_UNSTABLE, RC_ERR_NOT_SPD, RC_ERR_EIGEN,
+/// RC_ERR_SINGULAR, RC_ERR_NOMEM; `why` (size n) names the speed or mission.
+rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
+                     const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
+void rc_results_destroy(rc_results *r);
+
+/// The fast path of a design sweep: I0 and Q0 of each mission, with weights
+/// prepared once (rc_mission_weights) and trims started from `guess` (may be
+/// NULL). idx has n_missions entries. Errors as rc_analyze.
+typedef struct rc_design_workspace rc_design_workspace;
+rc_status rc_design_workspace_create(const rc_mission *missions, int n_missions, rc_grid grid,
+                                     double wheelbase, rc_design_workspace **out);
+void rc_design_workspace_destroy(rc_design_workspace *ws);
+rc_status rc_design_indices(rc_design_workspace *ws, const rc_model *m, const rc_state *guess,
+                            rc_indices *idx);
+
+#endif

@@ -1,0 +1,34 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_FRF_H
+#define RIDECOMFORT_FRF_H
+
+#include "ridecomfort/linearize.h"
+
+/* Frequency response of the linearised vehicle to the road elevation under
+ * each wheel (column 0 front, column 1 rear). Outputs: the accelerations of
+ * the comfort outputs (rc_linear.out_name, (m/s^2)/m), then the dynamic radial
+ * loads of the front and rear tyre (N/m). At 0 Hz every FRF is 0. */
+
+#define RC_FRF_MAX_OUT (RC_MAX_OUTPUTS + 2)
+
+typedef struct rc_frf rc_frf;
+
+/// Modal form of the FRF (eigenvalues of the first-order form, residues),
+/// evaluated in O(states × outputs) per frequency. Errors: RC_ERR_NOT_SPD,
+/// RC_ERR_EIGEN, RC_ERR_SINGULAR (defective eigenvectors), RC_ERR_UNSTABLE
+/// (a growing mode: no steady response exists), RC_ERR_NOMEM.
+rc_status rc_frf_create(const rc_linear *lin, rc_frf **out);
+/// Free; accepts NULL.
+void rc_frf_destroy(rc_frf *f);
+/// Number of outputs (comfort outputs + 2 tyre loads).
+int rc_frf_n_outputs(const rc_frf *f);
+/// H at freq_hz: n_out×2 row-major.
+void rc_frf_eval(const rc_frf *f, double freq_hz, double _Complex *H);
+/// H of the n_sel outputs listed in sel[] only: n_sel×2 row-major.
+void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *sel, double _Complex *H);
+/// Reference solution by one complex LU solve (LAPACK zgesv) of
+/// (K - w^2 M + i w C) Q = (K_road + i w C_road): same layout as rc_frf_eval.
+/// Errors: RC_ERR_SINGULAR.
+rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double _Complex *H);
+
+#endif

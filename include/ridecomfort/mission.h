@@ -1,0 +1,74 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_MISSION_H
+#define RIDECOMFORT_MISSION_H
+
+#include "ridecomfort/road.h"
+#include "ridecomfort/weighting.h"
+
+#define RC_MAX_BINS 128
+
+typedef enum { RC_SPEED_BETA, RC_SPEED_HISTOGRAM } rc_speed_kind;
+
+/// Probability density of the forward speed on [vmin, vmax].
+typedef struct {
+    rc_speed_kind kind;
+    double vmin, vmax;                 /* m/s */
+    double a, b;                       /* beta exponents; uniform is a = b = 1 */
+    int n_bins;                        /* histogram */
+    double edges[RC_MAX_BINS + 1];     /* m/s, increasing, edges[0] = vmin, edges[n_bins] = vmax */
+    double density[RC_MAX_BINS];       /* 1/(m/s), integrates to 1 */
+} rc_speed_density;
+
+/// Density at v (1/(m/s)); 0 outside [vmin, vmax].
+double rc_speed_pdf(const rc_speed_density *d, double v);
+/// Mean and standard deviation (m/s).
+double rc_speed_mean(const rc_speed_density *d);
+double rc_speed_std(const rc_speed_density *d);
+
+/// A typical journey: speed density, road, weighting and index settings.
+typedef struct {
+    char name[64];
+    rc_speed_density speed;
+    rc_road road;
+    rc_weighting weight_x, weight_z; /* saddle (seat) axes: Wd, Wk */
+    rc_weighting weight_hand;        /* comfort points named handlebar*: Wh */
+    double kx, kz;                   /* axis multiplying factors (1.4, 1) */
+    double freq_max;                 /* Hz, upper limit of the ride range (20) */
+    double duration;                 /* s, journey duration for the VDV estimate; 0: none */
+    int quad_panels;                 /* Gauss-Legendre panels per speed piece (8) */
+} rc_mission;
+
+/// Defaults: uniform 5-35 m/s on the paper's average road, Wd/Wk/Wh,
+/// kx = 1.4, kz = 1, 20 Hz, no duration, 8 panels.
+rc_mission rc_mission_defaults(void);
+
+/// Uniform frequency grid f_i = i df, i = 0 .. n-1 (Hz).
+typedef struct {
+    int n;
+    double df;
+} rc_grid;
+
+/// Quadrature over speed for one frequency: nodes v[] (m/s) and weights w[]
+/// (density included), so that  int g(V) p(V) dV ~ sum w_j g(v_j). Breaks at
+/// histogram edges and at the road PSD's corner speed 2 pi f / k0 (f = 0: none),
+/// geometric grading at endpoints of beta densities. Returns the node count
+/// (<= RC_MAX_SPEED_NODES).
+#define RC_MAX_SPEED_NODES 16384
+int rc_speed_nodes(const rc_mission *m, double freq_hz, double *v, double *w);
+
+typedef struct rc_mission_weights rc_mission_weights;
+
+/// The weights w_a, w_r, w_i of paper eq. 25-27 on a grid, for wheelbases
+/// near `wheelbase`: moments of a Taylor series in the wheelbase, so a sweep
+/// does not redo the speed quadrature (series remainder < 6e-11 relative;
+/// beyond its range the moments are recomputed at the new wheelbase).
+/// Errors: RC_ERR_NOMEM.
+rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,
+                                    rc_mission_weights **out);
+void rc_mission_weights_destroy(rc_mission_weights *mw);
+/// Per-Hz weights at wheelbase p (m): wa[i] = int G(f_i, V) p(V) dV (m^2/Hz) and
+/// w[i] = int G(f_i, V) exp(i 2 pi f_i p / V) p(V) dV = 2 pi (w_r + i w_i).
+/// Errors: RC_ERR_NOMEM (when a recomputation fails).
+rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double _Complex *w);
+
+#endif

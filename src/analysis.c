@@ -1,0 +1,401 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The analysis pipeline: trim and linearise at the needed speeds, FRFs on a
+ * grid, correlated FRFs and speed PSDs, mission means, indices. */
+#include <complex.h>
+#include "ridecomfort/analysis.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+rc_analysis_options rc_analysis_defaults(void)
+{
+    rc_analysis_options o;
+    memset(&o, 0, sizeof o);
+    o.grid.n = 401;
+    o.grid.df = 0.05;
+    o.frf_speed = 20;
+    o.n_speeds = 3;
+    o.speeds[0] = 5;
+    o.speeds[1] = 20;
+    o.speeds[2] = 35;
+    o.nyquist_freq = 13.2;
+    o.nyquist_speed = 20;
+    o.relin_nodes = 24;
+    return o;
+}
+
+/* Trim and linearise at a speed; names the speed on failure. */
+static rc_status linear_at(const rc_model *m, double speed, const rc_state *guess, rc_trim *t,
+                           rc_linear *lin, char *why, size_t n)
+{
+    rc_status st = rc_trim_solve_from(m, speed, guess, t);
+    if (st != RC_OK) {
+        snprintf(why, n, "%s", t->message);
+        return st;
+    }
+    return rc_linearize(m, t, RC_LINEARIZE_STEP, lin);
+}
+
+static rc_status frf_grid(const rc_linear *lin, rc_grid g, double complex *H, char *why, size_t n,
+                          double speed)
+{
+    rc_frf *f;
+    rc_status st = rc_frf_create(lin, &f);
+    if (st != RC_OK) {
+        snprintf(why, n, "%s at %g m/s", rc_status_str(st), speed);
+        return st;
+    }
+    int no = rc_frf_n_outputs(f);
+    for (int i = 0; i < g.n; i++) rc_frf_eval(f, i * g.df, &H[(size_t)i * no * 2]);
+    rc_frf_destroy(f);
+    return RC_OK;
+}
+
+/* Column k (0 front, 1 rear) of output o from an n_f × n_out × 2 array. */
+static void column(const double complex *H, int nf, int no, int o, int k, double complex *out)
+{
+    for (int i = 0; i < nf; i++) out[i] = H[((size_t)i * no + o) * 2 + k];
+}
+
+static rc_weighting point_weighting(const rc_mission *ms, const char *out_name)
+{
+    size_t l = strlen(out_name);
+    bool z = l > 2 && out_name[l - 1] == 'z';
+    if (!strncmp(out_name, "handlebar", 9)) return ms->weight_hand;
+    if (!strncmp(out_name, "footpeg", 7)) return RC_WK; /* ISO 2631-1 Table 1: feet, all axes */
+    return z ? ms->weight_z : ms->weight_x;
+}
+
+void rc_results_destroy(rc_results *r)
+{
+    if (!r) return;
+    for (int i = 0; i < r->n_missions; i++) {
+        rc_mission_result *mr = &r->missions[i];
+        free(mr->point_rms);
+        free(mr->wa);
+        free(mr->w);
+        free(mr->psd_mean);
+        free(mr->psd_nowb);
+        free(mr->psd_weighted);
+    }
+    free(r->missions);
+    free(r->H);
+    free(r->corr_mag);
+    free(r->road_psd);
+    free(r->acc_psd);
+    free(r);
+}
+
+/* Saddle PSDs of one mission by quadrature over fixed speed nodes, with the
+ * FRF linearised either at each node or at the mission mean speed; the
+ * difference of the two isolates the effect of re-linearising. */
+static rc_status relinearized(const rc_model *m, const rc_results *r, const rc_analysis_options *opt,
+                              rc_mission_result *mr, const double complex *Hmean,
+                              const rc_trim *tmean, char *why, size_t n)
+{
+    rc_mission fixed = mr->mission;
+    fixed.quad_panels = opt->relin_nodes / 8 > 0 ? opt->relin_nodes / 8 : 1;
+    int nf = r->n_f, no = r->n_out;
+    rc_grid grid = { nf, r->df };
+    double *v = malloc(RC_MAX_SPEED_NODES * sizeof *v), *w = malloc(RC_MAX_SPEED_NODES * sizeof *w);
+    double complex *H = malloc((size_t)nf * no * 2 * sizeof *H);
+    double complex *hf = malloc((size_t)nf * sizeof *hf), *hr = malloc((size_t)nf * sizeof *hr);
+    double *g = malloc((size_t)nf * sizeof *g), *acc = calloc(4 * (size_t)nf, sizeof *acc);
+    rc_status st = (v && w && H && hf && hr && g && acc) ? RC_OK : RC_ERR_NOMEM;
+    int nn = st == RC_OK ? rc_speed_nodes(&fixed, 0, v, w) : 0;
+    for (int j = 0; j < nn && st == RC_OK; j++) {
+        rc_trim t;
+        rc_linear lin;
+        st = linear_at(m, v[j], &tmean->state, &t, &lin, why, n);
+        if (st == RC_OK) st = frf_grid(&lin, grid, H, why, n, v[j]);
+        for (int a = 0; a < 2 && st == RC_OK; a++) {
+            int o = a ? r->saddle_z : r->saddle_x;
+            const double complex *src[2] = { H, Hmean };
+            double p[2] = { t.wheelbase, tmean->wheelbase };
+            for (int which = 0; which < 2; which++) {
+                column(src[which], nf, no, o, 0, hf);
+                column(src[which], nf, no, o, 1, hr);
+                rc_speed_psd(nf, r->df, hf, hr, p[which], v[j], &mr->mission.road, g);
+                for (int i = 0; i < nf; i++) acc[(2 * which + a) * nf + i] += w[j] * g[i];
+            }
+        }
+    }
+    if (st == RC_OK) {
+        rc_indices a = rc_indices_compute(&mr->mission, nf, r->df, acc, acc + nf);
+        rc_indices b = rc_indices_compute(&mr->mission, nf, r->df, acc + 2 * nf, acc + 3 * nf);
+        mr->relinearized = true;
+        mr->relin_I0 = a.index_I0;
+        mr->relin_Q0 = a.index_Q0;
+        mr->fixed_I0 = b.index_I0;
+        mr->fixed_Q0 = b.index_Q0;
+    }
+    free(v); free(w); free(H); free(hf); free(hr); free(g); free(acc);
+    return st;
+}
+
+/* Everything of one mission from the FRF H at its linearisation. */
+static rc_status mission_eval(const rc_results *r, rc_mission_result *mr, const double complex *H,
+                              const rc_linear *lin)
+{
+    int nf = r->n_f, no = r->n_out;
+    rc_grid grid = { nf, r->df };
+    mr->point_rms = calloc((size_t)r->n_acc, sizeof *mr->point_rms);
+    mr->wa = malloc((size_t)nf * sizeof *mr->wa);
+    mr->w = malloc((size_t)nf * sizeof *mr->w);
+    mr->psd_mean = malloc((size_t)nf * no * sizeof *mr->psd_mean);
+    mr->psd_nowb = malloc((size_t)nf * no * sizeof *mr->psd_nowb);
+    mr->psd_weighted = malloc(2 * (size_t)nf * sizeof *mr->psd_weighted);
+    double complex *hf = malloc((size_t)nf * sizeof *hf), *hr = malloc((size_t)nf * sizeof *hr);
+    rc_mission_weights *mw = NULL;
+    rc_status st = RC_ERR_NOMEM;
+    if (mr->point_rms && mr->wa && mr->w && mr->psd_mean && mr->psd_nowb && mr->psd_weighted && hf && hr)
+        st = rc_mission_weights_create(&mr->mission, grid, mr->wheelbase, &mw);
+    if (st == RC_OK) st = rc_mission_weights_eval(mw, mr->wheelbase, mr->wa, mr->w);
+    if (st == RC_OK) {
+        for (int o = 0; o < no; o++) {
+            column(H, nf, no, o, 0, hf);
+            column(H, nf, no, o, 1, hr);
+            rc_mean_psd(nf, hf, hr, mr->wa, mr->w, &mr->psd_mean[(size_t)o * nf], &mr->psd_nowb[(size_t)o * nf]);
+        }
+        const rc_mission *ms = &mr->mission;
+        const double *gx = &mr->psd_mean[(size_t)r->saddle_x * nf], *gz = &mr->psd_mean[(size_t)r->saddle_z * nf];
+        for (int i = 0; i < nf; i++) {
+            double wx = rc_weighting_mag(ms->weight_x, i * r->df), wz = rc_weighting_mag(ms->weight_z, i * r->df);
+            mr->psd_weighted[i] = ms->kx * ms->kx * wx * wx * gx[i];
+            mr->psd_weighted[nf + i] = ms->kz * ms->kz * wz * wz * gz[i];
+        }
+        mr->idx = rc_indices_compute(ms, nf, r->df, gx, gz);
+        mr->band = rc_comfort_band(mr->idx.index_I);
+        mr->vdv = ms->duration > 0 ? rc_estimated_vdv(mr->idx.index_I, ms->duration) : -1;
+        for (int o = 0; o < r->n_acc; o++)
+            mr->point_rms[o] = rc_weighted_rms(nf, r->df, &mr->psd_mean[(size_t)o * nf],
+                                               point_weighting(ms, r->out_name[o]), ms->freq_max);
+        double fmax = (nf - 1) * r->df;
+        for (int k = 0; k < 2; k++) {
+            mr->static_load[k] = lin->static_load[k];
+            double rms = rc_weighted_rms(nf, r->df, &mr->psd_mean[(size_t)(r->n_acc + k) * nf], RC_W_NONE, fmax);
+            mr->adhesion[k] = rms / lin->static_load[k];
+        }
+    }
+    rc_mission_weights_destroy(mw);
+    free(hf);
+    free(hr);
+    return st;
+}
+
+typedef struct {
+    double speed;
+    rc_trim trim;
+    rc_linear lin;
+    double complex *H;
+} lin_cache;
+
+rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
+                     const rc_analysis_options *opt, rc_results **out, char *why, size_t n)
+{
+    *out = NULL;
+    why[0] = 0;
+    rc_results *r = calloc(1, sizeof *r);
+    if (!r) return RC_ERR_NOMEM;
+    r->n_f = opt->grid.n;
+    r->df = opt->grid.df;
+    const int nf = r->n_f;
+    lin_cache *cache = calloc((size_t)n_missions + 1, sizeof *cache);
+    int n_cache = 0;
+    rc_status st = cache ? RC_OK : RC_ERR_NOMEM;
+    if (st == RC_OK) st = linear_at(m, opt->frf_speed, NULL, &r->trim, &r->lin, why, n);
+    if (st == RC_OK) {
+        st = rc_modes_compute(m, &r->trim, &r->lin, &r->modes);
+        if (st != RC_OK) snprintf(why, n, "%s at %g m/s", rc_status_str(st), opt->frf_speed);
+    }
+    if (st == RC_OK) {
+        r->n_acc = r->lin.n_out;
+        r->n_out = r->n_acc + 2;
+        r->saddle_x = r->saddle_z = -1;
+        for (int o = 0; o < r->n_acc; o++) {
+            snprintf(r->out_name[o], RC_OUT_NAME, "%s", r->lin.out_name[o]);
+            if (!strcmp(r->out_name[o], "saddle_x")) r->saddle_x = o;
+            if (!strcmp(r->out_name[o], "saddle_z")) r->saddle_z = o;
+        }
+        snprintf(r->out_name[r->n_acc], RC_OUT_NAME, "front_tyre_load");
+        snprintf(r->out_name[r->n_acc + 1], RC_OUT_NAME, "rear_tyre_load");
+        r->H = malloc((size_t)nf * r->n_out * 2 * sizeof *r->H);
+        st = r->H ? frf_grid(&r->lin, opt->grid, r->H, why, n, opt->frf_speed) : RC_ERR_NOMEM;
+    }
+    /* correlated FRFs and PSDs at single speeds (FRF at frf_speed, as the paper) */
+    if (st == RC_OK) {
+        r->n_speeds = opt->n_speeds;
+        memcpy(r->speeds, opt->speeds, sizeof r->speeds);
+        r->speed_road = n_missions > 0 ? missions[0].road : rc_mission_defaults().road;
+        r->nyquist_freq = opt->nyquist_freq;
+        r->nyquist_speed = opt->nyquist_speed;
+        size_t ns = (size_t)r->n_speeds;
+        r->corr_mag = malloc(ns * r->n_acc * nf * sizeof *r->corr_mag);
+        r->road_psd = malloc(ns * nf * sizeof *r->road_psd);
+        r->acc_psd = malloc(ns * r->n_acc * nf * sizeof *r->acc_psd);
+        if (!r->corr_mag || !r->road_psd || !r->acc_psd) st = RC_ERR_NOMEM;
+        for (int s = 0; s < r->n_speeds && st == RC_OK; s++) {
+            double V = r->speeds[s], p = r->trim.wheelbase;
+            for (int i = 0; i < nf; i++) r->road_psd[s * nf + i] = rc_road_psd_hz(&r->speed_road, i * r->df, V);
+            for (int o = 0; o < r->n_acc; o++)
+                for (int i = 0; i < nf; i++) {
+                    double f = i * r->df;
+                    double complex h = r->H[((size_t)i * r->n_out + o) * 2]
+                                     + r->H[((size_t)i * r->n_out + o) * 2 + 1] * cexp(-I * 2 * M_PI * f * p / V);
+                    size_t k = ((size_t)s * r->n_acc + o) * nf + i;
+                    r->corr_mag[k] = cabs(h);
+                    r->acc_psd[k] = r->corr_mag[k] * r->corr_mag[k] * r->road_psd[s * nf + i];
+                }
+        }
+    }
+    /* missions, each with the FRF linearised at its mean speed */
+    if (st == RC_OK) {
+        r->missions = calloc((size_t)n_missions, sizeof *r->missions);
+        if (!r->missions && n_missions > 0) st = RC_ERR_NOMEM;
+        else r->n_missions = n_missions;
+    }
+    for (int k = 0; k < n_missions && st == RC_OK; k++) {
+        rc_mission_result *mr = &r->missions[k];
+        mr->mission = missions[k];
+        double V = rc_speed_mean(&missions[k].speed);
+        int c = -1;
+        for (int j = 0; j < n_cache; j++)
+            if (cache[j].speed == V) c = j;
+        if (c < 0) {
+            c = n_cache++;
+            cache[c].speed = V;
+            st = linear_at(m, V, &r->trim.state, &cache[c].trim, &cache[c].lin, why, n);
+            if (st == RC_OK) {
+                cache[c].H = malloc((size_t)nf * r->n_out * 2 * sizeof *cache[c].H);
+                st = cache[c].H ? frf_grid(&cache[c].lin, opt->grid, cache[c].H, why, n, V) : RC_ERR_NOMEM;
+            }
+            if (st != RC_OK) {
+                char tmp[200];
+                snprintf(tmp, sizeof tmp, "%s", why);
+                snprintf(why, n, "mission %s: %s", missions[k].name, tmp);
+                break;
+            }
+        }
+        mr->speed_lin = V;
+        mr->wheelbase = cache[c].trim.wheelbase;
+        st = mission_eval(r, mr, cache[c].H, &cache[c].lin);
+        if (st == RC_OK && opt->relinearize)
+            st = relinearized(m, r, opt, mr, cache[c].H, &cache[c].trim, why, n);
+    }
+    for (int j = 0; j < n_cache; j++) free(cache[j].H);
+    free(cache);
+    if (st != RC_OK) {
+        rc_results_destroy(r);
+        return st;
+    }
+    if (r->saddle_x < 0 || r->saddle_z < 0) {
+        rc_results_destroy(r);
+        snprintf(why, n, "the vehicle has no saddle comfort point");
+        return RC_ERR_SINGULAR;
+    }
+    *out = r;
+    return RC_OK;
+}
+
+/* ---- the fast path of a design sweep ---- */
+
+struct rc_design_workspace {
+    int n_missions;
+    rc_mission *missions;
+    rc_mission_weights **weights;
+    rc_grid grid;
+    double *wa, *gx, *gz;
+    double *w2;                 /* n_missions × 2 × n_f: |Wx|^2 and |Wz|^2 */
+    double complex *w, *H, *hf, *hr;
+};
+
+void rc_design_workspace_destroy(rc_design_workspace *ws)
+{
+    if (!ws) return;
+    for (int k = 0; k < ws->n_missions; k++) rc_mission_weights_destroy(ws->weights ? ws->weights[k] : NULL);
+    free(ws->weights);
+    free(ws->missions);
+    free(ws->wa); free(ws->gx); free(ws->gz); free(ws->w2);
+    free(ws->w); free(ws->H); free(ws->hf); free(ws->hr);
+    free(ws);
+}
+
+rc_status rc_design_workspace_create(const rc_mission *missions, int n_missions, rc_grid grid,
+                                     double wheelbase, rc_design_workspace **out)
+{
+    *out = NULL;
+    rc_design_workspace *ws = calloc(1, sizeof *ws);
+    if (!ws) return RC_ERR_NOMEM;
+    size_t nf = (size_t)grid.n;
+    ws->grid = grid;
+    ws->missions = malloc((size_t)n_missions * sizeof *ws->missions);
+    ws->weights = calloc((size_t)n_missions, sizeof *ws->weights);
+    ws->wa = malloc(nf * sizeof *ws->wa);
+    ws->gx = malloc(nf * sizeof *ws->gx);
+    ws->gz = malloc(nf * sizeof *ws->gz);
+    ws->w = malloc(nf * sizeof *ws->w);
+    ws->H = malloc(nf * RC_FRF_MAX_OUT * 2 * sizeof *ws->H);
+    ws->hf = malloc(nf * sizeof *ws->hf);
+    ws->hr = malloc(nf * sizeof *ws->hr);
+    ws->w2 = malloc((size_t)n_missions * 2 * nf * sizeof *ws->w2);
+    rc_status st = (ws->missions && ws->weights && ws->wa && ws->gx && ws->gz && ws->w && ws->H && ws->hf && ws->hr && ws->w2)
+                 ? RC_OK : RC_ERR_NOMEM;
+    for (int k = 0; k < n_missions && st == RC_OK; k++) {
+        ws->missions[k] = missions[k];
+        ws->n_missions = k + 1;
+        st = rc_mission_weights_create(&missions[k], grid, wheelbase, &ws->weights[k]);
+        for (size_t i = 0; i < nf; i++) {
+            double wx = rc_weighting_mag(missions[k].weight_x, i * grid.df);
+            double wz = rc_weighting_mag(missions[k].weight_z, i * grid.df);
+            ws->w2[(2 * k) * nf + i] = wx * wx;
+            ws->w2[(2 * k + 1) * nf + i] = wz * wz;
+        }
+    }
+    if (st != RC_OK) { rc_design_workspace_destroy(ws); return st; }
+    *out = ws;
+    return RC_OK;
+}
+
+rc_status rc_design_indices(rc_design_workspace *ws, const rc_model *m, const rc_state *guess,
+                            rc_indices *idx)
+{
+    const int nf = ws->grid.n;
+    double done_speed[64];
+    int n_done = 0;
+    rc_trim t;
+    rc_linear lin;
+    int sel[2] = { -1, -1 };
+    for (int k = 0; k < ws->n_missions; k++) {
+        double V = rc_speed_mean(&ws->missions[k].speed);
+        /* missions sharing a mean speed share the FRF (computed last) */
+        if (!(n_done > 0 && done_speed[n_done - 1] == V)) {
+            rc_status st = rc_trim_solve_from(m, V, guess, &t);
+            if (st != RC_OK) return st;
+            rc_linearize(m, &t, RC_LINEARIZE_STEP, &lin);
+            for (int o = 0; o < lin.n_out; o++) {
+                if (!strcmp(lin.out_name[o], "saddle_x")) sel[0] = o;
+                if (!strcmp(lin.out_name[o], "saddle_z")) sel[1] = o;
+            }
+            if (sel[0] < 0 || sel[1] < 0) return RC_ERR_SINGULAR;
+            rc_frf *f;
+            if ((st = rc_frf_create(&lin, &f)) != RC_OK) return st;
+            for (int i = 0; i < nf; i++) rc_frf_eval_outputs(f, i * ws->grid.df, 2, sel, &ws->H[(size_t)i * 4]);
+            rc_frf_destroy(f);
+            if (n_done < 64) done_speed[n_done++] = V;
+        }
+        rc_status st = rc_mission_weights_eval(ws->weights[k], t.wheelbase, ws->wa, ws->w);
+        if (st != RC_OK) return st;
+        column(ws->H, nf, 2, 0, 0, ws->hf);
+        column(ws->H, nf, 2, 0, 1, ws->hr);
+        rc_mean_psd(nf, ws->hf, ws->hr, ws->wa, ws->w, ws->gx, NULL);
+        column(ws->H, nf, 2, 1, 0, ws->hf);
+        column(ws->H, nf, 2, 1, 1, ws->hr);
+        rc_mean_psd(nf, ws->hf, ws->hr, ws->wa, ws->w, ws->gz, NULL);
+        size_t nfs = (size_t)nf;
+        idx[k] = rc_indices_compute_w(&ws->missions[k], nf, ws->grid.df, &ws->w2[2 * k * nfs],
+                                      &ws->w2[(2 * k + 1) * nfs], ws->gx, ws->gz);
+    }
+    return RC_OK;
+}

@@ -1,0 +1,154 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* FRFs in modal form. With x' = A x + B0 f + B1 f' and A = V diag(lam) V^-1,
+ * the modal coordinates are eta_k = (X0_k + s X1_k) F / (s - lam_k),
+ * X = V^-1 [B0 B1]; accelerations are s D V_rate eta, tyre loads
+ * (Lq V_pos + Lqd V_rate) eta + (Lf + s Lfd) F. */
+#include <complex.h>
+#include "ridecomfort/frf.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <lapacke.h>
+
+#include "statespace.h"
+
+struct rc_frf {
+    int ns, n_acc;
+    double complex lam[RC_NS_MAX];
+    double complex X0[RC_NS_MAX * 2], X1[RC_NS_MAX * 2]; /* ns×2 */
+    double complex R[RC_FRF_MAX_OUT * RC_NS_MAX];         /* outputs × ns residues */
+    double Lf[4], Lfd[4];
+};
+
+rc_status rc_frf_create(const rc_linear *lin, rc_frf **out)
+{
+    *out = NULL;
+    rc_statespace ss;
+    rc_status st = rc_statespace_build(lin, &ss);
+    if (st != RC_OK) return st;
+    rc_frf *f = calloc(1, sizeof *f);
+    if (!f) return RC_ERR_NOMEM;
+    const int ns = ss.ns, np = ss.np, n = RC_NQ;
+    f->ns = ns;
+    f->n_acc = lin->n_out;
+    double complex V[RC_NS_MAX * RC_NS_MAX];
+    if ((st = rc_statespace_eigen(&ss, f->lam, V)) != RC_OK) { free(f); return st; }
+    double scale = 0;
+    for (int k = 0; k < ns; k++) scale = fmax(scale, cabs(f->lam[k]));
+    for (int k = 0; k < ns; k++)
+        if (creal(f->lam[k]) > 1e-9 * scale) { free(f); return RC_ERR_UNSTABLE; }
+
+    /* X = V^-1 [B0 B1] */
+    double complex LU[RC_NS_MAX * RC_NS_MAX], X[RC_NS_MAX * 4];
+    lapack_int ipiv[RC_NS_MAX];
+    memcpy(LU, V, (size_t)(ns * ns) * sizeof *LU);
+    for (int r = 0; r < ns; r++)
+        for (int w = 0; w < 2; w++) {
+            X[r * 4 + w] = ss.B0[r * 2 + w];
+            X[r * 4 + 2 + w] = ss.B1[r * 2 + w];
+        }
+    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, ns, 4, LU, ns, ipiv, X, 4) != 0) { free(f); return RC_ERR_SINGULAR; }
+    for (int k = 0; k < ns; k++)
+        for (int w = 0; w < 2; w++) {
+            f->X0[k * 2 + w] = X[k * 4 + w];
+            f->X1[k * 2 + w] = X[k * 4 + 2 + w];
+        }
+    for (int o = 0; o < lin->n_out; o++)
+        for (int k = 0; k < ns; k++) {
+            double complex acc = 0;
+            for (int c = 0; c < n; c++) acc += lin->D[o * n + c] * V[(np + c) * ns + k];
+            f->R[o * ns + k] = acc;
+        }
+    for (int w = 0; w < 2; w++)
+        for (int k = 0; k < ns; k++) {
+            double complex acc = 0;
+            for (int i = 0; i < np; i++) acc += lin->Lq[w * n + ss.pos[i]] * V[i * ns + k];
+            for (int c = 0; c < n; c++) acc += lin->Lqd[w * n + c] * V[(np + c) * ns + k];
+            f->R[(lin->n_out + w) * ns + k] = acc;
+        }
+    memcpy(f->Lf, lin->Lf, sizeof f->Lf);
+    memcpy(f->Lfd, lin->Lfd, sizeof f->Lfd);
+    *out = f;
+    return RC_OK;
+}
+
+void rc_frf_destroy(rc_frf *f) { free(f); }
+
+int rc_frf_n_outputs(const rc_frf *f) { return f->n_acc + 2; }
+
+void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *sel, double complex *H)
+{
+    const int ns = f->ns;
+    if (freq_hz == 0) {
+        memset(H, 0, (size_t)(n_sel * 2) * sizeof *H);
+        return;
+    }
+    double complex s = I * 2 * M_PI * freq_hz;
+    double complex eta[RC_NS_MAX * 2];
+    double om = cimag(s);
+    for (int k = 0; k < ns; k++) {
+        /* 1 / (s - lam) without the overflow-safe (slow) library division:
+         * |s - lam| >= |Re lam| > 0 for a stable mode */
+        double a = -creal(f->lam[k]), b = om - cimag(f->lam[k]), d = a * a + b * b;
+        double complex g = (a - I * b) / d;
+        eta[k * 2] = (f->X0[k * 2] + s * f->X1[k * 2]) * g;
+        eta[k * 2 + 1] = (f->X0[k * 2 + 1] + s * f->X1[k * 2 + 1]) * g;
+    }
+    for (int j = 0; j < n_sel; j++) {
+        int o = sel[j];
+        double complex h0 = 0, h1 = 0;
+        const double complex *R = &f->R[o * ns];
+        for (int k = 0; k < ns; k++) {
+            h0 += R[k] * eta[k * 2];
+            h1 += R[k] * eta[k * 2 + 1];
+        }
+        if (o < f->n_acc) {
+            H[j * 2] = s * h0;
+            H[j * 2 + 1] = s * h1;
+        } else {
+            int w = o - f->n_acc;
+            H[j * 2] = h0 + f->Lf[w * 2] + s * f->Lfd[w * 2];
+            H[j * 2 + 1] = h1 + f->Lf[w * 2 + 1] + s * f->Lfd[w * 2 + 1];
+        }
+    }
+}
+
+void rc_frf_eval(const rc_frf *f, double freq_hz, double complex *H)
+{
+    int sel[RC_FRF_MAX_OUT];
+    for (int o = 0; o < f->n_acc + 2; o++) sel[o] = o;
+    rc_frf_eval_outputs(f, freq_hz, f->n_acc + 2, sel, H);
+}
+
+rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double complex *H)
+{
+    const int n = RC_NQ, no = lin->n_out + 2;
+    if (freq_hz == 0) {
+        memset(H, 0, (size_t)(no * 2) * sizeof *H);
+        return RC_OK;
+    }
+    double w = 2 * M_PI * freq_hz;
+    double complex s = I * w;
+    double complex Z[RC_NQ * RC_NQ], Q[RC_NQ * 2];
+    lapack_int ipiv[RC_NQ];
+    for (int r = 0; r < n; r++) {
+        for (int c = 0; c < n; c++)
+            Z[r * n + c] = lin->K[r * n + c] - w * w * lin->M[r * n + c] + s * lin->C[r * n + c];
+        for (int k = 0; k < 2; k++) Q[r * 2 + k] = lin->K_road[r * 2 + k] + s * lin->C_road[r * 2 + k];
+    }
+    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, n, 2, Z, n, ipiv, Q, 2) != 0) return RC_ERR_SINGULAR;
+    for (int o = 0; o < no; o++)
+        for (int k = 0; k < 2; k++) {
+            double complex acc = 0;
+            if (o < lin->n_out) {
+                for (int c = 0; c < n; c++) acc += lin->D[o * n + c] * Q[c * 2 + k];
+                H[o * 2 + k] = -w * w * acc;
+            } else {
+                int t = o - lin->n_out;
+                for (int c = 0; c < n; c++) acc += (lin->Lq[t * n + c] + s * lin->Lqd[t * n + c]) * Q[c * 2 + k];
+                H[o * 2 + k] = acc + lin->Lf[t * 2 + k] + s * lin->Lfd[t * 2 + k];
+            }
+        }
+    return RC_OK;
+}

@@ -1,0 +1,229 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Missions: speed densities, quadrature over speed, and the mission weights
+ * of paper eq. 25-27. */
+#include <complex.h>
+#include "ridecomfort/mission.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_gamma.h>
+
+#define GL_ORDER 8
+#define GRADING_LEVELS 12
+#define TAYLOR_TERMS 9      /* moments j = 0..8: remainder x^9/9! < 6e-11 for x <= 0.3 */
+#define TAYLOR_RANGE 0.3    /* max  2 pi f_max |dp| / vmin  before recomputing */
+
+rc_mission rc_mission_defaults(void)
+{
+    rc_mission m;
+    memset(&m, 0, sizeof m);
+    m.speed.kind = RC_SPEED_BETA;
+    m.speed.vmin = 5;
+    m.speed.vmax = 35;
+    m.speed.a = m.speed.b = 1;
+    rc_road_from_class("average", &m.road);
+    m.weight_x = RC_WD;
+    m.weight_z = RC_WK;
+    m.weight_hand = RC_WH;
+    m.kx = 1.4;
+    m.kz = 1;
+    m.freq_max = 20;
+    m.quad_panels = 8;
+    return m;
+}
+
+double rc_speed_pdf(const rc_speed_density *d, double v)
+{
+    if (v < d->vmin || v > d->vmax) return 0;
+    if (d->kind == RC_SPEED_HISTOGRAM) {
+        for (int i = 0; i < d->n_bins; i++)
+            if (v <= d->edges[i + 1]) return d->density[i];
+        return 0;
+    }
+    double L = d->vmax - d->vmin, x = v - d->vmin, y = d->vmax - v;
+    double lp = (d->a - 1) * log(x) + (d->b - 1) * log(y) - gsl_sf_lnbeta(d->a, d->b)
+              - (d->a + d->b - 1) * log(L);
+    if (d->a == 1 && d->b == 1) return 1 / L;
+    if ((x == 0 && d->a > 1) || (y == 0 && d->b > 1)) return 0;
+    return exp(lp);
+}
+
+double rc_speed_mean(const rc_speed_density *d)
+{
+    if (d->kind == RC_SPEED_HISTOGRAM) {
+        double s = 0;
+        for (int i = 0; i < d->n_bins; i++)
+            s += d->density[i] * 0.5 * (d->edges[i + 1] * d->edges[i + 1] - d->edges[i] * d->edges[i]);
+        return s;
+    }
+    return d->vmin + (d->vmax - d->vmin) * d->a / (d->a + d->b);
+}
+
+double rc_speed_std(const rc_speed_density *d)
+{
+    double mu = rc_speed_mean(d);
+    if (d->kind == RC_SPEED_HISTOGRAM) {
+        double s = 0;
+        for (int i = 0; i < d->n_bins; i++) {
+            double a = d->edges[i] - mu, b = d->edges[i + 1] - mu;
+            s += d->density[i] * (b * b * b - a * a * a) / 3;
+        }
+        return sqrt(s);
+    }
+    double a = d->a, b = d->b, L = d->vmax - d->vmin;
+    return L * sqrt(a * b / ((a + b) * (a + b) * (a + b + 1)));
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return (a > b) - (a < b);
+}
+
+/* Gauss-Legendre on [c, d] appended to (v, w), density included. */
+static int panel(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double c,
+                 double d, double *v, double *w, int k)
+{
+    for (size_t i = 0; i < GL_ORDER && k < RC_MAX_SPEED_NODES; i++) {
+        double xi, wi;
+        gsl_integration_glfixed_point(c, d, i, &xi, &wi, t);
+        v[k] = xi;
+        w[k] = wi * rc_speed_pdf(sd, xi);
+        k++;
+    }
+    return k;
+}
+
+/* [a, b] as panels shrinking geometrically (by 2) towards one end, where a
+ * beta density has its power-law behaviour. */
+static int graded(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double a,
+                  double b, bool toward_a, double *v, double *w, int k)
+{
+    double prev = toward_a ? a : b;
+    for (int g = GRADING_LEVELS; g >= 0; g--) {
+        double x = toward_a ? a + (b - a) * ldexp(1, -g) : b - (b - a) * ldexp(1, -g);
+        k = toward_a ? panel(sd, t, prev, x, v, w, k) : panel(sd, t, x, prev, v, w, k);
+        prev = x;
+    }
+    return k;
+}
+
+int rc_speed_nodes(const rc_mission *m, double freq_hz, double *v, double *w)
+{
+    const rc_speed_density *sd = &m->speed;
+    gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
+    if (!table) return 0;
+    double br[RC_MAX_BINS + 4];
+    int nb = 0;
+    br[nb++] = sd->vmin;
+    br[nb++] = sd->vmax;
+    if (sd->kind == RC_SPEED_HISTOGRAM)
+        for (int i = 1; i < sd->n_bins; i++) br[nb++] = sd->edges[i];
+    double corner = 2 * M_PI * freq_hz / m->road.k0; /* road exponent changes at V = omega/k0 */
+    if (corner > sd->vmin && corner < sd->vmax) br[nb++] = corner;
+    qsort(br, (size_t)nb, sizeof *br, cmp_double);
+    bool grade_lo = sd->kind == RC_SPEED_BETA && sd->a != 1;
+    bool grade_hi = sd->kind == RC_SPEED_BETA && sd->b != 1;
+    int k = 0, P = m->quad_panels > 0 ? m->quad_panels : 8;
+    for (int p = 0; p + 1 < nb; p++) {
+        double c = br[p], d = br[p + 1];
+        if (!(d > c)) continue;
+        double h = (d - c) / P;
+        for (int q = 0; q < P; q++) {
+            double a = c + q * h, b = q == P - 1 ? d : c + (q + 1) * h;
+            bool lo = grade_lo && q == 0 && c == sd->vmin;
+            bool hi = grade_hi && q == P - 1 && d == sd->vmax;
+            if (lo && hi) {
+                double mid = 0.5 * (a + b);
+                k = graded(sd, table, a, mid, true, v, w, k);
+                k = graded(sd, table, mid, b, false, v, w, k);
+            } else if (lo || hi) {
+                k = graded(sd, table, a, b, lo, v, w, k);
+            } else {
+                k = panel(sd, table, a, b, v, w, k);
+            }
+        }
+    }
+    gsl_integration_glfixed_table_free(table);
+    return k;
+}
+
+struct rc_mission_weights {
+    rc_mission m;
+    rc_grid grid;
+    double p0;                         /* m, expansion point */
+    double *wa;                        /* n */
+    double complex *mom;               /* n × TAYLOR_TERMS */
+};
+
+static rc_status compute_moments(rc_mission_weights *mw, double p0)
+{
+    double *v = malloc(RC_MAX_SPEED_NODES * sizeof *v), *w = malloc(RC_MAX_SPEED_NODES * sizeof *w);
+    if (!v || !w) { free(v); free(w); return RC_ERR_NOMEM; }
+    mw->p0 = p0;
+    for (int i = 0; i < mw->grid.n; i++) {
+        double f = i * mw->grid.df, om = 2 * M_PI * f;
+        double complex *M = &mw->mom[i * TAYLOR_TERMS];
+        memset(M, 0, TAYLOR_TERMS * sizeof *M);
+        mw->wa[i] = 0;
+        if (f == 0) continue;
+        int n = rc_speed_nodes(&mw->m, f, v, w);
+        for (int j = 0; j < n; j++) {
+            double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
+            double complex e = g * cexp(I * om * p0 / v[j]), d = I * om / v[j];
+            mw->wa[i] += g;
+            for (int t = 0; t < TAYLOR_TERMS; t++) { M[t] += e; e *= d; }
+        }
+    }
+    free(v);
+    free(w);
+    return RC_OK;
+}
+
+rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,
+                                    rc_mission_weights **out)
+{
+    *out = NULL;
+    rc_mission_weights *mw = calloc(1, sizeof *mw);
+    if (!mw) return RC_ERR_NOMEM;
+    mw->m = *m;
+    mw->grid = grid;
+    mw->wa = calloc((size_t)grid.n, sizeof *mw->wa);
+    mw->mom = calloc((size_t)grid.n * TAYLOR_TERMS, sizeof *mw->mom);
+    rc_status st = (mw->wa && mw->mom) ? compute_moments(mw, wheelbase) : RC_ERR_NOMEM;
+    if (st != RC_OK) { rc_mission_weights_destroy(mw); return st; }
+    *out = mw;
+    return RC_OK;
+}
+
+void rc_mission_weights_destroy(rc_mission_weights *mw)
+{
+    if (!mw) return;
+    free(mw->wa);
+    free(mw->mom);
+    free(mw);
+}
+
+rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double complex *w)
+{
+    double fmax = (mw->grid.n - 1) * mw->grid.df;
+    if (2 * M_PI * fmax * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE) {
+        rc_status st = compute_moments(mw, p);
+        if (st != RC_OK) return st;
+    }
+    double dp = p - mw->p0;
+    for (int i = 0; i < mw->grid.n; i++) {
+        const double complex *M = &mw->mom[i * TAYLOR_TERMS];
+        double complex acc = 0;
+        double c = 1;
+        for (int t = 0; t < TAYLOR_TERMS; t++) {
+            acc += M[t] * c;
+            c *= dp / (t + 1);
+        }
+        wa[i] = mw->wa[i];
+        w[i] = acc;
+    }
+    return RC_OK;
+}

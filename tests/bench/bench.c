@@ -1,0 +1,97 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Benchmark of the design-sweep chain on the reference scooter: trim,
+ * linearise, FRF and the four paper missions' I0 and Q0 per design, on one
+ * thread. Prints designs per second and microseconds per frequency point.
+ * Usage: bench [SOURCE_DIR] [SECONDS] */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <cblas.h>
+
+#include "ridecomfort/ridecomfort.h"
+#include "ridecomfort/analysis.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+    const char *src = argc > 1 ? argv[1] : RC_SOURCE_DIR;
+    double seconds = argc > 2 ? atof(argv[2]) : 3;
+    openblas_set_num_threads(1);
+    char path[1024];
+    rc_vehicle v;
+    rc_diag_list d = { 0 };
+    snprintf(path, sizeof path, "%s/vehicles/scooter150.yaml", src);
+    if (rc_config_load_vehicle(path, &v, &d) != RC_OK) { fprintf(stderr, "cannot load %s\n", path); return 1; }
+    static const char *const names[4] = { "uniform", "mean-speed", "main-road", "urban" };
+    rc_mission ms[4];
+    for (int k = 0; k < 4; k++) {
+        snprintf(path, sizeof path, "%s/vehicles/missions/%s.yaml", src, names[k]);
+        if (rc_config_load_mission(path, &ms[k], &d) != RC_OK) { fprintf(stderr, "cannot load %s\n", path); return 1; }
+    }
+    rc_analysis_options opt = rc_analysis_defaults();
+    rc_model *m;
+    rc_model_create(&v, &m);
+    rc_trim t0;
+    if (rc_trim_solve(m, 20, &t0) != RC_OK) { fprintf(stderr, "no trim\n"); return 1; }
+    double t_setup = now();
+    rc_design_workspace *ws;
+    if (rc_design_workspace_create(ms, 4, opt.grid, t0.wheelbase, &ws) != RC_OK) return 1;
+    t_setup = now() - t_setup;
+    rc_model_destroy(m);
+
+    /* a sweep over front damping and stiffness around the reference setting */
+    int designs = 0;
+    double t_start = now(), I0sum = 0;
+    while (now() - t_start < seconds) {
+        rc_vehicle vd = v;
+        vd.front.damping = 500 + 10 * (designs % 50);
+        vd.front.stiffness = 12000 + 200 * ((designs / 50) % 40);
+        rc_model *md;
+        rc_model_create(&vd, &md);
+        rc_indices idx[4];
+        rc_status st = rc_design_indices(ws, md, &t0.state, idx);
+        rc_model_destroy(md);
+        if (st != RC_OK) { fprintf(stderr, "design %d: %s\n", designs, rc_status_str(st)); return 1; }
+        I0sum += idx[2].index_I0;
+        designs++;
+    }
+    double elapsed = now() - t_start;
+
+    /* the FRF alone: modal evaluation per frequency point */
+    rc_model_create(&v, &m);
+    rc_linear lin;
+    rc_linearize(m, &t0, RC_LINEARIZE_STEP, &lin);
+    rc_frf *f;
+    rc_frf_create(&lin, &f);
+    double _Complex H[RC_FRF_MAX_OUT * 2];
+    int points = 0;
+    double t1 = now();
+    while (now() - t1 < 0.5)
+        for (int i = 0; i < 1000; i++, points++) rc_frf_eval(f, 0.01 * (i + 1), H);
+    double per_point = (now() - t1) / points;
+    t1 = now();
+    int direct = 0;
+    while (now() - t1 < 0.5)
+        for (int i = 0; i < 1000; i++, direct++) rc_frf_direct(&lin, 0.01 * (i + 1), H);
+    double per_direct = (now() - t1) / direct;
+    int n_out = rc_frf_n_outputs(f);
+    rc_frf_destroy(f);
+    rc_model_destroy(m);
+    rc_design_workspace_destroy(ws);
+
+    printf("designs: %d in %.2f s: %.0f designs/s (one thread; trim, linearise, FRF on %d points, 4 missions' I0 and Q0)\n",
+           designs, elapsed, designs / elapsed, opt.grid.n);
+    printf("per design: %.1f us\n", 1e6 * elapsed / designs);
+    printf("FRF, modal form: %.3f us per frequency point (%d outputs x 2 inputs)\n", 1e6 * per_point, n_out);
+    printf("FRF, direct zgesv: %.3f us per frequency point\n", 1e6 * per_direct);
+    printf("mission weights setup (once per sweep): %.1f ms\n", 1e3 * t_setup);
+    printf("checksum: mean main-road I0 %.6g\n", I0sum / designs);
+    return 0;
+}

@@ -1,0 +1,4 @@
+# Built, not run as a test: `./build/tests/bench/bench` prints its figures.
+executable('bench', 'bench.c',
+  c_args : ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"'],
+  dependencies : [ridecomfort_dep])
