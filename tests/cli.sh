@@ -63,8 +63,7 @@ assert abs(d["speed_mps"] - 20) < 1e-12 and 1.2 < d["wheelbase_m"] < 1.4
 assert set(d["trim"]) == set(d["coordinates"])
 PY
 # a vehicle with no trim: a numerical error (status 3), named, no output
-sed 's/preload: 265 /preload: 5000 /' "$src/vehicles/scooter150.yaml" > "$tmp/notrim.yaml"
-expect_status 3 "no trim" "$rc" modes "$tmp/notrim.yaml"
+expect_status 3 "no trim" "$rc" modes "$src/tests/data/no-trim.yaml"
 grep -q "no trim" "$tmp/err" || { echo "FAIL: no-trim message"; cat "$tmp/err"; fail=1; }
 [ -s "$tmp/out" ] && { echo "FAIL: output written on numerical error"; fail=1; }
 exit $fail

@@ -94,7 +94,8 @@ static void test_mass_matrix(void)
     memcpy(L, M, sizeof L);
     CHECK(LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', RC_NQ, L, RC_NQ) == 0, "Cholesky of M failed");
     /* surge moves every body rigidly: M_xx is the total mass (sum of the file's masses) */
-    double total = 70 + 75 + 20 + 2.5 + 9 + 7;
+    double total = v.frame.mass + v.rider.mass + v.swingarm.mass + v.fork.mass + v.front_wheel.mass
+                 + v.rear_wheel.mass;
     CHECK_NEAR(M[RC_Q_X * RC_NQ + RC_Q_X], total, 1e-14, 0);
     CHECK_NEAR(M[RC_Q_Z * RC_NQ + RC_Q_Z], total, 1e-14, 0);
     CHECK_NEAR(M[RC_Q_X * RC_NQ + RC_Q_Z], 0, 0, 1e-12);

@@ -7,11 +7,12 @@
 #include "check.h"
 #include "ridecomfort/ridecomfort.h"
 
+static rc_vehicle v;
+
 static rc_status analyse(const char *rel, double speed, rc_modes *md)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s", RC_SOURCE_DIR, rel);
-    rc_vehicle v;
     rc_diag_list d = { 0 };
     if (rc_config_load_vehicle(path, &v, &d) != RC_OK) exit(1);
     rc_model *m;
@@ -85,8 +86,10 @@ static void test_table1(void)
     /* surge: (m + I_f/R_f^2 + I_r/R_r^2) v' = -rho CdA V v, the wheels rolling
      * without slip at low frequency: eigenvalue -rho CdA V / m_eff with the
      * file's values (rolling radius vs R and slip: under 1 %) */
-    double m_eff = 183.5 + 0.22 / (0.28 * 0.28) + 0.24 / (0.26 * 0.26);
-    if (su) CHECK_NEAR(su->eigen_re, -1.2 * 0.55 * 20 / m_eff, 0.01, 0);
+    double m_eff = v.frame.mass + v.rider.mass + v.swingarm.mass + v.fork.mass + v.front_wheel.mass
+                 + v.rear_wheel.mass + v.front_wheel.spin_inertia / (v.front_wheel.radius * v.front_wheel.radius)
+                 + v.rear_wheel.spin_inertia / (v.rear_wheel.radius * v.rear_wheel.radius);
+    if (su) CHECK_NEAR(su->eigen_re, -v.aero.air_density * v.aero.drag_area * 20 / m_eff, 0.01, 0);
     int od = 0;
     for (int i = 0; i < md.n; i++) od += md.mode[i].overdamped;
     CHECK(od == 3, "expected 3 overdamped modes (surge, two wheel spins), got %d", od);
