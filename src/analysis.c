@@ -104,7 +104,7 @@ static rc_status relinearized(const rc_model *m, const rc_results *r, const rc_a
     double complex *hf = malloc((size_t)nf * sizeof *hf), *hr = malloc((size_t)nf * sizeof *hr);
     double *g = malloc((size_t)nf * sizeof *g), *acc = calloc(4 * (size_t)nf, sizeof *acc);
     rc_status st = (v && w && H && hf && hr && g && acc) ? RC_OK : RC_ERR_NOMEM;
-    int nn = st == RC_OK ? rc_speed_nodes(&fixed, 0, v, w) : 0;
+    int nn = st == RC_OK ? rc_speed_nodes(&fixed, 0, 0, v, w) : 0;
     for (int j = 0; j < nn && st == RC_OK; j++) {
         rc_trim t;
         rc_linear lin;

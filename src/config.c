@@ -1017,13 +1017,17 @@ static void read_speed(scope *top, const char *mission_path, rc_speed_density *d
             return;
         }
         if (e->type != N_SEQ || e->n < 2 || e->n > RC_MAX_BINS + 1) {
+            char cnt[48];
+            snprintf(cnt, sizeof cnt, "%d speeds", e->n);
             err(s.L, e, "%s: expected a sequence of 2 to %d speeds in m/s, found %s", path, RC_MAX_BINS + 1,
-                e->type == N_SEQ ? "another length" : describe(e, b, sizeof b));
+                e->type == N_SEQ ? cnt : describe(e, b, sizeof b));
             return;
         }
         if (w->type != N_SEQ || w->n != e->n - 1) {
+            char cnt[32];
+            snprintf(cnt, sizeof cnt, "%d", w->n);
             err(s.L, w, "%s: expected %d weights (one per bin), found %s", wpath, e->n - 1,
-                w->type == N_SEQ ? "another count" : describe(w, b, sizeof b));
+                w->type == N_SEQ ? cnt : describe(w, b, sizeof b));
             return;
         }
         d->kind = RC_SPEED_HISTOGRAM;

@@ -82,22 +82,23 @@ static int cmp_double(const void *pa, const void *pb)
     return (a > b) - (a < b);
 }
 
-/* Gauss-Legendre on [c, d] appended to (v, w), density included. */
-static int panel(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double c,
-                 double d, double *v, double *w, int k)
+/* Gauss-Legendre in u = 1/V on [a, b] (u), appended to (v, w) with the
+ * Jacobian dV = du / u^2 and the density. */
+static int panel(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double a,
+                 double b, double *v, double *w, int k)
 {
     for (size_t i = 0; i < GL_ORDER && k < RC_MAX_SPEED_NODES; i++) {
-        double xi, wi;
-        gsl_integration_glfixed_point(c, d, i, &xi, &wi, t);
-        v[k] = xi;
-        w[k] = wi * rc_speed_pdf(sd, xi);
+        double ui, wi;
+        gsl_integration_glfixed_point(a, b, i, &ui, &wi, t);
+        v[k] = 1 / ui;
+        w[k] = wi / (ui * ui) * rc_speed_pdf(sd, v[k]);
         k++;
     }
     return k;
 }
 
-/* [a, b] as panels shrinking geometrically (by 2) towards one end, where a
- * beta density has its power-law behaviour. */
+/* [a, b] (u) as panels shrinking geometrically (by 2) towards one end, where
+ * a beta density has its power-law behaviour. */
 static int graded(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double a,
                   double b, bool toward_a, double *v, double *w, int k)
 {
@@ -110,7 +111,7 @@ static int graded(const rc_speed_density *sd, const gsl_integration_glfixed_tabl
     return k;
 }
 
-int rc_speed_nodes(const rc_mission *m, double freq_hz, double *v, double *w)
+int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w)
 {
     const rc_speed_density *sd = &m->speed;
     gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
@@ -124,23 +125,26 @@ int rc_speed_nodes(const rc_mission *m, double freq_hz, double *v, double *w)
     double corner = 2 * M_PI * freq_hz / m->road.k0; /* road exponent changes at V = omega/k0 */
     if (corner > sd->vmin && corner < sd->vmax) br[nb++] = corner;
     qsort(br, (size_t)nb, sizeof *br, cmp_double);
-    bool grade_lo = sd->kind == RC_SPEED_BETA && sd->a != 1;
-    bool grade_hi = sd->kind == RC_SPEED_BETA && sd->b != 1;
-    int k = 0, P = m->quad_panels > 0 ? m->quad_panels : 8;
+    bool grade_lo = sd->kind == RC_SPEED_BETA && sd->a != 1; /* at vmin: largest u */
+    bool grade_hi = sd->kind == RC_SPEED_BETA && sd->b != 1; /* at vmax: smallest u */
+    int k = 0, P0 = m->quad_panels > 0 ? m->quad_panels : 8;
     for (int p = 0; p + 1 < nb; p++) {
         double c = br[p], d = br[p + 1];
         if (!(d > c)) continue;
-        double h = (d - c) / P;
+        double ua = 1 / d, ub = 1 / c;
+        /* periods of exp(i 2 pi f p u) over the piece: two panels each */
+        int P = P0 + (int)ceil(2 * freq_hz * wheelbase * (ub - ua));
+        double h = (ub - ua) / P;
         for (int q = 0; q < P; q++) {
-            double a = c + q * h, b = q == P - 1 ? d : c + (q + 1) * h;
-            bool lo = grade_lo && q == 0 && c == sd->vmin;
-            bool hi = grade_hi && q == P - 1 && d == sd->vmax;
-            if (lo && hi) {
+            double a = ua + q * h, b = q == P - 1 ? ub : ua + (q + 1) * h;
+            bool at_vmax = grade_hi && q == 0 && d == sd->vmax;
+            bool at_vmin = grade_lo && q == P - 1 && c == sd->vmin;
+            if (at_vmax && at_vmin) {
                 double mid = 0.5 * (a + b);
                 k = graded(sd, table, a, mid, true, v, w, k);
                 k = graded(sd, table, mid, b, false, v, w, k);
-            } else if (lo || hi) {
-                k = graded(sd, table, a, b, lo, v, w, k);
+            } else if (at_vmax || at_vmin) {
+                k = graded(sd, table, a, b, at_vmax, v, w, k);
             } else {
                 k = panel(sd, table, a, b, v, w, k);
             }
@@ -169,7 +173,7 @@ static rc_status compute_moments(rc_mission_weights *mw, double p0)
         memset(M, 0, TAYLOR_TERMS * sizeof *M);
         mw->wa[i] = 0;
         if (f == 0) continue;
-        int n = rc_speed_nodes(&mw->m, f, v, w);
+        int n = rc_speed_nodes(&mw->m, f, p0 + 0.5, v, w);
         for (int j = 0; j < n; j++) {
             double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
             double complex e = g * cexp(I * om * p0 / v[j]), d = I * om / v[j];

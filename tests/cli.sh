@@ -62,6 +62,27 @@ assert "saddle_x" in outs and "saddle_z" in outs and len(outs["saddle_z"]) == n
 assert abs(d["speed_mps"] - 20) < 1e-12 and 1.2 < d["wheelbase_m"] < 1.4
 assert set(d["trim"]) == set(d["coordinates"])
 PY
+# analyze: bad mission input is status 2 and writes nothing
+for f in "$src"/tests/data/bad-missions/*.yaml; do
+    expect_status 2 "analyze $(basename "$f")" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$f" -o "$tmp/bad-out"
+    [ -e "$tmp/bad-out" ] && { echo "FAIL: $(basename "$f"): output directory written on error"; fail=1; }
+done
+expect_status 2 "analyze without missions" "$rc" analyze "$src/vehicles/scooter150.yaml" -o "$tmp/bad-out"
+expect_status 2 "analyze bad grid" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/uniform.yaml" --df 0.3 -o "$tmp/bad-out"
+# analyze: every file present, CSV headers carry units, two runs byte-identical
+m="$src/vehicles/missions"
+for run in a b; do
+    expect_status 0 "analyze run $run" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$m/uniform.yaml" \
+        --mission "$m/mean-speed.yaml" --mission "$m/main-road.yaml" --mission "$m/urban.yaml" -o "$tmp/an-$run"
+done
+for f in results.json frf.csv correlated_frf.csv road_psd.csv acceleration_psd.csv nyquist.csv indices.csv \
+         modes.csv mission_urban.csv speed_density_main-road.csv; do
+    [ -s "$tmp/an-a/$f" ] || { echo "FAIL: analyze did not write $f"; fail=1; }
+done
+head -n 1 "$tmp/an-a/frf.csv" | grep -q 'saddle_z_front_re \[(m/s^2)/m\]' || { echo "FAIL: frf.csv header units"; fail=1; }
+diff -r "$tmp/an-a" "$tmp/an-b" >/dev/null || { echo "FAIL: two analyze runs differ"; fail=1; }
+ls -A "$tmp/an-a" | grep -q '^\.' && { echo "FAIL: temporary files left in the output"; fail=1; }
+
 # a vehicle with no trim: a numerical error (status 3), named, no output
 expect_status 3 "no trim" "$rc" modes "$src/tests/data/no-trim.yaml"
 grep -q "no trim" "$tmp/err" || { echo "FAIL: no-trim message"; cat "$tmp/err"; fail=1; }

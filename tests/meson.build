@@ -1,9 +1,10 @@
 test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 
-foreach t : ['model', 'modes', 'config', 'mutations']
+fftw_dep = dependency('fftw3')
+foreach t : ['model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis']
   exe = executable('test_' + t, 'test_' + t + '.c',
     c_args : test_args,
-    dependencies : [ridecomfort_dep],
+    dependencies : [ridecomfort_dep, fftw_dep],
     include_directories : inc)
   test(t, exe, suite : 'unit')
 endforeach
@@ -11,3 +12,7 @@ endforeach
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli')
 subdir('bench')
+
+test('analyze-independent', find_program('python3'),
+  args : [files('check_analyze.py'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 120)

@@ -41,10 +41,11 @@ static char *messages(const rc_diag_list *d, const char *prefix)
     return out;
 }
 
-static void test_bad_inputs(void)
+/* Every .yaml in tests/data/<sub> is rejected with its .expected messages. */
+static void test_bad_dir(const char *sub, bool mission)
 {
     char dir[1024], prefix[1100];
-    snprintf(dir, sizeof dir, "%s/tests/data/bad", RC_SOURCE_DIR);
+    snprintf(dir, sizeof dir, "%s/tests/data/%s", RC_SOURCE_DIR, sub);
     snprintf(prefix, sizeof prefix, "%s/", dir);
     DIR *dd = opendir(dir);
     CHECK(dd != NULL, "no %s", dir);
@@ -58,14 +59,15 @@ static void test_bad_inputs(void)
     }
     closedir(dd);
     qsort(names, (size_t)n, sizeof *names, cmp_str);
-    CHECK(n >= 12, "only %d bad inputs", n);
+    CHECK(n >= 10, "only %d bad inputs in %s", n, sub);
     for (int i = 0; i < n; i++) {
         char path[1400], exp_path[1400];
         snprintf(path, sizeof path, "%s%s", prefix, names[i]);
         snprintf(exp_path, sizeof exp_path, "%.*s.expected", (int)(strlen(path) - 5), path);
         rc_vehicle v;
+        rc_mission ms;
         rc_diag_list d = { 0 };
-        rc_status st = rc_config_load_vehicle(path, &v, &d);
+        rc_status st = mission ? rc_config_load_mission(path, &ms, &d) : rc_config_load_vehicle(path, &v, &d);
         CHECK(st == RC_ERR_INPUT, "%s: status %s", names[i], rc_status_str(st));
         char *got = messages(&d, prefix);
         if (getenv("RC_REGEN_EXPECTED")) {
@@ -122,6 +124,7 @@ static void test_shipped_vehicles(void)
 int main(void)
 {
     test_shipped_vehicles();
-    test_bad_inputs();
+    test_bad_dir("bad", false);
+    test_bad_dir("bad-missions", true);
     return CHECK_DONE();
 }

@@ -49,12 +49,15 @@ typedef struct {
 } rc_grid;
 
 /// Quadrature over speed for one frequency: nodes v[] (m/s) and weights w[]
-/// (density included), so that  int g(V) p(V) dV ~ sum w_j g(v_j). Breaks at
-/// histogram edges and at the road PSD's corner speed 2 pi f / k0 (f = 0: none),
-/// geometric grading at endpoints of beta densities. Returns the node count
-/// (<= RC_MAX_SPEED_NODES).
+/// (density included), so that  int g(V) p(V) dV ~ sum w_j g(v_j) for
+/// integrands like G(f, V) exp(i 2 pi f p / V). Gauss-Legendre panels
+/// uniform in 1/V (where the wheelbase phase is linear), at least two per
+/// period of that phase for a wheelbase up to `wheelbase` (m), broken at
+/// histogram edges and at the road PSD's corner speed 2 pi f / k0, graded
+/// geometrically towards the endpoints of beta densities. Returns the node
+/// count (<= RC_MAX_SPEED_NODES).
 #define RC_MAX_SPEED_NODES 16384
-int rc_speed_nodes(const rc_mission *m, double freq_hz, double *v, double *w);
+int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w);
 
 typedef struct rc_mission_weights rc_mission_weights;
 

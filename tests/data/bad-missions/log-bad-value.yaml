@@ -1,0 +1,2 @@
+speed: {distribution: log, file: bad-log.csv, column: speed}
+road: {class: average}

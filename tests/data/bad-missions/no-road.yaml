@@ -1,0 +1,1 @@
+speed: {min: 5, max: 35, distribution: uniform}

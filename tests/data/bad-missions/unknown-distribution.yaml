@@ -1,0 +1,2 @@
+speed: {min: 5, max: 35, distribution: gamma}
+road: {class: average}
