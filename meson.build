@@ -61,7 +61,10 @@ core_src = files(
 config_src = files('src/diag.c', 'src/config.c', 'src/output.c')
 
 # Numerical core: no YAML, Cairo or GL headers.
+# Complex products and quotients without the C99 Annex G infinity/NaN
+# recovery: the FRF values are finite and moderate.
 core_lib = static_library('rccore', core_src,
+  c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : inc,
   dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep])
 

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <cblas.h>
 
 #include "cli.h"
 #include "rc_version.h"
@@ -30,6 +31,8 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
+    /* the matrices are small: OpenBLAS threads would only add overhead */
+    openblas_set_num_threads(1);
     if (argc < 2) { usage(stderr); return RC_EXIT_INPUT; }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) { usage(stdout); return 0; }

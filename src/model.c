@@ -48,6 +48,7 @@ struct rc_model {
 typedef struct {
     double o[RC_NBODY][2];          /* origin, world */
     double beta[RC_NBODY];          /* angle */
+    double cb[RC_NBODY], sb[RC_NBODY]; /* its cosine and sine */
     double Jo[RC_NBODY][2][RC_NQ];
     double Jb[RC_NBODY][RC_NQ];
     double omega[RC_NBODY];         /* angular velocity */
@@ -75,9 +76,9 @@ double rc_model_total_mass(const rc_model *m)
     return s;
 }
 
-static void rot(double beta, const double p[2], double out[2])
+/* Rotate p by the angle whose cosine and sine are c, s. */
+static void rot(double c, double s, const double p[2], double out[2])
 {
-    double c = cos(beta), s = sin(beta);
     out[0] = c * p[0] - s * p[1];
     out[1] = s * p[0] + c * p[1];
 }
@@ -98,6 +99,8 @@ static void kinematics(const rc_model *m, const double *q, const double *qd, kin
             k->o[b][0] = q[RC_Q_X];
             k->o[b][1] = q[RC_Q_Z];
             k->beta[b] = q[RC_Q_PITCH];
+            k->cb[b] = cos(k->beta[b]);
+            k->sb[b] = sin(k->beta[b]);
             k->Jo[b][0][RC_Q_X] = 1;
             k->Jo[b][1][RC_Q_Z] = 1;
             k->Jb[b][RC_Q_PITCH] = 1;
@@ -113,7 +116,7 @@ static void kinematics(const rc_model *m, const double *q, const double *qd, kin
             local[1] += j->d[1] * q[c];
         }
         double r[2], pr[2];
-        rot(k->beta[p], local, r);
+        rot(k->cb[p], k->sb[p], local, r);
         perp(r, pr);
         for (int i = 0; i < 2; i++) {
             k->o[b][i] = k->o[p][i] + r[i];
@@ -124,14 +127,18 @@ static void kinematics(const rc_model *m, const double *q, const double *qd, kin
         }
         memcpy(k->Jb[b], k->Jb[p], sizeof k->Jb[b]);
         k->beta[b] = k->beta[p];
+        k->cb[b] = k->cb[p];
+        k->sb[b] = k->sb[p];
         k->omega[b] = wp;
         if (j->type == JOINT_REVOLUTE) {
             k->beta[b] += j->sign * q[c];
+            k->cb[b] = cos(k->beta[b]);
+            k->sb[b] = sin(k->beta[b]);
             k->Jb[b][c] += j->sign;
             if (qd) k->omega[b] += j->sign * qd[c];
         } else {
             double rd[2], prd[2];
-            rot(k->beta[p], j->d, rd);
+            rot(k->cb[p], k->sb[p], j->d, rd);
             perp(rd, prd);
             double qdc = qd ? qd[c] : 0;
             for (int i = 0; i < 2; i++) {
@@ -149,7 +156,7 @@ static void point(const kin *k, int b, const double p[2], double pos[2], double 
                   double J[2][RC_NQ], double acc[2])
 {
     double r[2], pr[2];
-    rot(k->beta[b], p, r);
+    rot(k->cb[b], k->sb[b], p, r);
     perp(r, pr);
     double w = k->omega[b];
     for (int i = 0; i < 2; i++) {
