@@ -180,20 +180,7 @@ static void write_results_json(FILE *f, const rc_vehicle *v, const rc_results *r
     rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, r->trim.wheelbase);
     rc_json_key(&j, "modes");
     rc_json_begin_array(&j, false);
-    for (int i = 0; i < r->modes.n; i++) {
-        const rc_mode *m = &r->modes.mode[i];
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "name"); rc_json_string(&j, m->name);
-        rc_json_key(&j, "frequency_hz"); rc_json_number(&j, m->frequency_hz);
-        rc_json_key(&j, "damping_ratio"); rc_json_number(&j, m->damping_ratio);
-        rc_json_key(&j, "eigenvalue");
-        rc_json_begin_array(&j, true);
-        rc_json_number(&j, m->eigen_re);
-        rc_json_number(&j, m->eigen_im);
-        rc_json_end_array(&j);
-        rc_json_key(&j, "overdamped"); rc_json_bool(&j, m->overdamped);
-        rc_json_end_object(&j);
-    }
+    for (int i = 0; i < r->modes.n; i++) rc_cli_json_mode(&j, &r->modes.mode[i], false);
     rc_json_end_array(&j);
     rc_json_key(&j, "frf_units");
     rc_json_begin_object(&j);
