@@ -262,6 +262,14 @@ static void merge(node *base, node *over)
     node_free(over);
 }
 
+/* A path written in file `from`, resolved relative to that file's directory. */
+static void relative_to(const char *from, const char *rel, char *out, size_t n)
+{
+    const char *slash = strrchr(from, '/');
+    if (rel[0] == '/' || !slash) snprintf(out, n, "%s", rel);
+    else snprintf(out, n, "%.*s/%s", (int)(slash - from), from, rel);
+}
+
 static node *load_tree(loader *L, const char *path, int depth)
 {
     node *root = parse_file(L, path);
@@ -281,11 +289,7 @@ static node *load_tree(loader *L, const char *path, int depth)
         return NULL;
     }
     char base_path[4096];
-    const char *slash = strrchr(path, '/');
-    if (ext->text[0] == '/' || !slash)
-        snprintf(base_path, sizeof base_path, "%s", ext->text);
-    else
-        snprintf(base_path, sizeof base_path, "%.*s/%s", (int)(slash - path), path, ext->text);
+    relative_to(path, ext->text, base_path, sizeof base_path);
     int before = L->errors;
     node *base = load_tree(L, base_path, depth + 1);
     if (!base) {
@@ -722,6 +726,19 @@ static void read_points(scope *parent, rc_vehicle *v)
         err(parent->L, m, "comfort_points.saddle: expected a saddle point, found nothing (missing key)");
 }
 
+/* `name`, or the file's stem when absent. */
+static void read_name(scope *top, const char *path, const char *what, char *out, size_t n)
+{
+    const node *nm = string_node(top, "name", false, what);
+    if (nm) {
+        snprintf(out, n, "%s", nm->text);
+        return;
+    }
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    snprintf(out, n, "%.*s", (int)strcspn(base, "."), base);
+}
+
 /* Physical consistency of values that are each valid on their own. */
 static void check_physics(loader *L, const node *root, rc_vehicle *v)
 {
@@ -774,13 +791,7 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
     scope top = { .L = &L, .map = root, .allowed = top_keys };
     check_keys(&top);
 
-    const node *nm = string_node(&top, "name", false, "a vehicle name");
-    if (nm) snprintf(v->name, sizeof v->name, "%s", nm->text);
-    else {
-        const char *base = strrchr(path, '/');
-        base = base ? base + 1 : path;
-        snprintf(v->name, sizeof v->name, "%.*s", (int)strcspn(base, "."), base);
-    }
+    read_name(&top, path, "a vehicle name", v->name, sizeof v->name);
 
     static const char *const geo_keys[] = { "wheelbase", "caster_angle", "fork_offset", "swingarm_pivot", NULL };
     scope s;
@@ -1077,9 +1088,7 @@ static void read_speed(scope *top, const char *mission_path, rc_speed_density *d
             return;
         }
         char csv[4096];
-        const char *slash = strrchr(mission_path, '/');
-        if (fn->text[0] == '/' || !slash) snprintf(csv, sizeof csv, "%s", fn->text);
-        else snprintf(csv, sizeof csv, "%.*s/%s", (int)(slash - mission_path), mission_path, fn->text);
+        relative_to(mission_path, fn->text, csv, sizeof csv);
         read_speed_log(s.L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max);
         return;
     } else {
@@ -1117,13 +1126,7 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
                                             "duration", "quadrature_panels", NULL };
     scope top = { .L = &L, .map = root, .allowed = top_keys };
     check_keys(&top);
-    const node *nm = string_node(&top, "name", false, "a mission name");
-    if (nm) snprintf(ms->name, sizeof ms->name, "%s", nm->text);
-    else {
-        const char *base = strrchr(path, '/');
-        base = base ? base + 1 : path;
-        snprintf(ms->name, sizeof ms->name, "%.*s", (int)strcspn(base, "."), base);
-    }
+    read_name(&top, path, "a mission name", ms->name, sizeof ms->name);
     read_speed(&top, path, &ms->speed);
 
     static const char *const road_keys[] = { "class", "S0", "n1", "n2", "k0", NULL };
