@@ -28,12 +28,16 @@ yaml_dep = dependency('yaml-0.1')
 lapacke_dep = dependency('lapacke')
 openblas_dep = dependency('openblas')
 gsl_dep = dependency('gsl')
+cairo_dep = dependency('cairo')
+pangocairo_dep = dependency('pangocairo')
 
 summary({
   'libyaml' : yaml_dep.version(),
   'LAPACKE' : lapacke_dep.version(),
   'OpenBLAS' : openblas_dep.version(),
   'GSL' : gsl_dep.version(),
+  'Cairo' : cairo_dep.version(),
+  'Pango' : pangocairo_dep.version(),
 }, section : 'Dependencies')
 
 inc = include_directories('include', 'src')
@@ -59,6 +63,8 @@ core_src = files(
   'src/json.c',
 )
 config_src = files('src/diag.c', 'src/config.c', 'src/output.c')
+# Plots and the report: the only code with Cairo and Pango.
+render_src = files('src/text.c', 'src/plot.c')
 
 # Numerical core: no YAML, Cairo or GL headers.
 # Complex products and quotients without the C99 Annex G infinity/NaN
@@ -68,15 +74,15 @@ core_lib = static_library('rccore', core_src,
   include_directories : inc,
   dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep])
 
-ridecomfort_lib = library('ridecomfort', config_src,
+ridecomfort_lib = library('ridecomfort', config_src, render_src,
   include_directories : inc,
   link_whole : core_lib,
-  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep],
+  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, cairo_dep, pangocairo_dep],
   version : meson.project_version(),
   install : true)
 ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
   include_directories : inc,
-  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep])
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, cairo_dep, pangocairo_dep])
 
 install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
 

@@ -1,0 +1,90 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_PLOT_H
+#define RIDECOMFORT_PLOT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* One plotting module for every figure: panels of line series on linear or
+ * log axes, phase axes in multiples of pi, polar (Nyquist) panels with
+ * vectors, contour maps with labelled iso-lines, modal markers, legends that
+ * avoid the data. Text is Pango markup. Output: PDF, SVG, PNG and the CSV of
+ * exactly what is drawn; or drawing into a report page (rc_figure_draw). */
+
+typedef enum { RC_SCALE_LINEAR, RC_SCALE_LOG } rc_scale;
+typedef enum { RC_LINE_SOLID, RC_LINE_DASHED, RC_LINE_DOTTED, RC_LINE_DASHDOT } rc_line_style;
+
+/// Tick positions of one axis.
+typedef struct {
+    int n_major, n_minor;
+    double major[64];
+    double minor[256];
+    char label[64][48];  /* Pango markup for each major tick */
+    double lo, hi;       /* the axis range (nice-rounded when auto) */
+} rc_ticks;
+
+/// Linear ticks at 1, 2 or 5 x 10^k with about `target` intervals; if
+/// `expand`, lo/hi are widened to tick multiples.
+void rc_ticks_linear(double lo, double hi, int target, bool expand, rc_ticks *t);
+/// Logarithmic ticks: decades as majors, 2..9 as minors (lo, hi > 0); widened
+/// to whole decades when `expand`.
+void rc_ticks_log(double lo, double hi, bool expand, rc_ticks *t);
+/// Ticks at multiples of pi/2 labelled "-pi", "-pi/2", "0", ...
+void rc_ticks_pi(double lo, double hi, rc_ticks *t);
+
+/// A line segment of an iso-line.
+typedef struct {
+    double x0, y0, x1, y1;
+} rc_segment;
+
+/// Marching squares on z (ny rows × nx columns, row-major, z[j*nx+i] at
+/// (x[i], y[j])) for one level; ambiguous cells are resolved by the cell
+/// mean. Writes at most `max` segments, returns how many there are.
+int rc_contour_segments(int nx, int ny, const double *x, const double *y, const double *z, double level,
+                        rc_segment *seg, int max);
+
+typedef struct rc_figure rc_figure;
+typedef struct rc_panel rc_panel;
+
+/// A figure of rows × cols panels, width × height in points. Errors: NULL.
+rc_figure *rc_figure_create(const char *name, double width_pt, double height_pt, int rows, int cols);
+void rc_figure_destroy(rc_figure *f);
+const char *rc_figure_name(const rc_figure *f);
+/// Creation date written into PDF output (ISO 8601, e.g. "2026-12-13T00:00:00Z").
+void rc_figure_set_date(rc_figure *f, const char *iso8601);
+rc_panel *rc_figure_panel(rc_figure *f, int row, int col);
+
+void rc_panel_title(rc_panel *p, const char *markup);
+/// Axis label (markup), plain-text name with unit for the CSV, scale and
+/// range (NAN for automatic).
+void rc_panel_x_axis(rc_panel *p, const char *markup, const char *csv_name, rc_scale s, double lo, double hi);
+void rc_panel_y_axis(rc_panel *p, const char *markup, const char *csv_name, rc_scale s, double lo, double hi);
+/// y ticks at multiples of pi/2 (phase plots).
+void rc_panel_y_pi(rc_panel *p);
+/// Equal-aspect polar panel with circles and angle labels (Nyquist).
+void rc_panel_polar(rc_panel *p);
+/// Add a series (copied). color: palette index, or -1 for the next one.
+void rc_panel_series(rc_panel *p, const char *label, int n, const double *x, const double *y, int color,
+                     rc_line_style style);
+/// Vertical marker line with a label at the top (modal frequencies).
+void rc_panel_vline(rc_panel *p, double x, const char *label);
+/// Arrow from (x0, y0) to (x1, y1) with a label at its head.
+void rc_panel_vector(rc_panel *p, double x0, double y0, double x1, double y1, const char *label, int color);
+/// A marked point (filled circle) with a label.
+void rc_panel_point(rc_panel *p, double x, double y, const char *label);
+/// Contour map of z (as rc_contour_segments) at the given levels, labelled.
+void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double *y, const double *z,
+                      int n_levels, const double *levels, const char *z_csv_name);
+
+/// Write DIR/<name>.pdf, .svg, .png (at dpi) and .csv. Returns 0 or -1.
+int rc_figure_write(rc_figure *f, const char *dir, double dpi);
+/// Draw into a cairo context (void * to keep cairo out of this header) in the
+/// rectangle (x, y, w, h) in the context's units (points).
+void rc_figure_draw(rc_figure *f, void *cairo_context, double x, double y, double w, double h);
+/// Write the CSV of what is drawn to an open FILE *.
+void rc_figure_csv(const rc_figure *f, void *file);
+
+/// Okabe-Ito colour-blind-safe palette, 8 colours: index -> r, g, b in 0..1.
+void rc_palette(int index, double rgb[3]);
+
+#endif
