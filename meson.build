@@ -62,7 +62,7 @@ core_src = files(
   'src/analysis.c',
   'src/json.c',
 )
-config_src = files('src/diag.c', 'src/config.c', 'src/output.c')
+config_src = files('src/diag.c', 'src/config.c', 'src/output.c', 'src/results_io.c')
 # Plots and the report: the only code with Cairo and Pango.
 render_src = files('src/text.c', 'src/plot.c')
 

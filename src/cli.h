@@ -3,7 +3,6 @@
 #ifndef RC_CLI_H
 #define RC_CLI_H
 
-#include "json.h"
 #include "ridecomfort/ridecomfort.h"
 
 enum { RC_EXIT_OK = 0, RC_EXIT_FAIL = 1, RC_EXIT_INPUT = 2, RC_EXIT_NUMERIC = 3 };
@@ -16,9 +15,6 @@ int rc_cli_load_vehicle(const char *path, rc_vehicle *v);
 int rc_cli_parse_positive(const char *opt, const char *text, double *out);
 /// Build the model, trim and linearise; prints named errors and returns the exit status.
 int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin);
-
-/// One mode as a JSON object; with_details adds energy shares and the shape.
-void rc_cli_json_mode(rc_json *j, const rc_mode *m, bool with_details);
 
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);

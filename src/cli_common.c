@@ -83,37 +83,3 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
     return RC_EXIT_OK;
 }
 
-void rc_cli_json_mode(rc_json *j, const rc_mode *m, bool with_details)
-{
-    rc_json_begin_object(j);
-    rc_json_key(j, "name"); rc_json_string(j, m->name);
-    rc_json_key(j, "frequency_hz"); rc_json_number(j, m->frequency_hz);
-    rc_json_key(j, "damping_ratio"); rc_json_number(j, m->damping_ratio);
-    rc_json_key(j, "eigenvalue");
-    rc_json_begin_array(j, true);
-    rc_json_number(j, m->eigen_re);
-    rc_json_number(j, m->eigen_im);
-    rc_json_end_array(j);
-    rc_json_key(j, "overdamped"); rc_json_bool(j, m->overdamped);
-    if (with_details) {
-        rc_json_key(j, "energy");
-        rc_json_begin_object(j);
-        rc_json_key(j, "heave"); rc_json_number(j, m->energy.heave);
-        rc_json_key(j, "pitch"); rc_json_number(j, m->energy.pitch);
-        rc_json_key(j, "front_unsprung"); rc_json_number(j, m->energy.front_unsprung);
-        rc_json_key(j, "rear_unsprung"); rc_json_number(j, m->energy.rear_unsprung);
-        rc_json_key(j, "longitudinal"); rc_json_number(j, m->energy.longitudinal);
-        rc_json_end_object(j);
-        rc_json_key(j, "shape");
-        rc_json_begin_object(j);
-        for (int k = 0; k < RC_NQ; k++) {
-            rc_json_key(j, rc_coord_name(k));
-            rc_json_begin_array(j, true);
-            rc_json_number(j, m->shape_re[k]);
-            rc_json_number(j, m->shape_im[k]);
-            rc_json_end_array(j);
-        }
-        rc_json_end_object(j);
-    }
-    rc_json_end_object(j);
-}

@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "json.h"
+#include "results_io.h"
 
 typedef struct {
     const char *vehicle;
@@ -59,7 +60,7 @@ static void write_modes_json(const rc_vehicle *v, double speed, const rc_modes *
     rc_json_key(&j, "speed_mps"); rc_json_number(&j, speed);
     rc_json_key(&j, "modes");
     rc_json_begin_array(&j, false);
-    for (int i = 0; i < md->n; i++) rc_cli_json_mode(&j, &md->mode[i], true);
+    for (int i = 0; i < md->n; i++) rc_results_json_mode(&j, &md->mode[i], true);
     rc_json_end_array(&j);
     rc_json_end_object(&j);
     rc_json_finish(&j);

@@ -1177,3 +1177,192 @@ done:
     if (st != RC_OK && L.diags->n == 0) rc_diag_add(diags, path, 0, 0, "could not be read");
     return st;
 }
+
+/* ---- report templates ---- */
+
+const char *rc_figure_kind_name(rc_figure_kind k)
+{
+    static const char *const names[RC_FIG_COUNT] = {
+        "frf", "nyquist", "correlated_frf", "road_psd", "acceleration_psd", "mission_psd",
+        "speed_density", "mission_comparison", "weighted_psd", "sensitivity",
+    };
+    return (k >= 0 && k < RC_FIG_COUNT) ? names[k] : "?";
+}
+
+static void text_field(scope *s, const char *key, char *out, size_t n)
+{
+    const node *v = string_node(s, key, false, "text");
+    if (!v) return;
+    if (strlen(v->text) >= n) {
+        char path[512];
+        join_path(path, sizeof path, s->path, key);
+        err(s->L, v, "%s: expected at most %zu characters, found %zu", path, n - 1, strlen(v->text));
+        return;
+    }
+    snprintf(out, n, "%s", v->text);
+}
+
+static int number_list(scope *s, const char *key, double *out, int max, sign_rule rule, const char *what)
+{
+    char path[512], b[300];
+    const node *v = find(s, key, path, sizeof path);
+    if (!v) return 0;
+    if (v->type != N_SEQ || v->n < 1 || v->n > max) {
+        err(s->L, v, "%s: expected a sequence of 1 to %d numbers (%s), found %s", path, max, what,
+            v->type == N_SEQ ? "another length" : describe(v, b, sizeof b));
+        return 0;
+    }
+    for (int i = 0; i < v->n; i++) {
+        char ip[540];
+        snprintf(ip, sizeof ip, "%s[%d]", path, i);
+        if (!number_node(s, v->vals[i], ip, rule, what, &out[i])) return 0;
+    }
+    return v->n;
+}
+
+static int string_list(scope *s, const char *key, char (*out)[64], int max)
+{
+    char path[512], b[300];
+    const node *v = find(s, key, path, sizeof path);
+    if (!v) return 0;
+    if (v->type != N_SEQ || v->n > max) {
+        err(s->L, v, "%s: expected a sequence of up to %d names, found %s", path, max,
+            v->type == N_SEQ ? "more" : describe(v, b, sizeof b));
+        return 0;
+    }
+    for (int i = 0; i < v->n; i++) {
+        const node *e = v->vals[i];
+        if (e->type != N_SCALAR || strlen(e->text) >= 64) {
+            err(s->L, e, "%s[%d]: expected a name, found %s", path, i, describe(e, b, sizeof b));
+            return 0;
+        }
+        snprintf(out[i], 64, "%s", e->text);
+    }
+    return v->n;
+}
+
+static bool bool_field(scope *s, const char *key, bool def)
+{
+    char path[512], b[300];
+    const node *v = find(s, key, path, sizeof path);
+    if (!v) return def;
+    if (v->type == N_SCALAR && v->plain && (!strcmp(v->text, "true") || !strcmp(v->text, "false")))
+        return !strcmp(v->text, "true");
+    err(s->L, v, "%s: expected true or false, found %s", path, describe(v, b, sizeof b));
+    return def;
+}
+
+rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags)
+{
+    memset(t, 0, sizeof *t);
+    t->frf_speed = 20;
+    loader L = { .diags = diags };
+    node *root = parse_file(&L, path);
+    rc_status st = RC_OK;
+    if (!root) {
+        st = (L.diags->n && L.diags->items[L.diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+        goto done;
+    }
+    static const char *const top_keys[] = { "title", "paper", "date", "missions", "frf_speed", "sections", NULL };
+    scope top = { .L = &L, .map = root, .allowed = top_keys };
+    check_keys(&top);
+    snprintf(t->title, sizeof t->title, "Ride comfort report");
+    text_field(&top, "title", t->title, sizeof t->title);
+    char b[300], p[512];
+    const node *pn = string_node(&top, "paper", false, "A4 or letter");
+    if (pn) {
+        if (!strcmp(pn->text, "letter")) t->letter = true;
+        else if (strcmp(pn->text, "A4")) err(&L, pn, "paper: expected A4 or letter, found %s", describe(pn, b, sizeof b));
+    }
+    const node *dn = string_node(&top, "date", false, "a date YYYY-MM-DD");
+    if (dn) {
+        int y, mo, d;
+        char extra;
+        if (sscanf(dn->text, "%4d-%2d-%2d%c", &y, &mo, &d, &extra) != 3 || mo < 1 || mo > 12 || d < 1 || d > 31)
+            err(&L, dn, "date: expected a date YYYY-MM-DD, found %s", describe(dn, b, sizeof b));
+        else snprintf(t->date, sizeof t->date, "%04d-%02d-%02d", y, mo, d);
+    }
+    t->frf_speed = number(&top, "frf_speed", false, 20, POSITIVE, "linearisation speed of the FRF figures in m/s");
+    char names[RC_TPL_MAX_LIST][64];
+    t->n_missions = string_list(&top, "missions", names, RC_TPL_MAX_LIST);
+    for (int i = 0; i < t->n_missions; i++) relative_to(path, names[i], t->missions[i], sizeof t->missions[i]);
+
+    const node *secs = find(&top, "sections", p, sizeof p);
+    if (!secs) {
+        err(&L, root, "sections: expected a sequence of sections, found nothing (missing key)");
+    } else if (secs->type != N_SEQ || secs->n < 1 || secs->n > RC_TPL_MAX_SECTIONS) {
+        err(&L, secs, "sections: expected a sequence of 1 to %d sections, found %s", RC_TPL_MAX_SECTIONS,
+            secs->type == N_SEQ ? "another length" : describe(secs, b, sizeof b));
+    } else {
+        static const char *const sec_keys[] = { "type", "figure", "title", "text", "caption", "speeds", "missions",
+                                                "frequency", "nyquist_frequency", "speed", "grid", "new_page", NULL };
+        static const char *const types[] = { "title", "contents", "vehicle", "modes", "figure", "indices",
+                                             "adhesion", "method", "text", "animations", NULL };
+        for (int i = 0; i < secs->n; i++) {
+            rc_section *sc = &t->sections[t->n_sections];
+            scope s = { .L = &L, .map = secs->vals[i], .allowed = sec_keys };
+            snprintf(s.path, sizeof s.path, "sections[%d]", i);
+            if (secs->vals[i]->type != N_MAP) {
+                err(&L, secs->vals[i], "%s: expected a mapping, found %s", s.path, describe(secs->vals[i], b, sizeof b));
+                continue;
+            }
+            check_keys(&s);
+            const node *tn = string_node(&s, "type", true, "a section type");
+            if (!tn) continue;
+            int ty = -1;
+            for (int k = 0; types[k]; k++)
+                if (!strcmp(types[k], tn->text)) ty = k;
+            if (ty < 0) {
+                err(&L, tn, "%s.type: expected title, contents, vehicle, modes, figure, indices, adhesion, method, "
+                    "text or animations, found %s", s.path, describe(tn, b, sizeof b));
+                continue;
+            }
+            sc->type = (rc_section_type)ty;
+            if (sc->type == RC_SEC_FIGURE) {
+                const node *fn = string_node(&s, "figure", true, "a figure kind");
+                int fk = -1;
+                for (int k = 0; fn && k < RC_FIG_COUNT; k++)
+                    if (!strcmp(rc_figure_kind_name((rc_figure_kind)k), fn->text)) fk = k;
+                if (fn && fk < 0) {
+                    char list[400] = "";
+                    for (int k = 0; k < RC_FIG_COUNT; k++) {
+                        if (k) strcat(list, ", ");
+                        strcat(list, rc_figure_kind_name((rc_figure_kind)k));
+                    }
+                    err(&L, fn, "%s.figure: expected one of %s, found %s", s.path, list, describe(fn, b, sizeof b));
+                }
+                sc->figure = fk < 0 ? RC_FIG_FRF : (rc_figure_kind)fk;
+            }
+            text_field(&s, "title", sc->title, sizeof sc->title);
+            text_field(&s, "text", sc->text, sizeof sc->text);
+            text_field(&s, "caption", sc->caption, sizeof sc->caption);
+            sc->n_speeds = number_list(&s, "speeds", sc->speeds, RC_TPL_MAX_LIST, POSITIVE, "speed in m/s");
+            sc->n_missions = string_list(&s, "missions", sc->missions, RC_TPL_MAX_LIST);
+            double fr[2] = { 0, 20 };
+            int nfr = number_list(&s, "frequency", fr, 2, NONNEG, "frequency in Hz");
+            if (nfr == 1 || (nfr == 2 && !(fr[1] > fr[0]))) {
+                const node *n = find(&s, "frequency", p, sizeof p);
+                err(&L, n, "%s: expected [low, high] in Hz with low < high, found %s", p, nfr == 1 ? "one value" : "a reversed range");
+            }
+            sc->freq_lo = fr[0];
+            sc->freq_hi = fr[1];
+            sc->nyquist_freq = number(&s, "nyquist_frequency", false, 13.2, POSITIVE, "marked frequency in Hz");
+            sc->speed = number(&s, "speed", false, t->frf_speed, POSITIVE, "speed in m/s");
+            double g = number(&s, "grid", false, 11, POSITIVE, "map points per axis");
+            if (g != floor(g) || g < 3 || g > 41) {
+                const node *n = find(&s, "grid", p, sizeof p);
+                err(&L, n ? n : s.map, "%s.grid: expected a whole number from 3 to 41, found %g", s.path, g);
+            }
+            sc->grid = (int)g;
+            sc->new_page = bool_field(&s, "new_page", false);
+            t->n_sections++;
+        }
+    }
+    if (L.errors) st = RC_ERR_INPUT;
+done:
+    node_free(root);
+    for (int i = 0; i < L.n_files; i++) free(L.files[i]);
+    free(L.files);
+    if (st != RC_OK && L.diags->n == 0) rc_diag_add(diags, path, 0, 0, "could not be read");
+    return st;
+}

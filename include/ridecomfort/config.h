@@ -4,6 +4,7 @@
 
 #include "ridecomfort/diag.h"
 #include "ridecomfort/mission.h"
+#include "ridecomfort/template.h"
 #include "ridecomfort/status.h"
 #include "ridecomfort/vehicle.h"
 
@@ -14,5 +15,9 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
 /// Read and validate a mission file (and its CSV speed log, if any).
 /// Errors as rc_config_load_vehicle.
 rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag_list *diags);
+
+/// Read and validate a report template; mission paths are resolved relative
+/// to the template. Errors as rc_config_load_vehicle.
+rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags);
 
 #endif

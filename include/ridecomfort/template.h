@@ -1,0 +1,55 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_TEMPLATE_H
+#define RIDECOMFORT_TEMPLATE_H
+
+#include <stdbool.h>
+
+#define RC_TPL_MAX_SECTIONS 48
+#define RC_TPL_MAX_LIST 16
+#define RC_TPL_TEXT 1024
+
+typedef enum {
+    RC_SEC_TITLE, RC_SEC_CONTENTS, RC_SEC_VEHICLE, RC_SEC_MODES, RC_SEC_FIGURE, RC_SEC_INDICES,
+    RC_SEC_ADHESION, RC_SEC_METHOD, RC_SEC_TEXT, RC_SEC_ANIMATIONS
+} rc_section_type;
+
+typedef enum {
+    RC_FIG_FRF, RC_FIG_NYQUIST, RC_FIG_CORRELATED_FRF, RC_FIG_ROAD_PSD, RC_FIG_ACCELERATION_PSD,
+    RC_FIG_MISSION_PSD, RC_FIG_SPEED_DENSITY, RC_FIG_MISSION_COMPARISON, RC_FIG_WEIGHTED_PSD,
+    RC_FIG_SENSITIVITY, RC_FIG_COUNT
+} rc_figure_kind;
+
+/// One section of a report, in order. Text fields may hold placeholders:
+/// {vehicle} {speed} {speeds} {missions} {mission} {frequency} {date} {tool} {road}.
+typedef struct {
+    rc_section_type type;
+    rc_figure_kind figure;
+    char title[160];
+    char text[RC_TPL_TEXT];     /* introduction (markup) */
+    char caption[RC_TPL_TEXT];  /* figure or table caption */
+    int n_speeds;
+    double speeds[RC_TPL_MAX_LIST]; /* m/s */
+    int n_missions;
+    char missions[RC_TPL_MAX_LIST][64]; /* mission names; empty: all */
+    double freq_lo, freq_hi;    /* Hz */
+    double nyquist_freq;        /* Hz */
+    double speed;               /* m/s (Nyquist) */
+    int grid;                   /* sensitivity map points per axis */
+    bool new_page;
+} rc_section;
+
+/// A report template: sections with their settings, default missions.
+typedef struct {
+    char title[160];
+    bool letter;                /* US Letter instead of A4 */
+    char date[32];              /* ISO date (YYYY-MM-DD) or empty */
+    int n_missions;
+    char missions[RC_TPL_MAX_LIST][1024]; /* default mission files, resolved */
+    double frf_speed;           /* m/s */
+    int n_sections;
+    rc_section sections[RC_TPL_MAX_SECTIONS];
+} rc_template;
+
+const char *rc_figure_kind_name(rc_figure_kind k);
+
+#endif

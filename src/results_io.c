@@ -1,0 +1,444 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* results.json and the CSV files of an analysis. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "json.h"
+#include "output.h"
+#include "rc_version.h"
+#include "results_io.h"
+
+static const char *unit_of(const rc_results *r, int o)
+{
+    return o < r->n_acc ? "(m/s^2)/m" : "N/m";
+}
+
+static void json_array(rc_json *j, const double *x, int n)
+{
+    rc_json_begin_array(j, true);
+    for (int i = 0; i < n; i++) rc_json_number(j, x[i]);
+    rc_json_end_array(j);
+}
+
+static void json_outputs_psd(rc_json *j, const rc_results *r, const double *psd)
+{
+    rc_json_begin_object(j);
+    for (int o = 0; o < r->n_out; o++) {
+        rc_json_key(j, r->out_name[o]);
+        json_array(j, &psd[(size_t)o * r->n_f], r->n_f);
+    }
+    rc_json_end_object(j);
+}
+
+static void write_speed(rc_json *j, const rc_speed_density *d)
+{
+    rc_json_begin_object(j);
+    rc_json_key(j, "distribution"); rc_json_string(j, d->kind == RC_SPEED_HISTOGRAM ? "histogram" : "beta");
+    rc_json_key(j, "min_mps"); rc_json_number(j, d->vmin);
+    rc_json_key(j, "max_mps"); rc_json_number(j, d->vmax);
+    if (d->kind == RC_SPEED_BETA) {
+        rc_json_key(j, "a"); rc_json_number(j, d->a);
+        rc_json_key(j, "b"); rc_json_number(j, d->b);
+    } else {
+        rc_json_key(j, "edges_mps"); json_array(j, d->edges, d->n_bins + 1);
+        rc_json_key(j, "density_per_mps"); json_array(j, d->density, d->n_bins);
+    }
+    rc_json_key(j, "mean_mps"); rc_json_number(j, rc_speed_mean(d));
+    rc_json_key(j, "std_mps"); rc_json_number(j, rc_speed_std(d));
+    rc_json_end_object(j);
+}
+
+void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
+{
+    rc_json j;
+    rc_json_init(&j, f);
+    int nf = r->n_f;
+    double *buf = malloc((size_t)nf * sizeof *buf);
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "vehicle"); rc_json_string(&j, v->name);
+    rc_json_key(&j, "tool"); rc_json_string(&j, "ridecomfort " RC_VERSION);
+    rc_json_key(&j, "frequency_hz");
+    for (int i = 0; i < nf; i++) buf[i] = i * r->df;
+    json_array(&j, buf, nf);
+    rc_json_key(&j, "frf_speed_mps"); rc_json_number(&j, r->trim.speed);
+    rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, r->trim.wheelbase);
+    rc_json_key(&j, "modes");
+    rc_json_begin_array(&j, false);
+    for (int i = 0; i < r->modes.n; i++) rc_results_json_mode(&j, &r->modes.mode[i], false);
+    rc_json_end_array(&j);
+    rc_json_key(&j, "frf_units");
+    rc_json_begin_object(&j);
+    for (int o = 0; o < r->n_out; o++) { rc_json_key(&j, r->out_name[o]); rc_json_string(&j, unit_of(r, o)); }
+    rc_json_end_object(&j);
+    rc_json_key(&j, "frf");
+    rc_json_begin_object(&j);
+    static const char *const inputs[2] = { "front", "rear" };
+    for (int o = 0; o < r->n_out; o++) {
+        rc_json_key(&j, r->out_name[o]);
+        rc_json_begin_object(&j);
+        for (int k = 0; k < 2; k++) {
+            rc_json_key(&j, inputs[k]);
+            rc_json_begin_object(&j);
+            for (int part = 0; part < 2; part++) {
+                for (int i = 0; i < nf; i++) {
+                    double complex h = r->H[((size_t)i * r->n_out + o) * 2 + k];
+                    buf[i] = part ? cimag(h) : creal(h);
+                }
+                rc_json_key(&j, part ? "im" : "re");
+                json_array(&j, buf, nf);
+            }
+            rc_json_end_object(&j);
+        }
+        rc_json_end_object(&j);
+    }
+    rc_json_end_object(&j);
+    rc_json_key(&j, "speeds_mps"); json_array(&j, r->speeds, r->n_speeds);
+    rc_json_key(&j, "correlated_frf_magnitude");
+    rc_json_begin_object(&j);
+    for (int o = 0; o < r->n_acc; o++) {
+        rc_json_key(&j, r->out_name[o]);
+        rc_json_begin_array(&j, false);
+        for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->corr_mag[((size_t)s * r->n_acc + o) * nf], nf);
+        rc_json_end_array(&j);
+    }
+    rc_json_end_object(&j);
+    rc_json_key(&j, "road_psd");
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "road"); rc_json_string(&j, r->speed_road.name);
+    rc_json_key(&j, "S0"); rc_json_number(&j, r->speed_road.S0);
+    rc_json_key(&j, "psd_m2_per_hz");
+    rc_json_begin_array(&j, false);
+    for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->road_psd[(size_t)s * nf], nf);
+    rc_json_end_array(&j);
+    rc_json_end_object(&j);
+    rc_json_key(&j, "acceleration_psd");
+    rc_json_begin_object(&j);
+    for (int o = 0; o < r->n_acc; o++) {
+        rc_json_key(&j, r->out_name[o]);
+        rc_json_begin_array(&j, false);
+        for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->acc_psd[((size_t)s * r->n_acc + o) * nf], nf);
+        rc_json_end_array(&j);
+    }
+    rc_json_end_object(&j);
+    /* Nyquist: the vectors at the marked frequency and speed */
+    rc_json_key(&j, "nyquist");
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "frequency_hz"); rc_json_number(&j, r->nyquist_freq);
+    rc_json_key(&j, "speed_mps"); rc_json_number(&j, r->nyquist_speed);
+    rc_frf *fr = NULL;
+    rc_frf_create(&r->lin, &fr);
+    double complex Hn[RC_FRF_MAX_OUT * 2];
+    if (fr) rc_frf_eval(fr, r->nyquist_freq, Hn);
+    rc_frf_destroy(fr);
+    double complex rot = cexp(-I * 2 * M_PI * r->nyquist_freq * r->trim.wheelbase / r->nyquist_speed);
+    for (int o = 0; o < r->n_acc; o++) {
+        double complex hf = Hn[o * 2], hr = Hn[o * 2 + 1], vec[4] = { hf, hr, hr * rot, hf + hr * rot };
+        static const char *const names[4] = { "front", "rear", "rear_rotated", "sum" };
+        rc_json_key(&j, r->out_name[o]);
+        rc_json_begin_object(&j);
+        for (int k = 0; k < 4; k++) {
+            rc_json_key(&j, names[k]);
+            rc_json_begin_array(&j, true);
+            rc_json_number(&j, creal(vec[k]));
+            rc_json_number(&j, cimag(vec[k]));
+            rc_json_end_array(&j);
+        }
+        rc_json_end_object(&j);
+    }
+    rc_json_end_object(&j);
+    rc_json_key(&j, "missions");
+    rc_json_begin_array(&j, false);
+    for (int k = 0; k < r->n_missions; k++) {
+        const rc_mission_result *mr = &r->missions[k];
+        const rc_mission *ms = &mr->mission;
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "name"); rc_json_string(&j, ms->name);
+        rc_json_key(&j, "speed"); write_speed(&j, &ms->speed);
+        rc_json_key(&j, "road");
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "name"); rc_json_string(&j, ms->road.name);
+        rc_json_key(&j, "S0"); rc_json_number(&j, ms->road.S0);
+        rc_json_key(&j, "k0"); rc_json_number(&j, ms->road.k0);
+        rc_json_key(&j, "n1"); rc_json_number(&j, ms->road.n1);
+        rc_json_key(&j, "n2"); rc_json_number(&j, ms->road.n2);
+        rc_json_end_object(&j);
+        rc_json_key(&j, "weighting");
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "x"); rc_json_string(&j, rc_weighting_name(ms->weight_x));
+        rc_json_key(&j, "z"); rc_json_string(&j, rc_weighting_name(ms->weight_z));
+        rc_json_key(&j, "hand"); rc_json_string(&j, rc_weighting_name(ms->weight_hand));
+        rc_json_key(&j, "kx"); rc_json_number(&j, ms->kx);
+        rc_json_key(&j, "kz"); rc_json_number(&j, ms->kz);
+        rc_json_end_object(&j);
+        rc_json_key(&j, "frequency_max_hz"); rc_json_number(&j, ms->freq_max);
+        rc_json_key(&j, "linearization_speed_mps"); rc_json_number(&j, mr->speed_lin);
+        rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, mr->wheelbase);
+        rc_json_key(&j, "I"); rc_json_number(&j, mr->idx.index_I);
+        rc_json_key(&j, "I0"); rc_json_number(&j, mr->idx.index_I0);
+        rc_json_key(&j, "Q"); rc_json_number(&j, mr->idx.index_Q);
+        rc_json_key(&j, "Q0"); rc_json_number(&j, mr->idx.index_Q0);
+        rc_json_key(&j, "weighted_rms_x_mps2"); rc_json_number(&j, mr->idx.rms_x);
+        rc_json_key(&j, "weighted_rms_z_mps2"); rc_json_number(&j, mr->idx.rms_z);
+        rc_json_key(&j, "comfort_band"); rc_json_string(&j, mr->band);
+        rc_json_key(&j, "duration_s");
+        if (ms->duration > 0) rc_json_number(&j, ms->duration); else rc_json_number(&j, NAN);
+        rc_json_key(&j, "vdv_estimated_ms175");
+        if (mr->vdv >= 0) rc_json_number(&j, mr->vdv); else rc_json_number(&j, NAN);
+        rc_json_key(&j, "adhesion_index");
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "front"); rc_json_number(&j, mr->adhesion[0]);
+        rc_json_key(&j, "rear"); rc_json_number(&j, mr->adhesion[1]);
+        rc_json_end_object(&j);
+        rc_json_key(&j, "static_tyre_load_N");
+        rc_json_begin_array(&j, true);
+        rc_json_number(&j, mr->static_load[0]);
+        rc_json_number(&j, mr->static_load[1]);
+        rc_json_end_array(&j);
+        rc_json_key(&j, "point_weighted_rms_mps2");
+        rc_json_begin_object(&j);
+        for (int o = 0; o < r->n_acc; o++) { rc_json_key(&j, r->out_name[o]); rc_json_number(&j, mr->point_rms[o]); }
+        rc_json_end_object(&j);
+        rc_json_key(&j, "psd_mean"); json_outputs_psd(&j, r, mr->psd_mean);
+        rc_json_key(&j, "psd_mean_no_wheelbase_filtering"); json_outputs_psd(&j, r, mr->psd_nowb);
+        rc_json_key(&j, "psd_weighted_mean");
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "saddle_x"); json_array(&j, mr->psd_weighted, nf);
+        rc_json_key(&j, "saddle_z"); json_array(&j, mr->psd_weighted + nf, nf);
+        rc_json_end_object(&j);
+        rc_json_key(&j, "weights_per_hz");
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "wa"); json_array(&j, mr->wa, nf);
+        for (int i = 0; i < nf; i++) buf[i] = creal(mr->w[i]);
+        rc_json_key(&j, "wr"); json_array(&j, buf, nf);
+        for (int i = 0; i < nf; i++) buf[i] = cimag(mr->w[i]);
+        rc_json_key(&j, "wi"); json_array(&j, buf, nf);
+        rc_json_end_object(&j);
+        if (mr->relinearized) {
+            rc_json_key(&j, "relinearized");
+            rc_json_begin_object(&j);
+            rc_json_key(&j, "I0"); rc_json_number(&j, mr->relin_I0);
+            rc_json_key(&j, "Q0"); rc_json_number(&j, mr->relin_Q0);
+            rc_json_key(&j, "I0_same_nodes_mean_speed_frf"); rc_json_number(&j, mr->fixed_I0);
+            rc_json_key(&j, "Q0_same_nodes_mean_speed_frf"); rc_json_number(&j, mr->fixed_Q0);
+            rc_json_key(&j, "I0_relative_change"); rc_json_number(&j, mr->relin_I0 / mr->fixed_I0 - 1);
+            rc_json_key(&j, "Q0_relative_change"); rc_json_number(&j, mr->relin_Q0 / mr->fixed_Q0 - 1);
+            rc_json_end_object(&j);
+        }
+        rc_json_end_object(&j);
+    }
+    rc_json_end_array(&j);
+    rc_json_end_object(&j);
+    rc_json_finish(&j);
+    free(buf);
+}
+
+/* CSV writer: a header row and nf rows of numbers. */
+typedef struct {
+    int n_cols;
+    const char *header[512];
+    const double *col[512];
+    double scale[512];
+    char owned[512][96];
+} csv_table;
+
+static void csv_add(csv_table *t, const char *name, const double *col)
+{
+    if (t->n_cols >= 512) return;
+    snprintf(t->owned[t->n_cols], sizeof t->owned[0], "%s", name);
+    t->header[t->n_cols] = t->owned[t->n_cols];
+    t->col[t->n_cols] = col;
+    t->n_cols++;
+}
+
+static int csv_write(const char *dir, const char *name, const csv_table *t, int rows)
+{
+    rc_outfile o;
+    if (rc_out_open(&o, dir, name)) return -1;
+    for (int c = 0; c < t->n_cols; c++) fprintf(o.f, "%s%s", c ? "," : "", t->header[c]);
+    fputc('\n', o.f);
+    for (int i = 0; i < rows; i++) {
+        for (int c = 0; c < t->n_cols; c++) fprintf(o.f, "%s%.10g", c ? "," : "", t->col[c][i] == 0 ? 0.0 : t->col[c][i]);
+        fputc('\n', o.f);
+    }
+    return rc_out_commit(&o);
+}
+
+static void safe_name(const char *in, char *out, size_t n)
+{
+    size_t k = 0;
+    for (const char *p = in; *p && k + 1 < n; p++)
+        out[k++] = ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') || *p == '-' || *p == '_') ? *p : '_';
+    out[k] = 0;
+}
+
+int rc_results_write_csv(const char *dir, const rc_results *r)
+{
+    int nf = r->n_f, bad = 0;
+    size_t nfs = (size_t)nf;
+    double *freq = malloc(nfs * sizeof *freq);
+    double *tmp = malloc(nfs * 8 * RC_FRF_MAX_OUT * sizeof *tmp);
+    if (!freq || !tmp) { free(freq); free(tmp); return -1; }
+    for (int i = 0; i < nf; i++) freq[i] = i * r->df;
+    csv_table *t = calloc(1, sizeof *t);
+    char h[128];
+    /* FRFs */
+    csv_add(t, "frequency_hz", freq);
+    for (int o = 0; o < r->n_out; o++)
+        for (int k = 0; k < 2; k++)
+            for (int part = 0; part < 2; part++) {
+                double *c = &tmp[((size_t)(o * 4 + k * 2 + part)) * nfs];
+                for (int i = 0; i < nf; i++) {
+                    double complex v = r->H[((size_t)i * r->n_out + o) * 2 + k];
+                    c[i] = part ? cimag(v) : creal(v);
+                }
+                snprintf(h, sizeof h, "%s_%s_%s [%s]", r->out_name[o], k ? "rear" : "front", part ? "im" : "re", unit_of(r, o));
+                csv_add(t, h, c);
+            }
+    bad |= csv_write(dir, "frf.csv", t, nf);
+    /* correlated FRF magnitudes and acceleration PSDs */
+    memset(t, 0, sizeof *t);
+    csv_add(t, "frequency_hz", freq);
+    for (int s = 0; s < r->n_speeds; s++)
+        for (int o = 0; o < r->n_acc; o++) {
+            snprintf(h, sizeof h, "%s_%gmps [(m/s^2)/m]", r->out_name[o], r->speeds[s]);
+            csv_add(t, h, &r->corr_mag[((size_t)s * r->n_acc + o) * nfs]);
+        }
+    bad |= csv_write(dir, "correlated_frf.csv", t, nf);
+    memset(t, 0, sizeof *t);
+    csv_add(t, "frequency_hz", freq);
+    for (int s = 0; s < r->n_speeds; s++) {
+        snprintf(h, sizeof h, "road_%gmps [m^2/Hz]", r->speeds[s]);
+        csv_add(t, h, &r->road_psd[(size_t)s * nfs]);
+    }
+    bad |= csv_write(dir, "road_psd.csv", t, nf);
+    memset(t, 0, sizeof *t);
+    csv_add(t, "frequency_hz", freq);
+    for (int s = 0; s < r->n_speeds; s++)
+        for (int o = 0; o < r->n_acc; o++) {
+            snprintf(h, sizeof h, "%s_%gmps [(m/s^2)^2/Hz]", r->out_name[o], r->speeds[s]);
+            csv_add(t, h, &r->acc_psd[((size_t)s * r->n_acc + o) * nfs]);
+        }
+    bad |= csv_write(dir, "acceleration_psd.csv", t, nf);
+    /* Nyquist loci at the Nyquist speed: front, rear, rotated rear, sum */
+    memset(t, 0, sizeof *t);
+    csv_add(t, "frequency_hz", freq);
+    size_t col = 0;
+    for (int o = 0; o < r->n_acc && col + 8 <= 8 * RC_FRF_MAX_OUT; o++) {
+        static const char *const names[4] = { "front", "rear", "rear_rotated", "sum" };
+        for (int k = 0; k < 4; k++)
+            for (int part = 0; part < 2; part++, col++) {
+                double *c = &tmp[col * nfs];
+                for (int i = 0; i < nf; i++) {
+                    double complex hf = r->H[((size_t)i * r->n_out + o) * 2], hr = r->H[((size_t)i * r->n_out + o) * 2 + 1];
+                    double complex rot = cexp(-I * 2 * M_PI * freq[i] * r->trim.wheelbase / r->nyquist_speed);
+                    double complex v = k == 0 ? hf : k == 1 ? hr : k == 2 ? hr * rot : hf + hr * rot;
+                    c[i] = part ? cimag(v) : creal(v);
+                }
+                snprintf(h, sizeof h, "%s_%s_%s [(m/s^2)/m]", r->out_name[o], names[k], part ? "im" : "re");
+                csv_add(t, h, c);
+            }
+    }
+    bad |= csv_write(dir, "nyquist.csv", t, nf);
+    /* missions */
+    for (int k = 0; k < r->n_missions; k++) {
+        const rc_mission_result *mr = &r->missions[k];
+        char nm[80], file[128];
+        safe_name(mr->mission.name, nm, sizeof nm);
+        memset(t, 0, sizeof *t);
+        csv_add(t, "frequency_hz", freq);
+        csv_add(t, "wa [m^2/Hz]", mr->wa);
+        double *wr = &tmp[0], *wi = &tmp[nfs];
+        for (int i = 0; i < nf; i++) { wr[i] = creal(mr->w[i]); wi[i] = cimag(mr->w[i]); }
+        csv_add(t, "wr [m^2/Hz]", wr);
+        csv_add(t, "wi [m^2/Hz]", wi);
+        for (int o = 0; o < r->n_out; o++) {
+            snprintf(h, sizeof h, "%s_mean [%s]", r->out_name[o], o < r->n_acc ? "(m/s^2)^2/Hz" : "N^2/Hz");
+            csv_add(t, h, &mr->psd_mean[(size_t)o * nfs]);
+        }
+        for (int o = 0; o < r->n_out; o++) {
+            snprintf(h, sizeof h, "%s_no_wheelbase_filtering [%s]", r->out_name[o], o < r->n_acc ? "(m/s^2)^2/Hz" : "N^2/Hz");
+            csv_add(t, h, &mr->psd_nowb[(size_t)o * nfs]);
+        }
+        csv_add(t, "saddle_x_weighted [(m/s^2)^2/Hz]", mr->psd_weighted);
+        csv_add(t, "saddle_z_weighted [(m/s^2)^2/Hz]", mr->psd_weighted + nf);
+        snprintf(file, sizeof file, "mission_%s.csv", nm);
+        bad |= csv_write(dir, file, t, nf);
+        /* speed density on 301 points */
+        double *vv = &tmp[2 * nfs], *pp = &tmp[2 * nfs + 301];
+        const rc_speed_density *d = &mr->mission.speed;
+        for (int i = 0; i <= 300; i++) {
+            vv[i] = d->vmin + (d->vmax - d->vmin) * i / 300.0;
+            pp[i] = rc_speed_pdf(d, vv[i]);
+        }
+        memset(t, 0, sizeof *t);
+        csv_add(t, "speed_mps", vv);
+        csv_add(t, "density [1/(m/s)]", pp);
+        snprintf(file, sizeof file, "speed_density_%s.csv", nm);
+        bad |= csv_write(dir, file, t, 301);
+    }
+    free(t);
+    free(freq);
+    free(tmp);
+    /* indices and modes tables (text columns) */
+    rc_outfile of;
+    if (rc_out_open(&of, dir, "indices.csv") == 0) {
+        fputs("mission,I [m/s^2],I0 [m/s^2/sqrt(m^3)],Q [m/s^2 Hz^-1/4],Q0,weighted_rms_x [m/s^2],weighted_rms_z [m/s^2],"
+              "comfort_band,adhesion_front,adhesion_rear,linearization_speed [m/s]\n", of.f);
+        for (int k = 0; k < r->n_missions; k++) {
+            const rc_mission_result *mr = &r->missions[k];
+            fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%.10g,%.10g,%.10g\n", mr->mission.name,
+                    mr->idx.index_I, mr->idx.index_I0, mr->idx.index_Q, mr->idx.index_Q0, mr->idx.rms_x,
+                    mr->idx.rms_z, mr->band, mr->adhesion[0], mr->adhesion[1], mr->speed_lin);
+        }
+        bad |= rc_out_commit(&of);
+    } else bad = -1;
+    if (rc_out_open(&of, dir, "modes.csv") == 0) {
+        fputs("mode,frequency [Hz],damping_ratio,eigenvalue_re [1/s],eigenvalue_im [1/s],overdamped\n", of.f);
+        for (int i = 0; i < r->modes.n; i++) {
+            const rc_mode *m = &r->modes.mode[i];
+            fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%d\n", m->name, m->frequency_hz, m->damping_ratio,
+                    m->eigen_re, m->eigen_im, m->overdamped);
+        }
+        bad |= rc_out_commit(&of);
+    } else bad = -1;
+    return bad ? -1 : 0;
+}
+
+
+void rc_results_json_mode(rc_json *j, const rc_mode *m, bool with_details)
+{
+    rc_json_begin_object(j);
+    rc_json_key(j, "name"); rc_json_string(j, m->name);
+    rc_json_key(j, "frequency_hz"); rc_json_number(j, m->frequency_hz);
+    rc_json_key(j, "damping_ratio"); rc_json_number(j, m->damping_ratio);
+    rc_json_key(j, "eigenvalue");
+    rc_json_begin_array(j, true);
+    rc_json_number(j, m->eigen_re);
+    rc_json_number(j, m->eigen_im);
+    rc_json_end_array(j);
+    rc_json_key(j, "overdamped"); rc_json_bool(j, m->overdamped);
+    if (with_details) {
+        rc_json_key(j, "energy");
+        rc_json_begin_object(j);
+        rc_json_key(j, "heave"); rc_json_number(j, m->energy.heave);
+        rc_json_key(j, "pitch"); rc_json_number(j, m->energy.pitch);
+        rc_json_key(j, "front_unsprung"); rc_json_number(j, m->energy.front_unsprung);
+        rc_json_key(j, "rear_unsprung"); rc_json_number(j, m->energy.rear_unsprung);
+        rc_json_key(j, "longitudinal"); rc_json_number(j, m->energy.longitudinal);
+        rc_json_end_object(j);
+        rc_json_key(j, "shape");
+        rc_json_begin_object(j);
+        for (int k = 0; k < RC_NQ; k++) {
+            rc_json_key(j, rc_coord_name(k));
+            rc_json_begin_array(j, true);
+            rc_json_number(j, m->shape_re[k]);
+            rc_json_number(j, m->shape_im[k]);
+            rc_json_end_array(j);
+        }
+        rc_json_end_object(j);
+    }
+    rc_json_end_object(j);
+}
