@@ -44,6 +44,7 @@ inc = include_directories('include', 'src')
 
 conf = configuration_data()
 conf.set_quoted('RC_VERSION', meson.project_version())
+conf.set_quoted('RC_TEMPLATE_DIR', meson.project_source_root() / 'templates')
 configure_file(output : 'rc_version.h', configuration : conf)
 
 core_src = files(
@@ -64,7 +65,7 @@ core_src = files(
 )
 config_src = files('src/diag.c', 'src/config.c', 'src/output.c', 'src/results_io.c')
 # Plots and the report: the only code with Cairo and Pango.
-render_src = files('src/text.c', 'src/plot.c')
+render_src = files('src/text.c', 'src/plot.c', 'src/report.c')
 
 # Numerical core: no YAML, Cairo or GL headers.
 # Complex products and quotients without the C99 Annex G infinity/NaN
@@ -86,7 +87,7 @@ ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
 
 install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
 
-ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c', 'src/cli_analyze.c'),
+ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c', 'src/cli_analyze.c', 'src/cli_report.c'),
   include_directories : inc,
   dependencies : [ridecomfort_dep],
   install : true)

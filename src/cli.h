@@ -19,5 +19,6 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);
 int rc_cli_analyze(int argc, char **argv);
+int rc_cli_report(int argc, char **argv);
 
 #endif

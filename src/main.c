@@ -20,6 +20,9 @@ static void usage(FILE *f)
           "  analyze VEHICLE.yaml --mission M.yaml ... -o DIR\n"
           "                                            FRFs, PSDs, mission means and comfort indices\n"
           "                                            (results.json and CSV files; see analyze --help)\n"
+          "  report VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR\n"
+          "                                            design-review report: report.pdf, figures/,\n"
+          "                                            results.json (see report --help)\n"
           "\n"
           "Options:\n"
           "  -h, --help      show this help\n"
@@ -40,6 +43,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "modes")) return rc_cli_modes(argc - 1, argv + 1);
     if (!strcmp(cmd, "linearize")) return rc_cli_linearize(argc - 1, argv + 1);
     if (!strcmp(cmd, "analyze")) return rc_cli_analyze(argc - 1, argv + 1);
+    if (!strcmp(cmd, "report")) return rc_cli_report(argc - 1, argv + 1);
     fprintf(stderr, "ridecomfort: error: unknown command '%s' (try --help)\n", cmd);
     return RC_EXIT_INPUT;
 }

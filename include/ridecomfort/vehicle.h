@@ -87,6 +87,11 @@ const char *rc_body_name(rc_body_id b);
 /// Design position of the front axle (m): (wheelbase, front radius).
 rc_vec2 rc_vehicle_front_axle(const rc_vehicle *v);
 
+/// Set the value at a vehicle-file key path such as
+/// "suspension.front.damping" (the parameters sweeps vary); false if the path
+/// is not one of them. No validation: the caller keeps values physical.
+bool rc_vehicle_set(rc_vehicle *v, const char *path, double value);
+
 /// Index of the comfort point with this name, or -1.
 int rc_vehicle_find_point(const rc_vehicle *v, const char *name);
 

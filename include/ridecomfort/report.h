@@ -1,0 +1,25 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RIDECOMFORT_REPORT_H
+#define RIDECOMFORT_REPORT_H
+
+#include <stddef.h>
+#include "ridecomfort/analysis.h"
+#include "ridecomfort/template.h"
+
+/// Everything a report is made from.
+typedef struct {
+    const rc_vehicle *vehicle;
+    const char *vehicle_file;     /* as given on the command line */
+    const rc_model *model;        /* for trim tables and sensitivity maps */
+    const rc_template *tpl;
+    const rc_results *results;
+    const char *date;             /* YYYY-MM-DD, printed and written as the PDF dates */
+    double dpi;                   /* PNG resolution of the figures */
+} rc_report_input;
+
+/// Write DIR/report.pdf and DIR/figures/<name>.{pdf,svg,png,csv}.
+/// Errors: RC_ERR_IO (why says which file), RC_ERR_NOMEM, or a numerical
+/// status from a sensitivity map.
+rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n);
+
+#endif

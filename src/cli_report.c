@@ -1,0 +1,175 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `ridecomfort report`: analysis, report.pdf, figures and results.json. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "cli.h"
+#include "output.h"
+#include "rc_version.h"
+#include "results_io.h"
+#include "ridecomfort/report.h"
+
+#define MAX_MISSIONS 16
+
+static void usage(FILE *f)
+{
+    fputs("Usage: ridecomfort report VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR\n"
+          "  --template T.yaml   report template (default: " RC_TEMPLATE_DIR "/design-review.yaml)\n"
+          "  --mission M.yaml    missions (default: the template's)\n"
+          "  --date YYYY-MM-DD   report date (default: the template's, SOURCE_DATE_EPOCH, or the\n"
+          "                      vehicle file's modification date)\n"
+          "  --dpi N             PNG resolution of the figures (150)\n", f);
+}
+
+/* The report date: explicit, the template's, SOURCE_DATE_EPOCH, or the
+ * vehicle file's modification time (all reproducible for the same input). */
+static int report_date(const char *opt, const rc_template *t, const char *vehicle, char out[16])
+{
+    if (opt) {
+        int y, m, d;
+        char extra;
+        if (sscanf(opt, "%4d-%2d-%2d%c", &y, &m, &d, &extra) != 3 || m < 1 || m > 12 || d < 1 || d > 31) {
+            fprintf(stderr, "ridecomfort report: error: --date: expected YYYY-MM-DD, found '%s'\n", opt);
+            return RC_EXIT_INPUT;
+        }
+        snprintf(out, 16, "%04d-%02d-%02d", y, m, d);
+        return RC_EXIT_OK;
+    }
+    if (t->date[0]) { snprintf(out, 16, "%s", t->date); return RC_EXIT_OK; }
+    time_t when = 0;
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    if (sde && *sde) {
+        char *end;
+        long long v = strtoll(sde, &end, 10);
+        if (*end || v < 0) {
+            fprintf(stderr, "ridecomfort report: error: SOURCE_DATE_EPOCH: expected seconds since 1970, found '%s'\n", sde);
+            return RC_EXIT_INPUT;
+        }
+        when = (time_t)v;
+    } else {
+        struct stat st;
+        if (stat(vehicle, &st) == 0) when = st.st_mtime;
+    }
+    struct tm tm;
+    gmtime_r(&when, &tm);
+    strftime(out, 16, "%Y-%m-%d", &tm);
+    return RC_EXIT_OK;
+}
+
+static void add_speed(rc_analysis_options *o, double v)
+{
+    for (int i = 0; i < o->n_speeds; i++)
+        if (fabs(o->speeds[i] - v) < 1e-9) return;
+    if (o->n_speeds < RC_MAX_SPEEDS) o->speeds[o->n_speeds++] = v;
+}
+
+int rc_cli_report(int argc, char **argv)
+{
+    const char *vehicle = NULL, *tpl_path = RC_TEMPLATE_DIR "/design-review.yaml", *dir = NULL, *date_opt = NULL;
+    const char *mission_paths[MAX_MISSIONS];
+    int n_missions = 0;
+    double dpi = 150;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if ((!strcmp(a, "--mission") || !strcmp(a, "--template") || !strcmp(a, "-o") || !strcmp(a, "--date") ||
+             !strcmp(a, "--dpi")) && !val) {
+            fprintf(stderr, "ridecomfort report: error: %s: expected a value\n", a);
+            return RC_EXIT_INPUT;
+        }
+        if (!strcmp(a, "--mission")) {
+            if (n_missions >= MAX_MISSIONS) { fprintf(stderr, "ridecomfort report: error: at most %d missions\n", MAX_MISSIONS); return RC_EXIT_INPUT; }
+            mission_paths[n_missions++] = val;
+            i++;
+        } else if (!strcmp(a, "--template")) { tpl_path = val; i++; }
+        else if (!strcmp(a, "-o") || !strcmp(a, "--output")) { dir = val; i++; }
+        else if (!strcmp(a, "--date")) { date_opt = val; i++; }
+        else if (!strcmp(a, "--dpi")) {
+            if (rc_cli_parse_positive("--dpi", val, &dpi) || dpi > 1200) {
+                fprintf(stderr, "ridecomfort report: error: --dpi: expected 1 to 1200\n");
+                return RC_EXIT_INPUT;
+            }
+            i++;
+        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
+        else if (a[0] == '-' && a[1]) { fprintf(stderr, "ridecomfort report: error: unknown option '%s'\n", a); return RC_EXIT_INPUT; }
+        else if (!vehicle) vehicle = a;
+        else { fprintf(stderr, "ridecomfort report: error: expected one vehicle file, found also '%s'\n", a); return RC_EXIT_INPUT; }
+    }
+    if (!vehicle || !dir) {
+        fprintf(stderr, "ridecomfort report: error: expected a vehicle file and -o DIR\n");
+        usage(stderr);
+        return RC_EXIT_INPUT;
+    }
+    rc_vehicle v;
+    int rc = rc_cli_load_vehicle(vehicle, &v);
+    static rc_template tpl;
+    rc_diag_list d = { 0 };
+    int bad = rc != RC_EXIT_OK;
+    if (rc_config_load_template(tpl_path, &tpl, &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+    rc_diag_list_clear(&d);
+    if (bad) return RC_EXIT_INPUT;
+    if (n_missions == 0) {
+        for (int k = 0; k < tpl.n_missions; k++) mission_paths[n_missions++] = tpl.missions[k];
+        if (n_missions == 0) {
+            fprintf(stderr, "ridecomfort report: error: %s lists no missions: give --mission\n", tpl_path);
+            return RC_EXIT_INPUT;
+        }
+    }
+    rc_mission ms[MAX_MISSIONS];
+    for (int k = 0; k < n_missions; k++) {
+        if (rc_config_load_mission(mission_paths[k], &ms[k], &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        rc_diag_list_clear(&d);
+    }
+    if (bad) return RC_EXIT_INPUT;
+    char date[16];
+    if ((rc = report_date(date_opt, &tpl, vehicle, date))) return rc;
+
+    rc_analysis_options opt = rc_analysis_defaults();
+    opt.frf_speed = tpl.frf_speed;
+    opt.n_speeds = 0;
+    for (int i = 0; i < tpl.n_sections; i++) {
+        const rc_section *s = &tpl.sections[i];
+        for (int k = 0; k < s->n_speeds; k++) add_speed(&opt, s->speeds[k]);
+        if (s->type == RC_SEC_FIGURE && s->figure == RC_FIG_NYQUIST) {
+            opt.nyquist_freq = s->nyquist_freq;
+            opt.nyquist_speed = s->speed;
+        }
+    }
+    if (opt.n_speeds == 0) add_speed(&opt, opt.frf_speed);
+    rc_model *m;
+    if (rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
+    rc_results *r;
+    char why[400];
+    rc_status st = rc_analyze(m, ms, n_missions, &opt, &r, why, sizeof why);
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
+        rc_model_destroy(m);
+        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+    }
+    if (rc_out_mkdirs(dir) != 0) {
+        fprintf(stderr, "ridecomfort: error: cannot create %s\n", dir);
+        rc_results_destroy(r);
+        rc_model_destroy(m);
+        return RC_EXIT_FAIL;
+    }
+    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi };
+    st = rc_report_write(&in, dir, why, sizeof why);
+    int exit_code = RC_EXIT_OK;
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
+        exit_code = st == RC_ERR_IO || st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+    } else {
+        rc_outfile of;
+        if (rc_out_open(&of, dir, "results.json") == 0) {
+            rc_results_write_json(of.f, &v, r);
+            if (rc_out_commit(&of)) exit_code = RC_EXIT_FAIL;
+        } else exit_code = RC_EXIT_FAIL;
+        if (exit_code) fprintf(stderr, "ridecomfort: error: cannot write %s/results.json\n", dir);
+    }
+    rc_results_destroy(r);
+    rc_model_destroy(m);
+    return exit_code;
+}

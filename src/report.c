@@ -1,0 +1,969 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The design-review report: figures from the analysis results through the
+ * plotting module, laid out on pages from a template; two passes so that
+ * the contents list knows its page numbers. */
+#include "ridecomfort/report.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cairo.h>
+#include <cairo-pdf.h>
+
+#include "output.h"
+#include "rc_version.h"
+#include "ridecomfort/plot.h"
+#include "text.h"
+
+#define BODY 9.5
+#define SMALL 8.0
+#define MAX_FIGS 32
+
+/* ---- figures ---- */
+
+typedef struct {
+    const rc_report_input *in;
+    const rc_results *r;
+} ctx;
+
+static int speed_index(const rc_results *r, double V)
+{
+    for (int s = 0; s < r->n_speeds; s++)
+        if (fabs(r->speeds[s] - V) < 1e-9) return s;
+    return -1;
+}
+
+static const rc_mission_result *mission_by_name(const rc_results *r, const char *name)
+{
+    for (int k = 0; k < r->n_missions; k++)
+        if (!strcmp(r->missions[k].mission.name, name)) return &r->missions[k];
+    return NULL;
+}
+
+/* Missions of a section: the named ones, or all. */
+static int section_missions(const rc_results *r, const rc_section *s, const rc_mission_result **out)
+{
+    int n = 0;
+    if (s->n_missions == 0)
+        for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) out[n++] = &r->missions[k];
+    for (int k = 0; k < s->n_missions; k++) {
+        const rc_mission_result *m = mission_by_name(r, s->missions[k]);
+        if (m) out[n++] = m;
+    }
+    return n;
+}
+
+static void freq_axis(double *f, const rc_results *r)
+{
+    for (int i = 0; i < r->n_f; i++) f[i] = i * r->df;
+}
+
+static void mode_markers(rc_panel *p, const rc_results *r, double lo, double hi)
+{
+    for (int i = 0; i < r->modes.n; i++) {
+        const rc_mode *m = &r->modes.mode[i];
+        if (!m->overdamped && m->frequency_hz >= lo && m->frequency_hz <= hi) rc_panel_vline(p, m->frequency_hz, m->name);
+    }
+}
+
+static const char *axis_name(int o, const rc_results *r)
+{
+    return o == r->saddle_x ? "horizontal" : "vertical";
+}
+
+static rc_figure *fig_frf(const ctx *c, const rc_section *s, const char *name, double w)
+{
+    const rc_results *r = c->r;
+    rc_figure *f = rc_figure_create(name, w, 600, 4, 2);
+    double *fr = malloc((size_t)r->n_f * sizeof *fr), *mag = malloc((size_t)r->n_f * sizeof *mag),
+           *ph = malloc((size_t)r->n_f * sizeof *ph);
+    freq_axis(fr, r);
+    static const char *const in[2] = { "f", "r" };
+    static const char *const letter[4] = { "a)", "b)", "c)", "d)" };
+    for (int a = 0; a < 2; a++) {
+        int o = a ? r->saddle_z : r->saddle_x;
+        for (int k = 0; k < 2; k++) {
+            for (int i = 0; i < r->n_f; i++) {
+                double complex h = r->H[((size_t)i * r->n_out + o) * 2 + k];
+                mag[i] = cabs(h);
+                ph[i] = i ? carg(h) : NAN;
+            }
+            char lab[160], csv[96];
+            rc_panel *pm = rc_figure_panel(f, 2 * a, k), *pp = rc_figure_panel(f, 2 * a + 1, k);
+            snprintf(lab, sizeof lab, "%s |<i>H</i><sub>%s,%s</sub>|", letter[2 * a + k], a ? "z" : "x", in[k]);
+            rc_panel_title(pm, lab);
+            snprintf(lab, sizeof lab, "%s acc. [(m/s<sup>2</sup>)/m]", a ? "vertical" : "horizontal");
+            snprintf(csv, sizeof csv, "|H_%s,%s| [(m/s^2)/m]", a ? "z" : "x", in[k]);
+            rc_panel_x_axis(pm, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
+            rc_panel_y_axis(pm, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
+            rc_panel_series(pm, NULL, r->n_f, fr, mag, 5, RC_LINE_SOLID);
+            mode_markers(pm, r, s->freq_lo, s->freq_hi);
+            snprintf(csv, sizeof csv, "phase H_%s,%s [rad]", a ? "z" : "x", in[k]);
+            rc_panel_x_axis(pp, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
+            rc_panel_y_axis(pp, "phase [rad]", csv, RC_SCALE_LINEAR, -M_PI, M_PI);
+            rc_panel_y_pi(pp);
+            rc_panel_series(pp, NULL, r->n_f, fr, ph, 5, RC_LINE_SOLID);
+        }
+    }
+    free(fr); free(mag); free(ph);
+    return f;
+}
+
+static rc_figure *fig_nyquist(const ctx *c, const rc_section *s, const char *name, double w)
+{
+    const rc_results *r = c->r;
+    rc_figure *f = rc_figure_create(name, w, 270, 1, 2);
+    int n = r->n_f, o = r->saddle_z;
+    double *xf = malloc(4 * (size_t)n * sizeof *xf), *yf = xf + n, *xr = yf + n, *yr = xr + n;
+    double p = r->trim.wheelbase, V = s->speed;
+    int im = (int)lround(s->nyquist_freq / r->df);
+    if (im >= n) im = n - 1;
+    double fm = im * r->df;
+    double complex hf_m = 0, hr_m = 0;
+    rc_panel *pa = rc_figure_panel(f, 0, 0), *pb = rc_figure_panel(f, 0, 1);
+    for (int which = 0; which < 2; which++) {
+        for (int i = 0; i < n; i++) {
+            double complex hf = r->H[((size_t)i * r->n_out + o) * 2], hr = r->H[((size_t)i * r->n_out + o) * 2 + 1];
+            if (which) {
+                double complex rot = cexp(-I * 2 * M_PI * i * r->df * p / V);
+                hr *= rot;
+                double complex sum = hf + hr;
+                xr[i] = creal(sum);
+                yr[i] = cimag(sum);
+            } else {
+                xr[i] = creal(hr);
+                yr[i] = cimag(hr);
+            }
+            xf[i] = creal(hf);
+            yf[i] = cimag(hf);
+            if (i == im) { hf_m = hf; hr_m = hr; }
+        }
+        rc_panel *pn = which ? pb : pa;
+        char lab[200];
+        rc_panel_polar(pn);
+        if (!which) {
+            snprintf(lab, sizeof lab, "a) <i>H</i><sub>z,f</sub>, <i>H</i><sub>z,r</sub>; vectors at %.4g Hz", fm);
+            rc_panel_title(pn, lab);
+            rc_panel_x_axis(pn, NULL, "Re H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
+            rc_panel_y_axis(pn, NULL, "Im H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
+            rc_panel_series(pn, "<i>H</i><sub>z,f</sub>", n, xf, yf, 5, RC_LINE_SOLID);
+            rc_panel_series(pn, "<i>H</i><sub>z,r</sub>", n, xr, yr, 4, RC_LINE_DASHED);
+            rc_panel_vector(pn, 0, 0, creal(hf_m), cimag(hf_m), "<i>H</i><sub>z,f</sub>", 5);
+            rc_panel_vector(pn, 0, 0, creal(hr_m), cimag(hr_m), "<i>H</i><sub>z,r</sub>", 4);
+        } else {
+            snprintf(lab, sizeof lab, "b) <i>H</i>*<sub>z</sub> at %.4g m/s; vectors at %.4g Hz", V, fm);
+            rc_panel_title(pn, lab);
+            rc_panel_x_axis(pn, NULL, "Re H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
+            rc_panel_y_axis(pn, NULL, "Im H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
+            rc_panel_series(pn, "<i>H</i>*<sub>z</sub>", n, xr, yr, 3, RC_LINE_SOLID);
+            rc_panel_vector(pn, 0, 0, creal(hf_m), cimag(hf_m), "<i>H</i><sub>z,f</sub>", 5);
+            rc_panel_vector(pn, creal(hf_m), cimag(hf_m), creal(hf_m + hr_m), cimag(hf_m + hr_m),
+                            "<i>H</i><sub>z,r</sub>e<sup>\u2212i\u03c9p/V</sup>", 4);
+            rc_panel_vector(pn, 0, 0, creal(hf_m + hr_m), cimag(hf_m + hr_m), "<i>H</i>*<sub>z</sub>", 3);
+        }
+    }
+    free(xf);
+    return f;
+}
+
+/* Two panels (horizontal, vertical) of a quantity per speed. */
+static rc_figure *fig_per_speed(const ctx *c, const rc_section *s, const char *name, double w, bool psd)
+{
+    const rc_results *r = c->r;
+    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
+    double *fr = malloc((size_t)r->n_f * sizeof *fr);
+    freq_axis(fr, r);
+    for (int a = 0; a < 2; a++) {
+        int o = a ? r->saddle_z : r->saddle_x;
+        rc_panel *p = rc_figure_panel(f, 0, a);
+        char lab[160], csv[96];
+        snprintf(lab, sizeof lab, "%s", a ? "b) vertical" : "a) horizontal");
+        rc_panel_title(p, lab);
+        rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
+        if (psd) {
+            snprintf(lab, sizeof lab, "PSD of %s acc. [(m/s<sup>2</sup>)<sup>2</sup>/Hz]", axis_name(o, r));
+            snprintf(csv, sizeof csv, "PSD %s [(m/s^2)^2/Hz]", axis_name(o, r));
+        } else {
+            snprintf(lab, sizeof lab, "|<i>H</i>*<sub>%s</sub>| [(m/s<sup>2</sup>)/m]", a ? "z" : "x");
+            snprintf(csv, sizeof csv, "|H*_%s| [(m/s^2)/m]", a ? "z" : "x");
+        }
+        rc_panel_y_axis(p, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
+        for (int k = 0; k < s->n_speeds; k++) {
+            int si = speed_index(r, s->speeds[k]);
+            if (si < 0) continue;
+            const double *y = psd ? &r->acc_psd[((size_t)si * r->n_acc + o) * r->n_f]
+                                  : &r->corr_mag[((size_t)si * r->n_acc + o) * r->n_f];
+            snprintf(lab, sizeof lab, "%g m/s", s->speeds[k]);
+            rc_panel_series(p, lab, r->n_f, fr, y, k + 1, (rc_line_style)(k % 4));
+        }
+    }
+    free(fr);
+    return f;
+}
+
+static rc_figure *fig_road(const ctx *c, const rc_section *s, const char *name, double w)
+{
+    const rc_results *r = c->r;
+    rc_figure *f = rc_figure_create(name, w, 250, 1, 1);
+    rc_panel *p = rc_figure_panel(f, 0, 0);
+    char lab[200];
+    snprintf(lab, sizeof lab, "Road: %s", r->speed_road.name);
+    rc_panel_title(p, lab);
+    double lo = s->freq_lo > 0 ? s->freq_lo : 0.1;
+    rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LOG, lo, s->freq_hi);
+    rc_panel_y_axis(p, "PSD of road profile [m<sup>2</sup>/Hz]", "road PSD [m^2/Hz]", RC_SCALE_LOG, NAN, NAN);
+    int n = 200;
+    double fr[200], g[200];
+    for (int i = 0; i < n; i++) fr[i] = lo * pow(s->freq_hi / lo, i / (n - 1.0));
+    for (int k = 0; k < s->n_speeds; k++) {
+        for (int i = 0; i < n; i++) g[i] = rc_road_psd_hz(&r->speed_road, fr[i], s->speeds[k]);
+        snprintf(lab, sizeof lab, "%g m/s", s->speeds[k]);
+        rc_panel_series(p, lab, n, fr, g, k + 1, (rc_line_style)(k % 4));
+    }
+    return f;
+}
+
+typedef enum { MEAN_WITH_LIMIT, MEAN_COMPARE, WEIGHTED } mission_plot;
+
+static rc_figure *fig_missions(const ctx *c, const rc_section *s, const char *name, double w, mission_plot kind)
+{
+    const rc_results *r = c->r;
+    const rc_mission_result *ms[RC_TPL_MAX_LIST];
+    int nm = section_missions(r, s, ms);
+    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
+    double *fr = malloc((size_t)r->n_f * sizeof *fr);
+    freq_axis(fr, r);
+    for (int a = 0; a < 2; a++) {
+        int o = a ? r->saddle_z : r->saddle_x;
+        rc_panel *p = rc_figure_panel(f, 0, a);
+        char lab[200], csv[96];
+        rc_panel_title(p, a ? "b) vertical" : "a) horizontal");
+        rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
+        snprintf(lab, sizeof lab, "mean PSD of %s acc. [(m/s<sup>2</sup>)<sup>2</sup>/Hz]", axis_name(o, r));
+        snprintf(csv, sizeof csv, "mean PSD %s [(m/s^2)^2/Hz]", axis_name(o, r));
+        rc_panel_y_axis(p, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
+        for (int k = 0; k < nm; k++) {
+            const rc_mission_result *m = ms[k];
+            char mn[96];
+            rc_text_escape(m->mission.name, mn, sizeof mn);
+            if (kind == WEIGHTED) {
+                snprintf(lab, sizeof lab, "%s", "non-weighted");
+                rc_panel_series(p, lab, r->n_f, fr, &m->psd_mean[(size_t)o * r->n_f], 5, RC_LINE_SOLID);
+                snprintf(lab, sizeof lab, "weighted (%s, k = %g)", rc_weighting_name(a ? m->mission.weight_z : m->mission.weight_x),
+                         a ? m->mission.kz : m->mission.kx);
+                rc_panel_series(p, lab, r->n_f, fr, &m->psd_weighted[(size_t)a * r->n_f], 4, RC_LINE_DASHED);
+                break;
+            }
+            rc_panel_series(p, mn, r->n_f, fr, &m->psd_mean[(size_t)o * r->n_f], k + 1, (rc_line_style)(k % 4));
+            if (kind == MEAN_WITH_LIMIT) {
+                snprintf(lab, sizeof lab, "%s, wheelbase filtering neglected", mn);
+                rc_panel_series(p, lab, r->n_f, fr, &m->psd_nowb[(size_t)o * r->n_f], k + 1, RC_LINE_DASHED);
+            }
+        }
+    }
+    free(fr);
+    return f;
+}
+
+static rc_figure *fig_density(const ctx *c, const rc_section *s, const char *name, double w)
+{
+    const rc_mission_result *ms[RC_TPL_MAX_LIST];
+    int nm = section_missions(c->r, s, ms);
+    rc_figure *f = rc_figure_create(name, w, 230, 1, 1);
+    rc_panel *p = rc_figure_panel(f, 0, 0);
+    rc_panel_x_axis(p, "Forward speed [m/s]", "speed [m/s]", RC_SCALE_LINEAR, NAN, NAN);
+    rc_panel_y_axis(p, "Probability density [1/(m/s)]", "density [1/(m/s)]", RC_SCALE_LINEAR, NAN, NAN);
+    double v[401], d[401];
+    for (int k = 0; k < nm; k++) {
+        const rc_speed_density *sd = &ms[k]->mission.speed;
+        for (int i = 0; i <= 400; i++) {
+            v[i] = sd->vmin + (sd->vmax - sd->vmin) * i / 400.0;
+            d[i] = rc_speed_pdf(sd, v[i]);
+        }
+        char lab[200], mn[96];
+        rc_text_escape(ms[k]->mission.name, mn, sizeof mn);
+        snprintf(lab, sizeof lab, "%s (mean %.1f m/s)", mn, rc_speed_mean(sd));
+        rc_panel_series(p, lab, 401, v, d, k + 1, (rc_line_style)(k % 4));
+    }
+    return f;
+}
+
+/* I0 of the first mission of the section on a grid of two suspension
+ * parameters (Fig. 12 of the paper), with the reference setting marked. */
+static rc_figure *fig_sensitivity(const ctx *c, const rc_section *s, const char *name, double w, char *why,
+                                  size_t nwhy, rc_status *st)
+{
+    const rc_results *r = c->r;
+    const rc_mission_result *ms[RC_TPL_MAX_LIST];
+    int nm = section_missions(r, s, ms);
+    *st = RC_OK;
+    if (nm == 0) return NULL;
+    const rc_mission *mission = &ms[0]->mission;
+    rc_grid grid = { r->n_f, r->df };
+    rc_design_workspace *ws = NULL;
+    *st = rc_design_workspace_create(mission, 1, grid, r->trim.wheelbase, &ws);
+    if (*st != RC_OK) return NULL;
+    rc_figure *f = rc_figure_create(name, w, 260, 1, 2);
+    const rc_vehicle *v0 = c->in->vehicle;
+    static const struct { const char *xp, *yp, *xl, *yl; double xs, ys; } maps[2] = {
+        { "suspension.front.damping", "suspension.rear.damping", "Front suspension damping [N s/m]",
+          "Rear suspension damping [N s/m]", 1, 1 },
+        { "suspension.front.stiffness", "suspension.rear.stiffness", "Front suspension stiffness [kN/m]",
+          "Rear suspension stiffness [kN/m]", 1e-3, 1e-3 },
+    };
+    int n = s->grid;
+    double *xv = malloc((size_t)n * sizeof *xv), *yv = malloc((size_t)n * sizeof *yv), *z = malloc((size_t)n * n * sizeof *z);
+    for (int mi = 0; mi < 2 && *st == RC_OK; mi++) {
+        double x0 = mi ? v0->front.stiffness : v0->front.damping, y0 = mi ? v0->rear.stiffness : v0->rear.damping;
+        /* the paper's ranges around the reference: damping 2/3 to 4/3, stiffness 0.55 to 1.25 */
+        double xlo = mi ? 0.55 * x0 : 0.65 * x0, xhi = mi ? 1.15 * x0 : 1.35 * x0;
+        double ylo = mi ? 0.6 * y0 : 0.7 * y0, yhi = mi ? 1.25 * y0 : 1.35 * y0;
+        for (int i = 0; i < n; i++) {
+            xv[i] = xlo + (xhi - xlo) * i / (n - 1.0);
+            yv[i] = ylo + (yhi - ylo) * i / (n - 1.0);
+        }
+        double zmin = INFINITY, zmax = -INFINITY;
+        for (int j = 0; j < n && *st == RC_OK; j++)
+            for (int i = 0; i < n && *st == RC_OK; i++) {
+                rc_vehicle vd = *v0;
+                rc_vehicle_set(&vd, maps[mi].xp, xv[i]);
+                rc_vehicle_set(&vd, maps[mi].yp, yv[j]);
+                rc_model *md;
+                *st = rc_model_create(&vd, &md);
+                if (*st != RC_OK) break;
+                rc_indices idx;
+                *st = rc_design_indices(ws, md, &r->trim.state, &idx);
+                rc_model_destroy(md);
+                if (*st != RC_OK) {
+                    snprintf(why, nwhy, "sensitivity map: %s = %g, %s = %g: %s", maps[mi].xp, xv[i], maps[mi].yp, yv[j],
+                             rc_status_str(*st));
+                    break;
+                }
+                z[j * n + i] = idx.index_I0;
+                zmin = fmin(zmin, idx.index_I0);
+                zmax = fmax(zmax, idx.index_I0);
+            }
+        if (*st != RC_OK) break;
+        rc_ticks lt;
+        rc_ticks_linear(zmin, zmax, 7, false, &lt);
+        double levels[32];
+        int nl = 0;
+        for (int k = 0; k < lt.n_major && nl < 32; k++)
+            if (lt.major[k] > zmin && lt.major[k] < zmax) levels[nl++] = lt.major[k];
+        double xs[41], ys[41];
+        for (int i = 0; i < n; i++) { xs[i] = xv[i] * maps[mi].xs; ys[i] = yv[i] * maps[mi].ys; }
+        rc_panel *p = rc_figure_panel(f, 0, mi);
+        char lab[200], mn[96];
+        rc_text_escape(mission->name, mn, sizeof mn);
+        snprintf(lab, sizeof lab, "%s I<sub>0</sub>, %s mission", mi ? "b)" : "a)", mn);
+        rc_panel_title(p, lab);
+        rc_panel_x_axis(p, maps[mi].xl, maps[mi].xl, RC_SCALE_LINEAR, xs[0], xs[n - 1]);
+        rc_panel_y_axis(p, maps[mi].yl, maps[mi].yl, RC_SCALE_LINEAR, ys[0], ys[n - 1]);
+        rc_panel_contour(p, n, n, xs, ys, z, nl, levels, "I0");
+        double zref = NAN;
+        {
+            rc_model *md;
+            rc_indices idx;
+            if (rc_model_create(v0, &md) == RC_OK) {
+                if (rc_design_indices(ws, md, &r->trim.state, &idx) == RC_OK) zref = idx.index_I0;
+                rc_model_destroy(md);
+            }
+        }
+        snprintf(lab, sizeof lab, "reference, I<sub>0</sub> = %.1f", zref);
+        rc_panel_point(p, x0 * maps[mi].xs, y0 * maps[mi].ys, lab);
+    }
+    free(xv); free(yv); free(z);
+    rc_design_workspace_destroy(ws);
+    if (*st != RC_OK) { rc_figure_destroy(f); return NULL; }
+    return f;
+}
+
+/* ---- placeholders ---- */
+
+static void join_speeds(const double *v, int n, char *out, size_t sz)
+{
+    out[0] = 0;
+    for (int i = 0; i < n; i++) {
+        char b[32];
+        snprintf(b, sizeof b, "%s%g", i == 0 ? "" : i == n - 1 ? " and " : ", ", v[i]);
+        strncat(out, b, sz - strlen(out) - 1);
+    }
+}
+
+static void expand(const ctx *c, const rc_section *s, const char *in, char *out, size_t n)
+{
+    char vehicle[200], missions[600] = "", speeds[200], one[100] = "", freq[64], speed[32], road[64], date[32];
+    rc_text_escape(c->in->vehicle->name, vehicle, sizeof vehicle);
+    const rc_mission_result *ms[RC_TPL_MAX_LIST];
+    int nm = section_missions(c->r, s, ms);
+    for (int k = 0; k < nm; k++) {
+        char e[96];
+        rc_text_escape(ms[k]->mission.name, e, sizeof e);
+        strncat(missions, k == 0 ? "" : k == nm - 1 ? " and " : ", ", sizeof missions - strlen(missions) - 1);
+        strncat(missions, e, sizeof missions - strlen(missions) - 1);
+        if (k == 0) snprintf(one, sizeof one, "%s", e);
+    }
+    join_speeds(s->speeds, s->n_speeds, speeds, sizeof speeds);
+    snprintf(freq, sizeof freq, "%g", s->nyquist_freq);
+    snprintf(speed, sizeof speed, "%g", s->type == RC_SEC_FIGURE && s->figure == RC_FIG_NYQUIST ? s->speed : c->r->trim.speed);
+    rc_text_escape(c->r->speed_road.name, road, sizeof road);
+    snprintf(date, sizeof date, "%s", c->in->date);
+    struct { const char *key, *val; } map[] = {
+        { "{vehicle}", vehicle }, { "{missions}", missions }, { "{mission}", one }, { "{speeds}", speeds },
+        { "{frequency}", freq }, { "{speed}", speed }, { "{road}", road }, { "{date}", date },
+        { "{tool}", "ridecomfort " RC_VERSION },
+    };
+    size_t k = 0;
+    for (const char *p = in; *p && k + 1 < n;) {
+        bool done = false;
+        for (size_t m = 0; m < sizeof map / sizeof *map && !done; m++) {
+            size_t l = strlen(map[m].key);
+            if (!strncmp(p, map[m].key, l)) {
+                size_t vl = strlen(map[m].val);
+                if (k + vl >= n) vl = n - k - 1;
+                memcpy(out + k, map[m].val, vl);
+                k += vl;
+                p += l;
+                done = true;
+            }
+        }
+        if (!done) out[k++] = *p++;
+    }
+    out[k] = 0;
+}
+
+/* ---- pages ---- */
+
+typedef struct {
+    const ctx *c;
+    cairo_surface_t *surf;
+    cairo_t *cr;
+    double pw, ph, margin, y;
+    int page, total_pages;
+    int fig_no, tab_no, sec_no;
+    int sec_page[RC_TPL_MAX_SECTIONS];
+    char sec_label[RC_TPL_MAX_SECTIONS][200];
+} doc;
+
+static double bottom(const doc *d) { return d->ph - d->margin - 14; }
+static double content_w(const doc *d) { return d->pw - 2 * d->margin; }
+
+static void footer_header(doc *d)
+{
+    cairo_t *cr = d->cr;
+    char b[400], v[200], t[200];
+    rc_text_escape(d->c->in->vehicle->name, v, sizeof v);
+    rc_text_escape(d->c->in->tpl->title, t, sizeof t);
+    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+    if (d->page > 1) {
+        snprintf(b, sizeof b, "%s \u2014 %s", t, v);
+        rc_text_draw(cr, b, SMALL, d->margin, d->margin - 24, 0, 0, 0, false);
+        rc_text_draw(cr, d->c->in->date, SMALL, d->pw - d->margin, d->margin - 24, 1, 0, 0, false);
+        cairo_set_line_width(cr, 0.4);
+        cairo_move_to(cr, d->margin, d->margin - 10);
+        cairo_line_to(cr, d->pw - d->margin, d->margin - 10);
+        cairo_stroke(cr);
+    }
+    snprintf(b, sizeof b, "Page %d of %d", d->page, d->total_pages > 0 ? d->total_pages : d->page);
+    rc_text_draw(cr, b, SMALL, d->pw / 2, d->ph - d->margin + 10, 0.5, 0, 0, false);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+}
+
+static void new_page(doc *d)
+{
+    if (d->page > 0) cairo_show_page(d->cr);
+    d->page++;
+    footer_header(d);
+    d->y = d->margin;
+}
+
+static void need(doc *d, double h)
+{
+    if (d->y + h > bottom(d)) new_page(d);
+}
+
+static void paragraph(doc *d, const char *markup, double size)
+{
+    double w, h;
+    rc_text_size(d->cr, markup, size, false, content_w(d), &w, &h);
+    need(d, h);
+    rc_text_paragraph(d->cr, markup, size, d->margin, d->y, content_w(d), false);
+    d->y += h + 6;
+}
+
+static void heading(doc *d, int si, const char *title)
+{
+    d->sec_no++;
+    char b[300];
+    snprintf(b, sizeof b, "%d\u2002%s", d->sec_no, title);
+    snprintf(d->sec_label[si], sizeof d->sec_label[si], "%s", b);
+    double w, h;
+    rc_text_size(d->cr, b, 14, true, 0, &w, &h);
+    need(d, h + 80); /* keep a heading with what follows */
+    d->y += 4;
+    d->sec_page[si] = d->page;
+    rc_text_draw(d->cr, b, 14, d->margin, d->y, 0, 0, 0, true);
+    char link[64];
+    snprintf(link, sizeof link, "page=%d pos=[0 %.0f]", d->page, d->y);
+    cairo_pdf_surface_add_outline(d->surf, CAIRO_PDF_OUTLINE_ROOT, b, link, 0);
+    d->y += h + 6;
+}
+
+/* A table: header row, rows of cells, column widths (fractions) and
+ * alignment ('l', 'r'). */
+static void table(doc *d, int ncol, const char *const *head, int nrow, char (*cells)[8][160], const double *frac,
+                  const char *align, const char *caption)
+{
+    cairo_t *cr = d->cr;
+    double W = content_w(d), rowh = BODY * 1.55, w, h;
+    double cap_h = 0;
+    char cap[RC_TPL_TEXT + 64] = "";
+    if (caption && caption[0]) {
+        d->tab_no++;
+        snprintf(cap, sizeof cap, "<b>Table %d:</b> %s", d->tab_no, caption);
+        rc_text_size(cr, cap, BODY - 0.5, false, W, &w, &cap_h);
+    }
+    need(d, cap_h + rowh * (nrow + 1) + 8);
+    if (cap[0]) {
+        rc_text_paragraph(cr, cap, BODY - 0.5, d->margin, d->y, W, false);
+        d->y += cap_h + 4;
+    }
+    double x0 = d->margin;
+    cairo_set_line_width(cr, 0.8);
+    cairo_move_to(cr, x0, d->y);
+    cairo_line_to(cr, x0 + W, d->y);
+    cairo_stroke(cr);
+    for (int r = -1; r < nrow; r++) {
+        if (r >= 0 && d->y + rowh > bottom(d)) {
+            new_page(d);
+            cairo_set_line_width(cr, 0.8);
+            cairo_move_to(cr, x0, d->y);
+            cairo_line_to(cr, x0 + W, d->y);
+            cairo_stroke(cr);
+        }
+        double x = x0;
+        for (int c = 0; c < ncol; c++) {
+            const char *t = r < 0 ? head[c] : cells[r][c];
+            double cw = frac[c] * W;
+            rc_text_size(cr, t, BODY - 0.5, r < 0, 0, &w, &h);
+            double tx = align[c] == 'r' ? x + cw - 4 : x + 4;
+            rc_text_draw(cr, t, BODY - 0.5, tx, d->y + (rowh - h) / 2, align[c] == 'r' ? 1 : 0, 0, 0, r < 0);
+            x += cw;
+        }
+        d->y += rowh;
+        if (r == -1) {
+            cairo_set_line_width(cr, 0.5);
+            cairo_move_to(cr, x0, d->y);
+            cairo_line_to(cr, x0 + W, d->y);
+            cairo_stroke(cr);
+        }
+    }
+    cairo_set_line_width(cr, 0.8);
+    cairo_move_to(cr, x0, d->y);
+    cairo_line_to(cr, x0 + W, d->y);
+    cairo_stroke(cr);
+    d->y += 12;
+}
+
+static void figure(doc *d, rc_figure *f, double fig_h, const char *caption)
+{
+    char cap[RC_TPL_TEXT + 64];
+    d->fig_no++;
+    snprintf(cap, sizeof cap, "<b>Figure %d:</b> %s", d->fig_no, caption);
+    double w, h;
+    rc_text_size(d->cr, cap, BODY - 0.5, false, content_w(d), &w, &h);
+    need(d, fig_h + h + 10);
+    rc_figure_draw(f, d->cr, d->margin, d->y, content_w(d), fig_h);
+    d->y += fig_h + 4;
+    rc_text_paragraph(d->cr, cap, BODY - 0.5, d->margin, d->y, content_w(d), false);
+    d->y += h + 14;
+}
+
+/* ---- sections ---- */
+
+static void title_page(doc *d)
+{
+    const rc_report_input *in = d->c->in;
+    char b[600], e[300];
+    double W = content_w(d);
+    d->y = d->ph * 0.28;
+    rc_text_escape(in->tpl->title, e, sizeof e);
+    d->y += rc_text_paragraph(d->cr, e, 24, d->margin, d->y, W, true) + 16;
+    rc_text_escape(in->vehicle->name, e, sizeof e);
+    d->y += rc_text_paragraph(d->cr, e, 16, d->margin, d->y, W, false) + 10;
+    char file[300];
+    rc_text_escape(in->vehicle_file, file, sizeof file);
+    snprintf(b, sizeof b, "Vehicle file: <tt>%s</tt>", file);
+    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    snprintf(b, sizeof b, "Date: %s", in->date);
+    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    snprintf(b, sizeof b, "Produced by ridecomfort %s with the method of Cossalter, Doria, Garbin and Lot, "
+             "<i>A frequency-domain method for evaluating the ride comfort of a motorcycle</i>, Vehicle System "
+             "Dynamics, 2006.", RC_VERSION);
+    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 18;
+    /* key results */
+    const rc_results *r = d->c->r;
+    char line[400];
+    snprintf(b, sizeof b, "<b>Key results</b> (average-road equivalents are road-independent: I<sub>0</sub> = I/\u221aS<sub>0</sub>)");
+    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    for (int k = 0; k < r->n_missions; k++) {
+        const rc_mission_result *m = &r->missions[k];
+        rc_text_escape(m->mission.name, e, sizeof e);
+        snprintf(line, sizeof line, "\u2022 %s: I = %.3g m/s<sup>2</sup> (%s), I<sub>0</sub> = %.1f, Q<sub>0</sub> = %.1f",
+                 e, m->idx.index_I, m->band, m->idx.index_I0, m->idx.index_Q0);
+        d->y += rc_text_paragraph(d->cr, line, BODY, d->margin + 8, d->y, W - 8, false) + 2;
+    }
+}
+
+static void contents(doc *d, const rc_template *t)
+{
+    double W = content_w(d);
+    for (int i = 0; i < t->n_sections; i++) {
+        if (!d->sec_label[i][0]) continue;
+        char pg[16];
+        snprintf(pg, sizeof pg, "%d", d->sec_page[i]);
+        need(d, BODY * 1.7);
+        rc_text_draw(d->cr, d->sec_label[i], BODY + 0.5, d->margin, d->y, 0, 0, 0, false);
+        rc_text_draw(d->cr, pg, BODY + 0.5, d->margin + W, d->y, 1, 0, 0, false);
+        cairo_set_source_rgb(d->cr, 0.7, 0.7, 0.7);
+        static const double dots[] = { 0.6, 3 };
+        cairo_set_dash(d->cr, dots, 2, 0);
+        cairo_set_line_width(d->cr, 0.8);
+        double tw, th;
+        rc_text_size(d->cr, d->sec_label[i], BODY + 0.5, false, 0, &tw, &th);
+        cairo_move_to(d->cr, d->margin + tw + 6, d->y + th * 0.75);
+        cairo_line_to(d->cr, d->margin + W - 20, d->y + th * 0.75);
+        cairo_stroke(d->cr);
+        cairo_set_dash(d->cr, NULL, 0, 0);
+        cairo_set_source_rgb(d->cr, 0, 0, 0);
+        d->y += BODY * 1.7;
+    }
+    d->y += 8;
+}
+
+static void vehicle_tables(doc *d, const rc_section *s)
+{
+    const rc_vehicle *v = d->c->in->vehicle;
+    static const char *const h3[] = { "Quantity", "Value", "Unit" };
+    static const double f3[] = { 0.55, 0.25, 0.2 };
+    char cells[40][8][160];
+    int n = 0;
+#define ROW(name, fmt, val, unit) do { snprintf(cells[n][0], 160, "%s", name); snprintf(cells[n][1], 160, fmt, val); \
+        snprintf(cells[n][2], 160, "%s", unit); n++; } while (0)
+    ROW("Wheelbase (design)", "%.3f", v->wheelbase, "m");
+    ROW("Caster angle", "%.1f", v->caster * 180 / M_PI, "deg");
+    ROW("Fork offset", "%.3f", v->fork_offset, "m");
+    ROW("Front / rear wheel radius", "%.3f", v->front_wheel.radius, "m");
+    snprintf(cells[n - 1][1], 160, "%.3f / %.3f", v->front_wheel.radius, v->rear_wheel.radius);
+    ROW("Frame mass (with rider)", "%.1f", v->frame.mass + v->rider.mass, "kg");
+    ROW("Rider mass", "%.1f", v->rider.mass, "kg");
+    ROW("Swingarm / engine unit mass", "%.1f", v->swingarm.mass, "kg");
+    ROW("Front unsprung (fork sliders + wheel)", "%.1f", v->fork.mass + v->front_wheel.mass, "kg");
+    ROW("Rear wheel mass", "%.1f", v->rear_wheel.mass, "kg");
+    ROW("Front suspension stiffness", "%.0f", v->front.stiffness, "N/m");
+    ROW("Front suspension damping", "%.0f", v->front.damping, "N s/m");
+    ROW("Rear suspension stiffness", "%.0f", v->rear.stiffness, "N/m");
+    ROW("Rear suspension damping", "%.0f", v->rear.damping, "N s/m");
+    ROW("Front / rear tyre radial stiffness", "%.0f", v->front_tyre.radial_stiffness, "N/m");
+    snprintf(cells[n - 1][1], 160, "%.0f / %.0f", v->front_tyre.radial_stiffness, v->rear_tyre.radial_stiffness);
+    ROW("Drag area C<sub>D</sub>A", "%.3f", v->aero.drag_area, "m<sup>2</sup>");
+    static const char al3[] = "lrl";
+    table(d, 3, h3, n, cells, f3, al3, "Vehicle data (design configuration).");
+
+    /* trim at the section's speeds */
+    static const char *const ht[] = { "Speed [m/s]", "Front load [N]", "Rear load [N]", "Fork travel [mm]",
+                                      "Rear travel [mm]", "Wheelbase [m]", "Drive torque [N m]" };
+    static const double ft[] = { 0.12, 0.14, 0.14, 0.15, 0.15, 0.14, 0.16 };
+    n = 0;
+    double def[3] = { 5, 20, 35 };
+    const double *sp = s->n_speeds ? s->speeds : def;
+    int ns = s->n_speeds ? s->n_speeds : 3;
+    for (int k = 0; k < ns && n < 40; k++) {
+        rc_trim t;
+        if (rc_trim_solve_from(d->c->in->model, sp[k], &d->c->r->trim.state, &t) != RC_OK) {
+            snprintf(cells[n][0], 160, "%g", sp[k]);
+            snprintf(cells[n][1], 160, "no trim");
+            for (int c = 2; c < 7; c++) cells[n][c][0] = 0;
+            n++;
+            continue;
+        }
+        snprintf(cells[n][0], 160, "%g", sp[k]);
+        snprintf(cells[n][1], 160, "%.0f", t.forces.tyre_load[0]);
+        snprintf(cells[n][2], 160, "%.0f", t.forces.tyre_load[1]);
+        snprintf(cells[n][3], 160, "%.1f", 1e3 * t.forces.travel[0]);
+        snprintf(cells[n][4], 160, "%.1f", 1e3 * t.forces.travel[1]);
+        snprintf(cells[n][5], 160, "%.4f", t.wheelbase);
+        snprintf(cells[n][6], 160, "%.1f", t.state.drive_torque);
+        n++;
+    }
+    static const char alt[] = "rrrrrrr";
+    table(d, 7, ht, n, cells, ft, alt, "Trim at constant speed: tyre loads, suspension travels (bump positive), wheelbase and drive torque.");
+#undef ROW
+}
+
+static void modes_table(doc *d, const char *caption)
+{
+    const rc_modes *md = &d->c->r->modes;
+    static const char *const h[] = { "Mode type", "Natural frequency of the damped system [Hz]", "Modal damping [%]",
+                                     "Eigenvalue [1/s]" };
+    static const double f[] = { 0.22, 0.34, 0.18, 0.26 };
+    char cells[RC_MAX_MODES][8][160];
+    int n = 0;
+    for (int i = 0; i < md->n; i++) {
+        const rc_mode *m = &md->mode[i];
+        snprintf(cells[n][0], 160, "%s", m->name);
+        cells[n][0][0] = (char)(cells[n][0][0] >= 'a' && cells[n][0][0] <= 'z' ? cells[n][0][0] - 32 : cells[n][0][0]);
+        if (m->overdamped) {
+            snprintf(cells[n][1], 160, "overdamped");
+            snprintf(cells[n][2], 160, "\u2014");
+            snprintf(cells[n][3], 160, "%.4g", m->eigen_re);
+        } else {
+            snprintf(cells[n][1], 160, "%.2f", m->frequency_hz);
+            snprintf(cells[n][2], 160, "%.0f", 100 * m->damping_ratio);
+            snprintf(cells[n][3], 160, "%.3g \u00b1 %.3gi", m->eigen_re, m->eigen_im);
+        }
+        n++;
+    }
+    static const char al[] = "lrrr";
+    table(d, 4, h, n, cells, f, al, caption);
+}
+
+static void indices_table(doc *d, const char *caption)
+{
+    const rc_results *r = d->c->r;
+    static const char *const h[] = { "Mission", "Speeds", "I<sub>0</sub>", "Q<sub>0</sub>", "I [m/s<sup>2</sup>]",
+                                     "ISO 2631-1 comfort reaction", "VDV<sub>est</sub> [m/s<sup>1.75</sup>]" };
+    static const double f[] = { 0.15, 0.17, 0.09, 0.09, 0.1, 0.28, 0.12 };
+    char cells[RC_TPL_MAX_LIST][8][160];
+    int n = 0;
+    for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) {
+        const rc_mission_result *m = &r->missions[k];
+        const rc_speed_density *sd = &m->mission.speed;
+        rc_text_escape(m->mission.name, cells[n][0], 160);
+        if (sd->kind == RC_SPEED_BETA && sd->a == 1 && sd->b == 1) snprintf(cells[n][1], 160, "uniform %g\u2013%g", sd->vmin, sd->vmax);
+        else if (sd->kind == RC_SPEED_BETA) snprintf(cells[n][1], 160, "\u03b2 a=%.3g b=%.3g", sd->a, sd->b);
+        else snprintf(cells[n][1], 160, "histogram, mean %.1f", rc_speed_mean(sd));
+        snprintf(cells[n][2], 160, "%.1f", m->idx.index_I0);
+        snprintf(cells[n][3], 160, "%.1f", m->idx.index_Q0);
+        snprintf(cells[n][4], 160, "%.3g", m->idx.index_I);
+        snprintf(cells[n][5], 160, "%s", m->band);
+        if (m->vdv >= 0) snprintf(cells[n][6], 160, "%.3g", m->vdv);
+        else snprintf(cells[n][6], 160, "\u2014");
+        n++;
+    }
+    static const char al[] = "llrrrlr";
+    table(d, 7, h, n, cells, f, al, caption);
+}
+
+static void adhesion_table(doc *d, const char *caption)
+{
+    const rc_results *r = d->c->r;
+    static const char *const h[] = { "Mission", "Static load front / rear [N]", "rms dynamic load front / rear [N]",
+                                     "Adhesion index front", "Adhesion index rear" };
+    static const double f[] = { 0.18, 0.24, 0.26, 0.16, 0.16 };
+    char cells[RC_TPL_MAX_LIST][8][160];
+    int n = 0;
+    for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) {
+        const rc_mission_result *m = &r->missions[k];
+        rc_text_escape(m->mission.name, cells[n][0], 160);
+        snprintf(cells[n][1], 160, "%.0f / %.0f", m->static_load[0], m->static_load[1]);
+        snprintf(cells[n][2], 160, "%.0f / %.0f", m->adhesion[0] * m->static_load[0], m->adhesion[1] * m->static_load[1]);
+        snprintf(cells[n][3], 160, "%.3f", m->adhesion[0]);
+        snprintf(cells[n][4], 160, "%.3f", m->adhesion[1]);
+        n++;
+    }
+    static const char al[] = "lrrrr";
+    table(d, 5, h, n, cells, f, al, caption);
+}
+
+static void method(doc *d)
+{
+    static const char *const para[] = {
+        "<b>Model.</b> A non-linear in-plane multibody model (frame with rigidly attached rider, swingarm or "
+        "engine unit, telescopic fork along the steering axis, two wheels; coordinates surge, heave, pitch, "
+        "swingarm angle, fork travel and the wheel spins) is trimmed at constant speed and linearised by central "
+        "differences: <i>M</i>q\u0308 + <i>C</i>q\u0307 + <i>K</i>q = <i>C</i><sub>road</sub>f\u0307 + "
+        "<i>K</i><sub>road</sub>f, with f the road elevation under each contact point.",
+        "<b>FRFs.</b> <i>H</i>(\u03c9) = \u2212\u03c9<sup>2</sup> <i>D</i>(<i>K</i> \u2212 \u03c9<sup>2</sup><i>M</i> + "
+        "i\u03c9<i>C</i>)<sup>\u22121</sup>(<i>K</i><sub>road</sub> + i\u03c9<i>C</i><sub>road</sub>), per unit road "
+        "displacement. Wheelbase filtering: <i>H</i>*(\u03c9, V) = <i>H</i><sub>f</sub> + <i>H</i><sub>r</sub> "
+        "e<sup>\u2212i\u03c9p/V</sup>, p the wheelbase at trim.",
+        "<b>Road.</b> S(k) = S<sub>0</sub>(k/k<sub>0</sub>)<sup>\u2212n</sup>, n = 2 below k<sub>0</sub> = 1 rad/m "
+        "and 1.5 above (ISO 8608 classes: n = 2); at speed V the one-sided PSD per Hz is G(\u03bd) = "
+        "2\u03c0 S(2\u03c0\u03bd/V)/V.",
+        "<b>Missions.</b> The mean PSD over the speed density p(V) is "
+        "(|<i>H</i><sub>f</sub>|<sup>2</sup> + |<i>H</i><sub>r</sub>|<sup>2</sup>) w<sub>a</sub> + "
+        "2|<i>H</i><sub>f</sub>||<i>H</i><sub>r</sub>|(cos \u0394\u03c6 w<sub>r</sub> \u2212 sin \u0394\u03c6 "
+        "w<sub>i</sub>), with the mission weights w<sub>a</sub>, w<sub>r</sub>, w<sub>i</sub> (the integrals of G, "
+        "G cos(\u03c9p/V) and G sin(\u03c9p/V) over p(V)) computed by Gauss-Legendre quadrature. Each mission uses the "
+        "FRF linearised at its mean speed.",
+        "<b>Indices.</b> With the ISO 2631-1 weightings W<sub>d</sub> (x) and W<sub>k</sub> (z) and k<sub>x</sub> = "
+        "1.4, k<sub>z</sub> = 1: I = (\u222b<sub>0</sub><sup>\u03bd<sub>R</sub></sup> k<sub>x</sub><sup>2</sup>"
+        "W<sub>d</sub><sup>2</sup>G<sub>xx</sub> + k<sub>z</sub><sup>2</sup>W<sub>k</sub><sup>2</sup>G<sub>zz</sub> "
+        "d\u03bd)<sup>1/2</sup>, the weighted rms acceleration; Q = (\u222b (k<sub>x</sub><sup>2</sup>"
+        "W<sub>d</sub><sup>2</sup>G<sub>xx</sub>)<sup>2</sup> + (k<sub>z</sub><sup>2</sup>W<sub>k</sub><sup>2</sup>"
+        "G<sub>zz</sub>)<sup>2</sup> d\u03bd)<sup>1/4</sup>; I<sub>0</sub> = I/\u221aS<sub>0</sub> and Q<sub>0</sub> "
+        "= Q/\u221aS<sub>0</sub> do not depend on the road class. \u03bd<sub>R</sub> = 20 Hz; trapezoidal rule on "
+        "the analysis grid. The comfort reaction bands are those of ISO 2631-1 Annex C; the estimated VDV is "
+        "1.4 I T<sup>1/4</sup>. The adhesion index is the rms dynamic tyre load over the static load.",
+        "<b>Limits.</b> The analysis is linear: suspension friction, end-stroke contact, tyre lift-off and large "
+        "travels are not represented; results hold for asphalt roads, not off-road use.",
+    };
+    for (size_t i = 0; i < sizeof para / sizeof *para; i++) paragraph(d, para[i], BODY);
+}
+
+/* ---- the document ---- */
+
+typedef struct {
+    rc_figure *fig[RC_TPL_MAX_SECTIONS];
+    double height[RC_TPL_MAX_SECTIONS];
+} figure_set;
+
+static cairo_status_t discard(void *closure, const unsigned char *data, unsigned int len)
+{
+    (void)closure; (void)data; (void)len;
+    return CAIRO_STATUS_SUCCESS;
+}
+
+static cairo_status_t to_file(void *closure, const unsigned char *data, unsigned int len)
+{
+    return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *out)
+{
+    const rc_template *t = c->in->tpl;
+    d->pw = t->letter ? 612 : 595.276;
+    d->ph = t->letter ? 792 : 841.89;
+    d->margin = 60;
+    d->c = c;
+    d->surf = cairo_pdf_surface_create_for_stream(out ? to_file : discard, out, d->pw, d->ph);
+    char date[40], title[200];
+    snprintf(date, sizeof date, "%sT00:00:00Z", c->in->date);
+    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_CREATE_DATE, date);
+    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_MOD_DATE, date);
+    snprintf(title, sizeof title, "%s: %s", t->title, c->in->vehicle->name);
+    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_TITLE, title);
+    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_CREATOR, "ridecomfort " RC_VERSION);
+    d->cr = cairo_create(d->surf);
+    rc_text_setup(d->cr, false);
+    d->page = 0;
+    d->fig_no = d->tab_no = d->sec_no = 0;
+    new_page(d);
+    for (int i = 0; i < t->n_sections; i++) {
+        const rc_section *s = &t->sections[i];
+        char title_s[400], text_s[RC_TPL_TEXT * 2], cap[RC_TPL_TEXT * 2];
+        expand(c, s, s->title, title_s, sizeof title_s);
+        expand(c, s, s->text, text_s, sizeof text_s);
+        expand(c, s, s->caption, cap, sizeof cap);
+        if (s->new_page && d->y > d->margin + 1) new_page(d);
+        if (s->type == RC_SEC_TITLE) {
+            title_page(d);
+            if (i + 1 < t->n_sections) new_page(d);
+            continue;
+        }
+        if (title_s[0]) heading(d, i, title_s);
+        if (text_s[0]) paragraph(d, text_s, BODY);
+        switch (s->type) {
+        case RC_SEC_CONTENTS:
+            contents(d, t);
+            new_page(d);
+            break;
+        case RC_SEC_VEHICLE: vehicle_tables(d, s); break;
+        case RC_SEC_MODES: modes_table(d, cap[0] ? cap : "Modal characteristics."); break;
+        case RC_SEC_INDICES: indices_table(d, cap[0] ? cap : "Missions and comfort indices."); break;
+        case RC_SEC_ADHESION: adhesion_table(d, cap[0] ? cap : "Tyre load variation."); break;
+        case RC_SEC_METHOD: method(d); break;
+        case RC_SEC_FIGURE:
+            if (fs->fig[i]) figure(d, fs->fig[i], fs->height[i], cap);
+            break;
+        default: break;
+        }
+    }
+    cairo_show_page(d->cr);
+    cairo_status_t st = cairo_status(d->cr);
+    cairo_destroy(d->cr);
+    cairo_surface_finish(d->surf);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(d->surf);
+    cairo_surface_destroy(d->surf);
+    return st;
+}
+
+rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n)
+{
+    why[0] = 0;
+    ctx c = { in, in->results };
+    const rc_template *t = in->tpl;
+    figure_set fs;
+    memset(&fs, 0, sizeof fs);
+    rc_status st = RC_OK;
+    double W = (t->letter ? 612 : 595.276) - 120;
+    int fig_count = 0;
+    char figdir[4096];
+    snprintf(figdir, sizeof figdir, "%s/figures", dir);
+    for (int i = 0; i < t->n_sections && st == RC_OK; i++) {
+        const rc_section *s = &t->sections[i];
+        if (s->type != RC_SEC_FIGURE) continue;
+        char name[96];
+        snprintf(name, sizeof name, "fig%02d-%s", ++fig_count, rc_figure_kind_name(s->figure));
+        rc_figure *f = NULL;
+        switch (s->figure) {
+        case RC_FIG_FRF: f = fig_frf(&c, s, name, W); break;
+        case RC_FIG_NYQUIST: f = fig_nyquist(&c, s, name, W); break;
+        case RC_FIG_CORRELATED_FRF: f = fig_per_speed(&c, s, name, W, false); break;
+        case RC_FIG_ROAD_PSD: f = fig_road(&c, s, name, W); break;
+        case RC_FIG_ACCELERATION_PSD: f = fig_per_speed(&c, s, name, W, true); break;
+        case RC_FIG_MISSION_PSD: f = fig_missions(&c, s, name, W, MEAN_WITH_LIMIT); break;
+        case RC_FIG_SPEED_DENSITY: f = fig_density(&c, s, name, W); break;
+        case RC_FIG_MISSION_COMPARISON: f = fig_missions(&c, s, name, W, MEAN_COMPARE); break;
+        case RC_FIG_WEIGHTED_PSD: f = fig_missions(&c, s, name, W, WEIGHTED); break;
+        case RC_FIG_SENSITIVITY: f = fig_sensitivity(&c, s, name, W, why, n, &st); break;
+        default: break;
+        }
+        if (st != RC_OK) break;
+        if (!f) { st = RC_ERR_NOMEM; break; }
+        char date[40];
+        snprintf(date, sizeof date, "%sT00:00:00Z", in->date);
+        rc_figure_set_date(f, date);
+        fs.fig[i] = f;
+        /* figures are drawn at their own aspect in the report */
+        fs.height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260 : 240;
+    }
+    doc d;
+    memset(&d, 0, sizeof d);
+    if (st == RC_OK) {
+        /* pass 1 finds the pages; pass 2 writes them with contents and page totals */
+        if (render(&c, &fs, &d, NULL) != CAIRO_STATUS_SUCCESS) { st = RC_ERR_IO; snprintf(why, n, "rendering the report"); }
+        int pages = d.page;
+        int sec_page[RC_TPL_MAX_SECTIONS];
+        char labels[RC_TPL_MAX_SECTIONS][200];
+        memcpy(sec_page, d.sec_page, sizeof sec_page);
+        memcpy(labels, d.sec_label, sizeof labels);
+        rc_outfile o;
+        if (st == RC_OK && rc_out_open(&o, dir, "report.pdf") == 0) {
+            memset(&d, 0, sizeof d);
+            d.total_pages = pages;
+            memcpy(d.sec_page, sec_page, sizeof sec_page);
+            memcpy(d.sec_label, labels, sizeof labels);
+            cairo_status_t cs = render(&c, &fs, &d, o.f);
+            if (cs != CAIRO_STATUS_SUCCESS || rc_out_commit(&o) != 0) {
+                if (cs != CAIRO_STATUS_SUCCESS) rc_out_abort(&o);
+                st = RC_ERR_IO;
+                snprintf(why, n, "cannot write %s/report.pdf", dir);
+            }
+        } else if (st == RC_OK) {
+            st = RC_ERR_IO;
+            snprintf(why, n, "cannot create %s/report.pdf", dir);
+        }
+    }
+    if (st == RC_OK && rc_out_mkdirs(figdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", figdir); }
+    for (int i = 0; i < t->n_sections && st == RC_OK; i++)
+        if (fs.fig[i] && rc_figure_write(fs.fig[i], figdir, in->dpi) != 0) {
+            st = RC_ERR_IO;
+            snprintf(why, n, "cannot write figure %s in %s", rc_figure_name(fs.fig[i]), figdir);
+        }
+    for (int i = 0; i < t->n_sections; i++) rc_figure_destroy(fs.fig[i]);
+    return st;
+}
