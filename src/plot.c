@@ -329,7 +329,9 @@ void rc_panel_series(rc_panel *p, const char *label, int n, const double *x, con
 void rc_panel_vline(rc_panel *p, double x, const char *label)
 {
     GROW(p->v, p->nv);
-    p->v[p->nv++] = (vline){ x, dup_str(label) };
+    int k = p->nv++;
+    while (k > 0 && p->v[k - 1].x > x) { p->v[k] = p->v[k - 1]; k--; } /* kept sorted by x */
+    p->v[k] = (vline){ x, dup_str(label) };
 }
 
 void rc_panel_vector(rc_panel *p, double x0, double y0, double x1, double y1, const char *label, int color)
@@ -593,21 +595,21 @@ static void draw_contours(cairo_t *cr, const frame *fr, const contour *c)
         }
         cairo_stroke(cr);
         if (n == 0) continue;
-        /* label on the segment nearest the middle of the level's extent */
-        double cx = 0, cy = 0;
-        for (int k = 0; k < n; k++) { cx += seg[k].x0; cy += seg[k].y0; }
-        cx /= n;
-        cy /= n;
+        /* label on the segment nearest the middle of the plot, staggered
+         * across levels along x so that labels do not stack */
+        double gx = fr->x + fr->w * (0.3 + 0.4 * ((l % 3) / 2.0)), gy = fr->y + fr->h / 2;
         int best = 0;
         double bd = INFINITY;
         for (int k = 0; k < n; k++) {
-            double d = hypot(map_x(fr, seg[k].x0) - map_x(fr, cx), map_y(fr, seg[k].y0) - map_y(fr, cy));
+            double d = hypot(map_x(fr, seg[k].x0) - gx, map_y(fr, seg[k].y0) - gy);
             if (d < bd) { bd = d; best = k; }
         }
         char lab[32];
         format_number(c->levels[l], fabs(c->levels[l]) >= 100 ? 1 : 0.1, lab, sizeof lab);
         double tw, th, px = map_x(fr, seg[best].x0), py = map_y(fr, seg[best].y0);
         text_size(cr, lab, FONT_SIZE - 1, &tw, &th);
+        px = fmin(fmax(px, fr->x + tw / 2 + 2), fr->x + fr->w - tw / 2 - 2);
+        py = fmin(fmax(py, fr->y + th / 2 + 1), fr->y + fr->h - th / 2 - 1);
         cairo_set_source_rgb(cr, 1, 1, 1);
         cairo_rectangle(cr, px - tw / 2 - 1, py - th / 2, tw + 2, th);
         cairo_fill(cr);
@@ -640,7 +642,7 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
     fr.h = h - top - bottom;
     make_ticks(p, true, fr.w, &fr.tx);
     /* legend: the inner corner covering no data, else outside on the right */
-    double lw = 0, lh = 0, lx = 0, ly = 0;
+    double lw = 0, lh = 0, lx = 0, ly = 0, xlab_bottom = y + h - 1;
     bool has_legend = legend_entries(p) > 0;
     if (has_legend && !p->polar) {
         legend_size(cr, p, &lw, &lh);
@@ -652,11 +654,18 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
         if (best >= 0) {
             lx = cand[best][0];
             ly = cand[best][1];
-        } else {
+        } else if (lw < 0.3 * fr.w) {
             fr.w -= lw + 6;
             make_ticks(p, true, fr.w, &fr.tx);
             lx = fr.x + fr.w + 6;
             ly = fr.y;
+        } else {
+            /* wide legend: under the axis label, the plot made shorter */
+            fr.h -= lh + 4;
+            make_ticks(p, false, fr.h, &fr.ty);
+            lx = fr.x;
+            ly = y + h - lh;
+            xlab_bottom = y + h - lh - 3;
         }
     }
     if (p->polar) {
@@ -750,7 +759,8 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
         }
         cairo_stroke(cr);
     }
-    if (p->xlabel) text(cr, p->xlabel, FONT_SIZE, fr.x + fr.w / 2, y + h - 1, 0.5, 1, 0, false);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    if (p->xlabel) text(cr, p->xlabel, FONT_SIZE, fr.x + fr.w / 2, xlab_bottom, 0.5, 1, 0, false);
     if (p->ylabel) text(cr, p->ylabel, FONT_SIZE, x + 1, fr.y + fr.h / 2, 0.5, 0, -M_PI / 2, false);
     if (p->title) text(cr, p->title, FONT_SIZE + 1, fr.x, y + 2, 0, 0, 0, true);
 
@@ -758,8 +768,14 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
     cairo_rectangle(cr, fr.x, fr.y, fr.w, fr.h);
     cairo_clip(cr);
     if (p->ct) draw_contours(cr, &fr, p->ct);
+    double last_px = -INFINITY, label_y = fr.y + 3;
     for (int k = 0; k < p->nv; k++) {
         double px = map_x(&fr, p->v[k].x);
+        double lwid = 0, lht = 0;
+        if (p->v[k].label) text_size(cr, p->v[k].label, FONT_SIZE - 1.5, &lwid, &lht);
+        /* labels closer than their height start below the previous one */
+        label_y = px - last_px < lht + 1 ? label_y + 0 : fr.y + 3;
+        last_px = px;
         static const double dash[] = { 3, 2 };
         cairo_set_dash(cr, dash, 2, 0);
         cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
@@ -768,7 +784,10 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
         cairo_line_to(cr, px, fr.y + fr.h);
         cairo_stroke(cr);
         cairo_set_dash(cr, NULL, 0, 0);
-        if (p->v[k].label) text(cr, p->v[k].label, FONT_SIZE - 1.5, px + 2, fr.y + 3, 1, 1, -M_PI / 2, false);
+        if (p->v[k].label) {
+            text(cr, p->v[k].label, FONT_SIZE - 1.5, px - 1, label_y, 0, 1, M_PI / 2, false);
+            label_y += lwid + 3;
+        }
     }
     for (int k = 0; k < p->ns; k++) draw_series(cr, &fr, &p->s[k]);
     for (int k = 0; k < p->nvec; k++) {
@@ -778,27 +797,34 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
         double x1 = map_x(&fr, v->x1), y1 = map_y(&fr, v->y1);
         draw_arrow(cr, map_x(&fr, v->x0), map_y(&fr, v->y0), x1, y1);
         if (v->label) {
+            /* at 60 % of the arrow, pushed off it to its left */
+            double x0 = map_x(&fr, v->x0), y0 = map_y(&fr, v->y0);
+            double dx = x1 - x0, dy = y1 - y0, L = hypot(dx, dy) + 1e-300;
+            double mx = x0 + 0.6 * dx + 7 * dy / L, my = y0 + 0.6 * dy - 7 * dx / L;
             cairo_set_source_rgb(cr, 0, 0, 0);
-            double dx = v->x1 - v->x0, dy = v->y1 - v->y0, L = hypot(dx, dy) + 1e-300;
-            text(cr, v->label, FONT_SIZE, x1 + 6 * dx / L, y1 - 6 * dy / L, dx >= 0 ? 0 : 1, dy >= 0 ? 1 : 0, 0, false);
+            text(cr, v->label, FONT_SIZE, mx, my, dy / L >= 0 ? 0 : 1, -dx / L >= 0 ? 0 : 1, 0, false);
         }
     }
+    cairo_restore(cr);
     for (int k = 0; k < p->nmk; k++) {
+        /* marked points: the label on the side with more room, not clipped */
         double px = map_x(&fr, p->mk[k].x), py = map_y(&fr, p->mk[k].y);
         cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_new_path(cr);
         cairo_arc(cr, px, py, 3.5, 0, 2 * M_PI);
         cairo_fill(cr);
         if (p->mk[k].label) {
             double mw, mh;
             text_size(cr, p->mk[k].label, FONT_SIZE, &mw, &mh);
+            double room_r = fr.x + fr.w - px, room_l = px - fr.x;
+            double tx = room_r >= mw + 8 || room_r >= room_l ? px + 6 : px - 6 - mw;
             cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-            cairo_rectangle(cr, px + 5, py - mh - 3, mw + 2, mh);
+            cairo_rectangle(cr, tx - 1, py - mh - 3, mw + 2, mh);
             cairo_fill(cr);
             cairo_set_source_rgb(cr, 0, 0, 0);
-            text(cr, p->mk[k].label, FONT_SIZE, px + 6, py - 3, 0, 1, 0, false);
+            text(cr, p->mk[k].label, FONT_SIZE, tx, py - 3, 0, 1, 0, false);
         }
     }
-    cairo_restore(cr);
 
     if (has_legend && p->polar) {
         lx = x + 2;

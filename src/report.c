@@ -78,17 +78,25 @@ static rc_figure *fig_frf(const ctx *c, const rc_section *s, const char *name, d
     const rc_results *r = c->r;
     rc_figure *f = rc_figure_create(name, w, 600, 4, 2);
     double *fr = malloc((size_t)r->n_f * sizeof *fr), *mag = malloc((size_t)r->n_f * sizeof *mag),
-           *ph = malloc((size_t)r->n_f * sizeof *ph);
+           *ph = malloc(2 * (size_t)r->n_f * sizeof *ph), *pf = malloc(2 * (size_t)r->n_f * sizeof *pf);
     freq_axis(fr, r);
     static const char *const in[2] = { "f", "r" };
     static const char *const letter[4] = { "a)", "b)", "c)", "d)" };
     for (int a = 0; a < 2; a++) {
         int o = a ? r->saddle_z : r->saddle_x;
         for (int k = 0; k < 2; k++) {
+            int np = 0;
             for (int i = 0; i < r->n_f; i++) {
                 double complex h = r->H[((size_t)i * r->n_out + o) * 2 + k];
                 mag[i] = cabs(h);
-                ph[i] = i ? carg(h) : NAN;
+                double a_ = i ? carg(h) : NAN;
+                /* a jump across +-pi: break the line there */
+                if (np > 0 && isfinite(ph[np - 1]) && fabs(a_ - ph[np - 1]) > M_PI) {
+                    pf[np] = fr[i];
+                    ph[np++] = NAN;
+                }
+                pf[np] = fr[i];
+                ph[np++] = a_;
             }
             char lab[160], csv[96];
             rc_panel *pm = rc_figure_panel(f, 2 * a, k), *pp = rc_figure_panel(f, 2 * a + 1, k);
@@ -104,10 +112,10 @@ static rc_figure *fig_frf(const ctx *c, const rc_section *s, const char *name, d
             rc_panel_x_axis(pp, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
             rc_panel_y_axis(pp, "phase [rad]", csv, RC_SCALE_LINEAR, -M_PI, M_PI);
             rc_panel_y_pi(pp);
-            rc_panel_series(pp, NULL, r->n_f, fr, ph, 5, RC_LINE_SOLID);
+            rc_panel_series(pp, NULL, np, pf, ph, 5, RC_LINE_SOLID);
         }
     }
-    free(fr); free(mag); free(ph);
+    free(fr); free(mag); free(ph); free(pf);
     return f;
 }
 
@@ -258,7 +266,7 @@ static rc_figure *fig_missions(const ctx *c, const rc_section *s, const char *na
             }
             rc_panel_series(p, mn, r->n_f, fr, &m->psd_mean[(size_t)o * r->n_f], k + 1, (rc_line_style)(k % 4));
             if (kind == MEAN_WITH_LIMIT) {
-                snprintf(lab, sizeof lab, "%s, wheelbase filtering neglected", mn);
+                snprintf(lab, sizeof lab, "%s, no wheelbase filtering", mn);
                 rc_panel_series(p, lab, r->n_f, fr, &m->psd_nowb[(size_t)o * r->n_f], k + 1, RC_LINE_DASHED);
             }
         }
@@ -493,15 +501,21 @@ static void paragraph(doc *d, const char *markup, double size)
     d->y += h + 6;
 }
 
-static void heading(doc *d, int si, const char *title)
+/* A numbered section heading (listed in the contents) kept on the page of
+ * the first `keep` points that follow it. */
+static void heading(doc *d, int si, const char *title, bool numbered, double keep)
 {
-    d->sec_no++;
     char b[300];
-    snprintf(b, sizeof b, "%d\u2002%s", d->sec_no, title);
-    snprintf(d->sec_label[si], sizeof d->sec_label[si], "%s", b);
+    if (numbered) {
+        d->sec_no++;
+        snprintf(b, sizeof b, "%d\u2002%s", d->sec_no, title);
+        snprintf(d->sec_label[si], sizeof d->sec_label[si], "%s", b);
+    } else {
+        snprintf(b, sizeof b, "%s", title);
+    }
     double w, h;
     rc_text_size(d->cr, b, 14, true, 0, &w, &h);
-    need(d, h + 80); /* keep a heading with what follows */
+    need(d, h + keep);
     d->y += 4;
     d->sec_page[si] = d->page;
     rc_text_draw(d->cr, b, 14, d->margin, d->y, 0, 0, 0, true);
@@ -525,7 +539,12 @@ static void table(doc *d, int ncol, const char *const *head, int nrow, char (*ce
         snprintf(cap, sizeof cap, "<b>Table %d:</b> %s", d->tab_no, caption);
         rc_text_size(cr, cap, BODY - 0.5, false, W, &w, &cap_h);
     }
-    need(d, cap_h + rowh * (nrow + 1) + 8);
+    double head_h = rowh;
+    for (int c = 0; c < ncol; c++) {
+        rc_text_size(cr, head[c], BODY - 0.5, true, frac[c] * W - 8, &w, &h);
+        head_h = fmax(head_h, h + 6);
+    }
+    need(d, cap_h + head_h + rowh * nrow + 8);
     if (cap[0]) {
         rc_text_paragraph(cr, cap, BODY - 0.5, d->margin, d->y, W, false);
         d->y += cap_h + 4;
@@ -543,16 +562,26 @@ static void table(doc *d, int ncol, const char *const *head, int nrow, char (*ce
             cairo_line_to(cr, x0 + W, d->y);
             cairo_stroke(cr);
         }
-        double x = x0;
+        double x = x0, rh = r < 0 ? head_h : rowh;
         for (int c = 0; c < ncol; c++) {
-            const char *t = r < 0 ? head[c] : cells[r][c];
             double cw = frac[c] * W;
-            rc_text_size(cr, t, BODY - 0.5, r < 0, 0, &w, &h);
-            double tx = align[c] == 'r' ? x + cw - 4 : x + 4;
-            rc_text_draw(cr, t, BODY - 0.5, tx, d->y + (rowh - h) / 2, align[c] == 'r' ? 1 : 0, 0, 0, r < 0);
+            if (r < 0) {
+                /* header cells wrap within their column */
+                PangoLayout *l = rc_text_layout(cr, head[c], BODY - 0.5, true, cw - 8);
+                pango_layout_set_alignment(l, align[c] == 'r' ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
+                int iw, ih;
+                pango_layout_get_size(l, &iw, &ih);
+                cairo_move_to(cr, x + 4, d->y + rh - 3 - (double)ih / PANGO_SCALE);
+                pango_cairo_show_layout(cr, l);
+                g_object_unref(l);
+            } else {
+                rc_text_size(cr, cells[r][c], BODY - 0.5, false, 0, &w, &h);
+                double tx = align[c] == 'r' ? x + cw - 4 : x + 4;
+                rc_text_draw(cr, cells[r][c], BODY - 0.5, tx, d->y + (rh - h) / 2, align[c] == 'r' ? 1 : 0, 0, 0, false);
+            }
             x += cw;
         }
-        d->y += rowh;
+        d->y += rh;
         if (r == -1) {
             cairo_set_line_width(cr, 0.5);
             cairo_move_to(cr, x0, d->y);
@@ -606,7 +635,7 @@ static void title_page(doc *d)
     /* key results */
     const rc_results *r = d->c->r;
     char line[400];
-    snprintf(b, sizeof b, "<b>Key results</b> (average-road equivalents are road-independent: I<sub>0</sub> = I/\u221aS<sub>0</sub>)");
+    snprintf(b, sizeof b, "<b>Key results</b> (I on each mission's road; I<sub>0</sub> = I/\u221aS<sub>0</sub> and Q<sub>0</sub> do not depend on the road class)");
     d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
     for (int k = 0; k < r->n_missions; k++) {
         const rc_mission_result *m = &r->missions[k];
@@ -864,7 +893,10 @@ static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *o
             if (i + 1 < t->n_sections) new_page(d);
             continue;
         }
-        if (title_s[0]) heading(d, i, title_s);
+        if (title_s[0]) {
+            double keep = s->type == RC_SEC_FIGURE && fs->fig[i] ? fs->height[i] + 50 : 120;
+            heading(d, i, title_s, s->type != RC_SEC_CONTENTS, keep);
+        }
         if (text_s[0]) paragraph(d, text_s, BODY);
         switch (s->type) {
         case RC_SEC_CONTENTS:
