@@ -83,6 +83,43 @@ head -n 1 "$tmp/an-a/frf.csv" | grep -q 'saddle_z_front_re \[(m/s^2)/m\]' || { e
 diff -r "$tmp/an-a" "$tmp/an-b" >/dev/null || { echo "FAIL: two analyze runs differ"; fail=1; }
 ls -A "$tmp/an-a" | grep -q '^\.' && { echo "FAIL: temporary files left in the output"; fail=1; }
 
+# report: the default template's sections, figures in four formats, reproducible
+for run in a b; do
+    expect_status 0 "report run $run" "$rc" report "$src/vehicles/scooter150.yaml" -o "$tmp/rep-$run"
+done
+diff -r "$tmp/rep-a" "$tmp/rep-b" >/dev/null || { echo "FAIL: two report runs differ"; diff -rq "$tmp/rep-a" "$tmp/rep-b"; fail=1; }
+pages=$(pdfinfo "$tmp/rep-a/report.pdf" | sed -n 's/^Pages: *//p')
+[ "$pages" -ge 9 ] && [ "$pages" -le 14 ] || { echo "FAIL: report has $pages pages"; fail=1; }
+pdfinfo "$tmp/rep-a/report.pdf" | grep -q 'A4' || { echo "FAIL: report is not A4"; fail=1; }
+pdftotext -layout "$tmp/rep-a/report.pdf" "$tmp/rep.txt"
+for t in "Ride comfort design review" "Contents" "Vehicle data and trim" "Modal analysis" \
+         "Frequency response functions" "Wheelbase filtering" "Correlated FRFs" "Road and acceleration spectra" \
+         "Mission averages" "Comfort indices" "Tyre load variation" "Sensitivity to the suspension settings" \
+         "Method and conventions" "Table 3:" "Table 4:" "Figure 10:" "Bounce" "Front hop" "main-road" \
+         "Page 1 of $pages" "extremely uncomfortable"; do
+    grep -q "$t" "$tmp/rep.txt" || { echo "FAIL: report text lacks '$t'"; fail=1; }
+done
+n_fig=0
+for f in "$tmp"/rep-a/figures/*.png; do
+    b=${f%.png}
+    for e in pdf svg csv; do [ -s "$b.$e" ] || { echo "FAIL: $(basename "$b").$e missing"; fail=1; }; done
+    n_fig=$((n_fig + 1))
+done
+[ "$n_fig" -eq 10 ] || { echo "FAIL: $n_fig figures, expected 10"; fail=1; }
+[ -s "$tmp/rep-a/results.json" ] || { echo "FAIL: report without results.json"; fail=1; }
+# the summary template: two pages; Letter paper on request; a bad template is status 2
+expect_status 0 "summary report" "$rc" report "$src/vehicles/scooter150.yaml" --template "$src/templates/summary.yaml" -o "$tmp/sum"
+[ "$(pdfinfo "$tmp/sum/report.pdf" | sed -n 's/^Pages: *//p')" -eq 2 ] || { echo "FAIL: summary is not 2 pages"; fail=1; }
+sed 's/^paper: A4/paper: letter/' "$src/templates/summary.yaml" > "$tmp/letter.yaml"
+sed -i "s#\.\./vehicles#$src/vehicles#" "$tmp/letter.yaml"
+expect_status 0 "letter report" "$rc" report "$src/vehicles/scooter150.yaml" --template "$tmp/letter.yaml" -o "$tmp/let"
+pdfinfo "$tmp/let/report.pdf" | grep -q 'letter' || { echo "FAIL: letter paper"; fail=1; }
+for f in "$src"/tests/data/bad-templates/*.yaml; do
+    expect_status 2 "report $(basename "$f")" "$rc" report "$src/vehicles/scooter150.yaml" --template "$f" -o "$tmp/bad-rep"
+    grep -Eq "^$f:[0-9]+:[0-9]+: error: " "$tmp/err" || { echo "FAIL: $(basename "$f"): no file:line:col"; fail=1; }
+    [ -e "$tmp/bad-rep" ] && { echo "FAIL: report output written for a bad template"; fail=1; }
+done
+
 # a vehicle with no trim: a numerical error (status 3), named, no output
 expect_status 3 "no trim" "$rc" modes "$src/tests/data/no-trim.yaml"
 grep -q "no trim" "$tmp/err" || { echo "FAIL: no-trim message"; cat "$tmp/err"; fail=1; }

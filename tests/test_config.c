@@ -42,7 +42,9 @@ static char *messages(const rc_diag_list *d, const char *prefix)
 }
 
 /* Every .yaml in tests/data/<sub> is rejected with its .expected messages. */
-static void test_bad_dir(const char *sub, bool mission)
+typedef enum { VEHICLE, MISSION, TEMPLATE } input_kind;
+
+static void test_bad_dir(const char *sub, input_kind kind)
 {
     char dir[1024], prefix[1100];
     snprintf(dir, sizeof dir, "%s/tests/data/%s", RC_SOURCE_DIR, sub);
@@ -59,15 +61,18 @@ static void test_bad_dir(const char *sub, bool mission)
     }
     closedir(dd);
     qsort(names, (size_t)n, sizeof *names, cmp_str);
-    CHECK(n >= 10, "only %d bad inputs in %s", n, sub);
+    CHECK(n >= (kind == TEMPLATE ? 4 : 10), "only %d bad inputs in %s", n, sub);
     for (int i = 0; i < n; i++) {
         char path[1400], exp_path[1400];
         snprintf(path, sizeof path, "%s%s", prefix, names[i]);
         snprintf(exp_path, sizeof exp_path, "%.*s.expected", (int)(strlen(path) - 5), path);
-        rc_vehicle v;
-        rc_mission ms;
+        static rc_vehicle v;
+        static rc_mission ms;
+        static rc_template tp;
         rc_diag_list d = { 0 };
-        rc_status st = mission ? rc_config_load_mission(path, &ms, &d) : rc_config_load_vehicle(path, &v, &d);
+        rc_status st = kind == MISSION ? rc_config_load_mission(path, &ms, &d)
+                     : kind == TEMPLATE ? rc_config_load_template(path, &tp, &d)
+                     : rc_config_load_vehicle(path, &v, &d);
         CHECK(st == RC_ERR_INPUT, "%s: status %s", names[i], rc_status_str(st));
         char *got = messages(&d, prefix);
         if (getenv("RC_REGEN_EXPECTED")) {
@@ -124,7 +129,18 @@ static void test_shipped_vehicles(void)
 int main(void)
 {
     test_shipped_vehicles();
-    test_bad_dir("bad", false);
-    test_bad_dir("bad-missions", true);
+    test_bad_dir("bad", VEHICLE);
+    test_bad_dir("bad-missions", MISSION);
+    test_bad_dir("bad-templates", TEMPLATE);
+    /* the shipped templates load */
+    static rc_template t;
+    rc_diag_list d = { 0 };
+    char path[1024];
+    snprintf(path, sizeof path, "%s/templates/design-review.yaml", RC_SOURCE_DIR);
+    CHECK(rc_config_load_template(path, &t, &d) == RC_OK, "design-review");
+    CHECK(t.n_missions == 4 && t.n_sections >= 15, "design-review: %d missions, %d sections", t.n_missions, t.n_sections);
+    snprintf(path, sizeof path, "%s/templates/summary.yaml", RC_SOURCE_DIR);
+    CHECK(rc_config_load_template(path, &t, &d) == RC_OK, "summary");
+    rc_diag_list_clear(&d);
     return CHECK_DONE();
 }

@@ -11,6 +11,8 @@
 
 #include "ridecomfort/ridecomfort.h"
 #include "ridecomfort/analysis.h"
+#include "ridecomfort/report.h"
+#include <unistd.h>
 
 static double now(void)
 {
@@ -86,12 +88,35 @@ int main(int argc, char **argv)
     rc_model_destroy(m);
     rc_design_workspace_destroy(ws);
 
+    /* the whole report (analysis of the four missions, 10 figures with a
+     * sensitivity map of 2 x 121 designs, two layout passes, all files) */
+    static rc_template tpl;
+    snprintf(path, sizeof path, "%s/templates/design-review.yaml", src);
+    if (rc_config_load_template(path, &tpl, &d) != RC_OK) { fprintf(stderr, "cannot load %s\n", path); return 1; }
+    char dir[] = "/tmp/rc-bench-XXXXXX";
+    if (!mkdtemp(dir)) return 1;
+    double t_rep = now();
+    rc_model_create(&v, &m);
+    rc_analysis_options ro = rc_analysis_defaults();
+    rc_results *res;
+    char why[300];
+    if (rc_analyze(m, ms, 4, &ro, &res, why, sizeof why) != RC_OK) { fprintf(stderr, "%s\n", why); return 1; }
+    rc_report_input in = { &v, "vehicles/scooter150.yaml", m, &tpl, res, "2026-12-13", 150 };
+    if (rc_report_write(&in, dir, why, sizeof why) != RC_OK) { fprintf(stderr, "%s\n", why); return 1; }
+    t_rep = now() - t_rep;
+    rc_results_destroy(res);
+    rc_model_destroy(m);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    if (system(cmd) != 0) return 1;
+
     printf("designs: %d in %.2f s: %.0f designs/s (one thread; trim, linearise, FRF on %d points, 4 missions' I0 and Q0)\n",
            designs, elapsed, designs / elapsed, opt.grid.n);
     printf("per design: %.1f us\n", 1e6 * elapsed / designs);
     printf("FRF, modal form: %.3f us per frequency point (%d outputs x 2 inputs)\n", 1e6 * per_point, n_out);
     printf("FRF, direct zgesv: %.3f us per frequency point\n", 1e6 * per_direct);
     printf("mission weights setup (once per sweep): %.1f ms\n", 1e3 * t_setup);
+    printf("report (design-review template, without animations): %.2f s\n", t_rep);
     printf("checksum: mean main-road I0 %.6g\n", I0sum / designs);
     return 0;
 }

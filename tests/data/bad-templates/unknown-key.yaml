@@ -1,0 +1,3 @@
+sections:
+  - type: indices
+    captoin: hello

@@ -1,0 +1,169 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Plotting: tick generation, log scales, contour extraction on analytic
+ * fields, and a rendered figure against a reference image. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <cairo.h>
+
+#include "check.h"
+#include "ridecomfort/plot.h"
+
+static void test_ticks(void)
+{
+    rc_ticks t;
+    /* 0..20 with about 5 intervals: steps of 5 (1-2-5 rule) */
+    rc_ticks_linear(0, 20, 5, false, &t);
+    CHECK(t.n_major == 5, "n_major %d", t.n_major);
+    for (int i = 0; i < t.n_major; i++) CHECK_NEAR(t.major[i], 5 * i, 0, 1e-12);
+    CHECK(!strcmp(t.label[2], "10"), "label '%s'", t.label[2]);
+    /* minor ticks every 1 (5 per step of 5), majors excluded: 16 of them */
+    CHECK(t.n_minor == 16, "n_minor %d", t.n_minor);
+    /* auto range 0.03..0.61 expands to 0..0.7 in steps of 0.1 with one decimal */
+    rc_ticks_linear(0.03, 0.61, 6, true, &t);
+    CHECK_NEAR(t.lo, 0, 0, 1e-12);
+    CHECK_NEAR(t.hi, 0.7, 0, 1e-12);
+    CHECK(t.n_major == 8 && !strcmp(t.label[3], "0.3"), "labels %d '%s'", t.n_major, t.label[3]);
+    /* negative values use the Unicode minus */
+    rc_ticks_linear(-1, 1, 4, false, &t);
+    CHECK(!strcmp(t.label[0], "\u22121.0") || !strcmp(t.label[0], "\u22121"), "minus '%s'", t.label[0]);
+    /* log 0.1..20: decades 0.1, 1, 10 labelled plainly; minors 0.2..0.9, 2..9, 20 */
+    rc_ticks_log(0.1, 20, false, &t);
+    CHECK(t.n_major == 3, "log majors %d", t.n_major);
+    CHECK_NEAR(t.major[2], 10, 1e-12, 0);
+    CHECK(!strcmp(t.label[0], "0.1") && !strcmp(t.label[1], "1"), "log labels '%s' '%s'", t.label[0], t.label[1]);
+    CHECK(t.n_minor == 17, "log minors %d", t.n_minor);
+    /* wide log range: powers of ten as superscripts */
+    rc_ticks_log(1e-7, 1e-2, true, &t);
+    CHECK(t.n_major == 6 && strstr(t.label[0], "<sup>") != NULL, "log sup %d '%s'", t.n_major, t.label[0]);
+    /* phase axis: multiples of pi/2 */
+    rc_ticks_pi(-M_PI, M_PI, &t);
+    CHECK(t.n_major == 5, "pi ticks %d", t.n_major);
+    CHECK(!strcmp(t.label[4], "\u03c0") && !strcmp(t.label[2], "0"), "pi labels");
+}
+
+static void test_contours(void)
+{
+    enum { N = 41 };
+    double x[N], y[N], z[N * N], zl[N * N];
+    for (int i = 0; i < N; i++) x[i] = y[i] = -1 + 2.0 * i / (N - 1);
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++) {
+            z[j * N + i] = x[i] * x[i] + y[j] * y[j]; /* circles */
+            zl[j * N + i] = 3 * x[i] - 0.5;           /* straight lines x = (level + 0.5)/3 */
+        }
+    rc_segment seg[4 * N * N];
+    /* level 0.49: a circle of radius 0.7; linear interpolation of r^2 on a
+     * 0.05 grid errs by at most h^2/(8 r) ~ 5e-4 in radius */
+    int n = rc_contour_segments(N, N, x, y, z, 0.49, seg, 4 * N * N);
+    CHECK(n > 40, "circle segments %d", n);
+    double len = 0;
+    for (int k = 0; k < n; k++) {
+        CHECK_NEAR(hypot(seg[k].x0, seg[k].y0), 0.7, 0, 6e-4);
+        len += hypot(seg[k].x1 - seg[k].x0, seg[k].y1 - seg[k].y0);
+    }
+    CHECK_NEAR(len, 2 * M_PI * 0.7, 2e-3, 0); /* circumference; inscribed chords are shorter by ~h^2 */
+    /* a linear field is interpolated exactly */
+    n = rc_contour_segments(N, N, x, y, zl, 1.0, seg, 4 * N * N);
+    CHECK(n == N - 1, "line segments %d", n);
+    for (int k = 0; k < n; k++) {
+        CHECK_NEAR(seg[k].x0, 0.5, 0, 1e-12);
+        CHECK_NEAR(seg[k].x1, 0.5, 0, 1e-12);
+    }
+    /* a saddle cell gives two segments; a level outside the field none */
+    double sx[2] = { 0, 1 }, sy[2] = { 0, 1 }, sz[4] = { 1, 0, 0, 1 };
+    CHECK(rc_contour_segments(2, 2, sx, sy, sz, 0.5, seg, 8) == 2, "saddle");
+    CHECK(rc_contour_segments(N, N, x, y, z, 5, seg, 4 * N * N) == 0, "outside");
+}
+
+static rc_figure *sample_figure(void)
+{
+    rc_figure *f = rc_figure_create("sample", 360, 240, 1, 2);
+    enum { N = 200 };
+    double x[N], a[N], b[N], lx[N], ly[N];
+    for (int i = 0; i < N; i++) {
+        x[i] = 0.1 * i;
+        a[i] = 1 + sin(x[i]);
+        b[i] = 0.05 * x[i] * x[i];
+        lx[i] = 0.1 * pow(200, i / (N - 1.0));
+        ly[i] = 1e-4 / (lx[i] * lx[i]);
+    }
+    rc_panel *p = rc_figure_panel(f, 0, 0);
+    rc_panel_title(p, "a) linear");
+    rc_panel_x_axis(p, "Frequency [Hz]", "f [Hz]", RC_SCALE_LINEAR, 0, 20);
+    rc_panel_y_axis(p, "|<i>H</i><sub>z,f</sub>| [m/s<sup>2</sup>]", "H", RC_SCALE_LINEAR, NAN, NAN);
+    rc_panel_series(p, "sine", N, x, a, -1, RC_LINE_SOLID);
+    rc_panel_series(p, "parabola", N, x, b, -1, RC_LINE_DASHED);
+    rc_panel_vline(p, 2.7, "bounce");
+    p = rc_figure_panel(f, 0, 1);
+    rc_panel_title(p, "b) log");
+    rc_panel_x_axis(p, "Frequency [Hz]", "f [Hz]", RC_SCALE_LOG, 0.1, 20);
+    rc_panel_y_axis(p, "PSD [m<sup>2</sup>/Hz]", "G [m^2/Hz]", RC_SCALE_LOG, NAN, NAN);
+    rc_panel_series(p, "road", N, lx, ly, -1, RC_LINE_SOLID);
+    return f;
+}
+
+/* Rendered PNG against tests/data/golden/sample.png: the same fonts and
+ * cairo give nearly identical pixels; tolerance: under 0.5 % of the pixels
+ * differ by more than 64 levels in any channel (antialiasing, font
+ * rasterisation differences). RC_REGEN_GOLDEN=1 rewrites the reference. */
+static void test_render(void)
+{
+    char dir[] = "/tmp/rc-plot-XXXXXX";
+    CHECK(mkdtemp(dir) != NULL, "mkdtemp");
+    rc_figure *f = sample_figure();
+    CHECK(rc_figure_write(f, dir, 100) == 0, "write");
+    rc_figure_destroy(f);
+    char png[256], golden[1024];
+    snprintf(png, sizeof png, "%s/sample.png", dir);
+    snprintf(golden, sizeof golden, "%s/tests/data/golden/sample.png", RC_SOURCE_DIR);
+    if (getenv("RC_REGEN_GOLDEN")) {
+        char cmd[1400];
+        snprintf(cmd, sizeof cmd, "cp %s %s", png, golden);
+        CHECK(system(cmd) == 0, "copy golden");
+    }
+    cairo_surface_t *a = cairo_image_surface_create_from_png(png), *b = cairo_image_surface_create_from_png(golden);
+    CHECK(cairo_surface_status(a) == CAIRO_STATUS_SUCCESS && cairo_surface_status(b) == CAIRO_STATUS_SUCCESS, "png");
+    int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+    CHECK(w == 500 && h == 334, "size %dx%d (360x240 pt at 100 dpi)", w, h);
+    CHECK(w == cairo_image_surface_get_width(b) && h == cairo_image_surface_get_height(b), "golden size");
+    if (w == cairo_image_surface_get_width(b) && h == cairo_image_surface_get_height(b)) {
+        const unsigned char *pa = cairo_image_surface_get_data(a), *pb = cairo_image_surface_get_data(b);
+        int sa = cairo_image_surface_get_stride(a), sb = cairo_image_surface_get_stride(b), bad = 0, ink = 0;
+        for (int yy = 0; yy < h; yy++)
+            for (int xx = 0; xx < w; xx++) {
+                int worst = 0;
+                for (int c = 0; c < 3; c++) {
+                    int d = abs(pa[yy * sa + 4 * xx + c] - pb[yy * sb + 4 * xx + c]);
+                    if (d > worst) worst = d;
+                }
+                bad += worst > 64;
+                ink += pa[yy * sa + 4 * xx] < 128;
+            }
+        CHECK(bad < 0.005 * w * h, "%d pixels differ", bad);
+        CHECK(ink > 0.01 * w * h, "figure nearly blank: %d dark pixels", ink);
+    }
+    cairo_surface_destroy(a);
+    cairo_surface_destroy(b);
+    /* the CSV holds exactly the drawn points: 3 series of 200 and a marker */
+    char csv[256];
+    snprintf(csv, sizeof csv, "%s/sample.csv", dir);
+    FILE *fc = fopen(csv, "r");
+    int lines = 0;
+    char buf[512];
+    while (fc && fgets(buf, sizeof buf, fc)) lines++;
+    if (fc) fclose(fc);
+    CHECK(lines == 1 + 600 + 1, "csv lines %d", lines);
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    CHECK(system(cmd) == 0, "cleanup");
+}
+
+int main(void)
+{
+    test_ticks();
+    test_contours();
+    test_render();
+    return CHECK_DONE();
+}
