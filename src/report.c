@@ -894,7 +894,15 @@ static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *o
             continue;
         }
         if (title_s[0]) {
-            double keep = s->type == RC_SEC_FIGURE && fs->fig[i] ? fs->height[i] + 50 : 120;
+            /* keep the heading, its text and the first table or figure together */
+            double rows = s->type == RC_SEC_MODES ? c->r->modes.n : s->type == RC_SEC_INDICES || s->type == RC_SEC_ADHESION
+                        ? c->r->n_missions : s->type == RC_SEC_VEHICLE ? 16 : 2;
+            double keep = s->type == RC_SEC_FIGURE && fs->fig[i] ? fs->height[i] + 50 : 60 + 15 * (rows + 2);
+            if (text_s[0]) {
+                double tw, th;
+                rc_text_size(d->cr, text_s, BODY, false, content_w(d), &tw, &th);
+                keep += th + 6;
+            }
             heading(d, i, title_s, s->type != RC_SEC_CONTENTS, keep);
         }
         if (text_s[0]) paragraph(d, text_s, BODY);
