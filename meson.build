@@ -29,6 +29,10 @@ lapacke_dep = dependency('lapacke')
 openblas_dep = dependency('openblas')
 gsl_dep = dependency('gsl')
 cairo_dep = dependency('cairo')
+osmesa_dep = dependency('osmesa')
+gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'])
+thread_dep = dependency('threads')
+webp_dep = dependency('libwebpmux', required : false)
 pangocairo_dep = dependency('pangocairo')
 
 summary({
@@ -38,6 +42,9 @@ summary({
   'GSL' : gsl_dep.version(),
   'Cairo' : cairo_dep.version(),
   'Pango' : pangocairo_dep.version(),
+  'OSMesa' : osmesa_dep.version(),
+  'giflib' : gif_dep.found(),
+  'WebP (animated)' : webp_dep.found(),
 }, section : 'Dependencies')
 
 inc = include_directories('include', 'src')
@@ -66,6 +73,13 @@ core_src = files(
 config_src = files('src/diag.c', 'src/config.c', 'src/output.c', 'src/results_io.c')
 # Plots and the report: the only code with Cairo and Pango.
 render_src = files('src/text.c', 'src/plot.c', 'src/report.c')
+# 3D animations: the only code with GL.
+anim_src = files('src/anim.c')
+anim_args = webp_dep.found() ? ['-DRC_HAVE_WEBP=1'] : []
+anim_lib = static_library('rcanim', anim_src,
+  c_args : anim_args,
+  include_directories : inc,
+  dependencies : [m_dep, osmesa_dep, gif_dep, thread_dep, cairo_dep, pangocairo_dep, webp_dep, lapacke_dep])
 
 # Numerical core: no YAML, Cairo or GL headers.
 # Complex products and quotients without the C99 Annex G infinity/NaN
@@ -77,8 +91,9 @@ core_lib = static_library('rccore', core_src,
 
 ridecomfort_lib = library('ridecomfort', config_src, render_src,
   include_directories : inc,
-  link_whole : core_lib,
-  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, cairo_dep, pangocairo_dep],
+  link_whole : [core_lib, anim_lib],
+  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, cairo_dep, pangocairo_dep, osmesa_dep,
+                  gif_dep, thread_dep, webp_dep],
   version : meson.project_version(),
   install : true)
 ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
@@ -87,7 +102,7 @@ ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
 
 install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
 
-ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c', 'src/cli_analyze.c', 'src/cli_report.c'),
+ridecomfort_exe = executable('ridecomfort', files('src/main.c', 'src/cli_common.c', 'src/cli_modes.c', 'src/cli_analyze.c', 'src/cli_report.c', 'src/cli_animate.c'),
   include_directories : inc,
   dependencies : [ridecomfort_dep],
   install : true)

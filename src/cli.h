@@ -20,5 +20,6 @@ int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);
 int rc_cli_analyze(int argc, char **argv);
 int rc_cli_report(int argc, char **argv);
+int rc_cli_animate(int argc, char **argv);
 
 #endif

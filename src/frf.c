@@ -121,6 +121,21 @@ void rc_frf_eval(const rc_frf *f, double freq_hz, double complex *H)
     rc_frf_eval_outputs(f, freq_hz, f->n_acc + 2, sel, H);
 }
 
+rc_status rc_linear_response(const rc_linear *lin, double freq_hz, double complex *Q)
+{
+    const int n = RC_NQ;
+    double w = 2 * M_PI * freq_hz;
+    double complex s = I * w;
+    double complex Z[RC_NQ * RC_NQ];
+    lapack_int ipiv[RC_NQ];
+    for (int r = 0; r < n; r++) {
+        for (int c = 0; c < n; c++)
+            Z[r * n + c] = lin->K[r * n + c] - w * w * lin->M[r * n + c] + s * lin->C[r * n + c];
+        for (int k = 0; k < 2; k++) Q[r * 2 + k] = lin->K_road[r * 2 + k] + s * lin->C_road[r * 2 + k];
+    }
+    return LAPACKE_zgesv(LAPACK_ROW_MAJOR, n, 2, Z, n, ipiv, Q, 2) != 0 ? RC_ERR_SINGULAR : RC_OK;
+}
+
 rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double complex *H)
 {
     const int n = RC_NQ, no = lin->n_out + 2;
@@ -130,14 +145,8 @@ rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double complex *H)
     }
     double w = 2 * M_PI * freq_hz;
     double complex s = I * w;
-    double complex Z[RC_NQ * RC_NQ], Q[RC_NQ * 2];
-    lapack_int ipiv[RC_NQ];
-    for (int r = 0; r < n; r++) {
-        for (int c = 0; c < n; c++)
-            Z[r * n + c] = lin->K[r * n + c] - w * w * lin->M[r * n + c] + s * lin->C[r * n + c];
-        for (int k = 0; k < 2; k++) Q[r * 2 + k] = lin->K_road[r * 2 + k] + s * lin->C_road[r * 2 + k];
-    }
-    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, n, 2, Z, n, ipiv, Q, 2) != 0) return RC_ERR_SINGULAR;
+    double complex Q[RC_NQ * 2];
+    if (rc_linear_response(lin, freq_hz, Q) != RC_OK) return RC_ERR_SINGULAR;
     for (int o = 0; o < no; o++)
         for (int k = 0; k < 2; k++) {
             double complex acc = 0;

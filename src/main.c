@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <cblas.h>
+#include <malloc.h>
 
 #include "cli.h"
 #include "rc_version.h"
@@ -23,6 +24,8 @@ static void usage(FILE *f)
           "  report VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR\n"
           "                                            design-review report: report.pdf, figures/,\n"
           "                                            results.json (see report --help)\n"
+          "  animate VEHICLE.yaml -o DIR [--mode NAME] [--frames N] [--size WxH] [--format gif|webp]\n"
+          "                                            mode-shape and forced-response animations\n"
           "\n"
           "Options:\n"
           "  -h, --help      show this help\n"
@@ -36,6 +39,10 @@ int main(int argc, char **argv)
 {
     /* the matrices are small: OpenBLAS threads would only add overhead */
     openblas_set_num_threads(1);
+    /* animation frames are megabytes each: keep freed blocks in the heap
+     * instead of returning them to the kernel every frame */
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     if (argc < 2) { usage(stderr); return RC_EXIT_INPUT; }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) { usage(stdout); return 0; }
@@ -44,6 +51,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "linearize")) return rc_cli_linearize(argc - 1, argv + 1);
     if (!strcmp(cmd, "analyze")) return rc_cli_analyze(argc - 1, argv + 1);
     if (!strcmp(cmd, "report")) return rc_cli_report(argc - 1, argv + 1);
+    if (!strcmp(cmd, "animate")) return rc_cli_animate(argc - 1, argv + 1);
     fprintf(stderr, "ridecomfort: error: unknown command '%s' (try --help)\n", cmd);
     return RC_EXIT_INPUT;
 }

@@ -511,3 +511,14 @@ void rc_model_destroy(rc_model *m)
     }
     free(m);
 }
+
+void rc_model_pose(const rc_model *m, rc_body_id b, const double *q, double *tx, double *tz, double *angle)
+{
+    kin k;
+    kinematics(m, q, NULL, &k);
+    double r[2];
+    rot(k.cb[b], k.sb[b], m->origin[b], r);
+    *tx = k.o[b][0] - r[0];
+    *tz = k.o[b][1] - r[1];
+    *angle = k.beta[b];
+}

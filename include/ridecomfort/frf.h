@@ -31,4 +31,9 @@ void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *
 /// Errors: RC_ERR_SINGULAR.
 rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double _Complex *H);
 
+/// Coordinate response to the road inputs at freq_hz (> 0): Q (n×2
+/// row-major, column 0 front) with (K - w^2 M + i w C) Q = K_road + i w C_road.
+/// Errors: RC_ERR_SINGULAR.
+rc_status rc_linear_response(const rc_linear *lin, double freq_hz, double _Complex *Q);
+
 #endif

@@ -75,6 +75,9 @@ void rc_model_bodies(const rc_model *m, const double *q, rc_body_kin out[RC_NBOD
 /// point given in design coordinates and attached to body b.
 void rc_model_point(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
                     double pos[2], double *J);
+/// Pose of body b at q as the rigid map from design coordinates to the
+/// world: world = R(angle) design + (tx, tz), R counter-clockwise in x-z.
+void rc_model_pose(const rc_model *m, rc_body_id b, const double *q, double *tx, double *tz, double *angle);
 /// Element forces at a state.
 void rc_model_forces(const rc_model *m, const rc_state *s, rc_forces *out);
 

@@ -12,6 +12,7 @@ typedef enum {
     RC_ERR_NOT_SPD,        /* the mass matrix is not symmetric positive definite */
     RC_ERR_EIGEN,          /* the eigenvalue solver did not converge */
     RC_ERR_UNSTABLE,       /* the linearised vehicle has an unstable mode */
+    RC_ERR_GL,             /* no off-screen OpenGL (OSMesa) context could be created */
 } rc_status;
 
 /// Short English name of a status; never NULL, static storage.
