@@ -299,7 +299,7 @@ static void build_vehicle(rc_renderer *r)
         cylinder(&d, el, hnd, 0.035, 10);
     }
     cylinder(&d, hip, sh, 0.15, 16);
-    sphere(&d, sh[0] + 0.03, 0, sh[2] + 0.17, 0.11, 16, 10);
+    sphere(&d, sh[0] + 0.03, 0, sh[2] + 0.13, 0.11, 16, 10);
     add_mesh(r, &d, ATTACH_BODY, RC_BODY_FRAME, 0.22f, 0.36f, 0.62f);
 
     /* fork stanchions (frame) and sliders (fork), both sides */
@@ -338,7 +338,7 @@ static void build_vehicle(rc_renderer *r)
         add_line(r, RC_BODY_FRAME, v->rear.damper_upper_mount, RC_BODY_SWINGARM, v->rear.damper_lower_mount, -ysh,
                  0.016, 0.3f, 0.3f, 0.32f);
 
-    /* wheels: tyre, rim, hub (a distinct colour: the tests find it), spokes */
+    /* wheels: tyre, rim, hub, spokes */
     const rc_wheel *wh[2] = { &v->rear_wheel, &v->front_wheel };
     rc_body_id wb[2] = { RC_BODY_REAR_WHEEL, RC_BODY_FRONT_WHEEL };
     double cx[2] = { 0, p }, cz[2] = { Rr, Rf };
@@ -354,7 +354,7 @@ static void build_vehicle(rc_renderer *r)
         }
         add_mesh(r, &d, ATTACH_BODY, wb[k], 0.72f, 0.72f, 0.74f);
         cylinder(&d, a, b, 0.045, 16);
-        add_mesh(r, &d, ATTACH_BODY, wb[k], 0.9f, 0.1f, 0.1f);
+        add_mesh(r, &d, ATTACH_BODY, wb[k], 0.85f, 0.12f, 0.85f); /* magenta hubs: the tests find them */
     }
 }
 
@@ -374,7 +374,7 @@ static void camera(rc_renderer *r)
 {
     const rc_vehicle *v = rc_model_vehicle(r->model);
     double cx = 0.5 * v->wheelbase, cz = 0.78, dist = 6.2;
-    double az = 12 * M_PI / 180, el = 7 * M_PI / 180;
+    double az = 7 * M_PI / 180, el = 4 * M_PI / 180;
     double eye[3] = { cx + dist * sin(az) * cos(el), -dist * cos(az) * cos(el), cz + dist * sin(el) };
     double f[3] = { cx - eye[0], -eye[1], cz - eye[2] }, lf = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
     for (int i = 0; i < 3; i++) f[i] /= lf;
@@ -825,8 +825,9 @@ static void safe_name(const char *in, char *out, size_t n)
 /* Rendering loop shared by both animations: render(k) fills frame k. */
 typedef void (*render_fn)(int k, unsigned char *out, void *user);
 
+/* period_s > 0: keyframes labelled by time in a loop of that length, else by phase. */
 static rc_status animate(frames *fr, const rc_anim_options *o, const char *dir, const char *base, const char *what,
-                         render_fn render, void *user, char *why, size_t n)
+                         render_fn render, void *user, double period_s, char *why, size_t n)
 {
     quantizer q = { .f = fr };
     q.index = calloc((size_t)fr->n, sizeof *q.index);
@@ -869,7 +870,8 @@ static rc_status animate(frames *fr, const rc_anim_options *o, const char *dir, 
     if (nk > 32) nk = 32;
     for (int i = 0; i < nk; i++) {
         which[i] = i * fr->n / nk;
-        snprintf(lab[i], sizeof lab[i], "%.0f\u00b0", 360.0 * which[i] / fr->n);
+        if (period_s > 0) snprintf(lab[i], sizeof lab[i], "t = %.2f s", period_s * which[i] / fr->n);
+        else snprintf(lab[i], sizeof lab[i], "%.0f\u00b0", 360.0 * which[i] / fr->n);
         labels[i] = lab[i];
     }
     snprintf(file, sizeof file, "%s-keyframes.png", base);
@@ -973,7 +975,7 @@ rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, cons
     else
         snprintf(l2, sizeof l2, "%.2f Hz, damping %.0f %%  (at %.4g m/s)", mode->frequency_hz, 100 * mode->damping_ratio, t->speed);
     mode_job job = { r, t, o, a, scale, l1, l2, mode };
-    rc_status st = animate(fr, o, dir, base, mode->name, render_mode_frame, &job, why, n);
+    rc_status st = animate(fr, o, dir, base, mode->name, render_mode_frame, &job, 0, why, n);
     frames_free(fr);
     return st;
 }
@@ -990,7 +992,7 @@ static double road_at(double x, void *user)
     const road_ctx *c = user;
     double s = x + c->speed * c->t; /* distance along the road */
     if (!c->in->bump) return c->in->height_m * sin(2 * M_PI * c->in->frequency_hz * s / c->speed);
-    double L = c->speed * c->period, start = 2.0 + 0.5 * c->in->length_m; /* bump reaches the front wheel early */
+    double L = c->speed * c->period, start = 3.5; /* the bump starts at the right edge of the road at t = 0 */
     double u = fmod(s - start + 100 * L, L);
     if (u > c->in->length_m) return 0;
     return 0.5 * c->in->height_m * (1 - cos(2 * M_PI * u / c->in->length_m));
@@ -1037,7 +1039,9 @@ rc_status rc_anim_forced(rc_renderer *r, const rc_model *m, const rc_trim *t, co
     const rc_vehicle *v = rc_model_vehicle(m);
     double V = t->speed, p = t->wheelbase, xf = v->wheelbase;
     /* one loop: a sine period, or the bump's passage with time to settle */
-    double T = road->bump ? fmax(2.0, (p + 2 * road->length_m) / V + 1.2) : 1 / road->frequency_hz;
+    /* bump: a loop long enough for the bump to cross the picture and the
+     * motion to settle, the bump entering at the right edge */
+    double T = road->bump ? fmax(1.0, (5.5 + road->length_m) / V + 0.6) : 1 / road->frequency_hz;
     road_ctx rc = { road, 0, V, T };
     /* the road under each wheel as a periodic signal of period T: its Fourier
      * series times the FRF of the coordinates gives the motion */
@@ -1071,7 +1075,7 @@ rc_status rc_anim_forced(rc_renderer *r, const rc_model *m, const rc_trim *t, co
     else snprintf(l2, sizeof l2, "amplitude %.0f mm at %.2f Hz (wavelength %.2f m), %.4g m/s", 1e3 * road->height_m,
                   road->frequency_hz, V / road->frequency_hz, V);
     forced_job job = { r, t, o, road, Q, nh, T, &rc, l1, l2 };
-    rc_status st = animate(fr, o, dir, name, name, render_forced_frame, &job, why, n);
+    rc_status st = animate(fr, o, dir, name, name, render_forced_frame, &job, T, why, n);
     free(Q);
     frames_free(fr);
     return st;

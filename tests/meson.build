@@ -1,10 +1,10 @@
 test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 
 fftw_dep = dependency('fftw3')
-foreach t : ['model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot']
+foreach t : ['model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim']
   exe = executable('test_' + t, 'test_' + t + '.c',
     c_args : test_args,
-    dependencies : [ridecomfort_dep, fftw_dep, cairo_dep],
+    dependencies : [ridecomfort_dep, fftw_dep, cairo_dep, gif_dep],
     include_directories : inc)
   test(t, exe, suite : 'unit')
 endforeach
