@@ -22,7 +22,8 @@ static void usage(FILE *f)
           "  --mission M.yaml    missions (default: the template's)\n"
           "  --date YYYY-MM-DD   report date (default: the template's, SOURCE_DATE_EPOCH, or the\n"
           "                      vehicle file's modification date)\n"
-          "  --dpi N             PNG resolution of the figures (150)\n", f);
+          "  --dpi N             PNG resolution of the figures (150)\n"
+          "  --no-animations     leave out the animation sections (no OSMesa rendering)\n", f);
 }
 
 /* The report date: explicit, the template's, SOURCE_DATE_EPOCH, or the
@@ -73,6 +74,7 @@ int rc_cli_report(int argc, char **argv)
     const char *mission_paths[MAX_MISSIONS];
     int n_missions = 0;
     double dpi = 150;
+    bool anim = true;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
         if ((!strcmp(a, "--mission") || !strcmp(a, "--template") || !strcmp(a, "-o") || !strcmp(a, "--date") ||
@@ -93,7 +95,8 @@ int rc_cli_report(int argc, char **argv)
                 return RC_EXIT_INPUT;
             }
             i++;
-        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
+        } else if (!strcmp(a, "--no-animations")) anim = false;
+        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
         else if (a[0] == '-' && a[1]) { fprintf(stderr, "ridecomfort report: error: unknown option '%s'\n", a); return RC_EXIT_INPUT; }
         else if (!vehicle) vehicle = a;
         else { fprintf(stderr, "ridecomfort report: error: expected one vehicle file, found also '%s'\n", a); return RC_EXIT_INPUT; }
@@ -155,12 +158,12 @@ int rc_cli_report(int argc, char **argv)
         rc_model_destroy(m);
         return RC_EXIT_FAIL;
     }
-    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi };
+    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim };
     st = rc_report_write(&in, dir, why, sizeof why);
     int exit_code = RC_EXIT_OK;
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
-        exit_code = st == RC_ERR_IO || st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        exit_code = st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
     } else {
         rc_outfile of;
         if (rc_out_open(&of, dir, "results.json") == 0) {

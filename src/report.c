@@ -14,6 +14,7 @@
 
 #include "output.h"
 #include "rc_version.h"
+#include "ridecomfort/anim.h"
 #include "ridecomfort/plot.h"
 #include "text.h"
 
@@ -843,6 +844,45 @@ static void method(doc *d)
     for (size_t i = 0; i < sizeof para / sizeof *para; i++) paragraph(d, para[i], BODY);
 }
 
+/* Keyframe strips of the animated modes, each scaled to the text width. */
+static void animations(doc *d, const char *dir, const char *caption)
+{
+    const rc_modes *md = &d->c->r->modes;
+    for (int i = 0; i < md->n; i++) {
+        const rc_mode *m = &md->mode[i];
+        if (m->overdamped) continue;
+        char base[96], path[4200];
+        size_t k = 0;
+        for (const char *p = m->name; *p && k + 1 < sizeof base; p++) base[k++] = *p == ' ' ? '-' : *p;
+        base[k] = 0;
+        snprintf(path, sizeof path, "%s/modes/%s-keyframes.png", dir, base);
+        cairo_surface_t *img = cairo_image_surface_create_from_png(path);
+        if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) { cairo_surface_destroy(img); continue; }
+        double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
+        double W = content_w(d), scale = W / iw, H = ih * scale;
+        char cap[600], name[96];
+        rc_text_escape(m->name, name, sizeof name);
+        snprintf(cap, sizeof cap, "%s: %s mode, %.2f Hz, %.0f %% damping; phases of one cycle (animation: "
+                 "<tt>modes/%s.gif</tt>).", caption, name, m->frequency_hz, 100 * m->damping_ratio, base);
+        d->fig_no++;
+        char full[700];
+        snprintf(full, sizeof full, "<b>Figure %d:</b> %s", d->fig_no, cap);
+        double tw, th;
+        rc_text_size(d->cr, full, BODY - 0.5, false, W, &tw, &th);
+        need(d, H + th + 12);
+        cairo_save(d->cr);
+        cairo_translate(d->cr, d->margin, d->y);
+        cairo_scale(d->cr, scale, scale);
+        cairo_set_source_surface(d->cr, img, 0, 0);
+        cairo_paint(d->cr);
+        cairo_restore(d->cr);
+        cairo_surface_destroy(img);
+        d->y += H + 4;
+        rc_text_paragraph(d->cr, full, BODY - 0.5, d->margin, d->y, W, false);
+        d->y += th + 12;
+    }
+}
+
 /* ---- the document ---- */
 
 typedef struct {
@@ -861,7 +901,7 @@ static cairo_status_t to_file(void *closure, const unsigned char *data, unsigned
     return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *out)
+static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *out, const char *dir)
 {
     const rc_template *t = c->in->tpl;
     d->pw = t->letter ? 612 : 595.276;
@@ -887,6 +927,7 @@ static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *o
         expand(c, s, s->title, title_s, sizeof title_s);
         expand(c, s, s->text, text_s, sizeof text_s);
         expand(c, s, s->caption, cap, sizeof cap);
+        if (s->type == RC_SEC_ANIMATIONS && !c->in->animations) continue;
         if (s->new_page && d->y > d->margin + 1) new_page(d);
         if (s->type == RC_SEC_TITLE) {
             title_page(d);
@@ -916,6 +957,7 @@ static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *o
         case RC_SEC_INDICES: indices_table(d, cap[0] ? cap : "Missions and comfort indices."); break;
         case RC_SEC_ADHESION: adhesion_table(d, cap[0] ? cap : "Tyre load variation."); break;
         case RC_SEC_METHOD: method(d); break;
+        case RC_SEC_ANIMATIONS: animations(d, dir, cap[0] ? cap : "Mode shape"); break;
         case RC_SEC_FIGURE:
             if (fs->fig[i]) figure(d, fs->fig[i], fs->height[i], cap);
             break;
@@ -971,11 +1013,25 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
         /* figures are drawn at their own aspect in the report */
         fs.height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260 : 240;
     }
+    bool want_anim = false;
+    for (int i = 0; i < t->n_sections; i++) want_anim |= t->sections[i].type == RC_SEC_ANIMATIONS;
+    if (st == RC_OK && want_anim && in->animations) {
+        char mdir[4200];
+        snprintf(mdir, sizeof mdir, "%s/modes", dir);
+        rc_renderer *ren = NULL;
+        rc_anim_options ao = rc_anim_defaults();
+        if (rc_out_mkdirs(mdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", mdir); }
+        if (st == RC_OK) st = rc_renderer_create(in->model, ao.width, ao.height, &ren, why, n);
+        for (int i = 0; i < c.r->modes.n && st == RC_OK; i++)
+            if (!c.r->modes.mode[i].overdamped)
+                st = rc_anim_mode(ren, in->model, &c.r->trim, &c.r->modes.mode[i], &ao, mdir, why, n);
+        rc_renderer_destroy(ren);
+    }
     doc d;
     memset(&d, 0, sizeof d);
     if (st == RC_OK) {
         /* pass 1 finds the pages; pass 2 writes them with contents and page totals */
-        if (render(&c, &fs, &d, NULL) != CAIRO_STATUS_SUCCESS) { st = RC_ERR_IO; snprintf(why, n, "rendering the report"); }
+        if (render(&c, &fs, &d, NULL, dir) != CAIRO_STATUS_SUCCESS) { st = RC_ERR_IO; snprintf(why, n, "rendering the report"); }
         int pages = d.page;
         int sec_page[RC_TPL_MAX_SECTIONS];
         char labels[RC_TPL_MAX_SECTIONS][200];
@@ -987,7 +1043,7 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
             d.total_pages = pages;
             memcpy(d.sec_page, sec_page, sizeof sec_page);
             memcpy(d.sec_label, labels, sizeof labels);
-            cairo_status_t cs = render(&c, &fs, &d, o.f);
+            cairo_status_t cs = render(&c, &fs, &d, o.f, dir);
             if (cs != CAIRO_STATUS_SUCCESS || rc_out_commit(&o) != 0) {
                 if (cs != CAIRO_STATUS_SUCCESS) rc_out_abort(&o);
                 st = RC_ERR_IO;

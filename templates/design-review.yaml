@@ -99,5 +99,13 @@ sections:
       reference values (the paper's Fig. 12).
     missions: [main-road]
     grid: 11
+  - type: animations
+    title: Mode shapes
+    text: >-
+      Phases of one cycle of each mode at {speed} m/s, motion magnified for
+      visibility (the scale is printed on each frame); the looping animations
+      are beside this report in <tt>modes/</tt>.
+    caption: Mode shape
+    new_page: true
   - type: method
     title: Method and conventions

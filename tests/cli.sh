@@ -120,6 +120,27 @@ for f in "$src"/tests/data/bad-templates/*.yaml; do
     [ -e "$tmp/bad-rep" ] && { echo "FAIL: report output written for a bad template"; fail=1; }
 done
 
+# report: the mode animations beside it
+for m in bounce pitch rear-hop front-hop; do
+    [ -s "$tmp/rep-a/modes/$m.gif" ] && [ -s "$tmp/rep-a/modes/$m-keyframes.png" ] || { echo "FAIL: report lacks modes/$m"; fail=1; }
+done
+grep -q "Mode shapes" "$tmp/rep.txt" || { echo "FAIL: report lacks the mode shapes page"; fail=1; }
+expect_status 0 "report without animations" "$rc" report "$src/vehicles/scooter150.yaml" --no-animations -o "$tmp/rep-na"
+[ -e "$tmp/rep-na/modes" ] && { echo "FAIL: --no-animations wrote modes/"; fail=1; }
+
+# animate: one GIF per oscillating mode and a bump ride; bad options are status 2
+expect_status 0 "animate" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim" --frames 24 --size 640x360
+for m in bounce pitch rear-hop front-hop; do
+    head -c 6 "$tmp/anim/modes/$m.gif" | grep -q GIF89a || { echo "FAIL: animate $m.gif"; fail=1; }
+done
+[ -s "$tmp/anim/forced/bump.gif" ] || { echo "FAIL: no bump animation"; fail=1; }
+expect_status 0 "animate one mode, sine road" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim2" --mode pitch --frames 8
+[ "$(ls "$tmp/anim2/modes" | grep -c '\.gif$')" -eq 1 ] || { echo "FAIL: --mode made other modes"; fail=1; }
+expect_status 2 "animate unknown mode" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --mode wobble
+expect_status 2 "animate bad size" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --size 12x9
+expect_status 2 "animate bad format" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --format avi
+[ -e "$tmp/anim3" ] && { echo "FAIL: animate wrote output on bad input"; fail=1; }
+
 # a vehicle with no trim: a numerical error (status 3), named, no output
 expect_status 3 "no trim" "$rc" modes "$src/tests/data/no-trim.yaml"
 grep -q "no trim" "$tmp/err" || { echo "FAIL: no-trim message"; cat "$tmp/err"; fail=1; }

@@ -15,9 +15,11 @@ typedef struct {
     const rc_results *results;
     const char *date;             /* YYYY-MM-DD, printed and written as the PDF dates */
     double dpi;                   /* PNG resolution of the figures */
+    bool animations;              /* render the `animations` sections (else they are left out) */
 } rc_report_input;
 
-/// Write DIR/report.pdf and DIR/figures/<name>.{pdf,svg,png,csv}.
+/// Write DIR/report.pdf and DIR/figures/<name>.{pdf,svg,png,csv}; with
+/// animations, also DIR/modes/<mode>.gif and keyframe strips shown on a page.
 /// Errors: RC_ERR_IO (why says which file), RC_ERR_NOMEM, or a numerical
 /// status from a sensitivity map.
 rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n);
