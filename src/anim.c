@@ -169,6 +169,7 @@ struct rc_renderer {
     float viewproj[16];
     unsigned char *pixels;       /* w*h*4, cairo ARGB32, top row first */
     float *road_v;               /* road ribbon vertices */
+    struct rc_renderer *helper;  /* a second context: every other frame is drawn by a second thread */
 };
 
 static const char *const vs_src =
@@ -413,7 +414,20 @@ void rc_renderer_project(const rc_renderer *r, double x, double y, double z, dou
     *py = (0.5 + c[1] / c[3] * 0.5) * r->h; /* the projection is flipped vertically */
 }
 
+static rc_status renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n);
+
 rc_status rc_renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n)
+{
+    /* two contexts drawing alternate frames in two threads keep both cores
+     * busier than one (measured by tests/bench) */
+    rc_status st = renderer_create(m, width, height, out, why, n);
+    if (st != RC_OK) return st;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    if (cores > 1 && renderer_create(m, width, height, &(*out)->helper, why, n) != RC_OK) (*out)->helper = NULL;
+    return RC_OK;
+}
+
+static rc_status renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n)
 {
     *out = NULL;
     rc_renderer *r = calloc(1, sizeof *r);
@@ -500,6 +514,7 @@ rc_status rc_renderer_create(const rc_model *m, int width, int height, rc_render
 void rc_renderer_destroy(rc_renderer *r)
 {
     if (!r) return;
+    rc_renderer_destroy(r->helper);
     if (r->ctx) OSMesaDestroyContext(r->ctx);
     free(r->osbuf);
     free(r->pixels);
@@ -625,6 +640,7 @@ typedef struct {
     const frames *f;
     GifByteType **index;
     ColorMapObject **cmap;
+    bool *ready;               /* frame k rendered */
     int rendered, next, failed;
     pthread_mutex_t lock;
     pthread_cond_t more;
@@ -662,8 +678,9 @@ static void quantize_loop(quantizer *q, bool wait)
     }
     for (;;) {
         pthread_mutex_lock(&q->lock);
-        while (wait && q->next >= q->rendered && q->rendered < q->f->n) pthread_cond_wait(&q->more, &q->lock);
-        if (q->next >= q->rendered) { pthread_mutex_unlock(&q->lock); break; }
+        /* frames are claimed in order; the next one may still be rendering */
+        while (wait && q->next < q->f->n && !q->ready[q->next]) pthread_cond_wait(&q->more, &q->lock);
+        if (q->next >= q->f->n || !q->ready[q->next]) { pthread_mutex_unlock(&q->lock); break; }
         int k = q->next++;
         pthread_mutex_unlock(&q->lock);
         if (quantize_one(q->f, k, q->index, q->cmap, R, G, B)) {
@@ -681,9 +698,10 @@ static void *quantize_worker(void *arg)
     return NULL;
 }
 
-static void quantizer_frame_done(quantizer *q)
+static void quantizer_frame_done(quantizer *q, int k)
 {
     pthread_mutex_lock(&q->lock);
+    q->ready[k] = true;
     q->rendered++;
     pthread_cond_signal(&q->more);
     pthread_mutex_unlock(&q->lock);
@@ -823,11 +841,36 @@ static void safe_name(const char *in, char *out, size_t n)
 }
 
 /* Rendering loop shared by both animations: render(k) fills frame k. */
-typedef void (*render_fn)(int k, unsigned char *out, void *user);
+typedef void (*render_fn)(rc_renderer *r, int k, unsigned char *out, void *user);
+
+typedef struct {
+    rc_renderer *r;
+    frames *fr;
+    quantizer *q;
+    render_fn render;
+    void *user;
+    const char *what;
+    int first, step;
+} render_job;
+
+static void render_frames(render_job *j)
+{
+    for (int k = j->first; k < j->fr->n; k += j->step) {
+        j->render(j->r, k, j->fr->rgb[k], j->user);
+        if (j->q) quantizer_frame_done(j->q, k);
+        if (j->first == 0) progress(j->what, k + 1, j->fr->n);
+    }
+}
+
+static void *render_worker(void *arg)
+{
+    render_frames(arg);
+    return NULL;
+}
 
 /* period_s > 0: keyframes labelled by time in a loop of that length, else by phase. */
-static rc_status animate(frames *fr, const rc_anim_options *o, const char *dir, const char *base, const char *what,
-                         render_fn render, void *user, double period_s, char *why, size_t n)
+static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, const char *dir, const char *base,
+                         const char *what, render_fn render, void *user, double period_s, char *why, size_t n)
 {
     quantizer q = { .f = fr };
     q.index = calloc((size_t)fr->n, sizeof *q.index);
@@ -835,15 +878,18 @@ static rc_status animate(frames *fr, const rc_anim_options *o, const char *dir, 
     if (!q.index || !q.cmap) { free(q.index); free(q.cmap); return RC_ERR_NOMEM; }
     pthread_mutex_init(&q.lock, NULL);
     pthread_cond_init(&q.more, NULL);
-    pthread_t th;
-    int threaded = !o->webp && pthread_create(&th, NULL, quantize_worker, &q) == 0;
-    for (int k = 0; k < fr->n; k++) {
-        render(k, fr->rgb[k], user);
-        if (!o->webp) quantizer_frame_done(&q);
-        progress(what, k + 1, fr->n);
-    }
+    q.ready = calloc((size_t)fr->n, sizeof *q.ready);
+    pthread_t th, th2;
+    int threaded = !o->webp && q.ready && pthread_create(&th, NULL, quantize_worker, &q) == 0;
+    render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, r->helper ? 2 : 1 };
+    render_job helper_job = { r->helper, fr, o->webp ? NULL : &q, render, user, what, 1, 2 };
+    int helper = r->helper && pthread_create(&th2, NULL, render_worker, &helper_job) == 0;
+    if (!helper) main_job.step = 1;
+    render_frames(&main_job);
+    if (helper) pthread_join(th2, NULL);
     if (!o->webp) quantize_loop(&q, false);
     if (threaded) pthread_join(th, NULL);
+    free(q.ready);
     pthread_mutex_destroy(&q.lock);
     pthread_cond_destroy(&q.more);
     char file[160];
@@ -942,14 +988,14 @@ typedef struct {
     const rc_mode *mode;
 } mode_job;
 
-static void render_mode_frame(int k, unsigned char *out, void *user)
+static void render_mode_frame(rc_renderer *r, int k, unsigned char *out, void *user)
 {
     const mode_job *j = user;
     double ph = 2 * M_PI * k / j->o->frames;
     double q[RC_NQ];
     for (int c = 0; c < RC_NQ; c++) q[c] = j->t->state.q[c] + j->scale * creal(j->a[c] * cexp(I * ph));
     int stride;
-    const unsigned char *px = rc_renderer_draw(j->r, q, NULL, NULL, &stride);
+    const unsigned char *px = rc_renderer_draw(r, q, NULL, NULL, &stride);
     memcpy(out, px, (size_t)stride * j->o->height);
     char l3[200];
     snprintf(l3, sizeof l3, "phase %3.0f\u00b0   amplitude: largest point motion %.0f mm (model motion \u00d7%.3g)",
@@ -975,7 +1021,7 @@ rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, cons
     else
         snprintf(l2, sizeof l2, "%.2f Hz, damping %.0f %%  (at %.4g m/s)", mode->frequency_hz, 100 * mode->damping_ratio, t->speed);
     mode_job job = { r, t, o, a, scale, l1, l2, mode };
-    rc_status st = animate(fr, o, dir, base, mode->name, render_mode_frame, &job, 0, why, n);
+    rc_status st = animate(r, fr, o, dir, base, mode->name, render_mode_frame, &job, 0, why, n);
     frames_free(fr);
     return st;
 }
@@ -1010,7 +1056,7 @@ typedef struct {
     const char *l1, *l2;
 } forced_job;
 
-static void render_forced_frame(int k, unsigned char *out, void *user)
+static void render_forced_frame(rc_renderer *r, int k, unsigned char *out, void *user)
 {
     const forced_job *j = user;
     double tt = j->T * k / j->o->frames;
@@ -1023,9 +1069,10 @@ static void render_forced_frame(int k, unsigned char *out, void *user)
             x = creal(j->Q[1][c] * cexp(I * 2 * M_PI * tt / j->T));
         q[c] = j->t->state.q[c] + x;
     }
-    j->rc->t = tt;
+    road_ctx rc = *j->rc; /* per call: the frames are drawn by two threads */
+    rc.t = tt;
     int stride;
-    const unsigned char *px = rc_renderer_draw(j->r, q, road_at, j->rc, &stride);
+    const unsigned char *px = rc_renderer_draw(r, q, road_at, &rc, &stride);
     memcpy(out, px, (size_t)stride * j->o->height);
     char l3[200];
     snprintf(l3, sizeof l3, "t = %.3f s of %.3f s; motion from the linear FRFs, true scale", tt, j->T);
@@ -1075,7 +1122,7 @@ rc_status rc_anim_forced(rc_renderer *r, const rc_model *m, const rc_trim *t, co
     else snprintf(l2, sizeof l2, "amplitude %.0f mm at %.2f Hz (wavelength %.2f m), %.4g m/s", 1e3 * road->height_m,
                   road->frequency_hz, V / road->frequency_hz, V);
     forced_job job = { r, t, o, road, Q, nh, T, &rc, l1, l2 };
-    rc_status st = animate(fr, o, dir, name, name, render_forced_frame, &job, T, why, n);
+    rc_status st = animate(r, fr, o, dir, name, name, render_forced_frame, &job, T, why, n);
     free(Q);
     frames_free(fr);
     return st;

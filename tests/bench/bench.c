@@ -8,10 +8,12 @@
 #include <string.h>
 #include <time.h>
 #include <cblas.h>
+#include <malloc.h>
 
 #include "ridecomfort/ridecomfort.h"
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/report.h"
+#include "ridecomfort/anim.h"
 #include <unistd.h>
 
 static double now(void)
@@ -26,6 +28,8 @@ int main(int argc, char **argv)
     const char *src = argc > 1 ? argv[1] : RC_SOURCE_DIR;
     double seconds = argc > 2 ? atof(argv[2]) : 3;
     openblas_set_num_threads(1);
+    mallopt(M_MMAP_THRESHOLD, 64 << 20); /* as the CLI: frames stay in the heap */
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     char path[1024];
     rc_vehicle v;
     rc_diag_list d = { 0 };
@@ -110,6 +114,36 @@ int main(int argc, char **argv)
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     if (system(cmd) != 0) return 1;
 
+    /* animations: the four oscillating modes, 48 frames each at 800x450, GIF */
+    double t_anim = -1;
+    {
+        rc_model_create(&v, &m);
+        rc_trim ta;
+        rc_trim_solve(m, 20, &ta);
+        rc_linear la;
+        rc_linearize(m, &ta, RC_LINEARIZE_STEP, &la);
+        rc_modes md;
+        rc_modes_compute(m, &ta, &la, &md);
+        rc_anim_options ao = rc_anim_defaults();
+        ao.width = 800;
+        ao.height = 450;
+        ao.frames = 48;
+        char adir[] = "/tmp/rc-bench-anim-XXXXXX";
+        if (!mkdtemp(adir)) return 1;
+        double t_a0 = now();
+        rc_renderer *ren;
+        if (rc_renderer_create(m, 800, 450, &ren, why, sizeof why) == RC_OK) {
+            int done = 0;
+            for (int i = 0; i < md.n && done < 4; i++)
+                if (!md.mode[i].overdamped && rc_anim_mode(ren, m, &ta, &md.mode[i], &ao, adir, why, sizeof why) == RC_OK) done++;
+            rc_renderer_destroy(ren);
+            if (done == 4) t_anim = now() - t_a0;
+        }
+        snprintf(cmd, sizeof cmd, "rm -rf %s", adir);
+        if (system(cmd) != 0) return 1;
+        rc_model_destroy(m);
+    }
+
     printf("designs: %d in %.2f s: %.0f designs/s (one thread; trim, linearise, FRF on %d points, 4 missions' I0 and Q0)\n",
            designs, elapsed, designs / elapsed, opt.grid.n);
     printf("per design: %.1f us\n", 1e6 * elapsed / designs);
@@ -117,6 +151,8 @@ int main(int argc, char **argv)
     printf("FRF, direct zgesv: %.3f us per frequency point\n", 1e6 * per_direct);
     printf("mission weights setup (once per sweep): %.1f ms\n", 1e3 * t_setup);
     printf("report (design-review template, without animations): %.2f s\n", t_rep);
+    if (t_anim >= 0) printf("animations: 4 modes x 48 frames at 800x450 (GIF): %.2f s\n", t_anim);
+    else printf("animations: not available (%s)\n", why);
     printf("checksum: mean main-road I0 %.6g\n", I0sum / designs);
     return 0;
 }
