@@ -136,6 +136,8 @@ done
 [ -s "$tmp/anim/forced/bump.gif" ] || { echo "FAIL: no bump animation"; fail=1; }
 expect_status 0 "animate one mode, sine road" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim2" --mode pitch --frames 8
 [ "$(ls "$tmp/anim2/modes" | grep -c '\.gif$')" -eq 1 ] || { echo "FAIL: --mode made other modes"; fail=1; }
+expect_status 0 "animate webp" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim4" --mode bounce --frames 8 --format webp
+head -c 12 "$tmp/anim4/modes/bounce.webp" | grep -q 'WEBP' && grep -q ANIM "$tmp/anim4/modes/bounce.webp" || { echo "FAIL: not an animated WebP"; fail=1; }
 expect_status 2 "animate unknown mode" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --mode wobble
 expect_status 2 "animate bad size" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --size 12x9
 expect_status 2 "animate bad format" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --format avi
