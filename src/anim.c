@@ -634,8 +634,7 @@ static void overlay(unsigned char *px, int w, int h, const char *l1, const char 
 }
 
 /* Per-frame palettes by median cut (GifQuantizeBuffer), computed by a
- * worker thread while later frames are still being rendered, and by the
- * caller once rendering is done: frames are claimed in order under a lock. */
+ * worker thread while later frames are still being rendered, in order. */
 typedef struct {
     const frames *f;
     GifByteType **index;
@@ -645,6 +644,10 @@ typedef struct {
     pthread_mutex_t lock;
     pthread_cond_t more;
 } quantizer;
+
+/* giflib's GifQuantizeBuffer is not reentrant (its sort axis is a file
+ * static): calls are serialised process-wide. */
+static pthread_mutex_t quantize_lock = PTHREAD_MUTEX_INITIALIZER;
 
 static int quantize_one(const frames *f, int k, GifByteType **index, ColorMapObject **cmap, GifByteType *R,
                         GifByteType *G, GifByteType *B)
@@ -657,8 +660,12 @@ static int quantize_one(const frames *f, int k, GifByteType **index, ColorMapObj
         int size = 256;
         cmap[k] = GifMakeMapObject(256, NULL);
         index[k] = malloc(np);
-        bad = !cmap[k] || !index[k] ||
-              GifQuantizeBuffer((unsigned)f->w, (unsigned)f->h, &size, R, G, B, index[k], cmap[k]->Colors) != GIF_OK;
+        bad = !cmap[k] || !index[k];
+        if (!bad) {
+            pthread_mutex_lock(&quantize_lock);
+            bad = GifQuantizeBuffer((unsigned)f->w, (unsigned)f->h, &size, R, G, B, index[k], cmap[k]->Colors) != GIF_OK;
+            pthread_mutex_unlock(&quantize_lock);
+        }
     }
     return bad;
 }
@@ -887,8 +894,8 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     if (!helper) main_job.step = 1;
     render_frames(&main_job);
     if (helper) pthread_join(th2, NULL);
-    if (!o->webp) quantize_loop(&q, false);
     if (threaded) pthread_join(th, NULL);
+    else if (!o->webp) quantize_loop(&q, false);
     free(q.ready);
     pthread_mutex_destroy(&q.lock);
     pthread_cond_destroy(&q.more);
