@@ -47,13 +47,6 @@ static void err(loader *L, const node *at, const char *fmt, ...)
     L->errors++;
 }
 
-static char *dup_str(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
 
 static void node_free(node *n)
 {
@@ -73,7 +66,7 @@ static const char *intern_file(loader *L, const char *path)
     char **f = realloc(L->files, (size_t)(L->n_files + 1) * sizeof *f);
     if (!f) return path;
     L->files = f;
-    f[L->n_files] = dup_str(path);
+    f[L->n_files] = strdup(path);
     return f[L->n_files++];
 }
 
@@ -157,7 +150,7 @@ static node *convert(loader *L, yaml_document_t *doc, yaml_node_t *yn, const cha
     }
     default:
         n->type = N_SCALAR;
-        n->text = dup_str("");
+        n->text = strdup("");
         break;
     }
     return n;
@@ -217,6 +210,18 @@ static int map_find(const node *m, const char *key)
     return -1;
 }
 
+/* Remove pair j of a map, freeing it. */
+static void map_remove(node *m, int j)
+{
+    node_free(m->keys[j]);
+    node_free(m->vals[j]);
+    for (int k = j + 1; k < m->n; k++) {
+        m->keys[k - 1] = m->keys[k];
+        m->vals[k - 1] = m->vals[k];
+    }
+    m->n--;
+}
+
 static bool is_null(const node *n)
 {
     return n->type == N_SCALAR && n->plain && (!n->text[0] || !strcmp(n->text, "~") || !strcmp(n->text, "null"));
@@ -229,13 +234,7 @@ static void merge(node *base, node *over)
     for (int i = 0; i < over->n; i++) {
         int j = map_find(base, over->keys[i]->text);
         if (j >= 0 && is_null(over->vals[i])) {
-            node_free(base->keys[j]);
-            node_free(base->vals[j]);
-            for (int k = j + 1; k < base->n; k++) {
-                base->keys[k - 1] = base->keys[k];
-                base->vals[k - 1] = base->vals[k];
-            }
-            base->n--;
+            map_remove(base, j);
             node_free(over->keys[i]);
             node_free(over->vals[i]);
         } else if (j >= 0 && base->vals[j]->type == N_MAP && over->vals[i]->type == N_MAP) {
@@ -308,14 +307,7 @@ static node *load_tree(loader *L, const char *path, int depth)
         node_free(root);
         return NULL;
     }
-    /* drop `extends` from the overlay, then merge */
-    node_free(root->keys[e]);
-    node_free(root->vals[e]);
-    for (int i = e + 1; i < root->n; i++) {
-        root->keys[i - 1] = root->keys[i];
-        root->vals[i - 1] = root->vals[i];
-    }
-    root->n--;
+    map_remove(root, e); /* `extends` itself is not merged */
     merge(base, root);
     return base;
 }

@@ -6,14 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char *dup_str(const char *s)
-{
-    if (!s) return NULL;
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
+/* strdup that passes NULL through */
+static char *dup_str(const char *s) { return s ? strdup(s) : NULL; }
 
 void rc_diag_add(rc_diag_list *l, const char *file, int line, int column, const char *fmt, ...)
 {

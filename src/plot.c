@@ -229,14 +229,8 @@ struct rc_figure {
     rc_panel panel[MAX_PANELS];
 };
 
-static char *dup_str(const char *s)
-{
-    if (!s) return NULL;
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d) memcpy(d, s, n);
-    return d;
-}
+/* strdup that passes NULL through */
+static char *dup_str(const char *s) { return s ? strdup(s) : NULL; }
 
 rc_figure *rc_figure_create(const char *name, double width_pt, double height_pt, int rows, int cols)
 {
