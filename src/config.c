@@ -33,6 +33,7 @@ typedef struct {
     char **files;        /* every file name loaded, for node->file */
     int n_files;
     int errors;
+    char extends[256];   /* the first file's `extends`, as written */
 } loader;
 
 static void err(loader *L, const node *at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
@@ -289,6 +290,7 @@ static node *load_tree(loader *L, const char *path, int depth)
     }
     char base_path[4096];
     relative_to(path, ext->text, base_path, sizeof base_path);
+    if (depth == 0) snprintf(L->extends, sizeof L->extends, "%s", ext->text);
     int before = L->errors;
     node *base = load_tree(L, base_path, depth + 1);
     if (!base) {
@@ -784,6 +786,7 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
     check_keys(&top);
 
     read_name(&top, path, "a vehicle name", v->name, sizeof v->name);
+    snprintf(v->based_on, sizeof v->based_on, "%s", L.extends);
 
     static const char *const geo_keys[] = { "wheelbase", "caster_angle", "fork_offset", "swingarm_pivot", NULL };
     scope s;

@@ -627,6 +627,11 @@ static void title_page(doc *d)
     rc_text_escape(in->vehicle_file, file, sizeof file);
     snprintf(b, sizeof b, "Vehicle file: <tt>%s</tt>", file);
     d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    if (in->vehicle->based_on[0]) {
+        rc_text_escape(in->vehicle->based_on, file, sizeof file);
+        snprintf(b, sizeof b, "Variant of: <tt>%s</tt>", file);
+        d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    }
     snprintf(b, sizeof b, "Date: %s", in->date);
     d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
     snprintf(b, sizeof b, "Produced by ridecomfort %s with the method of Cossalter, Doria, Garbin and Lot, "

@@ -1,5 +1,11 @@
 test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 
+# `meson test -C build --setup valgrind` runs every test under memcheck
+valgrind = find_program('valgrind', required : false)
+if valgrind.found()
+  add_test_setup('valgrind', exe_wrapper : [valgrind, '-q', '--error-exitcode=1'], timeout_multiplier : 30)
+endif
+
 fftw_dep = dependency('fftw3')
 foreach t : ['model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim']
   exe = executable('test_' + t, 'test_' + t + '.c',

@@ -120,6 +120,7 @@ static void test_shipped_vehicles(void)
     CHECK_NEAR(variant.rear.stiffness, s.rear.stiffness, 0, 0);
     CHECK_NEAR(variant.frame.mass, s.frame.mass, 0, 0);
     CHECK(strcmp(variant.name, s.name) != 0, "variant keeps its own name");
+    CHECK(!strcmp(variant.based_on, "scooter150.yaml") && !s.based_on[0], "based_on '%s'", variant.based_on);
 
     load_ok("vehicles/sport-touring.yaml", &sport);
     CHECK(sport.drive_reaction_on_frame, "sport-touring drive reaction on the frame");

@@ -65,6 +65,7 @@ typedef struct {
 
 typedef struct {
     char name[128];
+    char based_on[256];  /* the file this one extends (as written), or empty */
     /* geometry */
     double wheelbase;    /* m */
     double caster;       /* rad, steering axis from vertical */
