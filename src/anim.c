@@ -633,14 +633,17 @@ static void overlay(unsigned char *px, int w, int h, const char *l1, const char 
     cairo_surface_destroy(s);
 }
 
-/* Per-frame palettes by median cut (GifQuantizeBuffer), computed by a
- * worker thread while later frames are still being rendered, in order. */
+/* Per-frame palettes by median cut (GifQuantizeBuffer), computed and
+ * appended to the GIF by a worker thread, in order, while later frames are
+ * still being rendered. */
 typedef struct {
     const frames *f;
     GifByteType **index;
     ColorMapObject **cmap;
     bool *ready;               /* frame k rendered */
     int rendered, next, failed;
+    GifFileType *gif;          /* frames are appended as they are quantised, in order */
+    int delay;                 /* centiseconds per frame */
     pthread_mutex_t lock;
     pthread_cond_t more;
 } quantizer;
@@ -670,6 +673,24 @@ static int quantize_one(const frames *f, int k, GifByteType **index, ColorMapObj
     return bad;
 }
 
+/* Append frame k (quantised) to the GIF and release its buffers. */
+static int gif_put_frame(quantizer *q, int k)
+{
+    const frames *f = q->f;
+    GraphicsControlBlock gcb = { .DisposalMode = DISPOSE_DO_NOT, .UserInputFlag = false, .DelayTime = q->delay,
+                                 .TransparentColor = NO_TRANSPARENT_COLOR };
+    GifByteType ext[4];
+    EGifGCBToExtension(&gcb, ext);
+    int bad = EGifPutExtension(q->gif, GRAPHICS_EXT_FUNC_CODE, 4, ext) != GIF_OK;
+    bad |= EGifPutImageDesc(q->gif, 0, 0, f->w, f->h, false, q->cmap[k]) != GIF_OK;
+    for (int y = 0; y < f->h && !bad; y++) bad |= EGifPutLine(q->gif, q->index[k] + (size_t)y * f->w, f->w) != GIF_OK;
+    free(q->index[k]);
+    GifFreeMapObject(q->cmap[k]);
+    q->index[k] = NULL;
+    q->cmap[k] = NULL;
+    return bad;
+}
+
 /* Claim and quantise frames until none are left; `wait` blocks for frames
  * not yet rendered (the worker), otherwise returns when caught up. */
 static void quantize_loop(quantizer *q, bool wait)
@@ -690,7 +711,7 @@ static void quantize_loop(quantizer *q, bool wait)
         if (q->next >= q->f->n || !q->ready[q->next]) { pthread_mutex_unlock(&q->lock); break; }
         int k = q->next++;
         pthread_mutex_unlock(&q->lock);
-        if (quantize_one(q->f, k, q->index, q->cmap, R, G, B)) {
+        if (quantize_one(q->f, k, q->index, q->cmap, R, G, B) || gif_put_frame(q, k)) {
             pthread_mutex_lock(&q->lock);
             q->failed = 1;
             pthread_mutex_unlock(&q->lock);
@@ -714,39 +735,23 @@ static void quantizer_frame_done(quantizer *q, int k)
     pthread_mutex_unlock(&q->lock);
 }
 
-/* Looping GIF89a, one local palette per frame, delay per frame. */
-static int write_gif(const frames *f, quantizer *q, const char *dir, const char *name, double period_s)
+/* A looping GIF89a on an open file: screen and NETSCAPE2.0 loop extension;
+ * the frames follow (gif_put_frame), each with its own palette and delay. */
+static GifFileType *gif_open(FILE *f, int w, int h)
 {
-    rc_outfile o;
-    if (rc_out_open(&o, dir, name)) return -1;
-    int bad = q->failed;
-    fflush(o.f);
+    fflush(f);
     int err = 0;
-    GifFileType *g = bad ? NULL : EGifOpenFileHandle(dup(fileno(o.f)), &err);
-    if (!g) bad = 1;
-    if (!bad) {
-        EGifSetGifVersion(g, true);
-        bad |= EGifPutScreenDesc(g, f->w, f->h, 8, 0, NULL) != GIF_OK;
-        static unsigned char nab[] = "NETSCAPE2.0", loop[3] = { 1, 0, 0 };
-        bad |= EGifPutExtensionLeader(g, APPLICATION_EXT_FUNC_CODE) != GIF_OK;
-        bad |= EGifPutExtensionBlock(g, 11, nab) != GIF_OK;
-        bad |= EGifPutExtensionBlock(g, 3, loop) != GIF_OK;
-        bad |= EGifPutExtensionTrailer(g) != GIF_OK;
-        int delay = (int)lround(100 * period_s / f->n);
-        if (delay < 2) delay = 2;
-        for (int k = 0; k < f->n && !bad; k++) {
-            GraphicsControlBlock gcb = { .DisposalMode = DISPOSE_DO_NOT, .UserInputFlag = false, .DelayTime = delay,
-                                         .TransparentColor = NO_TRANSPARENT_COLOR };
-            GifByteType ext[4];
-            EGifGCBToExtension(&gcb, ext);
-            bad |= EGifPutExtension(g, GRAPHICS_EXT_FUNC_CODE, 4, ext) != GIF_OK;
-            bad |= EGifPutImageDesc(g, 0, 0, f->w, f->h, false, q->cmap[k]) != GIF_OK;
-            for (int y = 0; y < f->h && !bad; y++) bad |= EGifPutLine(g, q->index[k] + (size_t)y * f->w, f->w) != GIF_OK;
-        }
-        bad |= EGifCloseFile(g, &err) != GIF_OK;
-    }
-    if (bad) { rc_out_abort(&o); return -1; }
-    return rc_out_commit(&o);
+    GifFileType *g = EGifOpenFileHandle(dup(fileno(f)), &err);
+    if (!g) return NULL;
+    EGifSetGifVersion(g, true);
+    static unsigned char nab[] = "NETSCAPE2.0", loop[3] = { 1, 0, 0 };
+    int bad = EGifPutScreenDesc(g, w, h, 8, 0, NULL) != GIF_OK;
+    bad |= EGifPutExtensionLeader(g, APPLICATION_EXT_FUNC_CODE) != GIF_OK;
+    bad |= EGifPutExtensionBlock(g, 11, nab) != GIF_OK;
+    bad |= EGifPutExtensionBlock(g, 3, loop) != GIF_OK;
+    bad |= EGifPutExtensionTrailer(g) != GIF_OK;
+    if (bad) { EGifCloseFile(g, &err); return NULL; }
+    return g;
 }
 
 #ifdef RC_HAVE_WEBP
@@ -886,6 +891,18 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     pthread_mutex_init(&q.lock, NULL);
     pthread_cond_init(&q.more, NULL);
     q.ready = calloc((size_t)fr->n, sizeof *q.ready);
+    char file[160];
+    snprintf(file, sizeof file, "%s.%s", base, o->webp ? "webp" : "gif");
+    rc_outfile gif_file;
+    bool gif_ok = false;
+    if (!o->webp && rc_out_open(&gif_file, dir, file) == 0) {
+        q.gif = gif_open(gif_file.f, fr->w, fr->h);
+        if (!q.gif) rc_out_abort(&gif_file);
+        gif_ok = q.gif != NULL;
+    }
+    q.delay = (int)lround(100 * o->period_s / fr->n);
+    if (q.delay < 2) q.delay = 2;
+    if (!o->webp && !gif_ok) q.failed = 1;
     pthread_t th, th2;
     int threaded = !o->webp && q.ready && pthread_create(&th, NULL, quantize_worker, &q) == 0;
     render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, r->helper ? 2 : 1 };
@@ -899,17 +916,21 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     free(q.ready);
     pthread_mutex_destroy(&q.lock);
     pthread_cond_destroy(&q.more);
-    char file[160];
-    int bad;
-    snprintf(file, sizeof file, "%s.%s", base, o->webp ? "webp" : "gif");
+    int bad = 0;
+    if (gif_ok) {
+        int err;
+        bad = q.failed | (EGifCloseFile(q.gif, &err) != GIF_OK);
+        if (bad) rc_out_abort(&gif_file);
+        else bad = rc_out_commit(&gif_file);
+    } else if (!o->webp) {
+        bad = -1;
+    }
 #ifdef RC_HAVE_WEBP
-    bad = o->webp ? write_webp(fr, dir, file, o->period_s) : write_gif(fr, &q, dir, file, o->period_s);
+    if (o->webp) bad = write_webp(fr, dir, file, o->period_s);
 #else
     if (o->webp) {
         snprintf(why, n, "this build has no WebP support (libwebp-dev was not found)");
         bad = -2;
-    } else {
-        bad = write_gif(fr, &q, dir, file, o->period_s);
     }
 #endif
     for (int k = 0; k < fr->n; k++) { free(q.index[k]); GifFreeMapObject(q.cmap[k]); }
