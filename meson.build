@@ -28,6 +28,7 @@ yaml_dep = dependency('yaml-0.1')
 lapacke_dep = dependency('lapacke')
 openblas_dep = dependency('openblas')
 gsl_dep = dependency('gsl')
+fftw_dep = dependency('fftw3')
 cairo_dep = dependency('cairo')
 osmesa_dep = dependency('osmesa')
 gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'])
@@ -68,6 +69,7 @@ core_src = files(
   'src/mission.c',
   'src/comfort.c',
   'src/analysis.c',
+  'src/forced.c',
   'src/json.c',
 )
 config_src = files('src/diag.c', 'src/config.c', 'src/output.c', 'src/results_io.c')
@@ -87,18 +89,18 @@ anim_lib = static_library('rcanim', anim_src,
 core_lib = static_library('rccore', core_src,
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : inc,
-  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep])
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep])
 
 ridecomfort_lib = library('ridecomfort', config_src, render_src,
   include_directories : inc,
   link_whole : [core_lib, anim_lib],
-  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, cairo_dep, pangocairo_dep, osmesa_dep,
+  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, pangocairo_dep, osmesa_dep,
                   gif_dep, thread_dep, webp_dep],
   version : meson.project_version(),
   install : true)
 ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
   include_directories : inc,
-  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, cairo_dep, pangocairo_dep])
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, pangocairo_dep])
 
 install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
 

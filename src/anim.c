@@ -1055,55 +1055,36 @@ rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, cons
 }
 
 typedef struct {
-    const rc_road_input *in;
-    double t, speed, period;
+    const rc_forced *f;
+    double t;
 } road_ctx;
 
-/* Elevation of the road at x (vehicle frame, rear contact at 0) and time t:
- * the profile moves backwards at the speed. */
 static double road_at(double x, void *user)
 {
     const road_ctx *c = user;
-    double s = x + c->speed * c->t; /* distance along the road */
-    if (!c->in->bump) return c->in->height_m * sin(2 * M_PI * c->in->frequency_hz * s / c->speed);
-    double L = c->speed * c->period, start = 3.5; /* the bump starts at the right edge of the road at t = 0 */
-    double u = fmod(s - start + 100 * L, L);
-    if (u > c->in->length_m) return 0;
-    return 0.5 * c->in->height_m * (1 - cos(2 * M_PI * u / c->in->length_m));
+    return rc_forced_road(c->f, x, c->t);
 }
 
 typedef struct {
-    rc_renderer *r;
     const rc_trim *t;
     const rc_anim_options *o;
-    const rc_road_input *road;
-    double complex (*Q)[RC_NQ];
-    int nh;
-    double T;
-    road_ctx *rc;
+    const rc_forced *forced;
     const char *l1, *l2;
 } forced_job;
 
 static void render_forced_frame(rc_renderer *r, int k, unsigned char *out, void *user)
 {
     const forced_job *j = user;
-    double tt = j->T * k / j->o->frames;
-    double q[RC_NQ];
-    for (int c = 0; c < RC_NQ; c++) {
-        double x = 0;
-        if (j->road->bump)
-            for (int h = 1; h <= j->nh; h++) x += 2 * creal(j->Q[h][c] * cexp(I * 2 * M_PI * h * tt / j->T));
-        else
-            x = creal(j->Q[1][c] * cexp(I * 2 * M_PI * tt / j->T));
-        q[c] = j->t->state.q[c] + x;
-    }
-    road_ctx rc = *j->rc; /* per call: the frames are drawn by two threads */
-    rc.t = tt;
+    double T = rc_forced_period(j->forced), tt = T * k / j->o->frames;
+    double dq[RC_NQ], q[RC_NQ];
+    rc_forced_motion(j->forced, tt, dq);
+    for (int c = 0; c < RC_NQ; c++) q[c] = j->t->state.q[c] + dq[c];
+    road_ctx rc = { j->forced, tt };
     int stride;
     const unsigned char *px = rc_renderer_draw(r, q, road_at, &rc, &stride);
     memcpy(out, px, (size_t)stride * j->o->height);
     char l3[200];
-    snprintf(l3, sizeof l3, "t = %.3f s of %.3f s; motion from the linear FRFs, true scale", tt, j->T);
+    snprintf(l3, sizeof l3, "t = %.3f s of %.3f s; motion from the linear FRFs, true scale", tt, T);
     overlay(out, j->o->width, j->o->height, j->l1, j->l2, l3);
 }
 
@@ -1112,46 +1093,20 @@ rc_status rc_anim_forced(rc_renderer *r, const rc_model *m, const rc_trim *t, co
                          char *why, size_t n)
 {
     const rc_vehicle *v = rc_model_vehicle(m);
-    double V = t->speed, p = t->wheelbase, xf = v->wheelbase;
-    /* one loop: a sine period, or the bump's passage with time to settle */
-    /* bump: a loop long enough for the bump to cross the picture and the
-     * motion to settle, the bump entering at the right edge */
-    double T = road->bump ? fmax(1.0, (5.5 + road->length_m) / V + 0.6) : 1 / road->frequency_hz;
-    road_ctx rc = { road, 0, V, T };
-    /* the road under each wheel as a periodic signal of period T: its Fourier
-     * series times the FRF of the coordinates gives the motion */
-    int nh = road->bump ? 256 : 1;
-    double complex (*Q)[RC_NQ] = calloc((size_t)nh + 1, sizeof *Q);
-    if (!Q) return RC_ERR_NOMEM;
-    for (int h = 1; h <= nh; h++) {
-        double f = h / T;
-        double complex F_front = 0;
-        if (road->bump) {
-            /* Fourier coefficient of the elevation under the front wheel (x = xf) */
-            int ns = 2048;
-            for (int j = 0; j < ns; j++) {
-                rc.t = T * j / ns;
-                F_front += road_at(xf, &rc) * cexp(-I * 2 * M_PI * h * j / ns) / ns;
-            }
-        } else {
-            rc.t = 0;
-            F_front = road->height_m * cexp(I * (2 * M_PI * road->frequency_hz * xf / V - M_PI / 2));
-        }
-        double complex F_rear = F_front * cexp(-I * 2 * M_PI * f * p / V);
-        double complex R[RC_NQ * 2];
-        if (rc_linear_response(lin, f, R) != RC_OK) { free(Q); snprintf(why, n, "singular system at %g Hz", f); return RC_ERR_SINGULAR; }
-        for (int c = 0; c < RC_NQ; c++) Q[h][c] = R[c * 2] * F_front + R[c * 2 + 1] * F_rear;
-    }
+    rc_forced *fo;
+    rc_status st = rc_forced_create(lin, road, v->wheelbase, &fo);
+    if (st != RC_OK) { snprintf(why, n, "forced response: %s", rc_status_str(st)); return st; }
     frames *fr = frames_alloc(o->width, o->height, o->frames);
-    if (!fr || fr->n != o->frames) { frames_free(fr); free(Q); return RC_ERR_NOMEM; }
+    if (!fr || fr->n != o->frames) { frames_free(fr); rc_forced_destroy(fo); return RC_ERR_NOMEM; }
+    double V = t->speed;
     char l1[160], l2[200];
     snprintf(l1, sizeof l1, "%s", road->bump ? "Riding over a bump" : "Riding on a sine road");
     if (road->bump) snprintf(l2, sizeof l2, "bump %.0f mm high, %.2f m long, at %.4g m/s", 1e3 * road->height_m, road->length_m, V);
     else snprintf(l2, sizeof l2, "amplitude %.0f mm at %.2f Hz (wavelength %.2f m), %.4g m/s", 1e3 * road->height_m,
                   road->frequency_hz, V / road->frequency_hz, V);
-    forced_job job = { r, t, o, road, Q, nh, T, &rc, l1, l2 };
-    rc_status st = animate(r, fr, o, dir, name, name, render_forced_frame, &job, T, why, n);
-    free(Q);
+    forced_job job = { t, o, fo, l1, l2 };
+    st = animate(r, fr, o, dir, name, name, render_forced_frame, &job, rc_forced_period(fo), why, n);
     frames_free(fr);
+    rc_forced_destroy(fo);
     return st;
 }

@@ -5,6 +5,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include "ridecomfort/linearize.h"
+#include "ridecomfort/forced.h"
 #include "ridecomfort/modes.h"
 
 /* Mode-shape and forced-response animations, rendered off-screen with OSMesa
@@ -41,13 +42,6 @@ void rc_renderer_project(const rc_renderer *r, double x, double y, double z, dou
 /// Progress on stderr when it is a terminal. Errors: RC_ERR_IO, RC_ERR_NOMEM.
 rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, const rc_mode *mode,
                        const rc_anim_options *o, const char *dir, char *why, size_t n);
-
-typedef struct {
-    bool bump;               /* cosine bump; else a sine road */
-    double height_m;         /* bump height or sine amplitude */
-    double length_m;         /* bump length (sine: wavelength = speed / frequency) */
-    double frequency_hz;     /* sine road */
-} rc_road_input;
 
 /// The vehicle riding over a bump or a sine road at the trim speed, the rear
 /// wheel following the front with the wheelbase delay, motion from the FRFs
