@@ -76,7 +76,7 @@ config_src = files('src/diag.c', 'src/config.c', 'src/output.c', 'src/results_io
 # Plots and the report: the only code with Cairo and Pango.
 render_src = files('src/text.c', 'src/plot.c', 'src/report.c')
 # 3D animations: the only code with GL.
-anim_src = files('src/anim.c')
+anim_src = files('src/render.c', 'src/anim.c')
 anim_args = webp_dep.found() ? ['-DRC_HAVE_WEBP=1'] : []
 anim_lib = static_library('rcanim', anim_src,
   c_args : anim_args,
