@@ -74,7 +74,7 @@ core_src = files(
 )
 config_src = files('src/diag.c', 'src/config.c', 'src/output.c', 'src/results_io.c')
 # Plots and the report: the only code with Cairo and Pango.
-render_src = files('src/text.c', 'src/plot.c', 'src/report.c')
+render_src = files('src/text.c', 'src/plot.c', 'src/figures.c', 'src/report.c')
 # 3D animations: the only code with GL.
 anim_src = files('src/render.c', 'src/anim.c')
 anim_args = webp_dep.found() ? ['-DRC_HAVE_WEBP=1'] : []

@@ -16,378 +16,14 @@
 #include "rc_version.h"
 #include "ridecomfort/anim.h"
 #include "ridecomfort/plot.h"
+#include "figures.h"
 #include "text.h"
 
 #define BODY 9.5
 #define SMALL 8.0
 #define MAX_FIGS 32
 
-/* ---- figures ---- */
-
-typedef struct {
-    const rc_report_input *in;
-    const rc_results *r;
-} ctx;
-
-static int speed_index(const rc_results *r, double V)
-{
-    for (int s = 0; s < r->n_speeds; s++)
-        if (fabs(r->speeds[s] - V) < 1e-9) return s;
-    return -1;
-}
-
-static const rc_mission_result *mission_by_name(const rc_results *r, const char *name)
-{
-    for (int k = 0; k < r->n_missions; k++)
-        if (!strcmp(r->missions[k].mission.name, name)) return &r->missions[k];
-    return NULL;
-}
-
-/* Missions of a section: the named ones, or all. */
-static int section_missions(const rc_results *r, const rc_section *s, const rc_mission_result **out)
-{
-    int n = 0;
-    if (s->n_missions == 0)
-        for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) out[n++] = &r->missions[k];
-    for (int k = 0; k < s->n_missions; k++) {
-        const rc_mission_result *m = mission_by_name(r, s->missions[k]);
-        if (m) out[n++] = m;
-    }
-    return n;
-}
-
-static void freq_axis(double *f, const rc_results *r)
-{
-    for (int i = 0; i < r->n_f; i++) f[i] = i * r->df;
-}
-
-static void mode_markers(rc_panel *p, const rc_results *r, double lo, double hi)
-{
-    for (int i = 0; i < r->modes.n; i++) {
-        const rc_mode *m = &r->modes.mode[i];
-        if (!m->overdamped && m->frequency_hz >= lo && m->frequency_hz <= hi) rc_panel_vline(p, m->frequency_hz, m->name);
-    }
-}
-
-static const char *axis_name(int o, const rc_results *r)
-{
-    return o == r->saddle_x ? "horizontal" : "vertical";
-}
-
-static rc_figure *fig_frf(const ctx *c, const rc_section *s, const char *name, double w)
-{
-    const rc_results *r = c->r;
-    rc_figure *f = rc_figure_create(name, w, 600, 4, 2);
-    double *fr = malloc((size_t)r->n_f * sizeof *fr), *mag = malloc((size_t)r->n_f * sizeof *mag),
-           *ph = malloc(2 * (size_t)r->n_f * sizeof *ph), *pf = malloc(2 * (size_t)r->n_f * sizeof *pf);
-    freq_axis(fr, r);
-    static const char *const in[2] = { "f", "r" };
-    static const char *const letter[4] = { "a)", "b)", "c)", "d)" };
-    for (int a = 0; a < 2; a++) {
-        int o = a ? r->saddle_z : r->saddle_x;
-        for (int k = 0; k < 2; k++) {
-            int np = 0;
-            for (int i = 0; i < r->n_f; i++) {
-                double complex h = r->H[((size_t)i * r->n_out + o) * 2 + k];
-                mag[i] = cabs(h);
-                double a_ = i ? carg(h) : NAN;
-                /* a jump across +-pi: break the line there */
-                if (np > 0 && isfinite(ph[np - 1]) && fabs(a_ - ph[np - 1]) > M_PI) {
-                    pf[np] = fr[i];
-                    ph[np++] = NAN;
-                }
-                pf[np] = fr[i];
-                ph[np++] = a_;
-            }
-            char lab[160], csv[96];
-            rc_panel *pm = rc_figure_panel(f, 2 * a, k), *pp = rc_figure_panel(f, 2 * a + 1, k);
-            snprintf(lab, sizeof lab, "%s |<i>H</i><sub>%s,%s</sub>|", letter[2 * a + k], a ? "z" : "x", in[k]);
-            rc_panel_title(pm, lab);
-            snprintf(lab, sizeof lab, "%s acc. [(m/s<sup>2</sup>)/m]", a ? "vertical" : "horizontal");
-            snprintf(csv, sizeof csv, "|H_%s,%s| [(m/s^2)/m]", a ? "z" : "x", in[k]);
-            rc_panel_x_axis(pm, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
-            rc_panel_y_axis(pm, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
-            rc_panel_series(pm, NULL, r->n_f, fr, mag, 5, RC_LINE_SOLID);
-            mode_markers(pm, r, s->freq_lo, s->freq_hi);
-            snprintf(csv, sizeof csv, "phase H_%s,%s [rad]", a ? "z" : "x", in[k]);
-            rc_panel_x_axis(pp, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
-            rc_panel_y_axis(pp, "phase [rad]", csv, RC_SCALE_LINEAR, -M_PI, M_PI);
-            rc_panel_y_pi(pp);
-            rc_panel_series(pp, NULL, np, pf, ph, 5, RC_LINE_SOLID);
-        }
-    }
-    free(fr); free(mag); free(ph); free(pf);
-    return f;
-}
-
-static rc_figure *fig_nyquist(const ctx *c, const rc_section *s, const char *name, double w)
-{
-    const rc_results *r = c->r;
-    rc_figure *f = rc_figure_create(name, w, 270, 1, 2);
-    int n = r->n_f, o = r->saddle_z;
-    double *xf = malloc(4 * (size_t)n * sizeof *xf), *yf = xf + n, *xr = yf + n, *yr = xr + n;
-    double p = r->trim.wheelbase, V = s->speed;
-    int im = (int)lround(s->nyquist_freq / r->df);
-    if (im >= n) im = n - 1;
-    double fm = im * r->df;
-    double complex hf_m = 0, hr_m = 0;
-    rc_panel *pa = rc_figure_panel(f, 0, 0), *pb = rc_figure_panel(f, 0, 1);
-    for (int which = 0; which < 2; which++) {
-        for (int i = 0; i < n; i++) {
-            double complex hf = r->H[((size_t)i * r->n_out + o) * 2], hr = r->H[((size_t)i * r->n_out + o) * 2 + 1];
-            if (which) {
-                double complex rot = cexp(-I * 2 * M_PI * i * r->df * p / V);
-                hr *= rot;
-                double complex sum = hf + hr;
-                xr[i] = creal(sum);
-                yr[i] = cimag(sum);
-            } else {
-                xr[i] = creal(hr);
-                yr[i] = cimag(hr);
-            }
-            xf[i] = creal(hf);
-            yf[i] = cimag(hf);
-            if (i == im) { hf_m = hf; hr_m = hr; }
-        }
-        rc_panel *pn = which ? pb : pa;
-        char lab[200];
-        rc_panel_polar(pn);
-        if (!which) {
-            snprintf(lab, sizeof lab, "a) <i>H</i><sub>z,f</sub>, <i>H</i><sub>z,r</sub>; vectors at %.4g Hz", fm);
-            rc_panel_title(pn, lab);
-            rc_panel_x_axis(pn, NULL, "Re H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
-            rc_panel_y_axis(pn, NULL, "Im H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
-            rc_panel_series(pn, "<i>H</i><sub>z,f</sub>", n, xf, yf, 5, RC_LINE_SOLID);
-            rc_panel_series(pn, "<i>H</i><sub>z,r</sub>", n, xr, yr, 4, RC_LINE_DASHED);
-            rc_panel_vector(pn, 0, 0, creal(hf_m), cimag(hf_m), "<i>H</i><sub>z,f</sub>", 5);
-            rc_panel_vector(pn, 0, 0, creal(hr_m), cimag(hr_m), "<i>H</i><sub>z,r</sub>", 4);
-        } else {
-            snprintf(lab, sizeof lab, "b) <i>H</i>*<sub>z</sub> at %.4g m/s; vectors at %.4g Hz", V, fm);
-            rc_panel_title(pn, lab);
-            rc_panel_x_axis(pn, NULL, "Re H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
-            rc_panel_y_axis(pn, NULL, "Im H [(m/s^2)/m]", RC_SCALE_LINEAR, NAN, NAN);
-            rc_panel_series(pn, "<i>H</i>*<sub>z</sub>", n, xr, yr, 3, RC_LINE_SOLID);
-            rc_panel_vector(pn, 0, 0, creal(hf_m), cimag(hf_m), "<i>H</i><sub>z,f</sub>", 5);
-            rc_panel_vector(pn, creal(hf_m), cimag(hf_m), creal(hf_m + hr_m), cimag(hf_m + hr_m),
-                            "<i>H</i><sub>z,r</sub>e<sup>\u2212i\u03c9p/V</sup>", 4);
-            rc_panel_vector(pn, 0, 0, creal(hf_m + hr_m), cimag(hf_m + hr_m), "<i>H</i>*<sub>z</sub>", 3);
-        }
-    }
-    free(xf);
-    return f;
-}
-
-/* Two panels (horizontal, vertical) of a quantity per speed. */
-static rc_figure *fig_per_speed(const ctx *c, const rc_section *s, const char *name, double w, bool psd)
-{
-    const rc_results *r = c->r;
-    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
-    double *fr = malloc((size_t)r->n_f * sizeof *fr);
-    freq_axis(fr, r);
-    for (int a = 0; a < 2; a++) {
-        int o = a ? r->saddle_z : r->saddle_x;
-        rc_panel *p = rc_figure_panel(f, 0, a);
-        char lab[160], csv[96];
-        snprintf(lab, sizeof lab, "%s", a ? "b) vertical" : "a) horizontal");
-        rc_panel_title(p, lab);
-        rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
-        if (psd) {
-            snprintf(lab, sizeof lab, "PSD of %s acc. [(m/s<sup>2</sup>)<sup>2</sup>/Hz]", axis_name(o, r));
-            snprintf(csv, sizeof csv, "PSD %s [(m/s^2)^2/Hz]", axis_name(o, r));
-        } else {
-            snprintf(lab, sizeof lab, "|<i>H</i>*<sub>%s</sub>| [(m/s<sup>2</sup>)/m]", a ? "z" : "x");
-            snprintf(csv, sizeof csv, "|H*_%s| [(m/s^2)/m]", a ? "z" : "x");
-        }
-        rc_panel_y_axis(p, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
-        for (int k = 0; k < s->n_speeds; k++) {
-            int si = speed_index(r, s->speeds[k]);
-            if (si < 0) continue;
-            const double *y = psd ? &r->acc_psd[((size_t)si * r->n_acc + o) * r->n_f]
-                                  : &r->corr_mag[((size_t)si * r->n_acc + o) * r->n_f];
-            snprintf(lab, sizeof lab, "%g m/s", s->speeds[k]);
-            rc_panel_series(p, lab, r->n_f, fr, y, k + 1, (rc_line_style)(k % 4));
-        }
-    }
-    free(fr);
-    return f;
-}
-
-static rc_figure *fig_road(const ctx *c, const rc_section *s, const char *name, double w)
-{
-    const rc_results *r = c->r;
-    rc_figure *f = rc_figure_create(name, w, 250, 1, 1);
-    rc_panel *p = rc_figure_panel(f, 0, 0);
-    char lab[200];
-    snprintf(lab, sizeof lab, "Road: %s", r->speed_road.name);
-    rc_panel_title(p, lab);
-    double lo = s->freq_lo > 0 ? s->freq_lo : 0.1;
-    rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LOG, lo, s->freq_hi);
-    rc_panel_y_axis(p, "PSD of road profile [m<sup>2</sup>/Hz]", "road PSD [m^2/Hz]", RC_SCALE_LOG, NAN, NAN);
-    int n = 200;
-    double fr[200], g[200];
-    for (int i = 0; i < n; i++) fr[i] = lo * pow(s->freq_hi / lo, i / (n - 1.0));
-    for (int k = 0; k < s->n_speeds; k++) {
-        for (int i = 0; i < n; i++) g[i] = rc_road_psd_hz(&r->speed_road, fr[i], s->speeds[k]);
-        snprintf(lab, sizeof lab, "%g m/s", s->speeds[k]);
-        rc_panel_series(p, lab, n, fr, g, k + 1, (rc_line_style)(k % 4));
-    }
-    return f;
-}
-
-typedef enum { MEAN_WITH_LIMIT, MEAN_COMPARE, WEIGHTED } mission_plot;
-
-static rc_figure *fig_missions(const ctx *c, const rc_section *s, const char *name, double w, mission_plot kind)
-{
-    const rc_results *r = c->r;
-    const rc_mission_result *ms[RC_TPL_MAX_LIST];
-    int nm = section_missions(r, s, ms);
-    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
-    double *fr = malloc((size_t)r->n_f * sizeof *fr);
-    freq_axis(fr, r);
-    for (int a = 0; a < 2; a++) {
-        int o = a ? r->saddle_z : r->saddle_x;
-        rc_panel *p = rc_figure_panel(f, 0, a);
-        char lab[200], csv[96];
-        rc_panel_title(p, a ? "b) vertical" : "a) horizontal");
-        rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
-        snprintf(lab, sizeof lab, "mean PSD of %s acc. [(m/s<sup>2</sup>)<sup>2</sup>/Hz]", axis_name(o, r));
-        snprintf(csv, sizeof csv, "mean PSD %s [(m/s^2)^2/Hz]", axis_name(o, r));
-        rc_panel_y_axis(p, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
-        for (int k = 0; k < nm; k++) {
-            const rc_mission_result *m = ms[k];
-            char mn[96];
-            rc_text_escape(m->mission.name, mn, sizeof mn);
-            if (kind == WEIGHTED) {
-                snprintf(lab, sizeof lab, "%s", "non-weighted");
-                rc_panel_series(p, lab, r->n_f, fr, &m->psd_mean[(size_t)o * r->n_f], 5, RC_LINE_SOLID);
-                snprintf(lab, sizeof lab, "weighted (%s, k = %g)", rc_weighting_name(a ? m->mission.weight_z : m->mission.weight_x),
-                         a ? m->mission.kz : m->mission.kx);
-                rc_panel_series(p, lab, r->n_f, fr, &m->psd_weighted[(size_t)a * r->n_f], 4, RC_LINE_DASHED);
-                break;
-            }
-            rc_panel_series(p, mn, r->n_f, fr, &m->psd_mean[(size_t)o * r->n_f], k + 1, (rc_line_style)(k % 4));
-            if (kind == MEAN_WITH_LIMIT) {
-                snprintf(lab, sizeof lab, "%s, no wheelbase filtering", mn);
-                rc_panel_series(p, lab, r->n_f, fr, &m->psd_nowb[(size_t)o * r->n_f], k + 1, RC_LINE_DASHED);
-            }
-        }
-    }
-    free(fr);
-    return f;
-}
-
-static rc_figure *fig_density(const ctx *c, const rc_section *s, const char *name, double w)
-{
-    const rc_mission_result *ms[RC_TPL_MAX_LIST];
-    int nm = section_missions(c->r, s, ms);
-    rc_figure *f = rc_figure_create(name, w, 230, 1, 1);
-    rc_panel *p = rc_figure_panel(f, 0, 0);
-    rc_panel_x_axis(p, "Forward speed [m/s]", "speed [m/s]", RC_SCALE_LINEAR, NAN, NAN);
-    rc_panel_y_axis(p, "Probability density [1/(m/s)]", "density [1/(m/s)]", RC_SCALE_LINEAR, NAN, NAN);
-    double v[401], d[401];
-    for (int k = 0; k < nm; k++) {
-        const rc_speed_density *sd = &ms[k]->mission.speed;
-        for (int i = 0; i <= 400; i++) {
-            v[i] = sd->vmin + (sd->vmax - sd->vmin) * i / 400.0;
-            d[i] = rc_speed_pdf(sd, v[i]);
-        }
-        char lab[200], mn[96];
-        rc_text_escape(ms[k]->mission.name, mn, sizeof mn);
-        snprintf(lab, sizeof lab, "%s (mean %.1f m/s)", mn, rc_speed_mean(sd));
-        rc_panel_series(p, lab, 401, v, d, k + 1, (rc_line_style)(k % 4));
-    }
-    return f;
-}
-
-/* I0 of the first mission of the section on a grid of two suspension
- * parameters (Fig. 12 of the paper), with the reference setting marked. */
-static rc_figure *fig_sensitivity(const ctx *c, const rc_section *s, const char *name, double w, char *why,
-                                  size_t nwhy, rc_status *st)
-{
-    const rc_results *r = c->r;
-    const rc_mission_result *ms[RC_TPL_MAX_LIST];
-    int nm = section_missions(r, s, ms);
-    *st = RC_OK;
-    if (nm == 0) return NULL;
-    const rc_mission *mission = &ms[0]->mission;
-    rc_grid grid = { r->n_f, r->df };
-    rc_design_workspace *ws = NULL;
-    *st = rc_design_workspace_create(mission, 1, grid, r->trim.wheelbase, &ws);
-    if (*st != RC_OK) return NULL;
-    rc_figure *f = rc_figure_create(name, w, 260, 1, 2);
-    const rc_vehicle *v0 = c->in->vehicle;
-    static const struct { const char *xp, *yp, *xl, *yl; double xs, ys; } maps[2] = {
-        { "suspension.front.damping", "suspension.rear.damping", "Front suspension damping [N s/m]",
-          "Rear suspension damping [N s/m]", 1, 1 },
-        { "suspension.front.stiffness", "suspension.rear.stiffness", "Front suspension stiffness [kN/m]",
-          "Rear suspension stiffness [kN/m]", 1e-3, 1e-3 },
-    };
-    int n = s->grid;
-    double *xv = malloc((size_t)n * sizeof *xv), *yv = malloc((size_t)n * sizeof *yv), *z = malloc((size_t)n * n * sizeof *z);
-    for (int mi = 0; mi < 2 && *st == RC_OK; mi++) {
-        double x0 = mi ? v0->front.stiffness : v0->front.damping, y0 = mi ? v0->rear.stiffness : v0->rear.damping;
-        /* the paper's ranges around the reference: damping 2/3 to 4/3, stiffness 0.55 to 1.25 */
-        double xlo = mi ? 0.55 * x0 : 0.65 * x0, xhi = mi ? 1.15 * x0 : 1.35 * x0;
-        double ylo = mi ? 0.6 * y0 : 0.7 * y0, yhi = mi ? 1.25 * y0 : 1.35 * y0;
-        for (int i = 0; i < n; i++) {
-            xv[i] = xlo + (xhi - xlo) * i / (n - 1.0);
-            yv[i] = ylo + (yhi - ylo) * i / (n - 1.0);
-        }
-        double zmin = INFINITY, zmax = -INFINITY;
-        for (int j = 0; j < n && *st == RC_OK; j++)
-            for (int i = 0; i < n && *st == RC_OK; i++) {
-                rc_vehicle vd = *v0;
-                rc_vehicle_set(&vd, maps[mi].xp, xv[i]);
-                rc_vehicle_set(&vd, maps[mi].yp, yv[j]);
-                rc_model *md;
-                *st = rc_model_create(&vd, &md);
-                if (*st != RC_OK) break;
-                rc_indices idx;
-                *st = rc_design_indices(ws, md, &r->trim.state, &idx);
-                rc_model_destroy(md);
-                if (*st != RC_OK) {
-                    snprintf(why, nwhy, "sensitivity map: %s = %g, %s = %g: %s", maps[mi].xp, xv[i], maps[mi].yp, yv[j],
-                             rc_status_str(*st));
-                    break;
-                }
-                z[j * n + i] = idx.index_I0;
-                zmin = fmin(zmin, idx.index_I0);
-                zmax = fmax(zmax, idx.index_I0);
-            }
-        if (*st != RC_OK) break;
-        rc_ticks lt;
-        rc_ticks_linear(zmin, zmax, 7, false, &lt);
-        double levels[32];
-        int nl = 0;
-        for (int k = 0; k < lt.n_major && nl < 32; k++)
-            if (lt.major[k] > zmin && lt.major[k] < zmax) levels[nl++] = lt.major[k];
-        double xs[41], ys[41];
-        for (int i = 0; i < n; i++) { xs[i] = xv[i] * maps[mi].xs; ys[i] = yv[i] * maps[mi].ys; }
-        rc_panel *p = rc_figure_panel(f, 0, mi);
-        char lab[200], mn[96];
-        rc_text_escape(mission->name, mn, sizeof mn);
-        snprintf(lab, sizeof lab, "%s I<sub>0</sub>, %s mission", mi ? "b)" : "a)", mn);
-        rc_panel_title(p, lab);
-        rc_panel_x_axis(p, maps[mi].xl, maps[mi].xl, RC_SCALE_LINEAR, xs[0], xs[n - 1]);
-        rc_panel_y_axis(p, maps[mi].yl, maps[mi].yl, RC_SCALE_LINEAR, ys[0], ys[n - 1]);
-        rc_panel_contour(p, n, n, xs, ys, z, nl, levels, "I0");
-        double zref = NAN;
-        {
-            rc_model *md;
-            rc_indices idx;
-            if (rc_model_create(v0, &md) == RC_OK) {
-                if (rc_design_indices(ws, md, &r->trim.state, &idx) == RC_OK) zref = idx.index_I0;
-                rc_model_destroy(md);
-            }
-        }
-        snprintf(lab, sizeof lab, "reference, I<sub>0</sub> = %.1f", zref);
-        rc_panel_point(p, x0 * maps[mi].xs, y0 * maps[mi].ys, lab);
-    }
-    free(xv); free(yv); free(z);
-    rc_design_workspace_destroy(ws);
-    if (*st != RC_OK) { rc_figure_destroy(f); return NULL; }
-    return f;
-}
+/* ---- figures (figures.c) ---- */
 
 /* ---- placeholders ---- */
 
@@ -401,12 +37,12 @@ static void join_speeds(const double *v, int n, char *out, size_t sz)
     }
 }
 
-static void expand(const ctx *c, const rc_section *s, const char *in, char *out, size_t n)
+static void expand(const rc_report_ctx *c, const rc_section *s, const char *in, char *out, size_t n)
 {
     char vehicle[200], missions[600] = "", speeds[200], one[100] = "", freq[64], speed[32], road[64], date[32];
     rc_text_escape(c->in->vehicle->name, vehicle, sizeof vehicle);
     const rc_mission_result *ms[RC_TPL_MAX_LIST];
-    int nm = section_missions(c->r, s, ms);
+    int nm = rc_section_missions(c->r, s, ms);
     for (int k = 0; k < nm; k++) {
         char e[96];
         rc_text_escape(ms[k]->mission.name, e, sizeof e);
@@ -446,7 +82,7 @@ static void expand(const ctx *c, const rc_section *s, const char *in, char *out,
 /* ---- pages ---- */
 
 typedef struct {
-    const ctx *c;
+    const rc_report_ctx *c;
     cairo_surface_t *surf;
     cairo_t *cr;
     double pw, ph, margin, y;
@@ -906,7 +542,7 @@ static cairo_status_t to_file(void *closure, const unsigned char *data, unsigned
     return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *out, const char *dir)
+static cairo_status_t render(const rc_report_ctx *c, const figure_set *fs, doc *d, FILE *out, const char *dir)
 {
     const rc_template *t = c->in->tpl;
     d->pw = t->letter ? 612 : 595.276;
@@ -981,7 +617,7 @@ static cairo_status_t render(const ctx *c, const figure_set *fs, doc *d, FILE *o
 rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n)
 {
     why[0] = 0;
-    ctx c = { in, in->results };
+    rc_report_ctx c = { in, in->results };
     const rc_template *t = in->tpl;
     figure_set fs;
     memset(&fs, 0, sizeof fs);
@@ -997,16 +633,16 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
         snprintf(name, sizeof name, "fig%02d-%s", ++fig_count, rc_figure_kind_name(s->figure));
         rc_figure *f = NULL;
         switch (s->figure) {
-        case RC_FIG_FRF: f = fig_frf(&c, s, name, W); break;
-        case RC_FIG_NYQUIST: f = fig_nyquist(&c, s, name, W); break;
-        case RC_FIG_CORRELATED_FRF: f = fig_per_speed(&c, s, name, W, false); break;
-        case RC_FIG_ROAD_PSD: f = fig_road(&c, s, name, W); break;
-        case RC_FIG_ACCELERATION_PSD: f = fig_per_speed(&c, s, name, W, true); break;
-        case RC_FIG_MISSION_PSD: f = fig_missions(&c, s, name, W, MEAN_WITH_LIMIT); break;
-        case RC_FIG_SPEED_DENSITY: f = fig_density(&c, s, name, W); break;
-        case RC_FIG_MISSION_COMPARISON: f = fig_missions(&c, s, name, W, MEAN_COMPARE); break;
-        case RC_FIG_WEIGHTED_PSD: f = fig_missions(&c, s, name, W, WEIGHTED); break;
-        case RC_FIG_SENSITIVITY: f = fig_sensitivity(&c, s, name, W, why, n, &st); break;
+        case RC_FIG_FRF: f = rc_fig_frf(&c, s, name, W); break;
+        case RC_FIG_NYQUIST: f = rc_fig_nyquist(&c, s, name, W); break;
+        case RC_FIG_CORRELATED_FRF: f = rc_fig_per_speed(&c, s, name, W, false); break;
+        case RC_FIG_ROAD_PSD: f = rc_fig_road(&c, s, name, W); break;
+        case RC_FIG_ACCELERATION_PSD: f = rc_fig_per_speed(&c, s, name, W, true); break;
+        case RC_FIG_MISSION_PSD: f = rc_fig_missions(&c, s, name, W, MEAN_WITH_LIMIT); break;
+        case RC_FIG_SPEED_DENSITY: f = rc_fig_density(&c, s, name, W); break;
+        case RC_FIG_MISSION_COMPARISON: f = rc_fig_missions(&c, s, name, W, MEAN_COMPARE); break;
+        case RC_FIG_WEIGHTED_PSD: f = rc_fig_missions(&c, s, name, W, WEIGHTED); break;
+        case RC_FIG_SENSITIVITY: f = rc_fig_sensitivity(&c, s, name, W, why, n, &st); break;
         default: break;
         }
         if (st != RC_OK) break;
