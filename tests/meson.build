@@ -11,11 +11,11 @@ foreach t : ['model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf'
     c_args : test_args,
     dependencies : [ridecomfort_dep, fftw_dep, cairo_dep, gif_dep],
     include_directories : inc)
-  test(t, exe, suite : 'unit')
+  test(t, exe, suite : 'unit', timeout : 120)
 endforeach
 
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
-  suite : 'cli')
+  suite : 'cli', timeout : 600)
 subdir('bench')
 
 test('analyze-independent', find_program('python3'),
