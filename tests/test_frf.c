@@ -157,8 +157,28 @@ static void test_modal_vs_direct(void)
     rc_model_destroy(mo);
 }
 
+/* Named numerical errors: a growing mode (negative damping on heave) and a
+ * mass matrix that is not positive definite. */
+static void test_named_errors(void)
+{
+    rc_linear l;
+    one_dof(&l);
+    l.C[RC_Q_Z * RC_NQ + RC_Q_Z] = -50;
+    rc_frf *f = NULL;
+    CHECK(rc_frf_create(&l, &f) == RC_ERR_UNSTABLE, "unstable system accepted");
+    rc_frf_destroy(f);
+    one_dof(&l);
+    l.M[RC_Q_PITCH * RC_NQ + RC_Q_PITCH] = -1;
+    CHECK(rc_frf_create(&l, &f) == RC_ERR_NOT_SPD, "indefinite M accepted");
+    one_dof(&l);
+    l.M[RC_Q_Z * RC_NQ + RC_Q_PITCH] = 0.5; /* not symmetric */
+    CHECK(rc_frf_create(&l, &f) == RC_ERR_NOT_SPD, "asymmetric M accepted");
+    CHECK(strlen(rc_status_str(RC_ERR_UNSTABLE)) > 10 && strstr(rc_status_str(RC_ERR_UNSTABLE), "unstable"), "name");
+}
+
 int main(void)
 {
+    test_named_errors();
     test_one_dof();
     test_two_dof();
     test_modal_vs_direct();
