@@ -24,8 +24,8 @@ typedef struct {
 
 typedef struct {
     const rc_suspension *p;
-    gsl_interp *curve;    /* NULL for a linear spring */
-    gsl_interp_accel *acc;
+    gsl_interp *curve;    /* NULL for a linear spring; evaluated without an accelerator, so
+                             that a const model can be shared between threads */
     double length0;       /* m, element length at travel 0 */
     int body_upper, body_lower;
     double upper[2], lower[2]; /* local coordinates */
@@ -189,13 +189,13 @@ static double spring_force(const spring_damper *s, double c)
         int n = p->n_curve;
         double c0 = p->curve_travel[0], c1 = p->curve_travel[n - 1];
         if (c < c0) {
-            double slope = gsl_interp_eval_deriv(s->curve, p->curve_travel, p->curve_force, c0, s->acc);
+            double slope = gsl_interp_eval_deriv(s->curve, p->curve_travel, p->curve_force, c0, NULL);
             f = p->curve_force[0] + slope * (c - c0);
         } else if (c > c1) {
-            double slope = gsl_interp_eval_deriv(s->curve, p->curve_travel, p->curve_force, c1, s->acc);
+            double slope = gsl_interp_eval_deriv(s->curve, p->curve_travel, p->curve_force, c1, NULL);
             f = p->curve_force[n - 1] + slope * (c - c1);
         } else {
-            f = gsl_interp_eval(s->curve, p->curve_travel, p->curve_force, c, s->acc);
+            f = gsl_interp_eval(s->curve, p->curve_travel, p->curve_force, c, NULL);
         }
     } else {
         f = p->preload + p->stiffness * c;
@@ -395,16 +395,14 @@ static void to_local(const rc_model *m, int b, rc_vec2 d, double out[2])
     out[1] = d.z - m->origin[b][1];
 }
 
-static rc_status setup_spring(rc_model *m, spring_damper *s, const rc_suspension *p)
+static rc_status setup_spring(spring_damper *s, const rc_suspension *p)
 {
     s->p = p;
     if (p->n_curve > 0) {
         s->curve = gsl_interp_alloc(gsl_interp_steffen, (size_t)p->n_curve);
-        s->acc = gsl_interp_accel_alloc();
-        if (!s->curve || !s->acc) return RC_ERR_NOMEM;
+        if (!s->curve) return RC_ERR_NOMEM;
         gsl_interp_init(s->curve, p->curve_travel, p->curve_force, (size_t)p->n_curve);
     }
-    (void)m;
     return RC_OK;
 }
 
@@ -495,8 +493,8 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     }
     to_local(m, RC_BODY_FRAME, v->aero.centre_of_pressure, m->cp);
 
-    rc_status st = setup_spring(m, sf, &v->front);
-    if (st == RC_OK) st = setup_spring(m, sr, &v->rear);
+    rc_status st = setup_spring(sf, &v->front);
+    if (st == RC_OK) st = setup_spring(sr, &v->rear);
     if (st != RC_OK) { rc_model_destroy(m); return st; }
     *out = m;
     return RC_OK;
@@ -507,7 +505,6 @@ void rc_model_destroy(rc_model *m)
     if (!m) return;
     for (int i = 0; i < 2; i++) {
         if (m->susp[i].curve) gsl_interp_free(m->susp[i].curve);
-        if (m->susp[i].acc) gsl_interp_accel_free(m->susp[i].acc);
     }
     free(m);
 }
