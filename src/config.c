@@ -733,6 +733,23 @@ static void read_name(scope *top, const char *path, const char *what, char *out,
     snprintf(out, n, "%.*s", (int)strcspn(base, "."), base);
 }
 
+/* The end of every load: errors decide the status; everything is freed. */
+static rc_status finish_loading(loader *L, node *root, const char *path, rc_status st)
+{
+    if (st == RC_OK && L->errors) st = RC_ERR_INPUT;
+    node_free(root);
+    for (int i = 0; i < L->n_files; i++) free(L->files[i]);
+    free(L->files);
+    if (st != RC_OK && L->diags->n == 0) rc_diag_add(L->diags, path, 0, 0, "could not be read");
+    return st;
+}
+
+/* The status of a file that could not be parsed: unreadable (no mark) or invalid. */
+static rc_status parse_status(const loader *L)
+{
+    return (L->diags->n && L->diags->items[L->diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+}
+
 /* Physical consistency of values that are each valid on their own. */
 static void check_physics(loader *L, const node *root, rc_vehicle *v)
 {
@@ -777,7 +794,7 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
     node *root = load_tree(&L, path, 0);
     rc_status st = RC_OK;
     if (!root) {
-        st = (L.diags->n && L.diags->items[L.diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+        st = parse_status(&L);
         goto done;
     }
     static const char *const top_keys[] = { "name", "geometry", "bodies", "wheels", "suspension", "tyres",
@@ -838,15 +855,8 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
     }
     read_points(&top, v);
     check_physics(&L, root, v);
-    if (L.errors) st = RC_ERR_INPUT;
 done:
-    node_free(root);
-    for (int i = 0; i < L.n_files; i++) free(L.files[i]);
-    free(L.files);
-    if (st != RC_OK && L.diags->n == 0) {
-        rc_diag_add(diags, path, 0, 0, "could not be read");
-    }
-    return st;
+    return finish_loading(&L, root, path, st);
 }
 
 /* ---- missions ---- */
@@ -1114,7 +1124,7 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
     node *root = parse_file(&L, path);
     rc_status st = RC_OK;
     if (!root) {
-        st = (L.diags->n && L.diags->items[L.diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+        st = parse_status(&L);
         goto done;
     }
     static const char *const top_keys[] = { "name", "speed", "road", "weighting", "factors", "frequency_max",
@@ -1164,13 +1174,8 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
         err(&L, n, "%s: expected a whole number up to 256, found %g", p2, qp);
     }
     ms->quad_panels = (int)qp;
-    if (L.errors) st = RC_ERR_INPUT;
 done:
-    node_free(root);
-    for (int i = 0; i < L.n_files; i++) free(L.files[i]);
-    free(L.files);
-    if (st != RC_OK && L.diags->n == 0) rc_diag_add(diags, path, 0, 0, "could not be read");
-    return st;
+    return finish_loading(&L, root, path, st);
 }
 
 /* ---- report templates ---- */
@@ -1255,7 +1260,7 @@ rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list
     node *root = parse_file(&L, path);
     rc_status st = RC_OK;
     if (!root) {
-        st = (L.diags->n && L.diags->items[L.diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
+        st = parse_status(&L);
         goto done;
     }
     static const char *const top_keys[] = { "title", "paper", "date", "missions", "frf_speed", "sections", NULL };
@@ -1353,11 +1358,6 @@ rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list
             t->n_sections++;
         }
     }
-    if (L.errors) st = RC_ERR_INPUT;
 done:
-    node_free(root);
-    for (int i = 0; i < L.n_files; i++) free(L.files[i]);
-    free(L.files);
-    if (st != RC_OK && L.diags->n == 0) rc_diag_add(diags, path, 0, 0, "could not be read");
-    return st;
+    return finish_loading(&L, root, path, st);
 }
