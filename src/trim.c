@@ -156,7 +156,7 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     /* initial sink: the static tyre deflection, then deeper guesses */
     double kt = v->front_tyre.radial_stiffness + v->rear_tyre.radial_stiffness;
     double sinks[] = { weight / kt, 0.02, 0.05, 0.1, 0.0 };
-    int found = 0, iters = 0, status = GSL_SUCCESS;
+    int found = 0, iters = 0, status = GSL_SUCCESS, square = 0;
     if (guess) {
         c.full[U_Z] = guess->q[RC_Q_Z];
         c.full[U_PITCH] = guess->q[RC_Q_PITCH];
@@ -169,22 +169,25 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
         c.full[U_TORQUE] = guess->drive_torque;
         status = solve_from(&c, tol, &iters);
         found = status == GSL_SUCCESS;
+        square |= status != GSL_EINVAL;
     }
     for (size_t i = 0; i < sizeof sinks / sizeof *sinks && !found && status != GSL_ENOMEM; i++) {
         sunk_guess(&c, sinks[i]);
         status = solve_from(&c, tol, &iters);
         found = status == GSL_SUCCESS;
+        square |= status != GSL_EINVAL;
     }
     gsl_set_error_handler(old);
     if (status == GSL_ENOMEM) return RC_ERR_NOMEM;
     if (!found) {
-        if (status == GSL_EINVAL)
+        if (!square)
             snprintf(out->message, sizeof out->message,
                      "the trim equations are structurally singular at %g m/s (%d unknowns for %d equations)",
                      speed, c.nu, c.ne);
         else
             snprintf(out->message, sizeof out->message,
-                     "the trim solver did not converge at %g m/s", speed);
+                     "the trim solver did not converge at %g m/s (a wheel may lift off or a suspension "
+                     "reach its stop at this speed)", speed);
         return RC_ERR_NO_TRIM;
     }
     unpack_full(&c, c.full, &out->state);
