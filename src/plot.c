@@ -204,11 +204,15 @@ typedef struct {
     char *csv_name;
 } contour;
 
+typedef struct {
+    char *label, *csv;   /* markup; plain name with unit for the CSV */
+    rc_scale scale;
+    double lo, hi;       /* NAN: automatic */
+} axis;
+
 struct rc_panel {
     char *title;
-    char *xlabel, *ylabel, *xcsv, *ycsv;
-    rc_scale xs, ys;
-    double xlo, xhi, ylo, yhi;
+    axis x, y;
     bool ypi, polar;
     series *s;
     int ns, next_color;
@@ -245,7 +249,7 @@ rc_figure *rc_figure_create(const char *name, double width_pt, double height_pt,
     f->cols = cols;
     for (int i = 0; i < rows * cols; i++) {
         rc_panel *p = &f->panel[i];
-        p->xlo = p->xhi = p->ylo = p->yhi = NAN;
+        p->x.lo = p->x.hi = p->y.lo = p->y.hi = NAN;
     }
     return f;
 }
@@ -255,7 +259,7 @@ void rc_figure_destroy(rc_figure *f)
     if (!f) return;
     for (int i = 0; i < f->rows * f->cols; i++) {
         rc_panel *p = &f->panel[i];
-        free(p->title); free(p->xlabel); free(p->ylabel); free(p->xcsv); free(p->ycsv);
+        free(p->title); free(p->x.label); free(p->y.label); free(p->x.csv); free(p->y.csv);
         for (int k = 0; k < p->ns; k++) { free(p->s[k].label); free(p->s[k].x); free(p->s[k].y); }
         for (int k = 0; k < p->nv; k++) free(p->v[k].label);
         for (int k = 0; k < p->nvec; k++) free(p->vec[k].label);
@@ -278,27 +282,28 @@ rc_panel *rc_figure_panel(rc_figure *f, int row, int col)
 
 void rc_panel_title(rc_panel *p, const char *markup) { free(p->title); p->title = dup_str(markup); }
 
+static void set_axis(axis *a, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
+{
+    free(a->label);
+    free(a->csv);
+    a->label = dup_str(markup);
+    a->csv = dup_str(csv_name);
+    a->scale = s;
+    a->lo = lo;
+    a->hi = hi;
+}
+
 void rc_panel_x_axis(rc_panel *p, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
 {
-    free(p->xlabel); free(p->xcsv);
-    p->xlabel = dup_str(markup);
-    p->xcsv = dup_str(csv_name);
-    p->xs = s;
-    p->xlo = lo;
-    p->xhi = hi;
+    set_axis(&p->x, markup, csv_name, s, lo, hi);
 }
 
 void rc_panel_y_axis(rc_panel *p, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
 {
-    free(p->ylabel); free(p->ycsv);
-    p->ylabel = dup_str(markup);
-    p->ycsv = dup_str(csv_name);
-    p->ys = s;
-    p->ylo = lo;
-    p->yhi = hi;
+    set_axis(&p->y, markup, csv_name, s, lo, hi);
 }
 
-void rc_panel_y_pi(rc_panel *p) { p->ypi = true; p->ylo = -M_PI; p->yhi = M_PI; }
+void rc_panel_y_pi(rc_panel *p) { p->ypi = true; p->y.lo = -M_PI; p->y.hi = M_PI; }
 void rc_panel_polar(rc_panel *p) { p->polar = true; }
 
 #define GROW(arr, n) do { void *g_ = realloc((arr), (size_t)((n) + 1) * sizeof *(arr)); if (!g_) return; (arr) = g_; } while (0)
@@ -407,13 +412,13 @@ static void data_range(const rc_panel *p, bool xaxis, double *lo, double *hi)
 {
     *lo = INFINITY;
     *hi = -INFINITY;
-    bool logax = xaxis ? p->xs == RC_SCALE_LOG : p->ys == RC_SCALE_LOG;
+    bool logax = xaxis ? p->x.scale == RC_SCALE_LOG : p->y.scale == RC_SCALE_LOG;
     for (int k = 0; k < p->ns; k++)
         for (int i = 0; i < p->s[k].n; i++) {
             double v = xaxis ? p->s[k].x[i] : p->s[k].y[i];
             if (!isfinite(v) || (logax && v <= 0)) continue;
-            if (xaxis || (p->s[k].x[i] >= (isnan(p->xlo) ? -INFINITY : p->xlo) &&
-                          p->s[k].x[i] <= (isnan(p->xhi) ? INFINITY : p->xhi))) {
+            if (xaxis || (p->s[k].x[i] >= (isnan(p->x.lo) ? -INFINITY : p->x.lo) &&
+                          p->s[k].x[i] <= (isnan(p->x.hi) ? INFINITY : p->x.hi))) {
                 *lo = fmin(*lo, v);
                 *hi = fmax(*hi, v);
             }
@@ -452,12 +457,12 @@ static void make_ticks(const rc_panel *p, bool xaxis, double len, rc_ticks *t)
 {
     double lo, hi, dlo, dhi;
     data_range(p, xaxis, &dlo, &dhi);
-    lo = xaxis ? p->xlo : p->ylo;
-    hi = xaxis ? p->xhi : p->yhi;
+    lo = xaxis ? p->x.lo : p->y.lo;
+    hi = xaxis ? p->x.hi : p->y.hi;
     bool autolo = isnan(lo), autohi = isnan(hi);
     if (autolo) lo = dlo;
     if (autohi) hi = dhi;
-    bool logax = xaxis ? p->xs == RC_SCALE_LOG : p->ys == RC_SCALE_LOG;
+    bool logax = xaxis ? p->x.scale == RC_SCALE_LOG : p->y.scale == RC_SCALE_LOG;
     if (!xaxis && p->ypi) { rc_ticks_pi(lo, hi, t); return; }
     if (logax) {
         rc_ticks_log(lo, hi, autolo || autohi, t);
@@ -619,15 +624,15 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
     double title_h = 0, tw, th;
     if (p->title) { text_size(cr, p->title, FONT_SIZE + 1, &tw, &th); title_h = th + 4; }
     frame fr = { 0 };
-    fr.xlog = p->xs == RC_SCALE_LOG;
-    fr.ylog = p->ys == RC_SCALE_LOG;
+    fr.xlog = p->x.scale == RC_SCALE_LOG;
+    fr.ylog = p->y.scale == RC_SCALE_LOG;
     make_ticks(p, false, h, &fr.ty);
     double ytw = 0;
     for (int i = 0; i < fr.ty.n_major; i++) { text_size(cr, fr.ty.label[i], FONT_SIZE, &tw, &th); ytw = fmax(ytw, tw); }
     double ylab_w = 0;
-    if (p->ylabel) { text_size(cr, p->ylabel, FONT_SIZE, &tw, &th); ylab_w = th + 4; }
+    if (p->y.label) { text_size(cr, p->y.label, FONT_SIZE, &tw, &th); ylab_w = th + 4; }
     double xlab_h = 0;
-    if (p->xlabel) { text_size(cr, p->xlabel, FONT_SIZE, &tw, &th); xlab_h = th + 2; }
+    if (p->x.label) { text_size(cr, p->x.label, FONT_SIZE, &tw, &th); xlab_h = th + 2; }
     double left = ylab_w + ytw + TICK_LEN + 4, bottom = FONT_SIZE * 1.4 + TICK_LEN + xlab_h + 2;
     double top = title_h + 6, right = 10;
     fr.x = x + left;
@@ -754,8 +759,8 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
         cairo_stroke(cr);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
-    if (p->xlabel) text(cr, p->xlabel, FONT_SIZE, fr.x + fr.w / 2, xlab_bottom, 0.5, 1, 0, false);
-    if (p->ylabel) text(cr, p->ylabel, FONT_SIZE, x + 1, fr.y + fr.h / 2, 0.5, 0, -M_PI / 2, false);
+    if (p->x.label) text(cr, p->x.label, FONT_SIZE, fr.x + fr.w / 2, xlab_bottom, 0.5, 1, 0, false);
+    if (p->y.label) text(cr, p->y.label, FONT_SIZE, x + 1, fr.y + fr.h / 2, 0.5, 0, -M_PI / 2, false);
     if (p->title) text(cr, p->title, FONT_SIZE + 1, fr.x, y + 2, 0, 0, 0, true);
 
     cairo_save(cr);
@@ -858,8 +863,8 @@ void rc_figure_csv(const rc_figure *f, void *file)
     for (int i = 0; i < f->rows * f->cols; i++) {
         const rc_panel *p = &f->panel[i];
         char xs[160], ys[160], sn[160];
-        plain(p->xcsv ? p->xcsv : p->xlabel, xs, sizeof xs);
-        plain(p->ycsv ? p->ycsv : p->ylabel, ys, sizeof ys);
+        plain(p->x.csv ? p->x.csv : p->x.label, xs, sizeof xs);
+        plain(p->y.csv ? p->y.csv : p->y.label, ys, sizeof ys);
         for (int k = 0; k < p->ns; k++) {
             plain(p->s[k].label, sn, sizeof sn);
             for (int j = 0; j < p->s[k].n; j++)
