@@ -194,6 +194,16 @@ static void test_spring_forms(void)
     rc_model_destroy(mc);
 }
 
+/* A variant of `base` whose front suspension has `extra` lines and a free
+ * length fl over an installed length of 0.25 m. */
+static void write_variant(const char *path, const char *base, const char *extra, double fl)
+{
+    FILE *f = fopen(path, "w");
+    fprintf(f, "extends: %s\nsuspension:\n  front:\n%s    free_length: %.17g\n    installed_length: 0.25\n",
+            base, extra, fl);
+    fclose(f);
+}
+
 /* free_length and installed_length give preload = k (free - installed):
  * the scooter's front preload written that way loads to the same vehicle;
  * preload and free_length together are an error. */
@@ -205,25 +215,17 @@ static void test_free_length(void)
     snprintf(base, sizeof base, "%s/vehicles/scooter150.yaml", RC_SOURCE_DIR);
     CHECK(rc_config_load_vehicle(base, &v, &d) == RC_OK, "base");
     char path[] = "/tmp/rc-freelength-XXXXXX";
-    int fd = mkstemp(path);
-    FILE *f = fdopen(fd, "w");
-    fprintf(f, "extends: %s\nsuspension:\n  front:\n    preload: 0\n    free_length: %.17g\n"
-               "    installed_length: 0.25\n", base, 0.25 + v.front.preload / v.front.stiffness);
-    fclose(f);
+    close(mkstemp(path));
+    double fl = 0.25 + v.front.preload / v.front.stiffness;
+    write_variant(path, base, "    preload: 0\n", fl);
     CHECK(rc_config_load_vehicle(path, &w, &d) == RC_ERR_INPUT, "preload with free_length accepted");
     rc_diag_list_clear(&d);
-    f = fopen(path, "w");
-    fprintf(f, "extends: %s\nsuspension:\n  front:\n    free_length: %.17g\n"
-               "    installed_length: 0.25\n", base, 0.25 + v.front.preload / v.front.stiffness);
-    fclose(f);
     /* the base's preload is merged in too */
+    write_variant(path, base, "", fl);
     CHECK(rc_config_load_vehicle(path, &w, &d) == RC_ERR_INPUT, "merged preload with free_length accepted");
     rc_diag_list_clear(&d);
     /* null removes a key from the base (merge-patch rule) */
-    f = fopen(path, "w");
-    fprintf(f, "extends: %s\nsuspension:\n  front:\n    preload: null\n    free_length: %.17g\n"
-               "    installed_length: 0.25\n", base, 0.25 + v.front.preload / v.front.stiffness);
-    fclose(f);
+    write_variant(path, base, "    preload: null\n", fl);
     CHECK(rc_config_load_vehicle(path, &w, &d) == RC_OK, "free_length variant rejected");
     for (size_t i = 0; i < d.n; i++) fprintf(stderr, "%s\n", d.items[i].message);
     rc_diag_list_clear(&d);
