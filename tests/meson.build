@@ -10,7 +10,7 @@ foreach t : ['model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf'
   exe = executable('test_' + t, 'test_' + t + '.c',
     c_args : test_args,
     dependencies : [ridecomfort_dep, fftw_dep, cairo_dep, gif_dep],
-    include_directories : inc)
+    include_directories : pub_inc)
   test(t, exe, suite : 'unit', timeout : 120)
 endforeach
 

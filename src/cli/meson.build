@@ -1,0 +1,13 @@
+# The command line: the only code that prints or exits.
+ridecomfort_exe = executable('ridecomfort', files(
+    'main.c',
+    'common.c',
+    'modes.c',
+    'analyze.c',
+    'report.c',
+    'animate.c',
+  ),
+  include_directories : [pub_inc, version_inc, output_inc],
+  link_with : [output_lib],
+  dependencies : [ridecomfort_dep],
+  install : true)

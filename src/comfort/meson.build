@@ -1,0 +1,12 @@
+# Comfort: road PSDs, ISO weightings, missions and their speed weights, mean
+# PSDs and indices, and the analysis pipeline. Numerical core as src/model.
+comfort_lib = static_library('rccomfort', files(
+    'road.c',
+    'weighting.c',
+    'mission.c',
+    'comfort.c',
+    'analysis.c',
+  ),
+  c_args : cc.get_supported_arguments(['-fcx-limited-range']),
+  include_directories : [pub_inc],
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep])

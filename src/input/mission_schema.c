@@ -1,0 +1,212 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The mission schema: speed density, road, weightings, factors. */
+#include "ridecomfort/config.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "schema.h"
+#include "speed_log.h"
+
+static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density *d)
+{
+    static const char *const keys[] = { "min", "max", "distribution", "a", "b", "mean", "std", "edges",
+                                        "weights", "file", "column", "bins", NULL };
+    rc_scope s;
+    rc_open_scope(top, &s, "speed", true, keys);
+    if (!s.map) return;
+    bool have_min = rc_has(&s, "min"), have_max = rc_has(&s, "max");
+    d->vmin = rc_number(&s, "min", false, 5, RC_POSITIVE, "lowest speed in m/s");
+    d->vmax = rc_number(&s, "max", false, 35, RC_POSITIVE, "highest speed in m/s");
+    const rc_node *dn = rc_string_node(&s, "distribution", true, "uniform, beta, histogram or log");
+    if (!dn) return;
+    const char *dist = dn->text;
+    char path[512], b[300];
+    d->kind = RC_SPEED_BETA;
+    d->a = d->b = 1;
+    if (!strcmp(dist, "uniform")) {
+        /* a = b = 1 */
+    } else if (!strcmp(dist, "beta")) {
+        bool ab = rc_has(&s, "a") || rc_has(&s, "b"), ms = rc_has(&s, "mean") || rc_has(&s, "std");
+        if (ab && ms) {
+            rc_err(s.L, dn, "speed: expected either a and b or mean and std, found both");
+            return;
+        }
+        if (!ms) {
+            d->a = rc_number(&s, "a", true, 1, RC_POSITIVE, "beta exponent a");
+            d->b = rc_number(&s, "b", true, 1, RC_POSITIVE, "beta exponent b");
+        } else {
+            double mu = rc_number(&s, "mean", true, 20, RC_POSITIVE, "mean speed in m/s");
+            double sd = rc_number(&s, "std", true, 5, RC_POSITIVE, "speed standard deviation in m/s");
+            double L = d->vmax - d->vmin, m1 = (mu - d->vmin) / L, v1 = sd * sd / (L * L);
+            double nu = m1 * (1 - m1) / v1 - 1;
+            if (s.L->errors) return;
+            if (!(m1 > 0 && m1 < 1)) {
+                const rc_node *n = rc_find(&s, "mean", path, sizeof path);
+                rc_err(s.L, n, "%s: expected a mean inside (%g, %g) m/s, found %s", path, d->vmin, d->vmax, n->text);
+            } else if (!(nu > 0)) {
+                const rc_node *n = rc_find(&s, "std", path, sizeof path);
+                rc_err(s.L, n, "%s: expected a standard deviation below %.4g m/s for this mean and range, found %s",
+                    path, sqrt(m1 * (1 - m1)) * L, n->text);
+            } else {
+                d->a = m1 * nu;
+                d->b = (1 - m1) * nu;
+            }
+        }
+    } else if (!strcmp(dist, "histogram")) {
+        const rc_node *e = rc_find(&s, "edges", path, sizeof path), *w = NULL;
+        char wpath[512];
+        w = rc_find(&s, "weights", wpath, sizeof wpath);
+        if (!e || !w) {
+            rc_err(s.L, s.map, "%s: expected edges and weights for a histogram, found %s missing", s.path,
+                !e ? "edges" : "weights");
+            return;
+        }
+        if (e->type != RC_N_SEQ || e->n < 2 || e->n > RC_MAX_BINS + 1) {
+            char cnt[48];
+            snprintf(cnt, sizeof cnt, "%d speeds", e->n);
+            rc_err(s.L, e, "%s: expected a sequence of 2 to %d speeds in m/s, found %s", path, RC_MAX_BINS + 1,
+                e->type == RC_N_SEQ ? cnt : rc_describe(e, b, sizeof b));
+            return;
+        }
+        if (w->type != RC_N_SEQ || w->n != e->n - 1) {
+            char cnt[32];
+            snprintf(cnt, sizeof cnt, "%d", w->n);
+            rc_err(s.L, w, "%s: expected %d weights (one per bin), found %s", wpath, e->n - 1,
+                w->type == RC_N_SEQ ? cnt : rc_describe(w, b, sizeof b));
+            return;
+        }
+        d->kind = RC_SPEED_HISTOGRAM;
+        d->n_bins = w->n;
+        double total = 0;
+        for (int i = 0; i < e->n; i++) {
+            char ip[540];
+            snprintf(ip, sizeof ip, "%s[%d]", path, i);
+            if (!rc_number_node(&s, e->vals[i], ip, RC_POSITIVE, "speed in m/s", &d->edges[i])) return;
+            if (i > 0 && !(d->edges[i] > d->edges[i - 1])) {
+                rc_err(s.L, e->vals[i], "%s: expected increasing edges, found %s after %g", ip, e->vals[i]->text,
+                    d->edges[i - 1]);
+                return;
+            }
+        }
+        for (int i = 0; i < w->n; i++) {
+            char ip[540];
+            snprintf(ip, sizeof ip, "%s[%d]", wpath, i);
+            if (!rc_number_node(&s, w->vals[i], ip, RC_NONNEG, "relative time in the bin", &d->density[i])) return;
+            total += d->density[i];
+        }
+        if (!(total > 0)) {
+            rc_err(s.L, w, "%s: expected some positive weight, found all zero", wpath);
+            return;
+        }
+        for (int i = 0; i < d->n_bins; i++) d->density[i] /= total * (d->edges[i + 1] - d->edges[i]);
+        if (have_min && d->vmin != d->edges[0]) {
+            const rc_node *n = rc_find(&s, "min", path, sizeof path);
+            rc_err(s.L, n, "%s: expected the first histogram edge %g, found %s", path, d->edges[0], n->text);
+        }
+        if (have_max && d->vmax != d->edges[d->n_bins]) {
+            const rc_node *n = rc_find(&s, "max", path, sizeof path);
+            rc_err(s.L, n, "%s: expected the last histogram edge %g, found %s", path, d->edges[d->n_bins], n->text);
+        }
+        d->vmin = d->edges[0];
+        d->vmax = d->edges[d->n_bins];
+        return;
+    } else if (!strcmp(dist, "log")) {
+        const rc_node *fn = rc_string_node(&s, "file", true, "the path of a CSV speed log");
+        const rc_node *cn = rc_string_node(&s, "column", false, "a column name");
+        double nb = rc_number(&s, "bins", false, 20, RC_POSITIVE, "number of histogram bins");
+        if (!fn || s.L->errors) return;
+        if (nb != floor(nb) || nb > RC_MAX_BINS) {
+            char p2[512];
+            const rc_node *n = rc_find(&s, "bins", p2, sizeof p2);
+            rc_err(s.L, n, "%s: expected a whole number of bins up to %d, found %g", p2, RC_MAX_BINS, nb);
+            return;
+        }
+        char csv[4096];
+        rc_relative_to(mission_path, fn->text, csv, sizeof csv);
+        rc_read_speed_log(s.L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max);
+        return;
+    } else {
+        rc_err(s.L, dn, "speed.distribution: expected uniform, beta, histogram or log, found %s", rc_describe(dn, b, sizeof b));
+        return;
+    }
+    if (!(d->vmax > d->vmin) && !s.L->errors) {
+        const rc_node *n = rc_find(&s, "max", path, sizeof path);
+        rc_err(s.L, n ? n : s.map, "speed.max: expected more than speed.min (%g m/s), found %g", d->vmin, d->vmax);
+    }
+}
+
+static void read_weighting(rc_scope *s, const char *key, rc_weighting *w)
+{
+    char b[300];
+    const rc_node *n = rc_string_node(s, key, false, "a weighting (Wk, Wd, Wc, We, Wh or none)");
+    if (n && !rc_weighting_parse(n->text, w)) {
+        char path[512];
+        rc_join_path(path, sizeof path, s->path, key);
+        rc_err(s->L, n, "%s: expected Wk, Wd, Wc, We, Wh or none, found %s", path, rc_describe(n, b, sizeof b));
+    }
+}
+
+rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list *diags)
+{
+    *ms = rc_mission_defaults();
+    rc_loader L = { .diags = diags };
+    rc_node *root = rc_yaml_parse_file(&L, path);
+    rc_status st = RC_OK;
+    if (!root) {
+        st = rc_parse_status(&L);
+        goto done;
+    }
+    static const char *const top_keys[] = { "name", "speed", "road", "weighting", "factors", "frequency_max",
+                                            "duration", "quadrature_panels", NULL };
+    rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
+    rc_check_keys(&top);
+    rc_read_name(&top, path, "a mission name", ms->name, sizeof ms->name);
+    read_speed(&top, path, &ms->speed);
+
+    static const char *const road_keys[] = { "class", "S0", "n1", "n2", "k0", NULL };
+    rc_scope s;
+    if (rc_open_scope(&top, &s, "road", true, road_keys)) {
+        const rc_node *cn = rc_string_node(&s, "class", false, "a road class");
+        bool explicit_ = rc_has(&s, "S0") || rc_has(&s, "n1") || rc_has(&s, "n2") || rc_has(&s, "k0");
+        char b[300];
+        if (cn && explicit_) {
+            rc_err(&L, cn, "road: expected either class or S0, n1, n2, k0, found both");
+        } else if (cn) {
+            if (rc_road_from_class(cn->text, &ms->road) != RC_OK)
+                rc_err(&L, cn, "road.class: expected very_good, good, average, poor, very_poor or ISO 8608 A-H, found %s",
+                    rc_describe(cn, b, sizeof b));
+        } else {
+            snprintf(ms->road.name, sizeof ms->road.name, "explicit");
+            ms->road.S0 = rc_number(&s, "S0", true, 64e-6, RC_POSITIVE, "road PSD at k0 in m^2/(rad/m)");
+            ms->road.n1 = rc_number(&s, "n1", true, 2, RC_POSITIVE, "exponent below k0");
+            ms->road.n2 = rc_number(&s, "n2", true, 1.5, RC_POSITIVE, "exponent above k0");
+            ms->road.k0 = rc_number(&s, "k0", true, 1, RC_POSITIVE, "corner wavenumber in rad/m");
+        }
+    }
+    static const char *const w_keys[] = { "x", "z", "hand", NULL };
+    if (rc_open_scope(&top, &s, "weighting", false, w_keys)) {
+        read_weighting(&s, "x", &ms->weight_x);
+        read_weighting(&s, "z", &ms->weight_z);
+        read_weighting(&s, "hand", &ms->weight_hand);
+    }
+    static const char *const f_keys[] = { "kx", "kz", NULL };
+    if (rc_open_scope(&top, &s, "factors", false, f_keys)) {
+        ms->kx = rc_number(&s, "kx", false, 1.4, RC_NONNEG, "x-axis multiplying factor");
+        ms->kz = rc_number(&s, "kz", false, 1.0, RC_NONNEG, "z-axis multiplying factor");
+    }
+    ms->freq_max = rc_number(&top, "frequency_max", false, 20, RC_POSITIVE, "upper frequency of the ride range in Hz");
+    ms->duration = rc_number(&top, "duration", false, 0, RC_POSITIVE, "journey duration in s");
+    double qp = rc_number(&top, "quadrature_panels", false, 8, RC_POSITIVE, "Gauss-Legendre panels per speed piece");
+    if (qp != floor(qp) || qp > 256) {
+        char p2[512];
+        const rc_node *n = rc_find(&top, "quadrature_panels", p2, sizeof p2);
+        rc_err(&L, n, "%s: expected a whole number up to 256, found %g", p2, qp);
+    }
+    ms->quad_panels = (int)qp;
+done:
+    return rc_finish_loading(&L, root, path, st);
+}

@@ -1,0 +1,13 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef RC_INPUT_SPEED_LOG_H
+#define RC_INPUT_SPEED_LOG_H
+
+#include "ridecomfort/mission.h"
+#include "yaml_tree.h"
+
+/// Read the CSV speed log `csv` (column `column`, or the only/first numeric one)
+/// into an n_bins histogram density; errors are marked at node `at`.
+void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const char *column, int n_bins,
+                       rc_speed_density *d, bool have_min, bool have_max);
+
+#endif
