@@ -17,10 +17,10 @@
 #include "ridecomfort/anim.h"
 #include "ridecomfort/plot.h"
 #include "figures.h"
+#include "layout.h"
 #include "text.h"
 
-#define BODY 9.5
-#define SMALL 8.0
+#define BODY RC_LAYOUT_BODY
 #define MAX_FIGS 32
 
 /* ---- figures (figures.c) ---- */
@@ -79,173 +79,12 @@ static void expand(const rc_report_ctx *c, const rc_section *s, const char *in, 
     out[k] = 0;
 }
 
-/* ---- pages ---- */
+/* ---- pages (layout.c) ---- */
 
 typedef struct {
+    rc_layout L;
     const rc_report_ctx *c;
-    cairo_surface_t *surf;
-    cairo_t *cr;
-    double pw, ph, margin, y;
-    int page, total_pages;
-    int fig_no, tab_no, sec_no;
-    int sec_page[RC_TPL_MAX_SECTIONS];
-    char sec_label[RC_TPL_MAX_SECTIONS][200];
 } doc;
-
-static double bottom(const doc *d) { return d->ph - d->margin - 14; }
-static double content_w(const doc *d) { return d->pw - 2 * d->margin; }
-
-static void footer_header(doc *d)
-{
-    cairo_t *cr = d->cr;
-    char b[400], v[200], t[200];
-    rc_text_escape(d->c->in->vehicle->name, v, sizeof v);
-    rc_text_escape(d->c->in->tpl->title, t, sizeof t);
-    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-    if (d->page > 1) {
-        snprintf(b, sizeof b, "%s \u2014 %s", t, v);
-        rc_text_draw(cr, b, SMALL, d->margin, d->margin - 24, 0, 0, 0, false);
-        rc_text_draw(cr, d->c->in->date, SMALL, d->pw - d->margin, d->margin - 24, 1, 0, 0, false);
-        cairo_set_line_width(cr, 0.4);
-        cairo_move_to(cr, d->margin, d->margin - 10);
-        cairo_line_to(cr, d->pw - d->margin, d->margin - 10);
-        cairo_stroke(cr);
-    }
-    snprintf(b, sizeof b, "Page %d of %d", d->page, d->total_pages > 0 ? d->total_pages : d->page);
-    rc_text_draw(cr, b, SMALL, d->pw / 2, d->ph - d->margin + 10, 0.5, 0, 0, false);
-    cairo_set_source_rgb(cr, 0, 0, 0);
-}
-
-static void new_page(doc *d)
-{
-    if (d->page > 0) cairo_show_page(d->cr);
-    d->page++;
-    footer_header(d);
-    d->y = d->margin;
-}
-
-static void need(doc *d, double h)
-{
-    if (d->y + h > bottom(d)) new_page(d);
-}
-
-static void paragraph(doc *d, const char *markup, double size)
-{
-    double w, h;
-    rc_text_size(d->cr, markup, size, false, content_w(d), &w, &h);
-    need(d, h);
-    rc_text_paragraph(d->cr, markup, size, d->margin, d->y, content_w(d), false);
-    d->y += h + 6;
-}
-
-/* A numbered section heading (listed in the contents) kept on the page of
- * the first `keep` points that follow it. */
-static void heading(doc *d, int si, const char *title, bool numbered, double keep)
-{
-    char b[300];
-    if (numbered) {
-        d->sec_no++;
-        snprintf(b, sizeof b, "%d\u2002%s", d->sec_no, title);
-        snprintf(d->sec_label[si], sizeof d->sec_label[si], "%s", b);
-    } else {
-        snprintf(b, sizeof b, "%s", title);
-    }
-    double w, h;
-    rc_text_size(d->cr, b, 14, true, 0, &w, &h);
-    need(d, h + keep);
-    d->y += 4;
-    d->sec_page[si] = d->page;
-    rc_text_draw(d->cr, b, 14, d->margin, d->y, 0, 0, 0, true);
-    char link[64];
-    snprintf(link, sizeof link, "page=%d pos=[0 %.0f]", d->page, d->y);
-    cairo_pdf_surface_add_outline(d->surf, CAIRO_PDF_OUTLINE_ROOT, b, link, 0);
-    d->y += h + 6;
-}
-
-/* A table: header row, rows of cells, column widths (fractions) and
- * alignment ('l', 'r'). */
-static void table(doc *d, int ncol, const char *const *head, int nrow, char (*cells)[8][160], const double *frac,
-                  const char *align, const char *caption)
-{
-    cairo_t *cr = d->cr;
-    double W = content_w(d), rowh = BODY * 1.55, w, h;
-    double cap_h = 0;
-    char cap[RC_TPL_TEXT + 64] = "";
-    if (caption && caption[0]) {
-        d->tab_no++;
-        snprintf(cap, sizeof cap, "<b>Table %d:</b> %s", d->tab_no, caption);
-        rc_text_size(cr, cap, BODY - 0.5, false, W, &w, &cap_h);
-    }
-    double head_h = rowh;
-    for (int c = 0; c < ncol; c++) {
-        rc_text_size(cr, head[c], BODY - 0.5, true, frac[c] * W - 8, &w, &h);
-        head_h = fmax(head_h, h + 6);
-    }
-    need(d, cap_h + head_h + rowh * nrow + 8);
-    if (cap[0]) {
-        rc_text_paragraph(cr, cap, BODY - 0.5, d->margin, d->y, W, false);
-        d->y += cap_h + 4;
-    }
-    double x0 = d->margin;
-    cairo_set_line_width(cr, 0.8);
-    cairo_move_to(cr, x0, d->y);
-    cairo_line_to(cr, x0 + W, d->y);
-    cairo_stroke(cr);
-    for (int r = -1; r < nrow; r++) {
-        if (r >= 0 && d->y + rowh > bottom(d)) {
-            new_page(d);
-            cairo_set_line_width(cr, 0.8);
-            cairo_move_to(cr, x0, d->y);
-            cairo_line_to(cr, x0 + W, d->y);
-            cairo_stroke(cr);
-        }
-        double x = x0, rh = r < 0 ? head_h : rowh;
-        for (int c = 0; c < ncol; c++) {
-            double cw = frac[c] * W;
-            if (r < 0) {
-                /* header cells wrap within their column */
-                PangoLayout *l = rc_text_layout(cr, head[c], BODY - 0.5, true, cw - 8);
-                pango_layout_set_alignment(l, align[c] == 'r' ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
-                int iw, ih;
-                pango_layout_get_size(l, &iw, &ih);
-                cairo_move_to(cr, x + 4, d->y + rh - 3 - (double)ih / PANGO_SCALE);
-                pango_cairo_show_layout(cr, l);
-                g_object_unref(l);
-            } else {
-                rc_text_size(cr, cells[r][c], BODY - 0.5, false, 0, &w, &h);
-                double tx = align[c] == 'r' ? x + cw - 4 : x + 4;
-                rc_text_draw(cr, cells[r][c], BODY - 0.5, tx, d->y + (rh - h) / 2, align[c] == 'r' ? 1 : 0, 0, 0, false);
-            }
-            x += cw;
-        }
-        d->y += rh;
-        if (r == -1) {
-            cairo_set_line_width(cr, 0.5);
-            cairo_move_to(cr, x0, d->y);
-            cairo_line_to(cr, x0 + W, d->y);
-            cairo_stroke(cr);
-        }
-    }
-    cairo_set_line_width(cr, 0.8);
-    cairo_move_to(cr, x0, d->y);
-    cairo_line_to(cr, x0 + W, d->y);
-    cairo_stroke(cr);
-    d->y += 12;
-}
-
-static void figure(doc *d, rc_figure *f, double fig_h, const char *caption)
-{
-    char cap[RC_TPL_TEXT + 64];
-    d->fig_no++;
-    snprintf(cap, sizeof cap, "<b>Figure %d:</b> %s", d->fig_no, caption);
-    double w, h;
-    rc_text_size(d->cr, cap, BODY - 0.5, false, content_w(d), &w, &h);
-    need(d, fig_h + h + 10);
-    rc_figure_draw(f, d->cr, d->margin, d->y, content_w(d), fig_h);
-    d->y += fig_h + 4;
-    rc_text_paragraph(d->cr, cap, BODY - 0.5, d->margin, d->y, content_w(d), false);
-    d->y += h + 14;
-}
 
 /* ---- sections ---- */
 
@@ -253,65 +92,39 @@ static void title_page(doc *d)
 {
     const rc_report_input *in = d->c->in;
     char b[600], e[300];
-    double W = content_w(d);
-    d->y = d->ph * 0.28;
+    double W = rc_layout_width(&d->L);
+    d->L.y = d->L.ph * 0.28;
     rc_text_escape(in->tpl->title, e, sizeof e);
-    d->y += rc_text_paragraph(d->cr, e, 24, d->margin, d->y, W, true) + 16;
+    d->L.y += rc_text_paragraph(d->L.cr, e, 24, d->L.margin, d->L.y, W, true) + 16;
     rc_text_escape(in->vehicle->name, e, sizeof e);
-    d->y += rc_text_paragraph(d->cr, e, 16, d->margin, d->y, W, false) + 10;
+    d->L.y += rc_text_paragraph(d->L.cr, e, 16, d->L.margin, d->L.y, W, false) + 10;
     char file[300];
     rc_text_escape(in->vehicle_file, file, sizeof file);
     snprintf(b, sizeof b, "Vehicle file: <tt>%s</tt>", file);
-    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
     if (in->vehicle->based_on[0]) {
         rc_text_escape(in->vehicle->based_on, file, sizeof file);
         snprintf(b, sizeof b, "Variant of: <tt>%s</tt>", file);
-        d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+        d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
     }
     snprintf(b, sizeof b, "Date: %s", in->date);
-    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
     snprintf(b, sizeof b, "Produced by ridecomfort %s with the method of Cossalter, Doria, Garbin and Lot, "
              "<i>A frequency-domain method for evaluating the ride comfort of a motorcycle</i>, Vehicle System "
              "Dynamics, 2006.", RC_VERSION);
-    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 18;
+    d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 18;
     /* key results */
     const rc_results *r = d->c->r;
     char line[400];
     snprintf(b, sizeof b, "<b>Key results</b> (I on each mission's road; I<sub>0</sub> = I/\u221aS<sub>0</sub> and Q<sub>0</sub> do not depend on the road class)");
-    d->y += rc_text_paragraph(d->cr, b, BODY, d->margin, d->y, W, false) + 4;
+    d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
     for (int k = 0; k < r->n_missions; k++) {
         const rc_mission_result *m = &r->missions[k];
         rc_text_escape(m->mission.name, e, sizeof e);
         snprintf(line, sizeof line, "\u2022 %s: I = %.3g m/s<sup>2</sup> (%s), I<sub>0</sub> = %.1f, Q<sub>0</sub> = %.1f",
                  e, m->idx.index_I, m->band, m->idx.index_I0, m->idx.index_Q0);
-        d->y += rc_text_paragraph(d->cr, line, BODY, d->margin + 8, d->y, W - 8, false) + 2;
+        d->L.y += rc_text_paragraph(d->L.cr, line, BODY, d->L.margin + 8, d->L.y, W - 8, false) + 2;
     }
-}
-
-static void contents(doc *d, const rc_template *t)
-{
-    double W = content_w(d);
-    for (int i = 0; i < t->n_sections; i++) {
-        if (!d->sec_label[i][0]) continue;
-        char pg[16];
-        snprintf(pg, sizeof pg, "%d", d->sec_page[i]);
-        need(d, BODY * 1.7);
-        rc_text_draw(d->cr, d->sec_label[i], BODY + 0.5, d->margin, d->y, 0, 0, 0, false);
-        rc_text_draw(d->cr, pg, BODY + 0.5, d->margin + W, d->y, 1, 0, 0, false);
-        cairo_set_source_rgb(d->cr, 0.7, 0.7, 0.7);
-        static const double dots[] = { 0.6, 3 };
-        cairo_set_dash(d->cr, dots, 2, 0);
-        cairo_set_line_width(d->cr, 0.8);
-        double tw, th;
-        rc_text_size(d->cr, d->sec_label[i], BODY + 0.5, false, 0, &tw, &th);
-        cairo_move_to(d->cr, d->margin + tw + 6, d->y + th * 0.75);
-        cairo_line_to(d->cr, d->margin + W - 20, d->y + th * 0.75);
-        cairo_stroke(d->cr);
-        cairo_set_dash(d->cr, NULL, 0, 0);
-        cairo_set_source_rgb(d->cr, 0, 0, 0);
-        d->y += BODY * 1.7;
-    }
-    d->y += 8;
 }
 
 static void vehicle_tables(doc *d, const rc_section *s)
@@ -319,7 +132,7 @@ static void vehicle_tables(doc *d, const rc_section *s)
     const rc_vehicle *v = d->c->in->vehicle;
     static const char *const h3[] = { "Quantity", "Value", "Unit" };
     static const double f3[] = { 0.55, 0.25, 0.2 };
-    char cells[40][8][160];
+    rc_layout_row cells[40];
     int n = 0;
 #define ROW(name, fmt, val, unit) do { snprintf(cells[n][0], 160, "%s", name); snprintf(cells[n][1], 160, fmt, val); \
         snprintf(cells[n][2], 160, "%s", unit); n++; } while (0)
@@ -341,7 +154,7 @@ static void vehicle_tables(doc *d, const rc_section *s)
     snprintf(cells[n - 1][1], 160, "%.0f / %.0f", v->front_tyre.radial_stiffness, v->rear_tyre.radial_stiffness);
     ROW("Drag area C<sub>D</sub>A", "%.3f", v->aero.drag_area, "m<sup>2</sup>");
     static const char al3[] = "lrl";
-    table(d, 3, h3, n, cells, f3, al3, "Vehicle data (design configuration).");
+    rc_layout_table(&d->L, 3, h3, n, cells, f3, al3, "Vehicle data (design configuration).");
 
     /* trim at the section's speeds */
     static const char *const ht[] = { "Speed [m/s]", "Front load [N]", "Rear load [N]", "Fork travel [mm]",
@@ -370,7 +183,7 @@ static void vehicle_tables(doc *d, const rc_section *s)
         n++;
     }
     static const char alt[] = "rrrrrrr";
-    table(d, 7, ht, n, cells, ft, alt, "Trim at constant speed: tyre loads, suspension travels (bump positive), wheelbase and drive torque.");
+    rc_layout_table(&d->L, 7, ht, n, cells, ft, alt, "Trim at constant speed: tyre loads, suspension travels (bump positive), wheelbase and drive torque.");
 #undef ROW
 }
 
@@ -380,7 +193,7 @@ static void modes_table(doc *d, const char *caption)
     static const char *const h[] = { "Mode type", "Natural frequency of the damped system [Hz]", "Modal damping [%]",
                                      "Eigenvalue [1/s]" };
     static const double f[] = { 0.22, 0.34, 0.18, 0.26 };
-    char cells[RC_MAX_MODES][8][160];
+    rc_layout_row cells[RC_MAX_MODES];
     int n = 0;
     for (int i = 0; i < md->n; i++) {
         const rc_mode *m = &md->mode[i];
@@ -398,7 +211,7 @@ static void modes_table(doc *d, const char *caption)
         n++;
     }
     static const char al[] = "lrrr";
-    table(d, 4, h, n, cells, f, al, caption);
+    rc_layout_table(&d->L, 4, h, n, cells, f, al, caption);
 }
 
 static void indices_table(doc *d, const char *caption)
@@ -407,7 +220,7 @@ static void indices_table(doc *d, const char *caption)
     static const char *const h[] = { "Mission", "Speeds", "I<sub>0</sub>", "Q<sub>0</sub>", "I [m/s<sup>2</sup>]",
                                      "ISO 2631-1 comfort reaction", "VDV<sub>est</sub> [m/s<sup>1.75</sup>]" };
     static const double f[] = { 0.15, 0.17, 0.09, 0.09, 0.1, 0.28, 0.12 };
-    char cells[RC_TPL_MAX_LIST][8][160];
+    rc_layout_row cells[RC_TPL_MAX_LIST];
     int n = 0;
     for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) {
         const rc_mission_result *m = &r->missions[k];
@@ -425,7 +238,7 @@ static void indices_table(doc *d, const char *caption)
         n++;
     }
     static const char al[] = "llrrrlr";
-    table(d, 7, h, n, cells, f, al, caption);
+    rc_layout_table(&d->L, 7, h, n, cells, f, al, caption);
 }
 
 static void adhesion_table(doc *d, const char *caption)
@@ -434,7 +247,7 @@ static void adhesion_table(doc *d, const char *caption)
     static const char *const h[] = { "Mission", "Static load front / rear [N]", "rms dynamic load front / rear [N]",
                                      "Adhesion index front", "Adhesion index rear" };
     static const double f[] = { 0.18, 0.24, 0.26, 0.16, 0.16 };
-    char cells[RC_TPL_MAX_LIST][8][160];
+    rc_layout_row cells[RC_TPL_MAX_LIST];
     int n = 0;
     for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) {
         const rc_mission_result *m = &r->missions[k];
@@ -446,7 +259,7 @@ static void adhesion_table(doc *d, const char *caption)
         n++;
     }
     static const char al[] = "lrrrr";
-    table(d, 5, h, n, cells, f, al, caption);
+    rc_layout_table(&d->L, 5, h, n, cells, f, al, caption);
 }
 
 static void method(doc *d)
@@ -482,7 +295,7 @@ static void method(doc *d)
         "<b>Limits.</b> The analysis is linear: suspension friction, end-stroke contact, tyre lift-off and large "
         "travels are not represented; results hold for asphalt roads, not off-road use.",
     };
-    for (size_t i = 0; i < sizeof para / sizeof *para; i++) paragraph(d, para[i], BODY);
+    for (size_t i = 0; i < sizeof para / sizeof *para; i++) rc_layout_paragraph(&d->L, para[i], BODY);
 }
 
 /* Keyframe strips of the animated modes, each scaled to the text width. */
@@ -500,27 +313,27 @@ static void animations(doc *d, const char *dir, const char *caption)
         cairo_surface_t *img = cairo_image_surface_create_from_png(path);
         if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) { cairo_surface_destroy(img); continue; }
         double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
-        double W = content_w(d), scale = W / iw, H = ih * scale;
+        double W = rc_layout_width(&d->L), scale = W / iw, H = ih * scale;
         char cap[600], name[96];
         rc_text_escape(m->name, name, sizeof name);
         snprintf(cap, sizeof cap, "%s: %s mode, %.2f Hz, %.0f %% damping; phases of one cycle (animation: "
                  "<tt>modes/%s.gif</tt>).", caption, name, m->frequency_hz, 100 * m->damping_ratio, base);
-        d->fig_no++;
+        d->L.fig_no++;
         char full[700];
-        snprintf(full, sizeof full, "<b>Figure %d:</b> %s", d->fig_no, cap);
+        snprintf(full, sizeof full, "<b>Figure %d:</b> %s", d->L.fig_no, cap);
         double tw, th;
-        rc_text_size(d->cr, full, BODY - 0.5, false, W, &tw, &th);
-        need(d, H + th + 12);
-        cairo_save(d->cr);
-        cairo_translate(d->cr, d->margin, d->y);
-        cairo_scale(d->cr, scale, scale);
-        cairo_set_source_surface(d->cr, img, 0, 0);
-        cairo_paint(d->cr);
-        cairo_restore(d->cr);
+        rc_text_size(d->L.cr, full, BODY - 0.5, false, W, &tw, &th);
+        rc_layout_need(&d->L, H + th + 12);
+        cairo_save(d->L.cr);
+        cairo_translate(d->L.cr, d->L.margin, d->L.y);
+        cairo_scale(d->L.cr, scale, scale);
+        cairo_set_source_surface(d->L.cr, img, 0, 0);
+        cairo_paint(d->L.cr);
+        cairo_restore(d->L.cr);
         cairo_surface_destroy(img);
-        d->y += H + 4;
-        rc_text_paragraph(d->cr, full, BODY - 0.5, d->margin, d->y, W, false);
-        d->y += th + 12;
+        d->L.y += H + 4;
+        rc_text_paragraph(d->L.cr, full, BODY - 0.5, d->L.margin, d->L.y, W, false);
+        d->L.y += th + 12;
     }
 }
 
@@ -531,37 +344,22 @@ typedef struct {
     double height[RC_TPL_MAX_SECTIONS];
 } figure_set;
 
-static cairo_status_t discard(void *closure, const unsigned char *data, unsigned int len)
-{
-    (void)closure; (void)data; (void)len;
-    return CAIRO_STATUS_SUCCESS;
-}
+typedef struct {
+    const figure_set *fs;
+    const char *dir;
+} body_args;
 
-static cairo_status_t to_file(void *closure, const unsigned char *data, unsigned int len)
+/* The report's body in one pass of rc_layout_write_pdf; L is the first
+ * member of a doc. */
+static void render(rc_layout *L, void *user)
 {
-    return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
-static cairo_status_t render(const rc_report_ctx *c, const figure_set *fs, doc *d, FILE *out, const char *dir)
-{
+    doc *d = (doc *)L;
+    const body_args *ba = user;
+    const rc_report_ctx *c = d->c;
+    const figure_set *fs = ba->fs;
+    const char *dir = ba->dir;
     const rc_template *t = c->in->tpl;
-    d->pw = t->letter ? 612 : 595.276;
-    d->ph = t->letter ? 792 : 841.89;
-    d->margin = 60;
-    d->c = c;
-    d->surf = cairo_pdf_surface_create_for_stream(out ? to_file : discard, out, d->pw, d->ph);
-    char date[40], title[200];
-    snprintf(date, sizeof date, "%sT00:00:00Z", c->in->date);
-    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_CREATE_DATE, date);
-    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_MOD_DATE, date);
-    snprintf(title, sizeof title, "%s: %s", t->title, c->in->vehicle->name);
-    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_TITLE, title);
-    cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_CREATOR, "ridecomfort " RC_VERSION);
-    d->cr = cairo_create(d->surf);
-    rc_text_setup(d->cr, false);
-    d->page = 0;
-    d->fig_no = d->tab_no = d->sec_no = 0;
-    new_page(d);
+    rc_layout_new_page(&d->L);
     for (int i = 0; i < t->n_sections; i++) {
         const rc_section *s = &t->sections[i];
         char title_s[400], text_s[RC_TPL_TEXT * 2], cap[RC_TPL_TEXT * 2];
@@ -569,10 +367,10 @@ static cairo_status_t render(const rc_report_ctx *c, const figure_set *fs, doc *
         expand(c, s, s->text, text_s, sizeof text_s);
         expand(c, s, s->caption, cap, sizeof cap);
         if (s->type == RC_SEC_ANIMATIONS && !c->in->animations) continue;
-        if (s->new_page && d->y > d->margin + 1) new_page(d);
+        if (s->new_page && d->L.y > d->L.margin + 1) rc_layout_new_page(&d->L);
         if (s->type == RC_SEC_TITLE) {
             title_page(d);
-            if (i + 1 < t->n_sections) new_page(d);
+            if (i + 1 < t->n_sections) rc_layout_new_page(&d->L);
             continue;
         }
         if (title_s[0]) {
@@ -582,16 +380,16 @@ static cairo_status_t render(const rc_report_ctx *c, const figure_set *fs, doc *
             double keep = s->type == RC_SEC_FIGURE && fs->fig[i] ? fs->height[i] + 50 : 60 + 15 * (rows + 2);
             if (text_s[0]) {
                 double tw, th;
-                rc_text_size(d->cr, text_s, BODY, false, content_w(d), &tw, &th);
+                rc_text_size(d->L.cr, text_s, BODY, false, rc_layout_width(&d->L), &tw, &th);
                 keep += th + 6;
             }
-            heading(d, i, title_s, s->type != RC_SEC_CONTENTS, keep);
+            rc_layout_heading(&d->L, i, title_s, s->type != RC_SEC_CONTENTS, keep);
         }
-        if (text_s[0]) paragraph(d, text_s, BODY);
+        if (text_s[0]) rc_layout_paragraph(&d->L, text_s, BODY);
         switch (s->type) {
         case RC_SEC_CONTENTS:
-            contents(d, t);
-            new_page(d);
+            rc_layout_contents(&d->L, t->n_sections);
+            rc_layout_new_page(&d->L);
             break;
         case RC_SEC_VEHICLE: vehicle_tables(d, s); break;
         case RC_SEC_MODES: modes_table(d, cap[0] ? cap : "Modal characteristics."); break;
@@ -600,18 +398,11 @@ static cairo_status_t render(const rc_report_ctx *c, const figure_set *fs, doc *
         case RC_SEC_METHOD: method(d); break;
         case RC_SEC_ANIMATIONS: animations(d, dir, cap[0] ? cap : "Mode shape"); break;
         case RC_SEC_FIGURE:
-            if (fs->fig[i]) figure(d, fs->fig[i], fs->height[i], cap);
+            if (fs->fig[i]) rc_layout_figure(&d->L, fs->fig[i], fs->height[i], cap);
             break;
         default: break;
         }
     }
-    cairo_show_page(d->cr);
-    cairo_status_t st = cairo_status(d->cr);
-    cairo_destroy(d->cr);
-    cairo_surface_finish(d->surf);
-    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(d->surf);
-    cairo_surface_destroy(d->surf);
-    return st;
 }
 
 rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n)
@@ -671,29 +462,16 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
     doc d;
     memset(&d, 0, sizeof d);
     if (st == RC_OK) {
-        /* pass 1 finds the pages; pass 2 writes them with contents and page totals */
-        if (render(&c, &fs, &d, NULL, dir) != CAIRO_STATUS_SUCCESS) { st = RC_ERR_IO; snprintf(why, n, "rendering the report"); }
-        int pages = d.page;
-        int sec_page[RC_TPL_MAX_SECTIONS];
-        char labels[RC_TPL_MAX_SECTIONS][200];
-        memcpy(sec_page, d.sec_page, sizeof sec_page);
-        memcpy(labels, d.sec_label, sizeof labels);
-        rc_outfile o;
-        if (st == RC_OK && rc_out_open(&o, dir, "report.pdf") == 0) {
-            memset(&d, 0, sizeof d);
-            d.total_pages = pages;
-            memcpy(d.sec_page, sec_page, sizeof sec_page);
-            memcpy(d.sec_label, labels, sizeof labels);
-            cairo_status_t cs = render(&c, &fs, &d, o.f, dir);
-            if (cs != CAIRO_STATUS_SUCCESS || rc_out_commit(&o) != 0) {
-                if (cs != CAIRO_STATUS_SUCCESS) rc_out_abort(&o);
-                st = RC_ERR_IO;
-                snprintf(why, n, "cannot write %s/report.pdf", dir);
-            }
-        } else if (st == RC_OK) {
-            st = RC_ERR_IO;
-            snprintf(why, n, "cannot create %s/report.pdf", dir);
-        }
+        char v[200], tt[200];
+        d.c = &c;
+        d.L.letter = t->letter;
+        snprintf(d.L.title, sizeof d.L.title, "%s: %s", t->title, in->vehicle->name);
+        rc_text_escape(in->vehicle->name, v, sizeof v);
+        rc_text_escape(t->title, tt, sizeof tt);
+        snprintf(d.L.header, sizeof d.L.header, "%s \u2014 %s", tt, v);
+        snprintf(d.L.date, sizeof d.L.date, "%s", in->date);
+        body_args ba = { &fs, dir };
+        st = rc_layout_write_pdf(&d.L, dir, "report.pdf", render, &ba, why, n);
     }
     if (st == RC_OK && rc_out_mkdirs(figdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", figdir); }
     for (int i = 0; i < t->n_sections && st == RC_OK; i++)
