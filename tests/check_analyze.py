@@ -59,12 +59,14 @@ def frf(lin, f):
         out[name] = tuple(-w * w * sum(rows[name][i] * q[k][i] for i in range(n)) for k in range(2))
     return out
 
-def road_psd(f, V, S0=64e-6, k0=1.0, n1=2.0, n2=1.5):
+def road_psd(f, V, S0=64e-6, n0=1 / (2 * math.pi), n1=2.0, n2=1.5):
+    """Paper eq. 19 read per Hz (conventions.md, Road): G(n) per cycle/m at
+    n = f / V, divided by V; the average road of Table 2."""
     if f <= 0:
         return 0.0
-    k = 2 * math.pi * f / V
-    n = n1 if k <= k0 else n2
-    return 2 * math.pi * S0 * (k / k0) ** (-n) / V
+    n = f / V
+    e = n1 if n <= n0 else n2
+    return S0 * (n / n0) ** (-e) / V
 
 def weighting(f, kind):
     s = 2j * math.pi * f

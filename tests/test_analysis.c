@@ -117,7 +117,14 @@ static void test_index_integrals(void)
     double I2 = (1.4 * 1.4 * 0.3 + 2.0) * 19.97, Q4 = (pow(1.4, 4) * 0.09 + 4.0) * 19.97;
     CHECK_NEAR(ix.index_I, sqrt(I2), 1e-12, 0);
     CHECK_NEAR(ix.index_Q, pow(Q4, 0.25), 1e-12, 0);
-    CHECK_NEAR(ix.index_I0, sqrt(I2 / m.road.S0), 1e-12, 0);
+    CHECK_NEAR(ix.index_I0, sqrt(I2 / 64e-6), 1e-12, 0); /* average road: Table 2's 64e-6 m^3 */
+    /* every road type is normalised by its level at Omega0 = 1/(2 pi) cycle/m:
+     * ISO 8608 class C, 256e-6 m^3 at 0.1 cycle/m with slope -2, has there
+     * 256e-6 (0.1 * 2 pi)^2 m^3 (conventions.md, Road) */
+    rc_road_from_class("C", &m.road);
+    rc_indices ic = rc_indices_compute(&m, N, 0.05, gx, gz);
+    CHECK_NEAR(ic.index_I0, sqrt(I2 / (256e-6 * pow(0.2 * M_PI, 2))), 1e-12, 0);
+    CHECK_NEAR(ic.index_Q0, pow(Q4, 0.25) / sqrt(256e-6 * pow(0.2 * M_PI, 2)), 1e-12, 0);
     CHECK_NEAR(ix.rms_x, sqrt(1.96 * 0.3 * 19.97), 1e-12, 0);
     /* ISO 2631-1 C.2.3 bands and the estimated VDV 1.4 a T^(1/4) */
     CHECK(!strcmp(rc_comfort_band(0.2), "not uncomfortable"), "band");

@@ -62,8 +62,9 @@ static void test_one_dof(void)
     rc_frf_eval(f, 0, H);
     CHECK(H[0] == 0 && H[1] == 0, "FRF at 0 Hz is 0 by convention");
 
-    /* Road with n1 = n2 = 4: the road acceleration is white with one-sided
-     * PSD Sa = (2 pi f)^4 G(f) = 2 pi S0 V^3 k0^4. Then the acceleration
+    /* Road with n1 = n2 = 4 and n0 = 1 cycle/m: G(f) = G(f/V)/V = S0 n0^4 V^3 / f^4
+     * per Hz, so the road acceleration is white with one-sided PSD
+     * Sa = (2 pi f)^4 G(f) = (2 pi)^4 S0 n0^4 V^3. Then the acceleration
      * variance is Sa * int_0^inf |T|^2 df, T = (k + cs)/(ms^2 + cs + k), and
      * (1/2pi) int_-inf^inf |T|^2 dw = (c^2 k + k^2 m)/(2 k c m) (table of
      * rational integrals, e.g. Newland, Random Vibrations, App. 1), so
@@ -71,7 +72,7 @@ static void test_one_dof(void)
      * beyond F (~ c^2 / (4 pi^2 m^2 F)) and minus Sa df / 2 for the convention
      * H(0) = 0 in the first trapezoid. */
     rc_road road = { "white acceleration", 1e-6, 1, 4, 4 };
-    double V = 20, Sa = 2 * M_PI * road.S0 * V * V * V, F = 500, df = 0.005;
+    double V = 20, Sa = pow(2 * M_PI, 4) * road.S0 * pow(road.n0, 4) * V * V * V, F = 500, df = 0.005;
     int n = (int)(F / df) + 1;
     double complex *hf = malloc((size_t)n * sizeof *hf), *hr = calloc((size_t)n, sizeof *hr);
     double *psd = malloc((size_t)n * sizeof *psd);

@@ -50,7 +50,7 @@ static double direct_mean(const rc_mission *m, double f, double p, double comple
     double pts[3 + RC_MAX_BINS], res, err;
     size_t np = 0;
     pts[np++] = m->speed.vmin;
-    double corner = 2 * M_PI * f / m->road.k0;
+    double corner = f / m->road.n0; /* V where f / V = n0 */
     if (m->speed.kind == RC_SPEED_HISTOGRAM)
         for (int i = 1; i < m->speed.n_bins; i++) pts[np++] = m->speed.edges[i];
     if (corner > m->speed.vmin && corner < m->speed.vmax) {
@@ -146,7 +146,14 @@ static void test_densities(void)
     static const double counts[5] = { 1, 2, 3, 2, 2 };
     for (int i = 0; i < 5; i++) CHECK_NEAR(lg.speed.density[i], counts[i] / (10 * 2.0), 1e-14, 0);
     CHECK(!strcmp(lg.name, "log"), "name defaults to the file stem, got %s", lg.name);
-    CHECK_NEAR(lg.road.S0, 256e-6 / (2 * M_PI), 1e-12, 0); /* ISO 8608 class C */
+    CHECK_NEAR(lg.road.S0, 256e-6, 1e-12, 0); /* ISO 8608 class C centre, m^3 at n0 = 0.1 cycle/m */
+    /* explicit road: S0 in m^3 at n0 = 1/(2 pi) cycle/m by default, the same PSD as "average" */
+    rc_mission ex = load_mission("tests/data/missions/explicit-road.yaml");
+    rc_road avg;
+    rc_road_from_class("average", &avg);
+    CHECK_NEAR(ex.road.n0, 1 / (2 * M_PI), 1e-15, 0);
+    for (double f = 0.25; f < 30; f *= 1.7)
+        CHECK_NEAR(rc_road_psd_hz(&ex.road, f, 13), rc_road_psd_hz(&avg, f, 13), 1e-15, 0);
 }
 
 /* Eq. 14-17: front and rear inputs opposite in x and equal in z. */
@@ -215,7 +222,7 @@ static void test_parseval(void)
         if (f >= f_lo && f <= f_hi) {
             double w = 2 * M_PI * f;
             double complex H = -w * w * (k + I * w * c) / (k - m * w * w + I * w * c);
-            double amp = sqrt(2 * rc_road_spatial_psd(&r, kj) * dk); /* cosine amplitude */
+            double amp = sqrt(2 * rc_road_wavenumber_psd(&r, kj) * dk); /* cosine amplitude, S per rad/m */
             a = 0.5 * amp * H * cexp(I * 2 * M_PI * gsl_rng_uniform(rng));
         }
         X[j] = a; /* fftw_complex is double _Complex after <complex.h> */

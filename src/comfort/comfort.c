@@ -71,8 +71,10 @@ rc_indices rc_indices_compute_w(const rc_mission *m, int n, double df, const dou
     }
     r.index_I = sqrt(lin);
     r.index_Q = pow(quad, 0.25);
-    r.index_I0 = r.index_I / sqrt(m->road.S0);
-    r.index_Q0 = r.index_Q / sqrt(m->road.S0);
+    /* normalised by the road's level at Omega0 = 1/(2 pi) cycle/m, m^3, for every road type */
+    double level = rc_road_reference_level(&m->road);
+    r.index_I0 = r.index_I / sqrt(level);
+    r.index_Q0 = r.index_Q / sqrt(level);
     r.rms_x = sqrt(ix);
     r.rms_z = sqrt(iz);
     return r;

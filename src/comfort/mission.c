@@ -122,7 +122,7 @@ int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double
     br[nb++] = sd->vmax;
     if (sd->kind == RC_SPEED_HISTOGRAM)
         for (int i = 1; i < sd->n_bins; i++) br[nb++] = sd->edges[i];
-    double corner = 2 * M_PI * freq_hz / m->road.k0; /* road exponent changes at V = omega/k0 */
+    double corner = freq_hz / m->road.n0; /* road exponent changes at V = f / n0 */
     if (corner > sd->vmin && corner < sd->vmax) br[nb++] = corner;
     qsort(br, (size_t)nb, sizeof *br, cmp_double);
     bool grade_lo = sd->kind == RC_SPEED_BETA && sd->a != 1; /* at vmin: largest u */

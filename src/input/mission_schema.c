@@ -150,6 +150,40 @@ static void read_weighting(rc_scope *s, const char *key, rc_weighting *w)
     }
 }
 
+/* road: a class, or explicit S0, n0, n1, n2 of G(n) = S0 (n/n0)^-w. The unit
+ * of S0 is fixed: m^3 = m^2/(cycle/m), the PSD per unit spatial frequency in
+ * cycles/m (paper Table 2, ISO 8608). A PSD per rad/m, S(k), converts as
+ * S0 = 2 pi S(k0) with n0 = k0 / (2 pi). k0 (rad/m) is no longer a key:
+ * an old file that gives it also gave S0 per rad/m, so it is refused. */
+static void read_road(rc_scope *top, rc_road *road)
+{
+    static const char *const road_keys[] = { "class", "S0", "n0", "n1", "n2", "k0", NULL };
+    rc_scope s;
+    if (!rc_open_scope(top, &s, "road", true, road_keys)) return;
+    const rc_node *cn = rc_string_node(&s, "class", false, "a road class");
+    bool explicit_ = rc_has(&s, "S0") || rc_has(&s, "n0") || rc_has(&s, "n1") || rc_has(&s, "n2");
+    char b[300], path[512];
+    const rc_node *k0 = rc_find(&s, "k0", path, sizeof path);
+    if (k0) {
+        rc_err(s.L, k0, "%s: expected n0 in cycle/m (n0 = k0 / 2 pi) with S0 in m^3 = m^2/(cycle/m) "
+               "(2 pi times a PSD per rad/m), found k0", path);
+    } else if (cn && explicit_) {
+        rc_err(s.L, cn, "road: expected either class or S0, n0, n1, n2, found both");
+    } else if (cn) {
+        if (rc_road_from_class(cn->text, road) != RC_OK)
+            rc_err(s.L, cn, "road.class: expected very_good, good, average, poor, very_poor or ISO 8608 A-H, found %s",
+                rc_describe(cn, b, sizeof b));
+    } else {
+        snprintf(road->name, sizeof road->name, "explicit");
+        road->S0 = rc_number(&s, "S0", true, 64e-6, RC_POSITIVE,
+                             "road PSD at n0 in m^3 = m^2/(cycle/m) (2 pi times a value per rad/m)");
+        road->n0 = rc_number(&s, "n0", false, RC_ROAD_OMEGA0, RC_POSITIVE,
+                             "spatial frequency of S0 and of the slope change in cycle/m");
+        road->n1 = rc_number(&s, "n1", true, 2, RC_POSITIVE, "exponent below n0");
+        road->n2 = rc_number(&s, "n2", true, 1.5, RC_POSITIVE, "exponent above n0");
+    }
+}
+
 rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list *diags)
 {
     *ms = rc_mission_defaults();
@@ -167,26 +201,8 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
     rc_read_name(&top, path, "a mission name", ms->name, sizeof ms->name);
     read_speed(&top, path, &ms->speed);
 
-    static const char *const road_keys[] = { "class", "S0", "n1", "n2", "k0", NULL };
+    read_road(&top, &ms->road);
     rc_scope s;
-    if (rc_open_scope(&top, &s, "road", true, road_keys)) {
-        const rc_node *cn = rc_string_node(&s, "class", false, "a road class");
-        bool explicit_ = rc_has(&s, "S0") || rc_has(&s, "n1") || rc_has(&s, "n2") || rc_has(&s, "k0");
-        char b[300];
-        if (cn && explicit_) {
-            rc_err(&L, cn, "road: expected either class or S0, n1, n2, k0, found both");
-        } else if (cn) {
-            if (rc_road_from_class(cn->text, &ms->road) != RC_OK)
-                rc_err(&L, cn, "road.class: expected very_good, good, average, poor, very_poor or ISO 8608 A-H, found %s",
-                    rc_describe(cn, b, sizeof b));
-        } else {
-            snprintf(ms->road.name, sizeof ms->road.name, "explicit");
-            ms->road.S0 = rc_number(&s, "S0", true, 64e-6, RC_POSITIVE, "road PSD at k0 in m^2/(rad/m)");
-            ms->road.n1 = rc_number(&s, "n1", true, 2, RC_POSITIVE, "exponent below k0");
-            ms->road.n2 = rc_number(&s, "n2", true, 1.5, RC_POSITIVE, "exponent above k0");
-            ms->road.k0 = rc_number(&s, "k0", true, 1, RC_POSITIVE, "corner wavenumber in rad/m");
-        }
-    }
     static const char *const w_keys[] = { "x", "z", "hand", NULL };
     if (rc_open_scope(&top, &s, "weighting", false, w_keys)) {
         read_weighting(&s, "x", &ms->weight_x);

@@ -274,9 +274,10 @@ static void method(doc *d)
         "i\u03c9<i>C</i>)<sup>\u22121</sup>(<i>K</i><sub>road</sub> + i\u03c9<i>C</i><sub>road</sub>), per unit road "
         "displacement. Wheelbase filtering: <i>H</i>*(\u03c9, V) = <i>H</i><sub>f</sub> + <i>H</i><sub>r</sub> "
         "e<sup>\u2212i\u03c9p/V</sup>, p the wheelbase at trim.",
-        "<b>Road.</b> S(k) = S<sub>0</sub>(k/k<sub>0</sub>)<sup>\u2212n</sup>, n = 2 below k<sub>0</sub> = 1 rad/m "
-        "and 1.5 above (ISO 8608 classes: n = 2); at speed V the one-sided PSD per Hz is G(\u03bd) = "
-        "2\u03c0 S(2\u03c0\u03bd/V)/V.",
+        "<b>Road.</b> G(\u03a9) = S<sub>0</sub>(\u03a9/\u03a9<sub>0</sub>)<sup>\u2212n</sup> per cycle/m (m<sup>3</sup>), "
+        "n = 2 below \u03a9<sub>0</sub> = 1/(2\u03c0) cycle/m and 1.5 above (ISO 8608 classes: n = 2, given at 0.1 "
+        "cycle/m); at speed V the one-sided PSD per Hz is G(\u03bd) = G(\u03a9 = \u03bd/V)/V (eq. 19 read per Hz); "
+        "I<sub>0</sub> and Q<sub>0</sub> divide by \u221aG(\u03a9<sub>0</sub>).",
         "<b>Missions.</b> The mean PSD over the speed density p(V) is "
         "(|<i>H</i><sub>f</sub>|<sup>2</sup> + |<i>H</i><sub>r</sub>|<sup>2</sup>) w<sub>a</sub> + "
         "2|<i>H</i><sub>f</sub>||<i>H</i><sub>r</sub>|(cos \u0394\u03c6 w<sub>r</sub> \u2212 sin \u0394\u03c6 "

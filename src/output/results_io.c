@@ -108,7 +108,8 @@ void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
     rc_json_key(&j, "road_psd");
     rc_json_begin_object(&j);
     rc_json_key(&j, "road"); rc_json_string(&j, r->speed_road.name);
-    rc_json_key(&j, "S0"); rc_json_number(&j, r->speed_road.S0);
+    rc_json_key(&j, "S0_m3"); rc_json_number(&j, r->speed_road.S0);
+    rc_json_key(&j, "n0_cycle_per_m"); rc_json_number(&j, r->speed_road.n0);
     rc_json_key(&j, "psd_m2_per_hz");
     rc_json_begin_array(&j, false);
     for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->road_psd[(size_t)s * nf], nf);
@@ -160,10 +161,14 @@ void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
         rc_json_key(&j, "road");
         rc_json_begin_object(&j);
         rc_json_key(&j, "name"); rc_json_string(&j, ms->road.name);
-        rc_json_key(&j, "S0"); rc_json_number(&j, ms->road.S0);
-        rc_json_key(&j, "k0"); rc_json_number(&j, ms->road.k0);
+        rc_json_key(&j, "psd_unit"); rc_json_string(&j, "m^3 = m^2/(cycle/m)");
+        rc_json_key(&j, "S0_m3"); rc_json_number(&j, ms->road.S0);
+        rc_json_key(&j, "n0_cycle_per_m"); rc_json_number(&j, ms->road.n0);
         rc_json_key(&j, "n1"); rc_json_number(&j, ms->road.n1);
         rc_json_key(&j, "n2"); rc_json_number(&j, ms->road.n2);
+        rc_json_key(&j, "index_normalisation");
+        rc_json_string(&j, "I0 = I / sqrt(G(Omega0)), Q0 = Q / sqrt(G(Omega0)), Omega0 = 1/(2 pi) cycle/m");
+        rc_json_key(&j, "level_at_omega0_m3"); rc_json_number(&j, rc_road_reference_level(&ms->road));
         rc_json_end_object(&j);
         rc_json_key(&j, "weighting");
         rc_json_begin_object(&j);
