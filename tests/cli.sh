@@ -36,6 +36,28 @@ expect_status 0 "help" "$rc" --help
 expect_status 0 "version" "$rc" --version
 grep -q "^ridecomfort [0-9]" "$tmp/out" || { echo "FAIL: --version output"; fail=1; }
 
+# one option parser: every subcommand's --help comes from its option table and
+# lists units and defaults; --quiet/--verbose anywhere; bad values are status 2
+for c in modes linearize analyze report animate; do
+    expect_status 0 "$c --help" "$rc" "$c" --help
+    grep -q "^Usage: ridecomfort $c " "$tmp/out" && grep -q -- "--quiet" "$tmp/out" && grep -q -- "--verbose" "$tmp/out" \
+        || { echo "FAIL: $c --help lacks usage or the global options"; fail=1; }
+done
+"$rc" modes --help | grep -q -- "--speed V .*m/s (default: 20)" || { echo "FAIL: modes --help lacks unit and default"; fail=1; }
+"$rc" analyze --help | grep -q -- "--df D .*Hz (default: 0.05)" || { echo "FAIL: analyze --help lacks unit and default"; fail=1; }
+"$rc" animate --help | grep -q -- "--frames N .*(default: 48)" || { echo "FAIL: animate --help lacks the default"; fail=1; }
+expect_status 0 "--quiet before the command" "$rc" --quiet modes "$src/vehicles/scooter150.yaml"
+expect_status 0 "--verbose after the command" "$rc" modes "$src/vehicles/scooter150.yaml" --verbose --speed=25
+grep -q "at 25 m/s" "$tmp/out" || { echo "FAIL: --speed=25"; fail=1; }
+expect_status 2 "missing option value" "$rc" modes "$src/vehicles/scooter150.yaml" --speed
+expect_status 2 "two vehicles" "$rc" modes "$src/vehicles/scooter150.yaml" "$src/vehicles/scooter150.yaml"
+expect_status 2 "analyze bad --speeds" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/urban.yaml" --speeds 5,x -o "$tmp/bad-out"
+expect_status 2 "analyze half --nyquist" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/urban.yaml" --nyquist 3 -o "$tmp/bad-out"
+expect_status 2 "report bad --dpi" "$rc" report "$src/vehicles/scooter150.yaml" --dpi 5000 -o "$tmp/bad-out"
+expect_status 2 "animate bad --frames" "$rc" animate "$src/vehicles/scooter150.yaml" --frames 7 -o "$tmp/bad-out"
+grep -q "error: --frames: expected a whole number from 8 to 480, found '7'" "$tmp/err" || { echo "FAIL: --frames message"; cat "$tmp/err"; fail=1; }
+[ -e "$tmp/bad-out" ] && { echo "FAIL: output written for a bad option value"; fail=1; }
+
 # JSON outputs parse and carry the documented keys
 expect_status 0 "modes --json" "$rc" modes "$src/vehicles/scooter150.yaml" --speed 20 --json
 python3 - "$tmp/out" <<'PY' || fail=1

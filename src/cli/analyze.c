@@ -23,98 +23,18 @@ typedef struct {
     rc_analysis_options opt;
 } analyze_options;
 
-static void usage(FILE *f)
+/* Checks that concern several options, after parsing: the grid, the Nyquist pair. */
+static int check(analyze_options *o, double fmax, double df, const double nyq[2], int n_nyq)
 {
-    fputs("Usage: ridecomfort analyze VEHICLE.yaml --mission M.yaml [--mission ...] -o DIR\n"
-          "  --speed V           linearisation speed of the reported FRF, m/s (20)\n"
-          "  --speeds A,B,...    speeds of the correlated FRFs and PSDs, m/s (5,20,35)\n"
-          "  --fmax F            upper end of the frequency grid, Hz (20)\n"
-          "  --df D              grid spacing, Hz (0.05)\n"
-          "  --nyquist F,V       marked frequency (Hz) and speed (m/s) of the Nyquist data (13.2,20)\n"
-          "  --relinearize       also re-linearise at every quadrature speed and report the change\n", f);
-}
-
-static int parse_list(const char *opt, const char *text, double *out, int max, int *n)
-{
-    *n = 0;
-    if (!text) {
-        fprintf(stderr, "ridecomfort analyze: error: %s: expected a comma-separated list, found nothing\n", opt);
-        return RC_EXIT_INPUT;
-    }
-    char buf[512];
-    snprintf(buf, sizeof buf, "%s", text);
-    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-        if (*n >= max) {
-            fprintf(stderr, "ridecomfort analyze: error: %s: expected at most %d values\n", opt, max);
-            return RC_EXIT_INPUT;
-        }
-        if (rc_cli_parse_positive(opt, tok, &out[*n])) return RC_EXIT_INPUT;
-        (*n)++;
-    }
-    if (*n == 0) {
-        fprintf(stderr, "ridecomfort analyze: error: %s: expected values, found none\n", opt);
-        return RC_EXIT_INPUT;
-    }
-    return RC_EXIT_OK;
-}
-
-static int parse(int argc, char **argv, analyze_options *o)
-{
-    memset(o, 0, sizeof *o);
-    o->opt = rc_analysis_defaults();
-    double fmax = 20, df = 0.05;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
-        int rc = RC_EXIT_OK;
-        if (!strcmp(a, "--mission")) {
-            if (!val) { fprintf(stderr, "ridecomfort analyze: error: --mission: expected a file\n"); return RC_EXIT_INPUT; }
-            if (o->n_missions >= MAX_MISSIONS) { fprintf(stderr, "ridecomfort analyze: error: at most %d missions\n", MAX_MISSIONS); return RC_EXIT_INPUT; }
-            o->missions[o->n_missions++] = val;
-            i++;
-        } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
-            if (!val) { fprintf(stderr, "ridecomfort analyze: error: -o: expected a directory\n"); return RC_EXIT_INPUT; }
-            o->dir = val;
-            i++;
-        } else if (!strcmp(a, "--speed")) {
-            rc = rc_cli_parse_positive("--speed", val, &o->opt.frf_speed);
-            i++;
-        } else if (!strcmp(a, "--speeds")) {
-            rc = parse_list("--speeds", val, o->opt.speeds, RC_MAX_SPEEDS, &o->opt.n_speeds);
-            i++;
-        } else if (!strcmp(a, "--fmax")) {
-            rc = rc_cli_parse_positive("--fmax", val, &fmax);
-            i++;
-        } else if (!strcmp(a, "--df")) {
-            rc = rc_cli_parse_positive("--df", val, &df);
-            i++;
-        } else if (!strcmp(a, "--nyquist")) {
-            double v[2];
-            int n;
-            rc = parse_list("--nyquist", val, v, 2, &n);
-            if (!rc && n != 2) { fprintf(stderr, "ridecomfort analyze: error: --nyquist: expected F,V\n"); rc = RC_EXIT_INPUT; }
-            if (!rc) { o->opt.nyquist_freq = v[0]; o->opt.nyquist_speed = v[1]; }
-            i++;
-        } else if (!strcmp(a, "--relinearize")) {
-            o->opt.relinearize = true;
-        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            usage(stdout);
-            exit(0);
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "ridecomfort analyze: error: unknown option '%s'\n", a);
-            return RC_EXIT_INPUT;
-        } else if (!o->vehicle) {
-            o->vehicle = a;
-        } else {
-            fprintf(stderr, "ridecomfort analyze: error: expected one vehicle file, found also '%s'\n", a);
-            return RC_EXIT_INPUT;
-        }
-        if (rc) return rc;
-    }
     if (!o->vehicle || !o->n_missions || !o->dir) {
-        fprintf(stderr, "ridecomfort analyze: error: expected a vehicle, at least one --mission and -o DIR\n");
-        usage(stderr);
+        fprintf(stderr, "ridecomfort analyze: error: expected a vehicle, at least one --mission and -o DIR (see --help)\n");
         return RC_EXIT_INPUT;
     }
+    if (n_nyq == 1) {
+        fprintf(stderr, "ridecomfort analyze: error: --nyquist: expected F,V\n");
+        return RC_EXIT_INPUT;
+    }
+    if (n_nyq == 2) { o->opt.nyquist_freq = nyq[0]; o->opt.nyquist_speed = nyq[1]; }
     double n = fmax / df;
     if (fabs(n - floor(n + 0.5)) > 1e-9 * n || n < 4 || n > 200000) {
         fprintf(stderr, "ridecomfort analyze: error: --fmax/--df: expected a whole number of steps (4 to 200000), found %g\n", n);
@@ -125,11 +45,46 @@ static int parse(int argc, char **argv, analyze_options *o)
     return RC_EXIT_OK;
 }
 
+static int parse(int argc, char **argv, analyze_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->opt = rc_analysis_defaults();
+    double fmax = 20, df = 0.05, nyq[2];
+    int n_nyq = 0;
+    const rc_cli_option opts[] = {
+        { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
+          .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
+        { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
+          .help = "output directory (created)" },
+        { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->opt.frf_speed, .metavar = "V", .unit = "m/s",
+          .def = "20", .help = "linearisation speed of the reported FRF" },
+        { .name = "speeds", .type = RC_OPT_NUMBERS, .to.num = o->opt.speeds, .metavar = "A,B,...",
+          .unit = "m/s", .def = "5,20,35", .help = "speeds of the correlated FRFs and PSDs",
+          .cap = RC_MAX_SPEEDS, .n = &o->opt.n_speeds },
+        { .name = "fmax", .type = RC_OPT_NUMBER, .to.num = &fmax, .metavar = "F", .unit = "Hz", .def = "20",
+          .help = "upper end of the frequency grid" },
+        { .name = "df", .type = RC_OPT_NUMBER, .to.num = &df, .metavar = "D", .unit = "Hz", .def = "0.05",
+          .help = "grid spacing" },
+        { .name = "nyquist", .type = RC_OPT_NUMBERS, .to.num = nyq, .metavar = "F,V", .unit = "Hz and m/s",
+          .def = "13.2,20", .help = "marked frequency and speed of the Nyquist data", .cap = 2, .n = &n_nyq },
+        { .name = "relinearize", .type = RC_OPT_FLAG, .to.flag = &o->opt.relinearize,
+          .help = "also re-linearise at every quadrature speed and report the change" },
+    };
+    const rc_cli_command c = {
+        "analyze", "VEHICLE.yaml --mission M.yaml [--mission ...] -o DIR [OPTIONS]",
+        "FRFs, road and acceleration PSDs, mission means and comfort indices: DIR/results.json\n"
+        "and one CSV per curve, written only when everything succeeded.",
+        opts, RC_CLI_COUNT(opts), 1, 1, NULL,
+    };
+    int rc = rc_cli_parse(&c, argc, argv, &o->vehicle);
+    return rc ? rc : check(o, fmax, df, nyq, n_nyq);
+}
+
 int rc_cli_analyze(int argc, char **argv)
 {
     analyze_options o;
     int rc = parse(argc, argv, &o);
-    if (rc) return rc;
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
     rc_vehicle v;
     if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
     rc_mission ms[MAX_MISSIONS];

@@ -9,83 +9,110 @@
 #include "output.h"
 #include "ridecomfort/anim.h"
 
-static void usage(FILE *f)
-{
-    fputs("Usage: ridecomfort animate VEHICLE.yaml -o DIR [--mode NAME] [--frames N] [--size WxH]\n"
-          "                           [--format gif|webp] [--speed V] [--bump H,L] [--sine A,F]\n"
-          "  writes DIR/modes/<mode>.gif and <mode>-keyframes.png for every oscillating mode\n"
-          "  (or the one named), and DIR/forced/bump.gif (--bump height,length in m, default\n"
-          "  0.03,0.5) or DIR/forced/sine.gif (--sine amplitude m, frequency Hz)\n", f);
-}
+typedef struct {
+    const char *vehicle, *dir, *only;
+    rc_anim_options anim;
+    double speed;
+    rc_road_input road;
+    bool sine;
+} animate_options;
 
 static int parse_pair(const char *opt, const char *v, double *a, double *b)
 {
     char *end;
-    *a = v ? strtod(v, &end) : 0;
-    if (!v || end == v || *end != ',' || !(*a > 0)) goto bad;
+    *a = strtod(v, &end);
+    if (end == v || *end != ',' || !(*a > 0) || !isfinite(*a)) goto bad;
     const char *s = end + 1;
     *b = strtod(s, &end);
-    if (end == s || *end || !(*b > 0)) goto bad;
+    if (end == s || *end || !(*b > 0) || !isfinite(*b)) goto bad;
     return RC_EXIT_OK;
 bad:
-    fprintf(stderr, "ridecomfort animate: error: %s: expected two positive numbers A,B, found '%s'\n", opt, v ? v : "nothing");
+    fprintf(stderr, "ridecomfort animate: error: --%s: expected two positive numbers A,B, found '%s'\n", opt, v);
     return RC_EXIT_INPUT;
+}
+
+static int parse_bump(const char *cmd, const rc_cli_option *opt, const char *v)
+{
+    animate_options *o = opt->to.custom;
+    o->road.bump = true;
+    o->sine = false;
+    return parse_pair(opt->name, v, &o->road.height_m, &o->road.length_m);
+}
+
+static int parse_sine(const char *cmd, const rc_cli_option *opt, const char *v)
+{
+    animate_options *o = opt->to.custom;
+    o->road.bump = false;
+    o->sine = true;
+    return parse_pair(opt->name, v, &o->road.height_m, &o->road.frequency_hz);
+}
+
+static int parse_size(const char *cmd, const rc_cli_option *opt, const char *v)
+{
+    rc_anim_options *a = opt->to.custom;
+    int w, h;
+    char extra;
+    if (sscanf(v, "%dx%d%c", &w, &h, &extra) != 2 || w < 160 || h < 90 || w > 3840 || h > 2160) {
+        fprintf(stderr, "ridecomfort animate: error: --size: expected WxH from 160x90 to 3840x2160, found '%s'\n", v);
+        return RC_EXIT_INPUT;
+    }
+    a->width = w;
+    a->height = h;
+    return RC_EXIT_OK;
+}
+
+static int parse(int argc, char **argv, animate_options *o)
+{
+    *o = (animate_options){ .anim = rc_anim_defaults(), .speed = 20, .road = { true, 0.03, 0.5, 0 } };
+    int format = 0;
+    const rc_cli_option opts[] = {
+        { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
+          .help = "output directory (created)" },
+        { .name = "mode", .type = RC_OPT_STRING, .to.str = &o->only, .metavar = "NAME",
+          .def = "every oscillating mode", .help = "the one mode to animate (e.g. pitch, \"front hop\")" },
+        { .name = "frames", .type = RC_OPT_INT, .to.i = &o->anim.frames, .metavar = "N", .def = "48",
+          .help = "frames per loop", .min = 8, .max = 480 },
+        { .name = "size", .type = RC_OPT_CUSTOM, .to.custom = &o->anim, .metavar = "WxH", .unit = "pixels",
+          .def = "640x360", .help = "frame size", .parse = parse_size },
+        { .name = "format", .type = RC_OPT_CHOICE, .to.i = &format, .metavar = "gif|webp", .def = "gif",
+          .help = "animation file format", .choices = "gif|webp" },
+        { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s",
+          .def = "20", .help = "trim speed" },
+        { .name = "bump", .type = RC_OPT_CUSTOM, .to.custom = o, .metavar = "H,L", .unit = "m",
+          .def = "0.03,0.5", .help = "forced response over a cosine bump of height H and length L",
+          .parse = parse_bump },
+        { .name = "sine", .type = RC_OPT_CUSTOM, .to.custom = o, .metavar = "A,F", .unit = "m and Hz",
+          .help = "forced response over a sine road of amplitude A and frequency F (instead of the bump)",
+          .parse = parse_sine },
+    };
+    const rc_cli_command c = {
+        "animate", "VEHICLE.yaml -o DIR [OPTIONS]",
+        "Mode-shape and forced-response animations: DIR/modes/<mode>.gif (or .webp) and\n"
+        "<mode>-keyframes.png for every oscillating mode (or the one named by --mode), and\n"
+        "DIR/forced/bump.gif or sine.gif. Progress is shown on a terminal.",
+        opts, RC_CLI_COUNT(opts), 1, 1, NULL,
+    };
+    int rc = rc_cli_parse(&c, argc, argv, &o->vehicle);
+    o->anim.webp = format == 1;
+    if (!rc && !o->dir) {
+        fprintf(stderr, "ridecomfort animate: error: expected a vehicle file and -o DIR (see --help)\n");
+        rc = RC_EXIT_INPUT;
+    }
+    return rc;
 }
 
 int rc_cli_animate(int argc, char **argv)
 {
-    const char *vehicle = NULL, *dir = NULL, *only = NULL;
-    rc_anim_options o = rc_anim_defaults();
-    double speed = 20;
-    rc_road_input road = { true, 0.03, 0.5, 0 };
-    bool sine = false;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
-        int rc = RC_EXIT_OK;
-        if (!strcmp(a, "-o") || !strcmp(a, "--output")) { dir = val; i++; if (!val) rc = RC_EXIT_INPUT; }
-        else if (!strcmp(a, "--mode")) { only = val; i++; if (!val) rc = RC_EXIT_INPUT; }
-        else if (!strcmp(a, "--frames")) {
-            double f;
-            rc = rc_cli_parse_positive("--frames", val, &f);
-            if (!rc && (f != floor(f) || f < 8 || f > 480)) {
-                fprintf(stderr, "ridecomfort animate: error: --frames: expected a whole number from 8 to 480, found %s\n", val);
-                rc = RC_EXIT_INPUT;
-            }
-            o.frames = (int)f;
-            i++;
-        } else if (!strcmp(a, "--size")) {
-            int w, h;
-            char extra;
-            if (!val || sscanf(val, "%dx%d%c", &w, &h, &extra) != 2 || w < 160 || h < 90 || w > 3840 || h > 2160) {
-                fprintf(stderr, "ridecomfort animate: error: --size: expected WxH from 160x90 to 3840x2160, found '%s'\n", val ? val : "nothing");
-                rc = RC_EXIT_INPUT;
-            } else { o.width = w; o.height = h; }
-            i++;
-        } else if (!strcmp(a, "--format")) {
-            if (val && !strcmp(val, "gif")) o.webp = false;
-            else if (val && !strcmp(val, "webp")) o.webp = true;
-            else { fprintf(stderr, "ridecomfort animate: error: --format: expected gif or webp, found '%s'\n", val ? val : "nothing"); rc = RC_EXIT_INPUT; }
-            i++;
-        } else if (!strcmp(a, "--speed")) { rc = rc_cli_parse_positive("--speed", val, &speed); i++; }
-        else if (!strcmp(a, "--bump")) { rc = parse_pair("--bump", val, &road.height_m, &road.length_m); road.bump = true; sine = false; i++; }
-        else if (!strcmp(a, "--sine")) { rc = parse_pair("--sine", val, &road.height_m, &road.frequency_hz); road.bump = false; sine = true; i++; }
-        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
-        else if (a[0] == '-' && a[1]) { fprintf(stderr, "ridecomfort animate: error: unknown option '%s'\n", a); rc = RC_EXIT_INPUT; }
-        else if (!vehicle) vehicle = a;
-        else { fprintf(stderr, "ridecomfort animate: error: expected one vehicle file, found also '%s'\n", a); rc = RC_EXIT_INPUT; }
-        if (rc) {
-            if (rc == RC_EXIT_INPUT && !val && (!strcmp(a, "-o") || !strcmp(a, "--mode")))
-                fprintf(stderr, "ridecomfort animate: error: %s: expected a value\n", a);
-            return rc;
-        }
-    }
-    if (!vehicle || !dir) {
-        fprintf(stderr, "ridecomfort animate: error: expected a vehicle file and -o DIR\n");
-        usage(stderr);
-        return RC_EXIT_INPUT;
-    }
+    animate_options opt;
+    int rc = parse(argc, argv, &opt);
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+    const char *vehicle = opt.vehicle, *dir = opt.dir, *only = opt.only;
+    rc_anim_options o = opt.anim;
+    double speed = opt.speed;
+    rc_road_input road = opt.road;
+    bool sine = opt.sine;
     rc_vehicle v;
-    int rc = rc_cli_load_vehicle(vehicle, &v);
+    rc = rc_cli_load_vehicle(vehicle, &v);
     if (rc) return rc;
     rc_model *m = NULL;
     rc_trim t;

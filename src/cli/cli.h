@@ -1,11 +1,117 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Command-line helpers shared by the subcommands. Only the CLI prints. */
+/* Command-line helpers shared by the subcommands. Only the CLI prints, and
+ * only main() exits.
+ *
+ * Adding a subcommand (sweep, compare, ...):
+ *   1. Write src/cli/<name>.c with `int rc_cli_<name>(int argc, char **argv)`,
+ *      declare it below and add it to the table in main.c and to meson.build.
+ *   2. Describe its options in one static table, each entry naming the long
+ *      option, an optional short letter, the type, where the value goes, and the
+ *      text of --help (metavariable, unit, default, help); designated
+ *      initializers leave the fields an option does not use at 0/NULL:
+ *
+ *        double speed = 20;
+ *        const char *dir = NULL;
+ *        const rc_cli_option opts[] = {
+ *            { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &speed, .metavar = "V",
+ *              .unit = "m/s", .def = "20", .help = "linearisation speed" },
+ *            { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &dir,
+ *              .metavar = "DIR", .help = "output directory" },
+ *        };
+ *        const rc_cli_command cmd = { .name = "name", .usage = "VEHICLE.yaml -o DIR [OPTIONS]",
+ *            .summary = "what it does", .opts = opts, .n_opts = RC_CLI_COUNT(opts),
+ *            .min_operands = 1, .max_operands = 1 };
+ *        const char *pos[1];
+ *        int rc = rc_cli_parse(&cmd, argc, argv, pos);
+ *        if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+ *
+ *      rc_cli_parse (getopt_long) fills the destinations, checks every value
+ *      (a bad value, an unknown option or a wrong number of operands prints
+ *      "ridecomfort NAME: error: ..." and returns RC_EXIT_INPUT), answers
+ *      -h/--help from the table (RC_CLI_HELP) and takes the global --quiet and
+ *      --verbose. A default is whatever the destination holds before parsing;
+ *      the `def` text only documents it. Checks that need several options
+ *      (e.g. "-o is required") are the subcommand's, after parsing.
+ *   3. Never call exit(): return an RC_EXIT_* status. Print notes with
+ *      rc_cli_note (silenced by --quiet) and detail with rc_cli_info (only with
+ *      --verbose); errors always go to stderr. */
 #ifndef RC_CLI_H
 #define RC_CLI_H
 
+#include <stdbool.h>
 #include "ridecomfort/ridecomfort.h"
 
 enum { RC_EXIT_OK = 0, RC_EXIT_FAIL = 1, RC_EXIT_INPUT = 2, RC_EXIT_NUMERIC = 3 };
+
+/// rc_cli_parse's answer when it printed --help: the command returns RC_EXIT_OK.
+#define RC_CLI_HELP (-1)
+#define RC_CLI_COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+typedef enum {
+    RC_OPT_FLAG,     /* no value: *flag = true */
+    RC_OPT_STRING,   /* *str = the value (the last one given wins) */
+    RC_OPT_STRINGS,  /* repeatable: strs[(*n)++] = the value, at most `cap` */
+    RC_OPT_NUMBER,   /* finite number > min (default: > 0), <= max if max > min */
+    RC_OPT_INT,      /* whole number in [min, max] */
+    RC_OPT_NUMBERS,  /* comma-separated positive numbers into num[], at most `cap`, count in *n */
+    RC_OPT_CHOICE,   /* one of `choices` ("gif|webp"): *choice = its index */
+    RC_OPT_CUSTOM,   /* parse(cmd, option, value) checks and stores it */
+} rc_cli_type;
+
+typedef struct rc_cli_option rc_cli_option;
+/// Custom value parser: store the value through o->to.custom, or print
+/// "ridecomfort CMD: error: --NAME: expected ..." and return RC_EXIT_INPUT.
+typedef int (*rc_cli_parse_fn)(const char *cmd, const rc_cli_option *o, const char *value);
+
+struct rc_cli_option {
+    const char *name;      /* long name without "--" */
+    int short_name;        /* 'o', or 0 for none */
+    rc_cli_type type;
+    union {                /* destination, by type */
+        bool *flag;
+        const char **str;  /* STRING: one pointer; STRINGS: array of cap */
+        double *num;       /* NUMBER: one; NUMBERS: array of cap */
+        int *i;            /* INT, CHOICE */
+        void *custom;
+    } to;
+    const char *metavar;   /* "V", "DIR"; NULL for flags */
+    const char *unit;      /* "m/s" (shown as [m/s]); NULL if none */
+    const char *def;       /* default shown in --help; NULL if none */
+    const char *help;
+    double min, max;       /* NUMBER, INT: range (NUMBER: 0, 0 means positive, unbounded) */
+    int cap;               /* STRINGS, NUMBERS: capacity */
+    int *n;                /* STRINGS, NUMBERS: number stored */
+    const char *choices;   /* CHOICE: alternatives separated by '|' */
+    rc_cli_parse_fn parse; /* CUSTOM */
+};
+
+typedef struct {
+    const char *name;            /* "modes" */
+    const char *usage;           /* operands and options after the name */
+    const char *summary;         /* one paragraph for --help */
+    const rc_cli_option *opts;
+    int n_opts;
+    int min_operands, max_operands;
+    const char *epilog;          /* more text after the options, or NULL */
+} rc_cli_command;
+
+/// Parse argv (argv[0] is the subcommand's name) against the table: operands
+/// go to operands[0 .. max_operands-1] (unset ones NULL). Returns RC_EXIT_OK,
+/// RC_EXIT_INPUT (error printed) or RC_CLI_HELP (help printed on stdout).
+int rc_cli_parse(const rc_cli_command *c, int argc, char **argv, const char **operands);
+/// Print the generated help of a command (usage, options with units and defaults).
+void rc_cli_help(const rc_cli_command *c, FILE *f);
+
+/// Verbosity: -1 with --quiet, 0 by default, 1 with --verbose.
+extern int rc_cli_verbosity;
+/// A note on stderr ("ridecomfort: note: ..."), unless --quiet.
+void rc_cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/// Detail on stderr, only with --verbose.
+void rc_cli_info(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/// True when progress should be shown: stderr is a terminal and not --quiet.
+bool rc_cli_show_progress(void);
+/// A progress callback for the library (rc_progress_fn): one line on stderr, redrawn.
+void rc_cli_progress(void *user, const char *what, int done, int total);
 
 /// Print every diagnostic with its source line and a caret to stderr.
 void rc_cli_print_diags(const rc_diag_list *d);

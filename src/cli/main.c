@@ -8,28 +8,40 @@
 #include "cli.h"
 #include "rc_version.h"
 
+typedef struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *synopsis;  /* operands and main options */
+    const char *summary;
+} command;
+
+static const command commands[] = {
+    { "modes", rc_cli_modes, "VEHICLE.yaml [--speed V] [--json]", "modal table at speed V (m/s, default 20)" },
+    { "linearize", rc_cli_linearize, "VEHICLE.yaml [--speed V]", "trim and linear matrices as JSON on stdout" },
+    { "analyze", rc_cli_analyze, "VEHICLE.yaml --mission M.yaml ... -o DIR",
+      "FRFs, PSDs, mission means and comfort indices (results.json and CSV files)" },
+    { "report", rc_cli_report, "VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR",
+      "design-review report: report.pdf, figures/, results.json" },
+    { "animate", rc_cli_animate, "VEHICLE.yaml -o DIR [--mode NAME] [--format gif|webp] ...",
+      "mode-shape and forced-response animations" },
+};
+
 static void usage(FILE *f)
 {
-    fputs("Usage: ridecomfort COMMAND [OPTIONS]\n"
+    fputs("Usage: ridecomfort [--quiet|--verbose] COMMAND [OPTIONS]\n"
           "\n"
           "Ride comfort of motorcycles and scooters by the frequency-domain method of\n"
           "Cossalter, Doria, Garbin and Lot (2006).\n"
           "\n"
-          "Commands:\n"
-          "  modes VEHICLE.yaml [--speed V] [--json]   modal table at speed V (m/s, default 20)\n"
-          "  linearize VEHICLE.yaml [--speed V]        trim and linear matrices as JSON on stdout\n"
-          "  analyze VEHICLE.yaml --mission M.yaml ... -o DIR\n"
-          "                                            FRFs, PSDs, mission means and comfort indices\n"
-          "                                            (results.json and CSV files; see analyze --help)\n"
-          "  report VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR\n"
-          "                                            design-review report: report.pdf, figures/,\n"
-          "                                            results.json (see report --help)\n"
-          "  animate VEHICLE.yaml -o DIR [--mode NAME] [--frames N] [--size WxH] [--format gif|webp]\n"
-          "                                            mode-shape and forced-response animations\n"
-          "\n"
+          "Commands (ridecomfort COMMAND --help lists each one's options, units and defaults):\n", f);
+    for (int i = 0; i < RC_CLI_COUNT(commands); i++)
+        fprintf(f, "  %s %s\n      %s\n", commands[i].name, commands[i].synopsis, commands[i].summary);
+    fputs("\n"
           "Options:\n"
           "  -h, --help      show this help\n"
           "  -V, --version   show the version\n"
+          "  -q, --quiet     no notes or progress on stderr (errors only); also after COMMAND\n"
+          "  -v, --verbose   also say what is computed and written; also after COMMAND\n"
           "\n"
           "Exit status: 0 success, 2 invalid input, 3 numerical failure (no trim,\n"
           "unstable vehicle, singular system), 1 other errors.\n", f);
@@ -43,15 +55,19 @@ int main(int argc, char **argv)
      * instead of returning them to the kernel every frame */
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    if (argc < 2) { usage(stderr); return RC_EXIT_INPUT; }
-    const char *cmd = argv[1];
+    int first = 1;
+    for (; first < argc; first++) {
+        const char *a = argv[first];
+        if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) rc_cli_verbosity = -1;
+        else if (!strcmp(a, "-v") || !strcmp(a, "--verbose")) rc_cli_verbosity = 1;
+        else break;
+    }
+    if (first >= argc) { usage(stderr); return RC_EXIT_INPUT; }
+    const char *cmd = argv[first];
     if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help") || !strcmp(cmd, "help")) { usage(stdout); return 0; }
     if (!strcmp(cmd, "-V") || !strcmp(cmd, "--version")) { printf("ridecomfort %s\n", RC_VERSION); return 0; }
-    if (!strcmp(cmd, "modes")) return rc_cli_modes(argc - 1, argv + 1);
-    if (!strcmp(cmd, "linearize")) return rc_cli_linearize(argc - 1, argv + 1);
-    if (!strcmp(cmd, "analyze")) return rc_cli_analyze(argc - 1, argv + 1);
-    if (!strcmp(cmd, "report")) return rc_cli_report(argc - 1, argv + 1);
-    if (!strcmp(cmd, "animate")) return rc_cli_animate(argc - 1, argv + 1);
+    for (int i = 0; i < RC_CLI_COUNT(commands); i++)
+        if (!strcmp(cmd, commands[i].name)) return commands[i].run(argc - first, argv + first);
     fprintf(stderr, "ridecomfort: error: unknown command '%s' (try --help)\n", cmd);
     return RC_EXIT_INPUT;
 }

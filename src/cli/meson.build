@@ -2,6 +2,7 @@
 ridecomfort_exe = executable('ridecomfort', files(
     'main.c',
     'common.c',
+    'options.c',
     'modes.c',
     'analyze.c',
     'report.c',

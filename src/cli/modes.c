@@ -12,43 +12,29 @@
 typedef struct {
     const char *vehicle;
     double speed;
-    int json;
+    bool json;
 } options;
 
 static int parse(int argc, char **argv, const char *cmd, int allow_json, options *o)
 {
     o->vehicle = NULL;
     o->speed = 20.0;
-    o->json = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--speed")) {
-            int rc = rc_cli_parse_positive("--speed", i + 1 < argc ? argv[i + 1] : NULL, &o->speed);
-            if (rc) return rc;
-            i++;
-        } else if (!strncmp(a, "--speed=", 8)) {
-            int rc = rc_cli_parse_positive("--speed", a + 8, &o->speed);
-            if (rc) return rc;
-        } else if (allow_json && !strcmp(a, "--json")) {
-            o->json = 1;
-        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            printf("Usage: ridecomfort %s VEHICLE.yaml [--speed V]%s\n", cmd, allow_json ? " [--json]" : "");
-            exit(0);
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "ridecomfort %s: error: unknown option '%s'\n", cmd, a);
-            return RC_EXIT_INPUT;
-        } else if (!o->vehicle) {
-            o->vehicle = a;
-        } else {
-            fprintf(stderr, "ridecomfort %s: error: expected one vehicle file, found also '%s'\n", cmd, a);
-            return RC_EXIT_INPUT;
-        }
-    }
-    if (!o->vehicle) {
-        fprintf(stderr, "ridecomfort %s: error: expected a vehicle file (see --help)\n", cmd);
-        return RC_EXIT_INPUT;
-    }
-    return RC_EXIT_OK;
+    o->json = false;
+    const rc_cli_option opts[] = {
+        { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s",
+          .def = "20", .help = "trim and linearisation speed" },
+        { .name = "json", .type = RC_OPT_FLAG, .to.flag = &o->json,
+          .help = "the modes as JSON on stdout (name, frequency, damping, eigenvalue, energy, shape)" },
+    };
+    const rc_cli_command c = {
+        cmd, allow_json ? "VEHICLE.yaml [--speed V] [--json]" : "VEHICLE.yaml [--speed V]",
+        allow_json ? "The vehicle's modes at speed V: damped natural frequency, damping ratio, eigenvalue\n"
+                     "(a table, or JSON with --json). Overdamped modes are listed as such."
+                   : "Trim at speed V and the linear matrices M, C, K, C_road, K_road and output rows D,\n"
+                     "as JSON on stdout.",
+        opts, allow_json ? 2 : 1, 1, 1, NULL,
+    };
+    return rc_cli_parse(&c, argc, argv, &o->vehicle);
 }
 
 static void write_modes_json(const rc_vehicle *v, double speed, const rc_modes *md)
@@ -85,7 +71,7 @@ int rc_cli_modes(int argc, char **argv)
 {
     options o;
     int rc = parse(argc, argv, "modes", 1, &o);
-    if (rc) return rc;
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
     rc_vehicle v;
     if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
     rc_model *m = NULL;
@@ -129,7 +115,7 @@ int rc_cli_linearize(int argc, char **argv)
 {
     options o;
     int rc = parse(argc, argv, "linearize", 0, &o);
-    if (rc) return rc;
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
     rc_vehicle v;
     if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
     rc_model *m = NULL;

@@ -15,17 +15,6 @@
 
 #define MAX_MISSIONS 16
 
-static void usage(FILE *f)
-{
-    fputs("Usage: ridecomfort report VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR\n"
-          "  --template T.yaml   report template (default: " RC_TEMPLATE_DIR "/design-review.yaml)\n"
-          "  --mission M.yaml    missions (default: the template's)\n"
-          "  --date YYYY-MM-DD   report date (default: the template's, SOURCE_DATE_EPOCH, or the\n"
-          "                      vehicle file's modification date)\n"
-          "  --dpi N             PNG resolution of the figures (150)\n"
-          "  --no-animations     leave out the animation sections (no OSMesa rendering)\n", f);
-}
-
 /* The report date: explicit, the template's, SOURCE_DATE_EPOCH, or the
  * vehicle file's modification time (all reproducible for the same input). */
 static int report_date(const char *opt, const rc_template *t, const char *vehicle, char out[16])
@@ -68,46 +57,59 @@ static void add_speed(rc_analysis_options *o, double v)
     if (o->n_speeds < RC_MAX_SPEEDS) o->speeds[o->n_speeds++] = v;
 }
 
+typedef struct {
+    const char *vehicle, *tpl_path, *dir, *date;
+    const char *missions[MAX_MISSIONS];
+    int n_missions;
+    double dpi;
+    bool no_anim;
+} report_options;
+
+static int parse(int argc, char **argv, report_options *o)
+{
+    *o = (report_options){ .tpl_path = RC_TEMPLATE_DIR "/design-review.yaml", .dpi = 150 };
+    const rc_cli_option opts[] = {
+        { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
+          .def = "the template's", .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
+        { .name = "template", .type = RC_OPT_STRING, .to.str = &o->tpl_path, .metavar = "T.yaml",
+          .def = RC_TEMPLATE_DIR "/design-review.yaml", .help = "report template" },
+        { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
+          .help = "output directory (created)" },
+        { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",
+          .def = "the template's, SOURCE_DATE_EPOCH, or the vehicle file's modification date",
+          .help = "report date" },
+        { .name = "dpi", .type = RC_OPT_NUMBER, .to.num = &o->dpi, .metavar = "N", .unit = "pixels per inch",
+          .def = "150", .help = "PNG resolution of the figures", .min = 0, .max = 1200 },
+        { .name = "no-animations", .type = RC_OPT_FLAG, .to.flag = &o->no_anim,
+          .help = "leave out the animation sections (no OSMesa rendering)" },
+    };
+    const rc_cli_command c = {
+        "report", "VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR [OPTIONS]",
+        "Design-review report laid out from a template: DIR/report.pdf, every figure in\n"
+        "DIR/figures/ as PDF, SVG, PNG and CSV, DIR/results.json and, for a template with\n"
+        "an animations section, DIR/modes/<mode>.gif. Progress is shown on a terminal.",
+        opts, RC_CLI_COUNT(opts), 1, 1, NULL,
+    };
+    int rc = rc_cli_parse(&c, argc, argv, &o->vehicle);
+    if (!rc && !o->dir) {
+        fprintf(stderr, "ridecomfort report: error: expected a vehicle file and -o DIR (see --help)\n");
+        rc = RC_EXIT_INPUT;
+    }
+    return rc;
+}
+
 int rc_cli_report(int argc, char **argv)
 {
-    const char *vehicle = NULL, *tpl_path = RC_TEMPLATE_DIR "/design-review.yaml", *dir = NULL, *date_opt = NULL;
-    const char *mission_paths[MAX_MISSIONS];
-    int n_missions = 0;
-    double dpi = 150;
-    bool anim = true;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
-        if ((!strcmp(a, "--mission") || !strcmp(a, "--template") || !strcmp(a, "-o") || !strcmp(a, "--date") ||
-             !strcmp(a, "--dpi")) && !val) {
-            fprintf(stderr, "ridecomfort report: error: %s: expected a value\n", a);
-            return RC_EXIT_INPUT;
-        }
-        if (!strcmp(a, "--mission")) {
-            if (n_missions >= MAX_MISSIONS) { fprintf(stderr, "ridecomfort report: error: at most %d missions\n", MAX_MISSIONS); return RC_EXIT_INPUT; }
-            mission_paths[n_missions++] = val;
-            i++;
-        } else if (!strcmp(a, "--template")) { tpl_path = val; i++; }
-        else if (!strcmp(a, "-o") || !strcmp(a, "--output")) { dir = val; i++; }
-        else if (!strcmp(a, "--date")) { date_opt = val; i++; }
-        else if (!strcmp(a, "--dpi")) {
-            if (rc_cli_parse_positive("--dpi", val, &dpi) || dpi > 1200) {
-                fprintf(stderr, "ridecomfort report: error: --dpi: expected 1 to 1200\n");
-                return RC_EXIT_INPUT;
-            }
-            i++;
-        } else if (!strcmp(a, "--no-animations")) anim = false;
-        else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
-        else if (a[0] == '-' && a[1]) { fprintf(stderr, "ridecomfort report: error: unknown option '%s'\n", a); return RC_EXIT_INPUT; }
-        else if (!vehicle) vehicle = a;
-        else { fprintf(stderr, "ridecomfort report: error: expected one vehicle file, found also '%s'\n", a); return RC_EXIT_INPUT; }
-    }
-    if (!vehicle || !dir) {
-        fprintf(stderr, "ridecomfort report: error: expected a vehicle file and -o DIR\n");
-        usage(stderr);
-        return RC_EXIT_INPUT;
-    }
+    report_options o;
+    int rc = parse(argc, argv, &o);
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+    const char *vehicle = o.vehicle, *tpl_path = o.tpl_path, *dir = o.dir, *date_opt = o.date;
+    const char **mission_paths = o.missions;
+    int n_missions = o.n_missions;
+    double dpi = o.dpi;
+    bool anim = !o.no_anim;
     rc_vehicle v;
-    int rc = rc_cli_load_vehicle(vehicle, &v);
+    rc = rc_cli_load_vehicle(vehicle, &v);
     static rc_template tpl;
     rc_diag_list d = { 0 };
     int bad = rc != RC_EXIT_OK;
