@@ -4,6 +4,7 @@
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "ridecomfort/ridecomfort.h"
@@ -127,9 +128,57 @@ static void test_shipped_vehicles(void)
     CHECK(!sport.rear.separate_damper, "monoshock is a coil-over");
 }
 
+/* Write text to a temporary file; its path in out. */
+static void write_temp(char *out, size_t n, const char *head, size_t fill, char c, const char *tail)
+{
+    snprintf(out, n, "/tmp/rc-test-config-XXXXXX");
+    int fd = mkstemp(out);
+    FILE *f = fdopen(fd, "wb");
+    fputs(head, f);
+    for (size_t i = 0; i < fill; i++) fputc(c, f);
+    fputs(tail, f);
+    fclose(f);
+}
+
+/* The YAML budget (yaml_tree.h) on inputs too large to keep in the repository,
+ * and aliases within it. */
+static void test_budget(void)
+{
+    rc_vehicle a, base;
+    load_ok("tests/data/aliases.yaml", &a);
+    load_ok("vehicles/scooter150.yaml", &base);
+    /* rear: *tyre is the front tyre's mapping (tests/data/aliases.yaml) */
+    CHECK_NEAR(a.rear_tyre.radial_stiffness, 100000, 0, 0);
+    CHECK_NEAR(a.rear_tyre.radial_damping, a.front_tyre.radial_damping, 0, 0);
+    CHECK_NEAR(a.rear.stiffness, base.rear.stiffness, 0, 0);
+
+    char path[64], want[200];
+    rc_diag_list d = { 0 };
+    /* a scalar of 64 KiB + 1 byte: the limit is RC_YAML_MAX_SCALAR = 65536 */
+    write_temp(path, sizeof path, "name: ", 65537, 'x', "\n");
+    CHECK(rc_config_load_vehicle(path, &a, &d) == RC_ERR_INPUT, "huge scalar");
+    snprintf(want, sizeof want, "%s:1:7: error: name: expected at most 65536 bytes in one scalar, found more", path);
+    char *got = d.n ? rc_diag_format(&d, 0) : NULL;
+    CHECK(d.n == 1 && !strcmp(got, want), "huge scalar: %s", got ? got : "(none)");
+    free(got);
+    rc_diag_list_clear(&d);
+    unlink(path);
+    /* 2^20 + 4 bytes: "name: x\n#" (9 bytes), 2^20 - 6 x's, "\n". Line 2 starts at offset 8, so
+     * the first byte beyond RC_YAML_MAX_FILE_BYTES (offset 2^20) is on line 2, column 2^20 - 8 + 1 */
+    write_temp(path, sizeof path, "name: x\n#", (1u << 20) - 6, 'x', "\n");
+    CHECK(rc_config_load_vehicle(path, &a, &d) == RC_ERR_INPUT, "huge file");
+    snprintf(want, sizeof want, "%s:2:%d: error: (file): expected at most 1048576 bytes, found more", path, (1 << 20) - 7);
+    got = d.n ? rc_diag_format(&d, 0) : NULL;
+    CHECK(d.n == 1 && !strcmp(got, want), "huge file: %s", got ? got : "(none)");
+    free(got);
+    rc_diag_list_clear(&d);
+    unlink(path);
+}
+
 int main(void)
 {
     test_shipped_vehicles();
+    test_budget();
     test_bad_dir("bad", VEHICLE);
     test_bad_dir("bad-missions", MISSION);
     test_bad_dir("bad-templates", TEMPLATE);

@@ -18,8 +18,9 @@ typedef struct {
     size_t n, cap;
 } rc_diag_list;
 
-/// Append a diagnostic (printf-style message). Copies all strings.
-void rc_diag_add(rc_diag_list *l, const char *file, int line, int column,
+/// Append a diagnostic (printf-style message). Copies all strings; 0, or -1 when
+/// out of memory (the list is then unchanged).
+int rc_diag_add(rc_diag_list *l, const char *file, int line, int column,
                  const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 
 /// Format diagnostic i as "file:line:col: error: message" (malloc'd; caller frees).

@@ -91,11 +91,11 @@ int rc_cli_analyze(int argc, char **argv)
     int bad = 0;
     for (int k = 0; k < o.n_missions; k++) {
         rc_diag_list d = { 0 };
-        rc_status st = rc_config_load_mission(o.missions[k], &ms[k], &d);
-        if (st != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        int e = rc_cli_load_failed(o.missions[k], rc_config_load_mission(o.missions[k], &ms[k], &d), &d);
+        if (e > bad) bad = e;
         rc_diag_list_clear(&d);
     }
-    if (bad) return RC_EXIT_INPUT;
+    if (bad) return bad;
     for (int k = 0; k < o.n_missions; k++)
         if (ms[k].freq_max > (o.opt.grid.n - 1) * o.opt.grid.df + 1e-9) {
             fprintf(stderr, "ridecomfort analyze: error: %s: frequency_max %g Hz is beyond the grid (--fmax %g)\n",

@@ -115,6 +115,9 @@ void rc_cli_progress(void *user, const char *what, int done, int total);
 
 /// Print every diagnostic with its source line and a caret to stderr.
 void rc_cli_print_diags(const rc_diag_list *d);
+/// After loading `path`: RC_EXIT_OK, or print the diagnostics (invalid input,
+/// exit 2) or "out of memory" (exit 1) and return the exit status.
+int rc_cli_load_failed(const char *path, rc_status st, const rc_diag_list *d);
 /// Load a vehicle; on error print diagnostics and return the exit status.
 int rc_cli_load_vehicle(const char *path, rc_vehicle *v);
 /// Parse a positive finite number option value; prints an error on failure.

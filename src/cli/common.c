@@ -18,6 +18,8 @@ static void print_source_line(const char *file, int line, int col)
         int whole = len > 0 && buf[len - 1] == '\n';
         if (n == line) {
             buf[strcspn(buf, "\r\n")] = 0;
+            for (char *c = buf; *c; c++)
+                if ((unsigned char)*c < 0x20 && *c != '\t') *c = '?'; /* control bytes of a binary file */
             fprintf(stderr, "  %s\n  ", buf);
             for (int i = 1; i < col && buf[i - 1]; i++) fputc(buf[i - 1] == '\t' ? '\t' : ' ', stderr);
             fputs("^\n", stderr);
@@ -40,17 +42,23 @@ void rc_cli_print_diags(const rc_diag_list *d)
     }
 }
 
+int rc_cli_load_failed(const char *path, rc_status st, const rc_diag_list *d)
+{
+    if (st == RC_OK) return RC_EXIT_OK;
+    if (st == RC_ERR_NOMEM) {
+        fprintf(stderr, "ridecomfort: error: %s: %s\n", path, rc_status_str(st));
+        return RC_EXIT_FAIL;
+    }
+    rc_cli_print_diags(d);
+    return RC_EXIT_INPUT;
+}
+
 int rc_cli_load_vehicle(const char *path, rc_vehicle *v)
 {
     rc_diag_list d = { 0 };
-    rc_status st = rc_config_load_vehicle(path, v, &d);
-    if (st != RC_OK) {
-        rc_cli_print_diags(&d);
-        rc_diag_list_clear(&d);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
-    }
+    int rc = rc_cli_load_failed(path, rc_config_load_vehicle(path, v, &d), &d);
     rc_diag_list_clear(&d);
-    return RC_EXIT_OK;
+    return rc;
 }
 
 int rc_cli_parse_positive(const char *opt, const char *text, double *out)

@@ -112,10 +112,11 @@ int rc_cli_report(int argc, char **argv)
     rc = rc_cli_load_vehicle(vehicle, &v);
     static rc_template tpl;
     rc_diag_list d = { 0 };
-    int bad = rc != RC_EXIT_OK;
-    if (rc_config_load_template(tpl_path, &tpl, &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+    int bad = rc;
+    int e = rc_cli_load_failed(tpl_path, rc_config_load_template(tpl_path, &tpl, &d), &d);
+    if (e > bad) bad = e;
     rc_diag_list_clear(&d);
-    if (bad) return RC_EXIT_INPUT;
+    if (bad) return bad;
     if (n_missions == 0) {
         for (int k = 0; k < tpl.n_missions; k++) mission_paths[n_missions++] = tpl.missions[k];
         if (n_missions == 0) {
@@ -125,10 +126,11 @@ int rc_cli_report(int argc, char **argv)
     }
     rc_mission ms[MAX_MISSIONS];
     for (int k = 0; k < n_missions; k++) {
-        if (rc_config_load_mission(mission_paths[k], &ms[k], &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        e = rc_cli_load_failed(mission_paths[k], rc_config_load_mission(mission_paths[k], &ms[k], &d), &d);
+        if (e > bad) bad = e;
         rc_diag_list_clear(&d);
     }
-    if (bad) return RC_EXIT_INPUT;
+    if (bad) return bad;
     char date[16];
     if ((rc = report_date(date_opt, &tpl, vehicle, date))) return rc;
 

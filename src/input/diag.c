@@ -6,15 +6,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* strdup that passes NULL through */
-static char *dup_str(const char *s) { return s ? strdup(s) : NULL; }
-
-void rc_diag_add(rc_diag_list *l, const char *file, int line, int column, const char *fmt, ...)
+int rc_diag_add(rc_diag_list *l, const char *file, int line, int column, const char *fmt, ...)
 {
     if (l->n == l->cap) {
         size_t cap = l->cap ? 2 * l->cap : 8;
         rc_diag *items = realloc(l->items, cap * sizeof *items);
-        if (!items) return;
+        if (!items) return -1;
         l->items = items;
         l->cap = cap;
     }
@@ -23,12 +20,14 @@ void rc_diag_add(rc_diag_list *l, const char *file, int line, int column, const 
     char buf[1024];
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    rc_diag *d = &l->items[l->n++];
-    d->file = dup_str(file ? file : "<input>");
-    d->line = line;
-    d->column = column;
-    d->message = dup_str(buf);
-    d->source = NULL;
+    rc_diag d = { .file = strdup(file ? file : "<input>"), .line = line, .column = column, .message = strdup(buf) };
+    if (!d.file || !d.message) {
+        free(d.file);
+        free(d.message);
+        return -1;
+    }
+    l->items[l->n++] = d;
+    return 0;
 }
 
 char *rc_diag_format(const rc_diag_list *l, size_t i)

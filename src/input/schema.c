@@ -30,7 +30,7 @@ static int edit_distance(const char *a, const char *b)
 void rc_check_keys(rc_scope *s)
 {
     if (!s->map) return;
-    for (int i = 0; i < s->map->n; i++) {
+    for (int i = 0; i < s->map->n && s->L->errors <= RC_MAX_ERRORS; i++) {
         const char *k = s->map->keys[i]->text;
         int ok = 0, best = 99;
         const char *sugg = NULL;

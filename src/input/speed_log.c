@@ -75,21 +75,28 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
         errno = 0;
         double x = strtod(fields[col], &end);
         while (*end == ' ') end++;
-        if (end == fields[col] || *end || !isfinite(x) || x < 0) {
+        if (end == fields[col] || *end || !isfinite(x) || !(x > 0)) {
+            /* a ride analysis is linearised about steady running: a standstill has no trim */
             rc_node tmp = { .file = file, .line = ln, .col = (int)(fields[col] - line) + 1 };
-            rc_err(L, &tmp, "speed log: expected a non-negative speed in m/s, found '%s'", fields[col]);
+            rc_err(L, &tmp, "speed log: expected a positive speed in m/s (speed.min > 0; leave standstill out "
+                "of the log), found '%s'", fields[col]);
+            break;
+        }
+        if (n == RC_SPEED_LOG_MAX) {
+            rc_node tmp = { .file = file, .line = ln, .col = 1 };
+            rc_err(L, &tmp, "speed log: expected at most %d speeds, found more", RC_SPEED_LOG_MAX);
             break;
         }
         if (n == cap) {
             cap = cap ? 2 * cap : 256;
             double *nv = realloc(v, (size_t)cap * sizeof *nv);
-            if (!nv) break;
+            if (!nv) { rc_nomem(L); break; }
             v = nv;
         }
         v[n++] = x;
     }
     fclose(f);
-    if (L->errors) { free(v); return; }
+    if (L->errors || L->nomem) { free(v); return; }
     if (n < 2) {
         rc_node tmp = { .file = file, .line = ln > 0 ? ln : 1, .col = 1 };
         rc_err(L, &tmp, "speed log: expected at least 2 speeds, found %d", n);

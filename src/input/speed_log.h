@@ -5,6 +5,10 @@
 #include "ridecomfort/mission.h"
 #include "yaml_tree.h"
 
+/* Speeds in one log: 10 million (80 MB of doubles; a day of logging at 100 Hz
+ * is 8.6 million). */
+#define RC_SPEED_LOG_MAX 10000000
+
 /// Read the CSV speed log `csv` (column `column`, or the only/first numeric one)
 /// into an n_bins histogram density; errors are marked at node `at`.
 void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const char *column, int n_bins,

@@ -1,0 +1,2 @@
+name: scooter
+geometry: {wheelbase: }

@@ -1,0 +1,2 @@
+name: [Reference, scooter
+geometry: {wheelbase: 1.3}

@@ -1,0 +1,3 @@
+name: "Reference scooter
+geometry:
+  wheelbase: 1.3
