@@ -5,6 +5,7 @@
 #include "ridecomfort/status.h"
 #include "ridecomfort/vehicle.h"
 #include "ridecomfort/diag.h"
+#include "ridecomfort/study.h"
 #include "ridecomfort/config.h"
 #include "ridecomfort/model.h"
 #include "ridecomfort/trim.h"

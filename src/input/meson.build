@@ -5,6 +5,7 @@ input_lib = static_library('rcinput', files(
     'yaml_tree.c',
     'schema.c',
     'vehicle_schema.c',
+    'overrides.c',
     'speed_log.c',
     'mission_schema.c',
     'template_schema.c',

@@ -34,8 +34,8 @@ void rc_check_keys(rc_scope *s)
         const char *k = s->map->keys[i]->text;
         int ok = 0, best = 99;
         const char *sugg = NULL;
-        for (const char *const *a = s->allowed; *a; a++) {
-            if (strcmp(*a, k) == 0) { ok = 1; break; }
+        for (const char *const *a = s->allowed; *a && !ok; a++) ok = strcmp(*a, k) == 0;
+        for (const char *const *a = s->allowed; *a && !ok; a++) {
             int dd = edit_distance(*a, k);
             if (dd < best) { best = dd; sugg = *a; }
         }
@@ -134,6 +134,7 @@ bool rc_number_node(rc_scope *s, const rc_node *v, const char *path, rc_sign_rul
     char b[300];
     const char *why;
     double x;
+    ((rc_node *)v)->as_number = true; /* bookkeeping for parameter paths (study.h) */
     if (!parse_number(v, &x, &why)) {
         if (why)
             rc_err(s->L, v, "%s: expected a finite number (%s), found %s '%s'", path, what, why, v->text);

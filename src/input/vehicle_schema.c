@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "schema.h"
+#include "vehicle_schema.h"
 
 static const char *const body_keys[] = { "mass", "center_of_mass", "pitch_inertia", NULL };
 
@@ -247,17 +248,21 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
     rc_loader L = { .diags = diags };
     rc_node *root = rc_yaml_load_tree(&L, path, 0);
     rc_status st = RC_OK;
-    if (!root) {
-        st = rc_parse_status(&L);
-        goto done;
-    }
+    if (!root) st = rc_parse_status(&L);
+    else rc_vehicle_walk(&L, root, path, v);
+    return rc_finish_loading(&L, root, path, st);
+}
+
+void rc_vehicle_walk(rc_loader *L, const rc_node *root, const char *path, rc_vehicle *v)
+{
+    memset(v, 0, sizeof *v);
     static const char *const top_keys[] = { "name", "geometry", "bodies", "wheels", "suspension", "tyres",
                                             "aerodynamics", "drive", "comfort_points", NULL };
-    rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
+    rc_scope top = { .L = L, .map = root, .allowed = top_keys };
     rc_check_keys(&top);
 
     rc_read_name(&top, path, "a vehicle name", v->name, sizeof v->name);
-    snprintf(v->based_on, sizeof v->based_on, "%s", L.extends);
+    snprintf(v->based_on, sizeof v->based_on, "%s", L->extends);
 
     static const char *const geo_keys[] = { "wheelbase", "caster_angle", "fork_offset", "swingarm_pivot", NULL };
     rc_scope s;
@@ -266,7 +271,7 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
     v->caster = rc_number(&s, "caster_angle", true, 0.45, RC_NONNEG, "steering axis angle from vertical in rad");
     if (v->caster >= 1.2) {
         char p[512];
-        rc_err(&L, rc_find(&s, "caster_angle", p, sizeof p), "%s: expected an angle in rad below 1.2 (69 deg), found %g", p, v->caster);
+        rc_err(L, rc_find(&s, "caster_angle", p, sizeof p), "%s: expected an angle in rad below 1.2 (69 deg), found %g", p, v->caster);
     }
     v->fork_offset = rc_number(&s, "fork_offset", true, 0.03, RC_ANY, "fork offset in m");
     v->swingarm_pivot = rc_point2(&s, "swingarm_pivot", true, v->swingarm_pivot);
@@ -304,11 +309,9 @@ rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *
         if (strcmp(rn->text, "frame") == 0) v->drive_reaction_on_frame = true;
         else if (strcmp(rn->text, "swingarm") != 0) {
             char b[300];
-            rc_err(&L, rn, "drive.reaction: expected swingarm or frame, found %s", rc_describe(rn, b, sizeof b));
+            rc_err(L, rn, "drive.reaction: expected swingarm or frame, found %s", rc_describe(rn, b, sizeof b));
         }
     }
     read_points(&top, v);
-    check_physics(&L, root, v);
-done:
-    return rc_finish_loading(&L, root, path, st);
+    check_physics(L, root, v);
 }

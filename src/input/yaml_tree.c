@@ -14,6 +14,7 @@
 
 void rc_err(rc_loader *L, const rc_node *at, const char *fmt, ...)
 {
+    if (at) ((rc_node *)at)->flagged = true; /* marks are bookkeeping, not content */
     L->errors++;
     if (L->errors > RC_MAX_ERRORS + 1) return;
     char buf[900];
@@ -46,6 +47,32 @@ void rc_node_free(rc_node *n)
     free(n->keys);
     free(n->vals);
     free(n);
+}
+
+rc_node *rc_node_copy(const rc_node *n)
+{
+    rc_node *c = malloc(sizeof *c);
+    if (!c) return NULL;
+    *c = *n;
+    c->text = NULL;
+    c->keys = c->vals = NULL;
+    c->n = 0;
+    bool ok = !n->text || (c->text = strdup(n->text));
+    if (ok && n->type != RC_N_SCALAR) {
+        c->vals = calloc((size_t)n->n + 1, sizeof *c->vals);
+        if (n->type == RC_N_MAP) c->keys = calloc((size_t)n->n + 1, sizeof *c->keys);
+        ok = c->vals && (n->type != RC_N_MAP || c->keys);
+    }
+    for (int i = 0; ok && i < n->n; i++) {
+        if (n->type == RC_N_MAP && !(c->keys[i] = rc_node_copy(n->keys[i]))) ok = false;
+        if (ok && !(c->vals[i] = rc_node_copy(n->vals[i]))) {
+            if (c->keys) rc_node_free(c->keys[i]);
+            ok = false;
+        }
+        if (ok) c->n = i + 1;
+    }
+    if (!ok) { rc_node_free(c); return NULL; }
+    return c;
 }
 
 const char *rc_intern_file(rc_loader *L, const char *path)

@@ -39,6 +39,8 @@ struct rc_node {
     int n;               /* map pairs or sequence items */
     rc_node **keys;         /* map keys (scalars) */
     rc_node **vals;         /* map values or sequence items */
+    bool as_number;         /* read by the schema walk as a number */
+    bool flagged;           /* an error points at this node */
 };
 
 typedef struct {
@@ -64,6 +66,8 @@ void rc_node_free(rc_node *n);
 void rc_join_path(char *out, size_t n, const char *path, const char *key);
 /// Parse one YAML file into a tree (NULL and an error when it cannot be read or parsed).
 rc_node *rc_yaml_parse_file(rc_loader *L, const char *path);
+/// A deep copy of a tree (NULL when out of memory); file names are shared.
+rc_node *rc_node_copy(const rc_node *n);
 /// Parse a file and merge the files it `extends` (depth: nesting so far).
 rc_node *rc_yaml_load_tree(rc_loader *L, const char *path, int depth);
 /// Index of key in mapping m, or -1.
