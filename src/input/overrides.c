@@ -45,7 +45,8 @@ rc_status rc_vehicle_source_load(const char *path, rc_vehicle_source **out, rc_d
     else {
         rc_vehicle v;
         rc_vehicle_walk(&L, root, path, &v);
-        if (L.errors) st = RC_ERR_INPUT;
+        if (L.nomem) st = RC_ERR_NOMEM;
+        else if (L.errors) st = RC_ERR_INPUT;
     }
     if (st == RC_OK) {
         s->root = root;
@@ -166,9 +167,8 @@ static rc_node *child_key(rc_loader *L, rc_node *m, const segment *s, bool last,
     if (!k || !v || !map_append(m, k, v)) {
         rc_node_free(k);
         rc_node_free(v);
-        rc_node at = { .file = ov->origin ? ov->origin : "override", .line = ov->line, .col = ov->col };
-        rc_err(L, &at, "%s: out of memory", done);
-        return NULL;
+        (void)done;
+        return rc_nomem(L);
     }
     return v;
 }
@@ -222,7 +222,7 @@ static rc_node *apply_one(rc_loader *L, rc_node *root, const rc_override *ov)
     char text[40];
     format_exact(ov->value, text, sizeof text);
     char *t = strdup(text);
-    if (!t) { rc_err(L, &at, "%s: out of memory", ov->path); return NULL; }
+    if (!t) return rc_nomem(L);
     free(n->text);
     n->text = t;
     n->plain = true;
@@ -253,7 +253,7 @@ rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_override 
             rc_err(&L, set[i], "%s: expected a numeric key of the vehicle schema, found a key that is not a number",
                    ov[i].path);
     rc_node_free(root);
-    return L.errors ? RC_ERR_INPUT : RC_OK;
+    return L.nomem ? RC_ERR_NOMEM : L.errors ? RC_ERR_INPUT : RC_OK;
 }
 
 bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value)
