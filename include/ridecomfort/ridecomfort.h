@@ -7,6 +7,7 @@
 #include "ridecomfort/diag.h"
 #include "ridecomfort/study.h"
 #include "ridecomfort/config.h"
+#include "ridecomfort/rig.h"
 #include "ridecomfort/model.h"
 #include "ridecomfort/trim.h"
 #include "ridecomfort/linearize.h"

@@ -6,6 +6,7 @@ comfort_lib = static_library('rccomfort', files(
     'mission.c',
     'comfort.c',
     'analysis.c',
+    'rig.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : [pub_inc],

@@ -9,6 +9,9 @@ input_lib = static_library('rcinput', files(
     'speed_log.c',
     'mission_schema.c',
     'template_schema.c',
+    'uff58.c',
+    'frf_csv.c',
+    'rig_schema.c',
   ),
   include_directories : [pub_inc],
   dependencies : [m_dep, yaml_dep])

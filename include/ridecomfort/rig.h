@@ -1,0 +1,51 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Measured FRFs from a shaker-rig test: a YAML test description maps the
+ * channels of a UFF dataset 58 or CSV file to the comfort outputs and the two
+ * wheel pads (schema in vehicles/README.md). */
+#ifndef RIDECOMFORT_RIG_H
+#define RIDECOMFORT_RIG_H
+
+#include <stdbool.h>
+#include "ridecomfort/diag.h"
+#include "ridecomfort/frf.h"
+#include "ridecomfort/status.h"
+
+#define RC_RIG_NAME 80
+
+typedef enum { RC_RIG_UFF58, RC_RIG_CSV } rc_rig_format;
+
+/// A rig test: FRFs of every mapped output to the front and rear pad
+/// displacement, on the measured frequency axis.
+typedef struct {
+    char name[RC_RIG_NAME];
+    char data_file[4096];       /* resolved path of the measurement file */
+    rc_rig_format format;
+    double wheelbase;           /* m, between the pad centres (the tyre contact points) */
+    double speed;               /* m/s, surface speed of rolling pads; 0: wheels not rolling */
+    double coherence_min;       /* frequencies with a lower coherence are flagged (0.8) */
+    double low_band_max;        /* Hz: highest first measured frequency accepted (1) */
+    double static_load[2];      /* N, static tyre loads front, rear (0: not given) */
+    int n_out, n_acc;           /* outputs: n_acc accelerations, then the tyre loads if measured */
+    bool tyre_loads;            /* front_tyre_load and rear_tyre_load were measured */
+    char out_name[RC_FRF_MAX_OUT][RC_RIG_NAME];
+    int n_f;
+    double *freq;               /* n_f, Hz, strictly increasing */
+    double _Complex *H;         /* n_f × n_out × 2 (pad 0 front, 1 rear): (m/s^2)/m, tyre loads N/m */
+    double *coh;                /* n_f × n_out × 2, in [0, 1]; 1 where the file gives none */
+    bool has_coherence;         /* some coherence was read */
+} rc_rig_test;
+
+/// Read a test description and the measurement file it names (UFF 58 or
+/// CSV), converting every FRF to response per pad displacement in SI units.
+/// Errors: RC_ERR_INPUT / RC_ERR_IO with every problem in *diags (file:line).
+rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags);
+/// Free the arrays of t; accepts a zeroed struct.
+void rc_rig_test_free(rc_rig_test *t);
+
+/// Interpolate one channel onto frequency f (Hz): log-magnitude and unwrapped
+/// phase linear in f between measured points; below the first measured
+/// frequency f1 (<= low_band_max) the quasi-static law |H| ∝ f² with the
+/// phase at f1, H(0) = 0. Returns false above the measured band.
+bool rc_rig_interp(const rc_rig_test *t, int out, int pad, double f, double _Complex *H, double *coh);
+
+#endif

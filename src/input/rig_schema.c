@@ -1,0 +1,359 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The rig test description: which measurement file, which of its channels
+ * are which comfort output and wheel pad, the rig's wheelbase and speed.
+ * The FRFs are converted to response per pad displacement in SI units. */
+#include "ridecomfort/rig.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rig_read.h"
+#include "schema.h"
+
+typedef struct {
+    char name[RC_RIG_NAME];
+    int node, dir;            /* dir: 1 X, 2 Y, 3 Z */
+    const rc_node *at;        /* YAML node of the mapping (for messages) */
+} channel;
+
+typedef struct {
+    channel out[RC_FRF_MAX_OUT];
+    int n_out;
+    channel pad[2];
+} channel_map;
+
+void rc_rig_test_free(rc_rig_test *t)
+{
+    free(t->freq);
+    free(t->H);
+    free(t->coh);
+    t->freq = NULL;
+    t->H = NULL;
+    t->coh = NULL;
+}
+
+static bool is_load(const char *name)
+{
+    return !strcmp(name, "front_tyre_load") || !strcmp(name, "rear_tyre_load");
+}
+
+/* An output name we know how to analyse: <point>_x, <point>_z or a tyre load. */
+static bool valid_output(const char *name)
+{
+    size_t l = strlen(name);
+    if (is_load(name)) return true;
+    if (l < 3 || name[l - 2] != '_' || (name[l - 1] != 'x' && name[l - 1] != 'z')) return false;
+    for (size_t i = 0; i + 2 < l; i++)
+        if (!((name[i] >= 'a' && name[i] <= 'z') || (name[i] >= '0' && name[i] <= '9') || name[i] == '_')) return false;
+    return true;
+}
+
+static int default_dir(const char *name)
+{
+    size_t l = strlen(name);
+    return !is_load(name) && name[l - 1] == 'x' ? 1 : 3;
+}
+
+/* {node: N, direction: X|Y|Z} at s. */
+static void read_dof(rc_scope *parent, const char *key, channel *c, int def_dir)
+{
+    static const char *const keys[] = { "node", "direction", NULL };
+    rc_scope s;
+    c->dir = def_dir;
+    if (!rc_open_scope(parent, &s, key, true, keys)) return;
+    c->at = s.map;
+    double node = rc_number(&s, "node", true, 1, RC_NONNEG, "a node number");
+    if (node != floor(node) || node > 2147483647.0) {
+        char p[300];
+        const rc_node *n = rc_find(&s, "node", p, sizeof p);
+        rc_err(s.L, n, "%s: expected a whole node number, found %s", p, n ? n->text : "?");
+    }
+    c->node = (int)node;
+    const rc_node *d = rc_string_node(&s, "direction", false, "X, Y or Z");
+    if (d) {
+        const char *t = d->text;
+        if (*t == '+') t++;
+        if (!strcmp(t, "X") || !strcmp(t, "x")) c->dir = 1;
+        else if (!strcmp(t, "Y") || !strcmp(t, "y")) c->dir = 2;
+        else if (!strcmp(t, "Z") || !strcmp(t, "z")) c->dir = 3;
+        else {
+            char p[300];
+            rc_join_path(p, sizeof p, s.path, "direction");
+            rc_err(s.L, d, "%s: expected X, Y or Z (the sign is taken from the file), found %s", p, d->text);
+        }
+    }
+}
+
+static void read_uff_map(rc_scope *top, channel_map *map)
+{
+    static const char *const pad_keys[] = { "front", "rear", NULL };
+    rc_scope s;
+    if (rc_open_scope(top, &s, "inputs", true, pad_keys)) {
+        read_dof(&s, "front", &map->pad[0], 3);
+        read_dof(&s, "rear", &map->pad[1], 3);
+    }
+    const rc_node *o = rc_find(top, "outputs", s.path, sizeof s.path);
+    char b[300];
+    if (!o || o->type != RC_N_MAP) {
+        rc_err(top->L, o ? o : top->map, "outputs: expected a mapping of output names to {node, direction}, found %s",
+               o ? rc_describe(o, b, sizeof b) : "none");
+        return;
+    }
+    rc_scope os = { .L = top->L, .map = o, .allowed = NULL };
+    snprintf(os.path, sizeof os.path, "outputs");
+    for (int i = 0; i < o->n && map->n_out < RC_FRF_MAX_OUT; i++) {
+        const char *name = o->keys[i]->text;
+        if (!valid_output(name) || strlen(name) >= RC_RIG_NAME) {
+            rc_err(top->L, o->keys[i], "outputs.%s: expected <point>_x, <point>_z, front_tyre_load or rear_tyre_load", name);
+            continue;
+        }
+        channel *c = &map->out[map->n_out++];
+        snprintf(c->name, sizeof c->name, "%s", name);
+        read_dof(&os, name, c, default_dir(name));
+        if (!c->at) c->at = o->keys[i];
+    }
+}
+
+static void read_csv_map(rc_scope *top, channel_map *map)
+{
+    char names[RC_FRF_MAX_OUT][64];
+    map->n_out = rc_string_list(top, "outputs", names, RC_FRF_MAX_OUT);
+    char p[300];
+    const rc_node *o = rc_find(top, "outputs", p, sizeof p);
+    for (int i = 0; i < map->n_out; i++) {
+        snprintf(map->out[i].name, sizeof map->out[i].name, "%s", names[i]);
+        map->out[i].at = o && o->type == RC_N_SEQ && i < o->n ? o->vals[i] : o;
+        if (!valid_output(names[i]))
+            rc_err(top->L, map->out[i].at, "outputs[%d]: expected <point>_x, <point>_z, front_tyre_load or rear_tyre_load, found %s",
+                   i, names[i]);
+    }
+}
+
+/* The FRF record of output channel c and pad k (UFF by node and direction, CSV by name). */
+static int find_record(const rc_fn_list *l, const channel_map *map, const channel *c, int k, bool csv, bool coherence)
+{
+    int found = -1;
+    for (int i = 0; i < l->n; i++) {
+        const rc_fn_record *r = &l->rec[i];
+        if (r->coherence != coherence) continue;
+        bool match;
+        if (csv) match = r->pad == k && !strcmp(r->name, c->name);
+        else {
+            bool ref = r->ref_node == map->pad[k].node && abs(r->ref_dir) == map->pad[k].dir;
+            /* a multiple coherence (or one without a reference) belongs to both pads */
+            if (coherence && !ref)
+                ref = r->ref_node != map->pad[1 - k].node || abs(r->ref_dir) != map->pad[1 - k].dir;
+            match = r->resp_node == c->node && abs(r->resp_dir) == c->dir && ref;
+        }
+        if (match && (found < 0 || !coherence)) {
+            if (found >= 0 && !coherence) return -2;
+            found = i;
+        }
+    }
+    return found;
+}
+
+/* H per pad displacement in SI from a record's quantities; false with an error otherwise. */
+static bool convert(rc_loader *L, const rc_fn_record *r, const char *name, double complex *y)
+{
+    rc_node m = rc_file_mark(r->file, r->units_line ? r->units_line : r->line, 1);
+    if (r->den.kind == RC_QTY_FORCE) {
+        if (r->units_line) m.line++;  /* record 10 */
+        rc_err(L, &m, "%s: expected a response per pad displacement, velocity or acceleration, found one per force (a "
+               "response per pad force cannot be turned into one per pad displacement without the pad and tyre dynamics)", name);
+        return false;
+    }
+    bool load = is_load(name);
+    if (load != (r->num.kind == RC_QTY_FORCE)) {
+        rc_err(L, &m, "%s: expected %s numerator, found %s", name, load ? "a force" : "a motion (acceleration, velocity or displacement)",
+               r->num.kind == RC_QTY_FORCE ? "a force" : "a motion");
+        return false;
+    }
+    int power = (load ? 0 : 2 - r->num.order) + r->den.order;
+    double scale = r->num.scale / r->den.scale;
+    for (int i = 0; i < r->n; i++) {
+        double complex s = I * 2 * M_PI * r->x[i];
+        double complex p = 1;
+        for (int k = 0; k < power; k++) p *= s;
+        y[i] = r->y[i] * scale * p;
+    }
+    return true;
+}
+
+static bool same_axis(const rc_fn_record *a, const rc_fn_record *b)
+{
+    if (a->n != b->n) return false;
+    for (int i = 0; i < a->n; i++)
+        if (fabs(a->x[i] - b->x[i]) > 1e-9 * fmax(1, fabs(b->x[i]))) return false;
+    return true;
+}
+
+/* Fill t's arrays from the records, in map order (accelerations, then tyre loads). */
+static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, bool csv, const rc_node *at,
+                     rc_rig_test *t)
+{
+    int order[RC_FRF_MAX_OUT], n = 0, loads = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < map->n_out; i++)
+            if (is_load(map->out[i].name) == (pass == 1)) { order[n++] = i; loads += pass; }
+    bool sx = false, sz = false;
+    for (int i = 0; i < map->n_out; i++) {
+        sx |= !strcmp(map->out[i].name, "saddle_x");
+        sz |= !strcmp(map->out[i].name, "saddle_z");
+        for (int j = 0; j < i; j++)
+            if (!strcmp(map->out[i].name, map->out[j].name))
+                rc_err(L, map->out[i].at, "outputs: expected each output once, found %s twice", map->out[i].name);
+    }
+    if (!sx || !sz) rc_err(L, at, "outputs: expected saddle_x and saddle_z (the comfort indices need both), found %s missing",
+                           !sx && !sz ? "both" : !sx ? "saddle_x" : "saddle_z");
+    if (loads == 1) rc_err(L, at, "outputs: expected both front_tyre_load and rear_tyre_load or neither, found one");
+    if (L->errors) return;
+    const rc_fn_record *axis = NULL;
+    int rec[RC_FRF_MAX_OUT][2], crec[RC_FRF_MAX_OUT][2];
+    static const char *const pads[2] = { "front", "rear" };
+    for (int j = 0; j < n; j++) {
+        const channel *c = &map->out[order[j]];
+        for (int k = 0; k < 2; k++) {
+            rec[j][k] = find_record(l, map, c, k, csv, false);
+            crec[j][k] = find_record(l, map, c, k, csv, true);
+            if (rec[j][k] == -2)
+                rc_err(L, c->at, "outputs.%s: expected one FRF to the %s pad in %s, found several", c->name, pads[k],
+                       l->n ? l->rec[0].file : "the file");
+            else if (rec[j][k] < 0) {
+                if (csv) rc_err(L, c->at, "outputs.%s: expected columns %s_%s_re and _im (or _mag and _phase_deg) in the CSV, found none",
+                                c->name, c->name, pads[k]);
+                else rc_err(L, c->at, "outputs.%s: expected an FRF with response node %d direction %c and reference node %d "
+                            "direction %c (the %s pad) in the UFF file, found none", c->name, c->node, "XYZ"[c->dir - 1],
+                            map->pad[k].node, "XYZ"[map->pad[k].dir - 1], pads[k]);
+            } else {
+                const rc_fn_record *r = &l->rec[rec[j][k]];
+                if (!axis) axis = r;
+                else if (!same_axis(r, axis)) {
+                    rc_node m = rc_file_mark(r->file, r->line, 1);
+                    rc_err(L, &m, "%s %s: expected the frequencies of the FRF at line %d (%d points), found %d points or other values",
+                           c->name, pads[k], axis->line, axis->n, r->n);
+                }
+            }
+            if (crec[j][k] >= 0 && axis && !same_axis(&l->rec[crec[j][k]], axis)) {
+                const rc_fn_record *r = &l->rec[crec[j][k]];
+                rc_node m = rc_file_mark(r->file, r->line, 1);
+                rc_err(L, &m, "coherence of %s: expected the frequencies of the FRFs (%d points), found %d points or other values",
+                       c->name, axis->n, r->n);
+            }
+        }
+    }
+    if (L->errors || !axis) return;
+    t->n_f = axis->n;
+    t->n_out = n;
+    t->n_acc = n - loads;
+    t->tyre_loads = loads > 0;
+    size_t cells = (size_t)t->n_f * n * 2;
+    t->freq = malloc((size_t)t->n_f * sizeof *t->freq);
+    t->H = malloc(cells * sizeof *t->H);
+    t->coh = malloc(cells * sizeof *t->coh);
+    double complex *y = malloc((size_t)t->n_f * sizeof *y);
+    if (!t->freq || !t->H || !t->coh || !y) { free(y); rc_err(L, NULL, "out of memory"); return; }
+    memcpy(t->freq, axis->x, (size_t)t->n_f * sizeof *t->freq);
+    for (int j = 0; j < n; j++) {
+        const channel *c = &map->out[order[j]];
+        snprintf(t->out_name[j], RC_RIG_NAME, "%s", c->name);
+        for (int k = 0; k < 2; k++) {
+            const rc_fn_record *r = &l->rec[rec[j][k]];
+            if (!convert(L, r, c->name, y)) continue;
+            double sign = csv ? 1 : (r->resp_dir < 0 ? -1 : 1) * (r->ref_dir < 0 ? -1 : 1);
+            const rc_fn_record *cr = crec[j][k] >= 0 ? &l->rec[crec[j][k]] : NULL;
+            t->has_coherence |= cr != NULL;
+            for (int i = 0; i < t->n_f; i++) {
+                size_t q = ((size_t)i * n + j) * 2 + k;
+                t->H[q] = sign * y[i];
+                t->coh[q] = cr ? fmin(1, creal(cr->y[i])) : 1;
+            }
+        }
+    }
+    free(y);
+}
+
+rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags)
+{
+    memset(t, 0, sizeof *t);
+    t->coherence_min = 0.8;
+    t->low_band_max = 1;
+    rc_loader L = { .diags = diags };
+    rc_node *root = rc_yaml_parse_file(&L, path);
+    rc_status st = RC_OK;
+    rc_fn_list recs = { 0 };
+    if (!root) {
+        st = rc_parse_status(&L);
+        goto done;
+    }
+    static const char *const top_keys[] = { "name", "data", "format", "ordinate", "wheelbase", "speed", "coherence_min",
+                                            "low_band_max", "static_tyre_load", "inputs", "outputs", NULL };
+    rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
+    rc_check_keys(&top);
+    rc_read_name(&top, path, "a test name", t->name, sizeof t->name);
+    t->wheelbase = rc_number(&top, "wheelbase", true, 1, RC_POSITIVE, "distance between the pad centres in m");
+    t->speed = rc_number(&top, "speed", false, 0, RC_NONNEG, "surface speed of the pads in m/s (0: not rolling)");
+    t->coherence_min = rc_number(&top, "coherence_min", false, 0.8, RC_NONNEG, "coherence threshold");
+    t->low_band_max = rc_number(&top, "low_band_max", false, 1, RC_POSITIVE, "highest accepted first frequency in Hz");
+    double sl[2] = { 0, 0 };
+    char p[300];
+    if (rc_has(&top, "static_tyre_load") && rc_number_list(&top, "static_tyre_load", sl, 2, RC_POSITIVE, "load in N") != 2) {
+        const rc_node *n = rc_find(&top, "static_tyre_load", p, sizeof p);
+        rc_err(&L, n, "static_tyre_load: expected [front, rear] in N");
+    }
+    t->static_load[0] = sl[0];
+    t->static_load[1] = sl[1];
+    const rc_node *dn = rc_string_node(&top, "data", true, "the path of a UFF 58 or CSV file");
+    const rc_node *fn = rc_string_node(&top, "format", false, "uff58 or csv");
+    const rc_node *on = rc_string_node(&top, "ordinate", false, "real_imaginary or magnitude_phase");
+    bool mag_phase = false;
+    if (on) {
+        if (!strcmp(on->text, "magnitude_phase")) mag_phase = true;
+        else if (strcmp(on->text, "real_imaginary")) rc_err(&L, on, "ordinate: expected real_imaginary or magnitude_phase, found %s", on->text);
+    }
+    if (!dn) goto done;
+    rc_relative_to(path, dn->text, t->data_file, sizeof t->data_file);
+    size_t l = strlen(t->data_file);
+    bool csv = l > 4 && !strcmp(t->data_file + l - 4, ".csv");
+    if (fn) {
+        if (!strcmp(fn->text, "csv")) csv = true;
+        else if (!strcmp(fn->text, "uff58")) csv = false;
+        else rc_err(&L, fn, "format: expected uff58 or csv, found %s", fn->text);
+    }
+    if (csv && on) rc_err(&L, on, "ordinate: expected no ordinate for a CSV file (its column names give the form)");
+    t->format = csv ? RC_RIG_CSV : RC_RIG_UFF58;
+    channel_map map;
+    memset(&map, 0, sizeof map);
+    if (csv) read_csv_map(&top, &map);
+    else read_uff_map(&top, &map);
+    if (L.errors) goto done;
+    int before = L.errors;
+    if (csv) rc_frf_csv_read(&L, t->data_file, &recs);
+    else rc_uff58_read(&L, t->data_file, mag_phase, &recs);
+    if (L.errors > before) goto done;
+    if (csv && map.n_out == 0) {
+        /* every FRF of the file, in file order */
+        for (int i = 0; i < recs.n && map.n_out < RC_FRF_MAX_OUT; i++) {
+            bool seen = false;
+            for (int j = 0; j < map.n_out; j++) seen |= !strcmp(map.out[j].name, recs.rec[i].name);
+            if (!seen && !recs.rec[i].coherence) {
+                snprintf(map.out[map.n_out].name, RC_RIG_NAME, "%s", recs.rec[i].name);
+                map.out[map.n_out++].at = dn;
+            }
+        }
+    }
+    assemble(&L, &recs, &map, csv, rc_has(&top, "outputs") ? rc_find(&top, "outputs", p, sizeof p) : root, t);
+    if (!L.errors && t->freq && !(t->freq[0] <= t->low_band_max)) {
+        const rc_node *n = rc_has(&top, "low_band_max") ? rc_find(&top, "low_band_max", p, sizeof p) : dn;
+        rc_err(&L, n, "%s: expected measurements from at most %g Hz (low_band_max), found the first at %g Hz", t->data_file,
+               t->low_band_max, t->freq[0]);
+    }
+done:
+    rc_fn_list_free(&recs);
+    st = rc_finish_loading(&L, root, path, st);
+    if (st != RC_OK) rc_rig_test_free(t);
+    return st;
+}

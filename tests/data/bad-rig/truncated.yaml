@@ -1,0 +1,9 @@
+# the last dataset ends without its closing -1
+data: truncated.uff
+wheelbase: 1.3
+inputs:
+  front: {node: 101}
+  rear: {node: 102}
+outputs:
+  saddle_x: {node: 1, direction: X}
+  saddle_z: {node: 1}

@@ -1,0 +1,9 @@
+# record 7 declares 6 points, the data hold 5
+data: wrong-count.uff
+wheelbase: 1.3
+inputs:
+  front: {node: 101}
+  rear: {node: 102}
+outputs:
+  saddle_x: {node: 1, direction: X}
+  saddle_z: {node: 1}

@@ -1,0 +1,9 @@
+# Hand-written rig test: channels of double-uneven.uff
+data: double-uneven.uff
+wheelbase: 1.3
+inputs:
+  front: {node: 101, direction: Z}
+  rear: {node: 102, direction: Z}
+outputs:
+  saddle_x: {node: 1, direction: X}
+  saddle_z: {node: 1}
