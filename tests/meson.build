@@ -6,7 +6,7 @@ if valgrind.found()
   add_test_setup('valgrind', exe_wrapper : [valgrind, '-q', '--error-exitcode=1'], timeout_multiplier : 30)
 endif
 
-foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig']
+foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig', 'ride', 'simulate']
   exe = executable('test_' + t, 'test_' + t + '.c',
     c_args : test_args,
     dependencies : [ridecomfort_dep, fftw_dep, cairo_dep, gif_dep],

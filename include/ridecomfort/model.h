@@ -30,6 +30,8 @@ typedef struct {
     double road[2];       /* m, road elevation under the front and rear contact */
     double road_rate[2];  /* m/s */
     double drive_torque;  /* N m on the rear wheel, forward positive */
+    bool nonlinear;       /* false (trim, linearisation): dampers at the mean of bump and
+                             rebound, no friction; true (simulation): the full damper curves */
 } rc_state;
 
 /// Kinematics of one body at a state: mass data and Jacobians.
@@ -75,9 +77,19 @@ void rc_model_bodies(const rc_model *m, const double *q, rc_body_kin out[RC_NBOD
 /// point given in design coordinates and attached to body b.
 void rc_model_point(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
                     double pos[2], double *J);
+/// World acceleration (m/s^2, x and z) of a point given in design coordinates
+/// and attached to body b, at coordinates q, rates qd and accelerations qdd.
+void rc_model_point_accel(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
+                          const double *qd, const double *qdd, double acc[2]);
 /// Pose of body b at q as the rigid map from design coordinates to the
 /// world: world = R(angle) design + (tx, tz), R counter-clockwise in x-z.
 void rc_model_pose(const rc_model *m, rc_body_id b, const double *q, double *tx, double *tz, double *angle);
+/// Accelerations qdd (length n) at a state: solves M(q) qdd = Q - h by
+/// Cholesky. Errors: RC_ERR_NOT_SPD when the mass matrix is not positive definite.
+rc_status rc_model_accel(const rc_model *m, const rc_state *s, double *qdd);
+/// World x (m) and its rate (m/s) of the front and rear wheel centres, under which
+/// the radial tyres touch the road (index RC_FRONT, RC_REAR); vx may be NULL.
+void rc_model_contact_x(const rc_model *m, const double *q, const double *qd, double x[2], double vx[2]);
 /// Element forces at a state.
 void rc_model_forces(const rc_model *m, const rc_state *s, rc_forces *out);
 

@@ -31,7 +31,14 @@ typedef struct {
     int n_curve;             /* > 0: progressive spring, force(travel) table */
     double curve_travel[RC_MAX_CURVE]; /* m, increasing, first 0 */
     double curve_force[RC_MAX_CURVE];  /* N, increasing */
-    double damping;          /* N s/m along the element, mean of bump and rebound */
+    double damping;          /* N s/m along the element, mean of bump and rebound (the linear model's) */
+    /* optional non-linear damper and friction, used by the time-domain simulation only
+     * (rc_state.nonlinear); a file without them has bump = rebound = damping, no knee, no friction */
+    double damping_bump, damping_rebound;           /* N s/m below the knee, compression and extension */
+    double knee_velocity;                           /* m/s, 0: no knee (one slope each way) */
+    double damping_bump_high, damping_rebound_high; /* N s/m beyond the knee */
+    double friction;                                /* N, Coulomb friction force (0: none) */
+    double friction_velocity;                       /* m/s, smoothing: F = friction tanh(v / friction_velocity) */
     double stroke;           /* m, travel at which the bump stop engages */
     double bumper_stiffness; /* N/m, bump stop and top-out stop */
     rc_vec2 upper_mount;     /* m, on the frame (rear only) */

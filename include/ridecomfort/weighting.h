@@ -7,6 +7,15 @@
 /// Frequency weightings of ISO 2631-1 (Annex A) and ISO 5349-1 (Wh).
 typedef enum { RC_W_NONE, RC_WK, RC_WD, RC_WC, RC_WE, RC_WH, RC_W_COUNT } rc_weighting;
 
+/// Parameters of a weighting (conventions.md table): corner frequencies in Hz,
+/// 0 for a stage at infinity (left out).
+typedef struct {
+    double f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K;
+} rc_weighting_params;
+
+/// Parameters of w, or NULL for RC_W_NONE (static storage).
+const rc_weighting_params *rc_weighting_get_params(rc_weighting w);
+
 /// Complex weighting W(i 2 pi f) (dimensionless); RC_W_NONE is 1.
 double _Complex rc_weighting_eval(rc_weighting w, double freq_hz);
 /// |W(f)|.

@@ -6,9 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-typedef struct {
-    double f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K; /* Hz; 0 for a stage at infinity */
-} filter;
+typedef rc_weighting_params filter; /* Hz; 0 for a stage at infinity */
 
 static const filter filters[RC_W_COUNT] = {
     [RC_WK] = { 0.4, 100, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91, 1 },
@@ -17,6 +15,11 @@ static const filter filters[RC_W_COUNT] = {
     [RC_WE] = { 0.4, 100, 1.0, 1.0, 0.63, 0, 0, 0, 0, 1 },
     [RC_WH] = { 6.310, 1258.9, 15.915, 15.915, 0.64, 0, 0, 0, 0, 1 },
 };
+
+const rc_weighting_params *rc_weighting_get_params(rc_weighting w)
+{
+    return (w > RC_W_NONE && w < RC_W_COUNT) ? &filters[w] : NULL;
+}
 
 double complex rc_weighting_eval(rc_weighting w, double freq_hz)
 {

@@ -12,6 +12,7 @@ model_lib = static_library('rcmodel', files(
     'modes.c',
     'frf.c',
     'forced.c',
+    'simulate.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : [pub_inc],

@@ -205,6 +205,28 @@ static double spring_force(const spring_damper *s, double c)
     return f;
 }
 
+/* Damper (and friction) force along the element, N, compression positive, at the
+ * compression rate v (m/s). Linear model: the mean of bump and rebound, no
+ * friction. Simulation: bump and rebound slopes, beyond the knee the high-speed
+ * slopes, plus Coulomb friction smoothed as friction tanh(v / friction_velocity). */
+static double damper_force(const rc_suspension *p, double v, bool nonlinear)
+{
+    if (!nonlinear) return p->damping * v;
+    bool bump = v > 0;
+    double c = bump ? p->damping_bump : p->damping_rebound;
+    if (p->damping_bump == 0 && p->damping_rebound == 0) c = p->damping; /* not given */
+    double f;
+    if (p->knee_velocity > 0 && fabs(v) > p->knee_velocity) {
+        double ch = bump ? p->damping_bump_high : p->damping_rebound_high;
+        double sgn = bump ? 1.0 : -1.0;
+        f = sgn * (c * p->knee_velocity + ch * (fabs(v) - p->knee_velocity));
+    } else {
+        f = c * v;
+    }
+    if (p->friction > 0) f += p->friction * tanh(v / p->friction_velocity);
+    return f;
+}
+
 /* Length, rate, travel and gradient d(length)/dq of a suspension element. */
 static double element(const kin *k, const spring_damper *s, const double upper[2],
                       const double lower[2], double *rate, double dl[RC_NQ])
@@ -229,8 +251,12 @@ typedef struct {
 /* Tyre forces on a wheel: radial (lift-off when unloaded), longitudinal from
  * slip with the effective rolling radius R - deflection/3, rolling resistance
  * as a forward shift of the normal force. */
+#define TOUCHDOWN_DEFLECTION 5e-4 /* m: the simulation ramps the tyre's damping force in over
+                                      the first 0.5 mm of deflection, so the radial force is
+                                      continuous at touchdown and step control does not stall */
+
 static void tyre(const rc_model *m, const kin *k, int wb, const rc_wheel *w, const rc_tyre *t,
-                 double road, double road_rate, double *Q, tyre_out *out)
+                 double road, double road_rate, bool smooth, double *Q, tyre_out *out)
 {
     const double *o = k->o[wb], *vo = k->vo[wb];
     double rho = o[1] - road;           /* loaded radius */
@@ -238,7 +264,8 @@ static void tyre(const rc_model *m, const kin *k, int wb, const rc_wheel *w, con
     double defl_rate = -(vo[1] - road_rate);
     double N = 0, Fx = 0;
     if (defl > 0) {
-        N = t->radial_stiffness * defl + t->radial_damping * defl_rate;
+        double ramp = (smooth && defl < TOUCHDOWN_DEFLECTION) ? defl / TOUCHDOWN_DEFLECTION : 1.0;
+        N = t->radial_stiffness * defl + ramp * t->radial_damping * defl_rate;
         if (N < 0) N = 0;
         double re = w->radius - defl / 3.0;
         double vslip = vo[0] + k->omega[wb] * re;
@@ -281,9 +308,10 @@ static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q
         if (sd->separate_damper) {
             double drate, ddl[RC_NQ];
             element(k, sd, sd->damper_upper, sd->damper_lower, &drate, ddl);
-            for (int n = 0; n < RC_NQ; n++) Q[n] -= sd->p->damping * drate * ddl[n];
+            double fd = damper_force(sd->p, -drate, s->nonlinear);
+            for (int n = 0; n < RC_NQ; n++) Q[n] += fd * ddl[n];
         } else {
-            F -= sd->p->damping * rate;
+            F += damper_force(sd->p, -rate, s->nonlinear);
         }
         for (int n = 0; n < RC_NQ; n++) Q[n] += F * dl[n];
         if (fo) { fo->travel[i] = c; fo->spring_force[i] = fs; }
@@ -291,9 +319,9 @@ static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q
     const rc_vehicle *v = &m->v;
     tyre_out to[2];
     tyre(m, k, RC_BODY_FRONT_WHEEL, &v->front_wheel, &v->front_tyre, s->road[RC_FRONT],
-         s->road_rate[RC_FRONT], Q, &to[RC_FRONT]);
+         s->road_rate[RC_FRONT], s->nonlinear, Q, &to[RC_FRONT]);
     tyre(m, k, RC_BODY_REAR_WHEEL, &v->rear_wheel, &v->rear_tyre, s->road[RC_REAR],
-         s->road_rate[RC_REAR], Q, &to[RC_REAR]);
+         s->road_rate[RC_REAR], s->nonlinear, Q, &to[RC_REAR]);
 
     double vcp[2], Jcp[2][RC_NQ];
     point(k, RC_BODY_FRAME, m->cp, NULL, vcp, Jcp, NULL);
@@ -357,6 +385,57 @@ void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, 
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
 }
 
+/* Cholesky factorisation and solve of the n×n SPD matrix A (overwritten) for b. */
+static bool cholesky_solve(double *A, double *b, int n)
+{
+    for (int j = 0; j < n; j++) {
+        double d = A[j * n + j];
+        for (int k = 0; k < j; k++) d -= A[j * n + k] * A[j * n + k];
+        if (!(d > 0)) return false;
+        d = sqrt(d);
+        A[j * n + j] = d;
+        for (int i = j + 1; i < n; i++) {
+            double s = A[i * n + j];
+            for (int k = 0; k < j; k++) s -= A[i * n + k] * A[j * n + k];
+            A[i * n + j] = s / d;
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        double s = b[i];
+        for (int k = 0; k < i; k++) s -= A[i * n + k] * b[k];
+        b[i] = s / A[i * n + i];
+    }
+    for (int i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (int k = i + 1; k < n; k++) s -= A[k * n + i] * b[k];
+        b[i] = s / A[i * n + i];
+    }
+    return true;
+}
+
+rc_status rc_model_accel(const rc_model *m, const rc_state *s, double *qdd)
+{
+    kin k;
+    kinematics(m, s->q, s->qd, &k);
+    double Q[RC_NQ], h[RC_NQ], M[RC_NQ * RC_NQ];
+    forces(m, s, &k, Q, h, NULL);
+    mass_matrix(m, &k, M);
+    for (int i = 0; i < RC_NQ; i++) qdd[i] = Q[i] - h[i];
+    return cholesky_solve(M, qdd, RC_NQ) ? RC_OK : RC_ERR_NOT_SPD;
+}
+
+void rc_model_contact_x(const rc_model *m, const double *q, const double *qd, double x[2], double vx[2])
+{
+    kin k;
+    kinematics(m, q, qd, &k);
+    x[RC_FRONT] = k.o[RC_BODY_FRONT_WHEEL][0];
+    x[RC_REAR] = k.o[RC_BODY_REAR_WHEEL][0];
+    if (vx) {
+        vx[RC_FRONT] = k.vo[RC_BODY_FRONT_WHEEL][0];
+        vx[RC_REAR] = k.vo[RC_BODY_REAR_WHEEL][0];
+    }
+}
+
 void rc_model_forces(const rc_model *m, const rc_state *s, rc_forces *out)
 {
     kin k;
@@ -387,6 +466,18 @@ void rc_model_point(const rc_model *m, rc_body_id b, rc_vec2 design, const doubl
     double Jp[2][RC_NQ];
     point(&k, (int)b, p, pos, NULL, Jp, NULL);
     if (J) memcpy(J, Jp, sizeof Jp);
+}
+
+void rc_model_point_accel(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
+                          const double *qd, const double *qdd, double acc[2])
+{
+    kin k;
+    kinematics(m, q, qd, &k);
+    double p[2] = { design.x - m->origin[b][0], design.z - m->origin[b][1] };
+    double J[2][RC_NQ];
+    point(&k, (int)b, p, NULL, NULL, J, acc);
+    for (int i = 0; i < 2; i++)
+        for (int n = 0; n < RC_NQ; n++) acc[i] += J[i][n] * qdd[n];
 }
 
 static void to_local(const rc_model *m, int b, rc_vec2 d, double out[2])

@@ -1,0 +1,276 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Time-domain simulation of the non-linear model against the linear theory. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "check.h"
+#include "ridecomfort/ridecomfort.h"
+#include "ridecomfort/frf.h"
+#include "ridecomfort/ride.h"
+
+static rc_model *load(const char *name, rc_vehicle *v)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", RC_SOURCE_DIR, name);
+    rc_diag_list dl;
+    memset(&dl, 0, sizeof dl);
+    if (rc_config_load_vehicle(path, v, &dl) != RC_OK) { fprintf(stderr, "cannot load %s\n", path); exit(1); }
+    rc_diag_list_clear(&dl);
+    rc_model *m;
+    rc_model_create(v, &m);
+    return m;
+}
+
+/* Linear vehicle (the scooter with symmetric damping, no friction) on the very
+ * good road, speeds 12-28 m/s (beta 4, 4), road wavelengths down to 1 m
+ * (12 Hz at 12 m/s and more above, so 1-12 Hz is fully excited at every
+ * speed) where the front tyre keeps contact 99.5 % of the time: the
+ * simulated Welch PSDs of the saddle against the frequency-domain mission
+ * mean (the same model linearised at the mean speed) on 1-12 Hz.
+ * - bias: the mean of log(sim/linear) over the band within ±0.08 at 240 s
+ *   (Welch with 119 segments: standard error of one bin about 0.1, of the
+ *   band mean of 45 correlated bins about 0.02; the rest is the lift-off and
+ *   the speed-dependent trim);
+ * - the rms of log(sim/linear) shrinks with the duration like 1/sqrt(T):
+ *   60 s against 240 s, a ratio of at least 1.5 (2 expected);
+ * - I from the ISO time-domain filters within 5 % of the frequency-domain I
+ *   at 240 s. */
+static void log_stats(const rc_ride_result *r, double *bias, double *rms)
+{
+    double s = 0, s2 = 0;
+    int n = 0;
+    for (int i = 0; i < r->n_f; i++) {
+        double f = i * r->df;
+        if (f < 1 || f > 12) continue;
+        for (int a = 0; a < 2; a++) {
+            int o = a ? r->saddle_z : r->saddle_x;
+            double l = log(r->welch[o * r->n_f + i] / r->fd_psd[a * r->n_f + i]);
+            s += l;
+            s2 += l * l;
+            n++;
+        }
+    }
+    *bias = s / n;
+    *rms = sqrt(s2 / n);
+}
+
+static void test_linear_psd(const rc_model *m)
+{
+    rc_mission ms = rc_mission_defaults();
+    ms.speed.vmin = 12;
+    ms.speed.vmax = 28;
+    ms.speed.a = ms.speed.b = 4;
+    rc_road_from_class("very_good", &ms.road);
+    double bias[2], rms[2], I_t = 0, I_f = 0;
+    const double dur[2] = { 60, 240 };
+    for (int k = 0; k < 2; k++) {
+        rc_ride_options o = rc_ride_defaults();
+        o.duration = dur[k];
+        o.linear_elements = true;
+        o.road.lambda_min = 1.0;
+        rc_ride_result *r;
+        char why[256];
+        rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
+        CHECK(st == RC_OK, "ride: %s %s", rc_status_str(st), why);
+        if (st != RC_OK) return;
+        log_stats(r, &bias[k], &rms[k]);
+        fprintf(stderr, "duration %g s: bias %.4f rms %.4f, I time %.4f frequency %.4f, off road %.4f, KS %.4f\n",
+                dur[k], bias[k], rms[k], r->I_time, r->I_frequency, r->off_road_any, r->ks_distance);
+        I_t = r->I_time;
+        I_f = r->I_frequency;
+        CHECK(r->ks_distance < 0.06, "KS distance %g", r->ks_distance);
+        rc_ride_result_destroy(r);
+    }
+    CHECK_NEAR(bias[1], 0, 0, 0.08);
+    CHECK(rms[0] / rms[1] > 1.5, "Monte Carlo error 60 s %g, 240 s %g", rms[0], rms[1]);
+    CHECK_NEAR(I_t, I_f, 0.05, 0);
+}
+
+/* Same seed: byte-identical histories; another seed: different. */
+static void test_seed(const rc_model *m)
+{
+    rc_mission ms = rc_mission_defaults();
+    ms.speed.vmin = 15;
+    ms.speed.vmax = 20;
+    rc_road_from_class("good", &ms.road);
+    rc_ride_options o = rc_ride_defaults();
+    o.duration = 4;
+    o.lead_in = 1;
+    o.segment_s = 1;
+    o.frequency_domain = false;
+    rc_ride_result *a, *b, *c;
+    char why[256];
+    rc_ride(m, &ms, &o, &a, why, sizeof why);
+    rc_ride(m, &ms, &o, &b, why, sizeof why);
+    o.seed = 2;
+    rc_ride(m, &ms, &o, &c, why, sizeof why);
+    size_t bytes = sizeof(double) * (size_t)a->sim->n * (size_t)a->sim->n_out;
+    CHECK(!memcmp(a->sim->acc, b->sim->acc, bytes), "same seed");
+    CHECK(memcmp(a->sim->acc, c->sim->acc, bytes) != 0, "other seed");
+    rc_ride_result_destroy(a);
+    rc_ride_result_destroy(b);
+    rc_ride_result_destroy(c);
+}
+
+typedef struct { double amp, wavelength; } sine_road;
+
+static void sine_eval(const void *ctx, double s, double *w, double *slope)
+{
+    const sine_road *r = ctx;
+    double k = 2 * M_PI / r->wavelength;
+    *w = r->amp * sin(k * s);
+    *slope = r->amp * k * cos(k * s);
+}
+
+static void const_speed(const void *ctx, double t, double *v, double *a)
+{
+    *v = *(const double *)ctx;
+    *a = 0;
+}
+
+/* A 1 mm sine road of 5 m wavelength at 20 m/s (4 Hz): after 4 s the saddle's
+ * vertical acceleration is A Im((H_f e^{i th_f} + H_r e^{i th_r}) e^{i w t}),
+ * th the road phase at each wheel's start position, H the linear FRF at the
+ * trim (rc_frf): amplitude within 2 %, phase within 0.03 rad, fitted over
+ * 20 periods. The same at 12 Hz (1.67 m at 20 m/s), where the front hop acts. */
+static void test_sine(const rc_model *m, double wavelength)
+{
+    double V = 20;
+    sine_road road = { 1e-3, wavelength };
+    rc_sim_options o = rc_sim_defaults();
+    o.duration = 9;
+    o.road = sine_eval;
+    o.road_ctx = &road;
+    o.road_start = 3.3;
+    o.speed = const_speed;
+    o.speed_ctx = &V;
+    o.linear_elements = true;
+    rc_trim t;
+    rc_trim_solve(m, V, &t);
+    rc_linear lin;
+    rc_linearize(m, &t, RC_LINEARIZE_STEP, &lin);
+    rc_frf *frf;
+    CHECK(rc_frf_create(&lin, &frf) == RC_OK, "frf");
+    double f = V / wavelength, x0[2];
+    rc_model_contact_x(m, t.state.q, NULL, x0, NULL);
+    /* the simulation starts on the sine: start from the trim and let the
+     * transient (slowest mode 30 % damped at 2.7 Hz) die out for 4 s */
+    double complex H[2 * RC_FRF_MAX_OUT];
+    rc_frf_eval(frf, f, H);
+    int zo = -1;
+    for (int i = 0; i < lin.n_out; i++) if (!strcmp(lin.out_name[i], "saddle_z")) zo = i;
+    double complex Z = road.amp * (H[zo * 2 + 0] * cexp(I * 2 * M_PI * (o.road_start + x0[RC_FRONT]) / wavelength)
+                                 + H[zo * 2 + 1] * cexp(I * 2 * M_PI * (o.road_start + x0[RC_REAR]) / wavelength));
+    rc_sim_result *r;
+    char why[256];
+    rc_status st = rc_simulate(m, &o, &r, why, sizeof why);
+    CHECK(st == RC_OK, "simulate %s", why);
+    if (st != RC_OK) return;
+    int i0 = (int)(4 * r->sample_rate), n = (int)(20 / f * r->sample_rate + 0.5);
+    double a = 0, b = 0;
+    int sim_z = 1; /* saddle is the first comfort point */
+    for (int i = i0; i < i0 + n; i++) {
+        double tt = i / r->sample_rate, y = r->acc[sim_z * r->n + i];
+        a += 2.0 / n * y * sin(2 * M_PI * f * tt);
+        b += 2.0 / n * y * cos(2 * M_PI * f * tt);
+    }
+    double complex got = a + I * b;
+    fprintf(stderr, "sine road %.2f Hz: |a| simulated %.5g, linear %.5g m/s^2, phase difference %.4f rad\n", f, cabs(got), cabs(Z), carg(got / Z));
+    CHECK_NEAR(cabs(got), cabs(Z), 0.02, 0);
+    CHECK_NEAR(carg(got / Z), 0, 0, 0.03);
+    rc_sim_result_destroy(r);
+    rc_frf_destroy(frf);
+}
+
+/* Mechanical energy of the model at a sample: kinetic 1/2 q'M q', gravity,
+ * linear springs (no preload, no stop engaged in this test) and tyres. */
+static double energy(const rc_model *m, const rc_sim_result *r, int i)
+{
+    const rc_vehicle *v = rc_model_vehicle(m);
+    const double *q = &r->q[(size_t)i * RC_NQ], *qd = &r->qd[(size_t)i * RC_NQ];
+    double M[RC_NQ * RC_NQ], T = 0, U = 0;
+    rc_model_mass_matrix(m, q, M);
+    for (int a = 0; a < RC_NQ; a++)
+        for (int b = 0; b < RC_NQ; b++) T += 0.5 * qd[a] * M[a * RC_NQ + b] * qd[b];
+    rc_body_kin bk[RC_NBODY];
+    rc_model_bodies(m, q, bk);
+    for (int b = 0; b < RC_NBODY; b++) U += bk[b].mass * 9.80665 * bk[b].com[1];
+    const rc_suspension *s[2] = { &v->front, &v->rear };
+    const rc_tyre *ty[2] = { &v->front_tyre, &v->rear_tyre };
+    for (int w = 0; w < 2; w++) {
+        double c = r->travel[w * r->n + i], d = r->tyre_deflection[w * r->n + i];
+        U += 0.5 * s[w]->stiffness * c * c;
+        if (d > 0) U += 0.5 * ty[w]->radial_stiffness * d * d;
+    }
+    return T + U;
+}
+
+/* Free decay of the 2-DOF test vehicle with real unsprung masses, released
+ * 8 mm above its trim at 10 m/s on a flat road, no longitudinal forces:
+ * undamped, the energy stays within 1e-4 of the released excess; damped,
+ * the energy lost equals the damper work, sum of c v^2 dt (trapezoid at
+ * 400 Hz), within 1 %. */
+static void test_energy(double damping)
+{
+    rc_vehicle v;
+    rc_model *m0 = load("tests/data/twodof.yaml", &v);
+    rc_model_destroy(m0);
+    v.front_wheel.mass = v.rear_wheel.mass = 6;
+    v.swingarm.mass = v.fork.mass = 2;
+    v.front_tyre.radial_stiffness = v.rear_tyre.radial_stiffness = 1.5e5;
+    v.front.damping = v.rear.damping = damping;
+    rc_model *m;
+    rc_model_create(&v, &m);
+    double V = 10;
+    rc_trim t;
+    CHECK(rc_trim_solve(m, V, &t) == RC_OK, "trim");
+    rc_state s0 = t.state;
+    s0.q[RC_Q_Z] += 0.008;
+    rc_sim_options o = rc_sim_defaults();
+    o.duration = 3;
+    o.speed = const_speed;
+    o.speed_ctx = &V;
+    o.speed_gain = o.speed_igain = 0;
+    o.initial = &s0;
+    o.rtol = 1e-8;
+    o.atol = 1e-10;
+    rc_sim_result *r;
+    char why[256];
+    CHECK(rc_simulate(m, &o, &r, why, sizeof why) == RC_OK, "simulate %s", why);
+    double e0 = energy(m, r, 0), e1 = energy(m, r, r->n - 1);
+    rc_sim_result *rt;
+    rc_sim_options ot = o;
+    ot.initial = &t.state;
+    ot.duration = 0.01;
+    rc_simulate(m, &ot, &rt, why, sizeof why);
+    double excess = e0 - energy(m, rt, 0);
+    double work = 0, dt = 1 / r->sample_rate;
+    for (int i = 0; i < r->n; i++) {
+        double p = 0;
+        for (int w = 0; w < 2; w++) p += damping * r->travel_rate[w * r->n + i] * r->travel_rate[w * r->n + i];
+        work += (i == 0 || i == r->n - 1 ? 0.5 : 1.0) * p * dt;
+    }
+    fprintf(stderr, "free decay, damping %g: released %.6g J, lost %.6g J, damper work %.6g J\n",
+            damping, excess, e0 - e1, work);
+    CHECK(excess > 1, "released energy %g J", excess);
+    if (damping == 0) CHECK_NEAR(e1, e0, 0, 1e-4 * excess);
+    else CHECK_NEAR(e0 - e1, work, 0.01, 0);
+    rc_sim_result_destroy(r);
+    rc_sim_result_destroy(rt);
+    rc_model_destroy(m);
+}
+
+int main(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("vehicles/scooter150.yaml", &v);
+    test_energy(0);
+    test_energy(400);
+    test_sine(m, 5.0);
+    test_sine(m, 20.0 / 12);
+    test_seed(m);
+    test_linear_psd(m);
+    rc_model_destroy(m);
+    return CHECK_DONE();
+}
