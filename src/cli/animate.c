@@ -108,6 +108,7 @@ int rc_cli_animate(int argc, char **argv)
     if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
     const char *vehicle = opt.vehicle, *dir = opt.dir, *only = opt.only;
     rc_anim_options o = opt.anim;
+    if (rc_cli_show_progress()) o.progress = rc_cli_progress;
     double speed = opt.speed;
     rc_road_input road = opt.road;
     bool sine = opt.sine;

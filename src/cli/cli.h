@@ -108,6 +108,8 @@ extern int rc_cli_verbosity;
 void rc_cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /// Detail on stderr, only with --verbose.
 void rc_cli_info(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/// The library's notes (rc_note_fn) through rc_cli_note.
+void rc_cli_library_note(void *user, const char *message);
 /// True when progress should be shown: stderr is a terminal and not --quiet.
 bool rc_cli_show_progress(void);
 /// A progress callback for the library (rc_progress_fn): one line on stderr, redrawn.

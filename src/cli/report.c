@@ -162,12 +162,14 @@ int rc_cli_report(int argc, char **argv)
         rc_model_destroy(m);
         return RC_EXIT_FAIL;
     }
-    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim };
+    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim,
+                           rc_cli_show_progress() ? rc_cli_progress : NULL, rc_cli_library_note, NULL };
     st = rc_report_write(&in, dir, why, sizeof why);
     int exit_code = RC_EXIT_OK;
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
-        exit_code = st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        exit_code = st == RC_ERR_INPUT ? RC_EXIT_INPUT
+                  : st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
     } else {
         rc_outfile of;
         if (rc_out_open(&of, dir, "results.json") == 0) {
