@@ -74,7 +74,7 @@ with tempfile.TemporaryDirectory() as tmp:
             fail += check_figures(os.path.join(out, "figures"), what)
             text = subprocess.run(["pdftotext", os.path.join(out, "report.pdf"), "-"], capture_output=True,
                                   text=True).stdout
-            if re.search(r"over the\s+mission|missions\s+\(the|\{\w+\}", text):
+            if re.search(r"over the\s+mission,|the  +mission|missions\s+\(the|\{\w+\}", text):
                 fail.append("%s: a caption with an empty placeholder" % what)
             missing = named - names
             noted = "not in this run" in p.stderr
