@@ -77,7 +77,7 @@ static int parse(int argc, char **argv, animate_options *o)
         { .name = "format", .type = RC_OPT_CHOICE, .to.i = &format, .metavar = "gif|webp", .def = "gif",
           .help = "animation file format", .choices = "gif|webp" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s",
-          .def = "20", .help = "trim speed" },
+          .def = "20", .help = "trim speed", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "bump", .type = RC_OPT_CUSTOM, .to.custom = o, .metavar = "H,L", .unit = "m",
           .def = "0.03,0.5", .help = "forced response over a cosine bump of height H and length L",
           .parse = parse_bump },

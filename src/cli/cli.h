@@ -39,6 +39,7 @@
 #define RC_CLI_H
 
 #include <stdbool.h>
+#include "ridecomfort/analysis.h"
 #include "ridecomfort/ridecomfort.h"
 
 enum { RC_EXIT_OK = 0, RC_EXIT_FAIL = 1, RC_EXIT_INPUT = 2, RC_EXIT_NUMERIC = 3 };
@@ -126,6 +127,12 @@ int rc_cli_load_vehicle(const char *path, rc_vehicle *v);
 int rc_cli_parse_positive(const char *opt, const char *text, double *out);
 /// Build the model, trim and linearise; prints named errors and returns the exit status.
 int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin);
+
+/// Before an analysis: plausible speeds and frequency range (mission.h), and the
+/// work estimate (rc_analysis_work) within RC_WORK_LIMIT and RC_MEMORY_LIMIT
+/// unless allow_large (--allow-large). Prints the error; returns the exit status.
+int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
+                          double designs, const rc_vehicle *v, bool allow_large);
 
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);
