@@ -24,6 +24,8 @@ static const command commands[] = {
       "design-review report: report.pdf, figures/, results.json" },
     { "animate", rc_cli_animate, "VEHICLE.yaml -o DIR [--mode NAME] [--format gif|webp] ...",
       "mode-shape and forced-response animations" },
+    { "compare", rc_cli_compare, "BASE.yaml VARIANT.yaml... [--mission M.yaml ...] [--thresholds T.yaml] -o DIR",
+      "variants against a base: comparison.pdf, .json, .csv, summary.md, junit.xml" },
 };
 
 static void usage(FILE *f)
@@ -44,7 +46,7 @@ static void usage(FILE *f)
           "  -v, --verbose   also say what is computed and written; also after COMMAND\n"
           "\n"
           "Exit status: 0 success, 2 invalid input, 3 numerical failure (no trim,\n"
-          "unstable vehicle, singular system), 1 other errors.\n", f);
+          "unstable vehicle, singular system), 4 a threshold of compare failed, 1 other errors.\n", f);
 }
 
 int main(int argc, char **argv)

@@ -7,6 +7,7 @@ ridecomfort_exe = executable('ridecomfort', files(
     'analyze.c',
     'report.c',
     'animate.c',
+    'compare.c',
   ),
   include_directories : [pub_inc, version_inc, output_inc],
   link_with : [output_lib],

@@ -15,41 +15,6 @@
 
 #define MAX_MISSIONS 16
 
-/* The report date: explicit, the template's, SOURCE_DATE_EPOCH, or the
- * vehicle file's modification time (all reproducible for the same input). */
-static int report_date(const char *opt, const rc_template *t, const char *vehicle, char out[16])
-{
-    if (opt) {
-        int y, m, d;
-        char extra;
-        if (sscanf(opt, "%4d-%2d-%2d%c", &y, &m, &d, &extra) != 3 || m < 1 || m > 12 || d < 1 || d > 31) {
-            fprintf(stderr, "ridecomfort report: error: --date: expected YYYY-MM-DD, found '%s'\n", opt);
-            return RC_EXIT_INPUT;
-        }
-        snprintf(out, 16, "%04d-%02d-%02d", y, m, d);
-        return RC_EXIT_OK;
-    }
-    if (t->date[0]) { snprintf(out, 16, "%s", t->date); return RC_EXIT_OK; }
-    time_t when = 0;
-    const char *sde = getenv("SOURCE_DATE_EPOCH");
-    if (sde && *sde) {
-        char *end;
-        long long v = strtoll(sde, &end, 10);
-        if (*end || v < 0) {
-            fprintf(stderr, "ridecomfort report: error: SOURCE_DATE_EPOCH: expected seconds since 1970, found '%s'\n", sde);
-            return RC_EXIT_INPUT;
-        }
-        when = (time_t)v;
-    } else {
-        struct stat st;
-        if (stat(vehicle, &st) == 0) when = st.st_mtime;
-    }
-    struct tm tm;
-    gmtime_r(&when, &tm);
-    strftime(out, 16, "%Y-%m-%d", &tm);
-    return RC_EXIT_OK;
-}
-
 static void add_speed(rc_analysis_options *o, double v)
 {
     for (int i = 0; i < o->n_speeds; i++)
@@ -63,7 +28,6 @@ typedef struct {
     int n_missions;
     double dpi;
     bool no_anim;
-    bool allow_large;
 } report_options;
 
 static int parse(int argc, char **argv, report_options *o)
@@ -83,8 +47,6 @@ static int parse(int argc, char **argv, report_options *o)
           .def = "150", .help = "PNG resolution of the figures", .min = 0, .max = 1200 },
         { .name = "no-animations", .type = RC_OPT_FLAG, .to.flag = &o->no_anim,
           .help = "leave out the animation sections (no OSMesa rendering)" },
-        { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
-          .help = "run even when the work estimate is beyond the limit (see README)" },
     };
     const rc_cli_command c = {
         "report", "VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR [OPTIONS]",
@@ -135,7 +97,7 @@ int rc_cli_report(int argc, char **argv)
     }
     if (bad) return bad;
     char date[16];
-    if ((rc = report_date(date_opt, &tpl, vehicle, date))) return rc;
+    if ((rc = rc_cli_date("report", date_opt, tpl.date, vehicle, date))) return rc;
 
     rc_analysis_options opt = rc_analysis_defaults();
     opt.frf_speed = tpl.frf_speed;
@@ -149,11 +111,6 @@ int rc_cli_report(int argc, char **argv)
         }
     }
     if (opt.n_speeds == 0) add_speed(&opt, opt.frf_speed);
-    double designs = 0; /* a sensitivity figure: two maps of grid x grid designs */
-    for (int i = 0; i < tpl.n_sections; i++)
-        if (tpl.sections[i].type == RC_SEC_FIGURE && tpl.sections[i].figure == RC_FIG_SENSITIVITY)
-            designs += 2.0 * tpl.sections[i].grid * tpl.sections[i].grid;
-    if ((rc = rc_cli_check_analysis("report", ms, n_missions, &opt, designs, &v, o.allow_large))) return rc;
     rc_model *m;
     if (rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
     rc_results *r;
@@ -170,14 +127,12 @@ int rc_cli_report(int argc, char **argv)
         rc_model_destroy(m);
         return RC_EXIT_FAIL;
     }
-    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim,
-                           rc_cli_show_progress() ? rc_cli_progress : NULL, rc_cli_library_note, NULL };
+    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim };
     st = rc_report_write(&in, dir, why, sizeof why);
     int exit_code = RC_EXIT_OK;
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
-        exit_code = st == RC_ERR_INPUT ? RC_EXIT_INPUT
-                  : st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        exit_code = st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
     } else {
         rc_outfile of;
         if (rc_out_open(&of, dir, "results.json") == 0) {

@@ -11,6 +11,7 @@ comfort_lib = static_library('rccomfort', files(
     'speed_history.c',
     'signal.c',
     'ride.c',
+    'compare.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : [pub_inc],

@@ -12,6 +12,8 @@ input_lib = static_library('rcinput', files(
     'uff58.c',
     'frf_csv.c',
     'rig_schema.c',
+    'thresholds_schema.c',
+    'flatten.c',
   ),
   include_directories : [pub_inc],
   dependencies : [m_dep, yaml_dep])

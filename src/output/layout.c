@@ -124,7 +124,7 @@ void rc_layout_table(rc_layout *L, int ncol, const char *const *head, int nrow, 
     cairo_t *cr = L->cr;
     double W = rc_layout_width(L), rowh = BODY * 1.55, w, h;
     double cap_h = 0;
-    char cap[1200] = "";
+    char cap[2400] = "";
     if (caption && caption[0]) {
         L->tab_no++;
         snprintf(cap, sizeof cap, "<b>Table %d:</b> %s", L->tab_no, caption);
@@ -162,7 +162,7 @@ void rc_layout_table(rc_layout *L, int ncol, const char *const *head, int nrow, 
 
 void rc_layout_figure(rc_layout *L, rc_figure *f, double fig_h, const char *caption)
 {
-    char cap[1200];
+    char cap[2400];
     L->fig_no++;
     snprintf(cap, sizeof cap, "<b>Figure %d:</b> %s", L->fig_no, caption);
     double w, h;

@@ -11,6 +11,8 @@ output_lib = static_library('rcoutput', files(
     'figures.c',
     'layout.c',
     'report.c',
+    'comparison.c',
+    'comparison_io.c',
   ),
   include_directories : [pub_inc, version_inc],
   dependencies : [m_dep, cairo_dep, pangocairo_dep, lapacke_dep])

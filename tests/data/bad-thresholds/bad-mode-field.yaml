@@ -1,0 +1,1 @@
+modes.bounce.frequncy_hz: {min: 1}

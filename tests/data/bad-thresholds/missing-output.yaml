@@ -1,0 +1,1 @@
+point_weighted_rms.pillion_z: {max: 3}

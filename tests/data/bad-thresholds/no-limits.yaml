@@ -1,0 +1,2 @@
+# no limits at all
+missions: {}

@@ -1,0 +1,2 @@
+I0: {max: lots}
+Q0: {min: .nan}

@@ -1,0 +1,1 @@
+I0: {max_increse_percent: 2}
