@@ -26,6 +26,8 @@ static const command commands[] = {
       "mode-shape and forced-response animations" },
     { "compare", rc_cli_compare, "BASE.yaml VARIANT.yaml... [--mission M.yaml ...] [--thresholds T.yaml] -o DIR",
       "variants against a base: comparison.pdf, .json, .csv, summary.md, junit.xml" },
+    { "simulate", rc_cli_simulate, "VEHICLE.yaml --mission M.yaml [--duration 60] [--seed N] [--road CLASS] -o DIR",
+      "time-domain journey of the non-linear model: simulation.json, time history, Welch PSDs" },
 };
 
 static void usage(FILE *f)

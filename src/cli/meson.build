@@ -8,6 +8,7 @@ ridecomfort_exe = executable('ridecomfort', files(
     'report.c',
     'animate.c',
     'compare.c',
+    'simulate.c',
   ),
   include_directories : [pub_inc, version_inc, output_inc],
   link_with : [output_lib],

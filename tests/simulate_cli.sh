@@ -1,0 +1,41 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# `ridecomfort simulate`: the keys of simulation.json, byte-identical reruns
+# with the same seed, a different history with another seed, bad input -> exit 2
+# with nothing written. Usage: simulate_cli.sh RIDECOMFORT SOURCE_DIR
+set -eu
+rc=$1; src=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+run() { "$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/mean-speed.yaml" --duration 20 "$@"; }
+run --road very_good -o "$tmp/a"
+run --road very_good -o "$tmp/b"
+run --road very_good --seed 2 -o "$tmp/c"
+for f in simulation.json time_history.csv psd.csv speed_histogram.csv; do cmp "$tmp/a/$f" "$tmp/b/$f"; done
+if cmp -s "$tmp/a/time_history.csv" "$tmp/c/time_history.csv"; then echo "FAIL: seed 2 gave the same history"; exit 1; fi
+python3 - "$tmp/a/simulation.json" <<'PY'
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+for k in ["seed", "duration_s", "road", "frequency_hz", "welch_psd", "frequency_domain_psd", "I_time",
+          "I_frequency", "vdv_time", "speed_histogram", "speed_density"]:
+    assert k in d, k
+assert d["seed"] == 1 and d["duration_s"] == 20 and d["road"]["class"] == "very_good" and d["road"]["S0"] == 4e-6
+n = len(d["frequency_hz"])
+for k in ["welch_psd", "frequency_domain_psd"]:
+    for a in ["saddle_x", "saddle_z"]:
+        assert len(d[k][a]) == n and all(math.isfinite(x) and x >= 0 for x in d[k][a]), (k, a)
+# the histogram is a density of the analysed time: it integrates to at most 1 over its
+# edges, less only by the samples the speed controller's lag puts outside [vmin, vmax]
+e, h = d["speed_histogram"]["edges_mps"], d["speed_histogram"]["density"]
+mass = sum(h[i] * (e[i + 1] - e[i]) for i in range(len(h)))
+assert 0.9 < mass < 1 + 1e-9, mass  # 0.946 measured for this 20 s run
+# 20 s of the mean-speed mission on the very good road (a sweep at up to 2 m/s^2 and about
+# 1 % lift-off): I within 30 %, 1.22 measured; the 5 % check is test_simulate (240 s, linear vehicle)
+assert abs(d["I_time"] / d["I_frequency"] - 1) < 0.30, (d["I_time"], d["I_frequency"])
+PY
+set +e
+"$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/mean-speed.yaml" --road nowhere -o "$tmp/d" 2>/dev/null
+s=$?
+set -e
+[ "$s" = 2 ] || { echo "FAIL: bad road exit $s"; exit 1; }
+[ ! -e "$tmp/d" ] || { echo "FAIL: output written for bad input"; exit 1; }
+echo "simulate CLI: ok"
