@@ -17,6 +17,7 @@ endforeach
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
 subdir('bench')
+subdir('rig')
 
 test('analyze-independent', find_program('python3'),
   args : [files('check_analyze.py'), ridecomfort_exe, meson.project_source_root()],

@@ -7,6 +7,7 @@
 #include "ridecomfort/comfort.h"
 #include "ridecomfort/frf.h"
 #include "ridecomfort/modes.h"
+#include "ridecomfort/rig.h"
 
 #define RC_MAX_SPEEDS 16
 #define RC_OUT_NAME 80
@@ -33,7 +34,7 @@ typedef struct {
     rc_indices idx;
     const char *band;          /* ISO 2631-1 comfort reaction for index_I */
     double vdv;                /* m/s^1.75, estimated; < 0 when no duration */
-    double adhesion[2];        /* rms dynamic tyre load / static load, front, rear */
+    double adhesion[2];        /* rms dynamic tyre load / static load, front, rear (NaN: not measured) */
     double static_load[2];     /* N */
     double *point_rms;         /* n_acc: weighted rms of each acceleration output, m/s^2 */
     double *wa;                /* n_f: mission weight w_a per Hz, m^2/Hz */
@@ -49,6 +50,15 @@ typedef struct {
 typedef struct {
     int n_f;
     double df;                 /* Hz */
+    bool measured;             /* FRFs of a rig test: trim holds only speed and wheelbase, no lin, no modes */
+    bool tyre_loads;           /* the last two outputs are the tyre loads (a rig test may lack them) */
+    double *coherence;         /* measured: n_f × n_out × 2 coherence on the grid; NULL for the model */
+    unsigned char *low_coherence; /* measured: n_f, 1 where a saddle channel is below coherence_min */
+    int n_low_coherence;
+    double coherence_min;
+    double band[2];            /* measured: first and last measured frequency, Hz */
+    char source_name[RC_OUT_NAME]; /* measured: the test's name */
+    double _Complex nyquist_H[RC_FRF_MAX_OUT * 2]; /* n_out × 2 at nyquist_freq */
     rc_trim trim;              /* at frf_speed */
     rc_linear lin;
     rc_modes modes;
@@ -66,6 +76,20 @@ typedef struct {
     int n_missions;
     rc_mission_result *missions;
 } rc_results;
+
+/// Where an analysis takes its FRFs from: a model (trimmed and linearised at
+/// each speed it needs) or a rig test (measured FRFs interpolated onto the
+/// grid, the same at every speed). Exactly one is set.
+typedef struct {
+    const rc_model *model;
+    const rc_rig_test *measured;
+} rc_frf_source;
+
+/// The full analysis from either source. A measured source is interpolated
+/// by rc_rig_interp; a grid beyond the measured band, or --relinearize, is
+/// RC_ERR_INPUT with `why` naming the band. Other errors as rc_analyze.
+rc_status rc_analyze_source(const rc_frf_source *src, const rc_mission *missions, int n_missions,
+                            const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
 
 /// Full frequency-domain analysis of a vehicle over missions. Errors:
 /// RC_ERR_NO_TRIM, RC_ERR_UNSTABLE, RC_ERR_NOT_SPD, RC_ERR_EIGEN,

@@ -17,6 +17,7 @@
 
 typedef struct {
     const char *vehicle;
+    const char *frf;           /* a rig test description instead of the vehicle */
     const char *missions[MAX_MISSIONS];
     int n_missions;
     const char *dir;
@@ -26,8 +27,9 @@ typedef struct {
 /* Checks that concern several options, after parsing: the grid, the Nyquist pair. */
 static int check(analyze_options *o, double fmax, double df, const double nyq[2], int n_nyq)
 {
-    if (!o->vehicle || !o->n_missions || !o->dir) {
-        fprintf(stderr, "ridecomfort analyze: error: expected a vehicle, at least one --mission and -o DIR (see --help)\n");
+    if ((!o->vehicle == !o->frf) || !o->n_missions || !o->dir) {
+        fprintf(stderr, "ridecomfort analyze: error: expected a vehicle or --frf TEST.yaml (not both), at least one "
+                "--mission and -o DIR (see --help)\n");
         return RC_EXIT_INPUT;
     }
     if (n_nyq == 1) {
@@ -54,6 +56,8 @@ static int parse(int argc, char **argv, analyze_options *o)
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
           .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
+        { .name = "frf", .type = RC_OPT_STRING, .to.str = &o->frf, .metavar = "TEST.yaml",
+          .help = "measured FRFs of a rig test instead of a vehicle model (schema in vehicles/README.md)" },
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->opt.frf_speed, .metavar = "V", .unit = "m/s",
@@ -71,10 +75,10 @@ static int parse(int argc, char **argv, analyze_options *o)
           .help = "also re-linearise at every quadrature speed and report the change" },
     };
     const rc_cli_command c = {
-        "analyze", "VEHICLE.yaml --mission M.yaml [--mission ...] -o DIR [OPTIONS]",
+        "analyze", "VEHICLE.yaml | --frf TEST.yaml  --mission M.yaml [--mission ...] -o DIR [OPTIONS]",
         "FRFs, road and acceleration PSDs, mission means and comfort indices: DIR/results.json\n"
         "and one CSV per curve, written only when everything succeeded.",
-        opts, RC_CLI_COUNT(opts), 1, 1, NULL,
+        opts, RC_CLI_COUNT(opts), 0, 1, NULL,
     };
     int rc = rc_cli_parse(&c, argc, argv, &o->vehicle);
     return rc ? rc : check(o, fmax, df, nyq, n_nyq);
@@ -85,8 +89,17 @@ int rc_cli_analyze(int argc, char **argv)
     analyze_options o;
     int rc = parse(argc, argv, &o);
     if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
-    rc_vehicle v;
-    if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
+    static rc_vehicle v;
+    rc_rig_test test;
+    memset(&test, 0, sizeof test);
+    if (o.frf) {
+        rc_diag_list d = { 0 };
+        rc = rc_cli_load_failed(o.frf, rc_config_load_rig(o.frf, &test, &d), &d);
+        rc_diag_list_clear(&d);
+        if (rc) return rc;
+        memset(&v, 0, sizeof v);
+        snprintf(v.name, sizeof v.name, "%s", test.name);
+    } else if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
     rc_mission ms[MAX_MISSIONS];
     int bad = 0;
     for (int k = 0; k < o.n_missions; k++) {
@@ -95,23 +108,28 @@ int rc_cli_analyze(int argc, char **argv)
         if (e > bad) bad = e;
         rc_diag_list_clear(&d);
     }
-    if (bad) return bad;
-    for (int k = 0; k < o.n_missions; k++)
+    for (int k = 0; k < o.n_missions && !bad; k++)
         if (ms[k].freq_max > (o.opt.grid.n - 1) * o.opt.grid.df + 1e-9) {
             fprintf(stderr, "ridecomfort analyze: error: %s: frequency_max %g Hz is beyond the grid (--fmax %g)\n",
                     o.missions[k], ms[k].freq_max, (o.opt.grid.n - 1) * o.opt.grid.df);
-            return RC_EXIT_INPUT;
+            bad = RC_EXIT_INPUT;
         }
-    rc_model *m;
-    if (rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
+    rc_model *m = NULL;
+    if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) bad = RC_EXIT_FAIL;
+    if (bad) { rc_rig_test_free(&test); return bad; }
     rc_results *r;
-    char why[300];
-    rc_status st = rc_analyze(m, ms, o.n_missions, &o.opt, &r, why, sizeof why);
+    char why[400];
+    rc_frf_source src = { m, o.frf ? &test : NULL };
+    rc_status st = rc_analyze_source(&src, ms, o.n_missions, &o.opt, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
         rc_model_destroy(m);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        rc_rig_test_free(&test);
+        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }
+    if (r->measured && r->n_low_coherence)
+        rc_cli_note("%s: coherence below %g at %d of %d frequencies (listed in results.json: measured.low_coherence_hz)",
+                    test.name, r->coherence_min, r->n_low_coherence, r->n_f);
     int out_bad = rc_out_mkdirs(o.dir);
     rc_outfile of;
     if (!out_bad && rc_out_open(&of, o.dir, "results.json") == 0) {
@@ -122,5 +140,6 @@ int rc_cli_analyze(int argc, char **argv)
     if (out_bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", o.dir);
     rc_results_destroy(r);
     rc_model_destroy(m);
+    rc_rig_test_free(&test);
     return out_bad ? RC_EXIT_FAIL : RC_EXIT_OK;
 }

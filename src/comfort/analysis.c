@@ -81,6 +81,8 @@ void rc_results_destroy(rc_results *r)
         free(mr->psd_weighted);
     }
     free(r->missions);
+    free(r->coherence);
+    free(r->low_coherence);
     free(r->H);
     free(r->corr_mag);
     free(r->road_psd);
@@ -135,9 +137,10 @@ static rc_status relinearized(const rc_model *m, const rc_results *r, const rc_a
     return st;
 }
 
-/* Everything of one mission from the FRF H at its linearisation. */
+/* Everything of one mission from the FRF H at its linearisation; the
+ * adhesion index needs the tyre loads and their static values. */
 static rc_status mission_eval(const rc_results *r, rc_mission_result *mr, const double complex *H,
-                              const rc_linear *lin)
+                              const double static_load[2])
 {
     int nf = r->n_f, no = r->n_out;
     rc_grid grid = { nf, r->df };
@@ -174,9 +177,11 @@ static rc_status mission_eval(const rc_results *r, rc_mission_result *mr, const 
                                                point_weighting(ms, r->out_name[o]), ms->freq_max);
         double fmax = (nf - 1) * r->df;
         for (int k = 0; k < 2; k++) {
-            mr->static_load[k] = lin->static_load[k];
+            mr->static_load[k] = static_load[k];
+            mr->adhesion[k] = NAN;
+            if (!r->tyre_loads || !(static_load[k] > 0)) continue;
             double rms = rc_weighted_rms(nf, r->df, &mr->psd_mean[(size_t)(r->n_acc + k) * nf], RC_W_NONE, fmax);
-            mr->adhesion[k] = rms / lin->static_load[k];
+            mr->adhesion[k] = rms / static_load[k];
         }
     }
     rc_mission_weights_destroy(mw);
@@ -185,15 +190,164 @@ static rc_status mission_eval(const rc_results *r, rc_mission_result *mr, const 
     return st;
 }
 
+/* One FRF on the grid and what goes with it, at one speed. */
 typedef struct {
     double speed;
-    rc_trim trim;
-    rc_linear lin;
-    double complex *H;
-} lin_cache;
+    rc_trim trim;              /* model only */
+    rc_linear lin;             /* model only */
+    double wheelbase;          /* m */
+    double static_load[2];     /* N */
+    double complex *H;         /* n_f × n_out × 2 */
+} frf_at;
 
-rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
-                     const rc_analysis_options *opt, rc_results **out, char *why, size_t n)
+/* A measured FRF on the grid, with the coherence (NULL: not wanted). */
+static rc_status measured_grid(const rc_rig_test *t, rc_grid g, double complex *H, double *coh, char *why, size_t n)
+{
+    for (int i = 0; i < g.n; i++)
+        for (int o = 0; o < t->n_out; o++)
+            for (int k = 0; k < 2; k++) {
+                double c, f = i * g.df;
+                size_t q = ((size_t)i * t->n_out + o) * 2 + k;
+                if (!rc_rig_interp(t, o, k, f, &H[q], &c)) {
+                    snprintf(why, n, "the measured band %g-%g Hz of %s does not cover the analysis grid up to %g Hz "
+                             "(measured FRFs are not extrapolated: lower --fmax)", t->freq[0], t->freq[t->n_f - 1],
+                             t->name, (g.n - 1) * g.df);
+                    return RC_ERR_INPUT;
+                }
+                if (coh) coh[q] = c;
+            }
+    return RC_OK;
+}
+
+/* The FRF of the source at `speed` (a measurement: the same at every speed). */
+static rc_status source_frf(const rc_frf_source *src, double speed, const rc_state *guess, rc_grid g, int n_out,
+                            frf_at *e, char *why, size_t n)
+{
+    e->speed = speed;
+    e->H = malloc((size_t)g.n * n_out * 2 * sizeof *e->H);
+    if (!e->H) return RC_ERR_NOMEM;
+    if (src->measured) {
+        e->wheelbase = src->measured->wheelbase;
+        e->static_load[0] = src->measured->static_load[0];
+        e->static_load[1] = src->measured->static_load[1];
+        return measured_grid(src->measured, g, e->H, NULL, why, n);
+    }
+    rc_status st = linear_at(src->model, speed, guess, &e->trim, &e->lin, why, n);
+    if (st == RC_OK) st = frf_grid(&e->lin, g, e->H, why, n, speed);
+    e->wheelbase = e->trim.wheelbase;
+    e->static_load[0] = e->lin.static_load[0];
+    e->static_load[1] = e->lin.static_load[1];
+    return st;
+}
+
+static void name_outputs(rc_results *r, const rc_frf_source *src)
+{
+    const rc_rig_test *t = src->measured;
+    r->n_acc = t ? t->n_acc : r->lin.n_out;
+    r->n_out = t ? t->n_out : r->n_acc + 2;
+    r->tyre_loads = t ? t->tyre_loads : true;
+    r->saddle_x = r->saddle_z = -1;
+    for (int o = 0; o < r->n_out; o++) {
+        const char *name = t ? t->out_name[o] : o < r->n_acc ? r->lin.out_name[o] : o == r->n_acc ? "front_tyre_load" : "rear_tyre_load";
+        snprintf(r->out_name[o], RC_OUT_NAME, "%s", name);
+        if (!strcmp(name, "saddle_x")) r->saddle_x = o;
+        if (!strcmp(name, "saddle_z")) r->saddle_z = o;
+    }
+}
+
+/* The FRF at frf_speed with its modes (model) or the measured FRF with its
+ * coherence and the frequencies flagged below coherence_min. */
+static rc_status reference_frf(const rc_frf_source *src, const rc_analysis_options *opt, rc_results *r, char *why, size_t n)
+{
+    const rc_rig_test *t = src->measured;
+    rc_status st = RC_OK;
+    if (!t) {
+        st = linear_at(src->model, opt->frf_speed, NULL, &r->trim, &r->lin, why, n);
+        if (st == RC_OK) {
+            st = rc_modes_compute(src->model, &r->trim, &r->lin, &r->modes);
+            if (st != RC_OK) snprintf(why, n, "%s at %g m/s", rc_status_str(st), opt->frf_speed);
+        }
+        if (st != RC_OK) return st;
+    } else {
+        r->measured = true;
+        r->trim.speed = t->speed;
+        r->trim.wheelbase = t->wheelbase;
+        r->coherence_min = t->coherence_min;
+        r->band[0] = t->freq[0];
+        r->band[1] = t->freq[t->n_f - 1];
+        snprintf(r->source_name, sizeof r->source_name, "%s", t->name);
+        if (opt->relinearize) {
+            snprintf(why, n, "--relinearize needs a vehicle model, not measured FRFs");
+            return RC_ERR_INPUT;
+        }
+    }
+    name_outputs(r, src);
+    size_t cells = (size_t)r->n_f * r->n_out * 2;
+    r->H = malloc(cells * sizeof *r->H);
+    if (!r->H) return RC_ERR_NOMEM;
+    if (!t) {
+        st = frf_grid(&r->lin, opt->grid, r->H, why, n, opt->frf_speed);
+        rc_frf *f = NULL;
+        if (st == RC_OK) st = rc_frf_create(&r->lin, &f);
+        if (st == RC_OK) rc_frf_eval(f, opt->nyquist_freq, r->nyquist_H);
+        rc_frf_destroy(f);
+        return st;
+    }
+    r->coherence = malloc(cells * sizeof *r->coherence);
+    r->low_coherence = calloc((size_t)r->n_f, 1);
+    if (!r->coherence || !r->low_coherence) return RC_ERR_NOMEM;
+    st = measured_grid(t, opt->grid, r->H, r->coherence, why, n);
+    for (int o = 0; o < r->n_out && st == RC_OK; o++)
+        for (int k = 0; k < 2; k++) {
+            double c;
+            if (!rc_rig_interp(t, o, k, opt->nyquist_freq, &r->nyquist_H[o * 2 + k], &c)) {
+                snprintf(why, n, "the Nyquist frequency %g Hz is outside the measured band %g-%g Hz", opt->nyquist_freq,
+                         t->freq[0], t->freq[t->n_f - 1]);
+                st = RC_ERR_INPUT;
+            }
+        }
+    for (int i = 0; i < r->n_f && st == RC_OK; i++) {
+        int sel[2] = { r->saddle_x, r->saddle_z };
+        for (int a = 0; a < 2; a++)
+            for (int k = 0; k < 2; k++)
+                if (sel[a] >= 0 && r->coherence[((size_t)i * r->n_out + sel[a]) * 2 + k] < t->coherence_min) r->low_coherence[i] = 1;
+        r->n_low_coherence += r->low_coherence[i];
+    }
+    return st;
+}
+
+/* Correlated FRFs and PSDs at single speeds (FRF at frf_speed, as the paper). */
+static rc_status single_speeds(rc_results *r, const rc_mission *missions, int n_missions, const rc_analysis_options *opt)
+{
+    const int nf = r->n_f;
+    r->n_speeds = opt->n_speeds;
+    memcpy(r->speeds, opt->speeds, sizeof r->speeds);
+    r->speed_road = n_missions > 0 ? missions[0].road : rc_mission_defaults().road;
+    r->nyquist_freq = opt->nyquist_freq;
+    r->nyquist_speed = opt->nyquist_speed;
+    size_t ns = (size_t)r->n_speeds;
+    r->corr_mag = malloc(ns * r->n_acc * nf * sizeof *r->corr_mag);
+    r->road_psd = malloc(ns * nf * sizeof *r->road_psd);
+    r->acc_psd = malloc(ns * r->n_acc * nf * sizeof *r->acc_psd);
+    if (!r->corr_mag || !r->road_psd || !r->acc_psd) return RC_ERR_NOMEM;
+    for (int s = 0; s < r->n_speeds; s++) {
+        double V = r->speeds[s], p = r->trim.wheelbase;
+        for (int i = 0; i < nf; i++) r->road_psd[s * nf + i] = rc_road_psd_hz(&r->speed_road, i * r->df, V);
+        for (int o = 0; o < r->n_acc; o++)
+            for (int i = 0; i < nf; i++) {
+                double f = i * r->df;
+                double complex h = r->H[((size_t)i * r->n_out + o) * 2]
+                                 + r->H[((size_t)i * r->n_out + o) * 2 + 1] * cexp(-I * 2 * M_PI * f * p / V);
+                size_t k = ((size_t)s * r->n_acc + o) * nf + i;
+                r->corr_mag[k] = cabs(h);
+                r->acc_psd[k] = r->corr_mag[k] * r->corr_mag[k] * r->road_psd[s * nf + i];
+            }
+    }
+    return RC_OK;
+}
+
+rc_status rc_analyze_source(const rc_frf_source *src, const rc_mission *missions, int n_missions,
+                            const rc_analysis_options *opt, rc_results **out, char *why, size_t n)
 {
     *out = NULL;
     why[0] = 0;
@@ -201,56 +355,15 @@ rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missio
     if (!r) return RC_ERR_NOMEM;
     r->n_f = opt->grid.n;
     r->df = opt->grid.df;
-    const int nf = r->n_f;
-    lin_cache *cache = calloc((size_t)n_missions + 1, sizeof *cache);
+    frf_at *cache = calloc((size_t)n_missions + 1, sizeof *cache);
     int n_cache = 0;
-    rc_status st = cache ? RC_OK : RC_ERR_NOMEM;
-    if (st == RC_OK) st = linear_at(m, opt->frf_speed, NULL, &r->trim, &r->lin, why, n);
-    if (st == RC_OK) {
-        st = rc_modes_compute(m, &r->trim, &r->lin, &r->modes);
-        if (st != RC_OK) snprintf(why, n, "%s at %g m/s", rc_status_str(st), opt->frf_speed);
+    rc_status st = cache ? reference_frf(src, opt, r, why, n) : RC_ERR_NOMEM;
+    if (st == RC_OK && (r->saddle_x < 0 || r->saddle_z < 0)) {
+        snprintf(why, n, "the vehicle has no saddle comfort point");
+        st = RC_ERR_SINGULAR;
     }
-    if (st == RC_OK) {
-        r->n_acc = r->lin.n_out;
-        r->n_out = r->n_acc + 2;
-        r->saddle_x = r->saddle_z = -1;
-        for (int o = 0; o < r->n_acc; o++) {
-            snprintf(r->out_name[o], RC_OUT_NAME, "%s", r->lin.out_name[o]);
-            if (!strcmp(r->out_name[o], "saddle_x")) r->saddle_x = o;
-            if (!strcmp(r->out_name[o], "saddle_z")) r->saddle_z = o;
-        }
-        snprintf(r->out_name[r->n_acc], RC_OUT_NAME, "front_tyre_load");
-        snprintf(r->out_name[r->n_acc + 1], RC_OUT_NAME, "rear_tyre_load");
-        r->H = malloc((size_t)nf * r->n_out * 2 * sizeof *r->H);
-        st = r->H ? frf_grid(&r->lin, opt->grid, r->H, why, n, opt->frf_speed) : RC_ERR_NOMEM;
-    }
-    /* correlated FRFs and PSDs at single speeds (FRF at frf_speed, as the paper) */
-    if (st == RC_OK) {
-        r->n_speeds = opt->n_speeds;
-        memcpy(r->speeds, opt->speeds, sizeof r->speeds);
-        r->speed_road = n_missions > 0 ? missions[0].road : rc_mission_defaults().road;
-        r->nyquist_freq = opt->nyquist_freq;
-        r->nyquist_speed = opt->nyquist_speed;
-        size_t ns = (size_t)r->n_speeds;
-        r->corr_mag = malloc(ns * r->n_acc * nf * sizeof *r->corr_mag);
-        r->road_psd = malloc(ns * nf * sizeof *r->road_psd);
-        r->acc_psd = malloc(ns * r->n_acc * nf * sizeof *r->acc_psd);
-        if (!r->corr_mag || !r->road_psd || !r->acc_psd) st = RC_ERR_NOMEM;
-        for (int s = 0; s < r->n_speeds && st == RC_OK; s++) {
-            double V = r->speeds[s], p = r->trim.wheelbase;
-            for (int i = 0; i < nf; i++) r->road_psd[s * nf + i] = rc_road_psd_hz(&r->speed_road, i * r->df, V);
-            for (int o = 0; o < r->n_acc; o++)
-                for (int i = 0; i < nf; i++) {
-                    double f = i * r->df;
-                    double complex h = r->H[((size_t)i * r->n_out + o) * 2]
-                                     + r->H[((size_t)i * r->n_out + o) * 2 + 1] * cexp(-I * 2 * M_PI * f * p / V);
-                    size_t k = ((size_t)s * r->n_acc + o) * nf + i;
-                    r->corr_mag[k] = cabs(h);
-                    r->acc_psd[k] = r->corr_mag[k] * r->corr_mag[k] * r->road_psd[s * nf + i];
-                }
-        }
-    }
-    /* missions, each with the FRF linearised at its mean speed */
+    if (st == RC_OK) st = single_speeds(r, missions, n_missions, opt);
+    /* missions, each with the FRF linearised at its mean speed (a measurement: the measured FRF) */
     if (st == RC_OK) {
         r->missions = calloc((size_t)n_missions, sizeof *r->missions);
         if (!r->missions && n_missions > 0) st = RC_ERR_NOMEM;
@@ -259,18 +372,13 @@ rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missio
     for (int k = 0; k < n_missions && st == RC_OK; k++) {
         rc_mission_result *mr = &r->missions[k];
         mr->mission = missions[k];
-        double V = rc_speed_mean(&missions[k].speed);
+        double V = src->measured ? src->measured->speed : rc_speed_mean(&missions[k].speed);
         int c = -1;
         for (int j = 0; j < n_cache; j++)
             if (cache[j].speed == V) c = j;
         if (c < 0) {
             c = n_cache++;
-            cache[c].speed = V;
-            st = linear_at(m, V, &r->trim.state, &cache[c].trim, &cache[c].lin, why, n);
-            if (st == RC_OK) {
-                cache[c].H = malloc((size_t)nf * r->n_out * 2 * sizeof *cache[c].H);
-                st = cache[c].H ? frf_grid(&cache[c].lin, opt->grid, cache[c].H, why, n, V) : RC_ERR_NOMEM;
-            }
+            st = source_frf(src, V, &r->trim.state, opt->grid, r->n_out, &cache[c], why, n);
             if (st != RC_OK) {
                 char tmp[200];
                 snprintf(tmp, sizeof tmp, "%s", why);
@@ -279,10 +387,10 @@ rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missio
             }
         }
         mr->speed_lin = V;
-        mr->wheelbase = cache[c].trim.wheelbase;
-        st = mission_eval(r, mr, cache[c].H, &cache[c].lin);
+        mr->wheelbase = cache[c].wheelbase;
+        st = mission_eval(r, mr, cache[c].H, cache[c].static_load);
         if (st == RC_OK && opt->relinearize)
-            st = relinearized(m, r, opt, mr, cache[c].H, &cache[c].trim, why, n);
+            st = relinearized(src->model, r, opt, mr, cache[c].H, &cache[c].trim, why, n);
     }
     for (int j = 0; j < n_cache; j++) free(cache[j].H);
     free(cache);
@@ -290,13 +398,15 @@ rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missio
         rc_results_destroy(r);
         return st;
     }
-    if (r->saddle_x < 0 || r->saddle_z < 0) {
-        rc_results_destroy(r);
-        snprintf(why, n, "the vehicle has no saddle comfort point");
-        return RC_ERR_SINGULAR;
-    }
     *out = r;
     return RC_OK;
+}
+
+rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
+                     const rc_analysis_options *opt, rc_results **out, char *why, size_t n)
+{
+    rc_frf_source src = { m, NULL };
+    return rc_analyze_source(&src, missions, n_missions, opt, out, why, n);
 }
 
 /* ---- the fast path of a design sweep ---- */

@@ -99,7 +99,8 @@ static int record_of(rc_fn_list *out, const char *file, const char *name, int pa
     snprintf(r->name, sizeof r->name, "%s", name);
     r->pad = pad;
     r->coherence = coh;
-    r->num = (rc_qty){ coh ? RC_QTY_NONE : RC_QTY_MOTION, 2, 1 };
+    bool load = !strcmp(name, "front_tyre_load") || !strcmp(name, "rear_tyre_load");
+    r->num = (rc_qty){ coh ? RC_QTY_NONE : load ? RC_QTY_FORCE : RC_QTY_MOTION, load ? 0 : 2, 1 };
     r->den = (rc_qty){ coh ? RC_QTY_NONE : RC_QTY_MOTION, 0, 1 };
     return out->n - 1;
 }

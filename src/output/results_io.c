@@ -51,6 +51,42 @@ static void write_speed(rc_json *j, const rc_speed_density *d)
     rc_json_end_object(j);
 }
 
+/* The rig test behind measured FRFs: band, coherence on the grid, flags. */
+static void write_measured(rc_json *j, const rc_results *r, double *buf)
+{
+    int nf = r->n_f;
+    rc_json_key(j, "measured");
+    rc_json_begin_object(j);
+    rc_json_key(j, "test"); rc_json_string(j, r->source_name);
+    rc_json_key(j, "band_hz");
+    rc_json_begin_array(j, true);
+    rc_json_number(j, r->band[0]);
+    rc_json_number(j, r->band[1]);
+    rc_json_end_array(j);
+    rc_json_key(j, "below_band"); rc_json_string(j, "H(f) = H(f1) (f/f1)^2, the quasi-static limit");
+    rc_json_key(j, "coherence_min"); rc_json_number(j, r->coherence_min);
+    rc_json_key(j, "low_coherence_hz");
+    rc_json_begin_array(j, true);
+    for (int i = 0; i < nf; i++)
+        if (r->low_coherence[i]) rc_json_number(j, i * r->df);
+    rc_json_end_array(j);
+    rc_json_key(j, "coherence");
+    rc_json_begin_object(j);
+    static const char *const pads[2] = { "front", "rear" };
+    for (int o = 0; o < r->n_out; o++) {
+        rc_json_key(j, r->out_name[o]);
+        rc_json_begin_object(j);
+        for (int k = 0; k < 2; k++) {
+            for (int i = 0; i < nf; i++) buf[i] = r->coherence[((size_t)i * r->n_out + o) * 2 + k];
+            rc_json_key(j, pads[k]);
+            json_array(j, buf, nf);
+        }
+        rc_json_end_object(j);
+    }
+    rc_json_end_object(j);
+    rc_json_end_object(j);
+}
+
 void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
 {
     rc_json j;
@@ -65,6 +101,8 @@ void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
     json_array(&j, buf, nf);
     rc_json_key(&j, "frf_speed_mps"); rc_json_number(&j, r->trim.speed);
     rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, r->trim.wheelbase);
+    rc_json_key(&j, "frf_source"); rc_json_string(&j, r->measured ? "measured" : "model");
+    if (r->measured) write_measured(&j, r, buf);
     rc_json_key(&j, "modes");
     rc_json_begin_array(&j, false);
     for (int i = 0; i < r->modes.n; i++) rc_results_json_mode(&j, &r->modes.mode[i], false);
@@ -129,11 +167,7 @@ void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
     rc_json_begin_object(&j);
     rc_json_key(&j, "frequency_hz"); rc_json_number(&j, r->nyquist_freq);
     rc_json_key(&j, "speed_mps"); rc_json_number(&j, r->nyquist_speed);
-    rc_frf *fr = NULL;
-    rc_frf_create(&r->lin, &fr);
-    double complex Hn[RC_FRF_MAX_OUT * 2];
-    if (fr) rc_frf_eval(fr, r->nyquist_freq, Hn);
-    rc_frf_destroy(fr);
+    const double complex *Hn = r->nyquist_H;
     double complex rot = cexp(-I * 2 * M_PI * r->nyquist_freq * r->trim.wheelbase / r->nyquist_speed);
     for (int o = 0; o < r->n_acc; o++) {
         double complex hf = Hn[o * 2], hr = Hn[o * 2 + 1], vec[4] = { hf, hr, hr * rot, hf + hr * rot };
@@ -302,7 +336,17 @@ int rc_results_write_csv(const char *dir, const rc_results *r)
                 snprintf(h, sizeof h, "%s_%s_%s [%s]", r->out_name[o], k ? "rear" : "front", part ? "im" : "re", unit_of(r, o));
                 csv_add(t, h, c);
             }
+    double *coh = r->measured ? malloc(nfs * 2 * r->n_out * sizeof *coh) : NULL;
+    for (int o = 0; o < r->n_out && coh; o++)
+        for (int k = 0; k < 2; k++) {
+            double *c = &coh[(size_t)(o * 2 + k) * nfs];
+            for (int i = 0; i < nf; i++) c[i] = r->coherence[((size_t)i * r->n_out + o) * 2 + k];
+            snprintf(h, sizeof h, "%s_%s_coherence", r->out_name[o], k ? "rear" : "front");
+            csv_add(t, h, c);
+        }
+    if (r->measured && !coh) bad = -1;
     bad |= csv_write(dir, "frf.csv", t, nf);
+    free(coh);
     /* correlated FRF magnitudes and acceleration PSDs */
     memset(t, 0, sizeof *t);
     csv_add(t, "frequency_hz", freq);
@@ -394,9 +438,13 @@ int rc_results_write_csv(const char *dir, const rc_results *r)
               "comfort_band,adhesion_front,adhesion_rear,linearization_speed [m/s]\n", of.f);
         for (int k = 0; k < r->n_missions; k++) {
             const rc_mission_result *mr = &r->missions[k];
-            fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%.10g,%.10g,%.10g\n", mr->mission.name,
+            char adh[2][32];
+            for (int w = 0; w < 2; w++) /* empty when not measured */
+                if (isfinite(mr->adhesion[w])) snprintf(adh[w], sizeof adh[w], "%.10g", mr->adhesion[w]);
+                else adh[w][0] = 0;
+            fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%s,%s,%.10g\n", mr->mission.name,
                     mr->idx.index_I, mr->idx.index_I0, mr->idx.index_Q, mr->idx.index_Q0, mr->idx.rms_x,
-                    mr->idx.rms_z, mr->band, mr->adhesion[0], mr->adhesion[1], mr->speed_lin);
+                    mr->idx.rms_z, mr->band, adh[0], adh[1], mr->speed_lin);
         }
         bad |= rc_out_commit(&of);
     } else bad = -1;

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+# Measured FRFs end to end. A synthetic rig test of a perturbed scooter
+# (tests/data/rig/scooter150-perturbed.yaml, read only by tests/rig_synth and
+# by the comparisons below) is written as UFF 58 in each form the reader
+# accepts; `analyze --frf` on it must give the indices of `analyze` on the
+# perturbed vehicle itself, and malformed inputs must be refused with exit 2
+# and nothing written.
+# Usage: check_rig.py RIDECOMFORT RIG_SYNTH SOURCE_DIR
+import csv, json, os, shutil, subprocess, sys, tempfile
+
+rc, synth, src = sys.argv[1], sys.argv[2], sys.argv[3]
+truth = os.path.join(src, "tests/data/rig/scooter150-perturbed.yaml")
+names = ["uniform", "mean-speed", "main-road", "urban"]
+missions = []
+for n in names:
+    missions += ["--mission", os.path.join(src, "vehicles/missions", n + ".yaml")]
+tmp = tempfile.mkdtemp()
+failures = 0
+
+def fail(msg):
+    global failures
+    failures += 1
+    print("FAIL " + msg)
+
+def close(got, want, what, rtol):
+    if not abs(got - want) <= rtol * abs(want):
+        fail(f"{what}: got {got:.7g}, want {want:.7g} (rtol {rtol})")
+
+def run(args, code=0):
+    p = subprocess.run(args, capture_output=True, text=True)
+    if p.returncode != code:
+        fail(f"{' '.join(args)}: exit {p.returncode}, expected {code}\n{p.stderr}")
+    return p
+
+def indices(d):
+    with open(os.path.join(d, "indices.csv")) as f:
+        return {row["mission"]: row for row in csv.DictReader(f)}
+
+def synth_test(name, *opts):
+    base = os.path.join(tmp, name)
+    run([synth, truth, base, *opts])
+    return base + ".yaml"
+
+# The model of the perturbed vehicle: the reference all measured runs are held to.
+run([rc, "analyze", truth, *missions, "-o", os.path.join(tmp, "model")])
+model = indices(os.path.join(tmp, "model"))
+
+# Tolerances. The synthetic FRFs are the model's at 20 m/s sampled every 0.1 Hz
+# from 0.1 Hz; analyze interpolates them onto its 0.05 Hz grid (geometric
+# interpolation) and uses H(0.1 Hz) (f/0.1)^2 below. Measured on the exact
+# (noise-free) test: I0 and Q0 within 0.02 % of the model for the missions
+# whose mean speed is the test's 20 m/s (uniform, mean-speed): that is the
+# interpolation error, and the check allows 0.1 %. The noise of 40 averages
+# (1.6 % per point at gamma^2 = 0.98) moves the indices by a random amount,
+# measured 0.02 % (seed 1) to 0.22 % (seed 7, Q0): about the 1.6 % point
+# error over the ~50 independent points of a resonance peak; 0.5 % allowed. The
+# main-road and urban missions (mean speeds 26 and 14 m/s) are analysed by
+# the model at their own speed but measured once at 20 m/s: they differ by
+# the speed dependence of the FRF, 0.1-0.2 % here (the paper: under 1 %):
+# 1 % allowed.
+cases = [
+    ("exact", ["--exact"], 1e-3),
+    ("noisy", [], 5e-3),
+    ("magphase-uneven", ["--magphase", "--uneven", "--seed", "7"], 5e-3),
+    ("no-coherence", ["--no-coherence", "--seed", "3"], 5e-3),
+]
+for name, opts, rtol in cases:
+    test = synth_test(name, *opts)
+    out = os.path.join(tmp, "frf-" + name)
+    p = run([rc, "analyze", "--frf", test, *missions, "-o", out])
+    if p.returncode:
+        continue
+    got = indices(out)
+    for m in names:
+        tol = rtol if m in ("uniform", "mean-speed") else 1e-2
+        for key in ("I0 [m/s^2/sqrt(m^3)]", "Q0"):
+            close(float(got[m][key]), float(model[m][key]), f"{name} {m} {key}", tol)
+        for key in ("adhesion_front", "adhesion_rear"):
+            close(float(got[m][key]), float(model[m][key]), f"{name} {m} {key}", 1e-2 if m in ("uniform", "mean-speed") else 0.15)
+    res = json.load(open(os.path.join(out, "results.json")))
+    if res["frf_source"] != "measured" or res["modes"] != []:
+        fail(f"{name}: results.json does not say measured / has modes")
+    low = res["measured"]["low_coherence_hz"]
+    # gamma^2 = 0.98 - 0.5 exp(-f/0.6) < 0.8 below 0.6 ln(0.5/0.18) = 0.613 Hz: 0..0.6 Hz on the grid
+    # (below the first measured frequency the coherence is the first one's)
+    want_low = [] if name == "no-coherence" else [round(0.05 * i, 10) for i in range(0, 13)]
+    if [round(x, 10) for x in low] != want_low:
+        fail(f"{name}: low-coherence frequencies {low}, expected {want_low}")
+    # the CSV written by analyze is itself a valid measurement file
+    if name == "exact":
+        desc = os.path.join(tmp, "roundtrip.yaml")
+        with open(desc, "w") as f:
+            f.write(f"data: {os.path.join(out, 'frf.csv')}\nwheelbase: {res['wheelbase_m']}\nspeed: 20\n"
+                    "static_tyre_load: [%r, %r]\n" % tuple(res["missions"][0]["static_tyre_load_N"]))
+        out2 = os.path.join(tmp, "roundtrip")
+        if not run([rc, "analyze", "--frf", desc, *missions, "-o", out2]).returncode:
+            again = indices(out2)
+            for m in names:
+                close(float(again[m]["I0 [m/s^2/sqrt(m^3)]"]), float(got[m]["I0 [m/s^2/sqrt(m^3)]"]), f"roundtrip {m} I0", 1e-6)
+
+# Byte-identical runs.
+a, b = os.path.join(tmp, "rep-a"), os.path.join(tmp, "rep-b")
+test = os.path.join(tmp, "noisy.yaml")
+run([rc, "analyze", "--frf", test, *missions, "-o", a])
+run([rc, "analyze", "--frf", test, *missions, "-o", b])
+for f in sorted(os.listdir(a)):
+    if open(os.path.join(a, f), "rb").read() != open(os.path.join(b, f), "rb").read():
+        fail(f"{f} differs between two runs")
+
+# Refusals: exit 2, nothing written.
+def refused(args, what, needle):
+    out = os.path.join(tmp, "refused")
+    shutil.rmtree(out, ignore_errors=True)
+    p = run([*args, "-o", out], 2)
+    if os.path.exists(out):
+        fail(f"{what}: wrote {out}")
+    if needle not in p.stderr:
+        fail(f"{what}: stderr lacks '{needle}':\n{p.stderr}")
+
+refused([rc, "analyze", "--frf", test, *missions, "--fmax", "30"], "beyond the band", "not extrapolated")
+refused([rc, "analyze", "--frf", test, *missions, "--relinearize"], "relinearize", "needs a vehicle model")
+refused([rc, "analyze", "--frf", test, truth, *missions], "both sources", "not both")
+refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/wrong-count.yaml"), *missions],
+        "malformed UFF", "wrong-count.uff:16:1: error: UFF 58 record 12: expected 12 values")
+refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/unknown-units.yaml"), *missions],
+        "unknown units", "unknown-units.uff:11:1: error: UFF 58 record 9")
+
+shutil.rmtree(tmp, ignore_errors=True)
+if failures:
+    print(f"{failures} failure(s)")
+    sys.exit(1)
+print("rig checks passed")

@@ -1,0 +1,9 @@
+# The synthetic rig test generator (UFF 58 with noise and coherence) behind
+# the measured-FRF tests and the shipped example in vehicles/rig/.
+rig_synth = executable('rig_synth', 'rig_synth.c',
+  dependencies : [ridecomfort_dep, gsl_dep],
+  include_directories : pub_inc)
+
+test('rig-measured', find_program('python3'),
+  args : [files('check_rig.py'), ridecomfort_exe, rig_synth, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
