@@ -18,6 +18,7 @@ test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.
   suite : 'cli', timeout : 600)
 subdir('bench')
 subdir('rig')
+subdir('fuzz')
 
 test('analyze-independent', find_program('python3'),
   args : [files('check_analyze.py'), ridecomfort_exe, meson.project_source_root()],
