@@ -18,7 +18,15 @@ test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.
   suite : 'cli', timeout : 600)
 subdir('bench')
 subdir('rig')
-subdir('fuzz')
+# Fig. 12 trends of the reference scooter that its test requires ('1') or
+# only reports ('-'): rises with front damping, front over rear damping,
+# interior rear-stiffness minimum, softer front lowers I0 (README.md)
+paper_trends = '---1'
+subdir('fit')
+
+test('readme-tables', find_program('python3'),
+  args : [files('readme_tables.py'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
 
 test('analyze-independent', find_program('python3'),
   args : [files('check_analyze.py'), ridecomfort_exe, meson.project_source_root()],

@@ -42,16 +42,23 @@ static rc_results *run(const rc_mission *ms, bool relin)
 
 /* Table 3 (Cossalter et al. 2006): I0 = 315.0, 316.8, 345.4, 280.1 and
  * Q0 = 16.6, 16.3, 19.0, 13.8 for uniform, mean-speed, main-road, urban.
- * Ratios to the mean-speed mission within +-4 %, uniform and mean-speed
- * within 2 % of each other (the tolerances of the issue). */
+ * I0 within +-10 % in absolute terms (the road convention of
+ * conventions.md), ratios to the mean-speed mission within +-2 % (issue 10);
+ * the absolute Q0 is not comparable (Cauchy-Schwarz: Q0 >= I0 / 40^(1/4)). */
 static void test_table3(const rc_results *r)
 {
     const rc_indices *u = &r->missions[0].idx, *b = &r->missions[1].idx, *m = &r->missions[2].idx,
                      *c = &r->missions[3].idx;
-    CHECK_NEAR(m->index_I0 / b->index_I0, 345.4 / 316.8, 0.04, 0);
-    CHECK_NEAR(c->index_I0 / b->index_I0, 280.1 / 316.8, 0.04, 0);
-    CHECK_NEAR(m->index_Q0 / b->index_Q0, 19.0 / 16.3, 0.04, 0);
-    CHECK_NEAR(c->index_Q0 / b->index_Q0, 13.8 / 16.3, 0.04, 0);
+    CHECK_NEAR(m->index_I0 / b->index_I0, 345.4 / 316.8, 0.02, 0);
+    CHECK_NEAR(c->index_I0 / b->index_I0, 280.1 / 316.8, 0.02, 0);
+    CHECK_NEAR(m->index_Q0 / b->index_Q0, 19.0 / 16.3, 0.02, 0);
+    CHECK_NEAR(c->index_Q0 / b->index_Q0, 13.8 / 16.3, 0.02, 0);
+    static const double paper_I0[4] = { 315.0, 316.8, 345.4, 280.1 };
+    for (int k = 0; k < 4; k++) {
+        CHECK_NEAR(r->missions[k].idx.index_I0, paper_I0[k], 0.10, 0);
+        /* Cauchy-Schwarz on [0, 20 Hz]: Q0 >= I0 / (2 * 20)^(1/4) */
+        CHECK(r->missions[k].idx.index_Q0 >= r->missions[k].idx.index_I0 / pow(40, 0.25), "Q0 bound");
+    }
     CHECK_NEAR(u->index_I0 / b->index_I0, 1, 0.02, 0);
     CHECK_NEAR(u->index_Q0 / b->index_Q0, 1, 0.02, 0);
     /* I0 = I / sqrt(S0) with the average road's S0 = 64e-6 */

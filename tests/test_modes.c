@@ -62,8 +62,8 @@ static void test_two_dof(void)
     CHECK_NEAR(pi->damping_ratio, 0, 0, 1e-6);
 }
 
-/* Table 1 of Cossalter et al. (2006) at 20 m/s, tolerances of the issue:
- * +-5 % in frequency, +-8 points in damping ratio. */
+/* Table 1 of Cossalter et al. (2006) at 20 m/s, tolerances of issue 10:
+ * +-3 % in frequency, +-5 points in damping ratio. */
 static void test_table1(void)
 {
     rc_modes md;
@@ -77,8 +77,8 @@ static void test_table1(void)
         CHECK(mo != NULL, "%s missing", ref[i].name);
         if (!mo) continue;
         CHECK(!mo->overdamped, "%s overdamped", ref[i].name);
-        CHECK_NEAR(mo->frequency_hz, ref[i].f, 0.05, 0);
-        CHECK_NEAR(mo->damping_ratio, ref[i].z, 0, 0.08);
+        CHECK_NEAR(mo->frequency_hz, ref[i].f, 0.03, 0);
+        CHECK_NEAR(mo->damping_ratio, ref[i].z, 0, 0.05);
     }
     /* the longitudinal dynamics are reported, as overdamped modes */
     const rc_mode *su = find(&md, "surge");

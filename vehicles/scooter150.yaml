@@ -1,64 +1,71 @@
 # Reference 150 cc scooter with a 75 kg rider: the vehicle of Cossalter, Doria,
-# Garbin and Lot (2006), whose Table 1 (modes at 20 m/s) and Table 3 (index
-# ratios between missions) this file reproduces.
+# Garbin and Lot (2006), refitted to the paper (issue 10).
 #
 # Coordinates: x forward from the rear contact point, z up from the road, in the
 # design configuration (tyres just touching the road, suspensions fully extended).
 # SI units throughout; angles in rad.
 #
-# Origin of the numbers. The paper gives only the suspension settings (Fig. 12)
-# and its results. Everything else started from typical values of 125-150 cc
-# scooters (masses, wheel sizes, rake, rider data) and was then adjusted, inside
-# the ranges noted beside each value, by a Nelder-Mead fit of Table 1
-# (frequencies and damping ratios of bounce, pitch, rear hop and front hop at
-# 20 m/s) and of the Table 3 ratios of I0 and Q0 between missions, with trims
-# required on 5-35 m/s. Values marked "fitted" came out of that fit, rounded.
+# Origin of the numbers. The paper gives the suspension settings (Fig. 12:
+# 17650 / 16000 N/m, 750 / 1350 N s/m) and its results, not the vehicle. The
+# values marked "fitted" come out of a documented fit, rounded to 4 digits:
+#   meson setup build && ninja -C build
+#   nice ./build/tests/fit/fit_scooter fit vehicles/scooter150-2025.yaml . 8000 0
+#   (then 3000 more evaluations from that result; FIG12_WEIGHT 0: the Fig. 12 trends are left out of this set's objective)
+# GSL Nelder-Mead over the 34 parameters below, each mapped into the range
+# written beside it (with its source), against Table 1 (modes at 20 m/s),
+# Fig. 2 (|H_z,f| peaks at 3.2 and 15.7 Hz, a |H_x,r| peak near the pitch
+# frequency, |H| <= 800), Fig. 4 (|H*| <= 1400) and Table 3 (I0 and the
+# mission ratios), with the road convention of conventions.md. The Fig. 12
+# trends are not all met by this set: see README.md ("Reproduction of the
+# paper") for what conflicts and by how much. `fit_scooter check` and the
+# test `paper-targets` measure every target on this file. The parameter set
+# before the refit is vehicles/scooter150-2025.yaml.
 name: Reference 150 cc scooter
 geometry:
-  wheelbase: 1.30          # m, typical of 150 cc scooters with 13-14 in wheels
-  caster_angle: 0.52       # rad (30 deg), fitted in 0.40-0.52 (scooter rake 26-30 deg)
-  fork_offset: 0.045       # m, typical; gives 0.12 m trail with the front radius below
-  swingarm_pivot: [0.35, 0.45]   # m, engine-unit pivot under the floorboard, fitted
+  wheelbase: 1.30          # m, typical of 150 cc scooters with 13-14 in wheels (not fitted)
+  caster_angle: 0.492    # rad, fitted in 0.40-0.52 (scooter rake 23-30 deg, Cossalter, Motorcycle Dynamics, ch. 1)
+  fork_offset: 0.05623     # m, fitted in 0.02-0.06 (trail 0.08-0.12 m with a 14 in wheel)
+  swingarm_pivot: [0.253, 0.367]   # m, engine-unit pivot under the floorboard, fitted in x 0.25-0.45, z 0.30-0.50
 bodies:
   frame:                   # body, floorboard, tank, steering head, handlebar, fork stanchions
-    mass: 70.0             # kg, fitted in 70-100 (108 kg scooter dry mass in all)
-    center_of_mass: [0.593, 0.650]   # m, fitted
-    pitch_inertia: 10.1    # kg m^2, fitted in 5-25
+    mass: 72.88            # kg, fitted in 60-100 (108-130 kg kerb mass less engine unit and wheels)
+    center_of_mass: [0.649, 0.724]   # m, fitted in x 0.45-0.80, z 0.45-0.75
+    pitch_inertia: 14.93     # kg m^2, fitted in 5-25 (m (0.3-0.5 m)^2)
   rider:                   # 75 kg rider, rigidly attached as in the paper
     mass: 75.0
-    center_of_mass: [0.522, 1.032]   # m, seated upright, fitted
-    pitch_inertia: 10.0    # kg m^2, upright seated adult, about the rider's centre of mass
+    center_of_mass: [0.463, 0.904]   # m, seated upright: fitted at saddle + (-0.12..0.08, 0.22..0.34)
+    pitch_inertia: 9.384    # kg m^2, fitted in 7-14 (seated adult, de Leva 1996 segment data)
   swingarm:                # swinging engine unit: engine, CVT, rear brake
-    mass: 20.1             # kg, fitted in 20-32
-    center_of_mass: [0.096, 0.28]    # m, fitted (transmission case over the axle)
-    pitch_inertia: 0.30    # kg m^2, fitted in 0.3-3
+    mass: 29.41            # kg, fitted in 20-32
+    center_of_mass: [0.071, 0.350]   # m, fitted in x 0-0.25, z 0.22-0.35 (transmission case over the axle)
+    pitch_inertia: 0.3058   # kg m^2, fitted in 0.3-3 (m (0.1-0.3 m)^2)
   fork:                    # fork sliders, front brake calliper and mudguard
-    mass: 2.55             # kg, fitted in 2.5-5
+    mass: 3.437             # kg, fitted in 2.5-5
     center_of_mass: [1.26, 0.30]
     pitch_inertia: 0.05    # kg m^2, small; the sliders translate with the frame's pitch
 wheels:
-  front: {radius: 0.28, mass: 8.03, spin_inertia: 0.22}  # 14 in rim, 100/80 tyre, disc; mass fitted in 5-9
-  rear:  {radius: 0.26, mass: 7.01, spin_inertia: 0.24}  # 13 in rim, 120/70 tyre; mass fitted in 7-11
+  front: {radius: 0.28, mass: 7.78, spin_inertia: 0.22}  # 14 in rim, 100/80 tyre, disc; mass fitted in 5-9
+  rear:  {radius: 0.26, mass: 9.545, spin_inertia: 0.24}  # 13 in rim, 120/70 tyre; mass fitted in 7-11
 suspension:
   front:                   # telescopic fork, values along the steering axis
     stiffness: 17650       # N/m, the paper's reference setting (Fig. 12)
     damping: 750           # N s/m, the paper's reference (mean of bump and rebound)
-    preload: 192           # N, fitted in 0-300
+    preload: 144           # N, fitted in 0-300
     stroke: 0.090          # m, typical scooter fork travel
     bumper_stiffness: 2.0e5
   rear:                    # spring strut and damper on separate lines
     stiffness: 16000       # N/m, the paper's reference setting (Fig. 12)
     damping: 1350          # N s/m, the paper's reference (mean of bump and rebound)
-    preload: 141           # N, fitted in 0-600
+    preload: 26             # N, fitted in 0-600
     stroke: 0.080          # m, typical scooter rear travel
     bumper_stiffness: 2.0e5
-    upper_mount: [-0.248, 0.568]       # m, spring on the frame, fitted
-    lower_mount: [-0.100, 0.220]       # m, spring on the engine unit behind the axle, fitted
-    damper_upper_mount: [-0.146, 0.750] # m, damper on the frame, fitted
-    damper_lower_mount: [-0.024, 0.360] # m, damper on the engine unit, fitted
-tyres:                     # radial stiffness fitted in 80-200 kN/m, damping in 0-300 N s/m
-  front: {radial_stiffness: 123300, radial_damping: 300, slip_stiffness: 15000, rolling_resistance: 0.015}
-  rear:  {radial_stiffness: 80050, radial_damping: 0, slip_stiffness: 18000, rolling_resistance: 0.015}
+    upper_mount: [-0.216, 0.472]       # m, spring on the frame, fitted in x -0.30-0.15, z 0.45-0.85
+    lower_mount: [-0.148, 0.186]       # m, spring on the engine unit, fitted in x -0.15-0.10, z 0.15-0.40
+    damper_upper_mount: [-0.043, 0.641] # m, damper on the frame, same ranges
+    damper_lower_mount: [-0.052, 0.297] # m, damper on the engine unit, same ranges
+tyres:                     # radial stiffness fitted in 80-200 kN/m (100/80-14 .. 120/70-13 at 2 bar), damping in 0-300 N s/m
+  front: {radial_stiffness: 123500, radial_damping: 292, slip_stiffness: 15000, rolling_resistance: 0.015}
+  rear:  {radial_stiffness: 95890, radial_damping: 196, slip_stiffness: 18000, rolling_resistance: 0.015}
                            # slip stiffness about 17x the static load; rolling resistance of a road tyre
 aerodynamics:
   drag_area: 0.55          # m^2, Cd*A of a scooter with upright rider (Cd 0.9, A 0.6 m^2)
@@ -68,6 +75,6 @@ aerodynamics:
 drive:
   reaction: swingarm       # the engine unit carries the drive torque reaction
 comfort_points:
-  saddle:    {body: frame, position: [0.590, 0.733]}  # m, under the rider's buttocks, fitted
+  saddle:    {body: frame, position: [0.501, 0.683]}  # m, under the rider's buttocks, fitted in x 0.50-0.85, z 0.65-0.82
   handlebar: {body: frame, position: [1.05, 1.05]}
   footpeg:   {body: frame, position: [0.80, 0.30]}   # floorboard under the feet

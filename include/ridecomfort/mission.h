@@ -7,6 +7,9 @@
 
 #define RC_MAX_BINS 128
 
+/// Points of each Gauss-Legendre panel of the speed quadrature.
+#define RC_SPEED_GL_ORDER 8
+
 typedef enum { RC_SPEED_BETA, RC_SPEED_HISTOGRAM } rc_speed_kind;
 
 /// Probability density of the forward speed on [vmin, vmax].

@@ -10,7 +10,7 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_gamma.h>
 
-#define GL_ORDER 8
+#define GL_ORDER RC_SPEED_GL_ORDER
 #define GRADING_LEVELS 12
 #define TAYLOR_TERMS 9      /* moments j = 0..8: remainder x^9/9! < 6e-11 for x <= 0.3 */
 #define TAYLOR_RANGE 0.3    /* max  2 pi f_max |dp| / vmin  before recomputing */

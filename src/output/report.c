@@ -262,9 +262,59 @@ static void adhesion_table(doc *d, const char *caption)
     rc_layout_table(&d->L, 5, h, n, cells, f, al, caption);
 }
 
+/* Method: the settings of this run, per mission: the road, then the
+ * weightings, factors, range, linearisation speed and quadrature. */
+static void method_tables(doc *d)
+{
+    const rc_results *r = d->c->r;
+    static const char *const h1[] = { "Mission", "Road", "S<sub>0</sub> [m<sup>3</sup>]", "\u03a9<sub>0</sub> [cycle/m]",
+                                      "n<sub>1</sub> / n<sub>2</sub>", "G(1/2\u03c0) [m<sup>3</sup>]" };
+    static const double f1[] = { 0.16, 0.26, 0.14, 0.15, 0.12, 0.17 };
+    static const char *const h2[] = { "Mission", "Weighting x / z", "k<sub>x</sub> / k<sub>z</sub>", "\u03bd<sub>R</sub> [Hz]",
+                                      "V<sub>lin</sub> [m/s]", "Speed quadrature" };
+    static const double f2[] = { 0.16, 0.17, 0.13, 0.11, 0.13, 0.30 };
+    rc_layout_row c1[RC_TPL_MAX_LIST], c2[RC_TPL_MAX_LIST];
+    int n = 0;
+    for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++, n++) {
+        const rc_mission *m = &r->missions[k].mission;
+        rc_text_escape(m->name, c1[n][0], RC_LAYOUT_CELL);
+        rc_text_escape(m->name, c2[n][0], RC_LAYOUT_CELL);
+        rc_text_escape(m->road.name, c1[n][1], RC_LAYOUT_CELL);
+        snprintf(c1[n][2], RC_LAYOUT_CELL, "%.4g", m->road.S0);
+        snprintf(c1[n][3], RC_LAYOUT_CELL, "%.4g", m->road.n0);
+        snprintf(c1[n][4], RC_LAYOUT_CELL, "%g / %g", m->road.n1, m->road.n2);
+        snprintf(c1[n][5], RC_LAYOUT_CELL, "%.4g", rc_road_reference_level(&m->road));
+        snprintf(c2[n][1], RC_LAYOUT_CELL, "%s / %s", rc_weighting_name(m->weight_x), rc_weighting_name(m->weight_z));
+        snprintf(c2[n][2], RC_LAYOUT_CELL, "%g / %g", m->kx, m->kz);
+        snprintf(c2[n][3], RC_LAYOUT_CELL, "%g", m->freq_max);
+        snprintf(c2[n][4], RC_LAYOUT_CELL, "%.2f", r->missions[k].speed_lin);
+        snprintf(c2[n][5], RC_LAYOUT_CELL, "%d panels \u00d7 %d points, %g\u2013%g m/s", m->quad_panels,
+                 RC_SPEED_GL_ORDER, m->speed.vmin, m->speed.vmax);
+    }
+    rc_layout_table(&d->L, 6, h1, n, c1, f1, "llrrrr", "Roads of this run: G(\u03a9) = S<sub>0</sub>(\u03a9/\u03a9<sub>0</sub>)"
+                    "<sup>\u2212n</sup> per cycle/m, and its level at 1/(2\u03c0) cycle/m, by which I<sub>0</sub> and "
+                    "Q<sub>0</sub> are normalised.");
+    rc_layout_table(&d->L, 6, h2, n, c2, f2, "llrrrl", "Weightings, factors, upper frequency, linearisation speed and "
+                    "speed quadrature of this run.");
+}
+
+/* share of the x axis in I^2 and the change in I had eq. 30 been read with kx, not kx^2 */
+static void x_share(const rc_results *r, double *share, double *change)
+{
+    *share = *change = 0;
+    for (int k = 0; k < r->n_missions; k++) {
+        const rc_mission_result *m = &r->missions[k];
+        double I2 = m->idx.index_I * m->idx.index_I, x2 = m->idx.rms_x * m->idx.rms_x, kx = m->mission.kx;
+        if (!(I2 > 0) || !(kx > 0)) continue;
+        *share = fmax(*share, x2 / I2);
+        *change = fmax(*change, fabs(sqrt((I2 - x2 + x2 / kx) / I2) - 1));
+    }
+}
+
 static void method(doc *d)
 {
-    static const char *const para[] = {
+    const rc_results *r = d->c->r;
+    static const char *const fixed[] = {
         "<b>Model.</b> A non-linear in-plane multibody model (frame with rigidly attached rider, swingarm or "
         "engine unit, telescopic fork along the steering axis, two wheels; coordinates surge, heave, pitch, "
         "swingarm angle, fork travel and the wheel spins) is trimmed at constant speed and linearised by central "
@@ -274,29 +324,62 @@ static void method(doc *d)
         "i\u03c9<i>C</i>)<sup>\u22121</sup>(<i>K</i><sub>road</sub> + i\u03c9<i>C</i><sub>road</sub>), per unit road "
         "displacement. Wheelbase filtering: <i>H</i>*(\u03c9, V) = <i>H</i><sub>f</sub> + <i>H</i><sub>r</sub> "
         "e<sup>\u2212i\u03c9p/V</sup>, p the wheelbase at trim.",
-        "<b>Road.</b> G(\u03a9) = S<sub>0</sub>(\u03a9/\u03a9<sub>0</sub>)<sup>\u2212n</sup> per cycle/m (m<sup>3</sup>), "
-        "n = 2 below \u03a9<sub>0</sub> = 1/(2\u03c0) cycle/m and 1.5 above (ISO 8608 classes: n = 2, given at 0.1 "
-        "cycle/m); at speed V the one-sided PSD per Hz is G(\u03bd) = G(\u03a9 = \u03bd/V)/V (eq. 19 read per Hz); "
-        "I<sub>0</sub> and Q<sub>0</sub> divide by \u221aG(\u03a9<sub>0</sub>).",
+        "<b>Road convention.</b> A road is a one-sided displacement PSD per unit spatial frequency in cycles/m, "
+        "G(\u03a9) = S<sub>0</sub>(\u03a9/\u03a9<sub>0</sub>)<sup>\u2212n</sup> in m<sup>3</sup> = m<sup>2</sup>/(cycle/m), "
+        "n = n<sub>1</sub> below \u03a9<sub>0</sub> and n<sub>2</sub> above. The paper's Table 2 values are "
+        "G at \u03a9<sub>0</sub> = 1/(2\u03c0) cycle/m (the wavenumber 1 rad/m), the ISO/TC108 draft's class centres; "
+        "ISO 8608 classes are in the same unit at 0.1 cycle/m. At speed V the one-sided PSD per Hz is "
+        "G(\u03bd, V) = G(\u03a9 = \u03bd/V)/V: the paper's eq. 19 read per Hz, with no 2\u03c0 (this reading fills the "
+        "paper's Fig. 5 axes; read per rad/m, every road would be 2\u03c0 rougher). I<sub>0</sub> = I/\u221aG(1/2\u03c0) "
+        "and Q<sub>0</sub> = Q/\u221aG(1/2\u03c0), with G(1/2\u03c0) the road's level at 1/(2\u03c0) cycle/m for every road "
+        "type (listed per mission below), so that they compare with the paper's and do not depend on the road class.",
         "<b>Missions.</b> The mean PSD over the speed density p(V) is "
         "(|<i>H</i><sub>f</sub>|<sup>2</sup> + |<i>H</i><sub>r</sub>|<sup>2</sup>) w<sub>a</sub> + "
         "2|<i>H</i><sub>f</sub>||<i>H</i><sub>r</sub>|(cos \u0394\u03c6 w<sub>r</sub> \u2212 sin \u0394\u03c6 "
         "w<sub>i</sub>), with the mission weights w<sub>a</sub>, w<sub>r</sub>, w<sub>i</sub> (the integrals of G, "
-        "G cos(\u03c9p/V) and G sin(\u03c9p/V) over p(V)) computed by Gauss-Legendre quadrature. Each mission uses the "
-        "FRF linearised at its mean speed.",
-        "<b>Indices.</b> With the ISO 2631-1 weightings W<sub>d</sub> (x) and W<sub>k</sub> (z) and k<sub>x</sub> = "
-        "1.4, k<sub>z</sub> = 1: I = (\u222b<sub>0</sub><sup>\u03bd<sub>R</sub></sup> k<sub>x</sub><sup>2</sup>"
-        "W<sub>d</sub><sup>2</sup>G<sub>xx</sub> + k<sub>z</sub><sup>2</sup>W<sub>k</sub><sup>2</sup>G<sub>zz</sub> "
-        "d\u03bd)<sup>1/2</sup>, the weighted rms acceleration; Q = (\u222b (k<sub>x</sub><sup>2</sup>"
-        "W<sub>d</sub><sup>2</sup>G<sub>xx</sub>)<sup>2</sup> + (k<sub>z</sub><sup>2</sup>W<sub>k</sub><sup>2</sup>"
-        "G<sub>zz</sub>)<sup>2</sup> d\u03bd)<sup>1/4</sup>; I<sub>0</sub> = I/\u221aS<sub>0</sub> and Q<sub>0</sub> "
-        "= Q/\u221aS<sub>0</sub> do not depend on the road class. \u03bd<sub>R</sub> = 20 Hz; trapezoidal rule on "
-        "the analysis grid. The comfort reaction bands are those of ISO 2631-1 Annex C; the estimated VDV is "
-        "1.4 I T<sup>1/4</sup>. The adhesion index is the rms dynamic tyre load over the static load.",
-        "<b>Limits.</b> The analysis is linear: suspension friction, end-stroke contact, tyre lift-off and large "
-        "travels are not represented; results hold for asphalt roads, not off-road use.",
+        "G cos(\u03c9p/V) and G sin(\u03c9p/V) over p(V)) computed by Gauss-Legendre quadrature in 1/V, with breaks at "
+        "the road's corner speed \u03bd/\u03a9<sub>0</sub> and at histogram edges, two more panels per period of the "
+        "wheelbase phase and panels graded towards the ends of beta densities. Each mission uses the FRF "
+        "linearised at its mean speed V<sub>lin</sub>.",
     };
-    for (size_t i = 0; i < sizeof para / sizeof *para; i++) rc_layout_paragraph(&d->L, para[i], BODY);
+    for (size_t i = 0; i < sizeof fixed / sizeof *fixed; i++) rc_layout_paragraph(&d->L, fixed[i], BODY);
+    method_tables(d);
+    double share, change;
+    x_share(r, &share, &change);
+    double fmax = r->n_missions ? r->missions[0].mission.freq_max : 20;
+    char b[2400];
+    snprintf(b, sizeof b,
+        "<b>Indices.</b> With the weightings and factors of the table: I = (\u222b<sub>0</sub><sup>\u03bd<sub>R</sub></sup> "
+        "k<sub>x</sub><sup>2</sup>W<sub>x</sub><sup>2</sup>G<sub>xx</sub> + k<sub>z</sub><sup>2</sup>W<sub>z</sub><sup>2</sup>"
+        "G<sub>zz</sub> d\u03bd)<sup>1/2</sup>, the weighted rms acceleration, with k<sub>x</sub><sup>2</sup> as in "
+        "ISO 2631-1's vector sum (the extracted eq. 30 may read k<sub>x</sub>; here the x axis carries at most "
+        "%.2g %% of I<sup>2</sup>, so reading k<sub>x</sub> would change I by at most %.2g %%); Q = (\u222b "
+        "(k<sub>x</sub><sup>2</sup>W<sub>x</sub><sup>2</sup>G<sub>xx</sub>)<sup>2</sup> + (k<sub>z</sub><sup>2</sup>"
+        "W<sub>z</sub><sup>2</sup>G<sub>zz</sub>)<sup>2</sup> d\u03bd)<sup>1/4</sup>. Both integrals by the trapezoidal "
+        "rule on the analysis grid, 0\u2013%g Hz in %g Hz steps (%d points), up to \u03bd<sub>R</sub>. The comfort "
+        "reaction bands are those of ISO 2631-1 Annex C; the estimated VDV is 1.4 I T<sup>1/4</sup>. The adhesion "
+        "index is the rms dynamic tyre load over the static load (0\u2013\u03bd<sub>R</sub>).",
+        100 * share, 100 * change, (r->n_f - 1) * r->df, r->df, r->n_f);
+    rc_layout_paragraph(&d->L, b, BODY);
+    double I0 = r->n_missions ? r->missions[0].idx.index_I0 : 0, Q0 = r->n_missions ? r->missions[0].idx.index_Q0 : 0;
+    char name[200] = "";
+    if (r->n_missions) rc_text_escape(r->missions[0].mission.name, name, sizeof name);
+    snprintf(b, sizeof b,
+        "<b>Why Q<sub>0</sub> cannot match the paper's absolute values.</b> With a = k<sub>x</sub><sup>2</sup>"
+        "W<sub>x</sub><sup>2</sup>G<sub>xx</sub> + k<sub>z</sub><sup>2</sup>W<sub>z</sub><sup>2</sup>G<sub>zz</sub>, "
+        "the Cauchy\u2013Schwarz inequality on [0, \u03bd<sub>R</sub>] gives I<sup>4</sup> = (\u222b a d\u03bd)<sup>2</sup> "
+        "\u2264 \u03bd<sub>R</sub> \u222b a<sup>2</sup> d\u03bd \u2264 2\u03bd<sub>R</sub> Q<sup>4</sup>, so Q<sub>0</sub> "
+        "\u2265 I<sub>0</sub>/(2\u03bd<sub>R</sub>)<sup>1/4</sup>, and Q<sub>0</sub> \u2273 I<sub>0</sub>/"
+        "\u03bd<sub>R</sub><sup>1/4</sup> when one axis dominates. For the paper's I<sub>0</sub> = 315 and "
+        "\u03bd<sub>R</sub> = %g Hz that is %.0f (%.0f with one axis), against its printed Q<sub>0</sub> = 16.6: its "
+        "Q<sub>0</sub> was not normalised as its eq. 33 says, and only ratios between missions compare. Here "
+        "(%s): I<sub>0</sub> = %.1f, Q<sub>0</sub> = %.1f \u2265 %.1f.",
+        fmax, 315 / pow(2 * fmax, 0.25), 315 / pow(fmax, 0.25),
+        name, I0, Q0, I0 / pow(2 * fmax, 0.25));
+    rc_layout_paragraph(&d->L, b, BODY);
+    rc_layout_paragraph(&d->L,
+        "<b>Limits.</b> The analysis is linear: suspension friction, end-stroke contact, tyre lift-off and large "
+        "travels are not represented; results hold for asphalt roads, not off-road use.", BODY);
 }
 
 /* Keyframe strips of the animated modes, each scaled to the text width. */
