@@ -23,6 +23,16 @@ add_project_arguments(cc.get_supported_arguments([
   '-Wno-unused-parameter',
 ]), language : 'c')
 
+# libFuzzer: every object of ours carries the coverage instrumentation; the
+# harnesses (tests/fuzz) link the fuzzer's main.
+if get_option('fuzz')
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=true needs clang: CC=clang meson setup build-fuzz -Dfuzz=true -Db_sanitize=address,undefined')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : 'c')
+  add_project_link_arguments('-fsanitize=fuzzer-no-link', language : 'c')
+endif
+
 m_dep = cc.find_library('m')
 yaml_dep = dependency('yaml-0.1')
 lapacke_dep = dependency('lapacke')

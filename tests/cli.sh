@@ -64,6 +64,8 @@ python3 - "$tmp/out" <<'PY' || fail=1
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["speed_mps"] == 20 and d["vehicle"], d.keys()
+# every JSON names the tool and its version, and the layout's schema_version (results_io.h)
+assert d["tool"].startswith("ridecomfort ") and d["schema_version"] == 1, d
 names = [m["name"] for m in d["modes"]]
 for n in ("bounce", "pitch", "rear hop", "front hop"):
     assert n in names, names
@@ -83,6 +85,7 @@ outs = {o["name"]: o["row"] for o in d["outputs"]}
 assert "saddle_x" in outs and "saddle_z" in outs and len(outs["saddle_z"]) == n
 assert abs(d["speed_mps"] - 20) < 1e-12 and 1.2 < d["wheelbase_m"] < 1.4
 assert set(d["trim"]) == set(d["coordinates"])
+assert d["tool"].startswith("ridecomfort ") and d["schema_version"] == 1, d
 PY
 # analyze: bad mission input is status 2 and writes nothing
 for f in "$src"/tests/data/bad-missions/*.yaml; do
@@ -104,6 +107,11 @@ done
 head -n 1 "$tmp/an-a/frf.csv" | grep -q 'saddle_z_front_re \[(m/s^2)/m\]' || { echo "FAIL: frf.csv header units"; fail=1; }
 diff -r "$tmp/an-a" "$tmp/an-b" >/dev/null || { echo "FAIL: two analyze runs differ"; fail=1; }
 ls -A "$tmp/an-a" | grep -q '^\.' && { echo "FAIL: temporary files left in the output"; fail=1; }
+python3 - "$tmp/an-a/results.json" "$("$rc" --version)" <<'PY' || { echo "FAIL: results.json tool/schema_version"; fail=1; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["tool"] == sys.argv[2] and d["schema_version"] == 1, (d["tool"], d.get("schema_version"))
+PY
 
 # report: the default template's sections, figures in four formats, reproducible
 for run in a b; do

@@ -18,6 +18,7 @@ test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.
   suite : 'cli', timeout : 600)
 subdir('bench')
 subdir('rig')
+subdir('fuzz')
 # Fig. 12 trends of the reference scooter that its test requires ('1') or
 # only reports ('-'): rises with front damping, front over rear damping,
 # interior rear-stiffness minimum, softer front lowers I0 (README.md)

@@ -133,8 +133,8 @@ int rc_cli_analyze(int argc, char **argv)
     int out_bad = rc_out_mkdirs(o.dir);
     rc_outfile of;
     if (!out_bad && rc_out_open(&of, o.dir, "results.json") == 0) {
-        rc_results_write_json(of.f, &v, r);
-        out_bad = rc_out_commit(&of);
+        if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); out_bad = -1; }
+        else out_bad = rc_out_commit(&of);
     } else out_bad = -1;
     if (!out_bad) out_bad = rc_results_write_csv(o.dir, r);
     if (out_bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", o.dir);

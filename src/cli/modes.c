@@ -43,6 +43,7 @@ static void write_modes_json(const rc_vehicle *v, double speed, const rc_modes *
     rc_json_init(&j, stdout);
     rc_json_begin_object(&j);
     rc_json_key(&j, "vehicle"); rc_json_string(&j, v->name);
+    rc_results_json_provenance(&j);
     rc_json_key(&j, "speed_mps"); rc_json_number(&j, speed);
     rc_json_key(&j, "modes");
     rc_json_begin_array(&j, false);
@@ -126,6 +127,7 @@ int rc_cli_linearize(int argc, char **argv)
     rc_json_init(&j, stdout);
     rc_json_begin_object(&j);
     rc_json_key(&j, "vehicle"); rc_json_string(&j, v.name);
+    rc_results_json_provenance(&j);
     rc_json_key(&j, "speed_mps"); rc_json_number(&j, t.speed);
     rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, t.wheelbase);
     rc_json_key(&j, "coordinates");

@@ -136,8 +136,8 @@ int rc_cli_report(int argc, char **argv)
     } else {
         rc_outfile of;
         if (rc_out_open(&of, dir, "results.json") == 0) {
-            rc_results_write_json(of.f, &v, r);
-            if (rc_out_commit(&of)) exit_code = RC_EXIT_FAIL;
+            if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); exit_code = RC_EXIT_FAIL; }
+            else if (rc_out_commit(&of)) exit_code = RC_EXIT_FAIL;
         } else exit_code = RC_EXIT_FAIL;
         if (exit_code) fprintf(stderr, "ridecomfort: error: cannot write %s/results.json\n", dir);
     }

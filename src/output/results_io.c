@@ -87,191 +87,247 @@ static void write_measured(rc_json *j, const rc_results *r, double *buf)
     rc_json_end_object(j);
 }
 
-void rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
+void rc_results_json_provenance(rc_json *j)
 {
-    rc_json j;
-    rc_json_init(&j, f);
+    rc_json_key(j, "tool"); rc_json_string(j, "ridecomfort " RC_VERSION);
+    rc_json_key(j, "schema_version"); rc_json_number(j, RC_RESULTS_SCHEMA_VERSION);
+}
+
+static void json_pair(rc_json *j, const char *key, double a, double b)
+{
+    rc_json_key(j, key);
+    rc_json_begin_array(j, true);
+    rc_json_number(j, a);
+    rc_json_number(j, b);
+    rc_json_end_array(j);
+}
+
+/* The grid, the linearisation behind the FRF, and the modes. */
+static void write_header(rc_json *j, const rc_vehicle *v, const rc_results *r, double *buf)
+{
+    rc_json_key(j, "vehicle"); rc_json_string(j, v->name);
+    rc_results_json_provenance(j);
+    rc_json_key(j, "frequency_hz");
+    for (int i = 0; i < r->n_f; i++) buf[i] = i * r->df;
+    json_array(j, buf, r->n_f);
+    rc_json_key(j, "frf_speed_mps"); rc_json_number(j, r->trim.speed);
+    rc_json_key(j, "wheelbase_m"); rc_json_number(j, r->trim.wheelbase);
+    rc_json_key(j, "frf_source"); rc_json_string(j, r->measured ? "measured" : "model");
+    if (r->measured) write_measured(j, r, buf);
+    rc_json_key(j, "modes");
+    rc_json_begin_array(j, false);
+    for (int i = 0; i < r->modes.n; i++) rc_results_json_mode(j, &r->modes.mode[i], false);
+    rc_json_end_array(j);
+}
+
+/* frf_units and frf: {output: {front: {re, im}, rear: {re, im}}}. */
+static void write_frf(rc_json *j, const rc_results *r, double *buf)
+{
     int nf = r->n_f;
-    double *buf = malloc((size_t)nf * sizeof *buf);
-    rc_json_begin_object(&j);
-    rc_json_key(&j, "vehicle"); rc_json_string(&j, v->name);
-    rc_json_key(&j, "tool"); rc_json_string(&j, "ridecomfort " RC_VERSION);
-    rc_json_key(&j, "frequency_hz");
-    for (int i = 0; i < nf; i++) buf[i] = i * r->df;
-    json_array(&j, buf, nf);
-    rc_json_key(&j, "frf_speed_mps"); rc_json_number(&j, r->trim.speed);
-    rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, r->trim.wheelbase);
-    rc_json_key(&j, "frf_source"); rc_json_string(&j, r->measured ? "measured" : "model");
-    if (r->measured) write_measured(&j, r, buf);
-    rc_json_key(&j, "modes");
-    rc_json_begin_array(&j, false);
-    for (int i = 0; i < r->modes.n; i++) rc_results_json_mode(&j, &r->modes.mode[i], false);
-    rc_json_end_array(&j);
-    rc_json_key(&j, "frf_units");
-    rc_json_begin_object(&j);
-    for (int o = 0; o < r->n_out; o++) { rc_json_key(&j, r->out_name[o]); rc_json_string(&j, unit_of(r, o)); }
-    rc_json_end_object(&j);
-    rc_json_key(&j, "frf");
-    rc_json_begin_object(&j);
+    rc_json_key(j, "frf_units");
+    rc_json_begin_object(j);
+    for (int o = 0; o < r->n_out; o++) { rc_json_key(j, r->out_name[o]); rc_json_string(j, unit_of(r, o)); }
+    rc_json_end_object(j);
+    rc_json_key(j, "frf");
+    rc_json_begin_object(j);
     static const char *const inputs[2] = { "front", "rear" };
     for (int o = 0; o < r->n_out; o++) {
-        rc_json_key(&j, r->out_name[o]);
-        rc_json_begin_object(&j);
+        rc_json_key(j, r->out_name[o]);
+        rc_json_begin_object(j);
         for (int k = 0; k < 2; k++) {
-            rc_json_key(&j, inputs[k]);
-            rc_json_begin_object(&j);
+            rc_json_key(j, inputs[k]);
+            rc_json_begin_object(j);
             for (int part = 0; part < 2; part++) {
                 for (int i = 0; i < nf; i++) {
                     double complex h = r->H[((size_t)i * r->n_out + o) * 2 + k];
                     buf[i] = part ? cimag(h) : creal(h);
                 }
-                rc_json_key(&j, part ? "im" : "re");
-                json_array(&j, buf, nf);
+                rc_json_key(j, part ? "im" : "re");
+                json_array(j, buf, nf);
             }
-            rc_json_end_object(&j);
+            rc_json_end_object(j);
         }
-        rc_json_end_object(&j);
+        rc_json_end_object(j);
     }
-    rc_json_end_object(&j);
-    rc_json_key(&j, "speeds_mps"); json_array(&j, r->speeds, r->n_speeds);
-    rc_json_key(&j, "correlated_frf_magnitude");
-    rc_json_begin_object(&j);
+    rc_json_end_object(j);
+}
+
+/* {output: [[per speed] ...]} of an array laid out [speed][acc output][f]. */
+static void write_per_speed(rc_json *j, const rc_results *r, const char *key, const double *data)
+{
+    rc_json_key(j, key);
+    rc_json_begin_object(j);
     for (int o = 0; o < r->n_acc; o++) {
-        rc_json_key(&j, r->out_name[o]);
-        rc_json_begin_array(&j, false);
-        for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->corr_mag[((size_t)s * r->n_acc + o) * nf], nf);
-        rc_json_end_array(&j);
+        rc_json_key(j, r->out_name[o]);
+        rc_json_begin_array(j, false);
+        for (int s = 0; s < r->n_speeds; s++) json_array(j, &data[((size_t)s * r->n_acc + o) * r->n_f], r->n_f);
+        rc_json_end_array(j);
     }
-    rc_json_end_object(&j);
-    rc_json_key(&j, "road_psd");
-    rc_json_begin_object(&j);
-    rc_json_key(&j, "road"); rc_json_string(&j, r->speed_road.name);
-    rc_json_key(&j, "S0_m3"); rc_json_number(&j, r->speed_road.S0);
-    rc_json_key(&j, "n0_cycle_per_m"); rc_json_number(&j, r->speed_road.n0);
-    rc_json_key(&j, "psd_m2_per_hz");
-    rc_json_begin_array(&j, false);
-    for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->road_psd[(size_t)s * nf], nf);
-    rc_json_end_array(&j);
-    rc_json_end_object(&j);
-    rc_json_key(&j, "acceleration_psd");
-    rc_json_begin_object(&j);
-    for (int o = 0; o < r->n_acc; o++) {
-        rc_json_key(&j, r->out_name[o]);
-        rc_json_begin_array(&j, false);
-        for (int s = 0; s < r->n_speeds; s++) json_array(&j, &r->acc_psd[((size_t)s * r->n_acc + o) * nf], nf);
-        rc_json_end_array(&j);
-    }
-    rc_json_end_object(&j);
-    /* Nyquist: the vectors at the marked frequency and speed */
-    rc_json_key(&j, "nyquist");
-    rc_json_begin_object(&j);
-    rc_json_key(&j, "frequency_hz"); rc_json_number(&j, r->nyquist_freq);
-    rc_json_key(&j, "speed_mps"); rc_json_number(&j, r->nyquist_speed);
+    rc_json_end_object(j);
+}
+
+static void write_road_psd(rc_json *j, const rc_results *r)
+{
+    rc_json_key(j, "road_psd");
+    rc_json_begin_object(j);
+    rc_json_key(j, "road"); rc_json_string(j, r->speed_road.name);
+    rc_json_key(j, "S0_m3"); rc_json_number(j, r->speed_road.S0);
+    rc_json_key(j, "n0_cycle_per_m"); rc_json_number(j, r->speed_road.n0);
+    rc_json_key(j, "psd_m2_per_hz");
+    rc_json_begin_array(j, false);
+    for (int s = 0; s < r->n_speeds; s++) json_array(j, &r->road_psd[(size_t)s * r->n_f], r->n_f);
+    rc_json_end_array(j);
+    rc_json_end_object(j);
+}
+
+/* Nyquist: the vectors at the marked frequency and speed. */
+static void write_nyquist(rc_json *j, const rc_results *r)
+{
     const double complex *Hn = r->nyquist_H;
+    rc_json_key(j, "nyquist");
+    rc_json_begin_object(j);
+    rc_json_key(j, "frequency_hz"); rc_json_number(j, r->nyquist_freq);
+    rc_json_key(j, "speed_mps"); rc_json_number(j, r->nyquist_speed);
     double complex rot = cexp(-I * 2 * M_PI * r->nyquist_freq * r->trim.wheelbase / r->nyquist_speed);
     for (int o = 0; o < r->n_acc; o++) {
         double complex hf = Hn[o * 2], hr = Hn[o * 2 + 1], vec[4] = { hf, hr, hr * rot, hf + hr * rot };
         static const char *const names[4] = { "front", "rear", "rear_rotated", "sum" };
-        rc_json_key(&j, r->out_name[o]);
-        rc_json_begin_object(&j);
-        for (int k = 0; k < 4; k++) {
-            rc_json_key(&j, names[k]);
-            rc_json_begin_array(&j, true);
-            rc_json_number(&j, creal(vec[k]));
-            rc_json_number(&j, cimag(vec[k]));
-            rc_json_end_array(&j);
-        }
-        rc_json_end_object(&j);
+        rc_json_key(j, r->out_name[o]);
+        rc_json_begin_object(j);
+        for (int k = 0; k < 4; k++) json_pair(j, names[k], creal(vec[k]), cimag(vec[k]));
+        rc_json_end_object(j);
     }
-    rc_json_end_object(&j);
+    rc_json_end_object(j);
+}
+
+static void write_mission_road(rc_json *j, const rc_road *road)
+{
+    rc_json_key(j, "road");
+    rc_json_begin_object(j);
+    rc_json_key(j, "name"); rc_json_string(j, road->name);
+    rc_json_key(j, "psd_unit"); rc_json_string(j, "m^3 = m^2/(cycle/m)");
+    rc_json_key(j, "S0_m3"); rc_json_number(j, road->S0);
+    rc_json_key(j, "n0_cycle_per_m"); rc_json_number(j, road->n0);
+    rc_json_key(j, "n1"); rc_json_number(j, road->n1);
+    rc_json_key(j, "n2"); rc_json_number(j, road->n2);
+    rc_json_key(j, "index_normalisation");
+    rc_json_string(j, "I0 = I / sqrt(G(Omega0)), Q0 = Q / sqrt(G(Omega0)), Omega0 = 1/(2 pi) cycle/m");
+    rc_json_key(j, "level_at_omega0_m3"); rc_json_number(j, rc_road_reference_level(road));
+    rc_json_end_object(j);
+}
+
+static void write_mission_weighting(rc_json *j, const rc_mission *ms)
+{
+    rc_json_key(j, "weighting");
+    rc_json_begin_object(j);
+    rc_json_key(j, "x"); rc_json_string(j, rc_weighting_name(ms->weight_x));
+    rc_json_key(j, "z"); rc_json_string(j, rc_weighting_name(ms->weight_z));
+    rc_json_key(j, "hand"); rc_json_string(j, rc_weighting_name(ms->weight_hand));
+    rc_json_key(j, "kx"); rc_json_number(j, ms->kx);
+    rc_json_key(j, "kz"); rc_json_number(j, ms->kz);
+    rc_json_end_object(j);
+}
+
+/* The indices, comfort band, VDV and adhesion of one mission. */
+static void write_mission_indices(rc_json *j, const rc_results *r, const rc_mission_result *mr)
+{
+    const rc_mission *ms = &mr->mission;
+    rc_json_key(j, "I"); rc_json_number(j, mr->idx.index_I);
+    rc_json_key(j, "I0"); rc_json_number(j, mr->idx.index_I0);
+    rc_json_key(j, "Q"); rc_json_number(j, mr->idx.index_Q);
+    rc_json_key(j, "Q0"); rc_json_number(j, mr->idx.index_Q0);
+    rc_json_key(j, "weighted_rms_x_mps2"); rc_json_number(j, mr->idx.rms_x);
+    rc_json_key(j, "weighted_rms_z_mps2"); rc_json_number(j, mr->idx.rms_z);
+    rc_json_key(j, "comfort_band"); rc_json_string(j, mr->band);
+    rc_json_key(j, "duration_s");
+    rc_json_number(j, ms->duration > 0 ? ms->duration : NAN);
+    rc_json_key(j, "vdv_estimated_ms175");
+    rc_json_number(j, mr->vdv >= 0 ? mr->vdv : NAN);
+    rc_json_key(j, "adhesion_index");
+    rc_json_begin_object(j);
+    rc_json_key(j, "front"); rc_json_number(j, mr->adhesion[0]);
+    rc_json_key(j, "rear"); rc_json_number(j, mr->adhesion[1]);
+    rc_json_end_object(j);
+    json_pair(j, "static_tyre_load_N", mr->static_load[0], mr->static_load[1]);
+    rc_json_key(j, "point_weighted_rms_mps2");
+    rc_json_begin_object(j);
+    for (int o = 0; o < r->n_acc; o++) { rc_json_key(j, r->out_name[o]); rc_json_number(j, mr->point_rms[o]); }
+    rc_json_end_object(j);
+}
+
+/* Mean PSDs and the mission weights of one mission. */
+static void write_mission_spectra(rc_json *j, const rc_results *r, const rc_mission_result *mr, double *buf)
+{
+    int nf = r->n_f;
+    rc_json_key(j, "psd_mean"); json_outputs_psd(j, r, mr->psd_mean);
+    rc_json_key(j, "psd_mean_no_wheelbase_filtering"); json_outputs_psd(j, r, mr->psd_nowb);
+    rc_json_key(j, "psd_weighted_mean");
+    rc_json_begin_object(j);
+    rc_json_key(j, "saddle_x"); json_array(j, mr->psd_weighted, nf);
+    rc_json_key(j, "saddle_z"); json_array(j, mr->psd_weighted + nf, nf);
+    rc_json_end_object(j);
+    rc_json_key(j, "weights_per_hz");
+    rc_json_begin_object(j);
+    rc_json_key(j, "wa"); json_array(j, mr->wa, nf);
+    for (int i = 0; i < nf; i++) buf[i] = creal(mr->w[i]);
+    rc_json_key(j, "wr"); json_array(j, buf, nf);
+    for (int i = 0; i < nf; i++) buf[i] = cimag(mr->w[i]);
+    rc_json_key(j, "wi"); json_array(j, buf, nf);
+    rc_json_end_object(j);
+}
+
+static void write_relinearized(rc_json *j, const rc_mission_result *mr)
+{
+    rc_json_key(j, "relinearized");
+    rc_json_begin_object(j);
+    rc_json_key(j, "I0"); rc_json_number(j, mr->relin_I0);
+    rc_json_key(j, "Q0"); rc_json_number(j, mr->relin_Q0);
+    rc_json_key(j, "I0_same_nodes_mean_speed_frf"); rc_json_number(j, mr->fixed_I0);
+    rc_json_key(j, "Q0_same_nodes_mean_speed_frf"); rc_json_number(j, mr->fixed_Q0);
+    rc_json_key(j, "I0_relative_change"); rc_json_number(j, mr->relin_I0 / mr->fixed_I0 - 1);
+    rc_json_key(j, "Q0_relative_change"); rc_json_number(j, mr->relin_Q0 / mr->fixed_Q0 - 1);
+    rc_json_end_object(j);
+}
+
+static void write_mission(rc_json *j, const rc_results *r, const rc_mission_result *mr, double *buf)
+{
+    const rc_mission *ms = &mr->mission;
+    rc_json_begin_object(j);
+    rc_json_key(j, "name"); rc_json_string(j, ms->name);
+    rc_json_key(j, "speed"); write_speed(j, &ms->speed);
+    write_mission_road(j, &ms->road);
+    write_mission_weighting(j, ms);
+    rc_json_key(j, "frequency_max_hz"); rc_json_number(j, ms->freq_max);
+    rc_json_key(j, "linearization_speed_mps"); rc_json_number(j, mr->speed_lin);
+    rc_json_key(j, "wheelbase_m"); rc_json_number(j, mr->wheelbase);
+    write_mission_indices(j, r, mr);
+    write_mission_spectra(j, r, mr, buf);
+    if (mr->relinearized) write_relinearized(j, mr);
+    rc_json_end_object(j);
+}
+
+int rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
+{
+    double *buf = malloc((size_t)r->n_f * sizeof *buf);
+    if (!buf) return -1;
+    rc_json j;
+    rc_json_init(&j, f);
+    rc_json_begin_object(&j);
+    write_header(&j, v, r, buf);
+    write_frf(&j, r, buf);
+    rc_json_key(&j, "speeds_mps"); json_array(&j, r->speeds, r->n_speeds);
+    write_per_speed(&j, r, "correlated_frf_magnitude", r->corr_mag);
+    write_road_psd(&j, r);
+    write_per_speed(&j, r, "acceleration_psd", r->acc_psd);
+    write_nyquist(&j, r);
     rc_json_key(&j, "missions");
     rc_json_begin_array(&j, false);
-    for (int k = 0; k < r->n_missions; k++) {
-        const rc_mission_result *mr = &r->missions[k];
-        const rc_mission *ms = &mr->mission;
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "name"); rc_json_string(&j, ms->name);
-        rc_json_key(&j, "speed"); write_speed(&j, &ms->speed);
-        rc_json_key(&j, "road");
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "name"); rc_json_string(&j, ms->road.name);
-        rc_json_key(&j, "psd_unit"); rc_json_string(&j, "m^3 = m^2/(cycle/m)");
-        rc_json_key(&j, "S0_m3"); rc_json_number(&j, ms->road.S0);
-        rc_json_key(&j, "n0_cycle_per_m"); rc_json_number(&j, ms->road.n0);
-        rc_json_key(&j, "n1"); rc_json_number(&j, ms->road.n1);
-        rc_json_key(&j, "n2"); rc_json_number(&j, ms->road.n2);
-        rc_json_key(&j, "index_normalisation");
-        rc_json_string(&j, "I0 = I / sqrt(G(Omega0)), Q0 = Q / sqrt(G(Omega0)), Omega0 = 1/(2 pi) cycle/m");
-        rc_json_key(&j, "level_at_omega0_m3"); rc_json_number(&j, rc_road_reference_level(&ms->road));
-        rc_json_end_object(&j);
-        rc_json_key(&j, "weighting");
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "x"); rc_json_string(&j, rc_weighting_name(ms->weight_x));
-        rc_json_key(&j, "z"); rc_json_string(&j, rc_weighting_name(ms->weight_z));
-        rc_json_key(&j, "hand"); rc_json_string(&j, rc_weighting_name(ms->weight_hand));
-        rc_json_key(&j, "kx"); rc_json_number(&j, ms->kx);
-        rc_json_key(&j, "kz"); rc_json_number(&j, ms->kz);
-        rc_json_end_object(&j);
-        rc_json_key(&j, "frequency_max_hz"); rc_json_number(&j, ms->freq_max);
-        rc_json_key(&j, "linearization_speed_mps"); rc_json_number(&j, mr->speed_lin);
-        rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, mr->wheelbase);
-        rc_json_key(&j, "I"); rc_json_number(&j, mr->idx.index_I);
-        rc_json_key(&j, "I0"); rc_json_number(&j, mr->idx.index_I0);
-        rc_json_key(&j, "Q"); rc_json_number(&j, mr->idx.index_Q);
-        rc_json_key(&j, "Q0"); rc_json_number(&j, mr->idx.index_Q0);
-        rc_json_key(&j, "weighted_rms_x_mps2"); rc_json_number(&j, mr->idx.rms_x);
-        rc_json_key(&j, "weighted_rms_z_mps2"); rc_json_number(&j, mr->idx.rms_z);
-        rc_json_key(&j, "comfort_band"); rc_json_string(&j, mr->band);
-        rc_json_key(&j, "duration_s");
-        if (ms->duration > 0) rc_json_number(&j, ms->duration); else rc_json_number(&j, NAN);
-        rc_json_key(&j, "vdv_estimated_ms175");
-        if (mr->vdv >= 0) rc_json_number(&j, mr->vdv); else rc_json_number(&j, NAN);
-        rc_json_key(&j, "adhesion_index");
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "front"); rc_json_number(&j, mr->adhesion[0]);
-        rc_json_key(&j, "rear"); rc_json_number(&j, mr->adhesion[1]);
-        rc_json_end_object(&j);
-        rc_json_key(&j, "static_tyre_load_N");
-        rc_json_begin_array(&j, true);
-        rc_json_number(&j, mr->static_load[0]);
-        rc_json_number(&j, mr->static_load[1]);
-        rc_json_end_array(&j);
-        rc_json_key(&j, "point_weighted_rms_mps2");
-        rc_json_begin_object(&j);
-        for (int o = 0; o < r->n_acc; o++) { rc_json_key(&j, r->out_name[o]); rc_json_number(&j, mr->point_rms[o]); }
-        rc_json_end_object(&j);
-        rc_json_key(&j, "psd_mean"); json_outputs_psd(&j, r, mr->psd_mean);
-        rc_json_key(&j, "psd_mean_no_wheelbase_filtering"); json_outputs_psd(&j, r, mr->psd_nowb);
-        rc_json_key(&j, "psd_weighted_mean");
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "saddle_x"); json_array(&j, mr->psd_weighted, nf);
-        rc_json_key(&j, "saddle_z"); json_array(&j, mr->psd_weighted + nf, nf);
-        rc_json_end_object(&j);
-        rc_json_key(&j, "weights_per_hz");
-        rc_json_begin_object(&j);
-        rc_json_key(&j, "wa"); json_array(&j, mr->wa, nf);
-        for (int i = 0; i < nf; i++) buf[i] = creal(mr->w[i]);
-        rc_json_key(&j, "wr"); json_array(&j, buf, nf);
-        for (int i = 0; i < nf; i++) buf[i] = cimag(mr->w[i]);
-        rc_json_key(&j, "wi"); json_array(&j, buf, nf);
-        rc_json_end_object(&j);
-        if (mr->relinearized) {
-            rc_json_key(&j, "relinearized");
-            rc_json_begin_object(&j);
-            rc_json_key(&j, "I0"); rc_json_number(&j, mr->relin_I0);
-            rc_json_key(&j, "Q0"); rc_json_number(&j, mr->relin_Q0);
-            rc_json_key(&j, "I0_same_nodes_mean_speed_frf"); rc_json_number(&j, mr->fixed_I0);
-            rc_json_key(&j, "Q0_same_nodes_mean_speed_frf"); rc_json_number(&j, mr->fixed_Q0);
-            rc_json_key(&j, "I0_relative_change"); rc_json_number(&j, mr->relin_I0 / mr->fixed_I0 - 1);
-            rc_json_key(&j, "Q0_relative_change"); rc_json_number(&j, mr->relin_Q0 / mr->fixed_Q0 - 1);
-            rc_json_end_object(&j);
-        }
-        rc_json_end_object(&j);
-    }
+    for (int k = 0; k < r->n_missions; k++) write_mission(&j, r, &r->missions[k], buf);
     rc_json_end_array(&j);
     rc_json_end_object(&j);
     rc_json_finish(&j);
     free(buf);
+    return ferror(f) ? -1 : 0;
 }
 
 /* CSV writer: a header row and nf rows of numbers. */
