@@ -261,8 +261,43 @@ static void test_energy(double damping)
     rc_model_destroy(m);
 }
 
+/* Bump and rebound damping: the simulation's damper force follows the bump
+ * slope in compression and the rebound slope in extension (one-sided
+ * differences of the fork equation's residual in the fork rate, against the
+ * linear model's mean damping: ratios 500/750 and 1000/750 to 2e-3), while
+ * trim and linearisation keep the mean (rc_state.nonlinear false). */
+static void test_damper_curve(void)
+{
+    rc_vehicle v;
+    rc_model *m0 = load("vehicles/scooter150.yaml", &v);
+    rc_trim t;
+    rc_trim_solve(m0, 20, &t);
+    rc_model_destroy(m0);
+    v.front.damping_bump = 500;
+    v.front.damping_rebound = 1000;
+    v.front_tyre.slip_stiffness = 0;
+    v.front_tyre.radial_damping = 0; /* no tyre damping or slip: the fork rate then meets only the fork damper (and
+                                        velocity products of order h, 1e-3 relative) */
+    rc_model *m;
+    rc_model_create(&v, &m);
+    const double h = 1e-3;
+    double r0[RC_NQ], rp[RC_NQ], rm[RC_NQ], lp[RC_NQ], lm[RC_NQ];
+    rc_state s = t.state;
+    rc_model_residual(m, &s, NULL, r0);
+    s.qd[RC_Q_FORK] = h; rc_model_residual(m, &s, NULL, lp);
+    s.qd[RC_Q_FORK] = -h; rc_model_residual(m, &s, NULL, lm);
+    s.nonlinear = true;
+    s.qd[RC_Q_FORK] = h; rc_model_residual(m, &s, NULL, rp);
+    s.qd[RC_Q_FORK] = -h; rc_model_residual(m, &s, NULL, rm);
+    int f = RC_Q_FORK;
+    CHECK_NEAR((rp[f] - r0[f]) / (lp[f] - r0[f]), 500.0 / 750, 2e-3, 0);
+    CHECK_NEAR((rm[f] - r0[f]) / (lm[f] - r0[f]), 1000.0 / 750, 2e-3, 0);
+    rc_model_destroy(m);
+}
+
 int main(void)
 {
+    test_damper_curve();
     rc_vehicle v;
     rc_model *m = load("vehicles/scooter150.yaml", &v);
     test_energy(0);

@@ -33,7 +33,8 @@ typedef struct {
     double curve_force[RC_MAX_CURVE];  /* N, increasing */
     double damping;          /* N s/m along the element, mean of bump and rebound (the linear model's) */
     /* optional non-linear damper and friction, used by the time-domain simulation only
-     * (rc_state.nonlinear); a file without them has bump = rebound = damping, no knee, no friction */
+     * (rc_state.nonlinear); a file without them has bump = rebound = 0 (meaning: damping both ways),
+     * no knee, no friction; the curve is scaled by damping / mean(bump, rebound) */
     double damping_bump, damping_rebound;           /* N s/m below the knee, compression and extension */
     double knee_velocity;                           /* m/s, 0: no knee (one slope each way) */
     double damping_bump_high, damping_rebound_high; /* N s/m beyond the knee */

@@ -85,11 +85,65 @@ static void read_curve(rc_scope *s, rc_suspension *p)
     if (ok) p->n_curve = v->n;
 }
 
+/* Optional non-linear damper keys, used by the time-domain simulation only. */
+#define DAMPER_KEYS "bump_damping", "rebound_damping", "knee_velocity", "bump_damping_high", \
+                    "rebound_damping_high", "friction", "friction_velocity"
+
+static void key_error(rc_scope *s, const char *key, const char *what)
+{
+    char path[512];
+    const rc_node *v = rc_find(s, key, path, sizeof path);
+    rc_err(s->L, v, "%s: %s", path, what);
+}
+
+/* damping, or bump_damping and rebound_damping (damping = their mean, the
+ * linear model's); a knee with high-speed slopes; smoothed Coulomb friction. */
+static void read_damper(rc_scope *s, rc_suspension *p)
+{
+    bool bump = rc_has(s, "bump_damping"), reb = rc_has(s, "rebound_damping");
+    if (bump || reb) {
+        if (!(bump && reb))
+            key_error(s, bump ? "bump_damping" : "rebound_damping",
+                      "expected together with its counterpart (bump_damping and rebound_damping), found it alone");
+        p->damping_bump = rc_number(s, "bump_damping", bump, 0, RC_NONNEG, "compression damping in N s/m");
+        p->damping_rebound = rc_number(s, "rebound_damping", reb, 0, RC_NONNEG, "rebound damping in N s/m");
+        p->damping = 0.5 * (p->damping_bump + p->damping_rebound);
+        /* damping beside the pair (a variant extending a linear file) must be their mean */
+        if (rc_has(s, "damping")) {
+            double d = rc_number(s, "damping", true, 0, RC_NONNEG, "damping coefficient in N s/m");
+            if (fabs(d - p->damping) > 1e-9 * fmax(1.0, p->damping)) {
+                char what[200];
+                snprintf(what, sizeof what, "expected the mean of bump_damping and rebound_damping (%.6g), found %.6g",
+                         p->damping, d);
+                key_error(s, "damping", what);
+            }
+        }
+    } else {
+        /* bump and rebound stay 0: the model then uses `damping` both ways */
+        p->damping = rc_number(s, "damping", true, 0, RC_NONNEG, "damping coefficient in N s/m");
+    }
+    if (rc_has(s, "knee_velocity")) {
+        p->knee_velocity = rc_number(s, "knee_velocity", true, 0.1, RC_POSITIVE, "damper knee velocity in m/s");
+        if (!bump) p->damping_bump = p->damping_rebound = p->damping; /* the knee needs the slopes */
+        p->damping_bump_high = rc_number(s, "bump_damping_high", false, p->damping_bump, RC_NONNEG,
+                                         "compression damping beyond the knee in N s/m");
+        p->damping_rebound_high = rc_number(s, "rebound_damping_high", false, p->damping_rebound, RC_NONNEG,
+                                            "rebound damping beyond the knee in N s/m");
+    } else {
+        static const char *const high[] = { "bump_damping_high", "rebound_damping_high", NULL };
+        for (const char *const *k = high; *k; k++)
+            if (rc_has(s, *k)) key_error(s, *k, "expected together with knee_velocity, found it alone");
+    }
+    p->friction = rc_number(s, "friction", false, 0, RC_NONNEG, "Coulomb friction force in N");
+    p->friction_velocity = rc_number(s, "friction_velocity", false, 0.005, RC_POSITIVE,
+                                     "friction smoothing velocity in m/s");
+}
+
 static void read_suspension(rc_scope *parent, const char *key, rc_suspension *p, bool rear)
 {
     static const char *const front_keys[] = { "stiffness", "preload", "free_length", "installed_length",
-                                              "curve", "damping", "stroke", "bumper_stiffness", NULL };
-    static const char *const rear_keys[] = { "stiffness", "preload", "free_length", "curve", "damping",
+                                              "curve", "damping", "stroke", "bumper_stiffness", DAMPER_KEYS, NULL };
+    static const char *const rear_keys[] = { "stiffness", "preload", "free_length", "curve", "damping", DAMPER_KEYS,
                                              "stroke", "bumper_stiffness", "upper_mount", "lower_mount",
                                              "damper_upper_mount", "damper_lower_mount", NULL };
     rc_scope s;
@@ -142,7 +196,7 @@ static void read_suspension(rc_scope *parent, const char *key, rc_suspension *p,
         const rc_node *v = rc_find(&s, "installed_length", path, sizeof path);
         rc_err(s.L, v, "%s: expected together with free_length, found it alone", path);
     }
-    p->damping = rc_number(&s, "damping", true, 0, RC_NONNEG, "damping coefficient in N s/m");
+    read_damper(&s, p);
     p->stroke = rc_number(&s, "stroke", true, 0.1, RC_POSITIVE, "travel to the bump stop in m");
     p->bumper_stiffness = rc_number(&s, "bumper_stiffness", false, 1e6, RC_POSITIVE, "stop stiffness in N/m");
 }

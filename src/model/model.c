@@ -213,11 +213,15 @@ static double damper_force(const rc_suspension *p, double v, bool nonlinear)
 {
     if (!nonlinear) return p->damping * v;
     bool bump = v > 0;
-    double c = bump ? p->damping_bump : p->damping_rebound;
-    if (p->damping_bump == 0 && p->damping_rebound == 0) c = p->damping; /* not given */
+    /* the curve scales with `damping` (their mean as loaded), so a sweep of the
+     * mean damping (rc_vehicle_set) moves the whole curve */
+    double mean = 0.5 * (p->damping_bump + p->damping_rebound);
+    if (mean == 0) return p->damping * v + (p->friction > 0 ? p->friction * tanh(v / p->friction_velocity) : 0);
+    double k = p->damping / mean;
+    double c = k * (bump ? p->damping_bump : p->damping_rebound);
     double f;
     if (p->knee_velocity > 0 && fabs(v) > p->knee_velocity) {
-        double ch = bump ? p->damping_bump_high : p->damping_rebound_high;
+        double ch = k * (bump ? p->damping_bump_high : p->damping_rebound_high);
         double sgn = bump ? 1.0 : -1.0;
         f = sgn * (c * p->knee_velocity + ch * (fabs(v) - p->knee_velocity));
     } else {

@@ -42,7 +42,8 @@ bool rc_vehicle_set(rc_vehicle *v, const char *path, double value)
     };
     for (size_t i = 0; i < sizeof keys / sizeof *keys; i++)
         if (!strcmp(keys[i].path, path)) {
-            *(double *)((char *)v + keys[i].offset) = value;
+            double *x = (double *)((char *)v + keys[i].offset);
+            *x = value;
             return true;
         }
     return false;
