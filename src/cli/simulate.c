@@ -12,6 +12,7 @@
 #include "json.h"
 #include "output.h"
 #include "ridecomfort/ride.h"
+#include "sim_figures.h"
 
 #define CSV_DECIMATE 2 /* time_history.csv keeps every 2nd sample: 200 Hz of the 400 Hz record */
 
@@ -181,6 +182,34 @@ static void write_hist(FILE *f, const rc_ride_result *r)
                 r->mission_density[i]);
 }
 
+/* DIR/figures: Fig. 11 for this run's road, a time-history excerpt (the 10 s
+ * after the lead-in), the speed histogram against the density. */
+static int write_figures(const char *dir, const rc_mission *ms, const rc_ride_result *r, const char *date)
+{
+    char fd[4200], iso[40];
+    snprintf(fd, sizeof fd, "%s/figures", dir);
+    snprintf(iso, sizeof iso, "%sT00:00:00Z", date);
+    if (rc_out_mkdirs(fd)) return -1;
+    char lab[80];
+    snprintf(lab, sizeof lab, "%s road", ms->road.name);
+    const char *labels[1] = { lab };
+    const rc_ride_result *runs[1] = { r };
+    double t0 = r->first / r->sim->sample_rate;
+    rc_figure *f[3] = {
+        rc_simfig_psd("fig11-simulated-psd", 540, 1, runs, labels),
+        rc_simfig_history("time-history", 540, r, t0, t0 + 10),
+        rc_simfig_speed("speed-histogram", 540, r),
+    };
+    int bad = 0;
+    for (int k = 0; k < 3; k++) {
+        if (!f[k]) { bad = -1; continue; }
+        rc_figure_set_date(f[k], iso);
+        if (rc_figure_write(f[k], fd, 150)) bad = -1;
+        rc_figure_destroy(f[k]);
+    }
+    return bad;
+}
+
 typedef void (*writer)(FILE *, const rc_ride_result *);
 
 static int write_all(const char *dir, const rc_vehicle *v, const rc_mission *ms, const rc_ride_result *r,
@@ -234,7 +263,14 @@ int rc_cli_simulate(int argc, char **argv)
     }
     rc_cli_note("%s: I time %.4g, frequency %.4g m/s^2; tyre off the road %.2f %% of the time (front %.2f %%)",
                 ms.name, r->I_time, r->I_frequency, 100 * r->off_road_any, 100 * r->off_road[0]);
+    char date[16];
+    if ((rc = rc_cli_date("simulate", NULL, NULL, a.vehicle, date))) {
+        rc_ride_result_destroy(r);
+        rc_model_destroy(m);
+        return rc;
+    }
     int bad = write_all(a.dir, &v, &ms, r, &o);
+    if (!bad) bad = write_figures(a.dir, &ms, r, date);
     if (bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", a.dir);
     rc_ride_result_destroy(r);
     rc_model_destroy(m);

@@ -9,6 +9,7 @@ output_lib = static_library('rcoutput', files(
     'text.c',
     'plot.c',
     'figures.c',
+    'sim_figures.c',
     'layout.c',
     'report.c',
     'comparison.c',

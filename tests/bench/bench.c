@@ -14,6 +14,7 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/report.h"
 #include "ridecomfort/anim.h"
+#include "ridecomfort/ride.h"
 #include <unistd.h>
 
 static double now(void)
@@ -21,6 +22,37 @@ static double now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Time-domain journey (issue 12): 60 s of the mission on the very good and the
+ * average road, simulated seconds per wall-clock and per CPU second (one
+ * thread; target: 60 s of journey in at most 2 s), frequency-domain analysis
+ * of the mission excluded. */
+static int bench_simulation(const rc_vehicle *v, const rc_mission *mission)
+{
+    rc_model *m;
+    if (rc_model_create(v, &m) != RC_OK) return 1;
+    const char *roads[] = { "very_good", "average" };
+    for (int k = 0; k < 2; k++) {
+        rc_mission ms = *mission;
+        rc_road_from_class(roads[k], &ms.road);
+        rc_ride_options o = rc_ride_defaults();
+        o.frequency_domain = false;
+        rc_ride_result *r;
+        char why[256];
+        double t0 = now();
+        clock_t c0 = clock();
+        if (rc_ride(m, &ms, &o, &r, why, sizeof why) != RC_OK) { fprintf(stderr, "simulate: %s\n", why); return 1; }
+        double wall = now() - t0, cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+        double sim = o.duration + o.lead_in;
+        printf("simulate %s, %s road: %.0f s (with the %.0f s lead-in) in %.2f s wall, %.2f s CPU: "
+               "%.0f simulated s per wall s, %.0f per CPU s; %ld steps, %ld rejected, %ld evaluations\n",
+               ms.name, roads[k], sim, o.lead_in, wall, cpu, sim / wall, sim / cpu, r->sim->steps,
+               r->sim->failed_steps, r->sim->evaluations);
+        rc_ride_result_destroy(r);
+    }
+    rc_model_destroy(m);
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -154,5 +186,7 @@ int main(int argc, char **argv)
     if (t_anim >= 0) printf("animations: 4 modes x 48 frames at 800x450 (GIF): %.2f s\n", t_anim);
     else printf("animations: not available (%s)\n", why);
     printf("checksum: mean main-road I0 %.6g\n", I0sum / designs);
+    for (int k = 0; k < 4; k++)
+        if (!strcmp(ms[k].name, "mean-speed")) return bench_simulation(&v, &ms[k]);
     return 0;
 }
