@@ -2,6 +2,7 @@
 #ifndef RIDECOMFORT_MISSION_H
 #define RIDECOMFORT_MISSION_H
 
+#include <stdbool.h>
 #include "ridecomfort/road.h"
 #include "ridecomfort/weighting.h"
 
@@ -76,5 +77,8 @@ void rc_mission_weights_destroy(rc_mission_weights *mw);
 /// w[i] = int G(f_i, V) exp(i 2 pi f_i p / V) p(V) dV = 2 pi (w_r + i w_i).
 /// Errors: RC_ERR_NOMEM (when a recomputation fails).
 rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double _Complex *w);
+/// Whether rc_mission_weights_eval at wheelbase p (m) uses the series as it
+/// is (true: it does not recompute, so mw is only read and may be shared).
+bool rc_mission_weights_covers(const rc_mission_weights *mw, double p);
 
 #endif

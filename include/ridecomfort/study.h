@@ -8,6 +8,7 @@
 #include <stdbool.h>
 #include "ridecomfort/diag.h"
 #include "ridecomfort/status.h"
+#include "ridecomfort/mission.h"
 #include "ridecomfort/vehicle.h"
 
 #ifdef __cplusplus
@@ -50,9 +51,128 @@ rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_override 
 /// path is not a number in the file.
 bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value);
 
+/// Whether the vehicle schema checks the key at path against other keys
+/// (geometry, wheel radii, the rear spring's mounts and stroke, spring
+/// curves and free lengths): a grid validates such keys in every combination.
+bool rc_vehicle_path_is_coupled(const char *path);
+
 /// Read a vehicle file with overrides: rc_vehicle_source_load then _apply.
 rc_status rc_config_load_vehicle_with(const char *path, const rc_override *ov, int n, rc_vehicle *v,
                                       rc_diag_list *diags);
+
+/* ---- the design engine: one design = base + overrides ---- */
+
+#define RC_STUDY_MAX_MISSIONS 16
+#define RC_STUDY_MAX_AXES 16
+#define RC_STUDY_MAX_VALUES 100000
+/// Designs a grid may have unless the caller allows more (rc_study_grid_create).
+#define RC_STUDY_MAX_DESIGNS 1000000L
+
+/// Modes reported per design, in this order (rc_study_mode_name).
+enum { RC_STUDY_BOUNCE, RC_STUDY_PITCH, RC_STUDY_FRONT_HOP, RC_STUDY_REAR_HOP, RC_STUDY_N_MODES };
+/// "bounce", "pitch", "front_hop", "rear_hop".
+const char *rc_study_mode_name(int k);
+
+/// What a study evaluates, as `analyze` does.
+typedef struct {
+    rc_grid grid;          /* frequency grid: 0-20 Hz in 0.05 Hz steps */
+    double frf_speed;      /* m/s, speed of the modal table (20, analyze --speed) */
+} rc_study_options;
+
+/// Defaults: those of rc_analysis_defaults.
+rc_study_options rc_study_defaults(void);
+
+/// The indices of one mission for one design.
+typedef struct {
+    double index_I, index_I0, index_Q, index_Q0; /* eq. 30-33: m/s^2, m/s^2/sqrt(m^3), as analyze */
+    double adhesion[2];    /* rms dynamic tyre load / static load, front, rear */
+} rc_study_mission;
+
+/// Everything a sweep records about one design.
+typedef struct {
+    rc_status status;      /* RC_OK, or the design's named failure (no trim, unstable vehicle, ...) */
+    char message[160];     /* what failed and where; empty on success */
+    bool has_mode[RC_STUDY_N_MODES];   /* the mode was found among the oscillating ones */
+    double mode_freq_hz[RC_STUDY_N_MODES];   /* damped natural frequency at frf_speed, Hz */
+    double mode_damping[RC_STUDY_N_MODES];   /* damping ratio */
+    rc_study_mission mission[RC_STUDY_MAX_MISSIONS];
+} rc_study_result;
+
+/// A base vehicle, the missions and the options, with what every design
+/// reuses (mission weights, the base's trims). Opaque, read-only once made.
+typedef struct rc_study rc_study;
+
+/// Prepare a study of the designs of `src` over the missions (copied).
+/// Errors: RC_ERR_NO_TRIM and the other numerical failures of the base design
+/// (why names them), RC_ERR_INPUT (too many missions), RC_ERR_NOMEM.
+rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
+                          const rc_study_options *opt, rc_study **out, char *why, size_t n);
+/// Free; accepts NULL.
+void rc_study_destroy(rc_study *s);
+/// Number of missions.
+int rc_study_n_missions(const rc_study *s);
+/// Mission k (borrowed).
+const rc_mission *rc_study_mission_at(const rc_study *s, int k);
+/// The base vehicle (borrowed).
+const rc_vehicle *rc_study_base(const rc_study *s);
+
+/// Scratch memory of one thread evaluating designs.
+typedef struct rc_study_workspace rc_study_workspace;
+rc_status rc_study_workspace_create(const rc_study *s, rc_study_workspace **out);
+/// Free; accepts NULL.
+void rc_study_workspace_destroy(rc_study_workspace *ws);
+
+/// Evaluate a vehicle: trim, linearise, modes at frf_speed, FRFs and each
+/// mission's indices at its mean speed. A numerical failure is the design's
+/// result (res->status, res->message), not an error: returns RC_OK then.
+/// Errors: RC_ERR_NOMEM.
+rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const rc_vehicle *v,
+                                rc_study_result *res);
+/// Evaluate base + overrides (validated as rc_vehicle_source_apply).
+/// Errors: RC_ERR_INPUT (diagnostics in *diags), RC_ERR_NOMEM.
+rc_status rc_study_eval(const rc_study *s, rc_study_workspace *ws, const rc_override *ov, int n,
+                        rc_study_result *res, rc_diag_list *diags);
+
+/* ---- full factorial grids ---- */
+
+/// One swept parameter: a path and its values (copied by rc_study_grid_create).
+typedef struct {
+    const char *path;
+    int n;                 /* 1 .. RC_STUDY_MAX_VALUES */
+    const double *values;  /* n finite values, in the order swept */
+    const char *origin;    /* where it was written, for diagnostics */
+    int line, col;
+} rc_study_axis;
+
+/// The designs of a full factorial grid, design i = (i_0, ..., i_{n-1}) with
+/// the last axis varying fastest.
+typedef struct rc_study_grid rc_study_grid;
+
+/// Validate a grid: every value of every axis by the schema's rules, every
+/// combination of the axes that enter rules across keys (geometry, mounts,
+/// springs), at most RC_STUDY_MAX_DESIGNS designs unless allow_large.
+/// Errors: RC_ERR_INPUT (diagnostics at the axes), RC_ERR_NOMEM.
+rc_status rc_study_grid_create(const rc_study *s, const rc_vehicle_source *src, const rc_study_axis *axes,
+                               int n_axes, bool allow_large, rc_study_grid **out, rc_diag_list *diags);
+/// Free; accepts NULL.
+void rc_study_grid_destroy(rc_study_grid *g);
+/// Number of designs (product of the axis sizes).
+long rc_study_grid_size(const rc_study_grid *g);
+/// Value of axis a in design i.
+double rc_study_grid_value(const rc_study_grid *g, long i, int a);
+/// Evaluate design i (thread-safe with one workspace per thread). Errors: RC_ERR_NOMEM.
+rc_status rc_study_grid_eval(const rc_study_grid *g, rc_study_workspace *ws, long i, rc_study_result *res);
+
+/// Designs [first, first + count) in order, on `jobs` threads (>= 1): row()
+/// is called from the calling thread, in design order, for each; progress()
+/// (may be NULL) after each block with the designs done so far. Results do
+/// not depend on jobs. A non-zero return of row() stops the run with RC_ERR_IO.
+/// Errors: RC_ERR_NOMEM, RC_ERR_IO.
+rc_status rc_study_grid_run(const rc_study_grid *g, long first, long count, int jobs,
+                            int (*row)(void *user, long i, const rc_study_result *res),
+                            void (*progress)(void *user, long done, long total), void *user);
+/// Shard k (1-based) of n: the contiguous designs [*first, *first + *count).
+void rc_study_shard_range(long n_designs, int k, int n, long *first, long *count);
 
 #ifdef __cplusplus
 }

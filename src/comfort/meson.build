@@ -12,7 +12,9 @@ comfort_lib = static_library('rccomfort', files(
     'signal.c',
     'ride.c',
     'compare.c',
+    'study.c',
+    'study_grid.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : [pub_inc],
-  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep])
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, thread_dep])

@@ -210,10 +210,15 @@ void rc_mission_weights_destroy(rc_mission_weights *mw)
     free(mw);
 }
 
-rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double complex *w)
+bool rc_mission_weights_covers(const rc_mission_weights *mw, double p)
 {
     double fmax = (mw->grid.n - 1) * mw->grid.df;
-    if (2 * M_PI * fmax * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE) {
+    return !(2 * M_PI * fmax * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE);
+}
+
+rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double complex *w)
+{
+    if (!rc_mission_weights_covers(mw, p)) {
         rc_status st = compute_moments(mw, p);
         if (st != RC_OK) return st;
     }

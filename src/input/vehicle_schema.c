@@ -2,6 +2,7 @@
 /* The vehicle schema: geometry, bodies, wheels, suspensions, tyres,
  * aerodynamics, drive and comfort points, read strictly into rc_vehicle. */
 #include "ridecomfort/config.h"
+#include "ridecomfort/study.h"
 
 #include <errno.h>
 #include <math.h>
@@ -294,6 +295,20 @@ static void check_physics(rc_loader *L, const rc_node *root, rc_vehicle *v)
         rc_err(L, n, "%s: expected a shock longer than its stroke (%.4g m), found length %.4g m", path,
             v->rear.stroke, len);
     }
+}
+
+/* The keys check_physics and read_suspension compare with other keys. */
+bool rc_vehicle_path_is_coupled(const char *path)
+{
+    static const char *const prefixes[] = { "geometry.", "wheels.front.radius", "wheels.rear.radius",
+                                            "suspension.rear.upper_mount", "suspension.rear.lower_mount",
+                                            "suspension.rear.stroke", NULL };
+    static const char *const keys[] = { ".free_length", ".installed_length", ".curve", NULL };
+    for (const char *const *p = prefixes; *p; p++)
+        if (!strncmp(path, *p, strlen(*p))) return true;
+    for (const char *const *k = keys; *k; k++)
+        if (strstr(path, *k)) return true;
+    return false;
 }
 
 rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *diags)

@@ -1,0 +1,285 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The design engine under sweep, compare and optimize: a design is the base
+ * vehicle plus overrides; per design the chain of `analyze` (trim at the
+ * modal-table speed, modes, trims and FRFs at each mission's mean speed,
+ * mission-mean PSDs, indices, adhesion) with what does not depend on the
+ * design (mission weights, weightings, the base's trim) prepared once. */
+#include <complex.h>
+#include "ridecomfort/study.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ridecomfort/analysis.h"
+#include "ridecomfort/comfort.h"
+#include "ridecomfort/frf.h"
+#include "ridecomfort/modes.h"
+
+enum { N_OUT = 4 };   /* saddle x, saddle z, front tyre load, rear tyre load */
+
+struct rc_study {
+    const rc_vehicle_source *src;
+    rc_vehicle base;
+    rc_study_options opt;
+    int n_missions;
+    rc_mission missions[RC_STUDY_MAX_MISSIONS];
+    rc_mission_weights *weights[RC_STUDY_MAX_MISSIONS];
+    double *w2;                 /* n_missions × 2 × n_f: |Wx|^2, |Wz|^2 */
+    int n_speeds;               /* distinct linearisation speeds, speed[0] = frf_speed */
+    double speed[RC_STUDY_MAX_MISSIONS + 1];
+    bool speed_has_frf[RC_STUDY_MAX_MISSIONS + 1];
+    int mission_speed[RC_STUDY_MAX_MISSIONS];
+    rc_state guess;             /* the base's trim at frf_speed */
+};
+
+struct rc_study_workspace {
+    int nf;
+    double complex *H;          /* n_speeds × n_f × N_OUT × 2 */
+    double complex *w, *hf, *hr;
+    double *wa, *g[N_OUT];
+    double wheelbase[RC_STUDY_MAX_MISSIONS + 1];
+    double static_load[RC_STUDY_MAX_MISSIONS + 1][2];
+};
+
+const char *rc_study_mode_name(int k)
+{
+    static const char *const names[RC_STUDY_N_MODES] = { "bounce", "pitch", "front_hop", "rear_hop" };
+    return k >= 0 && k < RC_STUDY_N_MODES ? names[k] : "?";
+}
+
+rc_study_options rc_study_defaults(void)
+{
+    rc_analysis_options a = rc_analysis_defaults();
+    rc_study_options o = { a.grid, a.frf_speed };
+    return o;
+}
+
+void rc_study_destroy(rc_study *s)
+{
+    if (!s) return;
+    for (int k = 0; k < s->n_missions; k++) rc_mission_weights_destroy(s->weights[k]);
+    free(s->w2);
+    free(s);
+}
+
+int rc_study_n_missions(const rc_study *s) { return s->n_missions; }
+const rc_mission *rc_study_mission_at(const rc_study *s, int k) { return &s->missions[k]; }
+const rc_vehicle *rc_study_base(const rc_study *s) { return &s->base; }
+
+/* The distinct linearisation speeds: frf_speed, then each mission's mean. */
+static void plan_speeds(rc_study *s)
+{
+    s->n_speeds = 1;
+    s->speed[0] = s->opt.frf_speed;
+    s->speed_has_frf[0] = false;
+    for (int k = 0; k < s->n_missions; k++) {
+        double V = rc_speed_mean(&s->missions[k].speed);
+        int j = 0;
+        while (j < s->n_speeds && s->speed[j] != V) j++;
+        if (j == s->n_speeds) s->speed[s->n_speeds++] = V;
+        s->speed_has_frf[j] = true;
+        s->mission_speed[k] = j;
+    }
+}
+
+rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
+                          const rc_study_options *opt, rc_study **out, char *why, size_t n)
+{
+    *out = NULL;
+    why[0] = 0;
+    if (n_missions < 0 || n_missions > RC_STUDY_MAX_MISSIONS) {
+        snprintf(why, n, "expected at most %d missions, found %d", RC_STUDY_MAX_MISSIONS, n_missions);
+        return RC_ERR_INPUT;
+    }
+    rc_study *s = calloc(1, sizeof *s);
+    if (!s) return RC_ERR_NOMEM;
+    s->src = src;
+    s->opt = *opt;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_vehicle_source_apply(src, NULL, 0, &s->base, &d);
+    rc_diag_list_clear(&d);
+    size_t nf = (size_t)opt->grid.n;
+    if (st == RC_OK) st = (s->w2 = malloc((size_t)(n_missions ? n_missions : 1) * 2 * nf * sizeof *s->w2)) ? RC_OK : RC_ERR_NOMEM;
+    rc_model *m = NULL;
+    rc_trim t;
+    if (st == RC_OK) st = rc_model_create(&s->base, &m);
+    if (st == RC_OK) {
+        st = rc_trim_solve(m, opt->frf_speed, &t);
+        if (st != RC_OK) snprintf(why, n, "base design at %g m/s: %s", opt->frf_speed, t.message);
+    }
+    rc_model_destroy(m);
+    if (st == RC_OK) s->guess = t.state;
+    for (int k = 0; k < n_missions && st == RC_OK; k++) {
+        s->missions[k] = missions[k];
+        s->n_missions = k + 1;
+        st = rc_mission_weights_create(&missions[k], opt->grid, t.wheelbase, &s->weights[k]);
+        for (size_t i = 0; i < nf && st == RC_OK; i++) {
+            double wx = rc_weighting_mag(missions[k].weight_x, i * opt->grid.df);
+            double wz = rc_weighting_mag(missions[k].weight_z, i * opt->grid.df);
+            s->w2[(2 * k) * nf + i] = wx * wx;
+            s->w2[(2 * k + 1) * nf + i] = wz * wz;
+        }
+    }
+    if (st != RC_OK) { rc_study_destroy(s); return st; }
+    plan_speeds(s);
+    *out = s;
+    return RC_OK;
+}
+
+void rc_study_workspace_destroy(rc_study_workspace *ws)
+{
+    if (!ws) return;
+    free(ws->H); free(ws->w); free(ws->hf); free(ws->hr); free(ws->wa);
+    for (int o = 0; o < N_OUT; o++) free(ws->g[o]);
+    free(ws);
+}
+
+rc_status rc_study_workspace_create(const rc_study *s, rc_study_workspace **out)
+{
+    *out = NULL;
+    rc_study_workspace *ws = calloc(1, sizeof *ws);
+    if (!ws) return RC_ERR_NOMEM;
+    size_t nf = (size_t)s->opt.grid.n;
+    ws->nf = (int)nf;
+    ws->H = malloc((size_t)s->n_speeds * nf * N_OUT * 2 * sizeof *ws->H);
+    ws->w = malloc(nf * sizeof *ws->w);
+    ws->hf = malloc(nf * sizeof *ws->hf);
+    ws->hr = malloc(nf * sizeof *ws->hr);
+    ws->wa = malloc(nf * sizeof *ws->wa);
+    bool ok = ws->H && ws->w && ws->hf && ws->hr && ws->wa;
+    for (int o = 0; o < N_OUT; o++) ok = (ws->g[o] = malloc(nf * sizeof *ws->g[o])) && ok;
+    if (!ok) { rc_study_workspace_destroy(ws); return RC_ERR_NOMEM; }
+    *out = ws;
+    return RC_OK;
+}
+
+/* A numerical failure as the design's result. */
+static void fail(rc_study_result *res, rc_status st, double speed, const char *detail)
+{
+    res->status = st;
+    snprintf(res->message, sizeof res->message, "%s at %g m/s%s%s", rc_status_str(st), speed,
+             detail && detail[0] ? ": " : "", detail ? detail : "");
+}
+
+static void take_modes(const rc_modes *md, rc_study_result *res)
+{
+    static const rc_mode_kind kinds[RC_STUDY_N_MODES] = { RC_MODE_BOUNCE, RC_MODE_PITCH, RC_MODE_FRONT_HOP,
+                                                          RC_MODE_REAR_HOP };
+    for (int k = 0; k < RC_STUDY_N_MODES; k++)
+        for (int i = 0; i < md->n && !res->has_mode[k]; i++)
+            if (md->mode[i].kind == kinds[k] && !md->mode[i].overdamped) {
+                res->has_mode[k] = true;
+                res->mode_freq_hz[k] = md->mode[i].frequency_hz;
+                res->mode_damping[k] = md->mode[i].damping_ratio;
+            }
+}
+
+/* FRFs of the four outputs on the grid into ws->H for speed j. */
+static rc_status frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_linear *lin, int j)
+{
+    int sel[N_OUT] = { -1, -1, lin->n_out, lin->n_out + 1 };
+    for (int o = 0; o < lin->n_out; o++) {
+        if (!strcmp(lin->out_name[o], "saddle_x")) sel[0] = o;
+        if (!strcmp(lin->out_name[o], "saddle_z")) sel[1] = o;
+    }
+    if (sel[0] < 0 || sel[1] < 0) return RC_ERR_SINGULAR;
+    rc_frf *f;
+    rc_status st = rc_frf_create(lin, &f);
+    if (st != RC_OK) return st;
+    double complex *H = &ws->H[(size_t)j * ws->nf * N_OUT * 2];
+    for (int i = 0; i < ws->nf; i++) rc_frf_eval_outputs(f, i * s->opt.grid.df, N_OUT, sel, &H[(size_t)i * N_OUT * 2]);
+    rc_frf_destroy(f);
+    return RC_OK;
+}
+
+/* Trims, modes and FRFs at every speed; false after a failure (in res). */
+static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_model *m, rc_study_result *res)
+{
+    rc_trim t0, t;
+    rc_linear lin;
+    for (int j = 0; j < s->n_speeds; j++) {
+        rc_trim *tt = j ? &t : &t0;
+        rc_status st = rc_trim_solve_from(m, s->speed[j], j ? &t0.state : &s->guess, tt);
+        if (st != RC_OK) { fail(res, st, s->speed[j], tt->message); return false; }
+        rc_linearize(m, tt, RC_LINEARIZE_STEP, &lin);
+        if (j == 0) {
+            rc_modes md;
+            st = rc_modes_compute(m, tt, &lin, &md);
+            if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
+            take_modes(&md, res);
+        }
+        if (s->speed_has_frf[j] && (st = frf_outputs(s, ws, &lin, j)) != RC_OK) {
+            fail(res, st, s->speed[j], NULL);
+            return false;
+        }
+        ws->wheelbase[j] = tt->wheelbase;
+        ws->static_load[j][0] = lin.static_load[0];
+        ws->static_load[j][1] = lin.static_load[1];
+    }
+    return true;
+}
+
+/* Weights of mission k at wheelbase p: the shared series when it covers p,
+ * else computed for this design alone (so no result depends on another). */
+static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double complex *w)
+{
+    if (rc_mission_weights_covers(s->weights[k], p))
+        return rc_mission_weights_eval(s->weights[k], p, wa, w); /* reads only (covers) */
+    rc_mission_weights *mw;
+    rc_status st = rc_mission_weights_create(&s->missions[k], s->opt.grid, p, &mw);
+    if (st == RC_OK) st = rc_mission_weights_eval(mw, p, wa, w);
+    rc_mission_weights_destroy(mw);
+    return st;
+}
+
+static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int k, rc_study_mission *out)
+{
+    const int nf = ws->nf, j = s->mission_speed[k];
+    rc_status st = weights_at(s, k, ws->wheelbase[j], ws->wa, ws->w);
+    if (st != RC_OK) return st;
+    const double complex *H = &ws->H[(size_t)j * nf * N_OUT * 2];
+    for (int o = 0; o < N_OUT; o++) {
+        for (int i = 0; i < nf; i++) {
+            ws->hf[i] = H[((size_t)i * N_OUT + o) * 2];
+            ws->hr[i] = H[((size_t)i * N_OUT + o) * 2 + 1];
+        }
+        rc_mean_psd(nf, ws->hf, ws->hr, ws->wa, ws->w, ws->g[o], NULL);
+    }
+    size_t nfs = (size_t)nf;
+    rc_indices idx = rc_indices_compute_w(&s->missions[k], nf, s->opt.grid.df, &s->w2[2 * k * nfs],
+                                          &s->w2[(2 * k + 1) * nfs], ws->g[0], ws->g[1]);
+    out->index_I = idx.index_I;
+    out->index_I0 = idx.index_I0;
+    out->index_Q = idx.index_Q;
+    out->index_Q0 = idx.index_Q0;
+    double fmax = (nf - 1) * s->opt.grid.df;
+    for (int w = 0; w < 2; w++)
+        out->adhesion[w] = rc_weighted_rms(nf, s->opt.grid.df, ws->g[2 + w], RC_W_NONE, fmax) / ws->static_load[j][w];
+    return RC_OK;
+}
+
+rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const rc_vehicle *v,
+                                rc_study_result *res)
+{
+    memset(res, 0, sizeof *res);
+    rc_model *m;
+    rc_status st = rc_model_create(v, &m);
+    if (st != RC_OK) return st;
+    if (linear_chain(s, ws, m, res))
+        for (int k = 0; k < s->n_missions && st == RC_OK; k++) st = mission_indices(s, ws, k, &res->mission[k]);
+    rc_model_destroy(m);
+    return st;
+}
+
+rc_status rc_study_eval(const rc_study *s, rc_study_workspace *ws, const rc_override *ov, int n,
+                        rc_study_result *res, rc_diag_list *diags)
+{
+    rc_vehicle v;
+    rc_status st = rc_vehicle_source_apply(s->src, ov, n, &v, diags);
+    if (st != RC_OK) return st;
+    return rc_study_eval_vehicle(s, ws, &v, res);
+}
