@@ -37,6 +37,10 @@ typedef struct rc_vehicle_source rc_vehicle_source;
 rc_status rc_vehicle_source_load(const char *path, rc_vehicle_source **out, rc_diag_list *diags);
 /// Free; accepts NULL.
 void rc_vehicle_source_destroy(rc_vehicle_source *s);
+/// Number of files read: the vehicle file, then each file it extends.
+int rc_vehicle_source_n_files(const rc_vehicle_source *s);
+/// File i as opened (borrowed).
+const char *rc_vehicle_source_file(const rc_vehicle_source *s, int i);
 /// The file's path as given to rc_vehicle_source_load (borrowed).
 const char *rc_vehicle_source_path(const rc_vehicle_source *s);
 /// The base vehicle with the n overrides applied (later ones win), validated
@@ -70,6 +74,8 @@ rc_status rc_config_load_vehicle_with(const char *path, const rc_override *ov, i
 
 /// Modes reported per design, in this order (rc_study_mode_name).
 enum { RC_STUDY_BOUNCE, RC_STUDY_PITCH, RC_STUDY_FRONT_HOP, RC_STUDY_REAR_HOP, RC_STUDY_N_MODES };
+/// The status of a design as a CSV token: "ok", "no_trim", "unstable", ...
+const char *rc_study_status_name(rc_status st);
 /// "bounce", "pitch", "front_hop", "rear_hop".
 const char *rc_study_mode_name(int k);
 

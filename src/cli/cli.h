@@ -136,5 +136,7 @@ int rc_cli_report(int argc, char **argv);
 int rc_cli_animate(int argc, char **argv);
 int rc_cli_compare(int argc, char **argv);
 int rc_cli_simulate(int argc, char **argv);
+int rc_cli_sweep(int argc, char **argv);
+int rc_cli_merge(int argc, char **argv);
 
 #endif

@@ -28,6 +28,9 @@ static const command commands[] = {
       "variants against a base: comparison.pdf, .json, .csv, summary.md, junit.xml" },
     { "simulate", rc_cli_simulate, "VEHICLE.yaml --mission M.yaml [--duration 60] [--seed N] [--road CLASS] -o DIR",
       "time-domain journey of the non-linear model: simulation.json, time history, Welch PSDs" },
+    { "sweep", rc_cli_sweep, "VEHICLE.yaml --set PATH=LO:HI:N [--set ...] [--mission M.yaml ...] -o DIR",
+      "full factorial parameter sweep: sweep.csv, sweep.json, I0 figures (--jobs N, --shard K/N)" },
+    { "merge", rc_cli_merge, "DIR1 DIR2 ... -o DIR", "join the shards of a sweep into the files one run writes" },
 };
 
 static void usage(FILE *f)

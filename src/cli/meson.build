@@ -9,6 +9,8 @@ ridecomfort_exe = executable('ridecomfort', files(
     'animate.c',
     'compare.c',
     'simulate.c',
+    'sweep.c',
+    'merge.c',
   ),
   include_directories : [pub_inc, version_inc, output_inc],
   link_with : [output_lib],

@@ -51,6 +51,22 @@ const char *rc_study_mode_name(int k)
     return k >= 0 && k < RC_STUDY_N_MODES ? names[k] : "?";
 }
 
+const char *rc_study_status_name(rc_status st)
+{
+    switch (st) {
+    case RC_OK: return "ok";
+    case RC_ERR_INPUT: return "invalid_input";
+    case RC_ERR_NOMEM: return "out_of_memory";
+    case RC_ERR_IO: return "io_error";
+    case RC_ERR_NO_TRIM: return "no_trim";
+    case RC_ERR_SINGULAR: return "singular";
+    case RC_ERR_NOT_SPD: return "mass_not_spd";
+    case RC_ERR_EIGEN: return "eigen_failed";
+    case RC_ERR_UNSTABLE: return "unstable";
+    default: return "failed";
+    }
+}
+
 rc_study_options rc_study_defaults(void)
 {
     rc_analysis_options a = rc_analysis_defaults();

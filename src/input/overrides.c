@@ -30,6 +30,9 @@ void rc_vehicle_source_destroy(rc_vehicle_source *s)
     free(s);
 }
 
+int rc_vehicle_source_n_files(const rc_vehicle_source *s) { return s->n_files; }
+const char *rc_vehicle_source_file(const rc_vehicle_source *s, int i) { return s->files[i]; }
+
 const char *rc_vehicle_source_path(const rc_vehicle_source *s) { return s->path; }
 
 rc_status rc_vehicle_source_load(const char *path, rc_vehicle_source **out, rc_diag_list *diags)

@@ -6,6 +6,7 @@ output_lib = static_library('rcoutput', files(
     'json.c',
     'output.c',
     'results_io.c',
+    'sweep_io.c',
     'text.c',
     'plot.c',
     'figures.c',
