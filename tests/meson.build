@@ -39,3 +39,5 @@ test('compare', find_program('python3'),
 
 test('simulate-cli', find_program('sh'), args : [files('simulate_cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 300)
+test('sweep', find_program('sh'), args : [files('sweep.sh'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 600)

@@ -108,7 +108,7 @@ static int parse_shard(const char *s, int *k, int *n)
     *k = *n = 1;
     if (!s) return RC_EXIT_OK;
     char tail;
-    if (sscanf(s, "%d/%d%c", k, n, &tail) != 2 || *n < 1 || *n > 1000000 || *k < 1 || *k > *n) {
+    if (sscanf(s, "%d/%d%c", k, n, &tail) != 2 || *n < 1 || *n > 1000000000 || *k < 1 || *k > *n) {
         fprintf(stderr, "ridecomfort sweep: error: --shard: expected K/N with 1 <= K <= N, found '%s'\n", s);
         return RC_EXIT_INPUT;
     }

@@ -1,0 +1,131 @@
+#!/bin/sh
+# sweep and merge: rows equal single `analyze` runs to the printed digits,
+# files byte-identical for any --jobs and for shards merged (also by GNU
+# parallel when installed), every bad input exit 2 with nothing written.
+# Usage: sweep.sh RIDECOMFORT SOURCE_DIR
+set -u
+rc=$1
+src=$2
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+veh=$src/vehicles/scooter150.yaml
+ms=$src/vehicles/missions
+missions="--mission $ms/uniform.yaml --mission $ms/mean-speed.yaml --mission $ms/main-road.yaml --mission $ms/urban.yaml"
+two="--set suspension.front.damping=500:1000:5 --set suspension.rear.damping=900,1350,1800"
+
+run() { # description, command... (must succeed)
+    what=$1; shift
+    "$@" >"$tmp/out" 2>"$tmp/err" || { echo "FAIL: $what: exit status $?"; cat "$tmp/err"; fail=1; }
+}
+same() { # description, dir, dir
+    diff -r "$2" "$3" >"$tmp/diff" 2>&1 || { echo "FAIL: $1: $2 and $3 differ"; head -n 5 "$tmp/diff"; fail=1; }
+}
+
+# two parameters: jobs 1 and 2, and three shards merged in any order, give the same bytes
+run "sweep --jobs 1" "$rc" sweep "$veh" $two $missions -o "$tmp/j1" --jobs 1
+run "sweep --jobs 2" "$rc" sweep "$veh" $two $missions -o "$tmp/j2" --jobs 2
+same "jobs 1 vs 2" "$tmp/j1" "$tmp/j2"
+for k in 1 2 3; do run "shard $k/3" "$rc" sweep "$veh" $two $missions -o "$tmp/sh$k" --shard $k/3 --jobs 1; done
+run "merge" "$rc" merge "$tmp/sh3" "$tmp/sh1" "$tmp/sh2" -o "$tmp/merged"
+same "3 shards merged vs whole" "$tmp/j1" "$tmp/merged"
+for f in sweep.csv sweep.json figures/sweep-I0-main-road.pdf figures/sweep-I0-urban.png figures/sweep-I0-uniform.csv; do
+    [ -s "$tmp/j1/$f" ] || { echo "FAIL: $f missing"; fail=1; }
+done
+[ "$(wc -l < "$tmp/j1/sweep.csv")" -eq 16 ] || { echo "FAIL: expected a header and 15 rows"; fail=1; }
+grep -qi nan "$tmp/j1/sweep.csv" "$tmp/j1/sweep.json" && { echo "FAIL: NaN in the sweep files"; fail=1; }
+
+# a row equals `analyze` of the same design (written as a variant file) to every printed digit
+printf 'extends: %s\nsuspension:\n  front: {damping: 625}\n  rear: {damping: 1350}\n' "$veh" > "$tmp/variant.yaml"
+run "analyze variant" "$rc" analyze "$tmp/variant.yaml" $missions -o "$tmp/analyze"
+python3 - "$tmp/j1/sweep.csv" "$tmp/analyze" <<'PY' || fail=1
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+row = [r for r in rows if r["suspension.front.damping"] == "625" and r["suspension.rear.damping"] == "1350"][0]
+bad = 0
+for ind in csv.DictReader(open(sys.argv[2] + "/indices.csv")):
+    m = ind["mission"]
+    for a, b in (("I [m/s^2]", "I [m/s^2]"), ("I0 [m/s^2/sqrt(m^3)]", "I0 [m/s^2/sqrt(m^3)]"),
+                 ("Q [m/s^2 Hz^-1/4]", "Q [m/s^2 Hz^-1/4]"), ("Q0", "Q0"),
+                 ("adhesion_front", "adhesion_front"), ("adhesion_rear", "adhesion_rear")):
+        if row[m + "_" + a] != ind[b]:  # the same %.10g text: equal to the printed digits
+            print("FAIL: %s %s: sweep %s, analyze %s" % (m, a, row[m + "_" + a], ind[b])); bad = 1
+names = {"bounce": "bounce", "pitch": "pitch", "front hop": "front_hop", "rear hop": "rear_hop"}
+for md in csv.DictReader(open(sys.argv[2] + "/modes.csv")):
+    if md["mode"] in names:
+        k = names[md["mode"]]
+        for a, b in (("_frequency [Hz]", "frequency [Hz]"), ("_damping_ratio", "damping_ratio")):
+            if row[k + a] != md[b]:
+                print("FAIL: %s%s: sweep %s, analyze %s" % (k, a, row[k + a], md[b])); bad = 1
+sys.exit(bad)
+PY
+
+# three parameters (small multiples), a list and a geometry key (through the schema walk)
+three="--set suspension.front.stiffness=14000:20000:3 --set suspension.rear.damping=1000,1500 --set geometry.swingarm_pivot[1]=0.43:0.47:3"
+run "sweep 3 --jobs 1" "$rc" sweep "$veh" $three --mission "$ms/main-road.yaml" -o "$tmp/t1" --jobs 1
+run "sweep 3 --jobs 2" "$rc" sweep "$veh" $three --mission "$ms/main-road.yaml" -o "$tmp/t2" --jobs 2
+same "3 parameters, jobs 1 vs 2" "$tmp/t1" "$tmp/t2"
+for k in 1 2; do run "3 parameters shard $k/2" "$rc" sweep "$veh" $three --mission "$ms/main-road.yaml" -o "$tmp/ts$k" --shard $k/2; done
+run "merge 3 parameters" "$rc" merge "$tmp/ts1" "$tmp/ts2" -o "$tmp/tm"
+same "3 parameters, shards vs whole" "$tmp/t1" "$tmp/tm"
+[ -s "$tmp/t1/figures/sweep-I0-main-road.svg" ] || { echo "FAIL: small multiples missing"; fail=1; }
+
+# GNU parallel runs the shards as separate processes
+if command -v parallel >/dev/null 2>&1; then
+    parallel --will-cite -j 2 "$rc" sweep "$veh" $two $missions -o "$tmp/p{}" --shard {}/4 --jobs 1 ::: 1 2 3 4 \
+        || { echo "FAIL: parallel"; fail=1; }
+    run "merge parallel" "$rc" merge "$tmp/p1" "$tmp/p2" "$tmp/p3" "$tmp/p4" -o "$tmp/pm"
+    same "GNU parallel shards vs whole" "$tmp/j1" "$tmp/pm"
+else
+    echo "SKIP: GNU parallel not installed (Debian package parallel)"
+fi
+
+# bad input: status 2, a message that says what was expected, nothing written
+bad() { # expected message, command...
+    want=$1; shift
+    rm -rf "$tmp/bad"
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    got=$?
+    [ "$got" -eq 2 ] || { echo "FAIL: '$want': exit status $got, expected 2"; cat "$tmp/err"; fail=1; }
+    grep -qF -- "$want" "$tmp/err" || { echo "FAIL: expected '$want' in:"; cat "$tmp/err"; fail=1; }
+    [ -e "$tmp/bad" ] && { echo "FAIL: '$want': output written"; fail=1; }
+}
+S="$rc sweep $veh --mission $ms/urban.yaml -o $tmp/bad"
+bad "suspension.front.dampign: expected a known key (did you mean 'damping'?)" $S --set suspension.front.dampign=1:2:2
+bad "--set suspension.front.dampign=1:2:2: error:" $S --set suspension.front.dampign=1:2:2
+bad "name: expected a numeric key of the vehicle schema" $S --set name=1,2
+bad "suspension.front: expected a numeric key of the vehicle schema, found a mapping" $S --set suspension.front=1,2
+bad "geometry.swingarm_pivot: expected an index from 0 to 1, found [2]" $S --set "geometry.swingarm_pivot[2]=1,2"
+bad "expected a range LO:HI:N, found '500:1000'" $S --set suspension.front.damping=500:1000
+bad "expected a finite number, found 'x'" $S --set suspension.front.damping=500:x:3
+bad "expected PATH=LO:HI:N or PATH=v1,v2,..." $S --set suspension.front.damping
+bad "expected distinct values" $S --set suspension.front.damping=500,500
+bad "expected a non-negative number (damping coefficient in N s/m), found -100" $S --set suspension.front.damping=-100:100:3
+bad "expected a positive number (mass in kg), found 0" $S --set bodies.frame.mass=0,10
+bad "(an empty grid)" $S --set suspension.front.damping=500:1000:0
+bad "expected a grid of at most 1000000 designs (--allow-large for more)" $S --set suspension.front.damping=500:1000:1000 --set suspension.rear.damping=900:1800:1001
+bad "expected more than the sum of the wheel radii" $S --set geometry.wheelbase=0.5,1.3 --set wheels.front.radius=0.28,0.3
+bad "expected each parameter once" $S --set suspension.front.damping=1,2 --set suspension.front.damping=3,4
+bad "--shard: expected K/N with 1 <= K <= N, found '0/3'" $S --set suspension.front.damping=1,2 --shard 0/3
+bad "--shard: expected K/N with 1 <= K <= N, found '4/3'" $S --set suspension.front.damping=1,2 --shard 4/3
+bad "--shard: expected K/N with 1 <= K <= N, found '1/x'" $S --set suspension.front.damping=1,2 --shard 1/x
+# --allow-large lifts the limit (one design of the 1001000 computed, as a shard)
+run "allow-large" "$rc" sweep "$veh" --mission "$ms/urban.yaml" -o "$tmp/large" --set suspension.front.damping=500:1000:1000 \
+    --set suspension.rear.damping=900:1800:1001 --allow-large --shard 1001000/1001000
+[ "$(wc -l < "$tmp/large/sweep.csv")" -eq 2 ] || { echo "FAIL: allow-large shard rows"; fail=1; }
+# a bad vehicle file: its file:line:col
+bad "$src/tests/data/bad/" "$rc" sweep "$(ls "$src"/tests/data/bad/*.yaml | head -n 1)" --set suspension.front.damping=1,2 -o "$tmp/bad"
+M="$rc merge -o $tmp/bad"
+bad "missing shard 2 of 3" $M "$tmp/sh1" "$tmp/sh3"
+bad "expected each shard once, found shard 1 again" $M "$tmp/sh1" "$tmp/sh1" "$tmp/sh2" "$tmp/sh3"
+bad "found no shard.json" $M "$tmp/j1"
+run "foreign shard" "$rc" sweep "$veh" --set suspension.front.damping=500:1000:5 --set suspension.rear.damping=900,1350,1801 \
+    $missions -o "$tmp/foreign" --shard 2/3
+bad "expected a shard of the same sweep as" $M "$tmp/sh1" "$tmp/foreign" "$tmp/sh3"
+cp -r "$tmp/sh2" "$tmp/cut" && head -n 3 "$tmp/sh2/sweep.csv" > "$tmp/cut/sweep.csv"
+bad "(an incomplete shard)" $M "$tmp/sh1" "$tmp/cut" "$tmp/sh3"
+cp -r "$tmp/sh2" "$tmp/trunc" && head -c -20 "$tmp/sh2/sweep.csv" > "$tmp/trunc/sweep.csv"
+bad "an incomplete or edited shard" $M "$tmp/sh1" "$tmp/trunc" "$tmp/sh3"
+
+[ $fail -eq 0 ] && echo "sweep: all checks passed"
+exit $fail
