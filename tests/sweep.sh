@@ -41,6 +41,11 @@ run "analyze variant" "$rc" analyze "$tmp/variant.yaml" $missions -o "$tmp/analy
 python3 - "$tmp/j1/sweep.csv" "$tmp/analyze" <<'PY' || fail=1
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
+def differ(a, b):
+    # the same 10 printed digits, or a difference in the last one: the mission
+    # weights of a sweep are a Taylor series in the wheelbase (remainder < 6e-11
+    # relative, mission.h) where analyze computes them at the wheelbase itself
+    return abs(float(a) - float(b)) > 3e-10 * abs(float(b))
 row = [r for r in rows if r["suspension.front.damping"] == "625" and r["suspension.rear.damping"] == "1350"][0]
 bad = 0
 for ind in csv.DictReader(open(sys.argv[2] + "/indices.csv")):
@@ -48,14 +53,14 @@ for ind in csv.DictReader(open(sys.argv[2] + "/indices.csv")):
     for a, b in (("I [m/s^2]", "I [m/s^2]"), ("I0 [m/s^2/sqrt(m^3)]", "I0 [m/s^2/sqrt(m^3)]"),
                  ("Q [m/s^2 Hz^-1/4]", "Q [m/s^2 Hz^-1/4]"), ("Q0", "Q0"),
                  ("adhesion_front", "adhesion_front"), ("adhesion_rear", "adhesion_rear")):
-        if row[m + "_" + a] != ind[b]:  # the same %.10g text: equal to the printed digits
+        if differ(row[m + "_" + a], ind[b]):
             print("FAIL: %s %s: sweep %s, analyze %s" % (m, a, row[m + "_" + a], ind[b])); bad = 1
 names = {"bounce": "bounce", "pitch": "pitch", "front hop": "front_hop", "rear hop": "rear_hop"}
 for md in csv.DictReader(open(sys.argv[2] + "/modes.csv")):
     if md["mode"] in names:
         k = names[md["mode"]]
         for a, b in (("_frequency [Hz]", "frequency [Hz]"), ("_damping_ratio", "damping_ratio")):
-            if row[k + a] != md[b]:
+            if row[k + a] != md[b]:  # modes: the same trim and linearisation, every printed digit
                 print("FAIL: %s%s: sweep %s, analyze %s" % (k, a, row[k + a], md[b])); bad = 1
 sys.exit(bad)
 PY

@@ -86,7 +86,7 @@ int rc_study_n_missions(const rc_study *s) { return s->n_missions; }
 const rc_mission *rc_study_mission_at(const rc_study *s, int k) { return &s->missions[k]; }
 const rc_vehicle *rc_study_base(const rc_study *s) { return &s->base; }
 
-/* The distinct linearisation speeds: frf_speed, then each mission's mean. */
+/* The linearisation speeds: frf_speed (modes), then each distinct mission mean. */
 static void plan_speeds(rc_study *s)
 {
     s->n_speeds = 1;
@@ -94,7 +94,7 @@ static void plan_speeds(rc_study *s)
     s->speed_has_frf[0] = false;
     for (int k = 0; k < s->n_missions; k++) {
         double V = rc_speed_mean(&s->missions[k].speed);
-        int j = 0;
+        int j = 1; /* as analyze: missions trim again even at frf_speed */
         while (j < s->n_speeds && s->speed[j] != V) j++;
         if (j == s->n_speeds) s->speed[s->n_speeds++] = V;
         s->speed_has_frf[j] = true;
@@ -219,7 +219,9 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
     rc_linear lin;
     for (int j = 0; j < s->n_speeds; j++) {
         rc_trim *tt = j ? &t : &t0;
-        rc_status st = rc_trim_solve_from(m, s->speed[j], j ? &t0.state : &s->guess, tt);
+        /* as analyze: the modal-table speed from the solver's own start, the
+         * others from that trim, so every row equals analyze's digits */
+        rc_status st = rc_trim_solve_from(m, s->speed[j], j ? &t0.state : NULL, tt);
         if (st != RC_OK) { fail(res, st, s->speed[j], tt->message); return false; }
         rc_linearize(m, tt, RC_LINEARIZE_STEP, &lin);
         if (j == 0) {
