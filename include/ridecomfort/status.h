@@ -14,6 +14,7 @@ typedef enum {
     RC_ERR_UNSTABLE,       /* the linearised vehicle has an unstable mode */
     RC_ERR_GL,             /* no off-screen OpenGL (OSMesa) context could be created */
     RC_ERR_INTEGRATION,    /* the time integration failed (step control) */
+    RC_ERR_NOT_IDENTIFIABLE, /* a fit's parameters are not determined by the data */
 } rc_status;
 
 /// Short English name of a status; never NULL, static storage.

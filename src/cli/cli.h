@@ -132,6 +132,7 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);
 int rc_cli_analyze(int argc, char **argv);
+int rc_cli_fit(int argc, char **argv);
 int rc_cli_report(int argc, char **argv);
 int rc_cli_animate(int argc, char **argv);
 int rc_cli_compare(int argc, char **argv);

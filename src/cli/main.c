@@ -18,8 +18,10 @@ typedef struct {
 static const command commands[] = {
     { "modes", rc_cli_modes, "VEHICLE.yaml [--speed V] [--json]", "modal table at speed V (m/s, default 20)" },
     { "linearize", rc_cli_linearize, "VEHICLE.yaml [--speed V]", "trim and linear matrices as JSON on stdout" },
-    { "analyze", rc_cli_analyze, "VEHICLE.yaml --mission M.yaml ... -o DIR",
-      "FRFs, PSDs, mission means and comfort indices (results.json and CSV files)" },
+    { "analyze", rc_cli_analyze, "VEHICLE.yaml | --frf TEST.yaml  --mission M.yaml ... -o DIR",
+      "FRFs (model or measured), PSDs, mission means and comfort indices (results.json and CSV files)" },
+    { "fit", rc_cli_fit, "VEHICLE.yaml --frf TEST.yaml --vary PATH=LO:HI ... -o DIR",
+      "vehicle parameters fitted to a rig test: fitted.yaml (a variant), fit.json, fit-report.pdf" },
     { "report", rc_cli_report, "VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR",
       "design-review report: report.pdf, figures/, results.json" },
     { "animate", rc_cli_animate, "VEHICLE.yaml -o DIR [--mode NAME] [--format gif|webp] ...",

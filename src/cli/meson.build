@@ -5,6 +5,7 @@ ridecomfort_exe = executable('ridecomfort', files(
     'options.c',
     'modes.c',
     'analyze.c',
+    'fit.c',
     'report.c',
     'animate.c',
     'compare.c',

@@ -7,6 +7,7 @@ comfort_lib = static_library('rccomfort', files(
     'comfort.c',
     'analysis.c',
     'rig.c',
+    'fit.c',
     'road_synth.c',
     'speed_history.c',
     'signal.c',

@@ -13,6 +13,7 @@ output_lib = static_library('rcoutput', files(
     'sim_figures.c',
     'layout.c',
     'report.c',
+    'fit_report.c',
     'comparison.c',
     'comparison_io.c',
   ),

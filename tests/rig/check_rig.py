@@ -125,6 +125,78 @@ refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/wrong-cou
 refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/unknown-units.yaml"), *missions],
         "unknown units", "unknown-units.uff:11:1: error: UFF 58 record 9")
 
+# fit: the reference scooter fitted to the synthetic tests of the perturbed one.
+def simple_yaml(path):
+    """Key paths of the scalar entries of a block-style YAML file (no flow, no lists)."""
+    out, stack = {}, []
+    for line in open(path):
+        body = line.split("#", 1)[0].rstrip()
+        if not body.strip() or ":" not in body:
+            continue
+        indent = len(body) - len(body.lstrip())
+        key, _, val = body.strip().partition(":")
+        while stack and stack[-1][0] >= indent:
+            stack.pop()
+        if val.strip():
+            out[".".join([k for _, k in stack] + [key])] = val.strip()
+        else:
+            stack.append((indent, key))
+    return out
+
+want = {k: float(v) for k, v in simple_yaml(truth).items() if k.startswith("suspension.")}
+vary = []
+for path in ("suspension.front.stiffness", "suspension.front.damping", "suspension.rear.stiffness", "suspension.rear.damping"):
+    vary += ["--vary", path + ("=5000:40000" if path.endswith("stiffness") else "=200:4000")]
+start = os.path.join(src, "vehicles/scooter150.yaml")
+for name in ("noisy", "magphase-uneven"):
+    out = os.path.join(tmp, "fit-" + name)
+    p = run([rc, "fit", start, "--frf", os.path.join(tmp, name + ".yaml"), *vary, "-o", out])
+    if p.returncode:
+        continue
+    fit = json.load(open(os.path.join(out, "fit.json")))
+    for par in fit["parameters"]:
+        err = abs(par["value"] - want[par["path"]])
+        print(f"{name} {par['path']}: fitted {par['value']:.6g} +- {par['ci95']:.3g} (95 %), true {want[par['path']]:g}, "
+              f"error {err:.3g}, start {par['start']:g}")
+        if not err <= par["ci95"]:
+            fail(f"{name} {par['path']}: |{par['value']:.6g} - {want[par['path']]:g}| = {err:.3g} beyond the interval {par['ci95']:.3g}")
+        if not par["ci95"] < 0.02 * abs(par["value"]):
+            fail(f"{name} {par['path']}: interval {par['ci95']:.3g} wider than 2 % of the value")
+    # the residual at the solution is the noise: 1/sqrt(2 N) with N = 40 averages = 0.112
+    if not abs(fit["weighted_rms"] - 0.1118) <= 0.01:
+        fail(f"{name}: weighted rms residual {fit['weighted_rms']:.4g}, expected the noise level 0.112 +- 0.01")
+    fitted = simple_yaml(os.path.join(out, "fitted.yaml"))
+    if sorted(k for k in fitted if k != "extends") != sorted(want) or fitted["extends"].split("/")[-1] != "scooter150.yaml":
+        fail(f"{name}: fitted.yaml keys {sorted(fitted)}")
+    for f in ("fit-report.pdf", "figures/fit-frf.pdf", "figures/fit-frf.csv"):
+        if not os.path.getsize(os.path.join(out, f)) > 1000:
+            fail(f"{name}: {f} missing or empty")
+    # the fitted variant is a valid vehicle whose indices are the perturbed vehicle's
+    if not run([rc, "analyze", os.path.join(out, "fitted.yaml"), *missions, "-o", out + "-analysis"]).returncode:
+        got = indices(out + "-analysis")
+        for m in names:
+            close(float(got[m]["I0 [m/s^2/sqrt(m^3)]"]), float(model[m]["I0 [m/s^2/sqrt(m^3)]"]), f"fitted {name} {m} I0", 5e-3)
+
+# not identifiable: a key the FRFs do not see, a truth outside the bounds
+def not_identifiable(extra, needle):
+    out = os.path.join(tmp, "fit-refused")
+    shutil.rmtree(out, ignore_errors=True)
+    p = run([rc, "fit", start, "--frf", os.path.join(tmp, "noisy.yaml"), *extra, "-o", out], 3)
+    if os.path.exists(out):
+        fail(f"fit {extra}: wrote {out}")
+    if needle not in p.stderr:
+        fail(f"fit {extra}: stderr lacks '{needle}':\n{p.stderr}")
+
+not_identifiable(["--vary", "suspension.front.stiffness=5000:40000", "--vary", "suspension.front.stroke=0.05:0.2"],
+                 "singular Jacobian")
+not_identifiable(["--vary", "suspension.front.stiffness=16500:40000"] + vary[2:],
+                 "suspension.front.stiffness = 16500 reached its bound")
+out = os.path.join(tmp, "fit-refused")
+shutil.rmtree(out, ignore_errors=True)
+p = run([rc, "fit", start, "--frf", os.path.join(tmp, "noisy.yaml"), "--vary", "suspension.front.stifness=1:2", "-o", out], 2)
+if "did you mean 'stiffness'" not in p.stderr or os.path.exists(out):
+    fail(f"fit with a misspelt path: {p.stderr}")
+
 shutil.rmtree(tmp, ignore_errors=True)
 if failures:
     print(f"{failures} failure(s)")

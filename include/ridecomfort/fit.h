@@ -1,0 +1,70 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Fitting vehicle parameters to a rig test: weighted least squares on the
+ * log-magnitude and phase of the FRFs (GSL multifit_nlinear, Levenberg-
+ * Marquardt), parameters named by the key paths of the design studies. */
+#ifndef RIDECOMFORT_FIT_H
+#define RIDECOMFORT_FIT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "ridecomfort/rig.h"
+#include "ridecomfort/study.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define RC_FIT_MAX_PAR 12
+
+/// One fitted parameter: a numeric vehicle key path and its bounds (SI).
+typedef struct {
+    char path[RC_MAX_PATH_LEN];
+    double lo, hi;              /* lo < start < hi */
+} rc_fit_param;
+
+typedef struct {
+    int n_par;
+    rc_fit_param par[RC_FIT_MAX_PAR];
+    double speed;               /* m/s, model speed: the test's, or this when the rig did not roll (1) */
+    double f_lo, f_hi;          /* Hz, fitted band; 0, 0: the measured band */
+    int max_iter;               /* Levenberg-Marquardt iterations (100) */
+    double cond_max;            /* largest accepted condition number of the scaled Jacobian (1e8) */
+} rc_fit_options;
+
+rc_fit_options rc_fit_defaults(void);
+
+/// What a fit found. Arrays on the measured frequency axis restricted to the band.
+typedef struct {
+    int n_par;
+    rc_fit_param par[RC_FIT_MAX_PAR];
+    double start[RC_FIT_MAX_PAR], value[RC_FIT_MAX_PAR];
+    double sigma[RC_FIT_MAX_PAR];       /* standard error (SI) */
+    double ci95[RC_FIT_MAX_PAR];        /* half-width of the 95 % interval (Student t) */
+    double corr[RC_FIT_MAX_PAR * RC_FIT_MAX_PAR]; /* n_par × n_par correlations */
+    double cond;                        /* condition number of the column-scaled Jacobian */
+    int n_res, iterations;              /* residuals (2 per FRF point), LM iterations */
+    double rms_start, rms;              /* weighted rms residual before and after */
+    double speed;                       /* m/s, model speed used */
+    int n_f, n_out;                     /* fitted points and outputs (the test's) */
+    char out_name[RC_FRF_MAX_OUT][RC_RIG_NAME];
+    double *freq;                       /* n_f, Hz */
+    double _Complex *H_meas, *H_start, *H_fit; /* n_f × n_out × 2 */
+    double *weight;                     /* n_f × n_out × 2: gamma^2 / (1 - gamma^2), or 1 */
+} rc_fit_result;
+
+/// Fit the parameters of o to the rig test t, starting from the values the
+/// vehicle source gives. Errors: RC_ERR_INPUT (a path the file lacks or
+/// that is not a number, a start outside its bounds, an output the model
+/// lacks: in *diags), RC_ERR_NOT_IDENTIFIABLE (singular or ill-conditioned
+/// Jacobian, a parameter at a bound: `why` names it), RC_ERR_NO_TRIM and the
+/// model's errors during the iterations, RC_ERR_NOMEM.
+rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fit_options *o,
+                 rc_fit_result **out, rc_diag_list *diags, char *why, size_t n);
+/// Free; accepts NULL.
+void rc_fit_result_destroy(rc_fit_result *r);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

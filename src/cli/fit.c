@@ -1,0 +1,277 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* `ridecomfort fit`: vehicle parameters fitted to a rig test. Writes
+ * DIR/fitted.yaml (a variant: `extends` the input, only the fitted keys, each
+ * with its interval), DIR/fit.json, DIR/fit-report.pdf and its figure. */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "cli.h"
+#include "fit_report.h"
+#include "json.h"
+#include "output.h"
+#include "rc_version.h"
+#include "ridecomfort/fit.h"
+
+typedef struct {
+    const char *vehicle, *frf, *dir, *date;
+    rc_fit_options fo;
+    double dpi;
+} fit_cli;
+
+/* --vary PATH=LO:HI */
+static int parse_vary(const char *cmd, const rc_cli_option *o, const char *value)
+{
+    rc_fit_options *fo = o->to.custom;
+    const char *eq = strchr(value, '=');
+    char *end;
+    if (fo->n_par >= RC_FIT_MAX_PAR) {
+        fprintf(stderr, "ridecomfort %s: error: --vary: expected at most %d parameters\n", cmd, RC_FIT_MAX_PAR);
+        return RC_EXIT_INPUT;
+    }
+    rc_fit_param *p = &fo->par[fo->n_par];
+    bool ok = eq && eq > value && (size_t)(eq - value) < sizeof p->path && !memchr(value, '[', (size_t)(eq - value));
+    if (ok) {
+        snprintf(p->path, sizeof p->path, "%.*s", (int)(eq - value), value);
+        errno = 0;
+        p->lo = strtod(eq + 1, &end);
+        ok = end != eq + 1 && *end == ':' && !errno;
+        const char *hs = end + 1;
+        if (ok) p->hi = strtod(hs, &end);
+        ok = ok && end != hs && !*end && !errno && isfinite(p->lo) && isfinite(p->hi) && p->lo < p->hi;
+    }
+    if (!ok) {
+        fprintf(stderr, "ridecomfort %s: error: --vary: expected PATH=LO:HI with a numeric key path (no [index]) and "
+                "LO < HI, found '%s'\n", cmd, value);
+        return RC_EXIT_INPUT;
+    }
+    fo->n_par++;
+    return RC_EXIT_OK;
+}
+
+/* --band LO:HI */
+static int parse_band(const char *cmd, const rc_cli_option *o, const char *value)
+{
+    rc_fit_options *fo = o->to.custom;
+    char *end;
+    double lo = strtod(value, &end), hi = NAN;
+    if (end != value && *end == ':') hi = strtod(end + 1, &end);
+    if (!(lo >= 0 && hi > lo && !*end && isfinite(hi))) {
+        fprintf(stderr, "ridecomfort %s: error: --band: expected LO:HI in Hz with 0 <= LO < HI, found '%s'\n", cmd, value);
+        return RC_EXIT_INPUT;
+    }
+    fo->f_lo = lo;
+    fo->f_hi = hi;
+    return RC_EXIT_OK;
+}
+
+static int parse(int argc, char **argv, fit_cli *o)
+{
+    *o = (fit_cli){ .fo = rc_fit_defaults(), .dpi = 150 };
+    const rc_cli_option opts[] = {
+        { .name = "frf", .type = RC_OPT_STRING, .to.str = &o->frf, .metavar = "TEST.yaml",
+          .help = "the rig test (schema in vehicles/README.md)" },
+        { .name = "vary", .type = RC_OPT_CUSTOM, .to.custom = &o->fo, .metavar = "PATH=LO:HI",
+          .help = "a parameter to fit (vehicle key path, SI) within its bounds; repeatable", .parse = parse_vary },
+        { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
+          .help = "output directory (created)" },
+        { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->fo.speed, .metavar = "V", .unit = "m/s", .def = "1",
+          .help = "model speed when the rig did not roll the wheels (the test's speed otherwise)" },
+        { .name = "band", .type = RC_OPT_CUSTOM, .to.custom = &o->fo, .metavar = "LO:HI", .unit = "Hz",
+          .def = "the measured band", .help = "frequencies fitted", .parse = parse_band },
+        { .name = "max-iter", .type = RC_OPT_INT, .to.i = &o->fo.max_iter, .metavar = "N", .def = "100",
+          .help = "Levenberg-Marquardt iterations", .min = 1, .max = 10000 },
+        { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",
+          .def = "SOURCE_DATE_EPOCH or the test file's date", .help = "date printed on the report" },
+    };
+    const rc_cli_command c = {
+        "fit", "VEHICLE.yaml --frf TEST.yaml --vary PATH=LO:HI [--vary ...] -o DIR [OPTIONS]",
+        "Fit vehicle parameters to the FRFs of a rig test: weighted least squares (GSL\n"
+        "multifit_nlinear) on log-magnitude and phase, weights from the coherence. Writes\n"
+        "DIR/fitted.yaml (extends VEHICLE.yaml, the fitted keys with their 95 % intervals),\n"
+        "DIR/fit.json and DIR/fit-report.pdf; nothing when the fit fails or is not identifiable.",
+        opts, RC_CLI_COUNT(opts), 1, 1, NULL,
+    };
+    int rc = rc_cli_parse(&c, argc, argv, &o->vehicle);
+    if (rc) return rc;
+    if (!o->frf || !o->dir || o->fo.n_par == 0) {
+        fprintf(stderr, "ridecomfort fit: error: expected --frf TEST.yaml, at least one --vary and -o DIR (see --help)\n");
+        return RC_EXIT_INPUT;
+    }
+    for (int i = 0; i < o->fo.n_par; i++)
+        for (int j = 0; j < i; j++)
+            if (!strcmp(o->fo.par[i].path, o->fo.par[j].path)) {
+                fprintf(stderr, "ridecomfort fit: error: --vary %s: expected each parameter once, found it twice\n", o->fo.par[i].path);
+                return RC_EXIT_INPUT;
+            }
+    return RC_EXIT_OK;
+}
+
+static void report_date(const char *opt, const char *file, char out[16])
+{
+    if (opt) { snprintf(out, 16, "%.10s", opt); return; }
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    struct stat st;
+    time_t when = sde ? (time_t)strtoll(sde, NULL, 10) : stat(file, &st) == 0 ? st.st_mtime : 0;
+    struct tm tm;
+    gmtime_r(&when, &tm);
+    strftime(out, 16, "%Y-%m-%d", &tm);
+}
+
+/* The path of `target` relative to directory `dir` (both made absolute). */
+static void relative_path(const char *dir, const char *target, char *out, size_t n)
+{
+    char a[PATH_MAX], b[PATH_MAX];
+    if (!realpath(dir, a) || !realpath(target, b)) { snprintf(out, n, "%s", target); return; }
+    size_t i = 0, last = 0;
+    while (a[i] && b[i] && a[i] == b[i]) {
+        if (a[i] == '/') last = i;
+        i++;
+    }
+    if (!a[i] && b[i] == '/') last = i;
+    out[0] = 0;
+    for (const char *p = a + last; *p; p++)
+        if (*p == '/') strncat(out, "../", n - strlen(out) - 1);
+    strncat(out, b + last + 1, n - strlen(out) - 1);
+}
+
+static int cmp_path(const void *x, const void *y)
+{
+    const rc_fit_param *const *a = x, *const *b = y;
+    return strcmp((*a)->path, (*b)->path);
+}
+
+/* fitted.yaml: the fitted keys nested under their path, sorted. */
+static int write_yaml(const fit_cli *o, const rc_fit_result *r, const rc_rig_test *t)
+{
+    rc_outfile of;
+    if (rc_out_open(&of, o->dir, "fitted.yaml")) return -1;
+    char ext[PATH_MAX];
+    relative_path(o->dir, o->vehicle, ext, sizeof ext);
+    fprintf(of.f, "# %s fitted to the rig test %s (%s) by ridecomfort " RC_VERSION " fit:\n"
+                  "# %d residuals (log-magnitude and phase, %g-%g Hz, weighted by coherence), weighted rms %.4g\n"
+                  "# (start %.4g); intervals 95 %% (Student t) from the covariance s^2 (J^T J)^-1.\n",
+            o->vehicle, t->name, t->data_file, r->n_res, r->freq[0], r->freq[r->n_f - 1], r->rms, r->rms_start);
+    fprintf(of.f, "extends: %s\n", ext);
+    const rc_fit_param *sorted[RC_FIT_MAX_PAR];
+    for (int j = 0; j < r->n_par; j++) sorted[j] = &r->par[j];
+    qsort(sorted, (size_t)r->n_par, sizeof *sorted, cmp_path);
+    char prev[RC_MAX_PATH_LEN] = "";
+    for (int s = 0; s < r->n_par; s++) {
+        int j = (int)(sorted[s] - r->par);
+        char cur[RC_MAX_PATH_LEN];
+        snprintf(cur, sizeof cur, "%s", r->par[j].path);
+        /* components shared with the previous path are already open */
+        char *comp[16], *pcomp[16], pbuf[RC_MAX_PATH_LEN];
+        int nc = 0, np = 0;
+        snprintf(pbuf, sizeof pbuf, "%s", prev);
+        for (char *q = strtok(cur, "."); q && nc < 16; q = strtok(NULL, ".")) comp[nc++] = q;
+        char *save;
+        for (char *q = strtok_r(pbuf, ".", &save); q && np < 16; q = strtok_r(NULL, ".", &save)) pcomp[np++] = q;
+        int same = 0;
+        while (same < nc - 1 && same < np - 1 && !strcmp(comp[same], pcomp[same])) same++;
+        for (int k = same; k < nc - 1; k++) fprintf(of.f, "%*s%s:\n", 2 * k, "", comp[k]);
+        fprintf(of.f, "%*s%s: %.6g   # fitted, 95 %% interval +-%.3g (%.6g to %.6g); start %.6g, bounds %g:%g\n",
+                2 * (nc - 1), "", comp[nc - 1], r->value[j], r->ci95[j], r->value[j] - r->ci95[j], r->value[j] + r->ci95[j],
+                r->start[j], r->par[j].lo, r->par[j].hi);
+        snprintf(prev, sizeof prev, "%s", r->par[j].path);
+    }
+    return rc_out_commit(&of);
+}
+
+static int write_json(const fit_cli *o, const rc_fit_result *r, const rc_rig_test *t)
+{
+    rc_outfile of;
+    if (rc_out_open(&of, o->dir, "fit.json")) return -1;
+    rc_json j;
+    rc_json_init(&j, of.f);
+    rc_json_begin_object(&j);
+    rc_json_key(&j, "tool"); rc_json_string(&j, "ridecomfort " RC_VERSION);
+    rc_json_key(&j, "vehicle_file"); rc_json_string(&j, o->vehicle);
+    rc_json_key(&j, "test"); rc_json_string(&j, t->name);
+    rc_json_key(&j, "model_speed_mps"); rc_json_number(&j, r->speed);
+    rc_json_key(&j, "band_hz");
+    rc_json_begin_array(&j, true);
+    rc_json_number(&j, r->freq[0]);
+    rc_json_number(&j, r->freq[r->n_f - 1]);
+    rc_json_end_array(&j);
+    rc_json_key(&j, "residuals"); rc_json_number(&j, r->n_res);
+    rc_json_key(&j, "residual_form"); rc_json_string(&j, "sqrt(w) [ln|H/Hm|, arg(H/Hm)], w = gamma^2/(1-gamma^2)");
+    rc_json_key(&j, "iterations"); rc_json_number(&j, r->iterations);
+    rc_json_key(&j, "weighted_rms_start"); rc_json_number(&j, r->rms_start);
+    rc_json_key(&j, "weighted_rms"); rc_json_number(&j, r->rms);
+    rc_json_key(&j, "condition_number"); rc_json_number(&j, r->cond);
+    rc_json_key(&j, "parameters");
+    rc_json_begin_array(&j, false);
+    for (int k = 0; k < r->n_par; k++) {
+        rc_json_begin_object(&j);
+        rc_json_key(&j, "path"); rc_json_string(&j, r->par[k].path);
+        rc_json_key(&j, "start"); rc_json_number(&j, r->start[k]);
+        rc_json_key(&j, "value"); rc_json_number(&j, r->value[k]);
+        rc_json_key(&j, "sigma"); rc_json_number(&j, r->sigma[k]);
+        rc_json_key(&j, "ci95"); rc_json_number(&j, r->ci95[k]);
+        rc_json_key(&j, "bounds");
+        rc_json_begin_array(&j, true);
+        rc_json_number(&j, r->par[k].lo);
+        rc_json_number(&j, r->par[k].hi);
+        rc_json_end_array(&j);
+        rc_json_key(&j, "correlation");
+        rc_json_begin_array(&j, true);
+        for (int m = 0; m < r->n_par; m++) rc_json_number(&j, r->corr[k * r->n_par + m]);
+        rc_json_end_array(&j);
+        rc_json_end_object(&j);
+    }
+    rc_json_end_array(&j);
+    rc_json_end_object(&j);
+    rc_json_finish(&j);
+    return rc_out_commit(&of);
+}
+
+int rc_cli_fit(int argc, char **argv)
+{
+    fit_cli o;
+    int rc = parse(argc, argv, &o);
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+    rc_rig_test t;
+    rc_diag_list d = { 0 };
+    rc = rc_cli_load_failed(o.frf, rc_config_load_rig(o.frf, &t, &d), &d);
+    rc_diag_list_clear(&d);
+    if (rc) return rc;
+    rc_vehicle_source *src = NULL;
+    rc = rc_cli_load_failed(o.vehicle, rc_vehicle_source_load(o.vehicle, &src, &d), &d);
+    rc_diag_list_clear(&d);
+    if (rc) { rc_rig_test_free(&t); return rc; }
+    rc_fit_result *r = NULL;
+    char why[600];
+    rc_status st = rc_fit(src, &t, &o.fo, &r, &d, why, sizeof why);
+    if (st == RC_ERR_INPUT && d.n) rc = rc_cli_load_failed(o.vehicle, st, &d);
+    else if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort fit: error: %s: %s\n", rc_status_str(st), why);
+        rc = st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+    }
+    rc_diag_list_clear(&d);
+    if (!rc) {
+        char date[16];
+        report_date(o.date, o.frf, date);
+        static rc_vehicle v;
+        rc_diag_list d2 = { 0 };
+        rc_vehicle_source_apply(src, NULL, 0, &v, &d2);
+        rc_diag_list_clear(&d2);
+        int bad = rc_out_mkdirs(o.dir) != 0;
+        if (!bad) bad = write_yaml(&o, r, &t) != 0;
+        if (!bad) bad = write_json(&o, r, &t) != 0;
+        if (!bad) bad = rc_fit_report_write(r, t.name, v.name, date, o.dir, o.dpi) != 0;
+        if (bad) { fprintf(stderr, "ridecomfort fit: error: cannot write the results in %s\n", o.dir); rc = RC_EXIT_FAIL; }
+        for (int j = 0; j < r->n_par && !bad; j++)
+            rc_cli_note("%s = %.6g +- %.3g (95 %%), start %.6g", r->par[j].path, r->value[j], r->ci95[j], r->start[j]);
+    }
+    rc_fit_result_destroy(r);
+    rc_vehicle_source_destroy(src);
+    rc_rig_test_free(&t);
+    return rc;
+}
