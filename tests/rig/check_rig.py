@@ -197,6 +197,22 @@ p = run([rc, "fit", start, "--frf", os.path.join(tmp, "noisy.yaml"), "--vary", "
 if "did you mean 'stiffness'" not in p.stderr or os.path.exists(out):
     fail(f"fit with a misspelt path: {p.stderr}")
 
+# The shipped example (vehicles/rig/): the README's worked example.
+proto = os.path.join(src, "vehicles/rig/prototype.yaml")
+rig = os.path.join(src, "vehicles/rig/scooter150-rig.yaml")
+ex_missions = missions[:2] + missions[-2:]   # uniform and urban
+run([rc, "analyze", proto, *ex_missions, "-o", os.path.join(tmp, "ex-model")])
+run([rc, "analyze", "--frf", rig, *ex_missions, "-o", os.path.join(tmp, "ex-frf")])
+a, b = indices(os.path.join(tmp, "ex-model")), indices(os.path.join(tmp, "ex-frf"))
+for m in ("uniform", "urban"):
+    close(float(b[m]["I0 [m/s^2/sqrt(m^3)]"]), float(a[m]["I0 [m/s^2/sqrt(m^3)]"]), f"example {m} I0", 5e-3)
+out = os.path.join(tmp, "ex-fit")
+if not run([rc, "fit", start, "--frf", rig, *vary, "-o", out]).returncode:
+    want = {k: float(v) for k, v in simple_yaml(proto).items() if k.startswith("suspension.")}
+    for par in json.load(open(os.path.join(out, "fit.json")))["parameters"]:
+        if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
+            fail(f"example fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, prototype {want[par['path']]:g}")
+
 shutil.rmtree(tmp, ignore_errors=True)
 if failures:
     print(f"{failures} failure(s)")

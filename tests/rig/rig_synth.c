@@ -181,7 +181,7 @@ int main(int argc, char **argv)
     o = fopen(path, "w");
     if (!o) { perror(path); return 1; }
     const char *slash = strrchr(base, '/');
-    fprintf(o, "# Synthetic rig test written by tests/rig_synth from %s:\n"
+    fprintf(o, "# Synthetic rig test written by tests/rig/rig_synth from %s:\n"
                "# its model FRFs at %g m/s, %g-%g Hz, with the random error of %d averages.\n",
             veh, so.speed, so.fmin, so.fmax, so.averages);
     fprintf(o, "data: %s.uff\n", slash ? slash + 1 : base);
