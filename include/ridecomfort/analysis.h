@@ -27,6 +27,30 @@ typedef struct {
 
 rc_analysis_options rc_analysis_defaults(void);
 
+/// Whether a mission's linear result can be trusted (issue 12 item 6). Each
+/// check assumes Gaussian responses, as the linear spectral method does:
+/// - adhesion: index > RC_VALIDITY_ADHESION (0.5): the static load lies within
+///   2 standard deviations of the dynamic load, so the tyre would have to
+///   pull (leave the road) more than Phi(-2) = 2.3 % of the time;
+/// - travel: 2 x the rms suspension travel (mission mean, 0 to the grid's
+///   end) exceeds the margin from the static travel to the nearer stop
+///   (top-out at 0 or the bump stop at `stroke`): a stop more than 4.6 % of the time;
+/// - acceleration: the saddle's unweighted vertical rms (0 to freq_max)
+///   exceeds g/2: more than 2.3 % of the time the sprung mass would need a
+///   downward acceleration beyond g, which a tyre that can only push cannot give.
+#define RC_VALIDITY_ADHESION 0.5
+typedef struct {
+    bool checked;              /* false: no model (measured FRFs) for the travel check */
+    bool valid;
+    double lift_fraction[2];   /* Phi(-1/adhesion), front, rear */
+    double travel_rms[2];      /* m, fork and shock */
+    double travel_static[2];   /* m, at the trim */
+    double travel_margin[2];   /* m, to the nearer stop */
+    double accel_rms_z;        /* m/s^2, unweighted saddle z */
+    int n_reasons;
+    char reasons[6][200];
+} rc_validity;
+
 typedef struct {
     rc_mission mission;
     double speed_lin;          /* m/s, speed of the linearisation used (mission mean) */
@@ -45,6 +69,7 @@ typedef struct {
     bool relinearized;
     double relin_I0, relin_Q0; /* indices with the FRF re-linearised at each speed node */
     double fixed_I0, fixed_Q0; /* same speed nodes, FRF at the mission mean speed */
+    rc_validity validity;      /* of the linear assumptions (rc_mission_validity) */
 } rc_mission_result;
 
 typedef struct {
@@ -97,6 +122,12 @@ rc_status rc_analyze_source(const rc_frf_source *src, const rc_mission *missions
 rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
                      const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
 void rc_results_destroy(rc_results *r);
+
+/// Check a mission result's linear assumptions (see rc_validity), with the
+/// trim and linearisation it was computed from (model may be NULL: then only
+/// the adhesion and acceleration checks). Errors: RC_ERR_NOMEM, RC_ERR_SINGULAR.
+rc_status rc_mission_validity(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_results *r,
+                              rc_mission_result *mr);
 
 /// The fast path of a design sweep: I0 and Q0 of each mission, with weights
 /// prepared once (rc_mission_weights) and trims started from `guess` (may be

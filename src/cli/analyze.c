@@ -127,6 +127,7 @@ int rc_cli_analyze(int argc, char **argv)
         rc_rig_test_free(&test);
         return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }
+    rc_cli_validity_notes(r);
     if (r->measured && r->n_low_coherence)
         rc_cli_note("%s: coherence below %g at %d of %d frequencies (listed in results.json: measured.low_coherence_hz)",
                     test.name, r->coherence_min, r->n_low_coherence, r->n_f);

@@ -40,6 +40,7 @@
 
 #include <stdbool.h>
 #include "ridecomfort/ridecomfort.h"
+#include "ridecomfort/analysis.h"
 
 /* RC_EXIT_THRESHOLD: `compare` ran and wrote everything, and a threshold failed. */
 enum { RC_EXIT_OK = 0, RC_EXIT_FAIL = 1, RC_EXIT_INPUT = 2, RC_EXIT_NUMERIC = 3, RC_EXIT_THRESHOLD = 4 };
@@ -139,5 +140,8 @@ int rc_cli_compare(int argc, char **argv);
 int rc_cli_simulate(int argc, char **argv);
 int rc_cli_sweep(int argc, char **argv);
 int rc_cli_merge(int argc, char **argv);
+/// A warning on stderr (unless --quiet) for each mission whose linear result
+/// fails its validity checks (rc_validity), with the reasons.
+void rc_cli_validity_notes(const rc_results *r);
 
 #endif

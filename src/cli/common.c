@@ -127,3 +127,15 @@ int rc_cli_date(const char *cmd, const char *opt, const char *fixed, const char 
     strftime(out, 16, "%Y-%m-%d", &tm);
     return RC_EXIT_OK;
 }
+
+void rc_cli_validity_notes(const rc_results *r)
+{
+    if (rc_cli_verbosity < 0) return;
+    for (int k = 0; k < r->n_missions; k++) {
+        const rc_validity *v = &r->missions[k].validity;
+        if (v->valid) continue;
+        fprintf(stderr, "ridecomfort: warning: mission %s: the linear result is doubtful:", r->missions[k].mission.name);
+        for (int i = 0; i < v->n_reasons; i++) fprintf(stderr, "%s %s", i ? ";" : "", v->reasons[i]);
+        fputc('\n', stderr);
+    }
+}

@@ -121,6 +121,7 @@ int rc_cli_report(int argc, char **argv)
         rc_model_destroy(m);
         return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
     }
+    rc_cli_validity_notes(r);
     if (rc_out_mkdirs(dir) != 0) {
         fprintf(stderr, "ridecomfort: error: cannot create %s\n", dir);
         rc_results_destroy(r);

@@ -389,6 +389,9 @@ rc_status rc_analyze_source(const rc_frf_source *src, const rc_mission *missions
         mr->speed_lin = V;
         mr->wheelbase = cache[c].wheelbase;
         st = mission_eval(r, mr, cache[c].H, cache[c].static_load);
+        if (st == RC_OK)
+            st = src->model ? rc_mission_validity(src->model, &cache[c].trim, &cache[c].lin, r, mr)
+                            : rc_mission_validity(NULL, NULL, NULL, r, mr);
         if (st == RC_OK && opt->relinearize)
             st = relinearized(src->model, r, opt, mr, cache[c].H, &cache[c].trim, why, n);
     }

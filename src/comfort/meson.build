@@ -12,6 +12,7 @@ comfort_lib = static_library('rccomfort', files(
     'speed_history.c',
     'signal.c',
     'ride.c',
+    'validity.c',
     'compare.c',
     'study.c',
     'study_grid.c',

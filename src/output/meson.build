@@ -14,6 +14,7 @@ output_lib = static_library('rcoutput', files(
     'layout.c',
     'report.c',
     'fit_report.c',
+    'validity_note.c',
     'comparison.c',
     'comparison_io.c',
   ),

@@ -18,6 +18,7 @@
 #include "ridecomfort/plot.h"
 #include "figures.h"
 #include "layout.h"
+#include "validity_note.h"
 #include "text.h"
 
 #define BODY RC_LAYOUT_BODY
@@ -226,6 +227,7 @@ static void indices_table(doc *d, const char *caption)
         const rc_mission_result *m = &r->missions[k];
         const rc_speed_density *sd = &m->mission.speed;
         rc_text_escape(m->mission.name, cells[n][0], 160);
+        if (!m->validity.valid) strncat(cells[n][0], " \u2020", 159 - strlen(cells[n][0])); /* flag: footnote below */
         if (sd->kind == RC_SPEED_BETA && sd->a == 1 && sd->b == 1) snprintf(cells[n][1], 160, "uniform %g\u2013%g", sd->vmin, sd->vmax);
         else if (sd->kind == RC_SPEED_BETA) snprintf(cells[n][1], 160, "\u03b2 a=%.3g b=%.3g", sd->a, sd->b);
         else snprintf(cells[n][1], 160, "histogram, mean %.1f", rc_speed_mean(sd));
@@ -239,6 +241,7 @@ static void indices_table(doc *d, const char *caption)
     }
     static const char al[] = "llrrrlr";
     rc_layout_table(&d->L, 7, h, n, cells, f, al, caption);
+    rc_report_validity_footnote(&d->L, r);
 }
 
 static void adhesion_table(doc *d, const char *caption)

@@ -228,6 +228,30 @@ static void write_mission_weighting(rc_json *j, const rc_mission *ms)
     rc_json_end_object(j);
 }
 
+/* Whether the linear assumptions hold (analysis.h, rc_validity): the flag,
+ * the quantities checked and the reasons it fails. */
+static void write_validity(rc_json *j, const rc_validity *v)
+{
+    rc_json_key(j, "validity");
+    rc_json_begin_object(j);
+    rc_json_key(j, "linear_valid"); rc_json_bool(j, v->valid);
+    rc_json_key(j, "thresholds");
+    rc_json_string(j, "adhesion index > 0.5 (lift-off > 2.3 % of the time, Gaussian); 2 x rms travel > margin to the "
+                      "nearer stop; unweighted saddle z rms > g/2");
+    json_pair(j, "lift_off_fraction_gaussian", v->lift_fraction[0], v->lift_fraction[1]);
+    rc_json_key(j, "saddle_z_rms_mps2"); rc_json_number(j, v->accel_rms_z);
+    if (v->checked) {
+        json_pair(j, "travel_rms_m", v->travel_rms[0], v->travel_rms[1]);
+        json_pair(j, "travel_static_m", v->travel_static[0], v->travel_static[1]);
+        json_pair(j, "travel_margin_m", v->travel_margin[0], v->travel_margin[1]);
+    }
+    rc_json_key(j, "reasons");
+    rc_json_begin_array(j, false);
+    for (int i = 0; i < v->n_reasons; i++) rc_json_string(j, v->reasons[i]);
+    rc_json_end_array(j);
+    rc_json_end_object(j);
+}
+
 /* The indices, comfort band, VDV and adhesion of one mission. */
 static void write_mission_indices(rc_json *j, const rc_results *r, const rc_mission_result *mr)
 {
@@ -249,6 +273,7 @@ static void write_mission_indices(rc_json *j, const rc_results *r, const rc_miss
     rc_json_key(j, "rear"); rc_json_number(j, mr->adhesion[1]);
     rc_json_end_object(j);
     json_pair(j, "static_tyre_load_N", mr->static_load[0], mr->static_load[1]);
+    write_validity(j, &mr->validity);
     rc_json_key(j, "point_weighted_rms_mps2");
     rc_json_begin_object(j);
     for (int o = 0; o < r->n_acc; o++) { rc_json_key(j, r->out_name[o]); rc_json_number(j, mr->point_rms[o]); }
