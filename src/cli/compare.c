@@ -22,6 +22,8 @@ typedef struct {
     const char *missions[MAX_MISSIONS];
     int n_missions;
     const char *thresholds, *dir, *date;
+    const char *frf[MAX_VARIANTS];          /* rig tests compared as further variants */
+    int n_frf, n_vehicles;
     double speed, dpi;
 } compare_options;
 
@@ -31,6 +33,8 @@ typedef struct {
     rc_flat_list flat;
     rc_model *model;
     rc_results *r;
+    bool measured;                          /* a rig test: no model, no file differences */
+    rc_rig_test test;
 } loaded;
 
 static int parse(int argc, char **argv, compare_options *o)
@@ -44,6 +48,9 @@ static int parse(int argc, char **argv, compare_options *o)
           .help = "limits on results (schema in vehicles/README.md); exit status 4 when one fails" },
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
+        { .name = "frf", .type = RC_OPT_STRINGS, .to.str = o->frf, .metavar = "TEST.yaml",
+          .help = "a rig test's measured FRFs as a further variant (model against measurement)",
+          .cap = MAX_VARIANTS, .n = &o->n_frf },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s", .def = "20",
           .help = "speed of the modal table" },
         { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",
@@ -52,16 +59,23 @@ static int parse(int argc, char **argv, compare_options *o)
           .min = 1, .max = 1200 },
     };
     const rc_cli_command c = {
-        "compare", "BASE.yaml VARIANT.yaml... [--mission M.yaml ...] [--thresholds T.yaml] -o DIR",
+        "compare", "BASE.yaml [VARIANT.yaml...] [--frf TEST.yaml ...] [--mission M.yaml ...] [--thresholds T.yaml] -o DIR",
         "Variants against a base design: DIR/comparison.pdf (keys that differ, modes, indices and\n"
         "their changes, overlays), comparison.json, comparison.csv, summary.md and junit.xml.",
-        opts, RC_CLI_COUNT(opts), 2, MAX_VARIANTS + 1,
+        opts, RC_CLI_COUNT(opts), 1, MAX_VARIANTS + 1,
         "Exit status: 0 every threshold holds (or none given), 4 a threshold fails (all files\n"
         "are written), 2 invalid input (nothing written), 3 numerical failure, 1 other errors.\n",
     };
     int rc = rc_cli_parse(&c, argc, argv, o->files);
     if (rc) return rc;
     while (o->n_files < MAX_VARIANTS + 1 && o->files[o->n_files]) o->n_files++;
+    o->n_vehicles = o->n_files;
+    for (int k = 0; k < o->n_frf && o->n_files < MAX_VARIANTS + 1; k++) o->files[o->n_files++] = o->frf[k];
+    if (o->n_files < 2 || o->n_vehicles + o->n_frf > MAX_VARIANTS + 1) {
+        fprintf(stderr, "ridecomfort compare: error: expected a base and 1 to %d variants or --frf tests, found %d\n",
+                MAX_VARIANTS, o->n_vehicles + o->n_frf - 1);
+        return RC_EXIT_INPUT;
+    }
     if (!o->dir) {
         fprintf(stderr, "ridecomfort compare: error: expected -o DIR (see --help)\n");
         return RC_EXIT_INPUT;
@@ -103,7 +117,12 @@ static int load_inputs(compare_options *o, loaded *ds, rc_mission *ms, rc_thresh
     int bad = 0;
     for (int i = 0; i < o->n_files; i++) {
         rc_diag_list d = { 0 };
-        if (rc_cli_load_vehicle(o->files[i], &ds[i].vehicle)) bad = 1;
+        if (i >= o->n_vehicles) {
+            ds[i].measured = true;
+            int e = rc_cli_load_failed(o->files[i], rc_config_load_rig(o->files[i], &ds[i].test, &d), &d);
+            if (e > bad) bad = e;
+            snprintf(ds[i].vehicle.name, sizeof ds[i].vehicle.name, "%s (rig test)", ds[i].test.name);
+        } else if (rc_cli_load_vehicle(o->files[i], &ds[i].vehicle)) bad = 1;
         else if (rc_config_flatten(o->files[i], &ds[i].flat, &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
         rc_diag_list_clear(&d);
     }
@@ -128,16 +147,19 @@ static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms
         for (int s = 0; s < opt.n_speeds; s++) seen |= fabs(opt.speeds[s] - V) < 1e-9;
         if (!seen && opt.n_speeds < RC_MAX_SPEEDS) opt.speeds[opt.n_speeds++] = V;
     }
-    if (rc_model_create(&d->vehicle, &d->model) != RC_OK) {
+    if (!d->measured && rc_model_create(&d->vehicle, &d->model) != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: cannot build the model\n", d->vehicle.name);
         return RC_EXIT_FAIL;
     }
     char why[400];
-    rc_status st = rc_analyze(d->model, ms, o->n_missions, &opt, &d->r, why, sizeof why);
-    if (st == RC_OK) st = rc_static_sag(d->model, out->set.static_sag, why, sizeof why);
+    rc_frf_source src = { d->model, d->measured ? &d->test : NULL };
+    rc_status st = rc_analyze_source(&src, ms, o->n_missions, &opt, &d->r, why, sizeof why);
+    /* a rig test has no static sag (the rig does not measure it) */
+    out->set.static_sag[0] = out->set.static_sag[1] = NAN;
+    if (st == RC_OK && !d->measured) st = rc_static_sag(d->model, out->set.static_sag, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", d->vehicle.name, rc_status_str(st), why);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }
     out->vehicle = &d->vehicle;
     out->set.r = d->r;
@@ -158,7 +180,7 @@ static int evaluate(const compare_options *o, const rc_thresholds *th, rc_cmp_de
     }
     for (int i = 1; i < o->n_files; i++) {
         rc_cmp_design *v = &cd[i];
-        v->n_diff = rc_flat_differences(&ds[0].flat, &ds[i].flat, v->diff, RC_CMP_MAX_DIFF);
+        v->n_diff = ds[i].measured ? 0 : rc_flat_differences(&ds[0].flat, &ds[i].flat, v->diff, RC_CMP_MAX_DIFF);
         v->n_checks = o->thresholds ? rc_thresholds_check(th, &cd[0].set, &v->set, v->checks, RC_CMP_MAX_CHECKS) : 0;
         for (int k = 0; k < v->n_checks; k++) v->n_failed += !v->checks[k].pass;
     }
@@ -221,6 +243,7 @@ int rc_cli_compare(int argc, char **argv)
         rc_results_destroy(ds[i].r);
         rc_model_destroy(ds[i].model);
         rc_flat_list_clear(&ds[i].flat);
+        rc_rig_test_free(&ds[i].test);
     }
     free(ds);
     free(cd);

@@ -23,7 +23,7 @@ static void add_speed(rc_analysis_options *o, double v)
 }
 
 typedef struct {
-    const char *vehicle, *tpl_path, *dir, *date;
+    const char *vehicle, *frf, *tpl_path, *dir, *date;
     const char *missions[MAX_MISSIONS];
     int n_missions;
     double dpi;
@@ -36,6 +36,9 @@ static int parse(int argc, char **argv, report_options *o)
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
           .def = "the template's", .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
+        { .name = "frf", .type = RC_OPT_STRING, .to.str = &o->frf, .metavar = "TEST.yaml",
+          .help = "report of a rig test's measured FRFs instead of a vehicle model (no vehicle, modes, "
+                  "sensitivity or animation sections)" },
         { .name = "template", .type = RC_OPT_STRING, .to.str = &o->tpl_path, .metavar = "T.yaml",
           .def = RC_TEMPLATE_DIR "/design-review.yaml", .help = "report template" },
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
@@ -49,15 +52,15 @@ static int parse(int argc, char **argv, report_options *o)
           .help = "leave out the animation sections (no OSMesa rendering)" },
     };
     const rc_cli_command c = {
-        "report", "VEHICLE.yaml [--mission M.yaml ...] [--template T.yaml] -o DIR [OPTIONS]",
+        "report", "VEHICLE.yaml | --frf TEST.yaml  [--mission M.yaml ...] [--template T.yaml] -o DIR [OPTIONS]",
         "Design-review report laid out from a template: DIR/report.pdf, every figure in\n"
         "DIR/figures/ as PDF, SVG, PNG and CSV, DIR/results.json and, for a template with\n"
         "an animations section, DIR/modes/<mode>.gif. Progress is shown on a terminal.",
-        opts, RC_CLI_COUNT(opts), 1, 1, NULL,
+        opts, RC_CLI_COUNT(opts), 0, 1, NULL,
     };
     int rc = rc_cli_parse(&c, argc, argv, &o->vehicle);
-    if (!rc && !o->dir) {
-        fprintf(stderr, "ridecomfort report: error: expected a vehicle file and -o DIR (see --help)\n");
+    if (!rc && (!o->dir || !o->vehicle == !o->frf)) {
+        fprintf(stderr, "ridecomfort report: error: expected a vehicle file or --frf TEST.yaml (not both) and -o DIR (see --help)\n");
         rc = RC_EXIT_INPUT;
     }
     return rc;
@@ -73,8 +76,16 @@ int rc_cli_report(int argc, char **argv)
     int n_missions = o.n_missions;
     double dpi = o.dpi;
     bool anim = !o.no_anim;
-    rc_vehicle v;
-    rc = rc_cli_load_vehicle(vehicle, &v);
+    static rc_vehicle v;
+    static rc_rig_test test;
+    if (o.frf) {
+        rc_diag_list dt = { 0 };
+        rc = rc_cli_load_failed(o.frf, rc_config_load_rig(o.frf, &test, &dt), &dt);
+        rc_diag_list_clear(&dt);
+        memset(&v, 0, sizeof v);
+        snprintf(v.name, sizeof v.name, "%s (rig test)", test.name);
+        vehicle = o.frf;
+    } else rc = rc_cli_load_vehicle(vehicle, &v);
     static rc_template tpl;
     rc_diag_list d = { 0 };
     int bad = rc;
@@ -111,15 +122,17 @@ int rc_cli_report(int argc, char **argv)
         }
     }
     if (opt.n_speeds == 0) add_speed(&opt, opt.frf_speed);
-    rc_model *m;
-    if (rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
+    rc_model *m = NULL;
+    if (!o.frf && rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
     rc_results *r;
     char why[400];
-    rc_status st = rc_analyze(m, ms, n_missions, &opt, &r, why, sizeof why);
+    rc_frf_source src = { m, o.frf ? &test : NULL };
+    rc_status st = rc_analyze_source(&src, ms, n_missions, &opt, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
         rc_model_destroy(m);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        rc_rig_test_free(&test);
+        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }
     rc_cli_validity_notes(r);
     if (rc_out_mkdirs(dir) != 0) {
@@ -144,5 +157,6 @@ int rc_cli_report(int argc, char **argv)
     }
     rc_results_destroy(r);
     rc_model_destroy(m);
+    rc_rig_test_free(&test);
     return exit_code;
 }

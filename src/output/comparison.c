@@ -57,7 +57,8 @@ static double shown(const char *name, double x) { return !strncmp(name, "static_
 static void fmt_value(char *out, const char *name, double x)
 {
     double v = shown(name, x);
-    if (!strcmp(name, "I0") || !strcmp(name, "Q0")) snprintf(out, RC_LAYOUT_CELL, "%.1f", v);
+    if (!isfinite(v)) snprintf(out, RC_LAYOUT_CELL, "\u2013"); /* not available (a rig test's static sag) */
+    else if (!strcmp(name, "I0") || !strcmp(name, "Q0")) snprintf(out, RC_LAYOUT_CELL, "%.1f", v);
     else if (!strncmp(name, "static_sag.", 11)) snprintf(out, RC_LAYOUT_CELL, "%.2f", v);
     else snprintf(out, RC_LAYOUT_CELL, "%.4g", v);
 }
@@ -65,7 +66,8 @@ static void fmt_value(char *out, const char *name, double x)
 static void fmt_delta(char *out, const char *name, double d)
 {
     double v = shown(name, d);
-    if (v == 0) snprintf(out, RC_LAYOUT_CELL, "0");
+    if (!isfinite(v)) snprintf(out, RC_LAYOUT_CELL, "\u2013");
+    else if (v == 0) snprintf(out, RC_LAYOUT_CELL, "0");
     else if (!strcmp(name, "I0") || !strcmp(name, "Q0")) snprintf(out, RC_LAYOUT_CELL, "%+.1f", v);
     else if (!strncmp(name, "static_sag.", 11)) snprintf(out, RC_LAYOUT_CELL, "%+.2f", v);
     else snprintf(out, RC_LAYOUT_CELL, "%+.3g", v);
@@ -116,7 +118,7 @@ static void result_row(const rc_comparison *c, const rc_cmp_design *v, const cha
     if (hb) fmt_value(row[1], name, b); else snprintf(row[1], RC_LAYOUT_CELL, "\u2014");
     if (hx) fmt_value(row[2], name, x); else snprintf(row[2], RC_LAYOUT_CELL, "\u2014");
     if (hb && hx) fmt_delta(row[3], name, x - b); else snprintf(row[3], RC_LAYOUT_CELL, "\u2014");
-    if (hb && hx && b != 0) snprintf(row[4], RC_LAYOUT_CELL, "%+.2f", 100 * (x - b) / fabs(b));
+    if (hb && hx && b != 0 && isfinite(x - b)) snprintf(row[4], RC_LAYOUT_CELL, "%+.2f", 100 * (x - b) / fabs(b));
     else snprintf(row[4], RC_LAYOUT_CELL, "\u2014");
     bool fail = c->thresholds ? check_cells(c, v, name, k, row[5], row[6]) : false;
     if (!c->thresholds) { snprintf(row[5], RC_LAYOUT_CELL, "\u2014"); snprintf(row[6], RC_LAYOUT_CELL, "\u2014"); }
@@ -250,7 +252,8 @@ static const double *curve(const rc_results *r, fig_kind kind, int k, int a)
     int o = a ? r->saddle_z : r->saddle_x;
     if (kind == FIG_MEAN) return &m->psd_mean[(size_t)o * r->n_f];
     if (kind == FIG_WEIGHTED) return &m->psd_weighted[(size_t)a * r->n_f];
-    int s = speed_index(r, m->speed_lin);
+    /* at the mission's mean speed (a rig test's FRF serves every speed: its speed_lin is the test's) */
+    int s = speed_index(r, rc_speed_mean(&m->mission.speed));
     return s < 0 ? NULL : &r->corr_mag[((size_t)s * r->n_acc + o) * r->n_f];
 }
 

@@ -26,6 +26,15 @@
 
 /* ---- figures (figures.c) ---- */
 
+/* Sections that need the vehicle model, left out of the report of a rig test
+ * (no model: measured FRFs only). */
+static bool needs_model(const rc_report_input *in, const rc_section *s)
+{
+    if (in->model) return false;
+    return s->type == RC_SEC_VEHICLE || s->type == RC_SEC_MODES || s->type == RC_SEC_ANIMATIONS
+        || (s->type == RC_SEC_FIGURE && s->figure == RC_FIG_SENSITIVITY);
+}
+
 /* ---- placeholders ---- */
 
 static void join_speeds(const double *v, int n, char *out, size_t sz)
@@ -259,6 +268,8 @@ static void adhesion_table(doc *d, const char *caption)
         snprintf(cells[n][2], 160, "%.0f / %.0f", m->adhesion[0] * m->static_load[0], m->adhesion[1] * m->static_load[1]);
         snprintf(cells[n][3], 160, "%.3f", m->adhesion[0]);
         snprintf(cells[n][4], 160, "%.3f", m->adhesion[1]);
+        if (!isfinite(m->adhesion[0]) || !isfinite(m->adhesion[1])) /* a rig test without tyre loads */
+            for (int col = 1; col < 5; col++) snprintf(cells[n][col], 160, "not measured");
         n++;
     }
     static const char al[] = "lrrrr";
@@ -454,6 +465,7 @@ static void render(rc_layout *L, void *user)
         expand(c, s, s->text, text_s, sizeof text_s);
         expand(c, s, s->caption, cap, sizeof cap);
         if (s->type == RC_SEC_ANIMATIONS && !c->in->animations) continue;
+        if (needs_model(c->in, s)) continue;
         if (s->new_page && d->L.y > d->L.margin + 1) rc_layout_new_page(&d->L);
         if (s->type == RC_SEC_TITLE) {
             title_page(d);
@@ -506,7 +518,7 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
     snprintf(figdir, sizeof figdir, "%s/figures", dir);
     for (int i = 0; i < t->n_sections && st == RC_OK; i++) {
         const rc_section *s = &t->sections[i];
-        if (s->type != RC_SEC_FIGURE) continue;
+        if (s->type != RC_SEC_FIGURE || needs_model(in, s)) continue;
         char name[96];
         snprintf(name, sizeof name, "fig%02d-%s", ++fig_count, rc_figure_kind_name(s->figure));
         rc_figure *f = NULL;
@@ -534,7 +546,7 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
     }
     bool want_anim = false;
     for (int i = 0; i < t->n_sections; i++) want_anim |= t->sections[i].type == RC_SEC_ANIMATIONS;
-    if (st == RC_OK && want_anim && in->animations) {
+    if (st == RC_OK && want_anim && in->animations && in->model) {
         char mdir[4200];
         snprintf(mdir, sizeof mdir, "%s/modes", dir);
         rc_renderer *ren = NULL;

@@ -213,6 +213,25 @@ if not run([rc, "fit", start, "--frf", rig, *vary, "-o", out]).returncode:
         if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
             fail(f"example fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, prototype {want[par['path']]:g}")
 
+# report of the measured vehicle, and the model against the measurement in compare
+out = os.path.join(tmp, "ex-report")
+if not run([rc, "report", "--frf", rig, *ex_missions, "--no-animations", "-o", out]).returncode:
+    res = json.load(open(os.path.join(out, "results.json")))
+    if res["frf_source"] != "measured" or not os.path.getsize(os.path.join(out, "report.pdf")) > 10000:
+        fail("report --frf: results.json not measured or report.pdf missing")
+    if any(f.endswith("sensitivity.pdf") for f in os.listdir(os.path.join(out, "figures"))):
+        fail("report --frf drew a sensitivity map (needs a model)")
+out = os.path.join(tmp, "ex-compare")
+if not run([rc, "compare", proto, "--frf", rig, *ex_missions, "-o", out]).returncode:
+    cmpj = json.load(open(os.path.join(out, "comparison.json")))
+    text = json.dumps(cmpj)
+    if "scooter150-rig" not in text:
+        fail("compare --frf: the rig test is not in comparison.json")
+    for f in ("comparison.csv", "summary.md"):
+        if "nan" in open(os.path.join(out, f)).read().lower():
+            fail(f"compare --frf: NaN in {f}")
+refused([rc, "report", "--frf", rig, proto, *ex_missions], "report with both", "not both")
+
 shutil.rmtree(tmp, ignore_errors=True)
 if failures:
     print(f"{failures} failure(s)")
