@@ -159,6 +159,20 @@ static void test_velocity_coherence(void)
     rc_rig_test_free(&t);
 }
 
+/* A coherence record under the function type the description names (9). */
+static void test_coherence_type(void)
+{
+    rc_rig_test t;
+    if (!load("coherence-type.yaml", &t)) return;
+    static const double want[5] = { 0.6, 0.7, 0.8, 0.9, 0.95 }; /* the values in the file */
+    CHECK(t.has_coherence, "coherence read");
+    for (int i = 0; i < t.n_f; i++) {
+        CHECK_NEAR(t.coh[((size_t)i * 2 + 1) * 2 + 1], want[i], 1e-6, 0); /* saddle_z, rear pad */
+        CHECK_NEAR(t.coh[((size_t)i * 2 + 1) * 2 + 0], 1, 0, 0);
+    }
+    rc_rig_test_free(&t);
+}
+
 /* CSV: re/im and mag/phase columns, a coherence column, units in the header. */
 static void test_csv(void)
 {
@@ -282,6 +296,7 @@ int main(void)
     test_double_uneven();
     test_magphase();
     test_velocity_coherence();
+    test_coherence_type();
     test_csv();
     test_interp();
     test_bad();

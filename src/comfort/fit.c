@@ -66,6 +66,7 @@ typedef struct {
     rc_fit_result *r;
     int sel[RC_FRF_MAX_OUT];    /* model output of each test output */
     double speed;
+    rc_vehicle *v;              /* scratch: the vehicle with the overrides applied */
     rc_state guess;
     bool have_guess;
     rc_status st;               /* first failure inside a residual evaluation */
@@ -85,9 +86,8 @@ static rc_status model_frf(fit_ctx *c, const double *p, double complex *H)
     rc_fit_result *r = c->r;
     rc_override ov[RC_FIT_MAX_PAR];
     for (int j = 0; j < r->n_par; j++) ov[j] = (rc_override){ r->par[j].path, p[j], "fit", 0, 0 };
-    static rc_vehicle v;
     rc_diag_list d = { 0 };
-    rc_status st = rc_vehicle_source_apply(c->src, ov, r->n_par, &v, &d);
+    rc_status st = rc_vehicle_source_apply(c->src, ov, r->n_par, c->v, &d);
     if (st != RC_OK) {
         char *msg = d.n ? rc_diag_format(&d, 0) : NULL;
         snprintf(c->why, sizeof c->why, "%s", msg ? msg : "invalid parameter values");
@@ -100,7 +100,7 @@ static rc_status model_frf(fit_ctx *c, const double *p, double complex *H)
     rc_trim t;
     rc_linear lin;
     rc_frf *f = NULL;
-    st = rc_model_create(&v, &m);
+    st = rc_model_create(c->v, &m);
     if (st == RC_OK) st = rc_trim_solve_from(m, c->speed, c->have_guess ? &c->guess : NULL, &t);
     if (st == RC_OK) {
         c->guess = t.state;
@@ -330,7 +330,7 @@ static rc_status solve(fit_ctx *c, double *u, double *chi2, gsl_matrix **J_out, 
 }
 
 /* Start values from the vehicle file, strictly inside their bounds. */
-static rc_status start_values(const rc_vehicle_source *src, rc_fit_result *r, rc_diag_list *diags)
+static rc_status start_values(const rc_vehicle_source *src, rc_fit_result *r, rc_vehicle *v, rc_diag_list *diags)
 {
     rc_status st = RC_OK;
     const char *file = rc_vehicle_source_path(src);
@@ -338,10 +338,9 @@ static rc_status start_values(const rc_vehicle_source *src, rc_fit_result *r, rc
         const rc_fit_param *q = &r->par[j];
         if (!rc_vehicle_source_value(src, q->path, &r->start[j])) {
             /* the schema's own message (unknown key, did-you-mean) when there is one */
-            static rc_vehicle v;
             rc_override ov = { q->path, 1, "--vary", 0, 0 };
             size_t before = diags->n;
-            if (rc_vehicle_source_apply(src, &ov, 1, &v, diags) == RC_OK || diags->n == before)
+            if (rc_vehicle_source_apply(src, &ov, 1, v, diags) == RC_OK || diags->n == before)
                 rc_diag_add(diags, file, 0, 0, "--vary %s: expected a numeric key the vehicle file sets, found none "
                             "(write the start value in the file)", q->path);
             st = RC_ERR_INPUT;
@@ -362,14 +361,15 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
     rc_fit_result *r = calloc(1, sizeof *r);
     if (!r) return RC_ERR_NOMEM;
     fit_ctx c = { .src = src, .o = o, .r = r, .speed = t->speed > 0 ? t->speed : o->speed };
+    c.v = malloc(sizeof *c.v);
+    if (!c.v) { free(r); return RC_ERR_NOMEM; }
     r->speed = c.speed;
     r->n_par = o->n_par;
     memcpy(r->par, o->par, sizeof r->par);
-    rc_status st = start_values(src, r, diags);
-    static rc_vehicle v0;
+    rc_status st = start_values(src, r, c.v, diags);
     rc_model *m0 = NULL;
-    if (st == RC_OK) st = rc_vehicle_source_apply(src, NULL, 0, &v0, diags);
-    if (st == RC_OK) st = rc_model_create(&v0, &m0);
+    if (st == RC_OK) st = rc_vehicle_source_apply(src, NULL, 0, c.v, diags);
+    if (st == RC_OK) st = rc_model_create(c.v, &m0);
     if (st == RC_OK) st = prepare(&c, t, m0, diags);
     rc_model_destroy(m0);
     if (st == RC_OK) st = model_frf(&c, r->start, r->H_start);
@@ -393,6 +393,7 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
     gsl_set_error_handler(old);
     gsl_matrix_free(J);
     if (st == RC_OK) st = model_frf(&c, r->value, r->H_fit);
+    free(c.v);
     if (st == RC_OK) {
         r->n_res = r->n_f * r->n_out * 4;
         r->rms_start = weighted_rms(r, r->H_start);

@@ -40,9 +40,10 @@ typedef struct {
 } rc_fn_list;
 
 /// Read every dataset 58 of a UFF file (other datasets are skipped).
-/// mag_phase: complex pairs are magnitude and phase in degrees.
+/// mag_phase: complex pairs are magnitude and phase in degrees; coh_type: a
+/// further function type that holds coherence (0: only 6 and 26).
 /// Errors are recorded in L (file:line:col).
-void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, rc_fn_list *out);
+void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, int coh_type, rc_fn_list *out);
 /// Read an FRF CSV (the layout `analyze` writes as frf.csv).
 void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out);
 /// Append an empty record (NULL when out of memory).

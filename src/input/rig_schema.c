@@ -290,7 +290,7 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
         goto done;
     }
     static const char *const top_keys[] = { "name", "data", "format", "ordinate", "wheelbase", "speed", "coherence_min",
-                                            "low_band_max", "static_tyre_load", "inputs", "outputs", NULL };
+                                            "low_band_max", "static_tyre_load", "coherence_type", "inputs", "outputs", NULL };
     rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
     rc_check_keys(&top);
     rc_read_name(&top, path, "a test name", t->name, sizeof t->name);
@@ -300,6 +300,11 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
     t->low_band_max = rc_number(&top, "low_band_max", false, 1, RC_POSITIVE, "highest accepted first frequency in Hz");
     double sl[2] = { 0, 0 };
     char p[300];
+    double ct = rc_number(&top, "coherence_type", false, 0, RC_POSITIVE, "a UFF function type");
+    if (ct != floor(ct) || ct == 4 || ct == 5 || ct > 1000) {
+        const rc_node *n = rc_find(&top, "coherence_type", p, sizeof p);
+        rc_err(&L, n, "%s: expected a whole UFF function type other than 4 and 5 (FRFs), found %s", p, n ? n->text : "?");
+    }
     if (rc_has(&top, "static_tyre_load") && rc_number_list(&top, "static_tyre_load", sl, 2, RC_POSITIVE, "load in N") != 2) {
         const rc_node *n = rc_find(&top, "static_tyre_load", p, sizeof p);
         rc_err(&L, n, "static_tyre_load: expected [front, rear] in N");
@@ -332,7 +337,7 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
     if (L.errors) goto done;
     int before = L.errors;
     if (csv) rc_frf_csv_read(&L, t->data_file, &recs);
-    else rc_uff58_read(&L, t->data_file, mag_phase, &recs);
+    else rc_uff58_read(&L, t->data_file, mag_phase, (int)ct, &recs);
     if (L.errors > before) goto done;
     if (csv && map.n_out == 0) {
         /* every FRF of the file, in file order */

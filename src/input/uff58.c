@@ -10,7 +10,8 @@
  *   records 1-5   ID lines (80A1), free text
  *   record 6      Format(2(I5,I10),2(1X,10A1,I10,I4)): function type
  *                 (4 FRF, 5 transmissibility, 6 coherence, 26 multiple
- *                 coherence ...), function id, version, load case, response
+ *                 coherence ...; an exporter's own coherence type may be
+ *                 named in the test description), function id, version, load case, response
  *                 entity, node, direction (±1 X, ±2 Y, ±3 Z translations,
  *                 ±4..±6 rotations), reference entity, node, direction
  *   record 7      Format(3I10,3E13.5): ordinate data type (2 real single,
@@ -315,7 +316,8 @@ static rc_node value_mark(const char *file, text_lines *t, int a, int b, int k)
 
 /* One dataset 58 whose number is on line `start` (0-based); returns the
  * index of its closing "-1" line, or t->n when missing. */
-static int dataset58(rc_loader *L, const char *file, text_lines *t, int start, bool mag_phase, rc_fn_list *out)
+static int dataset58(rc_loader *L, const char *file, text_lines *t, int start, bool mag_phase, int coh_type,
+                     rc_fn_list *out)
 {
     int end = start + 1;
     while (end < t->n && !is_delim(t->line[end])) end++;
@@ -382,7 +384,7 @@ static int dataset58(rc_loader *L, const char *file, text_lines *t, int start, b
                xt, type_name(xt), xu);
         return end;
     }
-    bool coherence = r.ftype == 6 || r.ftype == 26;
+    bool coherence = r.ftype == 6 || r.ftype == 26 || (coh_type > 0 && r.ftype == coh_type);
     if (!coherence && r.ftype != 4 && r.ftype != 5) return end; /* not a function we read */
     r.coherence = coherence;
     r.units_line = start + 10;
@@ -465,7 +467,7 @@ static int dataset58(rc_loader *L, const char *file, text_lines *t, int start, b
     return end;
 }
 
-void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, rc_fn_list *out)
+void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, int coh_type, rc_fn_list *out)
 {
     text_lines t;
     if (!lines_read(path, &t)) {
@@ -497,7 +499,7 @@ void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, rc_fn_list *o
         }
         int end;
         if (!strcmp(num, "58")) {
-            end = dataset58(L, file, &t, i + 1, mag_phase, out);
+            end = dataset58(L, file, &t, i + 1, mag_phase, coh_type, out);
             found++;
         } else {
             end = i + 2;
