@@ -143,5 +143,23 @@ int rc_cli_merge(int argc, char **argv);
 /// A warning on stderr (unless --quiet) for each mission whose linear result
 /// fails its validity checks (rc_validity), with the reasons.
 void rc_cli_validity_notes(const rc_results *r);
+int rc_cli_optimize(int argc, char **argv);
+
+#define RC_CLI_MAX_VARIANTS 32
+#define RC_CLI_MAX_MISSIONS 16
+/// One run of compare: files[0] is the base; no missions: the default template's.
+typedef struct {
+    const char *files[RC_CLI_MAX_VARIANTS + 1];
+    int n_files;
+    const char *missions[RC_CLI_MAX_MISSIONS];
+    int n_missions;
+    const char *thresholds, *dir, *date;  /* thresholds, date: NULL for none, the default */
+    const char *frf[RC_CLI_MAX_VARIANTS]; /* rig tests compared as further variants (--frf) */
+    int n_frf;
+    int n_vehicles;                       /* files[0 .. n_vehicles-1] are vehicle files, the rest rig tests */
+    double speed, dpi;                    /* modal table speed m/s (20), PNG resolution (150) */
+} rc_cli_compare_job;
+/// Run compare (prints errors); the exit status, RC_EXIT_THRESHOLD when a threshold fails.
+int rc_cli_compare_run(rc_cli_compare_job *job);
 
 #endif

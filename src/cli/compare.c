@@ -13,19 +13,10 @@
 #include "rc_version.h"
 #include "ridecomfort/compare.h"
 
-#define MAX_VARIANTS 32
-#define MAX_MISSIONS 16
+#define MAX_VARIANTS RC_CLI_MAX_VARIANTS
+#define MAX_MISSIONS RC_CLI_MAX_MISSIONS
 
-typedef struct {
-    const char *files[MAX_VARIANTS + 1];    /* base, then the variants */
-    int n_files;
-    const char *missions[MAX_MISSIONS];
-    int n_missions;
-    const char *thresholds, *dir, *date;
-    const char *frf[MAX_VARIANTS];          /* rig tests compared as further variants */
-    int n_frf, n_vehicles;
-    double speed, dpi;
-} compare_options;
+typedef rc_cli_compare_job compare_options;
 
 /* One design being compared: its inputs, model and results. */
 typedef struct {
@@ -220,6 +211,13 @@ int rc_cli_compare(int argc, char **argv)
     compare_options o;
     int rc = parse(argc, argv, &o);
     if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+    return rc_cli_compare_run(&o);
+}
+
+int rc_cli_compare_run(rc_cli_compare_job *job)
+{
+    compare_options o = *job;
+    int rc = RC_EXIT_OK;
     loaded *ds = calloc((size_t)o.n_files, sizeof *ds);
     rc_cmp_design *cd = calloc((size_t)o.n_files, sizeof *cd);
     rc_thresholds th;

@@ -33,6 +33,8 @@ static const command commands[] = {
     { "sweep", rc_cli_sweep, "VEHICLE.yaml --set PATH=LO:HI:N [--set ...] [--mission M.yaml ...] -o DIR",
       "full factorial parameter sweep: sweep.csv, sweep.json, I0 figures (--jobs N, --shard K/N)" },
     { "merge", rc_cli_merge, "DIR1 DIR2 ... -o DIR", "join the shards of a sweep into the files one run writes" },
+    { "optimize", rc_cli_optimize, "VEHICLE.yaml --vary PATH=LO:HI ... --minimize RESULT[@MISSION] [--constraint EXPR ...] -o DIR",
+      "Nelder-Mead search for the best design within bounds and constraints" },
 };
 
 static void usage(FILE *f)

@@ -12,6 +12,7 @@ ridecomfort_exe = executable('ridecomfort', files(
     'simulate.c',
     'sweep.c',
     'merge.c',
+    'optimize.c',
   ),
   include_directories : [pub_inc, version_inc, output_inc],
   link_with : [output_lib],

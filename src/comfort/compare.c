@@ -32,7 +32,7 @@ static const char *const mission_names[Q_N_MISSION] = {
     "I", "I0", "Q", "Q0", "weighted_rms_x", "weighted_rms_z", "adhesion_index.front", "adhesion_index.rear",
 };
 static const char *const mission_units[Q_N_MISSION] = {
-    "m/s^2", "m/s^2/sqrt(m^3)", "m/s^2", "m/s^2/sqrt(m^3)", "m/s^2", "m/s^2", "1", "1",
+    "m/s^2", "m/s^2/sqrt(m^3)", "m/s^2 Hz^-1/4", "m/s^2 Hz^-1/4/sqrt(m^3)", "m/s^2", "m/s^2", "1", "1",
 };
 
 #define POINT_PREFIX "point_weighted_rms."

@@ -16,6 +16,7 @@ comfort_lib = static_library('rccomfort', files(
     'compare.c',
     'study.c',
     'study_grid.c',
+    'optimize.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : [pub_inc],

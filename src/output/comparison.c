@@ -37,7 +37,7 @@ typedef struct {
 static void result_label(const char *name, char *out, size_t n)
 {
     static const struct { const char *name, *markup; } known[] = {
-        { "I", "I [m/s<sup>2</sup>]" }, { "I0", "I<sub>0</sub>" }, { "Q", "Q [m/s<sup>2</sup>]" },
+        { "I", "I [m/s<sup>2</sup>]" }, { "I0", "I<sub>0</sub>" }, { "Q", "Q [m/s<sup>2</sup> Hz<sup>\u22121/4</sup>]" },
         { "Q0", "Q<sub>0</sub>" }, { "weighted_rms_x", "weighted rms, x [m/s<sup>2</sup>]" },
         { "weighted_rms_z", "weighted rms, z [m/s<sup>2</sup>]" },
         { "adhesion_index.front", "adhesion index, front" }, { "adhesion_index.rear", "adhesion index, rear" },

@@ -1,0 +1,111 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Optimisation of a design: minimise a named result (compare.h) over
+ * parameter paths (study.h) within bounds, subject to constraints on any
+ * result, by the Nelder-Mead simplex of GSL in bounded coordinates. */
+#ifndef RIDECOMFORT_OPTIMIZE_H
+#define RIDECOMFORT_OPTIMIZE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "ridecomfort/analysis.h"
+#include "ridecomfort/compare.h"
+#include "ridecomfort/study.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define RC_OPT_MAX_PARAMS 16
+#define RC_OPT_MAX_CONSTRAINTS 32
+
+/// A parameter: a numeric vehicle key path and its bounds lo < hi (the key's unit).
+typedef struct {
+    char path[RC_MAX_PATH_LEN];
+    double lo, hi;
+} rc_opt_param;
+
+typedef enum { RC_CON_LE, RC_CON_GE } rc_con_op;
+
+/// A constraint "result <= bound" or "result >= bound"; for a mission
+/// result, mission is its index or -1 for every mission of the run.
+typedef struct {
+    char result[RC_RESULT_NAME];
+    int mission;
+    rc_con_op op;
+    double bound;
+} rc_opt_constraint;
+
+/// The problem. The objective is a named result; for a mission result,
+/// objective_mission is its mission index or -1 for the mean over the missions.
+typedef struct {
+    int n_params;
+    rc_opt_param param[RC_OPT_MAX_PARAMS];
+    char objective[RC_RESULT_NAME];
+    int objective_mission;
+    int n_constraints;
+    rc_opt_constraint con[RC_OPT_MAX_CONSTRAINTS];
+    double tolerance;          /* simplex size at which the search stops, in the bounded coordinates (1e-5) */
+    int max_iterations;        /* (400) */
+} rc_opt_problem;
+
+/// Defaults: no parameters, tolerance 1e-5, 400 iterations.
+rc_opt_problem rc_opt_defaults(void);
+
+/// One evaluated design.
+typedef struct {
+    double x[RC_OPT_MAX_PARAMS];  /* parameter values */
+    rc_status status;             /* RC_OK, why the design has no results (no trim, unstable, ...), or
+                                     RC_ERR_INPUT: it lacks a named result (e.g. a mode gone overdamped) */
+    double objective;             /* the result minimised (0 when status is not RC_OK) */
+    double con_value[RC_OPT_MAX_CONSTRAINTS]; /* each constraint's result (the worst mission's for -1) */
+    double violation;             /* sum of the constraints' relative violations; 0: feasible */
+    double merit;                 /* what the simplex compares (see rc_optimize) */
+    int evaluation, iteration;    /* 1-based count of designs; simplex iteration (0: the start) */
+    double size;                  /* simplex size after that iteration */
+} rc_opt_eval;
+
+/// Called after each evaluation (the search path); may be NULL.
+typedef void (*rc_opt_fn)(void *user, const rc_opt_eval *e);
+
+/// Everything a design's evaluation needs, prepared once.
+typedef struct {
+    const rc_vehicle_source *source;
+    const rc_mission *missions;
+    int n_missions;
+    rc_analysis_options analysis;  /* n_speeds 0 is enough */
+    bool need_sag;                 /* a constraint or the objective uses static_sag.* */
+} rc_opt_context;
+
+/// Evaluate one design at parameter values x. A design whose overrides the
+/// schema rejects gives RC_ERR_INPUT with diagnostics in *diags (may be NULL);
+/// a numerical failure is recorded in e->status and is not an error.
+rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,
+                          rc_diag_list *diags);
+
+/// The result of a search.
+typedef struct {
+    rc_opt_eval best;              /* the best design evaluated */
+    rc_opt_eval start;             /* the starting design */
+    int iterations, evaluations;
+    bool converged;                /* simplex size below the tolerance */
+} rc_opt_result;
+
+/// Minimise p's objective from x0 (inside the bounds). Each parameter is
+/// searched in the unbounded coordinate u with x = lo + (hi - lo)(1 + sin u)/2,
+/// so every design evaluated lies within its bounds. Constraints by an extreme
+/// barrier with violation ordering: a feasible design's merit is its
+/// objective; an infeasible one's is B (1 + violation), and a failed design's
+/// 10 B, with B = 1e6 (1 + |objective at x0|), above every feasible merit; so
+/// the best design is feasible whenever a feasible one was evaluated, and
+/// from an infeasible start the search first reduces the violation.
+/// A start that lacks a named result ends the search at once (start.status
+/// RC_ERR_INPUT). Errors: RC_ERR_INPUT (overrides rejected; diags), RC_ERR_NOMEM.
+rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const double *x0, rc_opt_result *out,
+                      rc_opt_fn fn, void *user, rc_diag_list *diags);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

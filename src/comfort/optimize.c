@@ -1,0 +1,186 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Design optimisation (optimize.h): GSL's Nelder-Mead simplex
+ * (nmsimplex2) in bounded coordinates, constraints by an extreme barrier
+ * ordered by violation. */
+#include "ridecomfort/optimize.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multimin.h>
+
+#define INITIAL_STEP 0.6  /* rad in the bounded coordinate: about a fifth of the range from mid-range */
+
+rc_opt_problem rc_opt_defaults(void)
+{
+    rc_opt_problem p;
+    memset(&p, 0, sizeof p);
+    p.objective_mission = -1;
+    p.tolerance = 1e-5;
+    p.max_iterations = 400;
+    return p;
+}
+
+/* ---- one design ---- */
+
+/* A result over the missions it applies to: mission k, the mean over all (mean), or the worst. */
+static bool result_over(const rc_result_set *s, const char *name, int k, int n_missions, bool mean, bool worst_high,
+                        double *out)
+{
+    if (rc_result_scope(name) != 1 || k >= 0) return rc_result_value(s, name, k, out);
+    double acc = 0;
+    for (int j = 0; j < n_missions; j++) {
+        double v;
+        if (!rc_result_value(s, name, j, &v)) return false;
+        if (mean) acc += v / n_missions;
+        else if (j == 0 || (worst_high ? v > acc : v < acc)) acc = v;
+    }
+    *out = acc;
+    return true;
+}
+
+/* Relative violation of one constraint by value v. */
+static double violation(const rc_opt_constraint *c, double v)
+{
+    double scale = fabs(c->bound) > 1e-12 ? fabs(c->bound) : 1;
+    double d = c->op == RC_CON_LE ? v - c->bound : c->bound - v;
+    return d > 0 ? d / scale : 0;
+}
+
+/* Results of a valid design: analysis, sag, objective and constraints. */
+static rc_status design_results(const rc_opt_context *c, const rc_opt_problem *p, const rc_vehicle *v, rc_opt_eval *e)
+{
+    rc_model *m = NULL;
+    rc_results *r = NULL;
+    char why[300];
+    rc_result_set s = { 0 };
+    rc_status st = rc_model_create(v, &m);
+    if (st == RC_OK) st = rc_analyze(m, c->missions, c->n_missions, &c->analysis, &r, why, sizeof why);
+    if (st == RC_OK && c->need_sag) st = rc_static_sag(m, s.static_sag, why, sizeof why);
+    s.r = r;
+    if (st == RC_OK && !result_over(&s, p->objective, p->objective_mission, c->n_missions, true, true, &e->objective))
+        st = RC_ERR_INPUT;
+    for (int i = 0; i < p->n_constraints && st == RC_OK; i++) {
+        const rc_opt_constraint *k = &p->con[i];
+        if (!result_over(&s, k->result, k->mission, c->n_missions, false, k->op == RC_CON_LE, &e->con_value[i]))
+            st = RC_ERR_INPUT;
+        else e->violation += violation(k, e->con_value[i]);
+    }
+    rc_results_destroy(r);
+    rc_model_destroy(m);
+    return st;
+}
+
+rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,
+                          rc_diag_list *diags)
+{
+    memset(e, 0, sizeof *e);
+    rc_override ov[RC_OPT_MAX_PARAMS];
+    for (int i = 0; i < p->n_params; i++) {
+        e->x[i] = x[i];
+        ov[i] = (rc_override){ .path = p->param[i].path, .value = x[i], .origin = "--vary" };
+    }
+    rc_vehicle v;
+    rc_diag_list local = { 0 };
+    rc_status st = rc_vehicle_source_apply(c->source, ov, p->n_params, &v, diags ? diags : &local);
+    rc_diag_list_clear(&local);
+    if (st != RC_OK) return st;
+    /* RC_ERR_INPUT here: the design lacks a named result (a mode gone overdamped) */
+    e->status = design_results(c, p, &v, e);
+    return RC_OK;
+}
+
+/* ---- the search ---- */
+
+typedef struct {
+    const rc_opt_context *c;
+    const rc_opt_problem *p;
+    rc_opt_fn fn;
+    void *user;
+    rc_diag_list *diags;
+    double barrier;
+    int evaluations, iteration;
+    double size;
+    rc_status error;           /* an input error stops the search */
+    rc_opt_eval best;
+    bool have_best;
+} search;
+
+static double to_x(const rc_opt_param *q, double u) { return q->lo + (q->hi - q->lo) * 0.5 * (1 + sin(u)); }
+
+static double to_u(const rc_opt_param *q, double x)
+{
+    double t = 2 * (x - q->lo) / (q->hi - q->lo) - 1;
+    return asin(t < -1 ? -1 : t > 1 ? 1 : t);
+}
+
+static double merit_of(const search *s, const rc_opt_eval *e)
+{
+    if (e->status != RC_OK) return 10 * s->barrier;
+    return e->violation > 0 ? s->barrier * (1 + e->violation) : e->objective;
+}
+
+static double merit_fn(const gsl_vector *u, void *params)
+{
+    search *s = params;
+    if (s->error != RC_OK) return GSL_NAN;
+    double x[RC_OPT_MAX_PARAMS];
+    for (int i = 0; i < s->p->n_params; i++) x[i] = to_x(&s->p->param[i], gsl_vector_get(u, (size_t)i));
+    rc_opt_eval e;
+    rc_status st = rc_opt_evaluate(s->c, s->p, x, &e, s->diags);
+    if (st != RC_OK) { s->error = st; return GSL_NAN; }
+    e.merit = merit_of(s, &e);
+    e.evaluation = ++s->evaluations;
+    e.iteration = s->iteration;
+    e.size = s->size;
+    if (!s->have_best || e.merit < s->best.merit) { s->best = e; s->have_best = true; }
+    if (s->fn) s->fn(s->user, &e);
+    return e.merit;
+}
+
+rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const double *x0, rc_opt_result *out,
+                      rc_opt_fn fn, void *user, rc_diag_list *diags)
+{
+    memset(out, 0, sizeof *out);
+    search s = { .c = c, .p = p, .fn = fn, .user = user, .diags = diags, .barrier = 1e6 };
+    const size_t n = (size_t)p->n_params;
+    /* the start fixes the barrier's level */
+    rc_status st = rc_opt_evaluate(c, p, x0, &out->start, diags);
+    if (st != RC_OK) return st;
+    if (out->start.status == RC_ERR_INPUT) { out->best = out->start; return RC_OK; } /* names it lacks */
+    if (out->start.status == RC_OK) s.barrier = 1e6 * (1 + fabs(out->start.objective));
+    gsl_set_error_handler_off();
+    gsl_vector *u = gsl_vector_alloc(n), *step = gsl_vector_alloc(n);
+    gsl_multimin_fminimizer *mm = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, n);
+    if (!u || !step || !mm) st = RC_ERR_NOMEM;
+    for (size_t i = 0; i < n && st == RC_OK; i++) {
+        double ui = to_u(&p->param[i], x0[i]);
+        gsl_vector_set(u, i, ui);
+        /* step towards the inside of the range from a start at a bound */
+        gsl_vector_set(step, i, ui > 0 ? -INITIAL_STEP : INITIAL_STEP);
+    }
+    gsl_multimin_function f = { merit_fn, n, &s };
+    if (st == RC_OK && gsl_multimin_fminimizer_set(mm, &f, u, step) != GSL_SUCCESS && s.error == RC_OK)
+        st = RC_ERR_NOMEM;
+    if (st == RC_OK) st = s.error;
+    for (int it = 1; it <= p->max_iterations && st == RC_OK; it++) {
+        s.iteration = it;
+        int gs = gsl_multimin_fminimizer_iterate(mm);
+        if (s.error != RC_OK) { st = s.error; break; }
+        s.size = gsl_multimin_fminimizer_size(mm);
+        out->iterations = it;
+        if (gs != GSL_SUCCESS) break;
+        if (gsl_multimin_test_size(s.size, p->tolerance) == GSL_SUCCESS) { out->converged = true; break; }
+    }
+    gsl_multimin_fminimizer_free(mm);
+    gsl_vector_free(u);
+    gsl_vector_free(step);
+    out->evaluations = s.evaluations;
+    out->best = s.have_best ? s.best : out->start;
+    /* the start is a candidate too (the simplex may never return to it exactly) */
+    out->start.merit = merit_of(&s, &out->start);
+    if (out->start.merit < out->best.merit) out->best = out->start;
+    return st;
+}

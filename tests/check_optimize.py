@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""`ridecomfort optimize`: the optimum written as a variant file reproduces the
+optimum (an independent `analyze` of it), holds the constraints, changes only
+the varied keys, extends the input; the search path stays in the bounds; the
+compare sheet is there; bad options are status 2 with nothing written.
+Usage: check_optimize.py RIDECOMFORT SOURCE_DIR"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import yaml
+
+rc, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+vehicle = os.path.join(src, "vehicles", "scooter150.yaml")
+urban = os.path.join(src, "vehicles", "missions", "urban.yaml")
+failures = []
+
+
+def fail(msg):
+    failures.append(msg)
+    print("FAIL:", msg)
+
+
+def run(args):
+    return subprocess.run([rc] + args, capture_output=True, text=True)
+
+
+tmp = tempfile.mkdtemp()
+out = os.path.join(tmp, "opt")
+SAG = 0.035
+p = run(["optimize", vehicle, "--vary", "suspension.rear.damping=300:1500", "--vary",
+         "suspension.rear.stiffness=8000:20000", "--minimize", "I0@urban", "--constraint",
+         f"static_sag.rear <= {SAG}", "--mission", urban, "--tolerance", "1e-4", "--date", "2026-01-01", "-o", out])
+if p.returncode != 0:
+    fail(f"optimize: status {p.returncode}: {p.stderr}")
+    sys.exit(1)
+
+opt = yaml.safe_load(open(os.path.join(out, "optimum.yaml")))
+if set(opt) != {"extends", "name", "suspension"} or set(opt["suspension"]) != {"rear"} or \
+        set(opt["suspension"]["rear"]) != {"damping", "stiffness"}:
+    fail(f"optimum.yaml: expected only extends, name and the two varied keys, found {opt}")
+if not os.path.samefile(os.path.join(out, opt["extends"]), vehicle):
+    fail(f"optimum.yaml extends {opt['extends']}, not the input")
+res = json.load(open(os.path.join(out, "optimum.json")))
+best = res["optimum"]
+if best["status"] != "ok" or best["violation"] != 0 or best["constraints"][0] > SAG:
+    fail(f"optimum.json: the optimum breaks the constraint: {best}")
+if abs(best["parameters"]["suspension.rear.damping"] - opt["suspension"]["rear"]["damping"]) > 1e-9:
+    fail("optimum.yaml and optimum.json disagree on the damping")
+if not best["objective"] < res["start"]["objective"]:
+    fail(f"optimum I0 {best['objective']} not below the start's {res['start']['objective']}")
+
+# an independent analysis of the written variant reproduces the optimum's I0
+p = run(["analyze", os.path.join(out, "optimum.yaml"), "--mission", urban, "-o", os.path.join(tmp, "an")])
+if p.returncode != 0:
+    fail(f"analyze optimum.yaml: status {p.returncode}: {p.stderr}")
+else:
+    i0 = json.load(open(os.path.join(tmp, "an", "results.json")))["missions"][0]["I0"]
+    # the same design (17 digits in the file) through the same computation: 15 printed digits agree
+    if abs(i0 - best["objective"]) > 1e-12 * abs(i0):
+        fail(f"analyze of optimum.yaml: I0 {i0} against optimize's {best['objective']}")
+
+# the compare sheet of the optimum against the input
+cmp = json.load(open(os.path.join(out, "compare", "comparison.json")))
+v = cmp["variants"][0]
+if sorted(d["path"] for d in v["differences"]) != ["suspension.rear.damping", "suspension.rear.stiffness"]:
+    fail(f"compare/comparison.json differences: {v['differences']}")
+if v["vehicle_results"]["static_sag.rear"]["variant"] > SAG:
+    fail(f"compare: the optimum's rear sag {v['vehicle_results']['static_sag.rear']['variant']} above {SAG}")
+if not os.path.exists(os.path.join(out, "compare", "comparison.pdf")):
+    fail("compare/comparison.pdf missing")
+
+# the search path: one row per design, all within the bounds
+rows = list(csv.DictReader(open(os.path.join(out, "path.csv"))))
+if len(rows) != res["evaluations"]:
+    fail(f"path.csv: {len(rows)} rows for {res['evaluations']} designs")
+for r in rows:
+    d, k = float(r["suspension.rear.damping"]), float(r["suspension.rear.stiffness"])
+    if not (300 <= d <= 1500 and 8000 <= k <= 20000):
+        fail(f"path.csv: design outside the bounds: {d}, {k}")
+        break
+for f in ("convergence.pdf", "convergence.svg", "convergence.png", "convergence.csv"):
+    if not os.path.exists(os.path.join(out, f)):
+        fail(f"{f} missing")
+
+# bad options: status 2, a message, nothing written
+base = [vehicle, "--mission", urban, "-o"]
+cases = [
+    (["--vary", "suspension.rear.dampng=300:1500", "--minimize", "I0"], "did you mean 'damping'"),
+    (["--vary", "suspension.rear.damping=1500:300", "--minimize", "I0"], "expected finite bounds LO < HI"),
+    (["--vary", "suspension.rear.damping", "--minimize", "I0"], "expected PATH=LO:HI"),
+    (["--vary", "suspension.rear.damping=-5:300", "--minimize", "I0"], "non-negative"),
+    (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I9"], "expected a result"),
+    (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@motorway"], "expected a mission of this run"),
+    (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0", "--constraint", "I0 < 3"], "expected 'RESULT"),
+    (["--vary", "suspension.rear.damping=300:1500", "--minimize", "modes.wobble.frequency_hz"], "lacks"),
+]
+for k, (args, msg) in enumerate(cases):
+    o = os.path.join(tmp, f"bad{k}")
+    p = run(["optimize"] + base + [o] + args)
+    if p.returncode != 2 or msg not in p.stderr:
+        fail(f"optimize {' '.join(args)}: status {p.returncode}, expected 2 with '{msg}': {p.stderr.strip()}")
+    if os.path.exists(o):
+        fail(f"optimize {' '.join(args)}: {o} written on invalid input")
+
+print(f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
