@@ -94,6 +94,17 @@ for f in "$src"/tests/data/bad-missions/*.yaml; do
 done
 expect_status 2 "analyze without missions" "$rc" analyze "$src/vehicles/scooter150.yaml" -o "$tmp/bad-out"
 expect_status 2 "analyze bad grid" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/uniform.yaml" --df 0.3 -o "$tmp/bad-out"
+# plausibility and the work estimate (issue 9): refused at once, exit 2, nothing written
+um="$src/vehicles/missions/uniform.yaml"
+expect_status 2 "analyze --speed 1e-9" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$um" --speed 1e-9 -o "$tmp/bad-out"
+expect_status 2 "analyze --fmax 1e4" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$um" --fmax 1e4 -o "$tmp/bad-out"
+expect_status 2 "analyze --speeds 0.1" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$um" --speeds 0.1,20 -o "$tmp/bad-out"
+# 200001 points x 4 missions: 2.1e8 quadrature terms, beyond RC_WORK_LIMIT = 5e7 (measured 34 s, 370 MB)
+m4="--mission $src/vehicles/missions/uniform.yaml --mission $src/vehicles/missions/mean-speed.yaml --mission $src/vehicles/missions/main-road.yaml --mission $src/vehicles/missions/urban.yaml"
+expect_status 2 "analyze --df 1e-4" "$rc" analyze "$src/vehicles/scooter150.yaml" $m4 --df 1e-4 -o "$tmp/bad-out"
+grep -q "allow-large" "$tmp/err" || { echo "FAIL: --df 1e-4: the work-estimate error does not name --allow-large"; cat "$tmp/err"; fail=1; }
+[ -e "$tmp/bad-out" ] && { echo "FAIL: refused analysis wrote $tmp/bad-out"; fail=1; }
+expect_status 2 "modes --speed 0.2" "$rc" modes "$src/vehicles/scooter150.yaml" --speed 0.2
 # analyze: every file present, CSV headers carry units, two runs byte-identical
 m="$src/vehicles/missions"
 for run in a b; do

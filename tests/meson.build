@@ -33,6 +33,11 @@ test('analyze-independent', find_program('python3'),
   args : [files('check_analyze.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 120)
 
+# every shipped template x every subset of the shipped missions (and a user-written one)
+test('report-missions', find_program('python3'),
+  args : [files('report_missions.py'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 900)
+
 test('compare', find_program('python3'),
   args : [files('check_compare.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 300)

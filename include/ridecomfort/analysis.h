@@ -129,6 +129,29 @@ void rc_results_destroy(rc_results *r);
 rc_status rc_mission_validity(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_results *r,
                               rc_mission_result *mr);
 
+/* The work estimate, checked before any work by every command that analyses
+ * (analyze, report, sweep, simulate, ...). Its unit is one term of the speed
+ * quadrature at one frequency point (the mission weights' inner loop, the
+ * dominant cost): frequency points x speed nodes, summed over missions, plus
+ * one per frequency point and correlated speed, relinearisation node and
+ * design. Measured here (scooter150, the four paper missions): the default
+ * 401-point grid is 4.2e5 terms in 0.12 s of CPU, --df 0.002 is 1.06e7 terms in
+ * 2.5 s, so RC_WORK_LIMIT (5e7, 118 times the default) is about 12 s;
+ * RC_MEMORY_LIMIT bounds the result arrays. */
+#define RC_WORK_LIMIT 5e7
+#define RC_MEMORY_LIMIT (1024.0 * 1024 * 1024)  /* bytes of results: 1 GiB */
+
+typedef struct {
+    double evaluations;  /* quadrature terms (see above) */
+    double bytes;        /* result and workspace arrays */
+} rc_work;
+
+/// Work of rc_analyze(missions, opt) followed by `designs` design evaluations
+/// (sensitivity maps, sweeps; 0 for none) at wheelbase p (m), before doing it.
+/// RC_ERR_NOMEM when its scratch arrays cannot be allocated.
+rc_status rc_analysis_work(const rc_mission *missions, int n_missions, const rc_analysis_options *opt,
+                           double designs, double wheelbase_m, rc_work *out);
+
 /// The fast path of a design sweep: I0 and Q0 of each mission, with weights
 /// prepared once (rc_mission_weights) and trims started from `guess` (may be
 /// NULL). idx has n_missions entries. Errors as rc_analyze.

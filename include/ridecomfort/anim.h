@@ -12,6 +12,13 @@
  * (OpenGL 3.3 core, multisampled FBO) and written as looping GIF89a (per-frame
  * palettes) or animated WebP, with a PNG strip of keyframes. */
 
+/// Progress of a long computation: `done` of `total` steps of `what`. The
+/// library never prints: the caller decides what to show (the CLI: a line on
+/// a terminal, nothing otherwise).
+typedef void (*rc_progress_fn)(void *user, const char *what, int done, int total);
+/// A note for the user (a fallback the library chose), one line without newline.
+typedef void (*rc_note_fn)(void *user, const char *message);
+
 typedef struct {
     int width, height;       /* pixels (640 x 360) */
     int frames;              /* per loop (48) */
@@ -19,6 +26,8 @@ typedef struct {
     double peak_m;           /* largest displacement of a marked point in the picture (0.06 m) */
     bool webp;               /* animated WebP instead of GIF */
     int keyframes;           /* phases in the keyframe strip (6) */
+    rc_progress_fn progress; /* frames rendered, or NULL (NULL) */
+    void *progress_user;
 } rc_anim_options;
 
 rc_anim_options rc_anim_defaults(void);
@@ -39,7 +48,7 @@ void rc_renderer_project(const rc_renderer *r, double x, double y, double z, dou
 
 /// One looping animation of a mode about the trim: DIR/<name>.gif (or .webp)
 /// and DIR/<name>-keyframes.png, <name> the mode name with '-' for spaces.
-/// Progress on stderr when it is a terminal. Errors: RC_ERR_IO, RC_ERR_NOMEM.
+/// Progress through o->progress. Errors: RC_ERR_IO, RC_ERR_NOMEM.
 rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, const rc_mode *mode,
                        const rc_anim_options *o, const char *dir, char *why, size_t n);
 

@@ -11,6 +11,16 @@
 /// Points of each Gauss-Legendre panel of the speed quadrature.
 #define RC_SPEED_GL_ORDER 8
 
+/* Physical plausibility of a ride analysis, checked on every speed and
+ * frequency given (command options, mission files): a forward speed above
+ * 0.5 m/s (1.8 km/h; the trim is steady running, and the wheelbase delay p/V
+ * and the speed quadrature in 1/V grow without bound as V -> 0) and at most
+ * 100 m/s (360 km/h); a frequency range up to 100 Hz (ISO 2631-1 weightings
+ * are defined to 80 Hz; the paper's ride range ends at 20 Hz). */
+#define RC_MIN_SPEED_MPS 0.5
+#define RC_MAX_SPEED_MPS 100.0
+#define RC_MAX_FREQ_HZ 100.0
+
 typedef enum { RC_SPEED_BETA, RC_SPEED_HISTOGRAM } rc_speed_kind;
 
 /// Probability density of the forward speed on [vmin, vmax].

@@ -50,6 +50,9 @@ typedef struct rc_panel rc_panel;
 rc_figure *rc_figure_create(const char *name, double width_pt, double height_pt, int rows, int cols);
 void rc_figure_destroy(rc_figure *f);
 const char *rc_figure_name(const rc_figure *f);
+/// False when an allocation failed while the figure was built (a series,
+/// marker or map is missing from it).
+bool rc_figure_ok(const rc_figure *f);
 /// Creation date written into PDF output (ISO 8601, e.g. "2026-12-13T00:00:00Z").
 void rc_figure_set_date(rc_figure *f, const char *iso8601);
 rc_panel *rc_figure_panel(rc_figure *f, int row, int col);

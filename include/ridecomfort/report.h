@@ -4,6 +4,7 @@
 
 #include <stddef.h>
 #include "ridecomfort/analysis.h"
+#include "ridecomfort/anim.h"
 #include "ridecomfort/template.h"
 
 /// Everything a report is made from.
@@ -16,8 +17,13 @@ typedef struct {
     const char *date;             /* YYYY-MM-DD, printed and written as the PDF dates */
     double dpi;                   /* PNG resolution of the figures */
     bool animations;              /* render the `animations` sections (else they are left out) */
+    rc_progress_fn progress;      /* progress of the animations and pages, or NULL */
+    rc_note_fn note;              /* notes (a template section naming a mission not in the run), or NULL */
+    void *user;                   /* passed to progress and note */
 } rc_report_input;
 
+/// A section that names missions not in the run shows those of them that are
+/// (or, if none is, the run's first mission) and `note` is told so.
 /// Write DIR/report.pdf and DIR/figures/<name>.{pdf,svg,png,csv}; with
 /// animations, also DIR/modes/<mode>.gif and keyframe strips shown on a page.
 /// Errors: RC_ERR_IO (why says which file), RC_ERR_NOMEM, or a numerical

@@ -22,6 +22,7 @@ typedef struct {
     int n_missions;
     const char *dir;
     rc_analysis_options opt;
+    bool allow_large;
 } analyze_options;
 
 /* Checks that concern several options, after parsing: the grid, the Nyquist pair. */
@@ -61,18 +62,21 @@ static int parse(int argc, char **argv, analyze_options *o)
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->opt.frf_speed, .metavar = "V", .unit = "m/s",
-          .def = "20", .help = "linearisation speed of the reported FRF" },
+          .def = "20", .help = "linearisation speed of the reported FRF", .min = RC_MIN_SPEED_MPS,
+          .max = RC_MAX_SPEED_MPS },
         { .name = "speeds", .type = RC_OPT_NUMBERS, .to.num = o->opt.speeds, .metavar = "A,B,...",
           .unit = "m/s", .def = "5,20,35", .help = "speeds of the correlated FRFs and PSDs",
           .cap = RC_MAX_SPEEDS, .n = &o->opt.n_speeds },
         { .name = "fmax", .type = RC_OPT_NUMBER, .to.num = &fmax, .metavar = "F", .unit = "Hz", .def = "20",
-          .help = "upper end of the frequency grid" },
+          .help = "upper end of the frequency grid", .max = RC_MAX_FREQ_HZ },
         { .name = "df", .type = RC_OPT_NUMBER, .to.num = &df, .metavar = "D", .unit = "Hz", .def = "0.05",
           .help = "grid spacing" },
         { .name = "nyquist", .type = RC_OPT_NUMBERS, .to.num = nyq, .metavar = "F,V", .unit = "Hz and m/s",
           .def = "13.2,20", .help = "marked frequency and speed of the Nyquist data", .cap = 2, .n = &n_nyq },
         { .name = "relinearize", .type = RC_OPT_FLAG, .to.flag = &o->opt.relinearize,
           .help = "also re-linearise at every quadrature speed and report the change" },
+        { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
+          .help = "run even when the work estimate is beyond the limit (see README)" },
     };
     const rc_cli_command c = {
         "analyze", "VEHICLE.yaml | --frf TEST.yaml  --mission M.yaml [--mission ...] -o DIR [OPTIONS]",
@@ -114,6 +118,8 @@ int rc_cli_analyze(int argc, char **argv)
                     o.missions[k], ms[k].freq_max, (o.opt.grid.n - 1) * o.opt.grid.df);
             bad = RC_EXIT_INPUT;
         }
+    if (!bad && !o.frf)
+        bad = rc_cli_check_analysis("analyze", ms, o.n_missions, &o.opt, 0, &v, o.allow_large);
     rc_model *m = NULL;
     if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) bad = RC_EXIT_FAIL;
     if (bad) { rc_rig_test_free(&test); return bad; }

@@ -77,7 +77,7 @@ static int parse(int argc, char **argv, animate_options *o)
         { .name = "format", .type = RC_OPT_CHOICE, .to.i = &format, .metavar = "gif|webp", .def = "gif",
           .help = "animation file format", .choices = "gif|webp" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s",
-          .def = "20", .help = "trim speed" },
+          .def = "20", .help = "trim speed", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "bump", .type = RC_OPT_CUSTOM, .to.custom = o, .metavar = "H,L", .unit = "m",
           .def = "0.03,0.5", .help = "forced response over a cosine bump of height H and length L",
           .parse = parse_bump },
@@ -108,6 +108,7 @@ int rc_cli_animate(int argc, char **argv)
     if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
     const char *vehicle = opt.vehicle, *dir = opt.dir, *only = opt.only;
     rc_anim_options o = opt.anim;
+    if (rc_cli_show_progress()) o.progress = rc_cli_progress;
     double speed = opt.speed;
     rc_road_input road = opt.road;
     bool sine = opt.sine;

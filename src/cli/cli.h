@@ -39,6 +39,7 @@
 #define RC_CLI_H
 
 #include <stdbool.h>
+#include "ridecomfort/analysis.h"
 #include "ridecomfort/ridecomfort.h"
 #include "ridecomfort/analysis.h"
 
@@ -110,6 +111,8 @@ extern int rc_cli_verbosity;
 void rc_cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /// Detail on stderr, only with --verbose.
 void rc_cli_info(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/// The library's notes (rc_note_fn) through rc_cli_note.
+void rc_cli_library_note(void *user, const char *message);
 /// True when progress should be shown: stderr is a terminal and not --quiet.
 bool rc_cli_show_progress(void);
 /// A progress callback for the library (rc_progress_fn): one line on stderr, redrawn.
@@ -129,6 +132,12 @@ int rc_cli_parse_positive(const char *opt, const char *text, double *out);
 int rc_cli_date(const char *cmd, const char *opt, const char *fixed, const char *file, char out[16]);
 /// Build the model, trim and linearise; prints named errors and returns the exit status.
 int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin);
+
+/// Before an analysis: plausible speeds and frequency range (mission.h), and the
+/// work estimate (rc_analysis_work) within RC_WORK_LIMIT and RC_MEMORY_LIMIT
+/// unless allow_large (--allow-large). Prints the error; returns the exit status.
+int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
+                          double designs, const rc_vehicle *v, bool allow_large);
 
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);

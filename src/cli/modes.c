@@ -22,7 +22,7 @@ static int parse(int argc, char **argv, const char *cmd, int allow_json, options
     o->json = false;
     const rc_cli_option opts[] = {
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s",
-          .def = "20", .help = "trim and linearisation speed" },
+          .def = "20", .help = "trim and linearisation speed", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "json", .type = RC_OPT_FLAG, .to.flag = &o->json,
           .help = "the modes as JSON on stdout (name, frequency, damping, eigenvalue, energy, shape)" },
     };

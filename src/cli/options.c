@@ -282,6 +282,12 @@ void rc_cli_info(const char *fmt, ...)
     va_end(ap);
 }
 
+void rc_cli_library_note(void *user, const char *message)
+{
+    (void)user;
+    rc_cli_note("%s", message);
+}
+
 bool rc_cli_show_progress(void)
 {
     return rc_cli_verbosity >= 0 && isatty(STDERR_FILENO);
@@ -290,7 +296,7 @@ bool rc_cli_show_progress(void)
 void rc_cli_progress(void *user, const char *what, int done, int total)
 {
     (void)user;
-    fprintf(stderr, "\r%s %d/%d", what, done, total);
+    fprintf(stderr, "\r%s: %d/%d", what, done, total);
     if (done >= total) fputc('\n', stderr);
     fflush(stderr);
 }

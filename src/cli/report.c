@@ -28,6 +28,7 @@ typedef struct {
     int n_missions;
     double dpi;
     bool no_anim;
+    bool allow_large;
 } report_options;
 
 static int parse(int argc, char **argv, report_options *o)
@@ -50,6 +51,8 @@ static int parse(int argc, char **argv, report_options *o)
           .def = "150", .help = "PNG resolution of the figures", .min = 0, .max = 1200 },
         { .name = "no-animations", .type = RC_OPT_FLAG, .to.flag = &o->no_anim,
           .help = "leave out the animation sections (no OSMesa rendering)" },
+        { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
+          .help = "run even when the work estimate is beyond the limit (see README)" },
     };
     const rc_cli_command c = {
         "report", "VEHICLE.yaml | --frf TEST.yaml  [--mission M.yaml ...] [--template T.yaml] -o DIR [OPTIONS]",
@@ -122,6 +125,11 @@ int rc_cli_report(int argc, char **argv)
         }
     }
     if (opt.n_speeds == 0) add_speed(&opt, opt.frf_speed);
+    double designs = 0; /* a sensitivity figure: two maps of grid x grid designs */
+    for (int i = 0; i < tpl.n_sections; i++)
+        if (tpl.sections[i].type == RC_SEC_FIGURE && tpl.sections[i].figure == RC_FIG_SENSITIVITY)
+            designs += 2.0 * tpl.sections[i].grid * tpl.sections[i].grid;
+    if (!o.frf && (rc = rc_cli_check_analysis("report", ms, n_missions, &opt, designs, &v, o.allow_large))) return rc;
     rc_model *m = NULL;
     if (!o.frf && rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
     rc_results *r;
@@ -141,12 +149,14 @@ int rc_cli_report(int argc, char **argv)
         rc_model_destroy(m);
         return RC_EXIT_FAIL;
     }
-    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim };
+    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim,
+                           rc_cli_show_progress() ? rc_cli_progress : NULL, rc_cli_library_note, NULL };
     st = rc_report_write(&in, dir, why, sizeof why);
     int exit_code = RC_EXIT_OK;
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
-        exit_code = st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+        exit_code = st == RC_ERR_INPUT ? RC_EXIT_INPUT
+                  : st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
     } else {
         rc_outfile of;
         if (rc_out_open(&of, dir, "results.json") == 0) {

@@ -26,6 +26,48 @@ rc_analysis_options rc_analysis_defaults(void)
     return o;
 }
 
+/* Speed nodes of mission m summed over the grid: the trapezoid of the counts
+ * at the first and last frequency (the count grows linearly with f). */
+static double mission_nodes(const rc_mission *m, rc_grid g, double p, double *v, double *w)
+{
+    double f1 = g.df, f2 = (g.n - 1) * g.df;
+    double n1 = rc_speed_nodes(m, f1, p, v, w), n2 = rc_speed_nodes(m, f2, p, v, w);
+    return 0.5 * (n1 + n2) * (g.n - 1);
+}
+
+rc_status rc_analysis_work(const rc_mission *missions, int n_missions, const rc_analysis_options *opt,
+                           double designs, double wheelbase_m, rc_work *out)
+{
+    memset(out, 0, sizeof *out);
+    double *v = malloc(RC_MAX_SPEED_NODES * sizeof *v), *w = malloc(RC_MAX_SPEED_NODES * sizeof *w);
+    if (!v || !w) { free(v); free(w); return RC_ERR_NOMEM; }
+    double nf = opt->grid.n, no = RC_FRF_MAX_OUT;
+    double e = nf * (1 + opt->n_speeds + (opt->relinearize ? opt->relin_nodes * n_missions : 0));
+    for (int k = 0; k < n_missions; k++) e += mission_nodes(&missions[k], opt->grid, wheelbase_m + 0.5, v, w);
+    e += designs * nf * (1 + n_missions);
+    free(v);
+    free(w);
+    out->evaluations = e;
+    /* H (n_f x n_out x 2 complex) once and per mission linearisation; per mission
+     * three n_f x n_out arrays and the weights; per speed two n_f x n_out arrays */
+    double per_mission = nf * no * 2 * 16 + 3 * nf * no * 8 + nf * (8 + 16 + 16 * 9);
+    out->bytes = nf * no * 2 * 16 + n_missions * per_mission + opt->n_speeds * 2 * nf * no * 8;
+    return RC_OK;
+}
+
+/* What failed in the modes: the speed, and for an unstable vehicle the
+ * growing mode (the status text itself is the caller's). */
+static void modes_why(const rc_modes *md, rc_status st, double speed, char *why, size_t n)
+{
+    snprintf(why, n, "at %g m/s", speed);
+    for (int i = 0; st == RC_ERR_UNSTABLE && i < md->n; i++)
+        if (md->mode[i].eigen_re > 0) {
+            snprintf(why, n, "at %g m/s mode '%s' has eigenvalue %.4g%+.4gi 1/s (positive real part)", speed,
+                     md->mode[i].name, md->mode[i].eigen_re, md->mode[i].eigen_im);
+            break;
+        }
+}
+
 /* Trim and linearise at a speed; names the speed on failure. */
 static rc_status linear_at(const rc_model *m, double speed, const rc_state *guess, rc_trim *t,
                            rc_linear *lin, char *why, size_t n)
@@ -44,7 +86,7 @@ static rc_status frf_grid(const rc_linear *lin, rc_grid g, double complex *H, ch
     rc_frf *f;
     rc_status st = rc_frf_create(lin, &f);
     if (st != RC_OK) {
-        snprintf(why, n, "%s at %g m/s", rc_status_str(st), speed);
+        snprintf(why, n, "at %g m/s", speed);
         return st;
     }
     int no = rc_frf_n_outputs(f);
@@ -265,7 +307,7 @@ static rc_status reference_frf(const rc_frf_source *src, const rc_analysis_optio
         st = linear_at(src->model, opt->frf_speed, NULL, &r->trim, &r->lin, why, n);
         if (st == RC_OK) {
             st = rc_modes_compute(src->model, &r->trim, &r->lin, &r->modes);
-            if (st != RC_OK) snprintf(why, n, "%s at %g m/s", rc_status_str(st), opt->frf_speed);
+            if (st != RC_OK) modes_why(&r->modes, st, opt->frf_speed, why, n);
         }
         if (st != RC_OK) return st;
     } else {

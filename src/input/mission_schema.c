@@ -139,6 +139,28 @@ static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density
     }
 }
 
+/* The speed range within RC_MIN_SPEED_MPS and RC_MAX_SPEED_MPS (mission.h). */
+static void check_speed_range(rc_scope *top, const rc_speed_density *d)
+{
+    if (top->L->errors) return;
+    rc_scope s = { .L = top->L };
+    snprintf(s.path, sizeof s.path, "speed");
+    int i = rc_map_find(top->map, "speed");
+    if (i < 0) return;
+    s.map = top->map->vals[i];
+    char path[512];
+    if (!(d->vmin > RC_MIN_SPEED_MPS)) {
+        const rc_node *n = rc_find(&s, "min", path, sizeof path);
+        rc_err(s.L, n ? n : s.map, "%s: expected a lowest speed above %g m/s (a ride analysis is about steady "
+            "running), found %g m/s%s", path, RC_MIN_SPEED_MPS, d->vmin, n ? "" : " (the log's lowest)");
+    }
+    if (d->vmax > RC_MAX_SPEED_MPS) {
+        const rc_node *n = rc_find(&s, "max", path, sizeof path);
+        rc_err(s.L, n ? n : s.map, "%s: expected a highest speed of at most %g m/s, found %g m/s%s", path,
+            RC_MAX_SPEED_MPS, d->vmax, n ? "" : " (the log's highest)");
+    }
+}
+
 static void read_weighting(rc_scope *s, const char *key, rc_weighting *w)
 {
     char b[300];
@@ -200,6 +222,7 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
     rc_check_keys(&top);
     rc_read_name(&top, path, "a mission name", ms->name, sizeof ms->name);
     read_speed(&top, path, &ms->speed);
+    check_speed_range(&top, &ms->speed);
 
     read_road(&top, &ms->road);
     rc_scope s;
@@ -215,6 +238,12 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
         ms->kz = rc_number(&s, "kz", false, 1.0, RC_NONNEG, "z-axis multiplying factor");
     }
     ms->freq_max = rc_number(&top, "frequency_max", false, 20, RC_POSITIVE, "upper frequency of the ride range in Hz");
+    if (ms->freq_max > RC_MAX_FREQ_HZ) {
+        char p2[512];
+        const rc_node *n = rc_find(&top, "frequency_max", p2, sizeof p2);
+        rc_err(&L, n, "%s: expected at most %g Hz (beyond what a ride analysis can mean), found %s", p2,
+            RC_MAX_FREQ_HZ, n->text);
+    }
     ms->duration = rc_number(&top, "duration", false, 0, RC_POSITIVE, "journey duration in s");
     double qp = rc_number(&top, "quadrature_panels", false, 8, RC_POSITIVE, "Gauss-Legendre panels per speed piece");
     if (qp != floor(qp) || qp > 256) {

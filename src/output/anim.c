@@ -242,13 +242,6 @@ static int write_keyframes(const frames *f, int n, const char **labels, const in
     return rc_out_commit(&o);
 }
 
-static void progress(const char *what, int k, int n)
-{
-    if (!isatty(2)) return;
-    fprintf(stderr, "\r%s: frame %d/%d", what, k, n);
-    if (k == n) fputs("\n", stderr);
-}
-
 static char toupper_ascii(char c) { return c >= 'a' && c <= 'z' ? (char)(c - 32) : c; }
 
 static void safe_name(const char *in, char *out, size_t n)
@@ -269,6 +262,7 @@ typedef struct {
     void *user;
     const char *what;
     int first, step;
+    const rc_anim_options *o;
 } render_job;
 
 static void render_frames(render_job *j)
@@ -276,7 +270,7 @@ static void render_frames(render_job *j)
     for (int k = j->first; k < j->fr->n; k += j->step) {
         j->render(j->r, k, j->fr->rgb[k], j->user);
         if (j->q) quantizer_frame_done(j->q, k);
-        if (j->first == 0) progress(j->what, k + 1, j->fr->n);
+        if (j->first == 0 && j->o->progress) j->o->progress(j->o->progress_user, j->what, k + 1, j->fr->n);
     }
 }
 
@@ -311,8 +305,8 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     if (!o->webp && !gif_ok) q.failed = 1;
     pthread_t th, th2;
     int threaded = !o->webp && q.ready && pthread_create(&th, NULL, quantize_worker, &q) == 0;
-    render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, rc_renderer_helper(r) ? 2 : 1 };
-    render_job helper_job = { rc_renderer_helper(r), fr, o->webp ? NULL : &q, render, user, what, 1, 2 };
+    render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, rc_renderer_helper(r) ? 2 : 1, o };
+    render_job helper_job = { rc_renderer_helper(r), fr, o->webp ? NULL : &q, render, user, what, 1, 2, o };
     int helper = rc_renderer_helper(r) && pthread_create(&th2, NULL, render_worker, &helper_job) == 0;
     if (!helper) main_job.step = 1;
     render_frames(&main_job);
@@ -361,7 +355,7 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
 
 rc_anim_options rc_anim_defaults(void)
 {
-    rc_anim_options o = { 640, 360, 48, 2.0, 0.06, false, 6 };
+    rc_anim_options o = { 640, 360, 48, 2.0, 0.06, false, 6, NULL, NULL };
     return o;
 }
 

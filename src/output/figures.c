@@ -27,7 +27,10 @@ static const rc_mission_result *mission_by_name(const rc_results *r, const char 
     return NULL;
 }
 
-/* Missions of a section: the named ones, or all. */
+/* Missions of a section: the named ones that are in the run, in the
+ * template's order, or all when it names none. When it names missions and
+ * none of them is in the run, the run's first mission (rc_section_note says
+ * so): a figure never goes empty. */
 int rc_section_missions(const rc_results *r, const rc_section *s, const rc_mission_result **out)
 {
     int n = 0;
@@ -37,7 +40,35 @@ int rc_section_missions(const rc_results *r, const rc_section *s, const rc_missi
         const rc_mission_result *m = mission_by_name(r, s->missions[k]);
         if (m) out[n++] = m;
     }
+    if (n == 0 && r->n_missions > 0) out[n++] = &r->missions[0];
     return n;
+}
+
+bool rc_section_note(const rc_results *r, const rc_section *s, char *out, size_t size)
+{
+    char missing[400] = "";
+    int n_missing = 0, n_found = 0;
+    for (int k = 0; k < s->n_missions; k++) {
+        if (mission_by_name(r, s->missions[k])) { n_found++; continue; }
+        size_t len = strlen(missing);
+        snprintf(missing + len, sizeof missing - len, "%s'%s'", n_missing ? ", " : "", s->missions[k]);
+        n_missing++;
+    }
+    if (n_missing == 0 || r->n_missions == 0) return false;
+    if (n_found)
+        snprintf(out, size, "mission%s %s not in this run: left out of the section", n_missing > 1 ? "s" : "",
+                 missing);
+    else
+        snprintf(out, size, "mission%s %s not in this run: the section shows '%s', the run's first mission",
+                 n_missing > 1 ? "s" : "", missing, r->missions[0].mission.name);
+    return true;
+}
+
+/* Speeds of a section: its own, or all the run's when it names none. */
+static int section_speeds(const rc_results *r, const rc_section *s, const double **out)
+{
+    *out = s->n_speeds ? s->speeds : r->speeds;
+    return s->n_speeds ? s->n_speeds : r->n_speeds;
 }
 
 static void freq_axis(double *f, const rc_results *r)
@@ -64,6 +95,11 @@ rc_figure *rc_fig_frf(const rc_report_ctx *c, const rc_section *s, const char *n
     rc_figure *f = rc_figure_create(name, w, 600, 4, 2);
     double *fr = malloc((size_t)r->n_f * sizeof *fr), *mag = malloc((size_t)r->n_f * sizeof *mag),
            *ph = malloc(2 * (size_t)r->n_f * sizeof *ph), *pf = malloc(2 * (size_t)r->n_f * sizeof *pf);
+    if (!f || !fr || !mag || !ph || !pf) {
+        free(fr); free(mag); free(ph); free(pf);
+        rc_figure_destroy(f);
+        return NULL;
+    }
     freq_axis(fr, r);
     static const char *const in[2] = { "f", "r" };
     static const char *const letter[4] = { "a)", "b)", "c)", "d)" };
@@ -109,7 +145,9 @@ rc_figure *rc_fig_nyquist(const rc_report_ctx *c, const rc_section *s, const cha
     const rc_results *r = c->r;
     rc_figure *f = rc_figure_create(name, w, 270, 1, 2);
     int n = r->n_f, o = r->saddle_z;
-    double *xf = malloc(4 * (size_t)n * sizeof *xf), *yf = xf + n, *xr = yf + n, *yr = xr + n;
+    double *xf = malloc(4 * (size_t)n * sizeof *xf);
+    if (!f || !xf) { free(xf); rc_figure_destroy(f); return NULL; }
+    double *yf = xf + n, *xr = yf + n, *yr = xr + n;
     double p = r->trim.wheelbase, V = s->speed;
     int im = (int)lround(s->nyquist_freq / r->df);
     if (im >= n) im = n - 1;
@@ -167,6 +205,7 @@ rc_figure *rc_fig_per_speed(const rc_report_ctx *c, const rc_section *s, const c
     const rc_results *r = c->r;
     rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
     double *fr = malloc((size_t)r->n_f * sizeof *fr);
+    if (!f || !fr) { free(fr); rc_figure_destroy(f); return NULL; }
     freq_axis(fr, r);
     for (int a = 0; a < 2; a++) {
         int o = a ? r->saddle_z : r->saddle_x;
@@ -183,12 +222,14 @@ rc_figure *rc_fig_per_speed(const rc_report_ctx *c, const rc_section *s, const c
             snprintf(csv, sizeof csv, "|H*_%s| [(m/s^2)/m]", a ? "z" : "x");
         }
         rc_panel_y_axis(p, lab, csv, RC_SCALE_LINEAR, NAN, NAN);
-        for (int k = 0; k < s->n_speeds; k++) {
-            int si = speed_index(r, s->speeds[k]);
+        const double *speeds;
+        int ns = section_speeds(r, s, &speeds);
+        for (int k = 0; k < ns; k++) {
+            int si = speed_index(r, speeds[k]);
             if (si < 0) continue;
             const double *y = psd ? &r->acc_psd[((size_t)si * r->n_acc + o) * r->n_f]
                                   : &r->corr_mag[((size_t)si * r->n_acc + o) * r->n_f];
-            snprintf(lab, sizeof lab, "%g m/s", s->speeds[k]);
+            snprintf(lab, sizeof lab, "%g m/s", speeds[k]);
             rc_panel_series(p, lab, r->n_f, fr, y, k + 1, (rc_line_style)(k % 4));
         }
     }
@@ -200,6 +241,7 @@ rc_figure *rc_fig_road(const rc_report_ctx *c, const rc_section *s, const char *
 {
     const rc_results *r = c->r;
     rc_figure *f = rc_figure_create(name, w, 250, 1, 1);
+    if (!f) return NULL;
     rc_panel *p = rc_figure_panel(f, 0, 0);
     char lab[200];
     snprintf(lab, sizeof lab, "Road: %s", r->speed_road.name);
@@ -210,9 +252,11 @@ rc_figure *rc_fig_road(const rc_report_ctx *c, const rc_section *s, const char *
     int n = 200;
     double fr[200], g[200];
     for (int i = 0; i < n; i++) fr[i] = lo * pow(s->freq_hi / lo, i / (n - 1.0));
-    for (int k = 0; k < s->n_speeds; k++) {
-        for (int i = 0; i < n; i++) g[i] = rc_road_psd_hz(&r->speed_road, fr[i], s->speeds[k]);
-        snprintf(lab, sizeof lab, "%g m/s", s->speeds[k]);
+    const double *speeds;
+    int ns = section_speeds(r, s, &speeds);
+    for (int k = 0; k < ns; k++) {
+        for (int i = 0; i < n; i++) g[i] = rc_road_psd_hz(&r->speed_road, fr[i], speeds[k]);
+        snprintf(lab, sizeof lab, "%g m/s", speeds[k]);
         rc_panel_series(p, lab, n, fr, g, k + 1, (rc_line_style)(k % 4));
     }
     return f;
@@ -225,6 +269,7 @@ rc_figure *rc_fig_missions(const rc_report_ctx *c, const rc_section *s, const ch
     int nm = rc_section_missions(r, s, ms);
     rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
     double *fr = malloc((size_t)r->n_f * sizeof *fr);
+    if (!f || !fr) { free(fr); rc_figure_destroy(f); return NULL; }
     freq_axis(fr, r);
     for (int a = 0; a < 2; a++) {
         int o = a ? r->saddle_z : r->saddle_x;
@@ -263,6 +308,7 @@ rc_figure *rc_fig_density(const rc_report_ctx *c, const rc_section *s, const cha
     const rc_mission_result *ms[RC_TPL_MAX_LIST];
     int nm = rc_section_missions(c->r, s, ms);
     rc_figure *f = rc_figure_create(name, w, 230, 1, 1);
+    if (!f) return NULL;
     rc_panel *p = rc_figure_panel(f, 0, 0);
     rc_panel_x_axis(p, "Forward speed [m/s]", "speed [m/s]", RC_SCALE_LINEAR, NAN, NAN);
     rc_panel_y_axis(p, "Probability density [1/(m/s)]", "density [1/(m/s)]", RC_SCALE_LINEAR, NAN, NAN);
@@ -290,13 +336,14 @@ rc_figure *rc_fig_sensitivity(const rc_report_ctx *c, const rc_section *s, const
     const rc_mission_result *ms[RC_TPL_MAX_LIST];
     int nm = rc_section_missions(r, s, ms);
     *st = RC_OK;
-    if (nm == 0) return NULL;
+    if (nm == 0) { snprintf(why, nwhy, "sensitivity map: no mission"); *st = RC_ERR_INPUT; return NULL; }
     const rc_mission *mission = &ms[0]->mission;
     rc_grid grid = { r->n_f, r->df };
     rc_design_workspace *ws = NULL;
     *st = rc_design_workspace_create(mission, 1, grid, r->trim.wheelbase, &ws);
     if (*st != RC_OK) return NULL;
     rc_figure *f = rc_figure_create(name, w, 260, 1, 2);
+    if (!f) { rc_design_workspace_destroy(ws); *st = RC_ERR_NOMEM; return NULL; }
     const rc_vehicle *v0 = c->in->vehicle;
     static const struct { const char *xp, *yp, *xl, *yl; double xs, ys; } maps[2] = {
         { "suspension.front.damping", "suspension.rear.damping", "Front suspension damping [N s/m]",
@@ -306,6 +353,7 @@ rc_figure *rc_fig_sensitivity(const rc_report_ctx *c, const rc_section *s, const
     };
     int n = s->grid;
     double *xv = malloc((size_t)n * sizeof *xv), *yv = malloc((size_t)n * sizeof *yv), *z = malloc((size_t)n * n * sizeof *z);
+    if (!xv || !yv || !z) *st = RC_ERR_NOMEM;
     for (int mi = 0; mi < 2 && *st == RC_OK; mi++) {
         double x0 = mi ? v0->front.stiffness : v0->front.damping, y0 = mi ? v0->rear.stiffness : v0->rear.damping;
         /* the paper's ranges around the reference: damping 2/3 to 4/3, stiffness 0.55 to 1.25 */
@@ -371,3 +419,33 @@ rc_figure *rc_fig_sensitivity(const rc_report_ctx *c, const rc_section *s, const
     return f;
 }
 
+
+rc_status rc_fig_build(const rc_report_ctx *c, const rc_section *s, const char *name, double w, rc_figure **out,
+                       char *why, size_t n)
+{
+    rc_figure *f = NULL;
+    rc_status st = RC_OK;
+    switch (s->figure) {
+    case RC_FIG_FRF: f = rc_fig_frf(c, s, name, w); break;
+    case RC_FIG_NYQUIST: f = rc_fig_nyquist(c, s, name, w); break;
+    case RC_FIG_CORRELATED_FRF: f = rc_fig_per_speed(c, s, name, w, false); break;
+    case RC_FIG_ROAD_PSD: f = rc_fig_road(c, s, name, w); break;
+    case RC_FIG_ACCELERATION_PSD: f = rc_fig_per_speed(c, s, name, w, true); break;
+    case RC_FIG_MISSION_PSD: f = rc_fig_missions(c, s, name, w, MEAN_WITH_LIMIT); break;
+    case RC_FIG_SPEED_DENSITY: f = rc_fig_density(c, s, name, w); break;
+    case RC_FIG_MISSION_COMPARISON: f = rc_fig_missions(c, s, name, w, MEAN_COMPARE); break;
+    case RC_FIG_WEIGHTED_PSD: f = rc_fig_missions(c, s, name, w, WEIGHTED); break;
+    case RC_FIG_SENSITIVITY: f = rc_fig_sensitivity(c, s, name, w, why, n, &st); break;
+    default:
+        snprintf(why, n, "%s: unknown figure kind %d", name, (int)s->figure);
+        return RC_ERR_INPUT;
+    }
+    if (st != RC_OK) { rc_figure_destroy(f); return st; }
+    if (!f || !rc_figure_ok(f)) {
+        snprintf(why, n, "figure %s", name);
+        rc_figure_destroy(f);
+        return RC_ERR_NOMEM;
+    }
+    *out = f;
+    return RC_OK;
+}

@@ -13,8 +13,17 @@ typedef struct {
 
 typedef enum { MEAN_WITH_LIMIT, MEAN_COMPARE, WEIGHTED } mission_plot;
 
-/// Missions of a section: the named ones, or all (out has RC_TPL_MAX_LIST places).
+/// Missions of a section (out has RC_TPL_MAX_LIST places): the named ones that
+/// are in the run, all when it names none, and the run's first mission when it
+/// names only missions that are not in the run. At least 1 for a run with missions.
 int rc_section_missions(const rc_results *r, const rc_section *s, const rc_mission_result **out);
+/// When a section names missions that are not in the run: true, and `out` says
+/// which and what the section shows instead.
+bool rc_section_note(const rc_results *r, const rc_section *s, char *out, size_t size);
+/// Build the figure of a figure section. Errors: RC_ERR_NOMEM (allocation),
+/// or a numerical status of a sensitivity map (why says which design).
+rc_status rc_fig_build(const rc_report_ctx *c, const rc_section *s, const char *name, double w, rc_figure **out,
+                       char *why, size_t n);
 
 /* Each returns a new figure `name` of width w (points), or NULL. */
 rc_figure *rc_fig_frf(const rc_report_ctx *c, const rc_section *s, const char *name, double w);

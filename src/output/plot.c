@@ -224,6 +224,7 @@ struct rc_panel {
     mark *mk;
     int nmk;
     contour *ct;
+    bool failed;         /* an allocation failed: something is missing */
 };
 
 struct rc_figure {
@@ -273,6 +274,13 @@ void rc_figure_destroy(rc_figure *f)
 
 const char *rc_figure_name(const rc_figure *f) { return f->name; }
 
+bool rc_figure_ok(const rc_figure *f)
+{
+    for (int i = 0; i < f->rows * f->cols; i++)
+        if (f->panel[i].failed) return false;
+    return true;
+}
+
 void rc_figure_set_date(rc_figure *f, const char *iso8601) { snprintf(f->date, sizeof f->date, "%s", iso8601); }
 
 rc_panel *rc_figure_panel(rc_figure *f, int row, int col)
@@ -309,7 +317,8 @@ void rc_panel_y_axis(rc_panel *p, const char *markup, const char *csv_name, rc_s
 void rc_panel_y_pi(rc_panel *p) { p->ypi = true; p->y.lo = -M_PI; p->y.hi = M_PI; }
 void rc_panel_polar(rc_panel *p) { p->polar = true; }
 
-#define GROW(arr, n) do { void *g_ = realloc((arr), (size_t)((n) + 1) * sizeof *(arr)); if (!g_) return; (arr) = g_; } while (0)
+#define GROW(arr, n) do { void *g_ = realloc((arr), (size_t)((n) + 1) * sizeof *(arr)); \
+        if (!g_) { p->failed = true; return; } (arr) = g_; } while (0)
 
 void rc_panel_series(rc_panel *p, const char *label, int n, const double *x, const double *y, int color,
                      rc_line_style style)
@@ -320,7 +329,7 @@ void rc_panel_series(rc_panel *p, const char *label, int n, const double *x, con
     s->n = n;
     s->x = malloc((size_t)n * sizeof *s->x);
     s->y = malloc((size_t)n * sizeof *s->y);
-    if (!s->x || !s->y) { free(s->x); free(s->y); free(s->label); return; }
+    if (!s->x || !s->y || (label && !s->label)) { free(s->x); free(s->y); free(s->label); p->failed = true; return; }
     memcpy(s->x, x, (size_t)n * sizeof *x);
     memcpy(s->y, y, (size_t)n * sizeof *y);
     s->color = color >= 0 ? color : p->next_color++;
@@ -352,13 +361,13 @@ void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double
                       int n_levels, const double *levels, const char *z_csv_name)
 {
     contour *c = calloc(1, sizeof *c);
-    if (!c) return;
+    if (!c) { p->failed = true; return; }
     c->nx = nx;
     c->ny = ny;
     c->x = malloc((size_t)nx * sizeof *c->x);
     c->y = malloc((size_t)ny * sizeof *c->y);
     c->z = malloc((size_t)nx * ny * sizeof *c->z);
-    if (!c->x || !c->y || !c->z) { free(c->x); free(c->y); free(c->z); free(c); return; }
+    if (!c->x || !c->y || !c->z) { free(c->x); free(c->y); free(c->z); free(c); p->failed = true; return; }
     memcpy(c->x, x, (size_t)nx * sizeof *x);
     memcpy(c->y, y, (size_t)ny * sizeof *y);
     memcpy(c->z, z, (size_t)nx * ny * sizeof *z);

@@ -504,6 +504,20 @@ static void render(rc_layout *L, void *user)
     }
 }
 
+/* A note for every section that names missions not in the run. */
+static void section_notes(const rc_report_input *in)
+{
+    const rc_template *t = in->tpl;
+    for (int i = 0; i < t->n_sections && in->note; i++) {
+        const rc_section *s = &t->sections[i];
+        char body[600], msg[800];
+        if (!rc_section_note(in->results, s, body, sizeof body)) continue;
+        snprintf(msg, sizeof msg, "template section %d (%s): %s", i + 1,
+                 s->type == RC_SEC_FIGURE ? rc_figure_kind_name(s->figure) : "table", body);
+        in->note(in->user, msg);
+    }
+}
+
 rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n)
 {
     why[0] = 0;
@@ -516,31 +530,22 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
     int fig_count = 0;
     char figdir[4096];
     snprintf(figdir, sizeof figdir, "%s/figures", dir);
+    section_notes(in);
+    int n_figs = 0;
+    for (int i = 0; i < t->n_sections; i++) n_figs += t->sections[i].type == RC_SEC_FIGURE;
     for (int i = 0; i < t->n_sections && st == RC_OK; i++) {
         const rc_section *s = &t->sections[i];
         if (s->type != RC_SEC_FIGURE || needs_model(in, s)) continue;
         char name[96];
         snprintf(name, sizeof name, "fig%02d-%s", ++fig_count, rc_figure_kind_name(s->figure));
         rc_figure *f = NULL;
-        switch (s->figure) {
-        case RC_FIG_FRF: f = rc_fig_frf(&c, s, name, W); break;
-        case RC_FIG_NYQUIST: f = rc_fig_nyquist(&c, s, name, W); break;
-        case RC_FIG_CORRELATED_FRF: f = rc_fig_per_speed(&c, s, name, W, false); break;
-        case RC_FIG_ROAD_PSD: f = rc_fig_road(&c, s, name, W); break;
-        case RC_FIG_ACCELERATION_PSD: f = rc_fig_per_speed(&c, s, name, W, true); break;
-        case RC_FIG_MISSION_PSD: f = rc_fig_missions(&c, s, name, W, MEAN_WITH_LIMIT); break;
-        case RC_FIG_SPEED_DENSITY: f = rc_fig_density(&c, s, name, W); break;
-        case RC_FIG_MISSION_COMPARISON: f = rc_fig_missions(&c, s, name, W, MEAN_COMPARE); break;
-        case RC_FIG_WEIGHTED_PSD: f = rc_fig_missions(&c, s, name, W, WEIGHTED); break;
-        case RC_FIG_SENSITIVITY: f = rc_fig_sensitivity(&c, s, name, W, why, n, &st); break;
-        default: break;
-        }
+        st = rc_fig_build(&c, s, name, W, &f, why, n);
         if (st != RC_OK) break;
-        if (!f) { st = RC_ERR_NOMEM; break; }
         char date[40];
         snprintf(date, sizeof date, "%sT00:00:00Z", in->date);
         rc_figure_set_date(f, date);
         fs.fig[i] = f;
+        if (in->progress) in->progress(in->user, "report: figures", fig_count, n_figs);
         /* figures are drawn at their own aspect in the report */
         fs.height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260 : 240;
     }
@@ -551,6 +556,8 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
         snprintf(mdir, sizeof mdir, "%s/modes", dir);
         rc_renderer *ren = NULL;
         rc_anim_options ao = rc_anim_defaults();
+        ao.progress = in->progress;
+        ao.progress_user = in->user;
         if (rc_out_mkdirs(mdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", mdir); }
         if (st == RC_OK) st = rc_renderer_create(in->model, ao.width, ao.height, &ren, why, n);
         for (int i = 0; i < c.r->modes.n && st == RC_OK; i++)
