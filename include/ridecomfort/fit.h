@@ -28,7 +28,7 @@ typedef struct {
     double speed;               /* m/s, model speed: the test's, or this when the rig did not roll (1) */
     double f_lo, f_hi;          /* Hz, fitted band; 0, 0: the measured band */
     int max_iter;               /* Levenberg-Marquardt iterations (100) */
-    double cond_max;            /* largest accepted condition number of the scaled Jacobian (1e8) */
+    double cond_max;            /* largest accepted condition number of the scaled Jacobian (1e5) */
 } rc_fit_options;
 
 rc_fit_options rc_fit_defaults(void);

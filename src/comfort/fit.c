@@ -45,7 +45,7 @@ rc_fit_options rc_fit_defaults(void)
     memset(&o, 0, sizeof o);
     o.speed = 1;
     o.max_iter = 100;
-    o.cond_max = 1e8;
+    o.cond_max = 1e5;
     return o;
 }
 
@@ -249,9 +249,11 @@ static rc_status statistics(fit_ctx *c, const gsl_matrix *Ju, const double *u, d
         b = a == 0 && P > 1 ? 1 : 0;
         for (size_t j = 0; j < P; j++)
             if (j != a && fabs(gsl_matrix_get(V, j, P - 1)) > fabs(gsl_matrix_get(V, b, P - 1))) b = j;
-        if (P == 1) snprintf(why, n, "the FRFs do not depend on %s (singular Jacobian)", r->par[a].path);
+        if (P == 1 || fabs(gsl_matrix_get(V, a, P - 1)) > 0.95)
+            snprintf(why, n, "singular Jacobian (condition number %.3g > %.3g): the FRFs hardly depend on %s; fix it",
+                     r->cond, c->o->cond_max, r->par[a].path);
         else snprintf(why, n, "singular Jacobian (condition number %.3g > %.3g): %s and %s change the FRFs alike "
-                      "(or not at all); fix one of them", r->cond, c->o->cond_max, r->par[a].path, r->par[b].path);
+                      "; fix one of them", r->cond, c->o->cond_max, r->par[a].path, r->par[b].path);
         st = RC_ERR_NOT_IDENTIFIABLE;
     }
     double s2 = N > P ? chi2 / (double)(N - P) : 0, t975 = gsl_cdf_tdist_Pinv(0.975, (double)(N - P));
@@ -275,6 +277,25 @@ static rc_status statistics(fit_ctx *c, const gsl_matrix *Ju, const double *u, d
     gsl_matrix_free(V);
     gsl_vector_free(S);
     gsl_vector_free(work);
+    return st;
+}
+
+/* A parameter the FRFs do not see, or two acting alike, found before iterating:
+ * the conditioning of the Jacobian at the start values. */
+static rc_status start_check(fit_ctx *c, const double *u, char *why, size_t n)
+{
+    rc_fit_result *r = c->r;
+    size_t N = (size_t)r->n_f * r->n_out * 4, P = (size_t)r->n_par;
+    gsl_matrix *J = gsl_matrix_alloc(N, P);
+    if (!J) return RC_ERR_NOMEM;
+    gsl_vector_const_view uv = gsl_vector_const_view_array(u, P);
+    rc_status st = df_eval(&uv.vector, c, J) ? (c->st != RC_OK ? c->st : RC_ERR_NOMEM) : RC_OK;
+    if (st != RC_OK) snprintf(why, n, "at the start values: %s", c->why);
+    memcpy(r->value, r->start, sizeof r->value);
+    char msg[400];
+    if (st == RC_OK) st = statistics(c, J, u, 0, msg, sizeof msg);
+    if (st == RC_ERR_NOT_IDENTIFIABLE) snprintf(why, n, "at the start values: %s", msg);
+    gsl_matrix_free(J);
     return st;
 }
 
@@ -377,10 +398,10 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
     for (int j = 0; j < r->n_par; j++) u[j] = log((r->start[j] - o->par[j].lo) / (o->par[j].hi - r->start[j]));
     gsl_matrix *J = NULL;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
+    if (st == RC_OK) st = start_check(&c, u, why, n);
     if (st == RC_OK) st = solve(&c, u, &chi2, &J, why, n);
     else if (!why[0]) snprintf(why, n, "%s", c.why);
     for (int j = 0; j < r->n_par; j++) r->value[j] = to_p(&r->par[j], u[j]);
-    if (st == RC_OK) st = statistics(&c, J, u, chi2, why, n);
     for (int j = 0; j < r->n_par && st == RC_OK; j++) {
         double range = o->par[j].hi - o->par[j].lo;
         if (r->value[j] - o->par[j].lo < 1e-3 * range || o->par[j].hi - r->value[j] < 1e-3 * range) {
@@ -390,6 +411,7 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
             st = RC_ERR_NOT_IDENTIFIABLE;
         }
     }
+    if (st == RC_OK) st = statistics(&c, J, u, chi2, why, n);
     gsl_set_error_handler(old);
     gsl_matrix_free(J);
     if (st == RC_OK) st = model_frf(&c, r->value, r->H_fit);

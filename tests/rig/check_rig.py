@@ -187,8 +187,9 @@ def not_identifiable(extra, needle):
     if needle not in p.stderr:
         fail(f"fit {extra}: stderr lacks '{needle}':\n{p.stderr}")
 
-not_identifiable(["--vary", "suspension.front.stiffness=5000:40000", "--vary", "suspension.front.stroke=0.05:0.2"],
-                 "singular Jacobian")
+# the bump-stop stiffness acts only beyond the stroke, not about the trim
+not_identifiable(["--vary", "suspension.front.stiffness=5000:40000", "--vary", "suspension.front.bumper_stiffness=1e4:1e7"],
+                 "the FRFs hardly depend on suspension.front.bumper_stiffness")
 not_identifiable(["--vary", "suspension.front.stiffness=16500:40000"] + vary[2:],
                  "suspension.front.stiffness = 16500 reached its bound")
 out = os.path.join(tmp, "fit-refused")
