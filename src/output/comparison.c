@@ -6,6 +6,8 @@
  * mission-mean and weighted PSDs on shared axes. */
 #include "comparison.h"
 
+#include <complex.h>
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -349,8 +351,66 @@ static void line_key(const rc_comparison *c, char *out, size_t n)
     snprintf(out + strlen(out), n - strlen(out), ".");
 }
 
+/* Magnitude and phase of the saddle FRFs to each wheel (columns front, rear),
+ * every design on shared axes: model against measurement when a rig test is
+ * among them. Phases are broken where they wrap across +-pi. */
+static rc_figure *frf_overlay(const rc_comparison *c, const char *name, double w)
+{
+    const rc_results *rb = c->base->set.r;
+    rc_figure *f = rc_figure_create(name, w, 600, 4, 2);
+    double *x = malloc(2 * (size_t)rb->n_f * sizeof *x), *y = malloc(2 * (size_t)rb->n_f * sizeof *y);
+    if (!f || !x || !y) { free(x); free(y); rc_figure_destroy(f); return NULL; }
+    static const char *const pad[2] = { "front", "rear" };
+    for (int row = 0; row < 4; row++)
+        for (int k = 0; k < 2; k++) {
+            bool phase = row % 2, z = row >= 2;
+            rc_panel *p = rc_figure_panel(f, row, k);
+            char title[160];
+            snprintf(title, sizeof title, "%s <i>H</i><sub>%s,%s</sub>", phase ? "phase of" : "|", z ? "z" : "x", pad[k]);
+            if (!phase) snprintf(title, sizeof title, "|<i>H</i><sub>%s,%s</sub>|", z ? "z" : "x", pad[k]);
+            rc_panel_title(p, title);
+            rc_panel_legend(p, false);
+            rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, 0, (rb->n_f - 1) * rb->df);
+            if (phase) { rc_panel_y_axis(p, "phase [rad]", "phase [rad]", RC_SCALE_LINEAR, -M_PI, M_PI); rc_panel_y_pi(p); }
+            else rc_panel_y_axis(p, "(m/s<sup>2</sup>)/m", z ? "|H_z| [(m/s^2)/m]" : "|H_x| [(m/s^2)/m]", RC_SCALE_LINEAR, 0, NAN);
+            for (int d = 0; d <= c->n_variants; d++) {
+                const rc_cmp_design *ds = design(c, d);
+                const rc_results *r = ds->set.r;
+                int o = z ? r->saddle_z : r->saddle_x, n = 0;
+                for (int i = phase ? 1 : 0; i < r->n_f; i++) { /* no phase at 0 Hz, where H = 0 */
+                    double complex h = r->H[((size_t)i * r->n_out + o) * 2 + k];
+                    double v = phase ? carg(h) : cabs(h);
+                    if (phase && n > 0 && isfinite(y[n - 1]) && fabs(v - y[n - 1]) > M_PI) { x[n] = i * r->df; y[n++] = NAN; }
+                    x[n] = i * r->df;
+                    y[n++] = v;
+                }
+                char lab[200], stem[160];
+                rc_comparison_stem(ds->file, stem, sizeof stem);
+                rc_text_escape(stem, lab, sizeof lab);
+                rc_panel_series(p, lab, n, x, y, d % 8, (rc_line_style)(d % 4));
+            }
+        }
+    free(x);
+    free(y);
+    return f;
+}
+
 static rc_status build_figures(sheet *s, double w)
 {
+    if (s->n_fig < MAX_FIGURES) {
+        char name[64], date[40], key[1200];
+        snprintf(name, sizeof name, "cmp%02d-frf", s->n_fig + 1);
+        rc_figure *f = frf_overlay(s->c, name, w);
+        if (!f) return RC_ERR_NOMEM;
+        snprintf(date, sizeof date, "%sT00:00:00Z", s->c->date);
+        rc_figure_set_date(f, date);
+        s->fig_h[s->n_fig] = 600;
+        line_key(s->c, key, sizeof key);
+        snprintf(s->caption[s->n_fig], sizeof s->caption[0], "Saddle accelerations per unit road displacement under "
+                 "the front and rear wheel, magnitude and phase, at the FRF speed of each design (a rig test: as "
+                 "measured), every design on shared axes. %s", key);
+        s->fig[s->n_fig++] = f;
+    }
     static const char *const kinds[3] = { "hstar", "mean-psd", "weighted-psd" };
     int nm = s->c->base->set.r->n_missions;
     for (int kind = 0; kind < 3; kind++)
