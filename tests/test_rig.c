@@ -159,6 +159,20 @@ static void test_velocity_coherence(void)
     rc_rig_test_free(&t);
 }
 
+/* Data types 0 (unknown) and 1 (general) read from their units labels:
+ * mm/s^2 over m, so H = 1e-3 times the stored values of single-even.uff. */
+static void test_general_type(void)
+{
+    rc_rig_test t;
+    if (!load("general-type-labels.yaml", &t)) return;
+    for (int i = 0; i < t.n_f; i++) {
+        double f = 1 + i;
+        CHECK_NEAR(creal(at(&t, i, 1, 0)), 1e-3 * c_of(1, 0) * f, 1e-5, 0);
+        CHECK_NEAR(cimag(at(&t, i, 1, 0)), -1e-3 * c_of(1, 0) * f * f, 1e-5, 0);
+    }
+    rc_rig_test_free(&t);
+}
+
 /* A coherence record under the function type the description names (9). */
 static void test_coherence_type(void)
 {
@@ -297,6 +311,7 @@ int main(void)
     test_magphase();
     test_velocity_coherence();
     test_coherence_type();
+    test_general_type();
     test_csv();
     test_interp();
     test_bad();

@@ -32,7 +32,8 @@
  * fields for writers that do not keep the columns; records 7 and 12 are read
  * as blank-separated numbers (their E formats always leave a blank); records
  * 8-11 in their fixed columns. Units come from the axis units label (SI when
- * blank: the dataset 164 units system is not read); "58b" binary datasets are
+ * blank: the dataset 164 units system is not read; for specific data type 0
+ * or 1, unknown or general, the label alone says what it is); "58b" binary datasets are
  * refused. Our own reading of the description; pyuff (openmodal/pyuff) was
  * consulted for how writers lay out the records. */
 #include "rig_read.h"
@@ -252,8 +253,10 @@ static bool quantity(int type, const char *units, rc_qty *q)
         { 9, "", RC_QTY_FORCE, 0, 1 }, { 9, "n", RC_QTY_FORCE, 0, 1 }, { 9, "kn", RC_QTY_FORCE, 0, 1e3 },
         { 13, "", RC_QTY_FORCE, 0, 1 }, { 13, "n", RC_QTY_FORCE, 0, 1 }, { 13, "kn", RC_QTY_FORCE, 0, 1e3 },
     };
+    /* an unknown (0) or general (1) data type is read from its units label alone */
+    bool by_label = (type == 0 || type == 1) && u[0];
     for (size_t i = 0; i < sizeof table / sizeof *table; i++)
-        if (table[i].type == type && !strcmp(table[i].units, u)) {
+        if ((table[i].type == type || (by_label && table[i].type != 13)) && !strcmp(table[i].units, u)) {
             q->kind = table[i].kind;
             q->order = table[i].order;
             q->scale = table[i].scale;
