@@ -60,6 +60,22 @@ v = cmp["variants"][0]
 if v["differences"] != [{"path": "suspension.front.stiffness", "base": "17650", "variant": "14000"}]:
     fail(f"differences: {v['differences']} (the variant file changes only the fork stiffness)")
 
+# the merged trees: a number written differently is the same value, a null removes a key, `name` is left out
+vdir = os.path.join(tmp, "variants")
+os.makedirs(vdir)
+spelled = os.path.join(vdir, "spelled.yaml")
+open(spelled, "w").write("extends: %s\nname: other name\nsuspension:\n  front: {damping: 7.5e2}\n  rear: {damping: 1400}\n"
+                         "aerodynamics: {lift_area: null}\n" % base)
+p = run(["compare", base, spelled, "--mission", missions[0], "-o", os.path.join(tmp, "spelled")])
+if p.returncode != 0:
+    fail(f"compare spelled: status {p.returncode}: {p.stderr}")
+else:
+    d = json.load(open(os.path.join(tmp, "spelled", "comparison.json")))["variants"][0]["differences"]
+    want = [{"path": "suspension.rear.damping", "base": "1350", "variant": "1400"},
+            {"path": "aerodynamics.lift_area", "base": "0.05", "variant": None}]
+    if sorted(d, key=lambda x: x["path"]) != sorted(want, key=lambda x: x["path"]):
+        fail(f"differences of the merged trees: {d}, expected {want}")
+
 # results.json keys of each mission result name in comparison.json
 keys = {"I": "I", "I0": "I0", "Q": "Q", "Q0": "Q0", "weighted_rms_x": "weighted_rms_x_mps2",
         "weighted_rms_z": "weighted_rms_z_mps2"}

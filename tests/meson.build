@@ -50,7 +50,7 @@ test('sweep', find_program('sh'), args : [files('sweep.sh'), ridecomfort_exe, me
 # the optimiser against a fine sweep (625 designs through the same evaluation)
 test('optimize', executable('test_optimize', 'test_optimize.c', c_args : test_args,
     dependencies : [ridecomfort_dep], include_directories : pub_inc),
-  suite : 'unit', timeout : 600)
+  suite : 'unit', timeout : 120)
 
 test('optimize-cli', find_program('python3'),
   args : [files('check_optimize.py'), ridecomfort_exe, meson.project_source_root()],

@@ -109,6 +109,24 @@ int main(void)
     c.analysis.n_speeds = 0;
     rc_opt_problem p = problem();
 
+    /* the design engine of sweeps and a full analysis give the same results */
+    rc_study *study = NULL;
+    rc_study_workspace *ws = NULL;
+    rc_study_options so = rc_study_defaults();
+    char why[300];
+    CHECK(rc_study_create(src, &urban, 1, &so, &study, why, sizeof why) == RC_OK &&
+          rc_study_workspace_create(study, &ws) == RC_OK, "study: %s", why);
+    double xt[2] = { 900, 11000 };
+    rc_opt_eval full, fast;
+    CHECK(rc_opt_evaluate(&c, &p, xt, &full, NULL) == RC_OK && full.status == RC_OK, "full analysis");
+    c.study = study;
+    c.ws = ws;
+    CHECK(rc_opt_evaluate(&c, &p, xt, &fast, NULL) == RC_OK && fast.status == RC_OK, "design engine");
+    /* the engine's mission weights are a Taylor series in the wheelbase (README): 3e-10 relative */
+    CHECK_NEAR(fast.objective, full.objective, 1e-9, 0);
+    CHECK_NEAR(fast.con_value[0], full.con_value[0], 1e-12, 0); /* the same static trim */
+    CHECK_NEAR(fast.con_value[1], full.con_value[1], 1e-9, 0);
+
     /* the fine sweep, through the same evaluation (stiffness step 500 N/m: 14 kN/m is grid row 12) */
     static sweep w;
     int feasible = 0;
@@ -163,6 +181,8 @@ int main(void)
     CHECK(rc_opt_evaluate(&c, &bad, x0, &e, &d) == RC_ERR_INPUT && d.n > 0 && strstr(d.items[0].message, "damping"),
           "unknown path: %s", d.n ? d.items[0].message : "no diagnostic");
     rc_diag_list_clear(&d);
+    rc_study_workspace_destroy(ws);
+    rc_study_destroy(study);
     rc_vehicle_source_destroy(src);
     return CHECK_DONE();
 }

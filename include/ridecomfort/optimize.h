@@ -75,9 +75,17 @@ typedef struct {
     int n_missions;
     rc_analysis_options analysis;  /* n_speeds 0 is enough */
     bool need_sag;                 /* a constraint or the objective uses static_sag.* */
+    const rc_study *study;         /* the design engine of sweeps (may be NULL), on the same missions */
+    rc_study_workspace *ws;        /* its scratch (with study) */
 } rc_opt_context;
 
-/// Evaluate one design at parameter values x. A design whose overrides the
+/// Whether a result can be had from the design engine (rc_study_eval):
+/// I, I0, Q, Q0, adhesion_index.*, modes.{bounce,pitch,front_hop,rear_hop}.*,
+/// and static_sag.* (a trim at rest beside it). Others need a full analysis.
+bool rc_opt_engine_result(const char *name);
+
+/// Evaluate one design at parameter values x: through c->study when it is
+/// given and every result of p is rc_opt_engine_result, else by rc_analyze. A design whose overrides the
 /// schema rejects gives RC_ERR_INPUT with diagnostics in *diags (may be NULL);
 /// a numerical failure is recorded in e->status and is not an error.
 rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,

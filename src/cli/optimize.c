@@ -37,11 +37,30 @@ typedef struct {
     rc_opt_eval *e;
     int n, cap;
     bool nomem;
+    bool progress;           /* a line on a terminal: designs, iteration, best feasible objective */
+    const char *objective;
+    double best;
+    bool have_best;
 } path_log;
+
+static void show_progress(path_log *p, const rc_opt_eval *e)
+{
+    if (e->status == RC_OK && e->violation == 0 && (!p->have_best || e->objective < p->best)) {
+        p->best = e->objective;
+        p->have_best = true;
+    }
+    if (p->have_best)
+        fprintf(stderr, "\roptimize: %d designs, iteration %d, best %s %.6g   ", e->evaluation, e->iteration,
+                p->objective, p->best);
+    else
+        fprintf(stderr, "\roptimize: %d designs, iteration %d, none feasible yet   ", e->evaluation, e->iteration);
+    fflush(stderr);
+}
 
 static void record(void *user, const rc_opt_eval *e)
 {
     path_log *p = user;
+    if (p->progress) show_progress(p, e);
     if (p->n == p->cap) {
         int cap = p->cap ? 2 * p->cap : 128;
         rc_opt_eval *ne = realloc(p->e, (size_t)cap * sizeof *ne);
@@ -607,10 +626,28 @@ static int search(const optimize_options *o, const rc_vehicle_source *src, const
     ctx.analysis.n_speeds = 0;
     ctx.need_sag = !strncmp(p->objective, "static_sag.", 11);
     for (int i = 0; i < p->n_constraints; i++) ctx.need_sag |= !strncmp(p->con[i].result, "static_sag.", 11);
+    /* the design engine of sweeps when it has every result asked for */
+    rc_study *study = NULL;
+    rc_study_workspace *ws = NULL;
+    rc_study_options so = rc_study_defaults();
+    so.frf_speed = o->speed;
+    char why[300];
+    if (rc_study_create(src, ms, o->n_missions, &so, &study, why, sizeof why) == RC_OK &&
+        rc_study_workspace_create(study, &ws) == RC_OK) {
+        ctx.study = study;
+        ctx.ws = ws;
+    }
+    rc_cli_info("designs evaluated by %s", ctx.study && rc_opt_engine_result(p->objective) ? "the sweep engine (if every "
+                "constraint's result is one of it)" : "a full analysis");
     double x0[RC_OPT_MAX_PARAMS];
     start_point(src, p, x0);
     rc_diag_list d = { 0 };
+    log->progress = rc_cli_show_progress();
+    log->objective = p->objective;
     rc_status st = rc_optimize(&ctx, p, x0, res, record, log, &d);
+    if (log->progress) fputc('\n', stderr);
+    rc_study_workspace_destroy(ws);
+    rc_study_destroy(study);
     if (st != RC_OK) rc_cli_print_diags(&d);
     rc_diag_list_clear(&d);
     if (st != RC_OK || log->nomem) {

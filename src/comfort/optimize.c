@@ -73,6 +73,93 @@ static rc_status design_results(const rc_opt_context *c, const rc_opt_problem *p
     return st;
 }
 
+/* ---- one design through the design engine of sweeps ---- */
+
+static int engine_mode(const char *key, size_t len)
+{
+    for (int k = 0; k < RC_STUDY_N_MODES; k++)
+        if (strlen(rc_study_mode_name(k)) == len && !strncmp(rc_study_mode_name(k), key, len)) return k;
+    return -1;
+}
+
+bool rc_opt_engine_result(const char *name)
+{
+    static const char *const direct[] = { "I", "I0", "Q", "Q0", "adhesion_index.front", "adhesion_index.rear",
+                                          "static_sag.front", "static_sag.rear", NULL };
+    for (const char *const *d = direct; *d; d++)
+        if (!strcmp(name, *d)) return true;
+    if (strncmp(name, "modes.", 6) || rc_result_scope(name) != 0) return false;
+    const char *key = name + 6, *dot = strrchr(key, '.');
+    return dot && engine_mode(key, (size_t)(dot - key)) >= 0;
+}
+
+/* A result from the engine's record of a design (false: the design lacks it). */
+static bool engine_value(const rc_study_result *r, const double sag[2], const char *name, int k, double *out)
+{
+    const rc_study_mission *m = k >= 0 ? &r->mission[k] : NULL;
+    if (!strcmp(name, "I") && m) { *out = m->index_I; return true; }
+    if (!strcmp(name, "I0") && m) { *out = m->index_I0; return true; }
+    if (!strcmp(name, "Q") && m) { *out = m->index_Q; return true; }
+    if (!strcmp(name, "Q0") && m) { *out = m->index_Q0; return true; }
+    if (!strcmp(name, "adhesion_index.front") && m) { *out = m->adhesion[0]; return true; }
+    if (!strcmp(name, "adhesion_index.rear") && m) { *out = m->adhesion[1]; return true; }
+    if (!strcmp(name, "static_sag.front")) { *out = sag[0]; return true; }
+    if (!strcmp(name, "static_sag.rear")) { *out = sag[1]; return true; }
+    const char *key = name + 6, *dot = strrchr(key, '.');
+    int mode = strncmp(name, "modes.", 6) || !dot ? -1 : engine_mode(key, (size_t)(dot - key));
+    if (mode < 0 || !r->has_mode[mode]) return false;
+    *out = !strcmp(dot + 1, "frequency_hz") ? r->mode_freq_hz[mode] : r->mode_damping[mode];
+    return true;
+}
+
+/* A result over missions as result_over, from the engine's record. */
+static bool engine_over(const rc_study_result *r, const double sag[2], const char *name, int k, int n_missions,
+                        bool mean, bool worst_high, double *out)
+{
+    if (rc_result_scope(name) != 1 || k >= 0) return engine_value(r, sag, name, k, out);
+    double acc = 0;
+    for (int j = 0; j < n_missions; j++) {
+        double v;
+        if (!engine_value(r, sag, name, j, &v)) return false;
+        if (mean) acc += v / n_missions;
+        else if (j == 0 || (worst_high ? v > acc : v < acc)) acc = v;
+    }
+    *out = acc;
+    return true;
+}
+
+static bool engine_serves(const rc_opt_context *c, const rc_opt_problem *p)
+{
+    if (!c->study || !c->ws || !rc_opt_engine_result(p->objective)) return false;
+    for (int i = 0; i < p->n_constraints; i++)
+        if (!rc_opt_engine_result(p->con[i].result)) return false;
+    return true;
+}
+
+static rc_status engine_results(const rc_opt_context *c, const rc_opt_problem *p, const rc_vehicle *v, rc_opt_eval *e)
+{
+    rc_study_result r;
+    rc_status st = rc_study_eval_vehicle(c->study, c->ws, v, &r);
+    if (st == RC_OK) st = r.status;
+    double sag[2] = { 0, 0 };
+    if (st == RC_OK && c->need_sag) {
+        rc_model *m = NULL;
+        char why[300];
+        st = rc_model_create(v, &m);
+        if (st == RC_OK) st = rc_static_sag(m, sag, why, sizeof why);
+        rc_model_destroy(m);
+    }
+    if (st == RC_OK && !engine_over(&r, sag, p->objective, p->objective_mission, c->n_missions, true, true, &e->objective))
+        st = RC_ERR_INPUT;
+    for (int i = 0; i < p->n_constraints && st == RC_OK; i++) {
+        const rc_opt_constraint *k = &p->con[i];
+        if (!engine_over(&r, sag, k->result, k->mission, c->n_missions, false, k->op == RC_CON_LE, &e->con_value[i]))
+            st = RC_ERR_INPUT;
+        else e->violation += violation(k, e->con_value[i]);
+    }
+    return st;
+}
+
 rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,
                           rc_diag_list *diags)
 {
@@ -88,7 +175,7 @@ rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, cons
     rc_diag_list_clear(&local);
     if (st != RC_OK) return st;
     /* RC_ERR_INPUT here: the design lacks a named result (a mode gone overdamped) */
-    e->status = design_results(c, p, &v, e);
+    e->status = engine_serves(c, p) ? engine_results(c, p, &v, e) : design_results(c, p, &v, e);
     return RC_OK;
 }
 
