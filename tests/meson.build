@@ -55,3 +55,6 @@ test('optimize', executable('test_optimize', 'test_optimize.c', c_args : test_ar
 test('optimize-cli', find_program('python3'),
   args : [files('check_optimize.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
+
+test('slurm', find_program('sh'), args : [files('slurm.sh'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cluster', timeout : 300)
