@@ -1,0 +1,194 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Benchmark of the design-study engine on the reference scooter and the four
+ * paper missions: each stage's microseconds per design, designs per second
+ * of the engine on one and on two threads, the ratio to plain loops over the
+ * single-design APIs (rc_analyze, rc_design_indices), and the wall time of a
+ * whole `ridecomfort sweep` of 21 x 21 front and rear dampings.
+ * Usage: bench_study [SOURCE_DIR [SECONDS [RIDECOMFORT]]] */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <cblas.h>
+
+#include "ridecomfort/ridecomfort.h"
+#include "ridecomfort/analysis.h"
+#include "ridecomfort/frf.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static rc_mission ms[4];
+static rc_vehicle base;
+
+/* Design k of a damping sweep around the reference. */
+static rc_vehicle design(int k)
+{
+    rc_vehicle v = base;
+    v.front.damping = 500 + 25 * (k % 21);
+    v.rear.damping = 900 + 45 * ((k / 21) % 21);
+    return v;
+}
+
+/* The engine's stages one after the other, timed separately. */
+static void stages(double seconds, rc_grid grid)
+{
+    double t[6] = { 0 };
+    int n = 0;
+    double complex_buf[RC_FRF_MAX_OUT * 2 * 2];
+    (void)complex_buf;
+    double _Complex *H = malloc((size_t)grid.n * 8 * sizeof *H);
+    double speeds[4] = { 20, 20, 0, 0 };
+    for (int k = 0; k < 4; k++) speeds[k] = rc_speed_mean(&ms[k].speed);
+    double t_end = now() + seconds;
+    while (now() < t_end) {
+        rc_vehicle v = design(n);
+        rc_model *m;
+        rc_model_create(&v, &m);
+        double a = now();
+        rc_trim t0, tm[3];
+        rc_trim_solve_from(m, 20, NULL, &t0);
+        double sp[3] = { speeds[0], speeds[2], speeds[3] };
+        for (int j = 0; j < 3; j++) rc_trim_solve_from(m, sp[j], &t0.state, &tm[j]);
+        double b = now();
+        rc_linear l0, lm[3];
+        rc_linearize(m, &t0, RC_LINEARIZE_STEP, &l0);
+        for (int j = 0; j < 3; j++) rc_linearize(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
+        double c = now();
+        rc_modes md;
+        rc_modes_compute(m, &t0, &l0, &md);
+        double d = now();
+        rc_frf *f[3];
+        for (int j = 0; j < 3; j++) rc_frf_create(&lm[j], &f[j]);
+        double e = now();
+        int sel[4] = { 0, 1, lm[0].n_out, lm[0].n_out + 1 };
+        for (int j = 0; j < 3; j++)
+            for (int i = 0; i < grid.n; i++) rc_frf_eval_outputs(f[j], i * grid.df, 4, sel, &H[(size_t)i * 8]);
+        double g = now();
+        for (int j = 0; j < 3; j++) rc_frf_destroy(f[j]);
+        rc_model_destroy(m);
+        t[0] += b - a; t[1] += c - b; t[2] += d - c; t[3] += e - d; t[4] += g - e;
+        n++;
+    }
+    printf("stages, us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (dgeev) %.1f, "
+           "FRF set-up x3 (state space, dgeev, residues) %.1f, FRF on %d points x3 %.1f\n",
+           n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n);
+    free(H);
+}
+
+static int row_sink(void *user, long i, const rc_study_result *r)
+{
+    double *sum = user;
+    (void)i;
+    *sum += r->mission[2].index_I0;
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *src = argc > 1 ? argv[1] : RC_SOURCE_DIR;
+    double seconds = argc > 2 ? atof(argv[2]) : 2;
+    const char *cli = argc > 3 ? argv[3] : RC_CLI;
+    openblas_set_num_threads(1);
+    char path[1024];
+    rc_diag_list d = { 0 };
+    snprintf(path, sizeof path, "%s/vehicles/scooter150.yaml", src);
+    rc_vehicle_source *vs;
+    if (rc_vehicle_source_load(path, &vs, &d) != RC_OK || rc_config_load_vehicle(path, &base, &d) != RC_OK) return 1;
+    static const char *const names[4] = { "uniform", "mean-speed", "main-road", "urban" };
+    for (int k = 0; k < 4; k++) {
+        snprintf(path, sizeof path, "%s/vehicles/missions/%s.yaml", src, names[k]);
+        if (rc_config_load_mission(path, &ms[k], &d) != RC_OK) return 1;
+    }
+    rc_study_options so = rc_study_defaults();
+    rc_study *st;
+    char why[300];
+    double t_setup = now();
+    if (rc_study_create(vs, ms, 4, &so, &st, why, sizeof why) != RC_OK) { fprintf(stderr, "%s\n", why); return 1; }
+    t_setup = now() - t_setup;
+    double fd[21], rd[21];
+    for (int i = 0; i < 21; i++) { fd[i] = 500 + 25 * i; rd[i] = 900 + 45 * i; }
+    rc_study_axis ax[2] = { { "suspension.front.damping", 21, fd, "bench", 0, 0 },
+                            { "suspension.rear.damping", 21, rd, "bench", 0, 0 } };
+    rc_study_grid *g;
+    if (rc_study_grid_create(st, vs, ax, 2, false, &g, &d) != RC_OK) return 1;
+
+    stages(seconds / 2, so.grid);
+
+    /* the engine over the 441 designs, repeated, on 1 and 2 threads */
+    double rate[2], sum = 0;
+    for (int jobs = 1; jobs <= 2; jobs++) {
+        long n = 0;
+        double t0 = now();
+        while (now() - t0 < seconds) {
+            rc_study_grid_run(g, 0, 441, jobs, row_sink, NULL, &sum);
+            n += 441;
+        }
+        rate[jobs - 1] = n / (now() - t0);
+    }
+    /* plain loops over the single-design APIs */
+    rc_analysis_options ao = rc_analysis_defaults();
+    ao.n_speeds = 0;
+    int na = 0;
+    double t0 = now();
+    while (now() - t0 < seconds / 2) {
+        rc_vehicle v = design(na++);
+        rc_model *m;
+        rc_results *r;
+        rc_model_create(&v, &m);
+        if (rc_analyze(m, ms, 4, &ao, &r, why, sizeof why) == RC_OK) rc_results_destroy(r);
+        rc_model_destroy(m);
+    }
+    double rate_analyze = na / (now() - t0);
+    rc_trim tb;
+    rc_model *mb;
+    rc_model_create(&base, &mb);
+    rc_trim_solve(mb, 20, &tb);
+    rc_model_destroy(mb);
+    rc_design_workspace *ws;
+    rc_design_workspace_create(ms, 4, so.grid, tb.wheelbase, &ws);
+    int ni = 0;
+    t0 = now();
+    while (now() - t0 < seconds / 2) {
+        rc_vehicle v = design(ni++);
+        rc_model *m;
+        rc_indices idx[4];
+        rc_model_create(&v, &m);
+        rc_design_indices(ws, m, &tb.state, idx);
+        rc_model_destroy(m);
+    }
+    double rate_indices = ni / (now() - t0);
+    rc_design_workspace_destroy(ws);
+
+    printf("study set-up (mission weights, base trim): %.1f ms\n", 1e3 * t_setup);
+    printf("engine, 21x21 dampings x 4 missions (trim, linearise, modes, FRFs, indices, adhesion):\n");
+    printf("  1 thread: %.0f designs/s (%.1f us per design)\n", rate[0], 1e6 / rate[0]);
+    printf("  2 threads: %.0f designs/s (%.2fx)\n", rate[1], rate[1] / rate[0]);
+    printf("plain loop over rc_analyze (FRF at 20 m/s, modes, 4 missions): %.0f designs/s; engine %.2fx\n",
+           rate_analyze, rate[0] / rate_analyze);
+    printf("plain loop over rc_design_indices (I0, Q0 only): %.0f designs/s; engine %.2fx\n", rate_indices,
+           rate[0] / rate_indices);
+    /* the whole command, process start included */
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "rm -rf /tmp/rc-bench-sweep && %s sweep %s/vehicles/scooter150.yaml "
+             "--set suspension.front.damping=500:1000:21 --set suspension.rear.damping=900:1800:21 -o /tmp/rc-bench-sweep -q",
+             cli, src);
+    double best = 1e9;
+    for (int r = 0; r < 3; r++) {
+        double a = now();
+        if (system(cmd) != 0) { fprintf(stderr, "sweep command failed\n"); return 1; }
+        double w = now() - a;
+        if (w < best) best = w;
+    }
+    if (system("rm -rf /tmp/rc-bench-sweep") != 0) return 1;
+    printf("ridecomfort sweep 21x21 dampings, 4 missions, figures, all cores: %.3f s wall (best of 3)\n", best);
+    printf("checksum: %.6g\n", sum);
+    rc_study_grid_destroy(g);
+    rc_study_destroy(st);
+    rc_vehicle_source_destroy(vs);
+    return 0;
+}
