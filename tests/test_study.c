@@ -1,12 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parameter paths (study.h): overrides land on the right field, every other
  * field is untouched, and bad paths or values are errors at the override. */
+#include <complex.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "ridecomfort/ridecomfort.h"
+#include "ridecomfort/frf.h"
 
 static rc_vehicle_source *src;
 
@@ -135,6 +137,59 @@ int main(void)
     check_error("geometry.wheelbase", 0.5, "geometry.wheelbase: expected more than the sum of the wheel radii");
     /* a key that exists in the schema but only as an alternative */
     check_error("suspension.front.free_length", 0.3, "expected either preload or free_length, found both");
+
+    /* the premise of the engine's damping shortcut (study.c damping_only):
+     * dampers do no work at trim, so the trims and every linear term but the
+     * rate terms are bit for bit those of the base, and rc_linearize_rates
+     * gives the rest bit for bit */
+    rc_vehicle w = base;
+    w.front.damping = 500;
+    w.rear.damping = 1800;
+    w.front_tyre.radial_damping = 100;
+    w.rear_tyre.radial_damping = 50;
+    rc_model *ma, *mb;
+    if (rc_model_create(&base, &ma) == RC_OK && rc_model_create(&w, &mb) == RC_OK) {
+        const double speeds[3] = { 14, 20, 26 };
+        for (int j = 0; j < 3; j++) {
+            rc_trim ta, tb;
+            rc_linear la, lb, lr;
+            CHECK(rc_trim_solve_from(ma, speeds[j], NULL, &ta) == RC_OK && rc_trim_solve_from(mb, speeds[j], NULL, &tb) == RC_OK,
+                  "trims at %g m/s", speeds[j]);
+            CHECK(memcmp(&ta.state, &tb.state, sizeof ta.state) == 0 && memcmp(&ta.forces, &tb.forces, sizeof ta.forces) == 0,
+                  "trim at %g m/s independent of damping", speeds[j]);
+            rc_linearize(ma, &ta, RC_LINEARIZE_STEP, &la);
+            rc_linearize(mb, &ta, RC_LINEARIZE_STEP, &lb);
+            lr = la;
+            rc_linearize_rates(mb, &ta, RC_LINEARIZE_STEP, &lr);
+            CHECK(memcmp(&lr, &lb, sizeof lr) == 0, "rate terms alone give the whole linearisation at %g m/s", speeds[j]);
+            CHECK(memcmp(la.C, lb.C, sizeof la.C) != 0, "C depends on damping");
+        }
+        /* the vectorised grid evaluation against the per-point modal sum */
+        rc_trim t;
+        rc_linear l;
+        rc_frf *f;
+        if (rc_trim_solve(ma, 20, &t) == RC_OK && rc_linearize(ma, &t, RC_LINEARIZE_STEP, &l) == RC_OK &&
+            rc_frf_create(&l, &f) == RC_OK) {
+            enum { NF = 401 };
+            int sel[4] = { 0, 1, l.n_out, l.n_out + 1 };
+            static double _Complex G[NF * 8], P[8];
+            rc_frf_eval_grid(f, NF, 0.05, 4, sel, G);
+            double worst = 0;
+            for (int i = 0; i < NF; i++) {
+                rc_frf_eval_outputs(f, i * 0.05, 4, sel, P);
+                for (int k = 0; k < 8; k++) {
+                    double e = cabs(G[i * 8 + k] - P[k]) / (cabs(P[k]) + 1e-300);
+                    if (i > 0 && e > worst) worst = e;
+                    if (i == 0) CHECK(G[k] == 0, "grid FRF at 0 Hz is 0");
+                }
+            }
+            /* rounding of two orderings of the same 11-term modal sum: well below 1e-12 */
+            CHECK(worst < 1e-12, "grid FRF differs from rc_frf_eval_outputs by %g relative", worst);
+            rc_frf_destroy(f);
+        }
+        rc_model_destroy(ma);
+        rc_model_destroy(mb);
+    }
 
     rc_vehicle_source_destroy(src);
     rc_diag_list_clear(&d);

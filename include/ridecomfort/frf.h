@@ -26,6 +26,12 @@ int rc_frf_n_outputs(const rc_frf *f);
 void rc_frf_eval(const rc_frf *f, double freq_hz, double _Complex *H);
 /// H of the n_sel outputs listed in sel[] only: n_sel×2 row-major.
 void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *sel, double _Complex *H);
+/// H of the n_sel outputs in sel[] at f_i = i df, i = 0 .. n-1 (Hz): n × n_sel × 2
+/// row-major, equal to rc_frf_eval_outputs at each f_i to rounding (about
+/// 1e-15 relative; the modal sums are ordered differently, vectorised across
+/// frequencies, with AVX2 chosen at run time where available, the same bits
+/// either way).
+void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double _Complex *H);
 /// Reference solution by one complex LU solve (LAPACK zgesv) of
 /// (K - w^2 M + i w C) Q = (K_road + i w C_road): same layout as rc_frf_eval.
 /// Errors: RC_ERR_SINGULAR.

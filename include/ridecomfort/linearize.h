@@ -32,5 +32,10 @@ typedef struct {
 /// Linearise about a trim by central differences with steps `step` (m, rad)
 /// for coordinates and 10*step (m/s, rad/s) for rates. Errors: none (RC_OK).
 rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out);
+/// Only the terms in the rates (C, C_road, Lqd, Lfd) of rc_linearize,
+/// computed the same way, the rest of *lin kept: for a vehicle that differs
+/// from the one *lin was made from only in damping coefficients, which leave
+/// the trim and every other term unchanged bit for bit. Errors: none (RC_OK).
+rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin);
 
 #endif

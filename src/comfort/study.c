@@ -34,6 +34,10 @@ struct rc_study {
     bool speed_has_frf[RC_STUDY_MAX_MISSIONS + 1];
     int mission_speed[RC_STUDY_MAX_MISSIONS];
     rc_state guess;             /* the base's trim at frf_speed */
+    rc_trim base_trim[RC_STUDY_MAX_MISSIONS + 1];  /* the base's trims at each speed, in analyze's order */
+    rc_linear base_lin[RC_STUDY_MAX_MISSIONS + 1]; /* and its linearisations */
+    double *wa0;                /* n_missions × n_f: the weights at the base's mission wheelbases */
+    double complex *w0;         /* n_missions × n_f */
 };
 
 struct rc_study_workspace {
@@ -79,6 +83,8 @@ void rc_study_destroy(rc_study *s)
     if (!s) return;
     for (int k = 0; k < s->n_missions; k++) rc_mission_weights_destroy(s->weights[k]);
     free(s->w2);
+    free(s->wa0);
+    free(s->w0);
     free(s);
 }
 
@@ -100,6 +106,37 @@ static void plan_speeds(rc_study *s)
         s->speed_has_frf[j] = true;
         s->mission_speed[k] = j;
     }
+}
+
+/* The base's trims and linearisations at every speed, as linear_chain makes them. */
+static rc_status base_chain(rc_study *s, char *why, size_t n)
+{
+    rc_model *m;
+    rc_status st = rc_model_create(&s->base, &m);
+    for (int j = 0; j < s->n_speeds && st == RC_OK; j++) {
+        rc_trim *t = &s->base_trim[j];
+        st = rc_trim_solve_from(m, s->speed[j], j ? &s->base_trim[0].state : NULL, t);
+        if (st != RC_OK) snprintf(why, n, "base design at %g m/s: %s", s->speed[j], t->message);
+        else rc_linearize(m, t, RC_LINEARIZE_STEP, &s->base_lin[j]);
+    }
+    rc_model_destroy(m);
+    return st;
+}
+
+static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double complex *w);
+
+/* The weights at the base's wheelbase of each mission: what every design
+ * with that wheelbase (damping changes) gets, evaluated once. */
+static rc_status base_weights(rc_study *s)
+{
+    size_t nf = (size_t)s->opt.grid.n, nm = (size_t)(s->n_missions ? s->n_missions : 1);
+    s->wa0 = malloc(nm * nf * sizeof *s->wa0);
+    s->w0 = malloc(nm * nf * sizeof *s->w0);
+    if (!s->wa0 || !s->w0) return RC_ERR_NOMEM;
+    rc_status st = RC_OK;
+    for (int k = 0; k < s->n_missions && st == RC_OK; k++)
+        st = weights_at(s, k, s->base_trim[s->mission_speed[k]].wheelbase, &s->wa0[k * nf], &s->w0[k * nf]);
+    return st;
 }
 
 rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
@@ -142,6 +179,8 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
     }
     if (st != RC_OK) { rc_study_destroy(s); return st; }
     plan_speeds(s);
+    if ((st = base_chain(s, why, n)) == RC_OK) st = base_weights(s);
+    if (st != RC_OK) { rc_study_destroy(s); return st; }
     *out = s;
     return RC_OK;
 }
@@ -207,23 +246,33 @@ static rc_status frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc
     rc_status st = rc_frf_create(lin, &f);
     if (st != RC_OK) return st;
     double complex *H = &ws->H[(size_t)j * ws->nf * N_OUT * 2];
-    for (int i = 0; i < ws->nf; i++) rc_frf_eval_outputs(f, i * s->opt.grid.df, N_OUT, sel, &H[(size_t)i * N_OUT * 2]);
+    rc_frf_eval_grid(f, ws->nf, s->opt.grid.df, N_OUT, sel, H);
     rc_frf_destroy(f);
     return RC_OK;
 }
 
 /* Trims, modes and FRFs at every speed; false after a failure (in res). */
-static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_model *m, rc_study_result *res)
+static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_model *m, bool damping_only,
+                         rc_study_result *res)
 {
     rc_trim t0, t;
     rc_linear lin;
     for (int j = 0; j < s->n_speeds; j++) {
         rc_trim *tt = j ? &t : &t0;
-        /* as analyze: the modal-table speed from the solver's own start, the
-         * others from that trim, so every row equals analyze's digits */
-        rc_status st = rc_trim_solve_from(m, s->speed[j], j ? &t0.state : NULL, tt);
-        if (st != RC_OK) { fail(res, st, s->speed[j], tt->message); return false; }
-        rc_linearize(m, tt, RC_LINEARIZE_STEP, &lin);
+        if (damping_only) {
+            /* dampers do no work at trim: the base's trim and every term but
+             * the rate terms are this design's, bit for bit */
+            *tt = s->base_trim[j];
+            lin = s->base_lin[j];
+            rc_linearize_rates(m, tt, RC_LINEARIZE_STEP, &lin);
+        } else {
+            /* as analyze: the modal-table speed from the solver's own start, the
+             * others from that trim, so every row equals analyze's digits */
+            rc_status ts = rc_trim_solve_from(m, s->speed[j], j ? &t0.state : NULL, tt);
+            if (ts != RC_OK) { fail(res, ts, s->speed[j], tt->message); return false; }
+            rc_linearize(m, tt, RC_LINEARIZE_STEP, &lin);
+        }
+        rc_status st;
         if (j == 0) {
             rc_modes md;
             st = rc_modes_compute(m, tt, &lin, &md);
@@ -254,18 +303,42 @@ static rc_status weights_at(const rc_study *s, int k, double p, double *wa, doub
     return st;
 }
 
+/* rc_weighted_rms with RC_W_NONE (|W| = 1 exactly), without the weighting calls. */
+static double unweighted_rms(int n, double df, const double *psd, double fmax)
+{
+    double s = 0, prev = 0;
+    for (int i = 0; i < n; i++) {
+        double f = i * df, y = psd[i];
+        if (i > 0) {
+            double f0 = f - df;
+            if (f0 >= fmax) break;
+            double h = df, t = 1;
+            if (f > fmax) { h = fmax - f0; t = h / df; }
+            s += 0.5 * h * (2 * prev + t * (y - prev));
+        }
+        prev = y;
+    }
+    return sqrt(s);
+}
+
 static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int k, rc_study_mission *out)
 {
     const int nf = ws->nf, j = s->mission_speed[k];
-    rc_status st = weights_at(s, k, ws->wheelbase[j], ws->wa, ws->w);
-    if (st != RC_OK) return st;
+    const double *wa = &s->wa0[(size_t)k * nf];
+    const double complex *w = &s->w0[(size_t)k * nf];
+    if (ws->wheelbase[j] != s->base_trim[j].wheelbase) {
+        rc_status st = weights_at(s, k, ws->wheelbase[j], ws->wa, ws->w);
+        if (st != RC_OK) return st;
+        wa = ws->wa;
+        w = ws->w;
+    }
     const double complex *H = &ws->H[(size_t)j * nf * N_OUT * 2];
     for (int o = 0; o < N_OUT; o++) {
         for (int i = 0; i < nf; i++) {
             ws->hf[i] = H[((size_t)i * N_OUT + o) * 2];
             ws->hr[i] = H[((size_t)i * N_OUT + o) * 2 + 1];
         }
-        rc_mean_psd(nf, ws->hf, ws->hr, ws->wa, ws->w, ws->g[o], NULL);
+        rc_mean_psd(nf, ws->hf, ws->hr, wa, w, ws->g[o], NULL);
     }
     size_t nfs = (size_t)nf;
     rc_indices idx = rc_indices_compute_w(&s->missions[k], nf, s->opt.grid.df, &s->w2[2 * k * nfs],
@@ -275,9 +348,22 @@ static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int 
     out->index_Q = idx.index_Q;
     out->index_Q0 = idx.index_Q0;
     double fmax = (nf - 1) * s->opt.grid.df;
-    for (int w = 0; w < 2; w++)
-        out->adhesion[w] = rc_weighted_rms(nf, s->opt.grid.df, ws->g[2 + w], RC_W_NONE, fmax) / ws->static_load[j][w];
+    for (int t = 0; t < 2; t++)
+        out->adhesion[t] = unweighted_rms(nf, s->opt.grid.df, ws->g[2 + t], fmax) / ws->static_load[j][t];
     return RC_OK;
+}
+
+/* Whether v is the base with other damping coefficients only (suspension
+ * dampers, tyre radial damping): forces that vanish at trim, where every
+ * rate is zero but surge and wheel spin, which move no damper. */
+static bool damping_only(const rc_vehicle *base, const rc_vehicle *v)
+{
+    rc_vehicle b = *base;
+    b.front.damping = v->front.damping;
+    b.rear.damping = v->rear.damping;
+    b.front_tyre.radial_damping = v->front_tyre.radial_damping;
+    b.rear_tyre.radial_damping = v->rear_tyre.radial_damping;
+    return memcmp(&b, v, sizeof b) == 0;
 }
 
 rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const rc_vehicle *v,
@@ -287,7 +373,7 @@ rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const
     rc_model *m;
     rc_status st = rc_model_create(v, &m);
     if (st != RC_OK) return st;
-    if (linear_chain(s, ws, m, res))
+    if (linear_chain(s, ws, m, damping_only(&s->base, v), res))
         for (int k = 0; k < s->n_missions && st == RC_OK; k++) st = mission_indices(s, ws, k, &res->mission[k]);
     rc_model_destroy(m);
     return st;

@@ -114,6 +114,94 @@ void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *
     }
 }
 
+/* ---- the whole grid at once, vectorised across frequencies ---- */
+
+#define GRID_CHUNK 32
+#define GRID_MAX_SEL 8
+
+/* Residue products of the selected outputs: A = R X0, B = R X1, split into
+ * real and imaginary parts, [j][input][mode]. */
+typedef struct {
+    double ar[GRID_MAX_SEL][2][RC_NS_MAX], ai[GRID_MAX_SEL][2][RC_NS_MAX];
+    double br[GRID_MAX_SEL][2][RC_NS_MAX], bi[GRID_MAX_SEL][2][RC_NS_MAX];
+} grid_terms;
+
+static void grid_prepare(const rc_frf *f, int n_sel, const int *sel, grid_terms *t)
+{
+    for (int j = 0; j < n_sel; j++)
+        for (int w = 0; w < 2; w++)
+            for (int k = 0; k < f->ns; k++) {
+                double complex r = f->R[sel[j] * f->ns + k];
+                double complex a = r * f->X0[k * 2 + w], b = r * f->X1[k * 2 + w];
+                t->ar[j][w][k] = creal(a); t->ai[j][w][k] = cimag(a);
+                t->br[j][w][k] = creal(b); t->bi[j][w][k] = cimag(b);
+            }
+}
+
+/* One chunk of m frequencies om[] (rad/s): sums over the modes of
+ * (A + i om B) / (i om - lam) into hr, hi [j][input][m]. Plain loops over the
+ * frequencies, the same operations in the same order for every lane, so the
+ * compiler's vector code (SSE2, or AVX2 where target_clones picks it) gives
+ * the same bits as the scalar one. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
+                       double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+    double gr[GRID_CHUNK], gi[GRID_CHUNK];
+    for (int j = 0; j < n_sel; j++)
+        for (int w = 0; w < 2; w++)
+            for (int i = 0; i < GRID_CHUNK; i++) hr[j][w][i] = hi[j][w][i] = 0;
+    for (int k = 0; k < f->ns; k++) {
+        double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
+        for (int i = 0; i < m; i++) {
+            double b = om[i] - li, d = a * a + b * b;
+            gr[i] = a / d;
+            gi[i] = -b / d;
+        }
+        for (int j = 0; j < n_sel; j++)
+            for (int w = 0; w < 2; w++) {
+                double Ar = t->ar[j][w][k], Ai = t->ai[j][w][k], Br = t->br[j][w][k], Bi = t->bi[j][w][k];
+                double *xr = hr[j][w], *xi = hi[j][w];
+                for (int i = 0; i < m; i++) {
+                    double pr = Ar - om[i] * Bi, pi = Ai + om[i] * Br;
+                    xr[i] += pr * gr[i] - pi * gi[i];
+                    xi[i] += pr * gi[i] + pi * gr[i];
+                }
+            }
+    }
+}
+
+void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)
+{
+    if (n_sel > GRID_MAX_SEL) {
+        for (int i = 0; i < n; i++) rc_frf_eval_outputs(f, i * df, n_sel, sel, &H[(size_t)i * n_sel * 2]);
+        return;
+    }
+    grid_terms t;
+    grid_prepare(f, n_sel, sel, &t);
+    double hr[GRID_MAX_SEL][2][GRID_CHUNK], hi[GRID_MAX_SEL][2][GRID_CHUNK], om[GRID_CHUNK];
+    for (int i0 = 0; i0 < n; i0 += GRID_CHUNK) {
+        int m = n - i0 < GRID_CHUNK ? n - i0 : GRID_CHUNK;
+        for (int i = 0; i < m; i++) om[i] = 2 * M_PI * ((i0 + i) * df);
+        grid_chunk(f, &t, n_sel, m, om, hr, hi);
+        for (int i = 0; i < m; i++) {
+            double complex s = I * om[i];
+            double complex *h = &H[(size_t)(i0 + i) * n_sel * 2];
+            for (int j = 0; j < n_sel; j++) {
+                int o = sel[j];
+                for (int w = 0; w < 2; w++) {
+                    double complex x = hr[j][w][i] + I * hi[j][w][i];
+                    if (o < f->n_acc) h[j * 2 + w] = s * x;
+                    else h[j * 2 + w] = x + f->Lf[(o - f->n_acc) * 2 + w] + s * f->Lfd[(o - f->n_acc) * 2 + w];
+                }
+            }
+            if (i0 + i == 0) memset(h, 0, (size_t)(n_sel * 2) * sizeof *h); /* the FRF at 0 Hz is 0 */
+        }
+    }
+}
+
 void rc_frf_eval(const rc_frf *f, double freq_hz, double complex *H)
 {
     int sel[RC_FRF_MAX_OUT];

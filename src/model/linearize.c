@@ -82,3 +82,26 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
     }
     return RC_OK;
 }
+
+rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin)
+{
+    rc_state s = t->state;
+    double col[RC_NQ], lc[2];
+    for (int j = 0; j < RC_NQ; j++) {
+        central(m, &s, &s.qd[j], 10 * step, col);
+        for (int i = 0; i < RC_NQ; i++) lin->C[i * RC_NQ + j] = col[i];
+    }
+    for (int w = 0; w < 2; w++) {
+        central(m, &s, &s.road_rate[w], 10 * step, col);
+        for (int i = 0; i < RC_NQ; i++) lin->C_road[i * 2 + w] = -col[i];
+    }
+    for (int j = 0; j < RC_NQ; j++) {
+        central_load(m, &s, &s.qd[j], 10 * step, lc);
+        for (int w = 0; w < 2; w++) lin->Lqd[w * RC_NQ + j] = lc[w];
+    }
+    for (int r = 0; r < 2; r++) {
+        central_load(m, &s, &s.road_rate[r], 10 * step, lc);
+        for (int w = 0; w < 2; w++) lin->Lfd[w * 2 + r] = lc[w];
+    }
+    return RC_OK;
+}

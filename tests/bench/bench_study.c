@@ -22,6 +22,15 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* CPU time of this thread: the machine may be shared, and the stages are
+ * single-threaded; wall time is reported where threads matter. */
+static double cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 static rc_mission ms[4];
 static rc_vehicle base;
 
@@ -44,37 +53,37 @@ static void stages(double seconds, rc_grid grid)
     double _Complex *H = malloc((size_t)grid.n * 8 * sizeof *H);
     double speeds[4] = { 20, 20, 0, 0 };
     for (int k = 0; k < 4; k++) speeds[k] = rc_speed_mean(&ms[k].speed);
-    double t_end = now() + seconds;
-    while (now() < t_end) {
+    double t_end = cpu() + seconds;
+    while (cpu() < t_end) {
         rc_vehicle v = design(n);
         rc_model *m;
         rc_model_create(&v, &m);
-        double a = now();
+        double a = cpu();
         rc_trim t0, tm[3];
         rc_trim_solve_from(m, 20, NULL, &t0);
         double sp[3] = { speeds[0], speeds[2], speeds[3] };
         for (int j = 0; j < 3; j++) rc_trim_solve_from(m, sp[j], &t0.state, &tm[j]);
-        double b = now();
+        double b = cpu();
         rc_linear l0, lm[3];
         rc_linearize(m, &t0, RC_LINEARIZE_STEP, &l0);
         for (int j = 0; j < 3; j++) rc_linearize(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
-        double c = now();
+        double c = cpu();
         rc_modes md;
         rc_modes_compute(m, &t0, &l0, &md);
-        double d = now();
+        double d = cpu();
         rc_frf *f[3];
         for (int j = 0; j < 3; j++) rc_frf_create(&lm[j], &f[j]);
-        double e = now();
+        double e = cpu();
         int sel[4] = { 0, 1, lm[0].n_out, lm[0].n_out + 1 };
         for (int j = 0; j < 3; j++)
             for (int i = 0; i < grid.n; i++) rc_frf_eval_outputs(f[j], i * grid.df, 4, sel, &H[(size_t)i * 8]);
-        double g = now();
+        double g = cpu();
         for (int j = 0; j < 3; j++) rc_frf_destroy(f[j]);
         rc_model_destroy(m);
         t[0] += b - a; t[1] += c - b; t[2] += d - c; t[3] += e - d; t[4] += g - e;
         n++;
     }
-    printf("stages, us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (dgeev) %.1f, "
+    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (dgeev) %.1f, "
            "FRF set-up x3 (state space, dgeev, residues) %.1f, FRF on %d points x3 %.1f\n",
            n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n);
     free(H);
@@ -120,22 +129,23 @@ int main(int argc, char **argv)
     stages(seconds / 2, so.grid);
 
     /* the engine over the 441 designs, repeated, on 1 and 2 threads */
-    double rate[2], sum = 0;
+    double rate[2], rate_cpu = 0, sum = 0;
     for (int jobs = 1; jobs <= 2; jobs++) {
         long n = 0;
-        double t0 = now();
+        double t0 = now(), c0 = cpu();
         while (now() - t0 < seconds) {
             rc_study_grid_run(g, 0, 441, jobs, row_sink, NULL, &sum);
             n += 441;
         }
         rate[jobs - 1] = n / (now() - t0);
+        if (jobs == 1) rate_cpu = n / (cpu() - c0);
     }
     /* plain loops over the single-design APIs */
     rc_analysis_options ao = rc_analysis_defaults();
     ao.n_speeds = 0;
     int na = 0;
-    double t0 = now();
-    while (now() - t0 < seconds / 2) {
+    double t0 = cpu();
+    while (cpu() - t0 < seconds / 2) {
         rc_vehicle v = design(na++);
         rc_model *m;
         rc_results *r;
@@ -143,7 +153,7 @@ int main(int argc, char **argv)
         if (rc_analyze(m, ms, 4, &ao, &r, why, sizeof why) == RC_OK) rc_results_destroy(r);
         rc_model_destroy(m);
     }
-    double rate_analyze = na / (now() - t0);
+    double rate_analyze = na / (cpu() - t0);
     rc_trim tb;
     rc_model *mb;
     rc_model_create(&base, &mb);
@@ -152,8 +162,8 @@ int main(int argc, char **argv)
     rc_design_workspace *ws;
     rc_design_workspace_create(ms, 4, so.grid, tb.wheelbase, &ws);
     int ni = 0;
-    t0 = now();
-    while (now() - t0 < seconds / 2) {
+    t0 = cpu();
+    while (cpu() - t0 < seconds / 2) {
         rc_vehicle v = design(ni++);
         rc_model *m;
         rc_indices idx[4];
@@ -161,17 +171,18 @@ int main(int argc, char **argv)
         rc_design_indices(ws, m, &tb.state, idx);
         rc_model_destroy(m);
     }
-    double rate_indices = ni / (now() - t0);
+    double rate_indices = ni / (cpu() - t0);
     rc_design_workspace_destroy(ws);
 
     printf("study set-up (mission weights, base trim): %.1f ms\n", 1e3 * t_setup);
     printf("engine, 21x21 dampings x 4 missions (trim, linearise, modes, FRFs, indices, adhesion):\n");
-    printf("  1 thread: %.0f designs/s (%.1f us per design)\n", rate[0], 1e6 / rate[0]);
-    printf("  2 threads: %.0f designs/s (%.2fx)\n", rate[1], rate[1] / rate[0]);
-    printf("plain loop over rc_analyze (FRF at 20 m/s, modes, 4 missions): %.0f designs/s; engine %.2fx\n",
-           rate_analyze, rate[0] / rate_analyze);
-    printf("plain loop over rc_design_indices (I0, Q0 only): %.0f designs/s; engine %.2fx\n", rate_indices,
-           rate[0] / rate_indices);
+    printf("  1 thread: %.0f designs/s of CPU time (%.1f us per design), %.0f designs/s wall\n", rate_cpu, 1e6 / rate_cpu,
+           rate[0]);
+    printf("  2 threads: %.0f designs/s wall (%.2fx the 1-thread wall rate)\n", rate[1], rate[1] / rate[0]);
+    printf("plain loop over rc_analyze (FRF at 20 m/s, modes, 4 missions): %.1f designs/s CPU; engine %.0fx\n",
+           rate_analyze, rate_cpu / rate_analyze);
+    printf("plain loop over rc_design_indices (I0, Q0 only): %.0f designs/s CPU; engine %.2fx\n", rate_indices,
+           rate_cpu / rate_indices);
     /* the whole command, process start included */
     char cmd[4096];
     snprintf(cmd, sizeof cmd, "rm -rf /tmp/rc-bench-sweep && %s sweep %s/vehicles/scooter150.yaml "
