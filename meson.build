@@ -21,6 +21,8 @@ add_project_arguments(cc.get_supported_arguments([
   '-Werror=pointer-arith',
   '-Werror=sign-compare',
   '-Wno-unused-parameter',
+  # Only declarations marked RC_API (include/ridecomfort/api.h) are exported.
+  '-fvisibility=hidden',
 ]), language : 'c')
 
 # libFuzzer: every object of ours carries the coverage instrumentation; the
@@ -59,6 +61,7 @@ summary({
 }, section : 'Dependencies')
 
 pub_inc = include_directories('include')
+subdir('include/ridecomfort')
 
 conf = configuration_data()
 conf.set_quoted('RC_VERSION', meson.project_version())
@@ -69,7 +72,5 @@ version_inc = include_directories('.')
 # One static library per stage of the data flow (src/<stage>/meson.build);
 # a stage uses only the stages listed before it.
 subdir('src')
-
-install_subdir('include/ridecomfort', install_dir : get_option('includedir'))
 
 subdir('tests')

@@ -9,6 +9,7 @@ ridecomfort_lib = library('ridecomfort',
   dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, pangocairo_dep, osmesa_dep,
                   gif_dep, thread_dep, webp_dep],
   version : meson.project_version(),
+  soversion : meson.project_version().split('.')[0],
   install : true)
 ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
   include_directories : pub_inc,

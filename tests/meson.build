@@ -9,8 +9,10 @@ endif
 foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig', 'ride', 'simulate']
   exe = executable('test_' + t, 'test_' + t + '.c',
     c_args : test_args,
-    dependencies : [ridecomfort_dep, fftw_dep, cairo_dep, gif_dep],
-    include_directories : pub_inc)
+    # the plotting module is private to src/output: linked from its static library
+    link_with : t == 'plot' ? [output_lib] : [],
+    dependencies : [ridecomfort_dep, fftw_dep, cairo_dep, pangocairo_dep, gif_dep],
+    include_directories : t == 'plot' ? [pub_inc, output_inc] : [pub_inc])
   test(t, exe, suite : 'unit', timeout : 120)
 endforeach
 
@@ -58,3 +60,14 @@ test('optimize-cli', find_program('python3'),
 
 test('slurm', find_program('sh'), args : [files('slurm.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cluster', timeout : 300)
+# Exported symbols (nm -D) against the RC_API declarations of the public headers.
+nm = find_program('nm')
+test('api-symbols', find_program('python3'),
+  args : [files('check_api.py'), nm.full_path(), ridecomfort_lib, meson.project_source_root() / 'include' / 'ridecomfort'],
+  suite : 'api')
+
+# The umbrella header compiles and links as C++ (extern "C" guards).
+if add_languages('cpp', required : false, native : false)
+  test('api-cxx', executable('test_api_cxx', 'test_api_cxx.cpp',
+    dependencies : [ridecomfort_dep], override_options : ['cpp_std=c++17']), suite : 'api')
+endif

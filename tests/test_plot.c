@@ -8,7 +8,7 @@
 #include <cairo.h>
 
 #include "check.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 
 static void test_ticks(void)
 {

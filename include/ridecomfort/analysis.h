@@ -8,6 +8,9 @@
 #include "ridecomfort/frf.h"
 #include "ridecomfort/modes.h"
 #include "ridecomfort/rig.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 #define RC_MAX_SPEEDS 16
 #define RC_OUT_NAME 80
@@ -25,7 +28,7 @@ typedef struct {
     int relin_nodes;           /* fixed speed nodes for that comparison (24) */
 } rc_analysis_options;
 
-rc_analysis_options rc_analysis_defaults(void);
+RC_API rc_analysis_options rc_analysis_defaults(void);
 
 /// Whether a mission's linear result can be trusted (issue 12 item 6). Each
 /// check assumes Gaussian responses, as the linear spectral method does:
@@ -113,15 +116,15 @@ typedef struct {
 /// The full analysis from either source. A measured source is interpolated
 /// by rc_rig_interp; a grid beyond the measured band, or --relinearize, is
 /// RC_ERR_INPUT with `why` naming the band. Other errors as rc_analyze.
-rc_status rc_analyze_source(const rc_frf_source *src, const rc_mission *missions, int n_missions,
-                            const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
+RC_API rc_status rc_analyze_source(const rc_frf_source *src, const rc_mission *missions, int n_missions,
+                                   const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
 
 /// Full frequency-domain analysis of a vehicle over missions. Errors:
 /// RC_ERR_NO_TRIM, RC_ERR_UNSTABLE, RC_ERR_NOT_SPD, RC_ERR_EIGEN,
 /// RC_ERR_SINGULAR, RC_ERR_NOMEM; `why` (size n) names the speed or mission.
-rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
-                     const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
-void rc_results_destroy(rc_results *r);
+RC_API rc_status rc_analyze(const rc_model *m, const rc_mission *missions, int n_missions,
+                            const rc_analysis_options *opt, rc_results **out, char *why, size_t n);
+RC_API void rc_results_destroy(rc_results *r);
 
 /// Check a mission result's linear assumptions (see rc_validity), with the
 /// trim and linearisation it was computed from (model may be NULL: then only
@@ -156,10 +159,12 @@ rc_status rc_analysis_work(const rc_mission *missions, int n_missions, const rc_
 /// prepared once (rc_mission_weights) and trims started from `guess` (may be
 /// NULL). idx has n_missions entries. Errors as rc_analyze.
 typedef struct rc_design_workspace rc_design_workspace;
-rc_status rc_design_workspace_create(const rc_mission *missions, int n_missions, rc_grid grid,
-                                     double wheelbase, rc_design_workspace **out);
-void rc_design_workspace_destroy(rc_design_workspace *ws);
-rc_status rc_design_indices(rc_design_workspace *ws, const rc_model *m, const rc_state *guess,
-                            rc_indices *idx);
+RC_API rc_status rc_design_workspace_create(const rc_mission *missions, int n_missions, rc_grid grid,
+                                            double wheelbase, rc_design_workspace **out);
+RC_API void rc_design_workspace_destroy(rc_design_workspace *ws);
+RC_API rc_status rc_design_indices(rc_design_workspace *ws, const rc_model *m, const rc_state *guess,
+                                   rc_indices *idx);
+
+RC_END_DECLS
 
 #endif

@@ -7,17 +7,22 @@
 #include "ridecomfort/template.h"
 #include "ridecomfort/status.h"
 #include "ridecomfort/vehicle.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /// Read and validate a vehicle file (following `extends:`), filling *v.
 /// Returns RC_OK, or RC_ERR_INPUT / RC_ERR_IO with every problem in *diags.
-rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *diags);
+RC_API rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag_list *diags);
 
 /// Read and validate a mission file (and its CSV speed log, if any).
 /// Errors as rc_config_load_vehicle.
-rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag_list *diags);
+RC_API rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag_list *diags);
 
 /// Read and validate a report template; mission paths are resolved relative
 /// to the template. Errors as rc_config_load_vehicle.
-rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags);
+RC_API rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags);
+
+RC_END_DECLS
 
 #endif

@@ -3,6 +3,9 @@
 #define RIDECOMFORT_DIAG_H
 
 #include <stddef.h>
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /// One input diagnostic; line and column are 1-based (0: unknown).
 typedef struct {
@@ -20,13 +23,15 @@ typedef struct {
 
 /// Append a diagnostic (printf-style message). Copies all strings; 0, or -1 when
 /// out of memory (the list is then unchanged).
-int rc_diag_add(rc_diag_list *l, const char *file, int line, int column,
-                 const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+RC_API int rc_diag_add(rc_diag_list *l, const char *file, int line, int column,
+                        const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 
 /// Format diagnostic i as "file:line:col: error: message" (malloc'd; caller frees).
-char *rc_diag_format(const rc_diag_list *l, size_t i);
+RC_API char *rc_diag_format(const rc_diag_list *l, size_t i);
 
 /// Free all diagnostics; accepts NULL.
-void rc_diag_list_clear(rc_diag_list *l);
+RC_API void rc_diag_list_clear(rc_diag_list *l);
+
+RC_END_DECLS
 
 #endif

@@ -4,6 +4,9 @@
 
 #include <stdbool.h>
 #include "ridecomfort/linearize.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* Periodic forced response of the linearised vehicle riding over a road at
  * its trim speed: the rear wheel meets the profile the wheelbase later, the
@@ -22,14 +25,16 @@ typedef struct rc_forced rc_forced;
 /// x_front is the design x of the front contact (m). A bump enters at 3.5 m
 /// ahead of the rear contact at t = 0 and repeats with the loop period.
 /// Errors: RC_ERR_INPUT (non-positive sizes), RC_ERR_SINGULAR, RC_ERR_NOMEM.
-rc_status rc_forced_create(const rc_linear *lin, const rc_road_input *road, double x_front, rc_forced **out);
-void rc_forced_destroy(rc_forced *f);
+RC_API rc_status rc_forced_create(const rc_linear *lin, const rc_road_input *road, double x_front, rc_forced **out);
+RC_API void rc_forced_destroy(rc_forced *f);
 /// Loop period (s): one sine period, or the bump's passage and settling.
-double rc_forced_period(const rc_forced *f);
+RC_API double rc_forced_period(const rc_forced *f);
 /// Road elevation (m) at x (m, vehicle frame, rear contact at 0) at time t.
-double rc_forced_road(const rc_forced *f, double x, double t);
+RC_API double rc_forced_road(const rc_forced *f, double x, double t);
 /// Deviation of the coordinates from the trim at time t (n values); the
 /// mean road level (the zeroth harmonic) is left out.
-void rc_forced_motion(const rc_forced *f, double t, double *dq);
+RC_API void rc_forced_motion(const rc_forced *f, double t, double *dq);
+
+RC_END_DECLS
 
 #endif

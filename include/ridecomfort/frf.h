@@ -3,6 +3,9 @@
 #define RIDECOMFORT_FRF_H
 
 #include "ridecomfort/linearize.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* Frequency response of the linearised vehicle to the road elevation under
  * each wheel (column 0 front, column 1 rear). Outputs: the accelerations of
@@ -17,29 +20,31 @@ typedef struct rc_frf rc_frf;
 /// evaluated in O(states × outputs) per frequency. Errors: RC_ERR_NOT_SPD,
 /// RC_ERR_EIGEN, RC_ERR_SINGULAR (defective eigenvectors), RC_ERR_UNSTABLE
 /// (a growing mode: no steady response exists), RC_ERR_NOMEM.
-rc_status rc_frf_create(const rc_linear *lin, rc_frf **out);
+RC_API rc_status rc_frf_create(const rc_linear *lin, rc_frf **out);
 /// Free; accepts NULL.
-void rc_frf_destroy(rc_frf *f);
+RC_API void rc_frf_destroy(rc_frf *f);
 /// Number of outputs (comfort outputs + 2 tyre loads).
-int rc_frf_n_outputs(const rc_frf *f);
+RC_API int rc_frf_n_outputs(const rc_frf *f);
 /// H at freq_hz: n_out×2 row-major.
-void rc_frf_eval(const rc_frf *f, double freq_hz, double _Complex *H);
+RC_API void rc_frf_eval(const rc_frf *f, double freq_hz, double _Complex *H);
 /// H of the n_sel outputs listed in sel[] only: n_sel×2 row-major.
-void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *sel, double _Complex *H);
+RC_API void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *sel, double _Complex *H);
 /// H of the n_sel outputs in sel[] at f_i = i df, i = 0 .. n-1 (Hz): n × n_sel × 2
 /// row-major, equal to rc_frf_eval_outputs at each f_i to rounding (about
 /// 1e-15 relative; the modal sums are ordered differently, vectorised across
 /// frequencies, with AVX2 chosen at run time where available, the same bits
 /// either way).
-void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double _Complex *H);
+RC_API void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double _Complex *H);
 /// Reference solution by one complex LU solve (LAPACK zgesv) of
 /// (K - w^2 M + i w C) Q = (K_road + i w C_road): same layout as rc_frf_eval.
 /// Errors: RC_ERR_SINGULAR.
-rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double _Complex *H);
+RC_API rc_status rc_frf_direct(const rc_linear *lin, double freq_hz, double _Complex *H);
 
 /// Coordinate response to the road inputs at freq_hz (> 0): Q (n×2
 /// row-major, column 0 front) with (K - w^2 M + i w C) Q = K_road + i w C_road.
 /// Errors: RC_ERR_SINGULAR.
-rc_status rc_linear_response(const rc_linear *lin, double freq_hz, double _Complex *Q);
+RC_API rc_status rc_linear_response(const rc_linear *lin, double freq_hz, double _Complex *Q);
+
+RC_END_DECLS
 
 #endif

@@ -3,6 +3,9 @@
 #define RIDECOMFORT_LINEARIZE_H
 
 #include "ridecomfort/trim.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 #define RC_MAX_OUTPUTS (2 * RC_MAX_POINTS)
 
@@ -31,11 +34,13 @@ typedef struct {
 
 /// Linearise about a trim by central differences with steps `step` (m, rad)
 /// for coordinates and 10*step (m/s, rad/s) for rates. Errors: none (RC_OK).
-rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out);
+RC_API rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out);
 /// Only the terms in the rates (C, C_road, Lqd, Lfd) of rc_linearize,
 /// computed the same way, the rest of *lin kept: for a vehicle that differs
 /// from the one *lin was made from only in damping coefficients, which leave
 /// the trim and every other term unchanged bit for bit. Errors: none (RC_OK).
-rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin);
+RC_API rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin);
+
+RC_END_DECLS
 
 #endif

@@ -5,6 +5,9 @@
 #include <stdbool.h>
 #include "ridecomfort/road.h"
 #include "ridecomfort/weighting.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 #define RC_MAX_BINS 128
 
@@ -34,10 +37,10 @@ typedef struct {
 } rc_speed_density;
 
 /// Density at v (1/(m/s)); 0 outside [vmin, vmax].
-double rc_speed_pdf(const rc_speed_density *d, double v);
+RC_API double rc_speed_pdf(const rc_speed_density *d, double v);
 /// Mean and standard deviation (m/s).
-double rc_speed_mean(const rc_speed_density *d);
-double rc_speed_std(const rc_speed_density *d);
+RC_API double rc_speed_mean(const rc_speed_density *d);
+RC_API double rc_speed_std(const rc_speed_density *d);
 
 /// A typical journey: speed density, road, weighting and index settings.
 typedef struct {
@@ -54,7 +57,7 @@ typedef struct {
 
 /// Defaults: uniform 5-35 m/s on the paper's average road, Wd/Wk/Wh,
 /// kx = 1.4, kz = 1, 20 Hz, no duration, 8 panels.
-rc_mission rc_mission_defaults(void);
+RC_API rc_mission rc_mission_defaults(void);
 
 /// Uniform frequency grid f_i = i df, i = 0 .. n-1 (Hz).
 typedef struct {
@@ -71,7 +74,7 @@ typedef struct {
 /// geometrically towards the endpoints of beta densities. Returns the node
 /// count (<= RC_MAX_SPEED_NODES).
 #define RC_MAX_SPEED_NODES 16384
-int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w);
+RC_API int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w);
 
 typedef struct rc_mission_weights rc_mission_weights;
 
@@ -80,15 +83,17 @@ typedef struct rc_mission_weights rc_mission_weights;
 /// does not redo the speed quadrature (series remainder < 6e-11 relative;
 /// beyond its range the moments are recomputed at the new wheelbase).
 /// Errors: RC_ERR_NOMEM.
-rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,
-                                    rc_mission_weights **out);
-void rc_mission_weights_destroy(rc_mission_weights *mw);
+RC_API rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,
+                                           rc_mission_weights **out);
+RC_API void rc_mission_weights_destroy(rc_mission_weights *mw);
 /// Per-Hz weights at wheelbase p (m): wa[i] = int G(f_i, V) p(V) dV (m^2/Hz) and
 /// w[i] = int G(f_i, V) exp(i 2 pi f_i p / V) p(V) dV = 2 pi (w_r + i w_i).
 /// Errors: RC_ERR_NOMEM (when a recomputation fails).
-rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double _Complex *w);
+RC_API rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double _Complex *w);
 /// Whether rc_mission_weights_eval at wheelbase p (m) uses the series as it
 /// is (true: it does not recompute, so mw is only read and may be shared).
-bool rc_mission_weights_covers(const rc_mission_weights *mw, double p);
+RC_API bool rc_mission_weights_covers(const rc_mission_weights *mw, double p);
+
+RC_END_DECLS
 
 #endif

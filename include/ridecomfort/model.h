@@ -5,6 +5,9 @@
 #include <stdbool.h>
 #include "ridecomfort/status.h"
 #include "ridecomfort/vehicle.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* Generalised coordinates of the in-plane model. Angles are counter-clockwise
  * positive seen from the right (x forward, z up), except where noted. */
@@ -54,43 +57,45 @@ typedef struct {
 } rc_forces;
 
 /// Build the model of a validated vehicle. Errors: RC_ERR_NOMEM.
-rc_status rc_model_create(const rc_vehicle *v, rc_model **out);
+RC_API rc_status rc_model_create(const rc_vehicle *v, rc_model **out);
 /// Free a model; accepts NULL.
-void rc_model_destroy(rc_model *m);
+RC_API void rc_model_destroy(rc_model *m);
 /// The vehicle the model was built from (borrowed).
-const rc_vehicle *rc_model_vehicle(const rc_model *m);
+RC_API const rc_vehicle *rc_model_vehicle(const rc_model *m);
 /// Total mass in kg.
-double rc_model_total_mass(const rc_model *m);
+RC_API double rc_model_total_mass(const rc_model *m);
 
 /// Name of coordinate i ("x", "z", "pitch", ...).
-const char *rc_coord_name(int i);
+RC_API const char *rc_coord_name(int i);
 /// True for coordinates that no force depends on (surge, wheel spins).
-bool rc_coord_is_cyclic(int i);
+RC_API bool rc_coord_is_cyclic(int i);
 
 /// Mass matrix at q, n×n row-major (kg, kg m, kg m^2).
-void rc_model_mass_matrix(const rc_model *m, const double *q, double *M);
+RC_API void rc_model_mass_matrix(const rc_model *m, const double *q, double *M);
 /// Residual of the equations of motion: r = M(q) qdd + h(q, qd) - Q(state), length n.
-void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, double *r);
+RC_API void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, double *r);
 /// Body kinematics at q (all bodies, indexed by rc_body_id).
-void rc_model_bodies(const rc_model *m, const double *q, rc_body_kin out[RC_NBODY]);
+RC_API void rc_model_bodies(const rc_model *m, const double *q, rc_body_kin out[RC_NBODY]);
 /// World position (m) and Jacobian d(pos)/dq (2×n row-major, may be NULL) of a
 /// point given in design coordinates and attached to body b.
-void rc_model_point(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
-                    double pos[2], double *J);
+RC_API void rc_model_point(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
+                           double pos[2], double *J);
 /// World acceleration (m/s^2, x and z) of a point given in design coordinates
 /// and attached to body b, at coordinates q, rates qd and accelerations qdd.
-void rc_model_point_accel(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
-                          const double *qd, const double *qdd, double acc[2]);
+RC_API void rc_model_point_accel(const rc_model *m, rc_body_id b, rc_vec2 design, const double *q,
+                                 const double *qd, const double *qdd, double acc[2]);
 /// Pose of body b at q as the rigid map from design coordinates to the
 /// world: world = R(angle) design + (tx, tz), R counter-clockwise in x-z.
-void rc_model_pose(const rc_model *m, rc_body_id b, const double *q, double *tx, double *tz, double *angle);
+RC_API void rc_model_pose(const rc_model *m, rc_body_id b, const double *q, double *tx, double *tz, double *angle);
 /// Accelerations qdd (length n) at a state: solves M(q) qdd = Q - h by
 /// Cholesky. Errors: RC_ERR_NOT_SPD when the mass matrix is not positive definite.
-rc_status rc_model_accel(const rc_model *m, const rc_state *s, double *qdd);
+RC_API rc_status rc_model_accel(const rc_model *m, const rc_state *s, double *qdd);
 /// World x (m) and its rate (m/s) of the front and rear wheel centres, under which
 /// the radial tyres touch the road (index RC_FRONT, RC_REAR); vx may be NULL.
-void rc_model_contact_x(const rc_model *m, const double *q, const double *qd, double x[2], double vx[2]);
+RC_API void rc_model_contact_x(const rc_model *m, const double *q, const double *qd, double x[2], double vx[2]);
 /// Element forces at a state.
-void rc_model_forces(const rc_model *m, const rc_state *s, rc_forces *out);
+RC_API void rc_model_forces(const rc_model *m, const rc_state *s, rc_forces *out);
+
+RC_END_DECLS
 
 #endif

@@ -4,6 +4,9 @@
 
 #include <stdbool.h>
 #include "ridecomfort/linearize.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 typedef enum {
     RC_MODE_BOUNCE, RC_MODE_PITCH, RC_MODE_FRONT_HOP, RC_MODE_REAR_HOP,
@@ -39,7 +42,9 @@ typedef struct {
 /// their rates; eigenvalues with |lambda| < 1e-9 1/s (free rigid-body motion)
 /// are left out. Errors: RC_ERR_NOT_SPD, RC_ERR_EIGEN, RC_ERR_UNSTABLE (the
 /// table is still filled; unstable modes have eigen_re > 0).
-rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
-                           rc_modes *out);
+RC_API rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                                  rc_modes *out);
+
+RC_END_DECLS
 
 #endif

@@ -6,6 +6,9 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/anim.h"
 #include "ridecomfort/template.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /// Everything a report is made from.
 typedef struct {
@@ -28,6 +31,8 @@ typedef struct {
 /// animations, also DIR/modes/<mode>.gif and keyframe strips shown on a page.
 /// Errors: RC_ERR_IO (why says which file), RC_ERR_NOMEM, or a numerical
 /// status from a sensitivity map.
-rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n);
+RC_API rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n);
+
+RC_END_DECLS
 
 #endif

@@ -2,6 +2,10 @@
 #ifndef RIDECOMFORT_STATUS_H
 #define RIDECOMFORT_STATUS_H
 
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
+
 typedef enum {
     RC_OK = 0,
     RC_ERR_INPUT,          /* invalid input: see the diagnostics */
@@ -18,6 +22,8 @@ typedef enum {
 } rc_status;
 
 /// Short English name of a status; never NULL, static storage.
-const char *rc_status_str(rc_status s);
+RC_API const char *rc_status_str(rc_status s);
+
+RC_END_DECLS
 
 #endif

@@ -10,10 +10,9 @@
 #include "ridecomfort/status.h"
 #include "ridecomfort/mission.h"
 #include "ridecomfort/vehicle.h"
+#include "ridecomfort/api.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+RC_BEGIN_DECLS
 
 #define RC_MAX_PATH_LEN 128
 
@@ -34,35 +33,35 @@ typedef struct rc_vehicle_source rc_vehicle_source;
 
 /// Read a vehicle file and validate it as rc_config_load_vehicle does.
 /// Errors: RC_ERR_INPUT, RC_ERR_IO (every problem in *diags), RC_ERR_NOMEM.
-rc_status rc_vehicle_source_load(const char *path, rc_vehicle_source **out, rc_diag_list *diags);
+RC_API rc_status rc_vehicle_source_load(const char *path, rc_vehicle_source **out, rc_diag_list *diags);
 /// Free; accepts NULL.
-void rc_vehicle_source_destroy(rc_vehicle_source *s);
+RC_API void rc_vehicle_source_destroy(rc_vehicle_source *s);
 /// Number of files read: the vehicle file, then each file it extends.
-int rc_vehicle_source_n_files(const rc_vehicle_source *s);
+RC_API int rc_vehicle_source_n_files(const rc_vehicle_source *s);
 /// File i as opened (borrowed).
-const char *rc_vehicle_source_file(const rc_vehicle_source *s, int i);
+RC_API const char *rc_vehicle_source_file(const rc_vehicle_source *s, int i);
 /// The file's path as given to rc_vehicle_source_load (borrowed).
-const char *rc_vehicle_source_path(const rc_vehicle_source *s);
+RC_API const char *rc_vehicle_source_path(const rc_vehicle_source *s);
 /// The base vehicle with the n overrides applied (later ones win), validated
 /// by the vehicle schema: an unknown key (with a did-you-mean), a key that is
 /// not a number, an index out of range, a value outside the key's rule or a
 /// combination the schema rejects is an error in *diags pointing at the
 /// override. Errors: RC_ERR_INPUT, RC_ERR_NOMEM.
-rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_override *ov, int n,
-                                  rc_vehicle *v, rc_diag_list *diags);
+RC_API rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_override *ov, int n,
+                                         rc_vehicle *v, rc_diag_list *diags);
 /// The value the file gives at a numeric key path: true and *value, or false
 /// when the file leaves the key out (the schema's default applies) or the
 /// path is not a number in the file.
-bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value);
+RC_API bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value);
 
 /// Whether the vehicle schema checks the key at path against other keys
 /// (geometry, wheel radii, the rear spring's mounts and stroke, spring
 /// curves and free lengths): a grid validates such keys in every combination.
-bool rc_vehicle_path_is_coupled(const char *path);
+RC_API bool rc_vehicle_path_is_coupled(const char *path);
 
 /// Read a vehicle file with overrides: rc_vehicle_source_load then _apply.
-rc_status rc_config_load_vehicle_with(const char *path, const rc_override *ov, int n, rc_vehicle *v,
-                                      rc_diag_list *diags);
+RC_API rc_status rc_config_load_vehicle_with(const char *path, const rc_override *ov, int n, rc_vehicle *v,
+                                             rc_diag_list *diags);
 
 /* ---- the design engine: one design = base + overrides ---- */
 
@@ -75,9 +74,9 @@ rc_status rc_config_load_vehicle_with(const char *path, const rc_override *ov, i
 /// Modes reported per design, in this order (rc_study_mode_name).
 enum { RC_STUDY_BOUNCE, RC_STUDY_PITCH, RC_STUDY_FRONT_HOP, RC_STUDY_REAR_HOP, RC_STUDY_N_MODES };
 /// The status of a design as a CSV token: "ok", "no_trim", "unstable", ...
-const char *rc_study_status_name(rc_status st);
+RC_API const char *rc_study_status_name(rc_status st);
 /// "bounce", "pitch", "front_hop", "rear_hop".
-const char *rc_study_mode_name(int k);
+RC_API const char *rc_study_mode_name(int k);
 
 /// What a study evaluates, as `analyze` does.
 typedef struct {
@@ -86,7 +85,7 @@ typedef struct {
 } rc_study_options;
 
 /// Defaults: those of rc_analysis_defaults.
-rc_study_options rc_study_defaults(void);
+RC_API rc_study_options rc_study_defaults(void);
 
 /// The indices of one mission for one design.
 typedef struct {
@@ -111,33 +110,33 @@ typedef struct rc_study rc_study;
 /// Prepare a study of the designs of `src` over the missions (copied).
 /// Errors: RC_ERR_NO_TRIM and the other numerical failures of the base design
 /// (why names them), RC_ERR_INPUT (too many missions), RC_ERR_NOMEM.
-rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
-                          const rc_study_options *opt, rc_study **out, char *why, size_t n);
+RC_API rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
+                                 const rc_study_options *opt, rc_study **out, char *why, size_t n);
 /// Free; accepts NULL.
-void rc_study_destroy(rc_study *s);
+RC_API void rc_study_destroy(rc_study *s);
 /// Number of missions.
-int rc_study_n_missions(const rc_study *s);
+RC_API int rc_study_n_missions(const rc_study *s);
 /// Mission k (borrowed).
-const rc_mission *rc_study_mission_at(const rc_study *s, int k);
+RC_API const rc_mission *rc_study_mission_at(const rc_study *s, int k);
 /// The base vehicle (borrowed).
-const rc_vehicle *rc_study_base(const rc_study *s);
+RC_API const rc_vehicle *rc_study_base(const rc_study *s);
 
 /// Scratch memory of one thread evaluating designs.
 typedef struct rc_study_workspace rc_study_workspace;
-rc_status rc_study_workspace_create(const rc_study *s, rc_study_workspace **out);
+RC_API rc_status rc_study_workspace_create(const rc_study *s, rc_study_workspace **out);
 /// Free; accepts NULL.
-void rc_study_workspace_destroy(rc_study_workspace *ws);
+RC_API void rc_study_workspace_destroy(rc_study_workspace *ws);
 
 /// Evaluate a vehicle: trim, linearise, modes at frf_speed, FRFs and each
 /// mission's indices at its mean speed. A numerical failure is the design's
 /// result (res->status, res->message), not an error: returns RC_OK then.
 /// Errors: RC_ERR_NOMEM.
-rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const rc_vehicle *v,
-                                rc_study_result *res);
+RC_API rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const rc_vehicle *v,
+                                       rc_study_result *res);
 /// Evaluate base + overrides (validated as rc_vehicle_source_apply).
 /// Errors: RC_ERR_INPUT (diagnostics in *diags), RC_ERR_NOMEM.
-rc_status rc_study_eval(const rc_study *s, rc_study_workspace *ws, const rc_override *ov, int n,
-                        rc_study_result *res, rc_diag_list *diags);
+RC_API rc_status rc_study_eval(const rc_study *s, rc_study_workspace *ws, const rc_override *ov, int n,
+                               rc_study_result *res, rc_diag_list *diags);
 
 /* ---- full factorial grids ---- */
 
@@ -158,30 +157,29 @@ typedef struct rc_study_grid rc_study_grid;
 /// combination of the axes that enter rules across keys (geometry, mounts,
 /// springs), at most RC_STUDY_MAX_DESIGNS designs unless allow_large.
 /// Errors: RC_ERR_INPUT (diagnostics at the axes), RC_ERR_NOMEM.
-rc_status rc_study_grid_create(const rc_study *s, const rc_vehicle_source *src, const rc_study_axis *axes,
-                               int n_axes, bool allow_large, rc_study_grid **out, rc_diag_list *diags);
+RC_API rc_status rc_study_grid_create(const rc_study *s, const rc_vehicle_source *src, const rc_study_axis *axes,
+                                      int n_axes, bool allow_large, rc_study_grid **out, rc_diag_list *diags);
 /// Free; accepts NULL.
-void rc_study_grid_destroy(rc_study_grid *g);
+RC_API void rc_study_grid_destroy(rc_study_grid *g);
 /// Number of designs (product of the axis sizes).
-long rc_study_grid_size(const rc_study_grid *g);
+RC_API long rc_study_grid_size(const rc_study_grid *g);
 /// Value of axis a in design i.
-double rc_study_grid_value(const rc_study_grid *g, long i, int a);
+RC_API double rc_study_grid_value(const rc_study_grid *g, long i, int a);
 /// Evaluate design i (thread-safe with one workspace per thread). Errors: RC_ERR_NOMEM.
-rc_status rc_study_grid_eval(const rc_study_grid *g, rc_study_workspace *ws, long i, rc_study_result *res);
+RC_API rc_status rc_study_grid_eval(const rc_study_grid *g, rc_study_workspace *ws, long i, rc_study_result *res);
 
 /// Designs [first, first + count) in order, on `jobs` threads (>= 1): row()
 /// is called from the calling thread, in design order, for each; progress()
 /// (may be NULL) after each block with the designs done so far. Results do
 /// not depend on jobs. A non-zero return of row() stops the run with RC_ERR_IO.
 /// Errors: RC_ERR_NOMEM, RC_ERR_IO.
-rc_status rc_study_grid_run(const rc_study_grid *g, long first, long count, int jobs,
-                            int (*row)(void *user, long i, const rc_study_result *res),
-                            void (*progress)(void *user, long done, long total), void *user);
+RC_API rc_status rc_study_grid_run(const rc_study_grid *g, long first, long count, int jobs,
+                                   int (*row)(void *user, long i, const rc_study_result *res),
+                                   void (*progress)(void *user, long done, long total), void *user);
 /// Shard k (1-based) of n: the contiguous designs [*first, *first + *count).
-void rc_study_shard_range(long n_designs, int k, int n, long *first, long *count);
+RC_API void rc_study_shard_range(long n_designs, int k, int n, long *first, long *count);
 
-#ifdef __cplusplus
-}
-#endif
+
+RC_END_DECLS
 
 #endif

@@ -3,6 +3,9 @@
 #define RIDECOMFORT_TEMPLATE_H
 
 #include <stdbool.h>
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 #define RC_TPL_MAX_SECTIONS 48
 #define RC_TPL_MAX_LIST 16
@@ -50,6 +53,8 @@ typedef struct {
     rc_section sections[RC_TPL_MAX_SECTIONS];
 } rc_template;
 
-const char *rc_figure_kind_name(rc_figure_kind k);
+RC_API const char *rc_figure_kind_name(rc_figure_kind k);
+
+RC_END_DECLS
 
 #endif

@@ -3,6 +3,9 @@
 #define RIDECOMFORT_TRIM_H
 
 #include "ridecomfort/model.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /// Steady straight running at constant speed.
 typedef struct {
@@ -17,8 +20,10 @@ typedef struct {
 
 /// Find the trim at `speed` (m/s, > 0). Errors: RC_ERR_NO_TRIM (solver did not
 /// converge, a tyre lifts off, or a suspension is beyond its stops).
-rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out);
+RC_API rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out);
 /// As rc_trim_solve, trying `guess` (a nearby trim state, may be NULL) first.
-rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *guess, rc_trim *out);
+RC_API rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *guess, rc_trim *out);
+
+RC_END_DECLS
 
 #endif

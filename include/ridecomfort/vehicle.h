@@ -4,6 +4,9 @@
 
 #include <stdbool.h>
 #include "ridecomfort/vec.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* Vehicle description in the design configuration: x forward from the rear
  * contact point, z up from the road, both tyres touching the road undeformed,
@@ -91,17 +94,19 @@ typedef struct {
 } rc_vehicle;
 
 /// Name of a body as used in vehicle files ("frame", "swingarm", ...).
-const char *rc_body_name(rc_body_id b);
+RC_API const char *rc_body_name(rc_body_id b);
 
 /// Design position of the front axle (m): (wheelbase, front radius).
-rc_vec2 rc_vehicle_front_axle(const rc_vehicle *v);
+RC_API rc_vec2 rc_vehicle_front_axle(const rc_vehicle *v);
 
 /// Set the value at a vehicle-file key path such as
 /// "suspension.front.damping" (the parameters sweeps vary); false if the path
 /// is not one of them. No validation: the caller keeps values physical.
-bool rc_vehicle_set(rc_vehicle *v, const char *path, double value);
+RC_API bool rc_vehicle_set(rc_vehicle *v, const char *path, double value);
 
 /// Index of the comfort point with this name, or -1.
-int rc_vehicle_find_point(const rc_vehicle *v, const char *name);
+RC_API int rc_vehicle_find_point(const rc_vehicle *v, const char *name);
+
+RC_END_DECLS
 
 #endif

@@ -15,6 +15,6 @@ ridecomfort_exe = executable('ridecomfort', files(
     'optimize.c',
   ),
   include_directories : [pub_inc, version_inc, output_inc],
-  link_with : [output_lib],
+  link_with : [cli_io_lib],
   dependencies : [ridecomfort_dep],
   install : true)

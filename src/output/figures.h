@@ -3,7 +3,7 @@
 #ifndef RC_FIGURES_H
 #define RC_FIGURES_H
 
-#include "ridecomfort/plot.h"
+#include "plot.h"
 #include "ridecomfort/report.h"
 
 typedef struct {

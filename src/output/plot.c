@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plotting module: every figure of the report goes through here. */
-#include "ridecomfort/plot.h"
+#include "plot.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -845,9 +845,8 @@ static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doubl
     if (has_legend) draw_legend(cr, p, lx, ly);
 }
 
-void rc_figure_draw(rc_figure *f, void *cairo_context, double x, double y, double w, double h)
+void rc_figure_draw(rc_figure *f, cairo_t *cr, double x, double y, double w, double h)
 {
-    cairo_t *cr = cairo_context;
     cairo_save(cr);
     double pw = w / f->cols, ph = h / f->rows;
     for (int r = 0; r < f->rows; r++)
@@ -869,9 +868,8 @@ static void plain(const char *m, char *out, size_t n)
     out[k] = 0;
 }
 
-void rc_figure_csv(const rc_figure *f, void *file)
+void rc_figure_csv(const rc_figure *f, FILE *o)
 {
-    FILE *o = file;
     fputs("panel,series,x,y,x_name,y_name\n", o);
     for (int i = 0; i < f->rows * f->cols; i++) {
         const rc_panel *p = &f->panel[i];

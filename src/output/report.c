@@ -15,7 +15,7 @@
 #include "output.h"
 #include "rc_version.h"
 #include "ridecomfort/anim.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 #include "figures.h"
 #include "layout.h"
 #include "validity_note.h"

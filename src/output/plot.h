@@ -1,11 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-#ifndef RIDECOMFORT_PLOT_H
-#define RIDECOMFORT_PLOT_H
+#ifndef RC_PLOT_H
+#define RC_PLOT_H
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
+#include <cairo.h>
 
-/* One plotting module for every figure: panels of line series on linear or
+/* Private to src/output (the report's figures); not installed.
+ * One plotting module for every figure: panels of line series on linear or
  * log axes, phase axes in multiples of pi, polar (Nyquist) panels with
  * vectors, contour maps with labelled iso-lines, modal markers, legends that
  * avoid the data. Text is Pango markup. Output: PDF, SVG, PNG and the CSV of
@@ -84,11 +87,11 @@ void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double
 
 /// Write DIR/<name>.pdf, .svg, .png (at dpi) and .csv. Returns 0 or -1.
 int rc_figure_write(rc_figure *f, const char *dir, double dpi);
-/// Draw into a cairo context (void * to keep cairo out of this header) in the
-/// rectangle (x, y, w, h) in the context's units (points).
-void rc_figure_draw(rc_figure *f, void *cairo_context, double x, double y, double w, double h);
-/// Write the CSV of what is drawn to an open FILE *.
-void rc_figure_csv(const rc_figure *f, void *file);
+/// Draw into a cairo context in the rectangle (x, y, w, h) in the context's
+/// units (points).
+void rc_figure_draw(rc_figure *f, cairo_t *cr, double x, double y, double w, double h);
+/// Write the CSV of what is drawn to an open file.
+void rc_figure_csv(const rc_figure *f, FILE *o);
 
 /// Okabe-Ito colour-blind-safe palette, 8 colours: index -> r, g, b in 0..1.
 void rc_palette(int index, double rgb[3]);
