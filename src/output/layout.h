@@ -11,7 +11,7 @@
 #include <stddef.h>
 #include <cairo.h>
 
-#include "ridecomfort/plot.h"
+#include "plot.h"
 #include "ridecomfort/status.h"
 
 #define RC_LAYOUT_BODY 9.5      /* body text, points */
