@@ -45,6 +45,7 @@ cairo_dep = dependency('cairo')
 osmesa_dep = dependency('osmesa')
 gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'])
 thread_dep = dependency('threads')
+dl_dep = dependency('dl')
 webp_dep = dependency('libwebpmux', required : false)
 pangocairo_dep = dependency('pangocairo')
 
@@ -65,12 +66,38 @@ subdir('include/ridecomfort')
 
 conf = configuration_data()
 conf.set_quoted('RC_VERSION', meson.project_version())
-conf.set_quoted('RC_TEMPLATE_DIR', meson.project_source_root() / 'templates')
 configure_file(output : 'rc_version.h', configuration : conf)
 version_inc = include_directories('.')
+
+# Install layout. The library finds its data (and its renderer plugin)
+# relative to its own directory, so an installed tree can be moved.
+prefix = get_option('prefix')
+libdir_abs = prefix / get_option('libdir')
+pkgdatadir = prefix / get_option('datadir') / 'ridecomfort'
+pluginreldir = 'ridecomfort'                 # LIBDIR/ridecomfort
+plugindir = libdir_abs / pluginreldir
+# Relative paths when the directories are inside the prefix (the default).
+up_from_lib = ''
+foreach p : get_option('libdir').split('/')
+  up_from_lib += p != '' ? '../' : ''
+endforeach
+up_from_bin = ''
+foreach p : get_option('bindir').split('/')
+  up_from_bin += p != '' ? '../' : ''
+endforeach
+relocatable = not get_option('libdir').startswith('/') and not get_option('datadir').startswith('/') \
+  and not get_option('bindir').startswith('/')
+lib_to_data = relocatable ? up_from_lib + get_option('datadir') / 'ridecomfort' : pkgdatadir
+bin_to_lib = relocatable ? '$ORIGIN/' + up_from_bin + get_option('libdir') : libdir_abs
+summary({'data' : pkgdatadir, 'library to data' : lib_to_data, 'renderer plugin' : plugindir,
+         'binary rpath' : bin_to_lib}, section : 'Install layout')
 
 # One static library per stage of the data flow (src/<stage>/meson.build);
 # a stage uses only the stages listed before it.
 subdir('src')
 
+install_subdir('templates', install_dir : pkgdatadir)
+install_subdir('vehicles', install_dir : pkgdatadir)
+
+subdir('examples')
 subdir('tests')

@@ -16,3 +16,9 @@ ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
   dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, pangocairo_dep])
 
 subdir('cli')
+
+pkg = import('pkgconfig')
+pkg.generate(ridecomfort_lib,
+  name : 'ridecomfort',
+  description : 'Ride comfort of motorcycles by the frequency-domain method (Cossalter et al. 2006)',
+  variables : ['datadir=${prefix}/' + get_option('datadir') / 'ridecomfort', 'plugindir=${libdir}/' + pluginreldir])

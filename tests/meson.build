@@ -71,3 +71,9 @@ if add_languages('cpp', required : false, native : false)
   test('api-cxx', executable('test_api_cxx', 'test_api_cxx.cpp',
     dependencies : [ridecomfort_dep], override_options : ['cpp_std=c++17']), suite : 'api')
 endif
+
+# Install into a temporary destdir, move it, build examples/ against the
+# installed pkg-config file, run the installed command outside the source tree.
+test('install', find_program('sh'),
+  args : [files('install.sh'), meson.project_build_root(), meson.project_source_root()],
+  depends : [ridecomfort_exe, ridecomfort_lib], suite : 'install', timeout : 600)

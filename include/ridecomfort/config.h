@@ -23,6 +23,14 @@ RC_API rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag
 /// to the template. Errors as rc_config_load_vehicle.
 RC_API rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags);
 
+/// Directory of the shipped data: templates/ (report templates) and
+/// vehicles/ (example vehicles, vehicles/missions/ the paper's missions).
+/// $RIDECOMFORT_DATA_DIR when set and not empty; else found relative to the
+/// installed library (DATADIR/ridecomfort, so an installed tree may be
+/// moved), or the source tree for a library run from its build tree. Never
+/// NULL; static storage; thread-safe.
+RC_API const char *rc_data_dir(void);
+
 RC_END_DECLS
 
 #endif

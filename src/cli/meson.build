@@ -17,4 +17,5 @@ ridecomfort_exe = executable('ridecomfort', files(
   include_directories : [pub_inc, version_inc, output_inc],
   link_with : [cli_io_lib],
   dependencies : [ridecomfort_dep],
+  install_rpath : bin_to_lib,   # relocatable: the library beside the binary's prefix
   install : true)

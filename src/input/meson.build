@@ -14,6 +14,13 @@ input_lib = static_library('rcinput', files(
     'rig_schema.c',
     'thresholds_schema.c',
     'flatten.c',
+    'paths.c',
   ),
+  c_args : [
+    '-DRC_BUILD_ROOT="' + meson.project_build_root() + '"',
+    '-DRC_SOURCE_DATA_DIR="' + meson.project_source_root() + '"',
+    '-DRC_LIB_TO_DATA="' + lib_to_data + '"',
+    '-DRC_INSTALLED_DATA_DIR="' + pkgdatadir + '"',
+  ],
   include_directories : [pub_inc],
-  dependencies : [m_dep, yaml_dep])
+  dependencies : [m_dep, yaml_dep, thread_dep, dl_dep])

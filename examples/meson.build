@@ -1,0 +1,3 @@
+# The example of the README, built in the tree too (the install test builds
+# it again against the installed pkg-config file).
+executable('modes_i0', 'modes_i0.c', dependencies : [ridecomfort_dep])
