@@ -11,10 +11,9 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/diag.h"
 #include "ridecomfort/status.h"
+#include "ridecomfort/api.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+RC_BEGIN_DECLS
 
 #define RC_RESULT_NAME 96
 #define RC_MAX_RESULTS 64
@@ -33,25 +32,25 @@ typedef struct {
 
 /// Suspension travel at rest (trim at RC_STATIC_SPEED), front and rear, m.
 /// Errors: as rc_trim_solve (why names them).
-rc_status rc_static_sag(const rc_model *m, double sag[2], char *why, size_t n);
+RC_API rc_status rc_static_sag(const rc_model *m, double sag[2], char *why, size_t n);
 
 /// Whether a result name depends on the mission (I, I0, Q, Q0, weighted_rms_x,
 /// weighted_rms_z, adhesion_index.front/rear, point_weighted_rms.<output>): 1;
 /// a result of the vehicle alone (modes.<mode>.frequency_hz or .damping_ratio,
 /// static_sag.front/rear): 0; not a result name: -1.
-int rc_result_scope(const char *name);
+RC_API int rc_result_scope(const char *name);
 
 /// Value of result `name` for mission index k (ignored for vehicle results);
 /// mode names use '_' for spaces ("front_hop"). false when the name is not a
 /// result or names a mode or output this design does not have.
-bool rc_result_value(const rc_result_set *s, const char *name, int k, double *out);
+RC_API bool rc_result_value(const rc_result_set *s, const char *name, int k, double *out);
 
 /// Unit of a result ("m/s^2", "Hz", "1", "m", ...); "" when unknown.
-const char *rc_result_unit(const char *name);
+RC_API const char *rc_result_unit(const char *name);
 
 /// Every result of a design in a fixed order (per-mission ones first), at most
 /// max names of RC_RESULT_NAME characters; returns the count.
-int rc_result_names(const rc_result_set *s, char (*names)[RC_RESULT_NAME], int max);
+RC_API int rc_result_names(const rc_result_set *s, char (*names)[RC_RESULT_NAME], int max);
 
 /* ---- vehicle file differences ---- */
 
@@ -68,9 +67,9 @@ typedef struct {
 
 /// Read a vehicle file, merge what it `extends`, and list every leaf as
 /// path = value (sequence items as path[i]). Errors as rc_config_load_vehicle.
-rc_status rc_config_flatten(const char *path, rc_flat_list *out, rc_diag_list *diags);
+RC_API rc_status rc_config_flatten(const char *path, rc_flat_list *out, rc_diag_list *diags);
 /// Free the entries; accepts an empty list.
-void rc_flat_list_clear(rc_flat_list *l);
+RC_API void rc_flat_list_clear(rc_flat_list *l);
 
 /// A key whose value differs: the base's value or NULL (absent), the variant's or NULL.
 typedef struct {
@@ -81,7 +80,7 @@ typedef struct {
 /// so 750 equals 750.0); keys only in one are listed with NULL on the other
 /// side. `name` keys are left out. out has room for max; returns the count
 /// (which may exceed max). Pointers point into the lists.
-size_t rc_flat_differences(const rc_flat_list *base, const rc_flat_list *variant, rc_difference *out, size_t max);
+RC_API size_t rc_flat_differences(const rc_flat_list *base, const rc_flat_list *variant, rc_difference *out, size_t max);
 
 /* ---- thresholds ---- */
 
@@ -96,7 +95,7 @@ typedef enum {
 } rc_limit_kind;
 
 /// The key of a limit in a thresholds file ("min", "max_increase_percent", ...).
-const char *rc_limit_kind_name(rc_limit_kind k);
+RC_API const char *rc_limit_kind_name(rc_limit_kind k);
 
 /// One limit on one result, for one mission or for all.
 typedef struct {
@@ -116,13 +115,13 @@ typedef struct {
 
 /// Read and validate a thresholds file (schema in vehicles/README.md).
 /// Errors as rc_config_load_vehicle.
-rc_status rc_config_load_thresholds(const char *path, rc_thresholds *t, rc_diag_list *diags);
+RC_API rc_status rc_config_load_thresholds(const char *path, rc_thresholds *t, rc_diag_list *diags);
 
 /// Check that every threshold names a result that the base and each variant
 /// have, and a mission of the run; each problem is a diagnostic at the
 /// threshold's line. RC_OK or RC_ERR_INPUT.
-rc_status rc_thresholds_validate(const rc_thresholds *t, const rc_result_set *sets, int n_sets,
-                                 rc_diag_list *diags);
+RC_API rc_status rc_thresholds_validate(const rc_thresholds *t, const rc_result_set *sets, int n_sets,
+                                        rc_diag_list *diags);
 
 /// One threshold applied to one variant (and mission).
 typedef struct {
@@ -136,11 +135,10 @@ typedef struct {
 /// Apply every threshold to variant against base: one check per threshold
 /// and mission it applies to (a mission's own limit replaces the general
 /// one of the same result and kind). Returns the count (at most max).
-int rc_thresholds_check(const rc_thresholds *t, const rc_result_set *base, const rc_result_set *variant,
-                        rc_check *out, int max);
+RC_API int rc_thresholds_check(const rc_thresholds *t, const rc_result_set *base, const rc_result_set *variant,
+                               rc_check *out, int max);
 
-#ifdef __cplusplus
-}
-#endif
+
+RC_END_DECLS
 
 #endif

@@ -7,28 +7,8 @@ version_conf.set('MINOR', ver[1])
 version_conf.set('PATCH', ver[2])
 version_h = configure_file(input : 'version.h.in', output : 'version.h', configuration : version_conf)
 
-public_headers = files(
-  'api.h',
-  'status.h',
-  'vec.h',
-  'vehicle.h',
-  'diag.h',
-  'mission.h',
-  'template.h',
-  'study.h',
-  'config.h',
-  'model.h',
-  'trim.h',
-  'linearize.h',
-  'modes.h',
-  'frf.h',
-  'forced.h',
-  'road.h',
-  'weighting.h',
-  'comfort.h',
-  'analysis.h',
-  'report.h',
-  'anim.h',
-  'ridecomfort.h',
-)
-install_headers(public_headers, version_h, subdir : 'ridecomfort')
+# Every header of this folder is public (installed); the api test checks that
+# ridecomfort.h includes each and that each function in them is RC_API.
+install_subdir('.', install_dir : get_option('includedir') / 'ridecomfort',
+  exclude_files : ['meson.build', 'version.h.in'])
+install_headers(version_h, subdir : 'ridecomfort')

@@ -6,6 +6,9 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/road_synth.h"
 #include "ridecomfort/simulate.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* A simulated journey (paper section 4.5, Fig. 11): a synthesised road, a
  * speed history following the mission's speed density, the non-linear model
@@ -29,11 +32,11 @@ typedef struct {
 
 /// Errors: RC_ERR_INPUT when the sweeps cannot cover [vmin, vmax] within the
 /// duration at a_max, RC_ERR_NOMEM.
-rc_status rc_speed_history_create(const rc_speed_density *d, double duration, double lead_in,
-                                  double a_max, int sweeps, rc_speed_history **out);
-void rc_speed_history_destroy(rc_speed_history *h);
+RC_API rc_status rc_speed_history_create(const rc_speed_density *d, double duration, double lead_in,
+                                         double a_max, int sweeps, rc_speed_history **out);
+RC_API void rc_speed_history_destroy(rc_speed_history *h);
 /// Reference speed and acceleration at t; an rc_speed_fn.
-void rc_speed_history_eval(const void *h, double t, double *v, double *a);
+RC_API void rc_speed_history_eval(const void *h, double t, double *v, double *a);
 
 /* ---- signal processing ---- */
 
@@ -41,7 +44,7 @@ void rc_speed_history_eval(const void *h, double t, double *v, double *a);
 /// segments of nseg samples, each with its mean removed, overlapping by
 /// `overlap` samples; psd has nseg/2 + 1 points at f_i = i fs / nseg.
 /// Returns the number of segments averaged (0: n < nseg, psd untouched; -1: no memory).
-int rc_welch(const double *x, int n, double fs, int nseg, int overlap, double *psd);
+RC_API int rc_welch(const double *x, int n, double fs, int nseg, int overlap, double *psd);
 
 /// Cascade of second-order sections b0 + b1 z^-1 + b2 z^-2 over 1 + a1 z^-1 + a2 z^-2.
 typedef struct {
@@ -52,11 +55,11 @@ typedef struct {
 /// The ISO 2631-1 weighting w as a digital filter at sample rate fs: each
 /// analogue stage of weighting.c (Hh, Hl, Ht, Hs) by the bilinear transform
 /// prewarped at the stage's own corner frequency.
-rc_iir rc_weighting_iir(rc_weighting w, double fs);
+RC_API rc_iir rc_weighting_iir(rc_weighting w, double fs);
 /// Filter x (n samples) into y (may alias x), starting from rest.
-void rc_iir_filter(const rc_iir *f, const double *x, double *y, int n);
+RC_API void rc_iir_filter(const rc_iir *f, const double *x, double *y, int n);
 /// Complex response of the digital filter at f Hz.
-double _Complex rc_iir_response(const rc_iir *f, double fs, double freq_hz);
+RC_API double _Complex rc_iir_response(const rc_iir *f, double fs, double freq_hz);
 
 /* ---- the journey ---- */
 
@@ -75,7 +78,7 @@ typedef struct {
     rc_road_synth_options road;  /* length set from the journey */
 } rc_ride_options;
 
-rc_ride_options rc_ride_defaults(void);
+RC_API rc_ride_options rc_ride_defaults(void);
 
 typedef struct {
     rc_sim_result *sim;       /* full time histories (lead-in included) */
@@ -107,8 +110,10 @@ typedef struct {
 } rc_ride_result;
 
 /// Simulate a mission. Errors as rc_simulate and rc_analyze; `why` says where.
-rc_status rc_ride(const rc_model *m, const rc_mission *ms, const rc_ride_options *o,
-                  rc_ride_result **out, char *why, size_t nw);
-void rc_ride_result_destroy(rc_ride_result *r);
+RC_API rc_status rc_ride(const rc_model *m, const rc_mission *ms, const rc_ride_options *o,
+                         rc_ride_result **out, char *why, size_t nw);
+RC_API void rc_ride_result_destroy(rc_ride_result *r);
+
+RC_END_DECLS
 
 #endif

@@ -29,5 +29,9 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/report.h"
 #include "ridecomfort/anim.h"
+#include "ridecomfort/ride.h"
+#include "ridecomfort/road_synth.h"
+#include "ridecomfort/simulate.h"
+#include "ridecomfort/compare.h"
 
 #endif

@@ -9,6 +9,9 @@
 #include "ridecomfort/diag.h"
 #include "ridecomfort/frf.h"
 #include "ridecomfort/status.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 #define RC_RIG_NAME 80
 
@@ -38,14 +41,16 @@ typedef struct {
 /// Read a test description and the measurement file it names (UFF 58 or
 /// CSV), converting every FRF to response per pad displacement in SI units.
 /// Errors: RC_ERR_INPUT / RC_ERR_IO with every problem in *diags (file:line).
-rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags);
+RC_API rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags);
 /// Free the arrays of t; accepts a zeroed struct.
-void rc_rig_test_free(rc_rig_test *t);
+RC_API void rc_rig_test_free(rc_rig_test *t);
 
 /// Interpolate one channel onto frequency f (Hz): log-magnitude and unwrapped
 /// phase linear in f between measured points; below the first measured
 /// frequency f1 (<= low_band_max) the quasi-static law |H| ∝ f² with the
 /// phase at f1, H(0) = 0. Returns false above the measured band.
-bool rc_rig_interp(const rc_rig_test *t, int out, int pad, double f, double _Complex *H, double *coh);
+RC_API bool rc_rig_interp(const rc_rig_test *t, int out, int pad, double f, double _Complex *H, double *coh);
+
+RC_END_DECLS
 
 #endif

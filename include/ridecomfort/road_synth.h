@@ -4,6 +4,9 @@
 
 #include <stdint.h>
 #include "ridecomfort/road.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* A synthesised road profile w(s): a sum of cosines at the spatial
  * frequencies Ω_j = j / L (cycle/m) with amplitudes sqrt(2 G(Ω_j) ΔΩ) from
@@ -22,7 +25,7 @@ typedef struct {
 } rc_road_synth_options;
 
 /// Defaults as marked; length 1000 m, seed 1.
-rc_road_synth_options rc_road_synth_defaults(void);
+RC_API rc_road_synth_options rc_road_synth_defaults(void);
 
 typedef struct {
     int n;               /* samples */
@@ -34,11 +37,13 @@ typedef struct {
 } rc_road_profile;
 
 /// Synthesise a profile of road r. Errors: RC_ERR_INPUT (bad options), RC_ERR_NOMEM.
-rc_status rc_road_synthesize(const rc_road *r, const rc_road_synth_options *o, rc_road_profile **out);
-void rc_road_profile_destroy(rc_road_profile *p);
+RC_API rc_status rc_road_synthesize(const rc_road *r, const rc_road_synth_options *o, rc_road_profile **out);
+RC_API void rc_road_profile_destroy(rc_road_profile *p);
 /// Elevation (m) and slope at distance s (m, any real: periodic); an rc_road_fn.
-void rc_road_profile_eval(const void *profile, double s, double *w, double *slope);
+RC_API void rc_road_profile_eval(const void *profile, double s, double *w, double *slope);
 /// The road's one-sided spatial PSD per cycle/m, G(Ω) in m^3 (conventions.md).
-double rc_road_psd_cycle(const rc_road *r, double omega);
+RC_API double rc_road_psd_cycle(const rc_road *r, double omega);
+
+RC_END_DECLS
 
 #endif

@@ -4,6 +4,9 @@
 
 #include <stddef.h>
 #include "ridecomfort/trim.h"
+#include "ridecomfort/api.h"
+
+RC_BEGIN_DECLS
 
 /* Time integration of the full non-linear equations of motion over a road
  * profile w(s), both wheels on the same profile at their own contact points
@@ -32,7 +35,7 @@ typedef struct {
 } rc_sim_options;
 
 /// Defaults as marked above; duration 60 s, no road, no speed function.
-rc_sim_options rc_sim_defaults(void);
+RC_API rc_sim_options rc_sim_defaults(void);
 
 #define RC_SIM_MAX_OUT (2 * RC_MAX_POINTS)
 
@@ -62,9 +65,11 @@ typedef struct {
 /// for opt->duration. Errors: RC_ERR_NO_TRIM, RC_ERR_NOT_SPD, RC_ERR_INPUT
 /// (bad options), RC_ERR_NOMEM, RC_ERR_INTEGRATION (the step control failed);
 /// `why` (size nw) says where.
-rc_status rc_simulate(const rc_model *m, const rc_sim_options *opt, rc_sim_result **out,
-                      char *why, size_t nw);
+RC_API rc_status rc_simulate(const rc_model *m, const rc_sim_options *opt, rc_sim_result **out,
+                             char *why, size_t nw);
 /// Free a result; accepts NULL.
-void rc_sim_result_destroy(rc_sim_result *r);
+RC_API void rc_sim_result_destroy(rc_sim_result *r);
+
+RC_END_DECLS
 
 #endif

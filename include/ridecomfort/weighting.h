@@ -17,7 +17,7 @@ typedef struct {
 } rc_weighting_params;
 
 /// Parameters of w, or NULL for RC_W_NONE (static storage).
-const rc_weighting_params *rc_weighting_get_params(rc_weighting w);
+RC_API const rc_weighting_params *rc_weighting_get_params(rc_weighting w);
 
 /// Complex weighting W(i 2 pi f) (dimensionless); RC_W_NONE is 1.
 RC_API double _Complex rc_weighting_eval(rc_weighting w, double freq_hz);

@@ -171,4 +171,8 @@ typedef struct {
 /// Run compare (prints errors); the exit status, RC_EXIT_THRESHOLD when a threshold fails.
 int rc_cli_compare_run(rc_cli_compare_job *job);
 
+/// DATA/templates/design-review.yaml, DATA the installed data directory
+/// (rc_data_dir(): relative to the installed library, or $RIDECOMFORT_DATA_DIR).
+const char *rc_cli_default_template(void);
+
 #endif

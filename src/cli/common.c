@@ -179,3 +179,10 @@ void rc_cli_validity_notes(const rc_results *r)
         fputc('\n', stderr);
     }
 }
+
+const char *rc_cli_default_template(void)
+{
+    static char path[4096];
+    if (!path[0]) snprintf(path, sizeof path, "%s/templates/design-review.yaml", rc_data_dir());
+    return path;
+}

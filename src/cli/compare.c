@@ -31,9 +31,11 @@ typedef struct {
 static int parse(int argc, char **argv, compare_options *o)
 {
     *o = (compare_options){ .speed = 20, .dpi = 150 };
+    char def_missions[4200];
+    snprintf(def_missions, sizeof def_missions, "the four missions of %s", rc_cli_default_template());
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
-          .def = "the four missions of " RC_TEMPLATE_DIR "/design-review.yaml", .help = "mission file",
+          .def = def_missions, .help = "mission file",
           .cap = MAX_MISSIONS, .n = &o->n_missions },
         { .name = "thresholds", .type = RC_OPT_STRING, .to.str = &o->thresholds, .metavar = "T.yaml",
           .help = "limits on results (schema in vehicles/README.md); exit status 4 when one fails" },
@@ -81,7 +83,7 @@ static int load_missions(compare_options *o, rc_mission *ms)
     rc_diag_list d = { 0 };
     int bad = 0;
     if (o->n_missions == 0) {
-        if (rc_config_load_template(RC_TEMPLATE_DIR "/design-review.yaml", &tpl, &d) != RC_OK) {
+        if (rc_config_load_template(rc_cli_default_template(), &tpl, &d) != RC_OK) {
             rc_cli_print_diags(&d);
             rc_diag_list_clear(&d);
             return RC_EXIT_INPUT;

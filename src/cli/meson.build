@@ -15,7 +15,7 @@ ridecomfort_exe = executable('ridecomfort', files(
     'optimize.c',
   ),
   include_directories : [pub_inc, version_inc, output_inc],
-  link_with : [cli_io_lib],
+  link_with : [output_lib],   # internal output helpers (JSON writer, atomic files, results, comparison sheet)
   dependencies : [ridecomfort_dep],
   install_rpath : bin_to_lib,   # relocatable: the library beside the binary's prefix
   install : true)

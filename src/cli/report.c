@@ -33,9 +33,7 @@ typedef struct {
 
 static int parse(int argc, char **argv, report_options *o)
 {
-    static char default_tpl[4096];  /* the installed (or source tree's) default template */
-    snprintf(default_tpl, sizeof default_tpl, "%s/templates/design-review.yaml", rc_data_dir());
-    *o = (report_options){ .tpl_path = default_tpl, .dpi = 150 };
+    *o = (report_options){ .tpl_path = rc_cli_default_template(), .dpi = 150 };
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
           .def = "the template's", .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
@@ -43,7 +41,7 @@ static int parse(int argc, char **argv, report_options *o)
           .help = "report of a rig test's measured FRFs instead of a vehicle model (no vehicle, modes, "
                   "sensitivity or animation sections)" },
         { .name = "template", .type = RC_OPT_STRING, .to.str = &o->tpl_path, .metavar = "T.yaml",
-          .def = default_tpl, .help = "report template" },
+          .def = rc_cli_default_template(), .help = "report template" },
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
         { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",

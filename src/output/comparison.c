@@ -16,7 +16,7 @@
 #include "layout.h"
 #include "output.h"
 #include "rc_version.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 #include "text.h"
 
 #define BODY RC_LAYOUT_BODY

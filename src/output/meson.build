@@ -27,8 +27,3 @@ anim_lib = static_library('rcanim', files('render.c', 'anim.c'),
   include_directories : [pub_inc],
   dependencies : [m_dep, osmesa_dep, gif_dep, thread_dep, cairo_dep, pangocairo_dep, webp_dep, lapacke_dep])
 
-# JSON writer, atomic files and results files for the command line: the same
-# sources as in the library, where their symbols are hidden.
-cli_io_lib = static_library('rccliio', files('json.c', 'output.c', 'results_io.c'),
-  include_directories : [pub_inc, version_inc],
-  dependencies : [m_dep, lapacke_dep])
