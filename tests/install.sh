@@ -61,7 +61,7 @@ grep -qx "ridecomfort $ver" "$tmp/example.out" || { echo "FAIL: example version 
 python3 - "$tmp/example.out" "$tmp/modes.json" "$tmp/an/results.json" <<'PY' || fail=1
 import json, sys
 out = open(sys.argv[1]).read().split('\n')
-modes = {l.split(None, 4)[4]: float(l.split()[1]) for l in out if l.startswith('mode ')}
+modes = {l.split(None, 5)[5]: float(l.split()[1]) for l in out if l.startswith('mode ')}
 i0 = [float(l.split()[-1]) for l in out if l.startswith('mission ')]
 cli = {m['name']: m['frequency_hz'] for m in json.load(open(sys.argv[2]))['modes'] if not m['overdamped']}
 res = json.load(open(sys.argv[3]))
