@@ -77,3 +77,7 @@ endif
 test('install', find_program('sh'),
   args : [files('install.sh'), meson.project_build_root(), meson.project_source_root()],
   depends : [ridecomfort_exe, ridecomfort_lib], suite : 'install', timeout : 600)
+
+# The renderer plugin: loaded by animate only; a missing one is a named error.
+test('plugin', find_program('sh'), args : [files('plugin.sh'), ridecomfort_exe, meson.project_source_root()],
+  depends : [render_plugin], suite : 'cli', timeout : 300)

@@ -13,7 +13,7 @@ const char *rc_status_str(rc_status s)
     case RC_ERR_NOT_SPD: return "mass matrix not symmetric positive definite";
     case RC_ERR_EIGEN: return "eigenvalue solver did not converge";
     case RC_ERR_UNSTABLE: return "unstable vehicle: a mode grows at this speed";
-    case RC_ERR_GL: return "no OpenGL context: OSMesa could not create a 3.3 core context";
+    case RC_ERR_GL: return "no OpenGL context"; /* the message says why: OSMesa, or no renderer plugin */
     case RC_ERR_INTEGRATION: return "time integration failed";
     case RC_ERR_NOT_IDENTIFIABLE: return "not identifiable: the data do not determine the fitted parameters";
     }

@@ -22,8 +22,20 @@ output_lib = static_library('rcoutput', files(
   dependencies : [m_dep, cairo_dep, pangocairo_dep, lapacke_dep])
 
 anim_args = webp_dep.found() ? ['-DRC_HAVE_WEBP=1'] : []
-anim_lib = static_library('rcanim', files('render.c', 'anim.c'),
-  c_args : anim_args,
-  include_directories : [pub_inc],
-  dependencies : [m_dep, osmesa_dep, gif_dep, thread_dep, cairo_dep, pangocairo_dep, webp_dep, lapacke_dep])
+anim_lib = static_library('rcanim', files('render_loader.c', 'anim.c'),
+  c_args : anim_args + [
+    '-DRC_BUILD_PLUGIN_DIR="' + meson.project_build_root() / 'src' + '"',
+    '-DRC_PLUGIN_REL="' + pluginreldir + '"',
+  ],
+  include_directories : [pub_inc, include_directories('../input')],
+  dependencies : [m_dep, gif_dep, thread_dep, dl_dep, cairo_dep, pangocairo_dep, webp_dep, lapacke_dep])
+
+# The renderer itself (render.c, OSMesa) goes into the plugin built in
+# src/meson.build; its public functions are renamed there so that only the
+# forwarding functions of render_loader.c carry the public names.
+render_plugin_src = files('render.c', 'render_plugin.c')
+render_plugin_args = []
+foreach f : ['create', 'destroy', 'draw', 'project', 'width', 'height', 'helper']
+  render_plugin_args += '-Drc_renderer_' + f + '=rcp_renderer_' + f
+endforeach
 
