@@ -9,10 +9,9 @@
 #include <stddef.h>
 #include "ridecomfort/rig.h"
 #include "ridecomfort/study.h"
+#include "ridecomfort/api.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+RC_BEGIN_DECLS
 
 #define RC_FIT_MAX_PAR 12
 
@@ -31,7 +30,7 @@ typedef struct {
     double cond_max;            /* largest accepted condition number of the scaled Jacobian (1e5) */
 } rc_fit_options;
 
-rc_fit_options rc_fit_defaults(void);
+RC_API rc_fit_options rc_fit_defaults(void);
 
 /// What a fit found. Arrays on the measured frequency axis restricted to the band.
 typedef struct {
@@ -58,13 +57,12 @@ typedef struct {
 /// lacks: in *diags), RC_ERR_NOT_IDENTIFIABLE (singular or ill-conditioned
 /// Jacobian, a parameter at a bound: `why` names it), RC_ERR_NO_TRIM and the
 /// model's errors during the iterations, RC_ERR_NOMEM.
-rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fit_options *o,
-                 rc_fit_result **out, rc_diag_list *diags, char *why, size_t n);
+RC_API rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fit_options *o,
+                        rc_fit_result **out, rc_diag_list *diags, char *why, size_t n);
 /// Free; accepts NULL.
-void rc_fit_result_destroy(rc_fit_result *r);
+RC_API void rc_fit_result_destroy(rc_fit_result *r);
 
-#ifdef __cplusplus
-}
-#endif
+
+RC_END_DECLS
 
 #endif

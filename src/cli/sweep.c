@@ -177,7 +177,7 @@ static int load_missions(sweep_options *o, rc_mission *ms, char (*files)[1024])
     static rc_template tpl;
     rc_diag_list d = { 0 };
     if (o->n_missions == 0) {
-        const char *tp = RC_TEMPLATE_DIR "/design-review.yaml";
+        const char *tp = rc_cli_default_template();
         int e = rc_cli_load_failed(tp, rc_config_load_template(tp, &tpl, &d), &d);
         rc_diag_list_clear(&d);
         if (e) return e;

@@ -14,7 +14,7 @@
 #include <cairo-pdf.h>
 
 #include "output.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 #include "text.h"
 
 static int out_index(const rc_fit_result *r, const char *name)

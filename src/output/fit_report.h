@@ -4,7 +4,7 @@
 #define RC_OUTPUT_FIT_REPORT_H
 
 #include "ridecomfort/fit.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 
 /// Before/after overlays of the saddle FRFs and the weighted residuals
 /// (4 × 2 panels, `width` points wide). Errors: NULL.

@@ -3,7 +3,7 @@
 #ifndef RC_SIM_FIGURES_H
 #define RC_SIM_FIGURES_H
 
-#include "ridecomfort/plot.h"
+#include "plot.h"
 #include "ridecomfort/ride.h"
 
 /// Paper Fig. 11: mean PSDs of the saddle's x and z accelerations, linear

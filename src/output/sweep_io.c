@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "output.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 
 /* ---- identity ---- */
 
