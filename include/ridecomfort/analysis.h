@@ -129,8 +129,8 @@ RC_API void rc_results_destroy(rc_results *r);
 /// Check a mission result's linear assumptions (see rc_validity), with the
 /// trim and linearisation it was computed from (model may be NULL: then only
 /// the adhesion and acceleration checks). Errors: RC_ERR_NOMEM, RC_ERR_SINGULAR.
-rc_status rc_mission_validity(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_results *r,
-                              rc_mission_result *mr);
+RC_API rc_status rc_mission_validity(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_results *r,
+                                     rc_mission_result *mr);
 
 /* The work estimate, checked before any work by every command that analyses
  * (analyze, report, sweep, simulate, ...). Its unit is one term of the speed
