@@ -152,8 +152,8 @@ typedef struct {
 /// Work of rc_analyze(missions, opt) followed by `designs` design evaluations
 /// (sensitivity maps, sweeps; 0 for none) at wheelbase p (m), before doing it.
 /// RC_ERR_NOMEM when its scratch arrays cannot be allocated.
-rc_status rc_analysis_work(const rc_mission *missions, int n_missions, const rc_analysis_options *opt,
-                           double designs, double wheelbase_m, rc_work *out);
+RC_API rc_status rc_analysis_work(const rc_mission *missions, int n_missions, const rc_analysis_options *opt,
+                                  double designs, double wheelbase_m, rc_work *out);
 
 /// The fast path of a design sweep: I0 and Q0 of each mission, with weights
 /// prepared once (rc_mission_weights) and trims started from `guess` (may be

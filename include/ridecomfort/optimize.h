@@ -11,10 +11,9 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/compare.h"
 #include "ridecomfort/study.h"
+#include "ridecomfort/api.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+RC_BEGIN_DECLS
 
 #define RC_OPT_MAX_PARAMS 16
 #define RC_OPT_MAX_CONSTRAINTS 32
@@ -50,7 +49,7 @@ typedef struct {
 } rc_opt_problem;
 
 /// Defaults: no parameters, tolerance 1e-5, 400 iterations.
-rc_opt_problem rc_opt_defaults(void);
+RC_API rc_opt_problem rc_opt_defaults(void);
 
 /// One evaluated design.
 typedef struct {
@@ -88,8 +87,8 @@ bool rc_opt_engine_result(const char *name);
 /// given and every result of p is rc_opt_engine_result, else by rc_analyze. A design whose overrides the
 /// schema rejects gives RC_ERR_INPUT with diagnostics in *diags (may be NULL);
 /// a numerical failure is recorded in e->status and is not an error.
-rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,
-                          rc_diag_list *diags);
+RC_API rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,
+                                 rc_diag_list *diags);
 
 /// The result of a search.
 typedef struct {
@@ -109,11 +108,10 @@ typedef struct {
 /// from an infeasible start the search first reduces the violation.
 /// A start that lacks a named result ends the search at once (start.status
 /// RC_ERR_INPUT). Errors: RC_ERR_INPUT (overrides rejected; diags), RC_ERR_NOMEM.
-rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const double *x0, rc_opt_result *out,
-                      rc_opt_fn fn, void *user, rc_diag_list *diags);
+RC_API rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const double *x0, rc_opt_result *out,
+                             rc_opt_fn fn, void *user, rc_diag_list *diags);
 
-#ifdef __cplusplus
-}
-#endif
+
+RC_END_DECLS
 
 #endif

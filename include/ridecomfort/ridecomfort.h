@@ -29,6 +29,7 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/report.h"
 #include "ridecomfort/anim.h"
+#include "ridecomfort/optimize.h"
 #include "ridecomfort/fit.h"
 #include "ridecomfort/ride.h"
 #include "ridecomfort/road_synth.h"

@@ -16,7 +16,7 @@
 #include "output.h"
 #include "rc_version.h"
 #include "ridecomfort/optimize.h"
-#include "ridecomfort/plot.h"
+#include "plot.h"
 
 #define MAX_MISSIONS RC_CLI_MAX_MISSIONS
 
@@ -83,7 +83,7 @@ static int parse(int argc, char **argv, optimize_options *o)
           .help = "a limit on any result (<= or >=; without @MISSION: on every mission)",
           .cap = RC_OPT_MAX_CONSTRAINTS, .n = &o->n_constraints },
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
-          .def = "the four missions of " RC_TEMPLATE_DIR "/design-review.yaml", .help = "mission file",
+          .def = "the four missions of the default template, DATADIR/templates/design-review.yaml", .help = "mission file",
           .cap = MAX_MISSIONS, .n = &o->n_missions },
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
@@ -229,7 +229,7 @@ static int load_missions(optimize_options *o, rc_mission *ms)
     rc_diag_list d = { 0 };
     int bad = 0;
     if (o->n_missions == 0) {
-        if (rc_config_load_template(RC_TEMPLATE_DIR "/design-review.yaml", &tpl, &d) != RC_OK) {
+        if (rc_config_load_template(rc_cli_default_template(), &tpl, &d) != RC_OK) {
             rc_cli_print_diags(&d);
             rc_diag_list_clear(&d);
             return RC_EXIT_INPUT;
