@@ -81,7 +81,7 @@ typedef struct {
 /// Whether a result can be had from the design engine (rc_study_eval):
 /// I, I0, Q, Q0, adhesion_index.*, modes.{bounce,pitch,front_hop,rear_hop}.*,
 /// and static_sag.* (a trim at rest beside it). Others need a full analysis.
-bool rc_opt_engine_result(const char *name);
+RC_API bool rc_opt_engine_result(const char *name);
 
 /// Evaluate one design at parameter values x: through c->study when it is
 /// given and every result of p is rc_opt_engine_result, else by rc_analyze. A design whose overrides the
