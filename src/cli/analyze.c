@@ -118,9 +118,8 @@ int rc_cli_analyze(int argc, char **argv)
                     o.missions[k], ms[k].freq_max, (o.opt.grid.n - 1) * o.opt.grid.df);
             bad = RC_EXIT_INPUT;
         }
-    if (!bad && !o.frf)
-        bad = rc_cli_check_analysis("analyze", ms, o.n_missions, &o.opt, 0, &v, o.allow_large);
     rc_model *m = NULL;
+    if (!bad) bad = rc_cli_check_analysis("analyze", ms, o.n_missions, &o.opt, 0, o.frf ? test.wheelbase : v.wheelbase, o.allow_large);
     if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) bad = RC_EXIT_FAIL;
     if (bad) { rc_rig_test_free(&test); return bad; }
     rc_results *r;

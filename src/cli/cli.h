@@ -137,7 +137,7 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
 /// work estimate (rc_analysis_work) within RC_WORK_LIMIT and RC_MEMORY_LIMIT
 /// unless allow_large (--allow-large). Prints the error; returns the exit status.
 int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
-                          double designs, const rc_vehicle *v, bool allow_large);
+                          double designs, double wheelbase_m, bool allow_large);
 
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);

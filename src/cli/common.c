@@ -94,45 +94,6 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
 }
 
 
-/* One speed of an analysis within the plausible range (mission.h). */
-static int check_speed(const char *cmd, const char *what, double v)
-{
-    if (v > RC_MIN_SPEED_MPS && v <= RC_MAX_SPEED_MPS) return RC_EXIT_OK;
-    fprintf(stderr, "ridecomfort %s: error: %s: expected a speed above %g m/s and at most %g m/s "
-            "(a ride analysis is about steady running), found %g m/s\n", cmd, what, RC_MIN_SPEED_MPS,
-            RC_MAX_SPEED_MPS, v);
-    return RC_EXIT_INPUT;
-}
-
-int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
-                          double designs, const rc_vehicle *v, bool allow_large)
-{
-    int rc = check_speed(cmd, "linearisation speed", opt->frf_speed);
-    for (int i = 0; i < opt->n_speeds && !rc; i++) rc = check_speed(cmd, "speeds", opt->speeds[i]);
-    if (!rc) rc = check_speed(cmd, "Nyquist speed", opt->nyquist_speed);
-    double fmax = (opt->grid.n - 1) * opt->grid.df;
-    if (!rc && fmax > RC_MAX_FREQ_HZ + 1e-9) {
-        fprintf(stderr, "ridecomfort %s: error: frequency range: expected at most %g Hz (beyond what a ride "
-                "analysis can mean), found %g Hz\n", cmd, RC_MAX_FREQ_HZ, fmax);
-        rc = RC_EXIT_INPUT;
-    }
-    if (rc) return rc;
-    rc_work w;
-    if (rc_analysis_work(ms, n_missions, opt, designs, v->wheelbase, &w) != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
-        return RC_EXIT_FAIL;
-    }
-    rc_cli_info("work estimate: %.3g quadrature terms (limit %.3g), %.0f MiB of results (limit %.0f MiB)",
-                w.evaluations, RC_WORK_LIMIT, w.bytes / 1048576, RC_MEMORY_LIMIT / 1048576);
-    if (allow_large || (w.evaluations <= RC_WORK_LIMIT && w.bytes <= RC_MEMORY_LIMIT)) return RC_EXIT_OK;
-    fprintf(stderr, "ridecomfort %s: error: expected an analysis within %.3g quadrature terms and %.0f MiB, "
-            "found %.3g terms and %.0f MiB (%d frequency points, %d missions, %.0f designs): use a coarser grid "
-            "(--df), a lower --fmax, fewer missions or a smaller sensitivity grid, or --allow-large\n",
-            cmd, RC_WORK_LIMIT, RC_MEMORY_LIMIT / 1048576, w.evaluations, w.bytes / 1048576, opt->grid.n,
-            n_missions, designs);
-    return RC_EXIT_INPUT;
-}
-
 /* A document's date: explicit, a fixed one (a template's), SOURCE_DATE_EPOCH, or the
  * vehicle file's modification time (all reproducible for the same input). */
 int rc_cli_date(const char *cmd, const char *opt, const char *fixed, const char *file, char out[16])
@@ -178,4 +139,43 @@ void rc_cli_validity_notes(const rc_results *r)
         for (int i = 0; i < v->n_reasons; i++) fprintf(stderr, "%s %s", i ? ";" : "", v->reasons[i]);
         fputc('\n', stderr);
     }
+}
+
+/* One speed of an analysis within the plausible range (mission.h). */
+static int check_speed(const char *cmd, const char *what, double v)
+{
+    if (v > RC_MIN_SPEED_MPS && v <= RC_MAX_SPEED_MPS) return RC_EXIT_OK;
+    fprintf(stderr, "ridecomfort %s: error: %s: expected a speed above %g m/s and at most %g m/s "
+            "(a ride analysis is about steady running), found %g m/s\n", cmd, what, RC_MIN_SPEED_MPS,
+            RC_MAX_SPEED_MPS, v);
+    return RC_EXIT_INPUT;
+}
+
+int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
+                          double designs, double wheelbase_m, bool allow_large)
+{
+    int rc = check_speed(cmd, "linearisation speed", opt->frf_speed);
+    for (int i = 0; i < opt->n_speeds && !rc; i++) rc = check_speed(cmd, "speeds", opt->speeds[i]);
+    if (!rc) rc = check_speed(cmd, "Nyquist speed", opt->nyquist_speed);
+    double fmax = (opt->grid.n - 1) * opt->grid.df;
+    if (!rc && fmax > RC_MAX_FREQ_HZ + 1e-9) {
+        fprintf(stderr, "ridecomfort %s: error: frequency range: expected at most %g Hz (beyond what a ride "
+                "analysis can mean), found %g Hz\n", cmd, RC_MAX_FREQ_HZ, fmax);
+        rc = RC_EXIT_INPUT;
+    }
+    if (rc) return rc;
+    rc_work w;
+    if (rc_analysis_work(ms, n_missions, opt, designs, wheelbase_m, &w) != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
+        return RC_EXIT_FAIL;
+    }
+    rc_cli_info("work estimate: %.3g quadrature terms (limit %.3g), %.0f MiB of results (limit %.0f MiB)",
+                w.evaluations, RC_WORK_LIMIT, w.bytes / 1048576, RC_MEMORY_LIMIT / 1048576);
+    if (allow_large || (w.evaluations <= RC_WORK_LIMIT && w.bytes <= RC_MEMORY_LIMIT)) return RC_EXIT_OK;
+    fprintf(stderr, "ridecomfort %s: error: expected an analysis within %.3g quadrature terms and %.0f MiB, "
+            "found %.3g terms and %.0f MiB (%d frequency points, %d missions, %.0f designs): use a coarser grid "
+            "(--df), a lower --fmax, fewer missions or a smaller sensitivity grid, or --allow-large\n",
+            cmd, RC_WORK_LIMIT, RC_MEMORY_LIMIT / 1048576, w.evaluations, w.bytes / 1048576, opt->grid.n,
+            n_missions, designs);
+    return RC_EXIT_INPUT;
 }

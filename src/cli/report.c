@@ -129,7 +129,11 @@ int rc_cli_report(int argc, char **argv)
     for (int i = 0; i < tpl.n_sections; i++)
         if (tpl.sections[i].type == RC_SEC_FIGURE && tpl.sections[i].figure == RC_FIG_SENSITIVITY)
             designs += 2.0 * tpl.sections[i].grid * tpl.sections[i].grid;
-    if (!o.frf && (rc = rc_cli_check_analysis("report", ms, n_missions, &opt, designs, &v, o.allow_large))) return rc;
+    if ((rc = rc_cli_check_analysis("report", ms, n_missions, &opt, o.frf ? 0 : designs,
+                                    o.frf ? test.wheelbase : v.wheelbase, o.allow_large))) {
+        rc_rig_test_free(&test);
+        return rc;
+    }
     rc_model *m = NULL;
     if (!o.frf && rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
     rc_results *r;
