@@ -16,6 +16,10 @@ endforeach
 
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
+# all-or-nothing output: kill -9 at 12 points of a report, SIGTERM, the lock,
+# a full tmpfs (skipped without mount permission), a foreign directory
+test('outdir', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '12'],
+  suite : 'cli', timeout : 600)
 subdir('bench')
 subdir('rig')
 subdir('fuzz')

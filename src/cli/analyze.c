@@ -121,7 +121,12 @@ int rc_cli_analyze(int argc, char **argv)
     rc_model *m = NULL;
     if (!bad) bad = rc_cli_check_analysis("analyze", ms, o.n_missions, &o.opt, 0, o.frf ? test.wheelbase : v.wheelbase, o.allow_large);
     if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) bad = RC_EXIT_FAIL;
-    if (bad) { rc_rig_test_free(&test); return bad; }
+    /* the inputs are valid: lock the output directory before the work, so that
+     * a second run on it fails at once; write into a staging directory that is
+     * swapped in for o.dir when complete */
+    rc_outdir *od = NULL;
+    if (!bad) bad = rc_cli_outdir_begin(o.dir, &od);
+    if (bad) { rc_model_destroy(m); rc_rig_test_free(&test); return bad; }
     rc_results *r;
     char why[400];
     rc_frf_source src = { m, o.frf ? &test : NULL };
@@ -130,22 +135,32 @@ int rc_cli_analyze(int argc, char **argv)
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
         rc_model_destroy(m);
         rc_rig_test_free(&test);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+        return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);
     }
     rc_cli_validity_notes(r);
     if (r->measured && r->n_low_coherence)
         rc_cli_note("%s: coherence below %g at %d of %d frequencies (listed in results.json: measured.low_coherence_hz)",
                     test.name, r->coherence_min, r->n_low_coherence, r->n_f);
-    int out_bad = rc_out_mkdirs(o.dir);
-    rc_outfile of;
-    if (!out_bad && rc_out_open(&of, o.dir, "results.json") == 0) {
-        if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); out_bad = -1; }
-        else out_bad = rc_out_commit(&of);
-    } else out_bad = -1;
-    if (!out_bad) out_bad = rc_results_write_csv(o.dir, r);
-    if (out_bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", o.dir);
+    int exit_code = RC_EXIT_OK;
+    {
+        const char *dir = rc_outdir_path(od);
+        rc_outfile of;
+        int out_bad = rc_out_open(&of, dir, "results.json");
+        if (!out_bad) {
+            if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); out_bad = -1; }
+            else out_bad = rc_out_commit(&of);
+        }
+        if (!out_bad) out_bad = rc_results_write_csv(dir, r);
+        if (out_bad) {
+            char what[4200];
+            snprintf(what, sizeof what, "cannot write results in %s", o.dir);
+            rc_cli_write_error(what);
+            exit_code = RC_EXIT_FAIL;
+        }
+        exit_code = rc_cli_outdir_end(od, exit_code);
+    }
     rc_results_destroy(r);
     rc_model_destroy(m);
     rc_rig_test_free(&test);
-    return out_bad ? RC_EXIT_FAIL : RC_EXIT_OK;
+    return exit_code;
 }

@@ -101,6 +101,12 @@ static int parse(int argc, char **argv, animate_options *o)
     return rc;
 }
 
+static void anim_error(rc_status st, const char *why)
+{
+    const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
+    fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
+}
+
 int rc_cli_animate(int argc, char **argv)
 {
     animate_options opt;
@@ -135,32 +141,41 @@ int rc_cli_animate(int argc, char **argv)
         rc_model_destroy(m);
         return RC_EXIT_INPUT;
     }
+    /* lock the output directory before the work, so that a second run on it
+     * fails at once; write into a staging directory swapped in when complete */
+    rc_outdir *od = NULL;
+    if ((rc = rc_cli_outdir_begin(dir, &od))) { rc_model_destroy(m); return rc; }
     rc_renderer *r;
     char why[300];
     st = rc_renderer_create(m, o.width, o.height, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
         rc_model_destroy(m);
-        return RC_EXIT_FAIL;
+        return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }
-    char modes_dir[4096], forced_dir[4096];
-    snprintf(modes_dir, sizeof modes_dir, "%s/modes", dir);
-    snprintf(forced_dir, sizeof forced_dir, "%s/forced", dir);
     int exit_code = RC_EXIT_OK;
-    if (rc_out_mkdirs(modes_dir) || rc_out_mkdirs(forced_dir)) {
-        fprintf(stderr, "ridecomfort: error: cannot create %s\n", modes_dir);
-        exit_code = RC_EXIT_FAIL;
+    char modes_dir[4200], forced_dir[4200];
+    {
+        snprintf(modes_dir, sizeof modes_dir, "%s/modes", rc_outdir_path(od));
+        snprintf(forced_dir, sizeof forced_dir, "%s/forced", rc_outdir_path(od));
+        if (rc_out_mkdirs(modes_dir) || rc_out_mkdirs(forced_dir)) {
+            char what[4300];
+            snprintf(what, sizeof what, "cannot create %s", modes_dir);
+            rc_cli_write_error(what);
+            exit_code = RC_EXIT_FAIL;
+        }
     }
     for (int i = 0; i < md.n && !exit_code; i++) {
         const rc_mode *mo = &md.mode[i];
         if (only ? strcmp(mo->name, only) != 0 : mo->overdamped) continue;
         st = rc_anim_mode(r, m, &t, mo, &o, modes_dir, why, sizeof why);
-        if (st != RC_OK) { fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why); exit_code = RC_EXIT_FAIL; }
+        if (st != RC_OK) { anim_error(st, why); exit_code = RC_EXIT_FAIL; }
     }
     if (!exit_code && !only) {
         st = rc_anim_forced(r, m, &t, &lin, &road, &o, forced_dir, sine ? "sine" : "bump", why, sizeof why);
-        if (st != RC_OK) { fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why); exit_code = RC_EXIT_FAIL; }
+        if (st != RC_OK) { anim_error(st, why); exit_code = RC_EXIT_FAIL; }
     }
+    exit_code = rc_cli_outdir_end(od, exit_code);
     rc_renderer_destroy(r);
     rc_model_destroy(m);
     return exit_code;

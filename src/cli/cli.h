@@ -139,6 +139,19 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
 int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
                           double designs, double wheelbase_m, bool allow_large);
 
+typedef struct rc_outdir rc_outdir;
+/// Set the output directory whose staging tree a SIGINT, SIGTERM or SIGHUP
+/// removes (NULL: none); installs the handler on first use.
+void rc_cli_guard_outdir(rc_outdir *o);
+/// rc_outdir_begin (src/output/output.h) for DIR, guarded against signals;
+/// prints the error (another run holds the lock, ...) and returns the exit status.
+int rc_cli_outdir_begin(const char *dir, rc_outdir **od);
+/// Commit (exit_code RC_EXIT_OK) or abort the output directory; returns the
+/// final exit status (commit errors printed with their reason).
+int rc_cli_outdir_end(rc_outdir *od, int exit_code);
+/// "ridecomfort: error: WHAT: <the system's reason for the last write failure>".
+void rc_cli_write_error(const char *what);
+
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);
 int rc_cli_analyze(int argc, char **argv);

@@ -7,7 +7,10 @@
 #include <time.h>
 #include <sys/stat.h>
 
+#include <signal.h>
+
 #include "cli.h"
+#include "output.h"
 
 static void print_source_line(const char *file, int line, int col)
 {
@@ -178,4 +181,65 @@ int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions,
             cmd, RC_WORK_LIMIT, RC_MEMORY_LIMIT / 1048576, w.evaluations, w.bytes / 1048576, opt->grid.n,
             n_missions, designs);
     return RC_EXIT_INPUT;
+}
+
+/* ---- the output directory being written, removed on SIGINT/SIGTERM ---- */
+
+static rc_outdir *volatile guarded;
+
+static void on_signal(int sig)
+{
+    rc_outdir *o = guarded;
+    if (o) rc_outdir_abort_signal_safe(o);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+void rc_cli_guard_outdir(rc_outdir *o)
+{
+    static bool installed;
+    if (!installed) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, NULL);
+        sigaction(SIGTERM, &sa, NULL);
+        sigaction(SIGHUP, &sa, NULL);
+        installed = true;
+    }
+    guarded = o;
+}
+
+int rc_cli_outdir_begin(const char *dir, rc_outdir **od)
+{
+    char why[1200];
+    rc_status st = rc_outdir_begin(dir, od, why, sizeof why);
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s\n", st == RC_ERR_NOMEM ? rc_status_str(st) : why);
+        return RC_EXIT_FAIL;
+    }
+    rc_cli_guard_outdir(*od);
+    return RC_EXIT_OK;
+}
+
+int rc_cli_outdir_end(rc_outdir *od, int exit_code)
+{
+    rc_cli_guard_outdir(NULL);
+    if (exit_code != RC_EXIT_OK) {
+        rc_outdir_abort(od);
+        return exit_code;
+    }
+    char why[1200];
+    if (rc_outdir_commit(od, why, sizeof why) != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s\n", why);
+        return RC_EXIT_FAIL;
+    }
+    return RC_EXIT_OK;
+}
+
+void rc_cli_write_error(const char *what)
+{
+    const char *reason = rc_out_last_error();
+    fprintf(stderr, "ridecomfort: error: %s%s%s\n", what, reason[0] ? ": " : "", reason);
 }

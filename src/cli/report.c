@@ -134,8 +134,16 @@ int rc_cli_report(int argc, char **argv)
         rc_rig_test_free(&test);
         return rc;
     }
+    /* the inputs are valid: lock the output directory before the work, so that
+     * a second run on it fails at once; write into a staging directory that is
+     * swapped in for dir when complete */
+    rc_outdir *od;
+    if ((rc = rc_cli_outdir_begin(dir, &od))) { rc_rig_test_free(&test); return rc; }
     rc_model *m = NULL;
-    if (!o.frf && rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
+    if (!o.frf && rc_model_create(&v, &m) != RC_OK) {
+        rc_rig_test_free(&test);
+        return rc_cli_outdir_end(od, RC_EXIT_FAIL);
+    }
     rc_results *r;
     char why[400];
     rc_frf_source src = { m, o.frf ? &test : NULL };
@@ -144,31 +152,34 @@ int rc_cli_report(int argc, char **argv)
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
         rc_model_destroy(m);
         rc_rig_test_free(&test);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+        return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);
     }
     rc_cli_validity_notes(r);
-    if (rc_out_mkdirs(dir) != 0) {
-        fprintf(stderr, "ridecomfort: error: cannot create %s\n", dir);
-        rc_results_destroy(r);
-        rc_model_destroy(m);
-        return RC_EXIT_FAIL;
-    }
+    int exit_code = RC_EXIT_OK;
+    const char *stage = rc_outdir_path(od);
     rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim,
                            rc_cli_show_progress() ? rc_cli_progress : NULL, rc_cli_library_note, NULL };
-    st = rc_report_write(&in, dir, why, sizeof why);
-    int exit_code = RC_EXIT_OK;
+    st = rc_report_write(&in, stage, why, sizeof why);
     if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
+        const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
+        fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
         exit_code = st == RC_ERR_INPUT ? RC_EXIT_INPUT
                   : st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
     } else {
         rc_outfile of;
-        if (rc_out_open(&of, dir, "results.json") == 0) {
-            if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); exit_code = RC_EXIT_FAIL; }
-            else if (rc_out_commit(&of)) exit_code = RC_EXIT_FAIL;
-        } else exit_code = RC_EXIT_FAIL;
-        if (exit_code) fprintf(stderr, "ridecomfort: error: cannot write %s/results.json\n", dir);
+        int wbad = rc_out_open(&of, stage, "results.json");
+        if (!wbad) {
+            if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); wbad = -1; }
+            else wbad = rc_out_commit(&of);
+        }
+        if (wbad) {
+            char what[4200];
+            snprintf(what, sizeof what, "cannot write %s/results.json", dir);
+            rc_cli_write_error(what);
+            exit_code = RC_EXIT_FAIL;
+        }
     }
+    exit_code = rc_cli_outdir_end(od, exit_code);
     rc_results_destroy(r);
     rc_model_destroy(m);
     rc_rig_test_free(&test);

@@ -2,10 +2,34 @@
 #include "output.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
+
+#ifndef RENAME_EXCHANGE
+#define RENAME_EXCHANGE (1 << 1)
+#endif
+
+
+/* errno of the last failed rc_out_* call in this thread (0: none) */
+static _Thread_local int last_errno;
+
+static int fail(int err)
+{
+    last_errno = err;
+    return -1;
+}
+
+const char *rc_out_last_error(void)
+{
+    return last_errno ? strerror(last_errno) : "";
+}
 
 int rc_out_mkdirs(const char *dir)
 {
@@ -14,10 +38,10 @@ int rc_out_mkdirs(const char *dir)
     for (char *s = p + 1; *s; s++)
         if (*s == '/') {
             *s = 0;
-            if (mkdir(p, 0777) != 0 && errno != EEXIST) return -1;
+            if (mkdir(p, 0777) != 0 && errno != EEXIST) return fail(errno);
             *s = '/';
         }
-    if (mkdir(p, 0777) != 0 && errno != EEXIST) return -1;
+    if (mkdir(p, 0777) != 0 && errno != EEXIST) return fail(errno);
     return 0;
 }
 
@@ -27,21 +51,29 @@ int rc_out_open(rc_outfile *o, const char *dir, const char *name)
     snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
     snprintf(o->tmp, sizeof o->tmp, "%s/.%s.XXXXXX", dir, name);
     int fd = mkstemp(o->tmp);
-    if (fd < 0) return -1;
+    if (fd < 0) return fail(errno);
     fchmod(fd, 0644);
     o->f = fdopen(fd, "w");
-    if (!o->f) { close(fd); unlink(o->tmp); return -1; }
+    if (!o->f) {
+        int e = errno;
+        close(fd);
+        unlink(o->tmp);
+        return fail(e);
+    }
     return 0;
 }
 
 int rc_out_commit(rc_outfile *o)
 {
-    int bad = ferror(o->f);
-    bad |= fclose(o->f) != 0;
+    int err = 0;
+    if (fflush(o->f) != 0 || ferror(o->f)) err = errno ? errno : EIO;
+    if (!err && fsync(fileno(o->f)) != 0) err = errno;
+    if (fclose(o->f) != 0 && !err) err = errno;
     o->f = NULL;
-    if (bad || rename(o->tmp, o->path) != 0) {
+    if (!err && rename(o->tmp, o->path) != 0) err = errno;
+    if (err) {
         unlink(o->tmp);
-        return -1;
+        return fail(err);
     }
     return 0;
 }
@@ -51,4 +83,267 @@ void rc_out_abort(rc_outfile *o)
     if (o->f) fclose(o->f);
     o->f = NULL;
     unlink(o->tmp);
+}
+
+/* ---- all-or-nothing output directories (see output.h) ---- */
+
+struct rc_outdir {
+    int lock_fd;
+    char dir[4096];        /* as given, without trailing slashes */
+    char parent[4096];
+    char name[256];
+    char staging[4096];
+};
+
+struct dirent64_ {
+    uint64_t d_ino;
+    int64_t d_off;
+    unsigned short d_reclen;
+    unsigned char d_type;
+    char d_name[];
+};
+
+static bool dot_or_dotdot(const char *s) { return s[0] == '.' && (!s[1] || (s[1] == '.' && !s[2])); }
+
+/* Remove name (a file or a tree) under directory fd parent_fd, with system
+ * calls only: async-signal-safe. */
+static void remove_tree_at(int parent_fd, const char *name, int depth)
+{
+    if (unlinkat(parent_fd, name, 0) == 0 || errno == ENOENT || depth > 16) return;
+    int fd = openat(parent_fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) return;
+    char buf[4096] __attribute__((aligned(8)));
+    for (int pass = 0; pass < 8; pass++) {   /* again until empty: deleting while reading may skip */
+        int removed = 0;
+        lseek(fd, 0, SEEK_SET);
+        long nread;
+        while ((nread = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0)
+            for (long off = 0; off < nread;) {
+                struct dirent64_ *d = (struct dirent64_ *)(buf + off);
+                if (!dot_or_dotdot(d->d_name)) { remove_tree_at(fd, d->d_name, depth + 1); removed++; }
+                off += d->d_reclen;
+            }
+        if (!removed) break;
+    }
+    close(fd);
+    unlinkat(parent_fd, name, AT_REMOVEDIR);
+}
+
+/* fsync every file and directory under fd (then fd itself); 0 or an errno. */
+static int sync_tree(int fd, int depth)
+{
+    char buf[4096] __attribute__((aligned(8)));
+    long nread;
+    int err = 0;
+    while (!err && (nread = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0)
+        for (long off = 0; off < nread && !err;) {
+            struct dirent64_ *d = (struct dirent64_ *)(buf + off);
+            off += d->d_reclen;
+            if (dot_or_dotdot(d->d_name)) continue;
+            int c = openat(fd, d->d_name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+            if (c < 0) { err = errno; break; }
+            struct stat st;
+            if (fstat(c, &st) == 0 && S_ISDIR(st.st_mode) && depth < 16) err = sync_tree(c, depth + 1);
+            else if (fsync(c) != 0) err = errno;
+            close(c);
+        }
+    if (nread < 0 && !err) err = errno;
+    if (!err && fsync(fd) != 0) err = errno;
+    return err;
+}
+
+static int io_error(char *why, size_t n, const char *what, const char *path, int err)
+{
+    snprintf(why, n, "%s %s: %s", what, path, strerror(err));
+    last_errno = err;
+    return RC_ERR_IO;
+}
+
+/* DIR split into parent and name; false for names that cannot be replaced. */
+static bool split_dir(rc_outdir *o, const char *dir)
+{
+    snprintf(o->dir, sizeof o->dir, "%s", dir);
+    size_t l = strlen(o->dir);
+    while (l > 1 && o->dir[l - 1] == '/') o->dir[--l] = 0;
+    const char *slash = strrchr(o->dir, '/');
+    const char *name = slash ? slash + 1 : o->dir;
+    if (!name[0] || dot_or_dotdot(name) || strlen(name) + 32 > sizeof o->name) return false;
+    snprintf(o->name, sizeof o->name, "%s", name);
+    if (!slash) snprintf(o->parent, sizeof o->parent, ".");
+    else if (slash == o->dir) snprintf(o->parent, sizeof o->parent, "/");
+    else snprintf(o->parent, sizeof o->parent, "%.*s", (int)(slash - o->dir), o->dir);
+    return true;
+}
+
+/* Remove what a killed run left beside DIR: staging trees, and put back a
+ * previous result that the fallback swap had moved away. */
+static void clear_leftovers(const rc_outdir *o)
+{
+    int pfd = open(o->parent, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (pfd < 0) return;
+    char staging[300], old[300];
+    snprintf(staging, sizeof staging, ".%s.staging-", o->name);
+    snprintf(old, sizeof old, ".%s.old-", o->name);
+    char buf[4096] __attribute__((aligned(8)));
+    long nread;
+    struct stat st;
+    bool have_dir = stat(o->dir, &st) == 0;
+    while ((nread = syscall(SYS_getdents64, pfd, buf, sizeof buf)) > 0)
+        for (long off = 0; off < nread;) {
+            struct dirent64_ *d = (struct dirent64_ *)(buf + off);
+            off += d->d_reclen;
+            if (!strncmp(d->d_name, staging, strlen(staging))) remove_tree_at(pfd, d->d_name, 0);
+            else if (!strncmp(d->d_name, old, strlen(old))) {
+                if (!have_dir && renameat(pfd, d->d_name, AT_FDCWD, o->dir) == 0) have_dir = true;
+                else remove_tree_at(pfd, d->d_name, 0);
+            }
+        }
+    close(pfd);
+}
+
+/* The lock file records the device and inode of the DIR the last commit
+ * swapped in: an existing DIR is replaced only when it is that one (a
+ * previous result) or empty, never a directory of someone else's files. */
+static void record_owner(const rc_outdir *o)
+{
+    struct stat st;
+    if (lstat(o->dir, &st) != 0) return;
+    char text[64];
+    int len = snprintf(text, sizeof text, "%llu %llu\n", (unsigned long long)st.st_dev, (unsigned long long)st.st_ino);
+    if (ftruncate(o->lock_fd, 0) == 0 && pwrite(o->lock_fd, text, (size_t)len, 0) == len) fsync(o->lock_fd);
+}
+
+static bool owned(const rc_outdir *o, const struct stat *st)
+{
+    char text[64] = "";
+    ssize_t len = pread(o->lock_fd, text, sizeof text - 1, 0);
+    unsigned long long dev, ino;
+    if (len <= 0) return false;
+    text[len] = 0;
+    return sscanf(text, "%llu %llu", &dev, &ino) == 2 && dev == (unsigned long long)st->st_dev &&
+           ino == (unsigned long long)st->st_ino;
+}
+
+static rc_status check_replaceable(const rc_outdir *o, char *why, size_t n)
+{
+    struct stat st;
+    if (lstat(o->dir, &st) != 0) return errno == ENOENT ? RC_OK : io_error(why, n, "cannot read", o->dir, errno);
+    if (!S_ISDIR(st.st_mode)) {
+        snprintf(why, n, "%s exists and is not a directory", o->dir);
+        return RC_ERR_IO;
+    }
+    if (owned(o, &st)) return RC_OK;
+    int fd = open(o->dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return io_error(why, n, "cannot read", o->dir, errno);
+    char buf[4096] __attribute__((aligned(8)));
+    long nread = syscall(SYS_getdents64, fd, buf, sizeof buf);
+    bool empty = true;
+    for (long off = 0; off < nread;) {
+        struct dirent64_ *d = (struct dirent64_ *)(buf + off);
+        off += d->d_reclen;
+        if (!dot_or_dotdot(d->d_name)) empty = false;
+    }
+    close(fd);
+    if (empty) return RC_OK;
+    snprintf(why, n, "%s exists and is not the output of an earlier run (its lock file %s/.%s.lock does not name "
+             "it): it would be replaced as a whole; choose a new directory or remove it", o->dir, o->parent, o->name);
+    return RC_ERR_IO;
+}
+
+rc_status rc_outdir_begin(const char *dir, rc_outdir **out, char *why, size_t n)
+{
+    *out = NULL;
+    rc_outdir *o = calloc(1, sizeof *o);
+    if (!o) return RC_ERR_NOMEM;
+    o->lock_fd = -1;
+    rc_status st = RC_OK;
+    char lock[4400];
+    if (!split_dir(o, dir)) {
+        snprintf(why, n, "%s: expected a directory name to write (not '.', '..' or '/')", dir);
+        st = RC_ERR_IO;
+    } else if (rc_out_mkdirs(o->parent) != 0) {
+        st = io_error(why, n, "cannot create", o->parent, last_errno);
+    } else {
+        snprintf(lock, sizeof lock, "%s/.%s.lock", o->parent, o->name);
+        o->lock_fd = open(lock, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (o->lock_fd < 0) st = io_error(why, n, "cannot create", lock, errno);
+        else if (flock(o->lock_fd, LOCK_EX | LOCK_NB) != 0) {
+            if (errno == EWOULDBLOCK)
+                snprintf(why, n, "%s is being written by another ridecomfort run (it holds the lock %s): "
+                         "wait for it to finish or choose another directory", o->dir, lock);
+            else io_error(why, n, "cannot lock", lock, errno);
+            st = RC_ERR_IO;
+        }
+    }
+    if (st == RC_OK) {
+        clear_leftovers(o);
+        st = check_replaceable(o, why, n);
+    }
+    if (st == RC_OK) {
+        snprintf(o->staging, sizeof o->staging, "%s/.%s.staging-XXXXXX", o->parent, o->name);
+        if (!mkdtemp(o->staging)) { st = io_error(why, n, "cannot create a staging directory in", o->parent, errno); o->staging[0] = 0; }
+        else chmod(o->staging, 0755);
+    }
+    if (st != RC_OK) {
+        rc_outdir_abort(o);
+        return st;
+    }
+    *out = o;
+    return RC_OK;
+}
+
+const char *rc_outdir_path(const rc_outdir *o) { return o->staging; }
+
+/* Swap the staging tree in for DIR; afterwards o->staging names the previous
+ * result (or nothing). 0 or an errno. */
+static int swap_in(rc_outdir *o)
+{
+    struct stat st;
+    if (lstat(o->dir, &st) != 0) return rename(o->staging, o->dir) == 0 ? 0 : errno;
+    if (syscall(SYS_renameat2, AT_FDCWD, o->staging, AT_FDCWD, o->dir, RENAME_EXCHANGE) == 0) return 0;
+    if (errno != EINVAL && errno != ENOSYS) return errno;
+    /* no exchange on this file system: move DIR away, move staging in */
+    char old[4400];
+    snprintf(old, sizeof old, "%s/.%s.old-XXXXXX", o->parent, o->name);
+    if (!mkdtemp(old)) return errno;
+    if (rename(o->dir, old) != 0) { int e = errno; rmdir(old); return e; }
+    if (rename(o->staging, o->dir) != 0) { int e = errno; rename(old, o->dir); return e; }
+    snprintf(o->staging, sizeof o->staging, "%s", old);
+    return 0;
+}
+
+rc_status rc_outdir_commit(rc_outdir *o, char *why, size_t n)
+{
+    int err;
+    int fd = open(o->staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    err = fd < 0 ? errno : sync_tree(fd, 0);
+    if (fd >= 0) close(fd);
+    if (!err) err = swap_in(o);
+    if (err) {
+        rc_status st = io_error(why, n, "cannot write", o->dir, err);
+        rc_outdir_abort(o);
+        return st;
+    }
+    int pfd = open(o->parent, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (pfd >= 0) {
+        if (fsync(pfd) != 0) err = errno;
+        close(pfd);
+    }
+    rc_status st = err ? io_error(why, n, "cannot sync", o->parent, err) : RC_OK;
+    record_owner(o);
+    rc_outdir_abort(o); /* removes the previous result, unlocks */
+    return st;
+}
+
+void rc_outdir_abort_signal_safe(rc_outdir *o)
+{
+    if (o && o->staging[0]) remove_tree_at(AT_FDCWD, o->staging, 0);
+}
+
+void rc_outdir_abort(rc_outdir *o)
+{
+    if (!o) return;
+    rc_outdir_abort_signal_safe(o);
+    if (o->lock_fd >= 0) close(o->lock_fd);
+    free(o);
 }
