@@ -177,6 +177,19 @@ for name in ("noisy", "magphase-uneven"):
         for m in names:
             close(float(got[m]["I0 [m/s^2/sqrt(m^3)]"]), float(model[m]["I0 [m/s^2/sqrt(m^3)]"]), f"fitted {name} {m} I0", 5e-3)
 
+# A rig that does not roll the wheels (speed: 0): fit runs the model at --speed (1 m/s).
+still = synth_test("still", "--speed", "1", "--seed", "5")
+text = open(still).read().replace("speed: 1   #", "speed: 0   # not rolling;")
+open(still, "w").write(text)
+out = os.path.join(tmp, "fit-still")
+if not run([rc, "fit", start, "--frf", still, *vary, "-o", out]).returncode:
+    fit = json.load(open(os.path.join(out, "fit.json")))
+    if fit["model_speed_mps"] != 1:
+        fail(f"non-rolling fit at {fit['model_speed_mps']} m/s, expected --speed's default 1")
+    for par in fit["parameters"]:
+        if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
+            fail(f"non-rolling fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
+
 # not identifiable: a key the FRFs do not see, a truth outside the bounds
 def not_identifiable(extra, needle):
     out = os.path.join(tmp, "fit-refused")
