@@ -5,12 +5,14 @@
  *       measure every target (targets.c) and print measured against paper;
  *       exit 0 when Table 1, Fig. 2, Fig. 4, Table 3 and the Fig. 12 trends
  *       marked '1' are met ('-': reported only), 1 otherwise.
- *   fit_scooter fit VEHICLE.yaml [SOURCE_DIR] [EVALS] [FIG12_WEIGHT]
+ *   fit_scooter fit VEHICLE.yaml [SOURCE_DIR] [EVALS] [FIG12_WEIGHT] [OUT.yaml]
  *       GSL Nelder-Mead (nmsimplex2, restarted) over the parameters the paper
  *       does not give, each mapped into its stated range by
  *       x = lo + (hi - lo)(1 + sin u)/2, from the values in VEHICLE.yaml;
  *       prints the objective's progress, the fitted values (to paste into the
- *       vehicle file) and the target table.
+ *       vehicle file) and the target table; OUT.yaml: the fitted values as a
+ *       vehicle file extending VEHICLE.yaml (give VEHICLE.yaml as an absolute
+ *       path or one relative to OUT.yaml's folder).
  *
  * The paper gives the suspension settings (17650 / 16000 N/m, 750 / 1350
  * N s/m) and the results; everything in `params` below is fitted within the
@@ -51,6 +53,8 @@ static const param params[] = {
     { "bodies.frame.center_of_mass[0]", PATH, 0.45, 0.80, "between the axles: body and floorboard" },
     { "bodies.frame.center_of_mass[1]", PATH, 0.45, 0.75, "body mass centre height" },
     { "bodies.frame.pitch_inertia", PATH, 5, 25, "m (0.3-0.5 m)^2 for 60-100 kg" },
+    { "bodies.rider.center_of_mass[0]", RIDER_DX, -0.12, 0.08, "minus saddle x: seated upright, trunk over or just behind the hip" },
+    { "bodies.rider.center_of_mass[1]", RIDER_DZ, 0.22, 0.34, "minus saddle z: seated centre of mass above the seat" },
     { "bodies.rider.pitch_inertia", PATH, 7, 14, "seated adult about its centre of mass (de Leva 1996 segment data)" },
     { "bodies.swingarm.mass", PATH, 20, 32, "engine, CVT and rear brake of 125-150 cc units" },
     { "bodies.swingarm.center_of_mass[0]", PATH, 0.00, 0.25, "between axle and pivot" },
@@ -70,17 +74,15 @@ static const param params[] = {
     { "suspension.rear.damper_lower_mount[0]", PATH, -0.15, 0.10, "damper bottom on the engine unit" },
     { "suspension.rear.damper_lower_mount[1]", PATH, 0.15, 0.40, "" },
     { "tyres.front.radial_stiffness", PATH, 80e3, 200e3, "scooter tyres 100/80-14 .. 120/70-13 at 2 bar" },
-    { "tyres.rear.radial_stiffness", PATH, 80e3, 200e3, "same" },
     { "tyres.front.radial_damping", PATH, 0, 300, "tyre structural damping" },
+    { "tyres.rear.radial_stiffness", PATH, 80e3, 200e3, "same" },
     { "tyres.rear.radial_damping", PATH, 0, 300, "same" },
     { "comfort_points.saddle.position[0]", PATH, 0.50, 0.85, "rider's hip point on 150 cc scooters, 40-65 % of the wheelbase" },
     { "comfort_points.saddle.position[1]", PATH, 0.65, 0.82, "saddle height 0.75-0.80 m less the seat foam" },
-    { "bodies.rider.center_of_mass[0]", RIDER_DX, -0.12, 0.08, "minus saddle x: seated upright, trunk over or just behind the hip" },
-    { "bodies.rider.center_of_mass[1]", RIDER_DZ, 0.22, 0.34, "minus saddle z: seated centre of mass above the seat" },
 };
 #define NP ((int)(sizeof params / sizeof *params))
-#define SADDLE_X 30
-#define SADDLE_Z 31
+#define SADDLE_X (NP - 2) /* comfort_points.saddle.position, the last two */
+#define SADDLE_Z (NP - 1)
 
 typedef struct {
     rc_vehicle_source *src;
@@ -107,6 +109,12 @@ static rc_status build(const fit_state *s, const double *x, rc_vehicle *v)
     rc_status st = rc_vehicle_source_apply(s->src, ov, NP, v, &d);
     rc_diag_list_clear(&d);
     return st;
+}
+
+/* absolute value of parameter i (the rider's relative to the saddle) */
+static double absolute(const double *x, int i)
+{
+    return x[i] + (params[i].kind == RIDER_DX ? x[SADDLE_X] : params[i].kind == RIDER_DZ ? x[SADDLE_Z] : 0);
 }
 
 static double sq(double x) { return x * x; }
@@ -201,11 +209,40 @@ static int run_fit(fit_state *s, long max_evals)
     gsl_vector_free(step);
     printf("# fitted values (%ld evaluations, objective %.6g); as --set overrides:\n", s->evals, value_at(s, s->x));
     for (int i = 0; i < NP; i++) {
-        double val = s->x[i] + (params[i].kind == RIDER_DX ? s->x[SADDLE_X] : params[i].kind == RIDER_DZ ? s->x[SADDLE_Z] : 0);
+        double val = absolute(s->x, i);
         printf("%s=%.4g   # %.4g in [%g, %g]%s %s\n", params[i].path, val, s->x[i], params[i].lo, params[i].hi,
                params[i].kind == PATH ? "" : " (relative to the saddle)", params[i].source);
     }
     return 0;
+}
+
+/* the fitted values as a vehicle file extending `base`: nested mappings from
+ * the key paths, each point's [0] and [1] (consecutive in params) as [x, z] */
+static int write_vehicle(const char *path, const char *base, const double *x)
+{
+    FILE *fp = fopen(path, "w");
+    if (!fp) return -1;
+    fprintf(fp, "# fit_scooter: the fitted values over %s\nextends: %s\n", base, base);
+    char prev[4][64] = { "", "", "", "" };
+    for (int i = 0; i < NP; i++) {
+        char key[128], part[4][64];
+        snprintf(key, sizeof key, "%s", params[i].path);
+        char *br = strchr(key, '[');
+        if (br) *br = 0;
+        int n = 0;
+        for (char *t = strtok(key, "."); t && n < 4; t = strtok(NULL, ".")) snprintf(part[n++], 64, "%s", t);
+        int same = 0;
+        while (same < n - 1 && !strcmp(part[same], prev[same])) same++;
+        for (int k = same; k < n - 1; k++) fprintf(fp, "%*s%s:\n", 2 * k, "", part[k]);
+        if (br) {
+            fprintf(fp, "%*s%s: [%.17g, %.17g]\n", 2 * (n - 1), "", part[n - 1], absolute(x, i), absolute(x, i + 1));
+            i++;
+        } else {
+            fprintf(fp, "%*s%s: %.17g\n", 2 * (n - 1), "", part[n - 1], absolute(x, i));
+        }
+        for (int k = 0; k < 4; k++) snprintf(prev[k], 64, "%s", k < n ? part[k] : "");
+    }
+    return fclose(fp) == 0 ? 0 : -1;
 }
 
 /* the starting values: the file's, rider ones relative to the saddle */
@@ -226,7 +263,7 @@ static bool start_values(fit_state *s)
 int main(int argc, char **argv)
 {
     if (argc < 3 || (strcmp(argv[1], "check") && strcmp(argv[1], "fit"))) {
-        fprintf(stderr, "usage: fit_scooter fit VEHICLE.yaml [SOURCE_DIR] [EVALS] [FIG12_WEIGHT]\n"
+        fprintf(stderr, "usage: fit_scooter fit VEHICLE.yaml [SOURCE_DIR] [EVALS] [FIG12_WEIGHT] [OUT.yaml]\n"
                         "       fit_scooter check VEHICLE.yaml [SOURCE_DIR] [--trends=1111]\n");
         return 2;
     }
@@ -245,7 +282,13 @@ int main(int argc, char **argv)
         return 2;
     }
     int rc = 0;
-    if (!strcmp(argv[1], "fit")) rc = run_fit(&s, argc > 4 ? atol(argv[4]) : 20000);
+    if (!strcmp(argv[1], "fit")) {
+        rc = run_fit(&s, argc > 4 ? atol(argv[4]) : 20000);
+        if (argc > 6 && write_vehicle(argv[6], argv[2], s.x) != 0) {
+            fprintf(stderr, "cannot write %s\n", argv[6]);
+            rc = 1;
+        }
+    }
     fflush(stdout);
     rc_measured o;
     if (build(&s, s.x, &v) != RC_OK || rc_targets_measure(&s.ctx, &v, &o) != RC_OK) {
