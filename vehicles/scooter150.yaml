@@ -8,18 +8,22 @@
 # Origin of the numbers. The paper gives the suspension settings (Fig. 12:
 # 17650 / 16000 N/m, 750 / 1350 N s/m) and its results, not the vehicle. The
 # values marked "fitted" come out of a documented fit, rounded to 4 digits:
-#   meson setup build && ninja -C build
-#   nice ./build/tests/fit/fit_scooter fit vehicles/scooter150-2025.yaml . 8000 0
-#   (then 3000 more evaluations from that result; FIG12_WEIGHT 0: the Fig. 12 trends are left out of this set's objective)
+# tests/fit/fit_scooter.c (FIG12_WEIGHT 0, the Fig. 12 trends left out), two
+# stages from vehicles/scooter150-2025.yaml, 8000 and 3000 evaluations, with
+# an earlier form of the |H_x,r| term (steepest fall of ln |H_x,r| on
+# f_pitch - 0.5 .. + 1.5 Hz of at least 0.05, then 0.15 /Hz; the program now
+# also asks for a rise before it). The fit is local: rerun today from the
+# 2025 set (fit ... 11000 0 OUT1.yaml, then fit OUT1.yaml ... 4000 0) it ends
+# in another minimum that misses the pitch damping (26 %). What is checked is
+# this file: `fit_scooter check` and the test `paper-targets`.
 # GSL Nelder-Mead over the 34 parameters below, each mapped into the range
 # written beside it (with its source), against Table 1 (modes at 20 m/s),
 # Fig. 2 (|H_z,f| peaks at 3.2 and 15.7 Hz, a |H_x,r| peak near the pitch
 # frequency, |H| <= 800), Fig. 4 (|H*| <= 1400) and Table 3 (I0 and the
 # mission ratios), with the road convention of conventions.md. The Fig. 12
 # trends are not all met by this set: see README.md ("Reproduction of the
-# paper") for what conflicts and by how much. `fit_scooter check` and the
-# test `paper-targets` measure every target on this file. The parameter set
-# before the refit is vehicles/scooter150-2025.yaml.
+# paper") for what conflicts and by how much. The parameter set before the
+# refit is vehicles/scooter150-2025.yaml.
 name: Reference 150 cc scooter
 geometry:
   wheelbase: 1.30          # m, typical of 150 cc scooters with 13-14 in wheels (not fitted)
