@@ -75,6 +75,13 @@ run "merge 3 parameters" "$rc" merge "$tmp/ts1" "$tmp/ts2" -o "$tmp/tm"
 same "3 parameters, shards vs whole" "$tmp/t1" "$tmp/tm"
 [ -s "$tmp/t1/figures/sweep-I0-main-road.svg" ] || { echo "FAIL: small multiples missing"; fail=1; }
 
+# a design that does not trim is a row with its named status and empty cells, never NaN
+run "sweep with failures" "$rc" sweep "$veh" --set suspension.rear.stiffness=300,16000 --set suspension.front.damping=500,1000 \
+    --mission "$ms/urban.yaml" -o "$tmp/f"
+grep -q '^0,300,500,no_trim,,,,,,,,,,,,,,,"no trim: ' "$tmp/f/sweep.csv" || { echo "FAIL: no_trim row"; head -n 2 "$tmp/f/sweep.csv"; fail=1; }
+grep -q '"status": {"no_trim": 2, "ok": 2}' "$tmp/f/sweep.json" || { echo "FAIL: status counts"; fail=1; }
+grep -qi nan "$tmp/f/sweep.csv" "$tmp/f/sweep.json" "$tmp/f/figures/sweep-I0-urban.csv" && { echo "FAIL: NaN written"; fail=1; }
+
 # GNU parallel runs the shards as separate processes
 if command -v parallel >/dev/null 2>&1; then
     parallel --will-cite -j 2 "$rc" sweep "$veh" $two $missions -o "$tmp/p{}" --shard {}/4 --jobs 1 ::: 1 2 3 4 \

@@ -904,8 +904,12 @@ void rc_figure_csv(const rc_figure *f, void *file)
                     fprintf(o, "%d,grid %s,%.10g,%.10g,%s,%s\n", i, zs, p->ct->x[jx], p->ct->y[jy], xs, ys);
             for (int jy = 0; jy < p->ct->ny; jy++)
                 for (int jx = 0; jx < p->ct->nx; jx++)
-                    fprintf(o, "%d,value %s,%d,%.10g,index,%s\n", i, zs, jy * p->ct->nx + jx,
-                            p->ct->z[jy * p->ct->nx + jx], zs);
+                {
+                    /* a grid point without a value (a failed design of a sweep) is an empty cell, never NaN */
+                    double zv = p->ct->z[jy * p->ct->nx + jx];
+                    if (isfinite(zv)) fprintf(o, "%d,value %s,%d,%.10g,index,%s\n", i, zs, jy * p->ct->nx + jx, zv, zs);
+                    else fprintf(o, "%d,value %s,%d,,index,%s\n", i, zs, jy * p->ct->nx + jx, zs);
+                }
         }
     }
 }

@@ -46,7 +46,7 @@ static rc_vehicle design(int k)
 /* The engine's stages one after the other, timed separately. */
 static void stages(double seconds, rc_grid grid)
 {
-    double t[6] = { 0 };
+    double t[7] = { 0 };
     int n = 0;
     double complex_buf[RC_FRF_MAX_OUT * 2 * 2];
     (void)complex_buf;
@@ -78,14 +78,22 @@ static void stages(double seconds, rc_grid grid)
         for (int j = 0; j < 3; j++)
             for (int i = 0; i < grid.n; i++) rc_frf_eval_outputs(f[j], i * grid.df, 4, sel, &H[(size_t)i * 8]);
         double g = cpu();
+        for (int j = 0; j < 3; j++) rc_frf_eval_grid(f[j], grid.n, grid.df, 4, sel, H);
+        double h = cpu();
+        rc_linearize_rates(m, &t0, RC_LINEARIZE_STEP, &l0);
+        for (int j = 0; j < 3; j++) rc_linearize_rates(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
+        double q = cpu();
+        t[5] += h - g;
+        t[6] += q - h;
         for (int j = 0; j < 3; j++) rc_frf_destroy(f[j]);
         rc_model_destroy(m);
         t[0] += b - a; t[1] += c - b; t[2] += d - c; t[3] += e - d; t[4] += g - e;
         n++;
     }
     printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (dgeev) %.1f, "
-           "FRF set-up x3 (state space, dgeev, residues) %.1f, FRF on %d points x3 %.1f\n",
-           n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n);
+           "FRF set-up x3 (state space, dgeev, residues) %.1f, FRF on %d points x3: per point %.1f, over the grid %.1f\n",
+           n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
+    printf("  a damping-only design skips the trims and re-linearises the rate terms only: x4 %.1f\n", 1e6 * t[6] / n);
     free(H);
 }
 
