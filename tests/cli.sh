@@ -179,6 +179,48 @@ expect_status 0 "animate one mode, sine road" "$rc" animate "$src/vehicles/scoot
 [ "$(ls "$tmp/anim2/modes" | grep -c '\.gif$')" -eq 1 ] || { echo "FAIL: --mode made other modes"; fail=1; }
 expect_status 0 "animate webp" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim4" --mode bounce --frames 8 --format webp
 head -c 12 "$tmp/anim4/modes/bounce.webp" | grep -q 'WEBP' && grep -q ANIM "$tmp/anim4/modes/bounce.webp" || { echo "FAIL: not an animated WebP"; fail=1; }
+# provenance and time scale: the GIF comment extension and the WebP XMP packet
+# name tool, vehicle, mode, frequency and magnification; the stated slow-down is
+# the loop's playback over the mode's period: 8 frames of round(200/8) = 25 cs
+# (rc_anim_defaults: 2 s per loop) = 2.0 s against 1/f, i.e. 2.0 f, printed with
+# 2 significant digits (tolerance 0.05 in the second digit)
+"$rc" modes "$src/vehicles/scooter150.yaml" --json > "$tmp/modes.json"
+python3 - "$tmp/anim2/modes/pitch.gif" "$tmp/anim4/modes/bounce.webp" "$tmp/modes.json" "$("$rc" --version)" <<'PY' || { echo "FAIL: animation provenance or time scale"; fail=1; }
+import json, re, struct, sys
+gif, webp, modes, version = sys.argv[1:5]
+f = {m["name"]: m["frequency_hz"] for m in json.load(open(modes))["modes"]}
+d = open(gif, "rb").read()
+i = d.find(b"\x21\xfe")            # comment extension: introducer, label, sub-blocks
+assert i > 0, "no GIF comment extension"
+text, j = b"", i + 2
+while d[j]:
+    text += d[j + 1:j + 1 + d[j]]
+    j += 1 + d[j]
+gif_text = text.decode()
+w = open(webp, "rb").read()
+assert w[:4] == b"RIFF" and w[8:12] == b"WEBP"
+k, xmp = 12, None
+while k < len(w):
+    tag, n = w[k:k + 4], struct.unpack("<I", w[k + 4:k + 8])[0]
+    if tag == b"XMP ":
+        xmp = w[k + 8:k + 8 + n].decode()
+    k += 8 + n + (n & 1)
+assert xmp and "<xmp:CreatorTool>%s</xmp:CreatorTool>" % version in xmp, xmp
+for text, mode in ((gif_text, "pitch"), (xmp, "bounce")):
+    for key in (version, "vehicle: ", "mode: %s;" % mode, "frequency ", "magnification x"):
+        assert key in text, (key, text)
+    freq = float(re.search(r"frequency ([0-9.]+) Hz", text).group(1))
+    assert abs(freq - f[mode]) < 5e-4 * f[mode], (freq, f[mode])  # %.4g
+    slow = float(re.search(r"played ([0-9.]+)x slower than life", text).group(1))
+    assert abs(slow - 2.0 * f[mode]) <= 0.051 * (10 if slow >= 10 else 1), (slow, 2.0 * f[mode])
+PY
+# --real-time: about 18 frames of 20 ms per 1/2.7 s bounce cycle, stated as real time
+expect_status 0 "animate real time" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim5" --mode bounce --real-time
+grep -a -q "played in real time" "$tmp/anim5/modes/bounce.gif" || { echo "FAIL: --real-time not stated"; fail=1; }
+# an overdamped mode does not oscillate: refused, status 2, nothing written
+expect_status 2 "animate overdamped mode" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim6" --mode surge
+grep -q "error: --mode: 'surge' is overdamped" "$tmp/err" || { echo "FAIL: overdamped message"; cat "$tmp/err"; fail=1; }
+[ -e "$tmp/anim6" ] && { echo "FAIL: animate wrote output for an overdamped mode"; fail=1; }
 expect_status 2 "animate unknown mode" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --mode wobble
 expect_status 2 "animate bad size" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --size 12x9
 expect_status 2 "animate bad format" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim3" --format avi

@@ -119,8 +119,8 @@ static void test_gif(void)
     if (rc_renderer_create(model, o.width, o.height, &r, why, sizeof why) != RC_OK) { CHECK(0, "%s", why); return; }
     char d1[] = "/tmp/rc-anim-a-XXXXXX", d2[] = "/tmp/rc-anim-b-XXXXXX";
     CHECK(mkdtemp(d1) && mkdtemp(d2), "mkdtemp");
-    CHECK(rc_anim_mode(r, model, &trim, pitch, &o, d1, why, sizeof why) == RC_OK, "%s", why);
-    CHECK(rc_anim_mode(r, model, &trim, pitch, &o, d2, why, sizeof why) == RC_OK, "%s", why);
+    CHECK(rc_anim_mode(r, model, &trim, pitch, &o, d1, NULL, why, sizeof why) == RC_OK, "%s", why);
+    CHECK(rc_anim_mode(r, model, &trim, pitch, &o, d2, NULL, why, sizeof why) == RC_OK, "%s", why);
     rc_renderer_destroy(r);
     char p1[300], p2[300], k1[300];
     snprintf(p1, sizeof p1, "%s/pitch.gif", d1);

@@ -28,7 +28,19 @@ typedef struct {
     int keyframes;           /* phases in the keyframe strip (6) */
     rc_progress_fn progress; /* frames rendered, or NULL (NULL) */
     void *progress_user;
+    bool real_time;          /* loop at the motion's own period, as near as frame timing allows
+                                (at least 8 frames of at least 20 ms; fewer frames than `frames`)
+                                instead of period_s (false) */
 } rc_anim_options;
+
+/// An image in memory: cairo RGB24 pixels (32 bits each, native-endian
+/// xRGB), `stride` bytes per row, top row first.
+typedef struct {
+    int width, height, stride;
+    unsigned char *data;
+} rc_image;
+/// Free the pixels (a NULL image or data is fine); the struct is zeroed.
+void rc_image_clear(rc_image *im);
 
 rc_anim_options rc_anim_defaults(void);
 
@@ -47,10 +59,15 @@ const unsigned char *rc_renderer_draw(rc_renderer *r, const double *q, double (*
 void rc_renderer_project(const rc_renderer *r, double x, double y, double z, double *px, double *py);
 
 /// One looping animation of a mode about the trim: DIR/<name>.gif (or .webp)
-/// and DIR/<name>-keyframes.png, <name> the mode name with '-' for spaces.
+/// and DIR/<name>-keyframes.png, <name> the mode name with '-' for spaces;
+/// with `keyframes`, the strip also in memory (rc_image_clear frees it). Each
+/// frame states the time scale ("played 5.1x slower than life"); the GIF
+/// comment extension and the WebP XMP packet carry the provenance (tool,
+/// vehicle, mode, frequency, damping, speed, magnification, timing). An
+/// overdamped mode does not oscillate: RC_ERR_INPUT.
 /// Progress through o->progress. Errors: RC_ERR_IO, RC_ERR_NOMEM.
 rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, const rc_mode *mode,
-                       const rc_anim_options *o, const char *dir, char *why, size_t n);
+                       const rc_anim_options *o, const char *dir, rc_image *keyframes, char *why, size_t n);
 
 /// The vehicle riding over a bump or a sine road at the trim speed, the rear
 /// wheel following the front with the wheelbase delay, motion from the FRFs

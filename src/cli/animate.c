@@ -76,6 +76,9 @@ static int parse(int argc, char **argv, animate_options *o)
           .def = "640x360", .help = "frame size", .parse = parse_size },
         { .name = "format", .type = RC_OPT_CHOICE, .to.i = &format, .metavar = "gif|webp", .def = "gif",
           .help = "animation file format", .choices = "gif|webp" },
+        { .name = "real-time", .type = RC_OPT_FLAG, .to.flag = &o->anim.real_time,
+          .help = "play each loop at the motion's own period (fewer frames, at least 20 ms each) instead of "
+                  "2 s per loop; every frame states the time scale either way" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s",
           .def = "20", .help = "trim speed", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "bump", .type = RC_OPT_CUSTOM, .to.custom = o, .metavar = "H,L", .unit = "m",
@@ -107,6 +110,33 @@ static void anim_error(rc_status st, const char *why)
     fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
 }
 
+static void list_oscillating(const rc_modes *md)
+{
+    int k = 0;
+    for (int i = 0; i < md->n; i++)
+        if (!md->mode[i].overdamped) fprintf(stderr, "%s '%s'", k++ ? "," : "", md->mode[i].name);
+}
+
+/* --mode names an oscillating mode: an unknown or overdamped one is refused. */
+static int check_mode(const rc_modes *md, const char *only)
+{
+    for (int i = 0; i < md->n; i++) {
+        const rc_mode *mo = &md->mode[i];
+        if (strcmp(mo->name, only)) continue;
+        if (!mo->overdamped) return RC_EXIT_OK;
+        fprintf(stderr, "ridecomfort animate: error: --mode: '%s' is overdamped (eigenvalue %.4g 1/s, time constant "
+                "%.3g s): it does not oscillate, so it has no animation; expected one of", only, mo->eigen_re,
+                -1.0 / mo->eigen_re);
+        list_oscillating(md);
+        fputc('\n', stderr);
+        return RC_EXIT_INPUT;
+    }
+    fprintf(stderr, "ridecomfort animate: error: --mode: expected one of");
+    list_oscillating(md);
+    fprintf(stderr, ", found '%s'\n", only);
+    return RC_EXIT_INPUT;
+}
+
 int rc_cli_animate(int argc, char **argv)
 {
     animate_options opt;
@@ -132,15 +162,7 @@ int rc_cli_animate(int argc, char **argv)
         rc_model_destroy(m);
         return RC_EXIT_NUMERIC;
     }
-    int found = 0;
-    for (int i = 0; i < md.n; i++) found += !only || !strcmp(md.mode[i].name, only);
-    if (only && !found) {
-        fprintf(stderr, "ridecomfort animate: error: --mode: expected one of");
-        for (int i = 0; i < md.n; i++) fprintf(stderr, "%s '%s'", i ? "," : "", md.mode[i].name);
-        fprintf(stderr, ", found '%s'\n", only);
-        rc_model_destroy(m);
-        return RC_EXIT_INPUT;
-    }
+    if (only && (rc = check_mode(&md, only))) { rc_model_destroy(m); return rc; }
     /* lock the output directory before the work, so that a second run on it
      * fails at once; write into a staging directory swapped in when complete */
     rc_outdir *od = NULL;
@@ -168,7 +190,7 @@ int rc_cli_animate(int argc, char **argv)
     for (int i = 0; i < md.n && !exit_code; i++) {
         const rc_mode *mo = &md.mode[i];
         if (only ? strcmp(mo->name, only) != 0 : mo->overdamped) continue;
-        st = rc_anim_mode(r, m, &t, mo, &o, modes_dir, why, sizeof why);
+        st = rc_anim_mode(r, m, &t, mo, &o, modes_dir, NULL, why, sizeof why);
         if (st != RC_OK) { anim_error(st, why); exit_code = RC_EXIT_FAIL; }
     }
     if (!exit_code && !only) {

@@ -14,6 +14,7 @@
 #include <cairo.h>
 
 #include "output.h"
+#include "rc_version.h"
 #include "render.h"
 #include "text.h"
 
@@ -141,9 +142,9 @@ static void quantizer_frame_done(quantizer *q, int k)
     pthread_mutex_unlock(&q->lock);
 }
 
-/* A looping GIF89a on an open file: screen and NETSCAPE2.0 loop extension;
- * the frames follow (gif_put_frame), each with its own palette and delay. */
-static GifFileType *gif_open(FILE *f, int w, int h)
+/* A looping GIF89a on an open file: screen, NETSCAPE2.0 loop extension and
+ * a comment extension with the provenance; the frames follow (gif_put_frame), each with its own palette and delay. */
+static GifFileType *gif_open(FILE *f, int w, int h, const char *comment)
 {
     fflush(f);
     int err = 0;
@@ -156,6 +157,7 @@ static GifFileType *gif_open(FILE *f, int w, int h)
     bad |= EGifPutExtensionBlock(g, 11, nab) != GIF_OK;
     bad |= EGifPutExtensionBlock(g, 3, loop) != GIF_OK;
     bad |= EGifPutExtensionTrailer(g) != GIF_OK;
+    bad |= EGifPutComment(g, comment) != GIF_OK;
     if (bad) { EGifCloseFile(g, &err); return NULL; }
     return g;
 }
@@ -164,7 +166,44 @@ static GifFileType *gif_open(FILE *f, int w, int h)
 #include <webp/encode.h>
 #include <webp/mux.h>
 
-static int write_webp(const frames *f, const char *dir, const char *name, double period_s)
+/* Text for XML character data. */
+static void xml_escape(const char *in, char *out, size_t n)
+{
+    size_t k = 0;
+    for (const char *p = in; *p && k + 7 < n; p++) {
+        const char *e = *p == '&' ? "&amp;" : *p == '<' ? "&lt;" : *p == '>' ? "&gt;" : NULL;
+        if (e) { memcpy(out + k, e, strlen(e)); k += strlen(e); }
+        else out[k++] = *p;
+    }
+    out[k] = 0;
+}
+
+/* The assembled animation with an XMP chunk (dc:description = the
+ * provenance, xmp:CreatorTool = the tool). */
+static int webp_add_xmp(WebPData *data, const char *comment)
+{
+    char desc[2400], xmp[3200];
+    xml_escape(comment, desc, sizeof desc);
+    int len = snprintf(xmp, sizeof xmp,
+        "<?xpacket begin=\"\xef\xbb\xbf\" id=\"W5M0MpCehiHzreSzNTczkc9d\"?>"
+        "<x:xmpmeta xmlns:x=\"adobe:ns:meta/\"><rdf:RDF xmlns:rdf=\"http://www.w3.org/1999/02/22-rdf-syntax-ns#\">"
+        "<rdf:Description rdf:about=\"\" xmlns:dc=\"http://purl.org/dc/elements/1.1/\" "
+        "xmlns:xmp=\"http://ns.adobe.com/xap/1.0/\"><xmp:CreatorTool>ridecomfort %s</xmp:CreatorTool>"
+        "<dc:description><rdf:Alt><rdf:li xml:lang=\"x-default\">%s</rdf:li></rdf:Alt></dc:description>"
+        "</rdf:Description></rdf:RDF></x:xmpmeta><?xpacket end=\"r\"?>", RC_VERSION, desc);
+    WebPMux *mux = WebPMuxCreate(data, 1);
+    if (!mux) return -1;
+    WebPData chunk = { (const uint8_t *)xmp, (size_t)len }, out;
+    WebPDataInit(&out);
+    int bad = WebPMuxSetChunk(mux, "XMP ", &chunk, 1) != WEBP_MUX_OK || WebPMuxAssemble(mux, &out) != WEBP_MUX_OK;
+    WebPMuxDelete(mux);
+    if (bad) { WebPDataClear(&out); return -1; }
+    WebPDataClear(data);
+    *data = out;
+    return 0;
+}
+
+static int write_webp(const frames *f, const char *dir, const char *name, double period_s, const char *comment)
 {
     WebPAnimEncoderOptions eo;
     if (!WebPAnimEncoderOptionsInit(&eo)) return -1;
@@ -189,6 +228,7 @@ static int write_webp(const frames *f, const char *dir, const char *name, double
     WebPData data;
     WebPDataInit(&data);
     if (!bad) bad |= !WebPAnimEncoderAdd(enc, NULL, f->n * ms, NULL) || !WebPAnimEncoderAssemble(enc, &data);
+    if (!bad) bad |= webp_add_xmp(&data, comment);
     WebPPictureFree(&pic);
     if (enc) WebPAnimEncoderDelete(enc);
     rc_outfile o;
@@ -206,8 +246,29 @@ static cairo_status_t png_write(void *closure, const unsigned char *data, unsign
 }
 
 /* A strip of n keyframes, each scaled to half size, with its phase. */
+/* A copy of the pixels of an image surface (flushed). */
+static int image_copy(cairo_surface_t *s, rc_image *out)
+{
+    cairo_surface_flush(s);
+    int h = cairo_image_surface_get_height(s), stride = cairo_image_surface_get_stride(s);
+    out->data = malloc((size_t)stride * h);
+    if (!out->data) return -1;
+    memcpy(out->data, cairo_image_surface_get_data(s), (size_t)stride * h);
+    out->width = cairo_image_surface_get_width(s);
+    out->height = h;
+    out->stride = stride;
+    return 0;
+}
+
+void rc_image_clear(rc_image *im)
+{
+    if (!im) return;
+    free(im->data);
+    *im = (rc_image){ 0 };
+}
+
 static int write_keyframes(const frames *f, int n, const char **labels, const int *which, const char *dir,
-                           const char *name)
+                           const char *name, rc_image *out)
 {
     int cols = n <= 4 ? n : (n + 1) / 2, rows = (n + cols - 1) / cols;
     double k = 0.5;
@@ -234,6 +295,7 @@ static int write_keyframes(const frames *f, int n, const char **labels, const in
         cairo_stroke(cr);
     }
     cairo_destroy(cr);
+    if (out && image_copy(s, out)) { cairo_surface_destroy(s); return -1; }
     rc_outfile o;
     if (rc_out_open(&o, dir, name)) { cairo_surface_destroy(s); return -1; }
     cairo_status_t st = cairo_surface_write_to_png_stream(s, png_write, o.f);
@@ -280,10 +342,20 @@ static void *render_worker(void *arg)
     return NULL;
 }
 
-/* period_s > 0: keyframes labelled by time in a loop of that length, else by phase. */
-static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, const char *dir, const char *base,
-                         const char *what, render_fn render, void *user, double period_s, char *why, size_t n)
+/* What an animation is and how it is written. */
+typedef struct {
+    const char *dir, *base;   /* DIR/<base>.gif and DIR/<base>-keyframes.png */
+    const char *what;         /* progress label */
+    const char *comment;      /* provenance: GIF comment, WebP XMP */
+    double period_s;          /* > 0: keyframes labelled by time in a loop of that length, else by phase */
+    rc_image *keyframes;      /* receives the keyframe strip, or NULL */
+} anim_target;
+
+static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, const anim_target *tg,
+                         render_fn render, void *user, char *why, size_t n)
 {
+    const char *dir = tg->dir, *base = tg->base, *what = tg->what;
+    double period_s = tg->period_s;
     quantizer q = { .f = fr };
     q.index = calloc((size_t)fr->n, sizeof *q.index);
     q.cmap = calloc((size_t)fr->n, sizeof *q.cmap);
@@ -296,7 +368,7 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     rc_outfile gif_file;
     bool gif_ok = false;
     if (!o->webp && rc_out_open(&gif_file, dir, file) == 0) {
-        q.gif = gif_open(gif_file.f, fr->w, fr->h);
+        q.gif = gif_open(gif_file.f, fr->w, fr->h, tg->comment);
         if (!q.gif) rc_out_abort(&gif_file);
         gif_ok = q.gif != NULL;
     }
@@ -326,7 +398,7 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
         bad = -1;
     }
 #ifdef RC_HAVE_WEBP
-    if (o->webp) bad = write_webp(fr, dir, file, o->period_s);
+    if (o->webp) bad = write_webp(fr, dir, file, o->period_s, tg->comment);
 #else
     if (o->webp) {
         snprintf(why, n, "this build has no WebP support (libwebp-dev was not found)");
@@ -349,13 +421,16 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
         labels[i] = lab[i];
     }
     snprintf(file, sizeof file, "%s-keyframes.png", base);
-    if (write_keyframes(fr, nk, labels, which, dir, file)) { snprintf(why, n, "cannot write %s/%s", dir, file); return RC_ERR_IO; }
+    if (write_keyframes(fr, nk, labels, which, dir, file, tg->keyframes)) {
+        snprintf(why, n, "cannot write %s/%s", dir, file);
+        return RC_ERR_IO;
+    }
     return RC_OK;
 }
 
 rc_anim_options rc_anim_defaults(void)
 {
-    rc_anim_options o = { 640, 360, 48, 2.0, 0.06, false, 6, NULL, NULL };
+    rc_anim_options o = { 640, 360, 48, 2.0, 0.06, false, 6, NULL, NULL, false };
     return o;
 }
 
@@ -431,9 +506,49 @@ static void render_mode_frame(rc_renderer *r, int k, unsigned char *out, void *u
     overlay(out, j->o->width, j->o->height, j->l1, j->l2, l3);
 }
 
-rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, const rc_mode *mode,
-                       const rc_anim_options *o, const char *dir, char *why, size_t n)
+/* Loop timing: the options' frames over period_s, or with real_time the
+ * motion's own period life_s in as many frames of at least 20 ms as fit
+ * (at least 8, at most o->frames). */
+static rc_anim_options loop_timing(const rc_anim_options *o, double life_s)
 {
+    rc_anim_options t = *o;
+    if (o->real_time) {
+        long n = lround(life_s / 0.02);
+        t.frames = n < 8 ? 8 : n > o->frames ? o->frames : (int)n;
+        t.period_s = life_s;
+    }
+    return t;
+}
+
+/* Playback length of one loop as written: GIF delays are whole centiseconds
+ * (at least 2), WebP timestamps whole milliseconds. */
+static double playback_s(const rc_anim_options *o)
+{
+    if (o->webp) return o->frames * lround(1000 * o->period_s / o->frames) / 1000.0;
+    long cs = lround(100 * o->period_s / o->frames);
+    return o->frames * (cs < 2 ? 2 : cs) / 100.0;
+}
+
+/* "played 5.1x slower than life" from the loop's playback and life lengths. */
+static void time_scale(double play_s, double life_s, bool ascii, char *out, size_t n)
+{
+    double k = play_s / life_s;
+    const char *x = ascii ? "x" : "\u00d7";
+    if (fabs(k - 1) < 0.05) snprintf(out, n, "played in real time");
+    else if (k > 1) snprintf(out, n, "played %.2g%s slower than life", k, x);
+    else snprintf(out, n, "played %.2g%s faster than life", 1 / k, x);
+}
+
+rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, const rc_mode *mode,
+                       const rc_anim_options *opt, const char *dir, rc_image *keyframes, char *why, size_t n)
+{
+    if (mode->overdamped || !(mode->frequency_hz > 0)) {
+        snprintf(why, n, "mode '%s' is overdamped (eigenvalue %.4g 1/s): it does not oscillate", mode->name,
+                 mode->eigen_re);
+        return RC_ERR_INPUT;
+    }
+    rc_anim_options oo = loop_timing(opt, 1 / mode->frequency_hz);
+    const rc_anim_options *o = &oo;
     if (rc_renderer_width(r) != o->width || rc_renderer_height(r) != o->height) { snprintf(why, n, "renderer size differs from the options"); return RC_ERR_IO; }
     double complex a[RC_NQ];
     for (int c = 0; c < RC_NQ; c++) a[c] = mode->shape_re[c] + I * mode->shape_im[c];
@@ -441,15 +556,22 @@ rc_status rc_anim_mode(rc_renderer *r, const rc_model *m, const rc_trim *t, cons
     double scale = peak > 0 ? o->peak_m / peak : 0;
     frames *fr = frames_alloc(o->width, o->height, o->frames);
     if (!fr || fr->n != o->frames) { frames_free(fr); return RC_ERR_NOMEM; }
-    char l1[160], l2[200], base[96];
+    char l1[160], l2[300], base[96], ts[64], ts_ascii[64], comment[1200];
+    double play = playback_s(o);
+    time_scale(play, 1 / mode->frequency_hz, false, ts, sizeof ts);
+    time_scale(play, 1 / mode->frequency_hz, true, ts_ascii, sizeof ts_ascii);
     safe_name(mode->name, base, sizeof base);
     snprintf(l1, sizeof l1, "%c%s mode", toupper_ascii(mode->name[0]), mode->name + 1);
-    if (mode->overdamped)
-        snprintf(l2, sizeof l2, "overdamped: eigenvalue %.4g 1/s", mode->eigen_re);
-    else
-        snprintf(l2, sizeof l2, "%.2f Hz, damping %.0f %%  (at %.4g m/s)", mode->frequency_hz, 100 * mode->damping_ratio, t->speed);
+    snprintf(l2, sizeof l2, "%.2f Hz, damping %.0f %%  (at %.4g m/s); %s", mode->frequency_hz,
+             100 * mode->damping_ratio, t->speed, ts);
+    snprintf(comment, sizeof comment,
+             "ridecomfort %s; vehicle: %s; mode: %s; frequency %.4g Hz; damping ratio %.4g; trim speed %.4g m/s; "
+             "magnification x%.4g (largest point motion %.0f mm); %d frames in %.3g s per %.4g s cycle, %s",
+             RC_VERSION, rc_model_vehicle(m)->name, mode->name, mode->frequency_hz, mode->damping_ratio, t->speed,
+             scale, 1e3 * o->peak_m, o->frames, play, 1 / mode->frequency_hz, ts_ascii);
     mode_job job = { r, t, o, a, scale, l1, l2, mode };
-    rc_status st = animate(r, fr, o, dir, base, mode->name, render_mode_frame, &job, 0, why, n);
+    anim_target tg = { dir, base, mode->name, comment, 0, keyframes };
+    rc_status st = animate(r, fr, o, &tg, render_mode_frame, &job, why, n);
     frames_free(fr);
     return st;
 }
@@ -489,23 +611,33 @@ static void render_forced_frame(rc_renderer *r, int k, unsigned char *out, void 
 }
 
 rc_status rc_anim_forced(rc_renderer *r, const rc_model *m, const rc_trim *t, const rc_linear *lin,
-                         const rc_road_input *road, const rc_anim_options *o, const char *dir, const char *name,
+                         const rc_road_input *road, const rc_anim_options *opt, const char *dir, const char *name,
                          char *why, size_t n)
 {
     const rc_vehicle *v = rc_model_vehicle(m);
     rc_forced *fo;
     rc_status st = rc_forced_create(lin, road, v->wheelbase, &fo);
     if (st != RC_OK) { snprintf(why, n, "forced response: %s", rc_status_str(st)); return st; }
+    double T = rc_forced_period(fo);
+    rc_anim_options oo = loop_timing(opt, T);
+    const rc_anim_options *o = &oo;
     frames *fr = frames_alloc(o->width, o->height, o->frames);
     if (!fr || fr->n != o->frames) { frames_free(fr); rc_forced_destroy(fo); return RC_ERR_NOMEM; }
-    double V = t->speed;
-    char l1[160], l2[200];
+    double V = t->speed, play = playback_s(o);
+    char l1[160], l2[300], what[160], ts[64], ts_ascii[64], comment[1200];
+    time_scale(play, T, false, ts, sizeof ts);
+    time_scale(play, T, true, ts_ascii, sizeof ts_ascii);
     snprintf(l1, sizeof l1, "%s", road->bump ? "Riding over a bump" : "Riding on a sine road");
-    if (road->bump) snprintf(l2, sizeof l2, "bump %.0f mm high, %.2f m long, at %.4g m/s", 1e3 * road->height_m, road->length_m, V);
-    else snprintf(l2, sizeof l2, "amplitude %.0f mm at %.2f Hz (wavelength %.2f m), %.4g m/s", 1e3 * road->height_m,
-                  road->frequency_hz, V / road->frequency_hz, V);
+    if (road->bump) snprintf(what, sizeof what, "bump %.0f mm high, %.2f m long", 1e3 * road->height_m, road->length_m);
+    else snprintf(what, sizeof what, "amplitude %.0f mm at %.2f Hz (wavelength %.2f m)", 1e3 * road->height_m,
+                  road->frequency_hz, V / road->frequency_hz);
+    snprintf(l2, sizeof l2, "%s, at %.4g m/s; %s", what, V, ts);
+    snprintf(comment, sizeof comment,
+             "ridecomfort %s; vehicle: %s; forced response: %s; trim speed %.4g m/s; magnification x1 (true scale); "
+             "%d frames in %.3g s per %.4g s of motion, %s", RC_VERSION, v->name, what, V, o->frames, play, T, ts_ascii);
     forced_job job = { t, o, fo, l1, l2 };
-    st = animate(r, fr, o, dir, name, name, render_forced_frame, &job, rc_forced_period(fo), why, n);
+    anim_target tg = { dir, name, name, comment, T, NULL };
+    st = animate(r, fr, o, &tg, render_forced_frame, &job, why, n);
     frames_free(fr);
     rc_forced_destroy(fo);
     return st;

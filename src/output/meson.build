@@ -24,5 +24,5 @@ output_lib = static_library('rcoutput', files(
 anim_args = webp_dep.found() ? ['-DRC_HAVE_WEBP=1'] : []
 anim_lib = static_library('rcanim', files('render.c', 'anim.c'),
   c_args : anim_args,
-  include_directories : [pub_inc],
+  include_directories : [pub_inc, version_inc],
   dependencies : [m_dep, osmesa_dep, gif_dep, thread_dep, cairo_dep, pangocairo_dep, webp_dep, lapacke_dep])

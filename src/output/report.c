@@ -89,11 +89,29 @@ static void expand(const rc_report_ctx *c, const rc_section *s, const char *in, 
     out[k] = 0;
 }
 
+/* ---- what the pages show, computed before layout ---- */
+
+/* The vehicle section's trims (at most RC_TPL_MAX_LIST speeds). */
+typedef struct {
+    int n;
+    double speed[RC_TPL_MAX_LIST];
+    bool ok[RC_TPL_MAX_LIST];
+    rc_trim trim[RC_TPL_MAX_LIST];
+} trim_table;
+
+typedef struct {
+    rc_figure *fig[RC_TPL_MAX_SECTIONS];
+    double height[RC_TPL_MAX_SECTIONS];
+    trim_table *trims[RC_TPL_MAX_SECTIONS];  /* vehicle sections */
+    rc_image strip[RC_MAX_MODES];            /* keyframe strips of the animated modes */
+} figure_set;
+
 /* ---- pages (layout.c) ---- */
 
 typedef struct {
     rc_layout L;
     const rc_report_ctx *c;
+    const figure_set *fs;
 } doc;
 
 /* ---- sections ---- */
@@ -137,7 +155,7 @@ static void title_page(doc *d)
     }
 }
 
-static void vehicle_tables(doc *d, const rc_section *s)
+static void vehicle_tables(doc *d, const trim_table *tt)
 {
     const rc_vehicle *v = d->c->in->vehicle;
     static const char *const h3[] = { "Quantity", "Value", "Unit" };
@@ -171,25 +189,22 @@ static void vehicle_tables(doc *d, const rc_section *s)
                                       "Rear travel [mm]", "Wheelbase [m]", "Drive torque [N m]" };
     static const double ft[] = { 0.12, 0.14, 0.14, 0.15, 0.15, 0.14, 0.16 };
     n = 0;
-    double def[3] = { 5, 20, 35 };
-    const double *sp = s->n_speeds ? s->speeds : def;
-    int ns = s->n_speeds ? s->n_speeds : 3;
-    for (int k = 0; k < ns && n < 40; k++) {
-        rc_trim t;
-        if (rc_trim_solve_from(d->c->in->model, sp[k], &d->c->r->trim.state, &t) != RC_OK) {
-            snprintf(cells[n][0], 160, "%g", sp[k]);
+    for (int k = 0; tt && k < tt->n && n < 40; k++) {
+        const rc_trim *tr = &tt->trim[k];
+        if (!tt->ok[k]) {
+            snprintf(cells[n][0], 160, "%g", tt->speed[k]);
             snprintf(cells[n][1], 160, "no trim");
             for (int c = 2; c < 7; c++) cells[n][c][0] = 0;
             n++;
             continue;
         }
-        snprintf(cells[n][0], 160, "%g", sp[k]);
-        snprintf(cells[n][1], 160, "%.0f", t.forces.tyre_load[0]);
-        snprintf(cells[n][2], 160, "%.0f", t.forces.tyre_load[1]);
-        snprintf(cells[n][3], 160, "%.1f", 1e3 * t.forces.travel[0]);
-        snprintf(cells[n][4], 160, "%.1f", 1e3 * t.forces.travel[1]);
-        snprintf(cells[n][5], 160, "%.4f", t.wheelbase);
-        snprintf(cells[n][6], 160, "%.1f", t.state.drive_torque);
+        snprintf(cells[n][0], 160, "%g", tt->speed[k]);
+        snprintf(cells[n][1], 160, "%.0f", tr->forces.tyre_load[0]);
+        snprintf(cells[n][2], 160, "%.0f", tr->forces.tyre_load[1]);
+        snprintf(cells[n][3], 160, "%.1f", 1e3 * tr->forces.travel[0]);
+        snprintf(cells[n][4], 160, "%.1f", 1e3 * tr->forces.travel[1]);
+        snprintf(cells[n][5], 160, "%.4f", tr->wheelbase);
+        snprintf(cells[n][6], 160, "%.1f", tr->state.drive_torque);
         n++;
     }
     static const char alt[] = "rrrrrrr";
@@ -396,21 +411,23 @@ static void method(doc *d)
         "travels are not represented; results hold for asphalt roads, not off-road use.", BODY);
 }
 
-/* Keyframe strips of the animated modes, each scaled to the text width. */
-static void animations(doc *d, const char *dir, const char *caption)
+/* Keyframe strips of the animated modes (rendered before layout), each
+ * scaled to the text width. */
+static void animations(doc *d, const char *caption)
 {
     const rc_modes *md = &d->c->r->modes;
     for (int i = 0; i < md->n; i++) {
         const rc_mode *m = &md->mode[i];
-        if (m->overdamped) continue;
-        char base[96], path[4200];
+        const rc_image *im = &d->fs->strip[i];
+        if (m->overdamped || !im->data) continue;
+        char base[96];
         size_t k = 0;
         for (const char *p = m->name; *p && k + 1 < sizeof base; p++) base[k++] = *p == ' ' ? '-' : *p;
         base[k] = 0;
-        snprintf(path, sizeof path, "%s/modes/%s-keyframes.png", dir, base);
-        cairo_surface_t *img = cairo_image_surface_create_from_png(path);
+        cairo_surface_t *img = cairo_image_surface_create_for_data(im->data, CAIRO_FORMAT_RGB24, im->width,
+                                                                   im->height, im->stride);
         if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) { cairo_surface_destroy(img); continue; }
-        double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
+        double iw = im->width, ih = im->height;
         double W = rc_layout_width(&d->L), scale = W / iw, H = ih * scale;
         char cap[600], name[96];
         rc_text_escape(m->name, name, sizeof name);
@@ -438,11 +455,6 @@ static void animations(doc *d, const char *dir, const char *caption)
 /* ---- the document ---- */
 
 typedef struct {
-    rc_figure *fig[RC_TPL_MAX_SECTIONS];
-    double height[RC_TPL_MAX_SECTIONS];
-} figure_set;
-
-typedef struct {
     const figure_set *fs;
     const char *dir;
 } body_args;
@@ -455,7 +467,6 @@ static void render(rc_layout *L, void *user)
     const body_args *ba = user;
     const rc_report_ctx *c = d->c;
     const figure_set *fs = ba->fs;
-    const char *dir = ba->dir;
     const rc_template *t = c->in->tpl;
     rc_layout_new_page(&d->L);
     for (int i = 0; i < t->n_sections; i++) {
@@ -490,12 +501,12 @@ static void render(rc_layout *L, void *user)
             rc_layout_contents(&d->L, t->n_sections);
             rc_layout_new_page(&d->L);
             break;
-        case RC_SEC_VEHICLE: vehicle_tables(d, s); break;
+        case RC_SEC_VEHICLE: vehicle_tables(d, fs->trims[i]); break;
         case RC_SEC_MODES: modes_table(d, cap[0] ? cap : "Modal characteristics."); break;
         case RC_SEC_INDICES: indices_table(d, cap[0] ? cap : "Missions and comfort indices."); break;
         case RC_SEC_ADHESION: adhesion_table(d, cap[0] ? cap : "Tyre load variation."); break;
         case RC_SEC_METHOD: method(d); break;
-        case RC_SEC_ANIMATIONS: animations(d, dir, cap[0] ? cap : "Mode shape"); break;
+        case RC_SEC_ANIMATIONS: animations(d, cap[0] ? cap : "Mode shape"); break;
         case RC_SEC_FIGURE:
             if (fs->fig[i]) rc_layout_figure(&d->L, fs->fig[i], fs->height[i], cap);
             break;
@@ -518,73 +529,127 @@ static void section_notes(const rc_report_input *in)
     }
 }
 
+/* Every figure section's figure, built through the plotting module. */
+static rc_status build_figures(const rc_report_ctx *c, figure_set *fs, double W, char *why, size_t n)
+{
+    const rc_report_input *in = c->in;
+    const rc_template *t = in->tpl;
+    int fig_count = 0, n_figs = 0;
+    for (int i = 0; i < t->n_sections; i++) n_figs += t->sections[i].type == RC_SEC_FIGURE && !needs_model(in, &t->sections[i]);
+    for (int i = 0; i < t->n_sections; i++) {
+        const rc_section *s = &t->sections[i];
+        if (s->type != RC_SEC_FIGURE || needs_model(in, s)) continue;
+        char name[96], date[40];
+        snprintf(name, sizeof name, "fig%02d-%s", ++fig_count, rc_figure_kind_name(s->figure));
+        rc_status st = rc_fig_build(c, s, name, W, &fs->fig[i], why, n);
+        if (st != RC_OK) return st;
+        snprintf(date, sizeof date, "%sT00:00:00Z", in->date);
+        rc_figure_set_date(fs->fig[i], date);
+        if (in->progress) in->progress(in->user, "report: figures", fig_count, n_figs);
+        /* figures are drawn at their own aspect in the report */
+        fs->height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260 : 240;
+    }
+    return RC_OK;
+}
+
+/* The trims of every vehicle section, at its speeds (default 5, 20, 35 m/s),
+ * started from the analysis trim. */
+static rc_status solve_trims(const rc_report_input *in, figure_set *fs)
+{
+    static const double def[3] = { 5, 20, 35 };
+    const rc_template *t = in->tpl;
+    for (int i = 0; i < t->n_sections && in->model; i++) {
+        const rc_section *s = &t->sections[i];
+        if (s->type != RC_SEC_VEHICLE) continue;
+        trim_table *tt = fs->trims[i] = calloc(1, sizeof *tt);
+        if (!tt) return RC_ERR_NOMEM;
+        tt->n = s->n_speeds ? s->n_speeds : 3;
+        for (int k = 0; k < tt->n; k++) {
+            tt->speed[k] = s->n_speeds ? s->speeds[k] : def[k];
+            tt->ok[k] = rc_trim_solve_from(in->model, tt->speed[k], &in->results->trim.state, &tt->trim[k]) == RC_OK;
+        }
+    }
+    return RC_OK;
+}
+
+/* DIR/modes/<mode>.gif for every oscillating mode, keyframe strips kept in fs. */
+static rc_status render_animations(const rc_report_input *in, figure_set *fs, const char *dir, char *why, size_t n)
+{
+    const rc_template *t = in->tpl;
+    bool want = false;
+    for (int i = 0; i < t->n_sections; i++) want |= t->sections[i].type == RC_SEC_ANIMATIONS;
+    if (!want || !in->animations || !in->model) return RC_OK;
+    const rc_results *r = in->results;
+    char mdir[4200];
+    snprintf(mdir, sizeof mdir, "%s/modes", dir);
+    if (rc_out_mkdirs(mdir) != 0) { snprintf(why, n, "cannot create %s", mdir); return RC_ERR_IO; }
+    rc_renderer *ren = NULL;
+    rc_anim_options ao = rc_anim_defaults();
+    ao.progress = in->progress;
+    ao.progress_user = in->user;
+    rc_status st = rc_renderer_create(in->model, ao.width, ao.height, &ren, why, n);
+    for (int i = 0; i < r->modes.n && i < RC_MAX_MODES && st == RC_OK; i++)
+        if (!r->modes.mode[i].overdamped)
+            st = rc_anim_mode(ren, in->model, &r->trim, &r->modes.mode[i], &ao, mdir, &fs->strip[i], why, n);
+    rc_renderer_destroy(ren);
+    return st;
+}
+
+static rc_status write_pdf(const rc_report_ctx *c, const figure_set *fs, const char *dir, char *why, size_t n)
+{
+    const rc_report_input *in = c->in;
+    const rc_template *t = in->tpl;
+    doc d;
+    memset(&d, 0, sizeof d);
+    char v[200], tt[200];
+    d.c = c;
+    d.fs = fs;
+    d.L.letter = t->letter;
+    snprintf(d.L.title, sizeof d.L.title, "%s: %s", t->title, in->vehicle->name);
+    rc_text_escape(in->vehicle->name, v, sizeof v);
+    rc_text_escape(t->title, tt, sizeof tt);
+    snprintf(d.L.header, sizeof d.L.header, "%s \u2014 %s", tt, v);
+    snprintf(d.L.date, sizeof d.L.date, "%s", in->date);
+    body_args ba = { fs, dir };
+    return rc_layout_write_pdf(&d.L, dir, "report.pdf", render, &ba, why, n);
+}
+
+static rc_status write_figures(const rc_report_input *in, const figure_set *fs, const char *dir, char *why, size_t n)
+{
+    char figdir[4096];
+    snprintf(figdir, sizeof figdir, "%s/figures", dir);
+    if (rc_out_mkdirs(figdir) != 0) { snprintf(why, n, "cannot create %s", figdir); return RC_ERR_IO; }
+    for (int i = 0; i < in->tpl->n_sections; i++)
+        if (fs->fig[i] && rc_figure_write(fs->fig[i], figdir, in->dpi) != 0) {
+            snprintf(why, n, "cannot write figure %s in %s", rc_figure_name(fs->fig[i]), figdir);
+            return RC_ERR_IO;
+        }
+    return RC_OK;
+}
+
+static void figure_set_free(figure_set *fs)
+{
+    if (!fs) return;
+    for (int i = 0; i < RC_TPL_MAX_SECTIONS; i++) { rc_figure_destroy(fs->fig[i]); free(fs->trims[i]); }
+    for (int i = 0; i < RC_MAX_MODES; i++) rc_image_clear(&fs->strip[i]);
+    free(fs);
+}
+
+/* Everything the pages show is computed first (figures and their sensitivity
+ * maps, trims, animations and keyframe strips); the layout only places it. */
 rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why, size_t n)
 {
     why[0] = 0;
     rc_report_ctx c = { in, in->results };
-    const rc_template *t = in->tpl;
-    figure_set fs;
-    memset(&fs, 0, sizeof fs);
-    rc_status st = RC_OK;
-    double W = (t->letter ? 612 : 595.276) - 120;
-    int fig_count = 0;
-    char figdir[4096];
-    snprintf(figdir, sizeof figdir, "%s/figures", dir);
+    figure_set *fs = calloc(1, sizeof *fs);
+    if (!fs) return RC_ERR_NOMEM;
+    double W = (in->tpl->letter ? 612 : 595.276) - 120;
     section_notes(in);
-    int n_figs = 0;
-    for (int i = 0; i < t->n_sections; i++) n_figs += t->sections[i].type == RC_SEC_FIGURE;
-    for (int i = 0; i < t->n_sections && st == RC_OK; i++) {
-        const rc_section *s = &t->sections[i];
-        if (s->type != RC_SEC_FIGURE || needs_model(in, s)) continue;
-        char name[96];
-        snprintf(name, sizeof name, "fig%02d-%s", ++fig_count, rc_figure_kind_name(s->figure));
-        rc_figure *f = NULL;
-        st = rc_fig_build(&c, s, name, W, &f, why, n);
-        if (st != RC_OK) break;
-        char date[40];
-        snprintf(date, sizeof date, "%sT00:00:00Z", in->date);
-        rc_figure_set_date(f, date);
-        fs.fig[i] = f;
-        if (in->progress) in->progress(in->user, "report: figures", fig_count, n_figs);
-        /* figures are drawn at their own aspect in the report */
-        fs.height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260 : 240;
-    }
-    bool want_anim = false;
-    for (int i = 0; i < t->n_sections; i++) want_anim |= t->sections[i].type == RC_SEC_ANIMATIONS;
-    if (st == RC_OK && want_anim && in->animations && in->model) {
-        char mdir[4200];
-        snprintf(mdir, sizeof mdir, "%s/modes", dir);
-        rc_renderer *ren = NULL;
-        rc_anim_options ao = rc_anim_defaults();
-        ao.progress = in->progress;
-        ao.progress_user = in->user;
-        if (rc_out_mkdirs(mdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", mdir); }
-        if (st == RC_OK) st = rc_renderer_create(in->model, ao.width, ao.height, &ren, why, n);
-        for (int i = 0; i < c.r->modes.n && st == RC_OK; i++)
-            if (!c.r->modes.mode[i].overdamped)
-                st = rc_anim_mode(ren, in->model, &c.r->trim, &c.r->modes.mode[i], &ao, mdir, why, n);
-        rc_renderer_destroy(ren);
-    }
-    doc d;
-    memset(&d, 0, sizeof d);
-    if (st == RC_OK) {
-        char v[200], tt[200];
-        d.c = &c;
-        d.L.letter = t->letter;
-        snprintf(d.L.title, sizeof d.L.title, "%s: %s", t->title, in->vehicle->name);
-        rc_text_escape(in->vehicle->name, v, sizeof v);
-        rc_text_escape(t->title, tt, sizeof tt);
-        snprintf(d.L.header, sizeof d.L.header, "%s \u2014 %s", tt, v);
-        snprintf(d.L.date, sizeof d.L.date, "%s", in->date);
-        body_args ba = { &fs, dir };
-        st = rc_layout_write_pdf(&d.L, dir, "report.pdf", render, &ba, why, n);
-    }
-    if (st == RC_OK && rc_out_mkdirs(figdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", figdir); }
-    for (int i = 0; i < t->n_sections && st == RC_OK; i++)
-        if (fs.fig[i] && rc_figure_write(fs.fig[i], figdir, in->dpi) != 0) {
-            st = RC_ERR_IO;
-            snprintf(why, n, "cannot write figure %s in %s", rc_figure_name(fs.fig[i]), figdir);
-        }
-    for (int i = 0; i < t->n_sections; i++) rc_figure_destroy(fs.fig[i]);
+    rc_status st = build_figures(&c, fs, W, why, n);
+    if (st == RC_OK) st = solve_trims(in, fs);
+    if (st == RC_OK) st = render_animations(in, fs, dir, why, n);
+    if (st == RC_OK) st = write_pdf(&c, fs, dir, why, n);
+    if (st == RC_OK) st = write_figures(in, fs, dir, why, n);
+    figure_set_free(fs);
     return st;
 }

@@ -167,7 +167,7 @@ int main(int argc, char **argv)
         if (rc_renderer_create(m, 800, 450, &ren, why, sizeof why) == RC_OK) {
             int done = 0;
             for (int i = 0; i < md.n && done < 4; i++)
-                if (!md.mode[i].overdamped && rc_anim_mode(ren, m, &ta, &md.mode[i], &ao, adir, why, sizeof why) == RC_OK) done++;
+                if (!md.mode[i].overdamped && rc_anim_mode(ren, m, &ta, &md.mode[i], &ao, adir, NULL, why, sizeof why) == RC_OK) done++;
             rc_renderer_destroy(ren);
             if (done == 4) t_anim = now() - t_a0;
         }
