@@ -8,6 +8,7 @@ Usage: check_optimize.py RIDECOMFORT SOURCE_DIR"""
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -38,6 +39,18 @@ p = run(["optimize", vehicle, "--vary", "suspension.rear.damping=300:1500", "--v
 if p.returncode != 0:
     fail(f"optimize: status {p.returncode}: {p.stderr}")
     sys.exit(1)
+
+# a second run into the same folder writes the same bytes (the files name the folder)
+out2 = os.path.join(tmp, "opt-first")
+shutil.copytree(out, out2)
+run(["optimize", vehicle, "--vary", "suspension.rear.damping=300:1500", "--vary",
+     "suspension.rear.stiffness=8000:20000", "--minimize", "I0@urban", "--constraint",
+     f"static_sag.rear <= {SAG}", "--mission", urban, "--tolerance", "1e-4", "--date", "2026-01-01", "-o", out])
+for f in ("optimum.yaml", "optimum.json", "path.csv", "convergence.csv", "convergence.pdf",
+          os.path.join("compare", "comparison.json"), os.path.join("compare", "comparison.pdf")):
+    a, b = os.path.join(out, f), os.path.join(out2, f)
+    if not os.path.exists(b) or open(a, "rb").read() != open(b, "rb").read():
+        fail(f"{f}: two runs differ")
 
 opt = yaml.safe_load(open(os.path.join(out, "optimum.yaml")))
 if set(opt) != {"extends", "name", "suspension"} or set(opt["suspension"]) != {"rear"} or \
