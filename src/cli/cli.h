@@ -179,6 +179,8 @@ typedef struct {
     const char *frf[RC_CLI_MAX_VARIANTS]; /* rig tests compared as further variants (--frf) */
     int n_frf;
     int n_vehicles;                       /* files[0 .. n_vehicles-1] are vehicle files, the rest rig tests */
+    const char *names[RC_CLI_MAX_VARIANTS + 1]; /* files as the outputs name them (NULL: as given) */
+    bool inside;                          /* dir is inside the caller's own output directory: write it directly */
     double speed, dpi;                    /* modal table speed m/s (20), PNG resolution (150) */
 } rc_cli_compare_job;
 /// Run compare (prints errors); the exit status, RC_EXIT_THRESHOLD when a threshold fails.

@@ -178,23 +178,34 @@ static int evaluate(const compare_options *o, const rc_thresholds *th, rc_cmp_de
     return RC_EXIT_OK;
 }
 
-static int write_all(const compare_options *o, const rc_comparison *c)
+/* The files into dir (a staging tree, or the caller's own with job.inside). */
+static int write_files(const char *dir, const rc_comparison *c)
 {
     char why[4400];
-    if (rc_out_mkdirs(o->dir) != 0) {
-        fprintf(stderr, "ridecomfort: error: cannot create %s\n", o->dir);
+    if (rc_out_mkdirs(dir) != 0) {
+        rc_cli_write_error(dir);
         return RC_EXIT_FAIL;
     }
-    if (rc_comparison_write_files(c, o->dir, why, sizeof why) != 0) {
+    if (rc_comparison_write_files(c, dir, why, sizeof why) != 0) {
         fprintf(stderr, "ridecomfort: error: %s\n", why);
         return RC_EXIT_FAIL;
     }
-    rc_status st = rc_comparison_write_pdf(c, o->dir, why, sizeof why);
+    rc_status st = rc_comparison_write_pdf(c, dir, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
         return RC_EXIT_FAIL;
     }
     return RC_EXIT_OK;
+}
+
+/* All or nothing: DIR is the previous result or the whole new one. */
+static int write_all(const compare_options *o, const rc_comparison *c)
+{
+    if (o->inside) return write_files(o->dir, c);
+    rc_outdir *od = NULL;
+    int rc = rc_cli_outdir_begin(o->dir, &od);
+    if (rc) return rc;
+    return rc_cli_outdir_end(od, write_files(rc_outdir_path(od), c));
 }
 
 static void note_verdict(const rc_comparison *c)
@@ -227,7 +238,7 @@ int rc_cli_compare_run(rc_cli_compare_job *job)
     if (!rc) rc = load_inputs(&o, ds, ms, &th);
     if (!rc) rc = rc_cli_date("compare", o.date, NULL, o.files[0], date);
     for (int i = 0; i < o.n_files && !rc; i++) {
-        cd[i].file = o.files[i];
+        cd[i].file = o.names[i] ? o.names[i] : o.files[i];
         rc = analyze_one(&o, &ds[i], ms, &cd[i]);
     }
     if (!rc) rc = evaluate(&o, &th, cd, ds);

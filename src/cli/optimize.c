@@ -475,11 +475,13 @@ static void describe_problem(FILE *f, const rc_opt_problem *p, const rc_mission 
                 p->con[i].bound);
 }
 
-static void write_optimum_yaml(FILE *f, const optimize_options *o, const rc_vehicle_source *src, const rc_vehicle *v,
-                               const rc_opt_problem *p, const rc_mission *ms, const rc_opt_result *res)
+static void write_optimum_yaml(FILE *f, const char *dir, const optimize_options *o, const rc_vehicle_source *src,
+                               const rc_vehicle *v, const rc_opt_problem *p, const rc_mission *ms,
+                               const rc_opt_result *res)
 {
+    /* dir is the staging tree beside DIR: the same way up to the input */
     char rel[PATH_MAX];
-    relative_path(o->dir, o->vehicle, rel, sizeof rel);
+    relative_path(dir, o->vehicle, rel, sizeof rel);
     fprintf(f, "# The optimum of ridecomfort %s optimize on %s:\n", RC_VERSION, o->vehicle);
     describe_problem(f, p, ms);
     fprintf(f, "# %s: %.10g at the start, %.10g here; %d iterations, %d designs, %s.\n", p->objective,
@@ -572,7 +574,7 @@ static int write_text(const char *dir, const char *name, const outputs *w, int w
         fprintf(stderr, "ridecomfort: error: cannot create %s/%s\n", dir, name);
         return RC_EXIT_FAIL;
     }
-    if (which == 0) write_optimum_yaml(of.f, w->o, w->src, w->v, w->p, w->ms, w->res);
+    if (which == 0) write_optimum_yaml(of.f, dir, w->o, w->src, w->v, w->p, w->ms, w->res);
     else if (which == 1) write_optimum_json(of.f, w->p, w->ms, w->res);
     else write_path_csv(of.f, w->p, w->log);
     if (rc_out_commit(&of) != 0) {
@@ -582,13 +584,9 @@ static int write_text(const char *dir, const char *name, const outputs *w, int w
     return RC_EXIT_OK;
 }
 
-static int write_outputs(const outputs *w)
+/* Everything into dir, the staging tree of the output directory. */
+static int write_outputs(const outputs *w, const char *dir)
 {
-    const char *dir = w->o->dir;
-    if (rc_out_mkdirs(dir) != 0) {
-        fprintf(stderr, "ridecomfort: error: cannot create %s\n", dir);
-        return RC_EXIT_FAIL;
-    }
     static const char *const names[3] = { "optimum.yaml", "optimum.json", "path.csv" };
     for (int i = 0; i < 3; i++) {
         int rc = write_text(dir, names[i], w, i);
@@ -604,11 +602,14 @@ static int write_outputs(const outputs *w)
     /* the compare sheet of the optimum against the input, through the written variant file */
     rc_cli_compare_job job = { .n_files = 2, .n_vehicles = 2, .thresholds = NULL, .date = w->o->date, .speed = w->o->speed,
                                .dpi = w->o->dpi };
-    char optimum[4200], cdir[4200];
+    char optimum[4200], cdir[4200], shown[4200];
     snprintf(optimum, sizeof optimum, "%s/optimum.yaml", dir);
+    snprintf(shown, sizeof shown, "%s/optimum.yaml", w->o->dir);
     snprintf(cdir, sizeof cdir, "%s/compare", dir);
     job.files[0] = w->o->vehicle;
     job.files[1] = optimum;
+    job.names[1] = shown;    /* where the file will be, not the staging tree */
+    job.inside = true;
     job.dir = cdir;
     job.n_missions = w->o->n_missions;
     for (int k = 0; k < w->o->n_missions; k++) job.missions[k] = w->o->missions[k];
@@ -698,8 +699,9 @@ int rc_cli_optimize(int argc, char **argv)
     if (!rc) rc = search(&o, src, ms, &p, &res, &log);
     if (!rc) {
         outputs w = { &o, src, &base, &p, ms, &res, &log };
-        rc = write_outputs(&w);
-        if (rc == RC_EXIT_THRESHOLD) rc = RC_EXIT_OK; /* no thresholds: cannot happen */
+        rc_outdir *od = NULL;
+        rc = rc_cli_outdir_begin(o.dir, &od);
+        if (!rc) rc = rc_cli_outdir_end(od, write_outputs(&w, rc_outdir_path(od)));
     }
     free(log.e);
     rc_vehicle_source_destroy(src);
