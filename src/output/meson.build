@@ -27,7 +27,7 @@ anim_lib = static_library('rcanim', files('render_loader.c', 'anim.c'),
     '-DRC_BUILD_PLUGIN_DIR="' + meson.project_build_root() / 'src' + '"',
     '-DRC_PLUGIN_REL="' + pluginreldir + '"',
   ],
-  include_directories : [pub_inc, include_directories('../input')],
+  include_directories : [pub_inc, version_inc, include_directories('../input')],
   dependencies : [m_dep, gif_dep, thread_dep, dl_dep, cairo_dep, pangocairo_dep, webp_dep, lapacke_dep])
 
 # The renderer itself (render.c, OSMesa) goes into the plugin built in
