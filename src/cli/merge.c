@@ -135,12 +135,15 @@ static int copy_rows(const shard *s, FILE *out)
     return bad ? -1 : 0;
 }
 
-static int write_merged(const char *dir, shard **by_k, int N, const char *header, const rc_sweep_meta *m)
+static int write_merged(const char *out, shard **by_k, int N, const char *header, const rc_sweep_meta *m)
 {
+    rc_outdir *od = NULL;
+    if (rc_cli_outdir_begin(out, &od)) return RC_EXIT_FAIL;
+    const char *dir = rc_outdir_path(od); /* staging: DIR changes only when all is written */
     rc_outfile csv;
-    if (rc_out_mkdirs(dir) != 0 || rc_out_open(&csv, dir, "sweep.csv") != 0) {
-        fprintf(stderr, "ridecomfort merge: error: cannot write in %s: %s\n", dir, strerror(errno));
-        return RC_EXIT_FAIL;
+    if (rc_out_open(&csv, dir, "sweep.csv") != 0) {
+        fprintf(stderr, "ridecomfort merge: error: cannot write in %s: %s\n", out, rc_out_last_error());
+        return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }
     fputs(header, csv.f);
     int bad = 0;
@@ -149,8 +152,8 @@ static int write_merged(const char *dir, shard **by_k, int N, const char *header
     if (!bad) bad = fflush(csv.f) != 0 || rc_sweep_finish(dir, csv.tmp, by_k[0]->meta, m, NULL, why, sizeof why) != 0;
     if (!bad) bad = rc_out_commit(&csv) != 0;
     else rc_out_abort(&csv);
-    if (bad) fprintf(stderr, "ridecomfort merge: error: %s: %s\n", dir, why);
-    return bad ? RC_EXIT_FAIL : RC_EXIT_OK;
+    if (bad) fprintf(stderr, "ridecomfort merge: error: %s: %s\n", out, why);
+    return rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
 }
 
 int rc_cli_merge(int argc, char **argv)

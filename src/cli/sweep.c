@@ -275,12 +275,14 @@ static int write_outputs(const sweep_options *o, const rc_study_grid *g, const r
     rc_study_shard_range(rc_study_grid_size(g), k, n, &first, &count);
     char *text = rc_sweep_meta_text(m);
     if (!text) return RC_EXIT_FAIL;
-    bool created = access(o->dir, F_OK) != 0;
+    rc_outdir *od = NULL;
+    if (rc_cli_outdir_begin(o->dir, &od)) { free(text); return RC_EXIT_FAIL; }
+    const char *dir = rc_outdir_path(od); /* staging: DIR changes only when all is written */
     rc_outfile csv;
-    if (rc_out_mkdirs(o->dir) != 0 || rc_out_open(&csv, o->dir, "sweep.csv") != 0) {
-        fprintf(stderr, "ridecomfort sweep: error: cannot write in %s: %s\n", o->dir, strerror(errno));
+    if (rc_out_open(&csv, dir, "sweep.csv") != 0) {
+        fprintf(stderr, "ridecomfort sweep: error: cannot write in %s: %s\n", o->dir, rc_out_last_error());
         free(text);
-        return RC_EXIT_FAIL;
+        return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }
     rc_sweep_csv_header(csv.f, m);
     run_state rs = { csv.f, m, g, now(), rc_cli_show_progress() };
@@ -290,17 +292,13 @@ static int write_outputs(const sweep_options *o, const rc_study_grid *g, const r
     char why[600] = "";
     int bad = st != RC_OK || fflush(csv.f) != 0 || ferror(csv.f);
     if (bad) snprintf(why, sizeof why, "%s", st == RC_ERR_NOMEM ? "out of memory" : "cannot write sweep.csv");
-    else if (o->shard) bad = rc_sweep_write_shard(o->dir, text, k, n, first, count) != 0;
-    else bad = rc_sweep_finish(o->dir, csv.tmp, text, m, NULL, why, sizeof why) != 0;
+    else if (o->shard) bad = rc_sweep_write_shard(dir, text, k, n, first, count) != 0;
+    else bad = rc_sweep_finish(dir, csv.tmp, text, m, NULL, why, sizeof why) != 0;
     if (!bad) bad = rc_out_commit(&csv) != 0;
     else rc_out_abort(&csv);
     free(text);
-    if (bad) {
-        fprintf(stderr, "ridecomfort sweep: error: %s: %s\n", o->dir, why[0] ? why : "cannot write the results");
-        if (created) rmdir(o->dir);
-        return RC_EXIT_FAIL;
-    }
-    return RC_EXIT_OK;
+    if (bad) fprintf(stderr, "ridecomfort sweep: error: %s: %s\n", o->dir, why[0] ? why : "cannot write the results");
+    return rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
 }
 
 static int run(sweep_options *o, rc_study_axis *ax)
