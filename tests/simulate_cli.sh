@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # `ridecomfort simulate`: the keys of simulation.json, byte-identical reruns
 # with the same seed, a different history with another seed, bad input -> exit 2
-# with nothing written. Usage: simulate_cli.sh RIDECOMFORT SOURCE_DIR
+# with nothing written; the validation report's time_domain section. Usage: simulate_cli.sh RIDECOMFORT SOURCE_DIR
 set -eu
 rc=$1; src=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -38,4 +38,14 @@ s=$?
 set -e
 [ "$s" = 2 ] || { echo "FAIL: bad road exit $s"; exit 1; }
 [ ! -e "$tmp/d" ] || { echo "FAIL: output written for bad input"; exit 1; }
+# the validation template: the time_domain section (Fig. 11 on both roads) and the validity flag
+"$rc" -q report "$src/vehicles/scooter150.yaml" --template "$src/templates/validation.yaml" --date 2026-12-14 -o "$tmp/val"
+pdftotext -layout "$tmp/val/report.pdf" "$tmp/val.txt"
+for want in "Time-domain simulation of the non-linear model" "the paper's Fig. 11" "front tyre" "linear result is doubtful"; do
+    grep -q "$want" "$tmp/val.txt" || { echo "FAIL: validation report lacks '$want'"; exit 1; }
+done
+for f in sim11-linear-vs-nonlinear-psd sim-history-average sim-speed-histogram; do
+    [ -s "$tmp/val/figures/$f.pdf" ] && [ -s "$tmp/val/figures/$f.csv" ] || { echo "FAIL: $f missing"; exit 1; }
+done
+python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['missions'][0]; assert 'validity' in m and m['validity']['reasons'], m.get('validity')" "$tmp/val/results.json"
 echo "simulate CLI: ok"

@@ -10,7 +10,8 @@
 
 typedef enum {
     RC_SEC_TITLE, RC_SEC_CONTENTS, RC_SEC_VEHICLE, RC_SEC_MODES, RC_SEC_FIGURE, RC_SEC_INDICES,
-    RC_SEC_ADHESION, RC_SEC_METHOD, RC_SEC_TEXT, RC_SEC_ANIMATIONS
+    RC_SEC_ADHESION, RC_SEC_METHOD, RC_SEC_TEXT, RC_SEC_ANIMATIONS,
+    RC_SEC_TIME_DOMAIN  /* simulated journeys on the very good and average roads (Fig. 11) */
 } rc_section_type;
 
 typedef enum {

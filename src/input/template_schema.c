@@ -63,7 +63,7 @@ rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list
         static const char *const sec_keys[] = { "type", "figure", "title", "text", "caption", "speeds", "missions",
                                                 "frequency", "nyquist_frequency", "speed", "grid", "new_page", NULL };
         static const char *const types[] = { "title", "contents", "vehicle", "modes", "figure", "indices",
-                                             "adhesion", "method", "text", "animations", NULL };
+                                             "adhesion", "method", "text", "animations", "time_domain", NULL };
         for (int i = 0; i < secs->n; i++) {
             rc_section *sc = &t->sections[t->n_sections];
             rc_scope s = { .L = &L, .map = secs->vals[i], .allowed = sec_keys };
@@ -80,7 +80,7 @@ rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list
                 if (!strcmp(types[k], tn->text)) ty = k;
             if (ty < 0) {
                 rc_err(&L, tn, "%s.type: expected title, contents, vehicle, modes, figure, indices, adhesion, method, "
-                    "text or animations, found %s", s.path, rc_describe(tn, b, sizeof b));
+                    "text, animations or time_domain, found %s", s.path, rc_describe(tn, b, sizeof b));
                 continue;
             }
             sc->type = (rc_section_type)ty;

@@ -19,6 +19,7 @@ output_lib = static_library('rcoutput', files(
     'report.c',
     'fit_report.c',
     'validity_note.c',
+    'report_sim.c',
     'comparison.c',
     'comparison_io.c',
   ),

@@ -19,6 +19,7 @@
 #include "figures.h"
 #include "layout.h"
 #include "validity_note.h"
+#include "report_sim.h"
 #include "text.h"
 
 #define BODY RC_LAYOUT_BODY
@@ -31,7 +32,7 @@
 static bool needs_model(const rc_report_input *in, const rc_section *s)
 {
     if (in->model) return false;
-    return s->type == RC_SEC_VEHICLE || s->type == RC_SEC_MODES || s->type == RC_SEC_ANIMATIONS
+    return s->type == RC_SEC_VEHICLE || s->type == RC_SEC_MODES || s->type == RC_SEC_ANIMATIONS || s->type == RC_SEC_TIME_DOMAIN
         || (s->type == RC_SEC_FIGURE && s->figure == RC_FIG_SENSITIVITY);
 }
 
@@ -104,6 +105,7 @@ typedef struct {
     double height[RC_TPL_MAX_SECTIONS];
     trim_table *trims[RC_TPL_MAX_SECTIONS];  /* vehicle sections */
     rc_image strip[RC_MAX_MODES];            /* keyframe strips of the animated modes */
+    rc_time_domain *td[RC_TPL_MAX_SECTIONS]; /* time_domain sections (report_sim.c) */
 } figure_set;
 
 /* ---- pages (layout.c) ---- */
@@ -507,6 +509,7 @@ static void render(rc_layout *L, void *user)
         case RC_SEC_ADHESION: adhesion_table(d, cap[0] ? cap : "Tyre load variation."); break;
         case RC_SEC_METHOD: method(d); break;
         case RC_SEC_ANIMATIONS: animations(d, cap[0] ? cap : "Mode shape"); break;
+        case RC_SEC_TIME_DOMAIN: if (fs->td[i]) rc_time_domain_render(&d->L, fs->td[i], cap); break;
         case RC_SEC_FIGURE:
             if (fs->fig[i]) rc_layout_figure(&d->L, fs->fig[i], fs->height[i], cap);
             break;
@@ -572,6 +575,21 @@ static rc_status solve_trims(const rc_report_input *in, figure_set *fs)
     return RC_OK;
 }
 
+/* The simulated journeys of every time_domain section (its first mission). */
+static rc_status simulate_sections(const rc_report_ctx *c, figure_set *fs, double W, char *why, size_t n)
+{
+    const rc_report_input *in = c->in;
+    for (int i = 0; i < in->tpl->n_sections; i++) {
+        const rc_section *s = &in->tpl->sections[i];
+        if (s->type != RC_SEC_TIME_DOMAIN || needs_model(in, s)) continue;
+        const rc_mission_result *sel[RC_TPL_MAX_LIST];
+        if (rc_section_missions(c->r, s, sel) <= 0) continue;
+        rc_status st = rc_time_domain_create(in->model, &sel[0]->mission, W, in->date, &fs->td[i], why, n);
+        if (st != RC_OK) return st;
+    }
+    return RC_OK;
+}
+
 /* DIR/modes/<mode>.gif for every oscillating mode, keyframe strips kept in fs. */
 static rc_status render_animations(const rc_report_input *in, figure_set *fs, const char *dir, char *why, size_t n)
 {
@@ -624,13 +642,22 @@ static rc_status write_figures(const rc_report_input *in, const figure_set *fs, 
             snprintf(why, n, "cannot write figure %s in %s", rc_figure_name(fs->fig[i]), figdir);
             return RC_ERR_IO;
         }
+    for (int i = 0; i < in->tpl->n_sections; i++)
+        if (fs->td[i] && rc_time_domain_write(fs->td[i], figdir, in->dpi) != 0) {
+            snprintf(why, n, "cannot write the time-domain figures in %s", figdir);
+            return RC_ERR_IO;
+        }
     return RC_OK;
 }
 
 static void figure_set_free(figure_set *fs)
 {
     if (!fs) return;
-    for (int i = 0; i < RC_TPL_MAX_SECTIONS; i++) { rc_figure_destroy(fs->fig[i]); free(fs->trims[i]); }
+    for (int i = 0; i < RC_TPL_MAX_SECTIONS; i++) {
+        rc_figure_destroy(fs->fig[i]);
+        free(fs->trims[i]);
+        rc_time_domain_destroy(fs->td[i]);
+    }
     for (int i = 0; i < RC_MAX_MODES; i++) rc_image_clear(&fs->strip[i]);
     free(fs);
 }
@@ -647,6 +674,7 @@ rc_status rc_report_write(const rc_report_input *in, const char *dir, char *why,
     section_notes(in);
     rc_status st = build_figures(&c, fs, W, why, n);
     if (st == RC_OK) st = solve_trims(in, fs);
+    if (st == RC_OK) st = simulate_sections(&c, fs, W, why, n);
     if (st == RC_OK) st = render_animations(in, fs, dir, why, n);
     if (st == RC_OK) st = write_pdf(&c, fs, dir, why, n);
     if (st == RC_OK) st = write_figures(in, fs, dir, why, n);
