@@ -12,7 +12,10 @@ exe, src = sys.argv[1], sys.argv[2]
 # panels per figure kind, from the rc_figure_create calls in src/output/figures.c
 PANELS = {"frf": 8, "nyquist": 2, "correlated_frf": 2, "road_psd": 1, "acceleration_psd": 2,
           "mission_psd": 2, "speed_density": 1, "mission_comparison": 2, "weighted_psd": 2,
-          "sensitivity": 2}
+          "sensitivity": 2,
+          # the time_domain section (templates/validation.yaml)
+          "sim11-linear-vs-nonlinear-psd": 2, "sim-history-very-good": 3, "sim-history-average": 3,
+          "sim-speed-histogram": 1}
 # rows that only annotate a panel (markers, vectors, points, map grid) are not data
 ANNOTATION = re.compile(r"^(marker|vector|point|grid) ")
 
@@ -59,7 +62,14 @@ runs = 0
 with tempfile.TemporaryDirectory() as tmp:
     for tpl in templates:
         named = template_missions(tpl)
-        for missions in subsets:
+        # a time_domain section simulates two 60 s journeys (about 2.4 s CPU): the
+        # validation template runs with the subset that has its mission, one that has
+        # not, and the user-written mission only
+        tpl_subsets = subsets
+        if "time_domain" in open(tpl).read():
+            tpl_subsets = [s for s in subsets if len(s) == 1 and not s[0].endswith("mean-speed.yaml")][:1] + \
+                          [[m for m in shipped if m.endswith("mean-speed.yaml")], [user]]
+        for missions in tpl_subsets:
             names = {mission_name(m) for m in missions}
             what = "%s with %s" % (os.path.basename(tpl), ", ".join(sorted(names)))
             out = os.path.join(tmp, "r%d" % runs)
