@@ -269,10 +269,17 @@ int rc_cli_simulate(int argc, char **argv)
         rc_model_destroy(m);
         return rc;
     }
-    int bad = write_all(a.dir, &v, &ms, r, &o);
-    if (!bad) bad = write_figures(a.dir, &ms, r, date);
-    if (bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", a.dir);
+    /* all or nothing: DIR is the previous result or the whole new one */
+    rc_outdir *od = NULL;
+    rc = rc_cli_outdir_begin(a.dir, &od);
+    if (!rc) {
+        const char *tmp = rc_outdir_path(od);
+        int bad = write_all(tmp, &v, &ms, r, &o);
+        if (!bad) bad = write_figures(tmp, &ms, r, date);
+        if (bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", a.dir);
+        rc = rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
+    }
     rc_ride_result_destroy(r);
     rc_model_destroy(m);
-    return bad ? RC_EXIT_FAIL : RC_EXIT_OK;
+    return rc;
 }

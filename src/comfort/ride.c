@@ -249,7 +249,15 @@ static rc_status run(rc_ride_result *r, const rc_model *m, const rc_mission *ms,
 {
     const rc_vehicle *v = rc_model_vehicle(m);
     rc_status st = prepare(r, ms, o, v->wheelbase);
-    if (st != RC_OK) { snprintf(why, nw, "mission %s: speed history or road", ms->name); return st; }
+    if (st != RC_OK) {
+        if (!r->history)
+            snprintf(why, nw, "mission %s: a sweep over %g-%g m/s at most %g m/s^2 needs more than %g s, found %g s",
+                     ms->name, ms->speed.vmin, ms->speed.vmax, o->a_max,
+                     (ms->speed.vmax - ms->speed.vmin) / o->a_max * o->sweeps, o->duration);
+        else
+            snprintf(why, nw, "mission %s: the road profile could not be synthesised", ms->name);
+        return st;
+    }
     rc_sim_options so = rc_sim_defaults();
     so.duration = o->lead_in + o->duration;
     so.sample_rate = o->sample_rate;
