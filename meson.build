@@ -99,5 +99,6 @@ subdir('src')
 install_subdir('templates', install_dir : pkgdatadir)
 install_subdir('vehicles', install_dir : pkgdatadir)
 
+subdir('doc')
 subdir('examples')
 subdir('tests')

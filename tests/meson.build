@@ -85,3 +85,8 @@ test('install', find_program('sh'),
 # The renderer plugin: loaded by animate only; a missing one is a named error.
 test('plugin', find_program('sh'), args : [files('plugin.sh'), ridecomfort_exe, meson.project_source_root()],
   depends : [render_plugin], suite : 'cli', timeout : 300)
+
+# Manual pages (man -l, every option documented) and bash completion.
+test('docs', find_program('sh'),
+  args : [files('docs.sh'), ridecomfort_exe, meson.project_build_root() / 'doc', meson.project_source_root() / 'doc' / 'completion' / 'ridecomfort.bash'],
+  depends : man_pages, suite : 'docs', timeout : 120)

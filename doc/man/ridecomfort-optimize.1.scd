@@ -1,0 +1,59 @@
+ridecomfort-optimize(1)
+
+# NAME
+
+ridecomfort-optimize - Nelder-Mead search for the best design within bounds and constraints
+
+# SYNOPSIS
+
+*ridecomfort optimize* VEHICLE.yaml --vary PATH=LO:HI [--vary ...] --minimize RESULT[@MISSION] [--constraint EXPR ...] -o DIR
+
+# DESCRIPTION
+
+Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints by an extreme barrier: DIR/optimum.yaml (a variant that extends the input), optimum.json, path.csv, convergence.{pdf,svg,png,csv} and DIR/compare/ (compare of the optimum against the input).
+
+# OPTIONS
+
+*--vary* _PATH=LO:HI_
+	a numeric vehicle key and its bounds (the key's SI unit) (repeatable)
+
+*--minimize* _RESULT[@MISSION]_
+	the result to minimise (a mission result without @MISSION: its mean over the missions) --constraint 'RESULT[@MISSION] <= X' a limit on any result (<= or >=; without @MISSION: on every mission) (repeatable)
+
+*--mission* _M.yaml_
+	mission file (repeatable) (default: the four missions of the default template, DATADIR/templates/design-review.yaml)
+
+*-o, --output* _DIR_
+	output directory (created)
+
+*--max-iterations* _N_
+	simplex iterations at most (default: 400)
+
+*--tolerance* _T_
+	simplex size at which the search stops, in the bounded coordinates (rad) (default: 1e-5)
+
+*--speed* _V_
+	speed of the modes (modes.\* results), m/s (default: 20)
+
+*--date* _YYYY-MM-DD_
+	date of the compare sheet (default: SOURCE\_DATE\_EPOCH, or the vehicle file's modification date)
+
+*--dpi*
+	PNG resolution of the figures (default: 150)
+
+*-q, --quiet*
+	no notes or progress on stderr (errors only)
+
+*-v, --verbose*
+	also say what is computed and written
+
+*-h, --help*
+	show this help Results: I, I0, Q, Q0, weighted\_rms\_x, weighted\_rms\_z, adhesion\_index.front|rear, point\_weighted\_rms.<output>, modes.<mode>.frequency\_hz|damping\_ratio, static\_sag.front|rear. Exit status: 0 a feasible optimum, 3 no design met the constraints (nothing written), 2 invalid input (nothing written), 1 other errors.
+
+# EXIT STATUS
+
+0 success, 2 invalid input (a file:line:col diagnostic on stderr, nothing written), 3 numerical failure (no trim, unstable vehicle, singular system), 4 a threshold of *compare* failed, 1 other errors.
+
+# SEE ALSO
+
+*ridecomfort*(1)
