@@ -98,6 +98,7 @@ subdir('src')
 
 install_subdir('templates', install_dir : pkgdatadir)
 install_subdir('vehicles', install_dir : pkgdatadir)
+install_data('doc/results.schema.json', install_dir : pkgdatadir)
 
 subdir('doc')
 subdir('examples')

@@ -37,7 +37,8 @@ exe="$p/bin/ridecomfort"
 # what is installed
 for f in "$p/include/ridecomfort/ridecomfort.h" "$p/include/ridecomfort/version.h" "$exe" \
          "$datadir/templates/design-review.yaml" "$datadir/templates/summary.yaml" \
-         "$datadir/vehicles/scooter150.yaml" "$datadir/vehicles/missions/urban.yaml"; do
+         "$datadir/vehicles/scooter150.yaml" "$datadir/vehicles/missions/urban.yaml" \
+         "$datadir/results.schema.json"; do
     [ -e "$f" ] || { echo "FAIL: not installed: ${f#$p/}"; fail=1; }
 done
 [ -e "$p/include/ridecomfort/plot.h" ] && { echo "FAIL: private plot.h installed"; fail=1; }

@@ -90,3 +90,7 @@ test('plugin', find_program('sh'), args : [files('plugin.sh'), ridecomfort_exe, 
 test('docs', find_program('sh'),
   args : [files('docs.sh'), ridecomfort_exe, meson.project_build_root() / 'doc', meson.project_source_root() / 'doc' / 'completion' / 'ridecomfort.bash'],
   depends : man_pages, suite : 'docs', timeout : 120)
+
+# results.json of a real analyze run against the shipped JSON Schema.
+test('results-schema', find_program('python3'),
+  args : [files('check_schema.py'), ridecomfort_exe, meson.project_source_root()], suite : 'cli', timeout : 300)
