@@ -18,113 +18,138 @@ const char *rc_figure_kind_name(rc_figure_kind k)
     };
     return (k >= 0 && k < RC_FIG_COUNT) ? names[k] : "?";
 }
+/* paper: A4 or letter; date: YYYY-MM-DD. */
+static void read_paper_and_date(rc_scope *top, rc_template *t)
+{
+    char b[300];
+    const rc_node *pn = rc_string_node(top, "paper", false, "A4 or letter");
+    if (pn) {
+        if (!strcmp(pn->text, "letter")) t->letter = true;
+        else if (strcmp(pn->text, "A4")) rc_err(top->L, pn, "paper: expected A4 or letter, found %s", rc_describe(pn, b, sizeof b));
+    }
+    const rc_node *dn = rc_string_node(top, "date", false, "a date YYYY-MM-DD");
+    if (dn) {
+        int y, mo, d;
+        char extra;
+        if (sscanf(dn->text, "%4d-%2d-%2d%c", &y, &mo, &d, &extra) != 3 || mo < 1 || mo > 12 || d < 1 || d > 31)
+            rc_err(top->L, dn, "date: expected a date YYYY-MM-DD, found %s", rc_describe(dn, b, sizeof b));
+        else snprintf(t->date, sizeof t->date, "%04d-%02d-%02d", y, mo, d);
+    }
+}
+
+/* A section's type and, for a figure, its kind; false when the type is
+ * missing or unknown (the error is recorded). */
+static bool read_section_kind(rc_scope *s, rc_section *sc)
+{
+    static const char *const types[] = { "title", "contents", "vehicle", "modes", "figure", "indices",
+                                         "adhesion", "method", "text", "animations", "time_domain", NULL };
+    char b[300];
+    const rc_node *tn = rc_string_node(s, "type", true, "a section type");
+    if (!tn) return false;
+    int ty = -1;
+    for (int k = 0; types[k]; k++)
+        if (!strcmp(types[k], tn->text)) ty = k;
+    if (ty < 0) {
+        rc_err(s->L, tn, "%s.type: expected title, contents, vehicle, modes, figure, indices, adhesion, method, "
+            "text, animations or time_domain, found %s", s->path, rc_describe(tn, b, sizeof b));
+        return false;
+    }
+    sc->type = (rc_section_type)ty;
+    if (sc->type == RC_SEC_FIGURE) {
+        const rc_node *fn = rc_string_node(s, "figure", true, "a figure kind");
+        int fk = -1;
+        for (int k = 0; fn && k < RC_FIG_COUNT; k++)
+            if (!strcmp(rc_figure_kind_name((rc_figure_kind)k), fn->text)) fk = k;
+        if (fn && fk < 0) {
+            char list[400] = "";
+            for (int k = 0; k < RC_FIG_COUNT; k++) {
+                if (k) strcat(list, ", ");
+                strcat(list, rc_figure_kind_name((rc_figure_kind)k));
+            }
+            rc_err(s->L, fn, "%s.figure: expected one of %s, found %s", s->path, list, rc_describe(fn, b, sizeof b));
+        }
+        sc->figure = fk < 0 ? RC_FIG_FRF : (rc_figure_kind)fk;
+    }
+    return true;
+}
+
+/* Texts, speeds, missions, frequency range, Nyquist settings, map grid, new_page. */
+static void read_section_settings(rc_scope *s, rc_section *sc, double frf_speed)
+{
+    char p[512];
+    rc_text_field(s, "title", sc->title, sizeof sc->title);
+    rc_text_field(s, "text", sc->text, sizeof sc->text);
+    rc_text_field(s, "caption", sc->caption, sizeof sc->caption);
+    sc->n_speeds = rc_number_list(s, "speeds", sc->speeds, RC_TPL_MAX_LIST, RC_POSITIVE, "speed in m/s");
+    sc->n_missions = rc_string_list(s, "missions", sc->missions, RC_TPL_MAX_LIST);
+    double fr[2] = { 0, 20 };
+    int nfr = rc_number_list(s, "frequency", fr, 2, RC_NONNEG, "frequency in Hz");
+    if (nfr == 1 || (nfr == 2 && !(fr[1] > fr[0]))) {
+        const rc_node *n = rc_find(s, "frequency", p, sizeof p);
+        rc_err(s->L, n, "%s: expected [low, high] in Hz with low < high, found %s", p, nfr == 1 ? "one value" : "a reversed range");
+    }
+    sc->freq_lo = fr[0];
+    sc->freq_hi = fr[1];
+    sc->nyquist_freq = rc_number(s, "nyquist_frequency", false, 13.2, RC_POSITIVE, "marked frequency in Hz");
+    sc->speed = rc_number(s, "speed", false, frf_speed, RC_POSITIVE, "speed in m/s");
+    double g = rc_number(s, "grid", false, 11, RC_POSITIVE, "map points per axis");
+    if (g != floor(g) || g < 3 || g > 41) {
+        const rc_node *n = rc_find(s, "grid", p, sizeof p);
+        rc_err(s->L, n ? n : s->map, "%s.grid: expected a whole number from 3 to 41, found %g", s->path, g);
+    }
+    sc->grid = (int)g;
+    sc->new_page = rc_bool_field(s, "new_page", false);
+}
+
+static void read_sections(rc_scope *top, const rc_node *root, rc_template *t)
+{
+    static const char *const sec_keys[] = { "type", "figure", "title", "text", "caption", "speeds", "missions",
+                                            "frequency", "nyquist_frequency", "speed", "grid", "new_page", NULL };
+    char b[300], p[512];
+    rc_loader *L = top->L;
+    const rc_node *secs = rc_find(top, "sections", p, sizeof p);
+    if (!secs) {
+        rc_err(L, root, "sections: expected a sequence of sections, found nothing (missing key)");
+        return;
+    }
+    if (secs->type != RC_N_SEQ || secs->n < 1 || secs->n > RC_TPL_MAX_SECTIONS) {
+        rc_err(L, secs, "sections: expected a sequence of 1 to %d sections, found %s", RC_TPL_MAX_SECTIONS,
+            secs->type == RC_N_SEQ ? "another length" : rc_describe(secs, b, sizeof b));
+        return;
+    }
+    for (int i = 0; i < secs->n; i++) {
+        rc_section *sc = &t->sections[t->n_sections];
+        rc_scope s = { .L = L, .map = secs->vals[i], .allowed = sec_keys };
+        snprintf(s.path, sizeof s.path, "sections[%d]", i);
+        if (secs->vals[i]->type != RC_N_MAP) {
+            rc_err(L, secs->vals[i], "%s: expected a mapping, found %s", s.path, rc_describe(secs->vals[i], b, sizeof b));
+            continue;
+        }
+        rc_check_keys(&s);
+        if (!read_section_kind(&s, sc)) continue;
+        read_section_settings(&s, sc, t->frf_speed);
+        t->n_sections++;
+    }
+}
+
 rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags)
 {
     memset(t, 0, sizeof *t);
     t->frf_speed = 20;
     rc_loader L = { .diags = diags };
     rc_node *root = rc_yaml_parse_file(&L, path);
-    rc_status st = RC_OK;
-    if (!root) {
-        st = rc_parse_status(&L);
-        goto done;
-    }
+    if (!root) return rc_finish_loading(&L, root, path, rc_parse_status(&L));
     static const char *const top_keys[] = { "title", "paper", "date", "missions", "frf_speed", "sections", NULL };
     rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
     rc_check_keys(&top);
     snprintf(t->title, sizeof t->title, "Ride comfort report");
     rc_text_field(&top, "title", t->title, sizeof t->title);
-    char b[300], p[512];
-    const rc_node *pn = rc_string_node(&top, "paper", false, "A4 or letter");
-    if (pn) {
-        if (!strcmp(pn->text, "letter")) t->letter = true;
-        else if (strcmp(pn->text, "A4")) rc_err(&L, pn, "paper: expected A4 or letter, found %s", rc_describe(pn, b, sizeof b));
-    }
-    const rc_node *dn = rc_string_node(&top, "date", false, "a date YYYY-MM-DD");
-    if (dn) {
-        int y, mo, d;
-        char extra;
-        if (sscanf(dn->text, "%4d-%2d-%2d%c", &y, &mo, &d, &extra) != 3 || mo < 1 || mo > 12 || d < 1 || d > 31)
-            rc_err(&L, dn, "date: expected a date YYYY-MM-DD, found %s", rc_describe(dn, b, sizeof b));
-        else snprintf(t->date, sizeof t->date, "%04d-%02d-%02d", y, mo, d);
-    }
+    read_paper_and_date(&top, t);
     t->frf_speed = rc_number(&top, "frf_speed", false, 20, RC_POSITIVE, "linearisation speed of the FRF figures in m/s");
     char names[RC_TPL_MAX_LIST][64];
     t->n_missions = rc_string_list(&top, "missions", names, RC_TPL_MAX_LIST);
     for (int i = 0; i < t->n_missions; i++) rc_relative_to(path, names[i], t->missions[i], sizeof t->missions[i]);
-
-    const rc_node *secs = rc_find(&top, "sections", p, sizeof p);
-    if (!secs) {
-        rc_err(&L, root, "sections: expected a sequence of sections, found nothing (missing key)");
-    } else if (secs->type != RC_N_SEQ || secs->n < 1 || secs->n > RC_TPL_MAX_SECTIONS) {
-        rc_err(&L, secs, "sections: expected a sequence of 1 to %d sections, found %s", RC_TPL_MAX_SECTIONS,
-            secs->type == RC_N_SEQ ? "another length" : rc_describe(secs, b, sizeof b));
-    } else {
-        static const char *const sec_keys[] = { "type", "figure", "title", "text", "caption", "speeds", "missions",
-                                                "frequency", "nyquist_frequency", "speed", "grid", "new_page", NULL };
-        static const char *const types[] = { "title", "contents", "vehicle", "modes", "figure", "indices",
-                                             "adhesion", "method", "text", "animations", "time_domain", NULL };
-        for (int i = 0; i < secs->n; i++) {
-            rc_section *sc = &t->sections[t->n_sections];
-            rc_scope s = { .L = &L, .map = secs->vals[i], .allowed = sec_keys };
-            snprintf(s.path, sizeof s.path, "sections[%d]", i);
-            if (secs->vals[i]->type != RC_N_MAP) {
-                rc_err(&L, secs->vals[i], "%s: expected a mapping, found %s", s.path, rc_describe(secs->vals[i], b, sizeof b));
-                continue;
-            }
-            rc_check_keys(&s);
-            const rc_node *tn = rc_string_node(&s, "type", true, "a section type");
-            if (!tn) continue;
-            int ty = -1;
-            for (int k = 0; types[k]; k++)
-                if (!strcmp(types[k], tn->text)) ty = k;
-            if (ty < 0) {
-                rc_err(&L, tn, "%s.type: expected title, contents, vehicle, modes, figure, indices, adhesion, method, "
-                    "text, animations or time_domain, found %s", s.path, rc_describe(tn, b, sizeof b));
-                continue;
-            }
-            sc->type = (rc_section_type)ty;
-            if (sc->type == RC_SEC_FIGURE) {
-                const rc_node *fn = rc_string_node(&s, "figure", true, "a figure kind");
-                int fk = -1;
-                for (int k = 0; fn && k < RC_FIG_COUNT; k++)
-                    if (!strcmp(rc_figure_kind_name((rc_figure_kind)k), fn->text)) fk = k;
-                if (fn && fk < 0) {
-                    char list[400] = "";
-                    for (int k = 0; k < RC_FIG_COUNT; k++) {
-                        if (k) strcat(list, ", ");
-                        strcat(list, rc_figure_kind_name((rc_figure_kind)k));
-                    }
-                    rc_err(&L, fn, "%s.figure: expected one of %s, found %s", s.path, list, rc_describe(fn, b, sizeof b));
-                }
-                sc->figure = fk < 0 ? RC_FIG_FRF : (rc_figure_kind)fk;
-            }
-            rc_text_field(&s, "title", sc->title, sizeof sc->title);
-            rc_text_field(&s, "text", sc->text, sizeof sc->text);
-            rc_text_field(&s, "caption", sc->caption, sizeof sc->caption);
-            sc->n_speeds = rc_number_list(&s, "speeds", sc->speeds, RC_TPL_MAX_LIST, RC_POSITIVE, "speed in m/s");
-            sc->n_missions = rc_string_list(&s, "missions", sc->missions, RC_TPL_MAX_LIST);
-            double fr[2] = { 0, 20 };
-            int nfr = rc_number_list(&s, "frequency", fr, 2, RC_NONNEG, "frequency in Hz");
-            if (nfr == 1 || (nfr == 2 && !(fr[1] > fr[0]))) {
-                const rc_node *n = rc_find(&s, "frequency", p, sizeof p);
-                rc_err(&L, n, "%s: expected [low, high] in Hz with low < high, found %s", p, nfr == 1 ? "one value" : "a reversed range");
-            }
-            sc->freq_lo = fr[0];
-            sc->freq_hi = fr[1];
-            sc->nyquist_freq = rc_number(&s, "nyquist_frequency", false, 13.2, RC_POSITIVE, "marked frequency in Hz");
-            sc->speed = rc_number(&s, "speed", false, t->frf_speed, RC_POSITIVE, "speed in m/s");
-            double g = rc_number(&s, "grid", false, 11, RC_POSITIVE, "map points per axis");
-            if (g != floor(g) || g < 3 || g > 41) {
-                const rc_node *n = rc_find(&s, "grid", p, sizeof p);
-                rc_err(&L, n ? n : s.map, "%s.grid: expected a whole number from 3 to 41, found %g", s.path, g);
-            }
-            sc->grid = (int)g;
-            sc->new_page = rc_bool_field(&s, "new_page", false);
-            t->n_sections++;
-        }
-    }
-done:
-    return rc_finish_loading(&L, root, path, st);
+    read_sections(&top, root, t);
+    return rc_finish_loading(&L, root, path, RC_OK);
 }
 
