@@ -11,6 +11,122 @@
 #include "schema.h"
 #include "speed_log.h"
 
+/* speed: beta by exponents a, b or by mean and std on [min, max]; false when
+ * reading stops at an error (the range is then not checked). */
+static bool read_beta(rc_scope *s, const rc_node *dn, rc_speed_density *d)
+{
+    char path[512];
+    bool ab = rc_has(s, "a") || rc_has(s, "b"), ms = rc_has(s, "mean") || rc_has(s, "std");
+    if (ab && ms) {
+        rc_err(s->L, dn, "speed: expected either a and b or mean and std, found both");
+        return false;
+    }
+    if (!ms) {
+        d->a = rc_number(s, "a", true, 1, RC_POSITIVE, "beta exponent a");
+        d->b = rc_number(s, "b", true, 1, RC_POSITIVE, "beta exponent b");
+    } else {
+        double mu = rc_number(s, "mean", true, 20, RC_POSITIVE, "mean speed in m/s");
+        double sd = rc_number(s, "std", true, 5, RC_POSITIVE, "speed standard deviation in m/s");
+        double L = d->vmax - d->vmin, m1 = (mu - d->vmin) / L, v1 = sd * sd / (L * L);
+        double nu = m1 * (1 - m1) / v1 - 1;
+        if (s->L->errors) return false;
+        if (!(m1 > 0 && m1 < 1)) {
+            const rc_node *n = rc_find(s, "mean", path, sizeof path);
+            rc_err(s->L, n, "%s: expected a mean inside (%g, %g) m/s, found %s", path, d->vmin, d->vmax, n->text);
+        } else if (!(nu > 0)) {
+            const rc_node *n = rc_find(s, "std", path, sizeof path);
+            rc_err(s->L, n, "%s: expected a standard deviation below %.4g m/s for this mean and range, found %s",
+                path, sqrt(m1 * (1 - m1)) * L, n->text);
+        } else {
+            d->a = m1 * nu;
+            d->b = (1 - m1) * nu;
+        }
+    }
+    return true;
+}
+
+/* speed: a histogram of relative times in bins between edges (m/s). */
+static void read_histogram(rc_scope *s, rc_speed_density *d, bool have_min, bool have_max)
+{
+    char path[512], b[300];
+    const rc_node *e = rc_find(s, "edges", path, sizeof path), *w = NULL;
+    char wpath[512];
+    w = rc_find(s, "weights", wpath, sizeof wpath);
+    if (!e || !w) {
+        rc_err(s->L, s->map, "%s: expected edges and weights for a histogram, found %s missing", s->path,
+            !e ? "edges" : "weights");
+        return;
+    }
+    if (e->type != RC_N_SEQ || e->n < 2 || e->n > RC_MAX_BINS + 1) {
+        char cnt[48];
+        snprintf(cnt, sizeof cnt, "%d speeds", e->n);
+        rc_err(s->L, e, "%s: expected a sequence of 2 to %d speeds in m/s, found %s", path, RC_MAX_BINS + 1,
+            e->type == RC_N_SEQ ? cnt : rc_describe(e, b, sizeof b));
+        return;
+    }
+    if (w->type != RC_N_SEQ || w->n != e->n - 1) {
+        char cnt[32];
+        snprintf(cnt, sizeof cnt, "%d", w->n);
+        rc_err(s->L, w, "%s: expected %d weights (one per bin), found %s", wpath, e->n - 1,
+            w->type == RC_N_SEQ ? cnt : rc_describe(w, b, sizeof b));
+        return;
+    }
+    d->kind = RC_SPEED_HISTOGRAM;
+    d->n_bins = w->n;
+    double total = 0;
+    for (int i = 0; i < e->n; i++) {
+        char ip[540];
+        snprintf(ip, sizeof ip, "%s[%d]", path, i);
+        if (!rc_number_node(s, e->vals[i], ip, RC_POSITIVE, "speed in m/s", &d->edges[i])) return;
+        if (i > 0 && !(d->edges[i] > d->edges[i - 1])) {
+            rc_err(s->L, e->vals[i], "%s: expected increasing edges, found %s after %g", ip, e->vals[i]->text,
+                d->edges[i - 1]);
+            return;
+        }
+    }
+    for (int i = 0; i < w->n; i++) {
+        char ip[540];
+        snprintf(ip, sizeof ip, "%s[%d]", wpath, i);
+        if (!rc_number_node(s, w->vals[i], ip, RC_NONNEG, "relative time in the bin", &d->density[i])) return;
+        total += d->density[i];
+    }
+    if (!(total > 0)) {
+        rc_err(s->L, w, "%s: expected some positive weight, found all zero", wpath);
+        return;
+    }
+    for (int i = 0; i < d->n_bins; i++) d->density[i] /= total * (d->edges[i + 1] - d->edges[i]);
+    if (have_min && d->vmin != d->edges[0]) {
+        const rc_node *n = rc_find(s, "min", path, sizeof path);
+        rc_err(s->L, n, "%s: expected the first histogram edge %g, found %s", path, d->edges[0], n->text);
+    }
+    if (have_max && d->vmax != d->edges[d->n_bins]) {
+        const rc_node *n = rc_find(s, "max", path, sizeof path);
+        rc_err(s->L, n, "%s: expected the last histogram edge %g, found %s", path, d->edges[d->n_bins], n->text);
+    }
+    d->vmin = d->edges[0];
+    d->vmax = d->edges[d->n_bins];
+    return;
+}
+
+/* speed: a histogram made from a CSV speed log. */
+static void read_log(rc_scope *s, const char *mission_path, rc_speed_density *d, bool have_min, bool have_max)
+{
+    const rc_node *fn = rc_string_node(s, "file", true, "the path of a CSV speed log");
+    const rc_node *cn = rc_string_node(s, "column", false, "a column name");
+    double nb = rc_number(s, "bins", false, 20, RC_POSITIVE, "number of histogram bins");
+    if (!fn || s->L->errors) return;
+    if (nb != floor(nb) || nb > RC_MAX_BINS) {
+        char p2[512];
+        const rc_node *n = rc_find(s, "bins", p2, sizeof p2);
+        rc_err(s->L, n, "%s: expected a whole number of bins up to %d, found %g", p2, RC_MAX_BINS, nb);
+        return;
+    }
+    char csv[4096];
+    rc_relative_to(mission_path, fn->text, csv, sizeof csv);
+    rc_read_speed_log(s->L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max);
+    return;
+}
+
 static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density *d)
 {
     static const char *const keys[] = { "min", "max", "distribution", "a", "b", "mean", "std", "edges",
@@ -30,104 +146,12 @@ static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density
     if (!strcmp(dist, "uniform")) {
         /* a = b = 1 */
     } else if (!strcmp(dist, "beta")) {
-        bool ab = rc_has(&s, "a") || rc_has(&s, "b"), ms = rc_has(&s, "mean") || rc_has(&s, "std");
-        if (ab && ms) {
-            rc_err(s.L, dn, "speed: expected either a and b or mean and std, found both");
-            return;
-        }
-        if (!ms) {
-            d->a = rc_number(&s, "a", true, 1, RC_POSITIVE, "beta exponent a");
-            d->b = rc_number(&s, "b", true, 1, RC_POSITIVE, "beta exponent b");
-        } else {
-            double mu = rc_number(&s, "mean", true, 20, RC_POSITIVE, "mean speed in m/s");
-            double sd = rc_number(&s, "std", true, 5, RC_POSITIVE, "speed standard deviation in m/s");
-            double L = d->vmax - d->vmin, m1 = (mu - d->vmin) / L, v1 = sd * sd / (L * L);
-            double nu = m1 * (1 - m1) / v1 - 1;
-            if (s.L->errors) return;
-            if (!(m1 > 0 && m1 < 1)) {
-                const rc_node *n = rc_find(&s, "mean", path, sizeof path);
-                rc_err(s.L, n, "%s: expected a mean inside (%g, %g) m/s, found %s", path, d->vmin, d->vmax, n->text);
-            } else if (!(nu > 0)) {
-                const rc_node *n = rc_find(&s, "std", path, sizeof path);
-                rc_err(s.L, n, "%s: expected a standard deviation below %.4g m/s for this mean and range, found %s",
-                    path, sqrt(m1 * (1 - m1)) * L, n->text);
-            } else {
-                d->a = m1 * nu;
-                d->b = (1 - m1) * nu;
-            }
-        }
+        if (!read_beta(&s, dn, d)) return;
     } else if (!strcmp(dist, "histogram")) {
-        const rc_node *e = rc_find(&s, "edges", path, sizeof path), *w = NULL;
-        char wpath[512];
-        w = rc_find(&s, "weights", wpath, sizeof wpath);
-        if (!e || !w) {
-            rc_err(s.L, s.map, "%s: expected edges and weights for a histogram, found %s missing", s.path,
-                !e ? "edges" : "weights");
-            return;
-        }
-        if (e->type != RC_N_SEQ || e->n < 2 || e->n > RC_MAX_BINS + 1) {
-            char cnt[48];
-            snprintf(cnt, sizeof cnt, "%d speeds", e->n);
-            rc_err(s.L, e, "%s: expected a sequence of 2 to %d speeds in m/s, found %s", path, RC_MAX_BINS + 1,
-                e->type == RC_N_SEQ ? cnt : rc_describe(e, b, sizeof b));
-            return;
-        }
-        if (w->type != RC_N_SEQ || w->n != e->n - 1) {
-            char cnt[32];
-            snprintf(cnt, sizeof cnt, "%d", w->n);
-            rc_err(s.L, w, "%s: expected %d weights (one per bin), found %s", wpath, e->n - 1,
-                w->type == RC_N_SEQ ? cnt : rc_describe(w, b, sizeof b));
-            return;
-        }
-        d->kind = RC_SPEED_HISTOGRAM;
-        d->n_bins = w->n;
-        double total = 0;
-        for (int i = 0; i < e->n; i++) {
-            char ip[540];
-            snprintf(ip, sizeof ip, "%s[%d]", path, i);
-            if (!rc_number_node(&s, e->vals[i], ip, RC_POSITIVE, "speed in m/s", &d->edges[i])) return;
-            if (i > 0 && !(d->edges[i] > d->edges[i - 1])) {
-                rc_err(s.L, e->vals[i], "%s: expected increasing edges, found %s after %g", ip, e->vals[i]->text,
-                    d->edges[i - 1]);
-                return;
-            }
-        }
-        for (int i = 0; i < w->n; i++) {
-            char ip[540];
-            snprintf(ip, sizeof ip, "%s[%d]", wpath, i);
-            if (!rc_number_node(&s, w->vals[i], ip, RC_NONNEG, "relative time in the bin", &d->density[i])) return;
-            total += d->density[i];
-        }
-        if (!(total > 0)) {
-            rc_err(s.L, w, "%s: expected some positive weight, found all zero", wpath);
-            return;
-        }
-        for (int i = 0; i < d->n_bins; i++) d->density[i] /= total * (d->edges[i + 1] - d->edges[i]);
-        if (have_min && d->vmin != d->edges[0]) {
-            const rc_node *n = rc_find(&s, "min", path, sizeof path);
-            rc_err(s.L, n, "%s: expected the first histogram edge %g, found %s", path, d->edges[0], n->text);
-        }
-        if (have_max && d->vmax != d->edges[d->n_bins]) {
-            const rc_node *n = rc_find(&s, "max", path, sizeof path);
-            rc_err(s.L, n, "%s: expected the last histogram edge %g, found %s", path, d->edges[d->n_bins], n->text);
-        }
-        d->vmin = d->edges[0];
-        d->vmax = d->edges[d->n_bins];
+        read_histogram(&s, d, have_min, have_max);
         return;
     } else if (!strcmp(dist, "log")) {
-        const rc_node *fn = rc_string_node(&s, "file", true, "the path of a CSV speed log");
-        const rc_node *cn = rc_string_node(&s, "column", false, "a column name");
-        double nb = rc_number(&s, "bins", false, 20, RC_POSITIVE, "number of histogram bins");
-        if (!fn || s.L->errors) return;
-        if (nb != floor(nb) || nb > RC_MAX_BINS) {
-            char p2[512];
-            const rc_node *n = rc_find(&s, "bins", p2, sizeof p2);
-            rc_err(s.L, n, "%s: expected a whole number of bins up to %d, found %g", p2, RC_MAX_BINS, nb);
-            return;
-        }
-        char csv[4096];
-        rc_relative_to(mission_path, fn->text, csv, sizeof csv);
-        rc_read_speed_log(s.L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max);
+        read_log(&s, mission_path, d, have_min, have_max);
         return;
     } else {
         rc_err(s.L, dn, "speed.distribution: expected uniform, beta, histogram or log, found %s", rc_describe(dn, b, sizeof b));
