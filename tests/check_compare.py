@@ -190,14 +190,14 @@ try:
     blocks = [b.split("```", 1)[0] for b in recipe.split("```yaml\n")[1:3]]
     gh, gl = (yaml.safe_load(b) for b in blocks)
     steps = gh["jobs"]["compare"]["steps"]
-    if not any("tools/compare-variants.sh" in st.get("run", "") for st in steps):
-        fail("GitHub Actions snippet does not run tools/compare-variants.sh")
-    if "tools/compare-variants.sh" not in " ".join(gl["comfort"]["script"]) or \
+    if not any("doc/ci/compare-variants.sh" in st.get("run", "") for st in steps):
+        fail("GitHub Actions snippet does not run doc/ci/compare-variants.sh")
+    if "doc/ci/compare-variants.sh" not in " ".join(gl["comfort"]["script"]) or \
             gl["comfort"]["artifacts"]["reports"]["junit"] != "comparison/*/junit.xml":
         fail("GitLab CI snippet: script or junit report")
 except ImportError:
     print("note: python3-yaml missing, README snippets not parsed")
-script = os.path.join(src, "tools", "compare-variants.sh")
+script = os.path.join(src, "doc", "ci", "compare-variants.sh")
 vehicles = os.path.join(src, "vehicles")
 for thresholds, want in ((os.path.join(vehicles, "thresholds.yaml"), 0), (th, 4)):
     o = os.path.join(tmp, "ci-%d" % want)
