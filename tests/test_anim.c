@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Animations: wheel centres in a rendered frame where the kinematics put
  * them, GIF89a structure (frame count, loop extension), a loop that closes,
- * frames that are not blank and move, and byte-identical runs. */
+ * frames that are not blank and move, and byte-identical runs; renderers
+ * drawing in two threads at once give the frames of one thread. */
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -174,6 +176,66 @@ static void test_gif(void)
     CHECK(system(cmd) == 0, "cleanup");
 }
 
+/* Two renderers of the same size drawing in two threads at once (as the
+ * animations' main and helper contexts do): OSMesa gives both one shared
+ * window-system buffer, so without the renderer's lock their draws
+ * corrupt each other (seen as a segmentation fault under load). Each
+ * thread's frames must equal the same poses drawn alone, byte for byte. */
+enum { NPOSE = 6, NROUND = 10, TW = 160, TH = 90 };
+
+typedef struct {
+    rc_renderer *r;
+    const unsigned char *ref;   /* NPOSE reference frames of TW*TH*4 */
+    int first, mismatches;
+} draw_job;
+
+static void pose(int k, double *q)
+{
+    for (int c = 0; c < RC_NQ; c++) q[c] = trim.state.q[c];
+    q[RC_Q_Z] += 0.03 * sin(2 * M_PI * k / NPOSE);
+}
+
+static void *draw_thread(void *arg)
+{
+    draw_job *j = arg;
+    for (int i = 0; i < NROUND * NPOSE; i++) {
+        int k = (j->first + i) % NPOSE, stride;
+        double q[RC_NQ];
+        pose(k, q);
+        const unsigned char *px = rc_renderer_draw(j->r, q, NULL, NULL, &stride);
+        if (stride != TW * 4 || memcmp(px, j->ref + (size_t)k * TW * TH * 4, (size_t)TW * TH * 4)) j->mismatches++;
+    }
+    return NULL;
+}
+
+static void test_two_threads(void)
+{
+    rc_renderer *a, *b;
+    char why[256];
+    if (rc_renderer_create(model, TW, TH, &a, why, sizeof why) != RC_OK) { CHECK(0, "%s", why); return; }
+    if (rc_renderer_create(model, TW, TH, &b, why, sizeof why) != RC_OK) { CHECK(0, "%s", why); rc_renderer_destroy(a); return; }
+    unsigned char *ref = malloc((size_t)NPOSE * TW * TH * 4);
+    CHECK(ref != NULL, "out of memory");
+    for (int k = 0; ref && k < NPOSE; k++) {
+        double q[RC_NQ];
+        int stride;
+        pose(k, q);
+        memcpy(ref + (size_t)k * TW * TH * 4, rc_renderer_draw(a, q, NULL, NULL, &stride), (size_t)TW * TH * 4);
+    }
+    draw_job ja = { a, ref, 0, 0 }, jb = { b, ref, NPOSE / 2, 0 };
+    pthread_t th;
+    if (ref && pthread_create(&th, NULL, draw_thread, &jb) == 0) {
+        draw_thread(&ja);
+        pthread_join(th, NULL);
+        /* exact: the same poses through the same GL state */
+        CHECK(ja.mismatches == 0 && jb.mismatches == 0, "frames differ from the single-thread ones: %d and %d of %d",
+              ja.mismatches, jb.mismatches, NROUND * NPOSE);
+    }
+    free(ref);
+    rc_renderer_destroy(b);
+    rc_renderer_destroy(a);
+}
+
 int main(void)
 {
     char path[1024];
@@ -184,6 +246,7 @@ int main(void)
     if (rc_trim_solve(model, 20, &trim) != RC_OK) return 1;
     test_projection();
     test_gif();
+    test_two_threads();
     rc_model_destroy(model);
     return CHECK_DONE();
 }

@@ -6,6 +6,7 @@
 #include "render.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,14 @@
 #include <GL/glext.h>
 
 #define MAX_MESHES 64
+
+/* OSMesa shares one window-system buffer (textures, pixel pointer) between
+ * contexts of the same format and size, without locking: the main context
+ * and its helper must never be current at the same time. Every draw holds
+ * this lock from OSMesaMakeCurrent until the context is released again;
+ * the cairo overlay and the GIF quantiser still run in parallel. */
+static pthread_mutex_t gl_lock = PTHREAD_MUTEX_INITIALIZER;
+
 #define ROAD_SEGMENTS 240
 
 /* ---- meshes ---- */
@@ -408,16 +417,21 @@ void rc_renderer_project(const rc_renderer *r, double x, double y, double z, dou
 }
 
 static rc_status renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n);
+static void renderer_free(rc_renderer *r);
 
 rc_status rc_renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n)
 {
     /* two contexts drawing alternate frames in two threads keep both cores
-     * busier than one (measured by tests/bench) */
+     * busier than one (measured by tests/bench); their GL calls take turns
+     * (gl_lock), their overlays and quantising overlap */
+    pthread_mutex_lock(&gl_lock);
     rc_status st = renderer_create(m, width, height, out, why, n);
-    if (st != RC_OK) return st;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    if (cores > 1 && renderer_create(m, width, height, &(*out)->helper, why, n) != RC_OK) (*out)->helper = NULL;
-    return RC_OK;
+    if (st == RC_OK && cores > 1 && renderer_create(m, width, height, &(*out)->helper, why, n) != RC_OK)
+        (*out)->helper = NULL;
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0); /* not left current in the creating thread */
+    pthread_mutex_unlock(&gl_lock);
+    return st;
 }
 
 static rc_status renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n)
@@ -437,17 +451,17 @@ static rc_status renderer_create(const rc_model *m, int width, int height, rc_re
     r->road_v = malloc((size_t)ROAD_SEGMENTS * 6 * 6 * sizeof(float));
     if (!r->ctx) {
         snprintf(why, n, "OSMesaCreateContextAttribs failed (OpenGL 3.3 core profile, 24-bit depth)");
-        rc_renderer_destroy(r);
+        renderer_free(r);
         return RC_ERR_GL;
     }
-    if (!r->osbuf || !r->pixels || !r->road_v) { rc_renderer_destroy(r); return RC_ERR_NOMEM; }
+    if (!r->osbuf || !r->pixels || !r->road_v) { renderer_free(r); return RC_ERR_NOMEM; }
     if (!OSMesaMakeCurrent(r->ctx, r->osbuf, GL_UNSIGNED_BYTE, width, height)) {
         snprintf(why, n, "OSMesaMakeCurrent failed for a %dx%d buffer", width, height);
-        rc_renderer_destroy(r);
+        renderer_free(r);
         return RC_ERR_GL;
     }
     GLuint vs = shader(GL_VERTEX_SHADER, vs_src, why, n), fs = vs ? shader(GL_FRAGMENT_SHADER, fs_src, why, n) : 0;
-    if (!vs || !fs) { rc_renderer_destroy(r); return RC_ERR_GL; }
+    if (!vs || !fs) { renderer_free(r); return RC_ERR_GL; }
     r->prog = glCreateProgram();
     glAttachShader(r->prog, vs);
     glAttachShader(r->prog, fs);
@@ -456,7 +470,7 @@ static rc_status renderer_create(const rc_model *m, int width, int height, rc_re
     glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(r->prog, GL_LINK_STATUS, &ok);
-    if (!ok) { snprintf(why, n, "shader program link failed"); rc_renderer_destroy(r); return RC_ERR_GL; }
+    if (!ok) { snprintf(why, n, "shader program link failed"); renderer_free(r); return RC_ERR_GL; }
     r->u_model = glGetUniformLocation(r->prog, "model");
     r->u_viewproj = glGetUniformLocation(r->prog, "viewproj");
     r->u_color = glGetUniformLocation(r->prog, "color");
@@ -484,7 +498,7 @@ static rc_status renderer_create(const rc_model *m, int width, int height, rc_re
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_resolve);
     if (fst != GL_FRAMEBUFFER_COMPLETE || glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         snprintf(why, n, "multisampled framebuffer incomplete (%d samples)", samples);
-        rc_renderer_destroy(r);
+        renderer_free(r);
         return RC_ERR_GL;
     }
     build_vehicle(r);
@@ -504,15 +518,23 @@ static rc_status renderer_create(const rc_model *m, int width, int height, rc_re
     return RC_OK;
 }
 
-void rc_renderer_destroy(rc_renderer *r)
+/* Frees r and its helper; the caller holds gl_lock. */
+static void renderer_free(rc_renderer *r)
 {
     if (!r) return;
-    rc_renderer_destroy(r->helper);
+    renderer_free(r->helper);
     if (r->ctx) OSMesaDestroyContext(r->ctx);
     free(r->osbuf);
     free(r->pixels);
     free(r->road_v);
     free(r);
+}
+
+void rc_renderer_destroy(rc_renderer *r)
+{
+    pthread_mutex_lock(&gl_lock);
+    renderer_free(r);
+    pthread_mutex_unlock(&gl_lock);
 }
 
 /* Model matrix of a rigid body pose (planar: rotation about y). */
@@ -535,6 +557,7 @@ static void world_point(const rc_model *mo, rc_body_id b, rc_vec2 p, const doubl
 const unsigned char *rc_renderer_draw(rc_renderer *r, const double *q, double (*road)(double x, void *user),
                                       void *user, int *stride)
 {
+    pthread_mutex_lock(&gl_lock);
     OSMesaMakeCurrent(r->ctx, r->osbuf, GL_UNSIGNED_BYTE, r->w, r->h);
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
     glViewport(0, 0, r->w, r->h);
@@ -600,6 +623,8 @@ const unsigned char *rc_renderer_draw(rc_renderer *r, const double *q, double (*
     glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, r->w, r->h, GL_BGRA, GL_UNSIGNED_BYTE, r->pixels);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    pthread_mutex_unlock(&gl_lock);
     *stride = r->w * 4;
     return r->pixels;
 }
