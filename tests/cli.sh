@@ -7,6 +7,13 @@ src=$2
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# the valgrind test setup (valgrind-wrap.sh) sets RC_WRAPPER: every ridecomfort
+# run below is then memchecked (the wrapper's status 1 is a memcheck error)
+if [ -n "${RC_WRAPPER:-}" ]; then
+    printf '#!/bin/sh\nexec %s "%s" "$@"\n' "$RC_WRAPPER" "$(command -v "$rc" || echo "$rc")" >"$tmp/rc-wrapped"
+    chmod +x "$tmp/rc-wrapped"
+    rc="$tmp/rc-wrapped"
+fi
 
 expect_status() { # want, description, command...
     want=$1; what=$2; shift 2

@@ -1,10 +1,10 @@
 test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 
-# `meson test -C build --setup valgrind` runs every test under memcheck
+# `meson test -C build --setup valgrind` runs every C test program under
+# memcheck, and every `ridecomfort` the shell drivers start (valgrind-wrap.sh)
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
-  add_test_setup('valgrind', exe_wrapper : [valgrind, '-q', '--error-exitcode=1',
-    '--suppressions=' + (meson.current_source_dir() / 'valgrind.supp')], timeout_multiplier : 30)
+  add_test_setup('valgrind', exe_wrapper : [find_program('valgrind-wrap.sh')], timeout_multiplier : 30)
 endif
 
 foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig', 'ride', 'simulate']
