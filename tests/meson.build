@@ -23,6 +23,16 @@ test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.
 # a full tmpfs (skipped without mount permission), a foreign directory
 test('outdir', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '12'],
   suite : 'cli', timeout : 600)
+# allocation-failure sweeps (a -Dalloc_fail=true build): analyze, every one of
+# its allocations; report, every 250th
+if get_option('alloc_fail')
+  test('alloc-fail-analyze', find_program('sh'),
+    args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'analyze'],
+    suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-report', find_program('sh'),
+    args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'report', '1', '250'],
+    suite : 'alloc-fail', timeout : 1200)
+endif
 subdir('bench')
 subdir('rig')
 subdir('fuzz')

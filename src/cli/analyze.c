@@ -120,7 +120,10 @@ int rc_cli_analyze(int argc, char **argv)
         }
     rc_model *m = NULL;
     if (!bad) bad = rc_cli_check_analysis("analyze", ms, o.n_missions, &o.opt, 0, o.frf ? test.wheelbase : v.wheelbase, o.allow_large);
-    if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) bad = RC_EXIT_FAIL;
+    if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
+        bad = RC_EXIT_FAIL;
+    }
     /* the inputs are valid: lock the output directory before the work, so that
      * a second run on it fails at once; write into a staging directory that is
      * swapped in for o.dir when complete */

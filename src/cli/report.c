@@ -141,6 +141,7 @@ int rc_cli_report(int argc, char **argv)
     if ((rc = rc_cli_outdir_begin(dir, &od))) { rc_rig_test_free(&test); return rc; }
     rc_model *m = NULL;
     if (!o.frf && rc_model_create(&v, &m) != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
         rc_rig_test_free(&test);
         return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }

@@ -259,6 +259,13 @@ rc_status rc_layout_write_pdf(rc_layout *L, const char *dir, const char *name, r
         return RC_ERR_IO;
     }
     cairo_status_t cs = pass(L, o.f, body, user);
+    if (cs == CAIRO_STATUS_NO_MEMORY || rc_text_nomem) {
+        rc_text_nomem = false;
+        rc_out_abort(&o);
+        rc_out_nomem();
+        snprintf(why, n, "cannot write %s/%s", dir, name);
+        return RC_ERR_IO;
+    }
     if (cs != CAIRO_STATUS_SUCCESS) {
         rc_out_abort(&o);
         snprintf(why, n, "cannot write %s/%s", dir, name);

@@ -28,7 +28,13 @@ static int fail(int err)
 
 const char *rc_out_last_error(void)
 {
+    if (last_errno == ENOMEM) return "out of memory";
     return last_errno ? strerror(last_errno) : "";
+}
+
+int rc_out_nomem(void)
+{
+    return fail(ENOMEM);
 }
 
 int rc_out_mkdirs(const char *dir)

@@ -63,6 +63,9 @@ void rc_out_abort(rc_outfile *o);
 /// The system's reason for the last rc_out_* failure in this thread
 /// ("No space left on device"), or "" when none was recorded.
 const char *rc_out_last_error(void);
+/// Record an allocation failure of a writer as the last error ("out of
+/// memory"); returns -1.
+int rc_out_nomem(void);
 
 typedef struct rc_outdir rc_outdir;
 

@@ -73,14 +73,22 @@ rc_panel *rc_figure_panel(rc_figure *f, int row, int col)
 
 void rc_panel_legend(rc_panel *p, bool show) { p->no_legend = !show; }
 
-void rc_panel_title(rc_panel *p, const char *markup) { free(p->title); p->title = dup_str(markup); }
+/* A copy of s for panel p; an allocation failure marks the panel failed. */
+static char *panel_str(rc_panel *p, const char *s)
+{
+    char *c = dup_str(s);
+    if (s && !c) p->failed = true;
+    return c;
+}
 
-static void set_axis(axis *a, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
+void rc_panel_title(rc_panel *p, const char *markup) { free(p->title); p->title = panel_str(p, markup); }
+
+static void set_axis(rc_panel *p, axis *a, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
 {
     free(a->label);
     free(a->csv);
-    a->label = dup_str(markup);
-    a->csv = dup_str(csv_name);
+    a->label = panel_str(p, markup);
+    a->csv = panel_str(p, csv_name);
     a->scale = s;
     a->lo = lo;
     a->hi = hi;
@@ -88,12 +96,12 @@ static void set_axis(axis *a, const char *markup, const char *csv_name, rc_scale
 
 void rc_panel_x_axis(rc_panel *p, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
 {
-    set_axis(&p->x, markup, csv_name, s, lo, hi);
+    set_axis(p, &p->x, markup, csv_name, s, lo, hi);
 }
 
 void rc_panel_y_axis(rc_panel *p, const char *markup, const char *csv_name, rc_scale s, double lo, double hi)
 {
-    set_axis(&p->y, markup, csv_name, s, lo, hi);
+    set_axis(p, &p->y, markup, csv_name, s, lo, hi);
 }
 
 void rc_panel_y_pi(rc_panel *p) { p->ypi = true; p->y.lo = -M_PI; p->y.hi = M_PI; }
@@ -124,19 +132,19 @@ void rc_panel_vline(rc_panel *p, double x, const char *label)
     GROW(p->v, p->nv);
     int k = p->nv++;
     while (k > 0 && p->v[k - 1].x > x) { p->v[k] = p->v[k - 1]; k--; } /* kept sorted by x */
-    p->v[k] = (vline){ x, dup_str(label) };
+    p->v[k] = (vline){ x, panel_str(p, label) };
 }
 
 void rc_panel_vector(rc_panel *p, double x0, double y0, double x1, double y1, const char *label, int color)
 {
     GROW(p->vec, p->nvec);
-    p->vec[p->nvec++] = (vector){ x0, y0, x1, y1, dup_str(label), color };
+    p->vec[p->nvec++] = (vector){ x0, y0, x1, y1, panel_str(p, label), color };
 }
 
 void rc_panel_point(rc_panel *p, double x, double y, const char *label)
 {
     GROW(p->mk, p->nmk);
-    p->mk[p->nmk++] = (mark){ x, y, dup_str(label) };
+    p->mk[p->nmk++] = (mark){ x, y, panel_str(p, label) };
 }
 
 void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double *y, const double *z,
@@ -155,7 +163,7 @@ void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double
     memcpy(c->z, z, (size_t)nx * ny * sizeof *z);
     c->nlev = n_levels > 32 ? 32 : n_levels;
     memcpy(c->levels, levels, (size_t)c->nlev * sizeof *levels);
-    c->csv_name = dup_str(z_csv_name);
+    c->csv_name = panel_str(p, z_csv_name);
     if (p->ct) { free(p->ct->x); free(p->ct->y); free(p->ct->z); free(p->ct->csv_name); free(p->ct); }
     p->ct = c;
 }
@@ -254,12 +262,14 @@ static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
     cairo_surface_finish(s);
     if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
     cairo_surface_destroy(s);
+    if (st == CAIRO_STATUS_NO_MEMORY || rc_text_nomem) { rc_text_nomem = false; rc_out_abort(&o); return rc_out_nomem(); }
     if (st != CAIRO_STATUS_SUCCESS) { rc_out_abort(&o); return -1; }
     return rc_out_commit(&o);
 }
 
 int rc_figure_write(rc_figure *f, const char *dir, double dpi)
 {
+    if (!rc_figure_ok(f)) return rc_out_nomem(); /* something is missing: write nothing */
     int bad = render(f, dir, "pdf", dpi) | render(f, dir, "svg", dpi) | render(f, dir, "png", dpi);
     char name[160];
     snprintf(name, sizeof name, "%s.csv", f->name);

@@ -334,7 +334,7 @@ static void write_mission(rc_json *j, const rc_results *r, const rc_mission_resu
 int rc_results_write_json(FILE *f, const rc_vehicle *v, const rc_results *r)
 {
     double *buf = malloc((size_t)r->n_f * sizeof *buf);
-    if (!buf) return -1;
+    if (!buf) return rc_out_nomem();
     rc_json j;
     rc_json_init(&j, f);
     rc_json_begin_object(&j);
@@ -400,9 +400,9 @@ int rc_results_write_csv(const char *dir, const rc_results *r)
     size_t nfs = (size_t)nf;
     double *freq = malloc(nfs * sizeof *freq);
     double *tmp = malloc(nfs * 8 * RC_FRF_MAX_OUT * sizeof *tmp);
-    if (!freq || !tmp) { free(freq); free(tmp); return -1; }
-    for (int i = 0; i < nf; i++) freq[i] = i * r->df;
     csv_table *t = calloc(1, sizeof *t);
+    if (!freq || !tmp || !t) { free(freq); free(tmp); free(t); return rc_out_nomem(); }
+    for (int i = 0; i < nf; i++) freq[i] = i * r->df;
     char h[128];
     /* FRFs */
     csv_add(t, "frequency_hz", freq);
@@ -425,7 +425,7 @@ int rc_results_write_csv(const char *dir, const rc_results *r)
             snprintf(h, sizeof h, "%s_%s_coherence", r->out_name[o], k ? "rear" : "front");
             csv_add(t, h, c);
         }
-    if (r->measured && !coh) bad = -1;
+    if (r->measured && !coh) bad = rc_out_nomem();
     bad |= csv_write(dir, "frf.csv", t, nf);
     free(coh);
     /* correlated FRF magnitudes and acceleration PSDs */

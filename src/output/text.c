@@ -18,6 +18,8 @@ void rc_text_setup(cairo_t *cr, bool raster)
 
 /* <sub> and <sup> as spans sized from the base size: Pango's own scale
  * them from the context's default font, not the layout's. */
+_Thread_local bool rc_text_nomem;
+
 static char *sized_scripts(const char *m, double size)
 {
     char sub[96], sup[96];
@@ -58,6 +60,7 @@ PangoLayout *rc_text_layout(cairo_t *cr, const char *markup, double size, bool b
         pango_layout_set_wrap(l, PANGO_WRAP_WORD);
     }
     char *m = sized_scripts(markup, size);
+    if (!m) rc_text_nomem = true; /* the text would be drawn without its script sizes */
     pango_layout_set_markup(l, m ? m : markup, -1);
     free(m);
     return l;
