@@ -212,22 +212,32 @@ static void clear_leftovers(const rc_outdir *o)
  * previous result) or empty, never a directory of someone else's files. */
 static void record_owner(const rc_outdir *o)
 {
-    struct stat st;
-    if (lstat(o->dir, &st) != 0) return;
-    char text[64];
-    int len = snprintf(text, sizeof text, "%llu %llu\n", (unsigned long long)st.st_dev, (unsigned long long)st.st_ino);
+    /* before the swap: both the current DIR and the staging tree (which keeps
+     * its inode when renamed to DIR), so that a kill at any point of the swap
+     * leaves a DIR the next run recognises */
+    struct stat cur, next;
+    char text[128];
+    int len = 0;
+    if (stat(o->staging, &next) == 0)
+        len += snprintf(text + len, sizeof text - (size_t)len, "%llu %llu\n", (unsigned long long)next.st_dev,
+                        (unsigned long long)next.st_ino);
+    if (lstat(o->dir, &cur) == 0)
+        len += snprintf(text + len, sizeof text - (size_t)len, "%llu %llu\n", (unsigned long long)cur.st_dev,
+                        (unsigned long long)cur.st_ino);
     if (ftruncate(o->lock_fd, 0) == 0 && pwrite(o->lock_fd, text, (size_t)len, 0) == len) fsync(o->lock_fd);
 }
 
 static bool owned(const rc_outdir *o, const struct stat *st)
 {
-    char text[64] = "";
+    char text[128] = "";
     ssize_t len = pread(o->lock_fd, text, sizeof text - 1, 0);
-    unsigned long long dev, ino;
     if (len <= 0) return false;
     text[len] = 0;
-    return sscanf(text, "%llu %llu", &dev, &ino) == 2 && dev == (unsigned long long)st->st_dev &&
-           ino == (unsigned long long)st->st_ino;
+    unsigned long long dev, ino;
+    int used;
+    for (const char *p = text; sscanf(p, "%llu %llu%n", &dev, &ino, &used) == 2; p += used)
+        if (dev == (unsigned long long)st->st_dev && ino == (unsigned long long)st->st_ino) return true;
+    return false;
 }
 
 static rc_status check_replaceable(const rc_outdir *o, char *why, size_t n)
@@ -324,6 +334,7 @@ rc_status rc_outdir_commit(rc_outdir *o, char *why, size_t n)
     int fd = open(o->staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     err = fd < 0 ? errno : sync_tree(fd, 0);
     if (fd >= 0) close(fd);
+    if (!err) record_owner(o);
     if (!err) err = swap_in(o);
     if (err) {
         rc_status st = io_error(why, n, "cannot write", o->dir, err);
@@ -336,7 +347,6 @@ rc_status rc_outdir_commit(rc_outdir *o, char *why, size_t n)
         close(pfd);
     }
     rc_status st = err ? io_error(why, n, "cannot sync", o->parent, err) : RC_OK;
-    record_owner(o);
     rc_outdir_abort(o); /* removes the previous result, unlocks */
     return st;
 }
