@@ -7,6 +7,7 @@
 #include "ridecomfort/frf.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 #include <lapacke.h>
@@ -118,59 +119,123 @@ void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, const int *
 
 #define GRID_CHUNK 32
 #define GRID_MAX_SEL 8
+#if defined(__GNUC__)
+#define GRID_INLINE static inline __attribute__((always_inline))
+#else
+#define GRID_INLINE static inline
+#endif
 
-/* Residue products of the selected outputs: A = R X0, B = R X1, split into
- * real and imaginary parts, [j][input][mode]. */
+/* Residue products of the selected outputs, split into real and imaginary
+ * parts, [j][input][mode]: for a mode k alone A = R X0, B = R X1; for a
+ * conjugate pair (k, k+1), lam[k+1] = conj(lam[k]) as dgeev returns them, the
+ * two terms over one denominator,
+ *   P1/(s - l1) + P2/(s - l2) = (c2 s^2 + c1 s + c0) / ((s - l1)(s - l2)),
+ * c2 = B1 + B2, c1 = A1 + A2 - B1 l2 - B2 l1, c0 = -(A1 l2 + A2 l1), in
+ * (ar, ai) = c0, (br, bi) = c1, (cr, ci) = c2 at index k: the same sum with
+ * one division and one accumulation per pair. */
 typedef struct {
     double ar[GRID_MAX_SEL][2][RC_NS_MAX], ai[GRID_MAX_SEL][2][RC_NS_MAX];
     double br[GRID_MAX_SEL][2][RC_NS_MAX], bi[GRID_MAX_SEL][2][RC_NS_MAX];
+    double cr[GRID_MAX_SEL][2][RC_NS_MAX], ci[GRID_MAX_SEL][2][RC_NS_MAX];
+    bool pair[RC_NS_MAX];                /* k starts a conjugate pair */
 } grid_terms;
+
+static void grid_pairs(const rc_frf *f, grid_terms *t)
+{
+    for (int k = 0; k < f->ns; k++) t->pair[k] = false;
+    for (int k = 0; k + 1 < f->ns; k++)
+        if (cimag(f->lam[k]) > 0 && f->lam[k + 1] == conj(f->lam[k])) t->pair[k++] = true;
+}
 
 static void grid_prepare(const rc_frf *f, int n_sel, const int *sel, grid_terms *t)
 {
+    grid_pairs(f, t);
     for (int j = 0; j < n_sel; j++)
         for (int w = 0; w < 2; w++)
             for (int k = 0; k < f->ns; k++) {
-                double complex r = f->R[sel[j] * f->ns + k];
-                double complex a = r * f->X0[k * 2 + w], b = r * f->X1[k * 2 + w];
+                const double complex *R = &f->R[sel[j] * f->ns];
+                double complex a = R[k] * f->X0[k * 2 + w], b = R[k] * f->X1[k * 2 + w], c = 0;
+                if (t->pair[k]) {
+                    double complex a2 = R[k + 1] * f->X0[(k + 1) * 2 + w], b2 = R[k + 1] * f->X1[(k + 1) * 2 + w];
+                    double complex l1 = f->lam[k], l2 = f->lam[k + 1];
+                    c = b + b2;
+                    double complex c1 = a + a2 - b * l2 - b2 * l1, c0 = -(a * l2 + a2 * l1);
+                    a = c0;
+                    b = c1;
+                }
                 t->ar[j][w][k] = creal(a); t->ai[j][w][k] = cimag(a);
                 t->br[j][w][k] = creal(b); t->bi[j][w][k] = cimag(b);
+                t->cr[j][w][k] = creal(c); t->ci[j][w][k] = cimag(c);
+                if (t->pair[k]) k++;
             }
 }
 
-/* One chunk of m frequencies om[] (rad/s): sums over the modes of
- * (A + i om B) / (i om - lam) into hr, hi [j][input][m]. Plain loops over the
- * frequencies, the same operations in the same order for every lane, so the
- * compiler's vector code (SSE2, or AVX2 where target_clones picks it) gives
- * the same bits as the scalar one. */
+/* The terms of mode k alone: (A + i om B) / (i om - lam). */
+GRID_INLINE void grid_single(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om, int k,
+                               double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+    double gr[GRID_CHUNK], gi[GRID_CHUNK];
+    double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
+    for (int i = 0; i < m; i++) {
+        double b = om[i] - li, d = a * a + b * b;
+        gr[i] = a / d;
+        gi[i] = -b / d;
+    }
+    for (int j = 0; j < n_sel; j++)
+        for (int w = 0; w < 2; w++) {
+            double Ar = t->ar[j][w][k], Ai = t->ai[j][w][k], Br = t->br[j][w][k], Bi = t->bi[j][w][k];
+            double *xr = hr[j][w], *xi = hi[j][w];
+            for (int i = 0; i < m; i++) {
+                double pr = Ar - om[i] * Bi, pi = Ai + om[i] * Br;
+                xr[i] += pr * gr[i] - pi * gi[i];
+                xi[i] += pr * gi[i] + pi * gr[i];
+            }
+        }
+}
+
+/* The pair (k, k+1): (c2 (i om)^2 + c1 i om + c0) / D, D = (i om - l)(i om -
+ * conj l) = (a^2 + (li - om)(li + om)) + 2 i a om with a = -Re l, li = Im l
+ * (the real part factored so that it keeps its digits near resonance). */
+GRID_INLINE void grid_pair(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om, int k,
+                             double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+    double gr[GRID_CHUNK], gi[GRID_CHUNK], om2[GRID_CHUNK];
+    double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
+    for (int i = 0; i < m; i++) {
+        double dr = a * a + (li - om[i]) * (li + om[i]), di = 2 * a * om[i], d = dr * dr + di * di;
+        gr[i] = dr / d;
+        gi[i] = -di / d;
+        om2[i] = om[i] * om[i];
+    }
+    for (int j = 0; j < n_sel; j++)
+        for (int w = 0; w < 2; w++) {
+            double C0r = t->ar[j][w][k], C0i = t->ai[j][w][k], C1r = t->br[j][w][k], C1i = t->bi[j][w][k];
+            double C2r = t->cr[j][w][k], C2i = t->ci[j][w][k];
+            double *xr = hr[j][w], *xi = hi[j][w];
+            for (int i = 0; i < m; i++) {
+                double nr = (C0r - om2[i] * C2r) - om[i] * C1i, ni = (C0i - om2[i] * C2i) + om[i] * C1r;
+                xr[i] += nr * gr[i] - ni * gi[i];
+                xi[i] += nr * gi[i] + ni * gr[i];
+            }
+        }
+}
+
+/* One chunk of m frequencies om[] (rad/s): sums over the modes into hr, hi
+ * [j][input][m]. Plain loops over the frequencies, the same operations in the
+ * same order for every lane, so the compiler's vector code (SSE2, or AVX2
+ * where target_clones picks it) gives the same bits as the scalar one. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
                        double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
 {
-    double gr[GRID_CHUNK], gi[GRID_CHUNK];
     for (int j = 0; j < n_sel; j++)
         for (int w = 0; w < 2; w++)
             for (int i = 0; i < GRID_CHUNK; i++) hr[j][w][i] = hi[j][w][i] = 0;
-    for (int k = 0; k < f->ns; k++) {
-        double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
-        for (int i = 0; i < m; i++) {
-            double b = om[i] - li, d = a * a + b * b;
-            gr[i] = a / d;
-            gi[i] = -b / d;
-        }
-        for (int j = 0; j < n_sel; j++)
-            for (int w = 0; w < 2; w++) {
-                double Ar = t->ar[j][w][k], Ai = t->ai[j][w][k], Br = t->br[j][w][k], Bi = t->bi[j][w][k];
-                double *xr = hr[j][w], *xi = hi[j][w];
-                for (int i = 0; i < m; i++) {
-                    double pr = Ar - om[i] * Bi, pi = Ai + om[i] * Br;
-                    xr[i] += pr * gr[i] - pi * gi[i];
-                    xi[i] += pr * gi[i] + pi * gr[i];
-                }
-            }
-    }
+    for (int k = 0; k < f->ns; k++)
+        if (t->pair[k]) grid_pair(f, t, n_sel, m, om, k++, hr, hi);
+        else grid_single(f, t, n_sel, m, om, k, hr, hi);
 }
 
 void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)
