@@ -18,3 +18,11 @@ completion_dir = bash_completion.found() ? \
   bash_completion.get_variable(pkgconfig : 'completionsdir', pkgconfig_define : ['datadir', get_option('prefix') / get_option('datadir')]) : \
   get_option('prefix') / get_option('datadir') / 'bash-completion' / 'completions'
 install_data('completion/ridecomfort.bash', rename : 'ridecomfort', install_dir : completion_dir)
+
+# API reference (Doxygen, from the public headers' comments); checked by the
+# api-docs test, built on demand: doxygen build/doc/Doxyfile.
+doxyconf = configuration_data()
+doxyconf.set('VERSION', meson.project_version())
+doxyconf.set('SRCDIR', meson.project_source_root())
+doxyconf.set('OUTDIR', meson.current_build_dir() / 'api')
+doxyfile = configure_file(input : 'Doxyfile.in', output : 'Doxyfile', configuration : doxyconf)

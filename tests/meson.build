@@ -105,3 +105,7 @@ test('docs', find_program('sh'),
 # results.json of a real analyze run against the shipped JSON Schema.
 test('results-schema', find_program('python3'),
   args : [files('check_schema.py'), ridecomfort_exe, meson.project_source_root()], suite : 'cli', timeout : 300)
+
+test('api-docs', find_program('sh'),
+  args : [files('api_docs.sh'), doxyfile],
+  suite : 'docs', timeout : 120)

@@ -22,25 +22,32 @@ typedef void (*rc_progress_fn)(void *user, const char *what, int done, int total
 /// A note for the user (a fallback the library chose), one line without newline.
 typedef void (*rc_note_fn)(void *user, const char *message);
 
+/// Options of an animation of one mode.
 typedef struct {
-    int width, height;       /* pixels (640 x 360) */
-    int frames;              /* per loop (48) */
-    double period_s;         /* playback time of one loop (2 s) */
-    double peak_m;           /* largest displacement of a marked point in the picture (0.06 m) */
-    bool webp;               /* animated WebP instead of GIF */
-    int keyframes;           /* phases in the keyframe strip (6) */
-    rc_progress_fn progress; /* frames rendered, or NULL (NULL) */
-    void *progress_user;
-    bool real_time;          /* loop at the motion's own period, as near as frame timing allows
-                                (at least 8 frames of at least 20 ms; fewer frames than `frames`)
-                                instead of period_s (false) */
+    /// pixels (640 x 360)
+    ///@{
+    int width, height;
+    ///@}
+    int frames;              ///< per loop (48)
+    double period_s;         ///< playback time of one loop (2 s)
+    double peak_m;           ///< largest displacement of a marked point in the picture (0.06 m)
+    bool webp;               ///< animated WebP instead of GIF
+    int keyframes;           ///< phases in the keyframe strip (6)
+    rc_progress_fn progress; ///< frames rendered, or NULL (NULL)
+    void *progress_user;      ///< passed to progress
+    bool real_time;          ///< loop at the motion's own period, as near as frame timing allows
+                             ///< (at least 8 frames of at least 20 ms; fewer frames than `frames`)
+                             ///< instead of period_s (false)
 } rc_anim_options;
 
 /// An image in memory: cairo RGB24 pixels (32 bits each, native-endian
 /// xRGB), `stride` bytes per row, top row first.
 typedef struct {
+    /// pixels, pixels, bytes per row
+    ///@{
     int width, height, stride;
-    unsigned char *data;
+    ///@}
+    unsigned char *data;      ///< height × stride bytes of pixels
 } rc_image;
 /// Free the pixels (a NULL image or data is fine); the struct is zeroed.
 RC_API void rc_image_clear(rc_image *im);

@@ -12,6 +12,7 @@
 /// Marks a declaration as part of the exported API of libridecomfort.
 #define RC_API __attribute__((visibility("default")))
 #else
+/// Empty for compilers without symbol visibility.
 #define RC_API
 #endif
 

@@ -21,10 +21,20 @@ RC_API void rc_mean_psd(int n, const double _Complex *hf, const double _Complex 
 RC_API void rc_speed_psd(int n, double df, const double _Complex *hf, const double _Complex *hr,
                          double wheelbase, double speed, const rc_road *road, double *psd);
 
+/// Comfort indices of one mission (paper eq. 30-33).
 typedef struct {
-    double index_I, index_I0;  /* eq. 30-31: m/s^2 and m/s^2 / sqrt(S0) */
-    double index_Q, index_Q0;  /* eq. 32-33 */
-    double rms_x, rms_z;   /* weighted rms per axis including kx, kz (m/s^2) */
+    /// eq. 30-31: m/s^2 and m/s^2 / sqrt(S0)
+    ///@{
+    double index_I, index_I0;
+    ///@}
+    /// eq. 32-33
+    ///@{
+    double index_Q, index_Q0;
+    ///@}
+    /// weighted rms per axis including kx, kz (m/s^2)
+    ///@{
+    double rms_x, rms_z;
+    ///@}
 } rc_indices;
 
 /// Indices from the saddle's mean PSDs gxx, gzz (n points, spacing df),

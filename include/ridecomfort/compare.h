@@ -23,8 +23,8 @@ RC_BEGIN_DECLS
 
 /// One design's results: the analysis and the static sag (trim at rest).
 typedef struct {
-    const rc_results *r;
-    double static_sag[2];      /* m, front and rear suspension travel at 0.1 m/s */
+    const rc_results *r;      ///< the analysis results
+    double static_sag[2];      ///< m, front and rear suspension travel at 0.1 m/s
 } rc_result_set;
 
 /// The speed of the "static" trim behind rc_result_set.static_sag (m/s).
@@ -56,13 +56,17 @@ RC_API int rc_result_names(const rc_result_set *s, char (*names)[RC_RESULT_NAME]
 
 /// One leaf of a merged YAML tree: "suspension.front.damping", "750".
 typedef struct {
-    char *path;
-    char *value;
+    char *path;               ///< dotted path of the value in the document
+    char *value;              ///< the value as text
 } rc_flat_entry;
 
+/// A document flattened to path/value pairs.
 typedef struct {
-    rc_flat_entry *items;      /* n entries, in file order */
+    rc_flat_entry *items;      ///< n entries, in file order
+    /// entries used and allocated
+    ///@{
     size_t n, cap;
+    ///@}
 } rc_flat_list;
 
 /// Read a vehicle file, merge what it `extends`, and list every leaf as
@@ -73,7 +77,10 @@ RC_API void rc_flat_list_clear(rc_flat_list *l);
 
 /// A key whose value differs: the base's value or NULL (absent), the variant's or NULL.
 typedef struct {
+    /// dotted path, base value and variant value as text (NULL: absent)
+    ///@{
     const char *path, *base, *variant;
+    ///@}
 } rc_difference;
 
 /// Leaves of `variant` that differ from `base` (numbers compared by value,
@@ -85,12 +92,12 @@ RC_API size_t rc_flat_differences(const rc_flat_list *base, const rc_flat_list *
 /* ---- thresholds ---- */
 
 typedef enum {
-    RC_LIMIT_MIN,                  /* variant value >= limit */
-    RC_LIMIT_MAX,                  /* variant value <= limit */
-    RC_LIMIT_MAX_INCREASE,         /* variant - base <= limit (result's unit) */
-    RC_LIMIT_MAX_DECREASE,         /* base - variant <= limit */
-    RC_LIMIT_MAX_INCREASE_PERCENT, /* 100 (variant - base) / |base| <= limit */
-    RC_LIMIT_MAX_DECREASE_PERCENT, /* 100 (base - variant) / |base| <= limit */
+    RC_LIMIT_MIN,                  ///< variant value >= limit
+    RC_LIMIT_MAX,                  ///< variant value <= limit
+    RC_LIMIT_MAX_INCREASE,         ///< variant - base <= limit (result's unit)
+    RC_LIMIT_MAX_DECREASE,         ///< base - variant <= limit
+    RC_LIMIT_MAX_INCREASE_PERCENT, ///< 100 (variant - base) / |base| <= limit
+    RC_LIMIT_MAX_DECREASE_PERCENT, ///< 100 (base - variant) / |base| <= limit
     RC_LIMIT_COUNT
 } rc_limit_kind;
 
@@ -99,18 +106,25 @@ RC_API const char *rc_limit_kind_name(rc_limit_kind k);
 
 /// One limit on one result, for one mission or for all.
 typedef struct {
-    char result[RC_RESULT_NAME];
-    char mission[64];              /* "" : every mission (or a vehicle result) */
-    rc_limit_kind kind;
-    double limit;
-    int line, col;                 /* 1-based, of the result's key in the file */
-    int mission_line, mission_col; /* of the mission's key (0 for every mission) */
+    char result[RC_RESULT_NAME]; ///< name of the result the threshold applies to
+    char mission[64];              ///< "" : every mission (or a vehicle result)
+    rc_limit_kind kind;       ///< what the limit bounds
+    double limit;             ///< the bound, in the result's unit (percent for a % change)
+    /// 1-based, of the result's key in the file
+    ///@{
+    int line, col;
+    ///@}
+    /// of the mission's key (0 for every mission)
+    ///@{
+    int mission_line, mission_col;
+    ///@}
 } rc_threshold;
 
+/// Thresholds read from a file.
 typedef struct {
-    char file[1024];
-    int n;
-    rc_threshold item[RC_MAX_THRESHOLDS];
+    char file[1024];          ///< the thresholds file, for diagnostics
+    int n;                    ///< entries of item
+    rc_threshold item[RC_MAX_THRESHOLDS]; ///< the thresholds, in file order
 } rc_thresholds;
 
 /// Read and validate a thresholds file (schema in vehicles/README.md).
@@ -125,11 +139,14 @@ RC_API rc_status rc_thresholds_validate(const rc_thresholds *t, const rc_result_
 
 /// One threshold applied to one variant (and mission).
 typedef struct {
-    int threshold;                 /* index in rc_thresholds.item */
-    int mission;                   /* mission index, -1 for a vehicle result */
-    double base, value;            /* the result for base and variant */
-    double measured;               /* what is compared with the limit: value, change or % change */
-    bool pass;
+    int threshold;                 ///< index in rc_thresholds.item
+    int mission;                   ///< mission index, -1 for a vehicle result
+    /// the result for base and variant
+    ///@{
+    double base, value;
+    ///@}
+    double measured;               ///< what is compared with the limit: value, change or % change
+    bool pass;                ///< measured is within the limit
 } rc_check;
 
 /// Apply every threshold to variant against base: one check per threshold

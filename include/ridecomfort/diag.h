@@ -9,16 +9,22 @@ RC_BEGIN_DECLS
 
 /// One input diagnostic; line and column are 1-based (0: unknown).
 typedef struct {
-    char *file;
+    char *file;               ///< file the problem is in
+    /// 1-based position in file, 0: none
+    ///@{
     int line, column;
-    char *message;   /* "key.path: expected ..., found ..." */
-    char *source;    /* the offending source line, or NULL */
+    ///@}
+    char *message;   ///< "key.path: expected ..., found ..."
+    char *source;    ///< the offending source line, or NULL
 } rc_diag;
 
 /// Diagnostics collected while reading input; the library never prints them.
 typedef struct {
-    rc_diag *items;  /* n entries */
+    rc_diag *items;  ///< n entries
+    /// entries used and allocated
+    ///@{
     size_t n, cap;
+    ///@}
 } rc_diag_list;
 
 /// Append a diagnostic (printf-style message). Copies all strings; 0, or -1 when

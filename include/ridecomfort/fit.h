@@ -17,38 +17,60 @@ RC_BEGIN_DECLS
 
 /// One fitted parameter: a numeric vehicle key path and its bounds (SI).
 typedef struct {
-    char path[RC_MAX_PATH_LEN];
-    double lo, hi;              /* lo < start < hi */
+    char path[RC_MAX_PATH_LEN]; ///< vehicle parameter path, as in the vehicle file
+    /// lo < start < hi
+    ///@{
+    double lo, hi;
+    ///@}
 } rc_fit_param;
 
+/// What to fit and over which band.
 typedef struct {
-    int n_par;
-    rc_fit_param par[RC_FIT_MAX_PAR];
-    double speed;               /* m/s, model speed: the test's, or this when the rig did not roll (1) */
-    double f_lo, f_hi;          /* Hz, fitted band; 0, 0: the measured band */
-    int max_iter;               /* Levenberg-Marquardt iterations (100) */
-    double cond_max;            /* largest accepted condition number of the scaled Jacobian (1e5) */
+    int n_par;                ///< entries of par
+    rc_fit_param par[RC_FIT_MAX_PAR]; ///< the fitted parameters
+    double speed;               ///< m/s, model speed: the test's, or this when the rig did not roll (1)
+    /// Hz, fitted band; 0, 0: the measured band
+    ///@{
+    double f_lo, f_hi;
+    ///@}
+    int max_iter;               ///< Levenberg-Marquardt iterations (100)
+    double cond_max;            ///< largest accepted condition number of the scaled Jacobian (1e5)
 } rc_fit_options;
 
 RC_API rc_fit_options rc_fit_defaults(void);
 
 /// What a fit found. Arrays on the measured frequency axis restricted to the band.
 typedef struct {
-    int n_par;
-    rc_fit_param par[RC_FIT_MAX_PAR];
+    int n_par;                ///< entries of par
+    rc_fit_param par[RC_FIT_MAX_PAR]; ///< the fitted parameters
+    /// parameter values at the start and fitted
+    ///@{
     double start[RC_FIT_MAX_PAR], value[RC_FIT_MAX_PAR];
-    double sigma[RC_FIT_MAX_PAR];       /* standard error (SI) */
-    double ci95[RC_FIT_MAX_PAR];        /* half-width of the 95 % interval (Student t) */
-    double corr[RC_FIT_MAX_PAR * RC_FIT_MAX_PAR]; /* n_par × n_par correlations */
-    double cond;                        /* condition number of the column-scaled Jacobian */
-    int n_res, iterations;              /* residuals (2 per FRF point), LM iterations */
-    double rms_start, rms;              /* weighted rms residual before and after */
-    double speed;                       /* m/s, model speed used */
-    int n_f, n_out;                     /* fitted points and outputs (the test's) */
-    char out_name[RC_FRF_MAX_OUT][RC_RIG_NAME];
-    double *freq;                       /* n_f, Hz */
-    double _Complex *H_meas, *H_start, *H_fit; /* n_f × n_out × 2 */
-    double *weight;                     /* n_f × n_out × 2: gamma^2 / (1 - gamma^2), or 1 */
+    ///@}
+    double sigma[RC_FIT_MAX_PAR];       ///< standard error (SI)
+    double ci95[RC_FIT_MAX_PAR];        ///< half-width of the 95 % interval (Student t)
+    double corr[RC_FIT_MAX_PAR * RC_FIT_MAX_PAR]; ///< n_par × n_par correlations
+    double cond;                        ///< condition number of the column-scaled Jacobian
+    /// residuals (2 per FRF point), LM iterations
+    ///@{
+    int n_res, iterations;
+    ///@}
+    /// weighted rms residual before and after
+    ///@{
+    double rms_start, rms;
+    ///@}
+    double speed;                       ///< m/s, model speed used
+    /// fitted points and outputs (the test's)
+    ///@{
+    int n_f, n_out;
+    ///@}
+    char out_name[RC_FRF_MAX_OUT][RC_RIG_NAME]; ///< name of each fitted output
+    double *freq;                       ///< n_f, Hz
+    /// n_f × n_out × 2
+    ///@{
+    double _Complex *H_meas, *H_start, *H_fit;
+    ///@}
+    double *weight;                     ///< n_f × n_out × 2: gamma^2 / (1 - gamma^2), or 1
 } rc_fit_result;
 
 /// Fit the parameters of o to the rig test t, starting from the values the

@@ -12,11 +12,12 @@ RC_BEGIN_DECLS
  * its trim speed: the rear wheel meets the profile the wheelbase later, the
  * motion is the sum of the FRF responses to the harmonics of the road. */
 
+/// Road input of a forced response.
 typedef struct {
-    bool bump;               /* cosine bump; else a sine road */
-    double height_m;         /* bump height or sine amplitude */
-    double length_m;         /* bump length (sine: wavelength = speed / frequency) */
-    double frequency_hz;     /* sine road */
+    bool bump;               ///< cosine bump; else a sine road
+    double height_m;         ///< bump height or sine amplitude
+    double length_m;         ///< bump length (sine: wavelength = speed / frequency)
+    double frequency_hz;     ///< sine road
 } rc_road_input;
 
 typedef struct rc_forced rc_forced;

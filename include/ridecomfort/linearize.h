@@ -11,22 +11,28 @@ RC_BEGIN_DECLS
 
 /// M q'' + C q' + K q = C_road f' + K_road f, y = D q, about a trim.
 typedef struct {
-    int n;                           /* RC_NQ */
-    double M[RC_NQ * RC_NQ];         /* n×n row-major */
-    double C[RC_NQ * RC_NQ];         /* n×n row-major */
-    double K[RC_NQ * RC_NQ];         /* n×n row-major */
-    double C_road[RC_NQ * 2];        /* n×2 row-major, column 0 front */
-    double K_road[RC_NQ * 2];        /* n×2 row-major, column 0 front */
-    int n_out;
-    char out_name[RC_MAX_OUTPUTS][RC_NAME_LEN + 2]; /* "saddle_x", "saddle_z", ... */
-    double D[RC_MAX_OUTPUTS * RC_NQ];/* n_out×n row-major, m per coordinate unit */
+    int n;                           ///< RC_NQ
+    double M[RC_NQ * RC_NQ];         ///< n×n row-major
+    double C[RC_NQ * RC_NQ];         ///< n×n row-major
+    double K[RC_NQ * RC_NQ];         ///< n×n row-major
+    double C_road[RC_NQ * 2];        ///< n×2 row-major, column 0 front
+    double K_road[RC_NQ * 2];        ///< n×2 row-major, column 0 front
+    int n_out;                ///< outputs (rows of D)
+    char out_name[RC_MAX_OUTPUTS][RC_NAME_LEN + 2]; ///< "saddle_x", "saddle_z", ...
+    double D[RC_MAX_OUTPUTS * RC_NQ]; ///< n_out×n row-major, m per coordinate unit
     /* dynamic radial tyre loads, row 0 front, row 1 rear:
      * dN = Lq q + Lqd q' + Lf f + Lfd f' (N) */
-    double Lq[2 * RC_NQ], Lqd[2 * RC_NQ]; /* 2×n row-major */
-    double Lf[4], Lfd[4];                 /* 2×2 row-major, column 0 front road */
-    double static_load[2];                /* N, tyre loads at trim */
-    double wheelbase;                     /* m, at trim */
-    double speed;                         /* m/s, of the trim */
+    /// 2×n row-major
+    ///@{
+    double Lq[2 * RC_NQ], Lqd[2 * RC_NQ];
+    ///@}
+    /// 2×2 row-major, column 0 front road
+    ///@{
+    double Lf[4], Lfd[4];
+    ///@}
+    double static_load[2];                ///< N, tyre loads at trim
+    double wheelbase;                     ///< m, at trim
+    double speed;                         ///< m/s, of the trim
 } rc_linear;
 
 /// Default relative step of the central differences.

@@ -28,12 +28,18 @@ typedef enum { RC_SPEED_BETA, RC_SPEED_HISTOGRAM } rc_speed_kind;
 
 /// Probability density of the forward speed on [vmin, vmax].
 typedef struct {
-    rc_speed_kind kind;
-    double vmin, vmax;                 /* m/s */
-    double a, b;                       /* beta exponents; uniform is a = b = 1 */
-    int n_bins;                        /* histogram */
-    double edges[RC_MAX_BINS + 1];     /* m/s, increasing, edges[0] = vmin, edges[n_bins] = vmax */
-    double density[RC_MAX_BINS];       /* 1/(m/s), integrates to 1 */
+    rc_speed_kind kind;       ///< shape of the density
+    /// m/s
+    ///@{
+    double vmin, vmax;
+    ///@}
+    /// beta exponents; uniform is a = b = 1
+    ///@{
+    double a, b;
+    ///@}
+    int n_bins;                        ///< histogram
+    double edges[RC_MAX_BINS + 1];     ///< m/s, increasing, edges[0] = vmin, edges[n_bins] = vmax
+    double density[RC_MAX_BINS];       ///< 1/(m/s), integrates to 1
 } rc_speed_density;
 
 /// Density at v (1/(m/s)); 0 outside [vmin, vmax].
@@ -44,15 +50,21 @@ RC_API double rc_speed_std(const rc_speed_density *d);
 
 /// A typical journey: speed density, road, weighting and index settings.
 typedef struct {
-    char name[64];
-    rc_speed_density speed;
-    rc_road road;
-    rc_weighting weight_x, weight_z; /* saddle (seat) axes: Wd, Wk */
-    rc_weighting weight_hand;        /* comfort points named handlebar*: Wh */
-    double kx, kz;                   /* axis multiplying factors (1.4, 1) */
-    double freq_max;                 /* Hz, upper limit of the ride range (20) */
-    double duration;                 /* s, journey duration for the VDV estimate; 0: none */
-    int quad_panels;                 /* Gauss-Legendre panels per speed piece (8) */
+    char name[64];            ///< mission name
+    rc_speed_density speed;   ///< forward speed distribution
+    rc_road road;             ///< road spectrum
+    /// saddle (seat) axes: Wd, Wk
+    ///@{
+    rc_weighting weight_x, weight_z;
+    ///@}
+    rc_weighting weight_hand;        ///< comfort points named handlebar*: Wh
+    /// axis multiplying factors (1.4, 1)
+    ///@{
+    double kx, kz;
+    ///@}
+    double freq_max;                 ///< Hz, upper limit of the ride range (20)
+    double duration;                 ///< s, journey duration for the VDV estimate; 0: none
+    int quad_panels;                 ///< Gauss-Legendre panels per speed piece (8)
 } rc_mission;
 
 /// Defaults: uniform 5-35 m/s on the paper's average road, Wd/Wk/Wh,
@@ -61,8 +73,8 @@ RC_API rc_mission rc_mission_defaults(void);
 
 /// Uniform frequency grid f_i = i df, i = 0 .. n-1 (Hz).
 typedef struct {
-    int n;
-    double df;
+    int n;                    ///< points
+    double df;                ///< Hz, spacing
 } rc_grid;
 
 /// Quadrature over speed for one frequency: nodes v[] (m/s) and weights w[]

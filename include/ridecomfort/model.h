@@ -12,13 +12,13 @@ RC_BEGIN_DECLS
 /* Generalised coordinates of the in-plane model. Angles are counter-clockwise
  * positive seen from the right (x forward, z up), except where noted. */
 enum {
-    RC_Q_X,          /* m, frame surge (cyclic) */
-    RC_Q_Z,          /* m, frame heave */
-    RC_Q_PITCH,      /* rad, frame pitch, nose up positive */
-    RC_Q_SWINGARM,   /* rad, swingarm rotation from design, bump positive */
-    RC_Q_FORK,       /* m, fork travel along the steering axis, bump positive */
-    RC_Q_REAR_SPIN,  /* rad, rear wheel spin relative to the swingarm, forward positive (cyclic) */
-    RC_Q_FRONT_SPIN, /* rad, front wheel spin relative to the fork, forward positive (cyclic) */
+    RC_Q_X,          ///< m, frame surge (cyclic)
+    RC_Q_Z,          ///< m, frame heave
+    RC_Q_PITCH,      ///< rad, frame pitch, nose up positive
+    RC_Q_SWINGARM,   ///< rad, swingarm rotation from design, bump positive
+    RC_Q_FORK,       ///< m, fork travel along the steering axis, bump positive
+    RC_Q_REAR_SPIN,  ///< rad, rear wheel spin relative to the swingarm, forward positive (cyclic)
+    RC_Q_FRONT_SPIN, ///< rad, front wheel spin relative to the fork, forward positive (cyclic)
     RC_NQ
 };
 
@@ -28,32 +28,35 @@ typedef struct rc_model rc_model;
 
 /// Inputs of one evaluation: coordinates, rates, road and drive torque.
 typedef struct {
-    double q[RC_NQ];      /* coordinates, units above */
-    double qd[RC_NQ];     /* rates */
-    double road[2];       /* m, road elevation under the front and rear contact */
-    double road_rate[2];  /* m/s */
-    double drive_torque;  /* N m on the rear wheel, forward positive */
-    bool nonlinear;       /* false (trim, linearisation): dampers at the mean of bump and
-                             rebound, no friction; true (simulation): the full damper curves */
+    double q[RC_NQ];      ///< coordinates, units above
+    double qd[RC_NQ];     ///< rates
+    double road[2];       ///< m, road elevation under the front and rear contact
+    double road_rate[2];  ///< m/s
+    double drive_torque;  ///< N m on the rear wheel, forward positive
+    bool nonlinear;       ///< false (trim, linearisation): dampers at the mean of bump and
+                          ///< rebound, no friction; true (simulation): the full damper curves
 } rc_state;
 
 /// Kinematics of one body at a state: mass data and Jacobians.
 typedef struct {
-    double mass;          /* kg */
-    double inertia;       /* kg m^2 about the centre of mass */
-    double com[2];        /* m, world x, z */
-    double J_com[2][RC_NQ];  /* d(com)/dq, m per coordinate unit */
-    double J_angle[RC_NQ];   /* d(angle)/dq */
+    double mass;          ///< kg
+    double inertia;       ///< kg m^2 about the centre of mass
+    double com[2];        ///< m, world x, z
+    double J_com[2][RC_NQ];  ///< d(com)/dq, m per coordinate unit
+    double J_angle[RC_NQ];   ///< d(angle)/dq
 } rc_body_kin;
 
 /// Forces at a state, for reports and checks.
 typedef struct {
-    double tyre_load[2];      /* N, radial tyre force front, rear */
-    double tyre_deflection[2];/* m */
-    double tyre_long[2];      /* N, longitudinal tyre force, forward positive */
-    double travel[2];         /* m, fork and shock travel (bump positive) */
-    double spring_force[2];   /* N, spring + bumper force front, rear */
-    double drag, lift;        /* N */
+    double tyre_load[2];      ///< N, radial tyre force front, rear
+    double tyre_deflection[2]; ///< m
+    double tyre_long[2];      ///< N, longitudinal tyre force, forward positive
+    double travel[2];         ///< m, fork and shock travel (bump positive)
+    double spring_force[2];   ///< N, spring + bumper force front, rear
+    /// N
+    ///@{
+    double drag, lift;
+    ///@}
 } rc_forces;
 
 /// Build the model of a validated vehicle. Errors: RC_ERR_NOMEM.

@@ -15,27 +15,41 @@ typedef enum {
 
 /// Energy shares of a mode's kinetic energy (sum 1).
 typedef struct {
-    double heave, pitch;   /* frame vertical translation and pitch */
-    double front_unsprung, rear_unsprung; /* vertical motion of fork+front wheel, swingarm+rear wheel */
-    double longitudinal;   /* horizontal motion of all bodies and wheel spin */
+    /// frame vertical translation and pitch
+    ///@{
+    double heave, pitch;
+    ///@}
+    /// vertical motion of fork+front wheel, swingarm+rear wheel
+    ///@{
+    double front_unsprung, rear_unsprung;
+    ///@}
+    double longitudinal;   ///< horizontal motion of all bodies and wheel spin
 } rc_mode_energy;
 
+/// One eigenmode of the linearised vehicle.
 typedef struct {
-    char name[32];
-    rc_mode_kind kind;
-    double eigen_re, eigen_im;  /* 1/s, eigenvalue (im >= 0) */
-    double frequency_hz;        /* damped natural frequency; 0 if overdamped */
-    double damping_ratio;       /* -re/|lambda|; 1 if overdamped */
-    bool overdamped;            /* real eigenvalue */
-    double shape_re[RC_NQ], shape_im[RC_NQ]; /* coordinate amplitudes, largest non-cyclic one 1 at phase 0 */
-    rc_mode_energy energy;
+    char name[32];            ///< name of the mode
+    rc_mode_kind kind;        ///< oscillating or not
+    /// 1/s, eigenvalue (im >= 0)
+    ///@{
+    double eigen_re, eigen_im;
+    ///@}
+    double frequency_hz;        ///< damped natural frequency; 0 if overdamped
+    double damping_ratio;       ///< -re/|lambda|; 1 if overdamped
+    bool overdamped;            ///< real eigenvalue
+    /// coordinate amplitudes, largest non-cyclic one 1 at phase 0
+    ///@{
+    double shape_re[RC_NQ], shape_im[RC_NQ];
+    ///@}
+    rc_mode_energy energy;    ///< shares of the mode's energy
 } rc_mode;
 
 #define RC_MAX_MODES (2 * RC_NQ)
 
+/// All modes at one speed.
 typedef struct {
-    int n;
-    rc_mode mode[RC_MAX_MODES]; /* underdamped by frequency, then overdamped by |lambda| */
+    int n;                    ///< entries of mode
+    rc_mode mode[RC_MAX_MODES]; ///< underdamped by frequency, then overdamped by |lambda|
 } rc_modes;
 
 /// Modal analysis of the first-order form with cyclic coordinates reduced to

@@ -20,8 +20,11 @@ RC_BEGIN_DECLS
 
 /// A parameter: a numeric vehicle key path and its bounds lo < hi (the key's unit).
 typedef struct {
-    char path[RC_MAX_PATH_LEN];
+    char path[RC_MAX_PATH_LEN]; ///< vehicle parameter path, as in the vehicle file
+    /// bounds of the parameter
+    ///@{
     double lo, hi;
+    ///@}
 } rc_opt_param;
 
 typedef enum { RC_CON_LE, RC_CON_GE } rc_con_op;
@@ -29,23 +32,23 @@ typedef enum { RC_CON_LE, RC_CON_GE } rc_con_op;
 /// A constraint "result <= bound" or "result >= bound"; for a mission
 /// result, mission is its index or -1 for every mission of the run.
 typedef struct {
-    char result[RC_RESULT_NAME];
-    int mission;
-    rc_con_op op;
-    double bound;
+    char result[RC_RESULT_NAME]; ///< name of the constrained result
+    int mission;              ///< mission index, -1: every mission
+    rc_con_op op;             ///< comparison with bound
+    double bound;             ///< in the result's unit
 } rc_opt_constraint;
 
 /// The problem. The objective is a named result; for a mission result,
 /// objective_mission is its mission index or -1 for the mean over the missions.
 typedef struct {
-    int n_params;
-    rc_opt_param param[RC_OPT_MAX_PARAMS];
-    char objective[RC_RESULT_NAME];
-    int objective_mission;
-    int n_constraints;
-    rc_opt_constraint con[RC_OPT_MAX_CONSTRAINTS];
-    double tolerance;          /* simplex size at which the search stops, in the bounded coordinates (1e-5) */
-    int max_iterations;        /* (400) */
+    int n_params;             ///< entries of param
+    rc_opt_param param[RC_OPT_MAX_PARAMS]; ///< the optimised parameters
+    char objective[RC_RESULT_NAME]; ///< name of the result minimised
+    int objective_mission;    ///< mission index of the objective, -1: every mission
+    int n_constraints;        ///< entries of con
+    rc_opt_constraint con[RC_OPT_MAX_CONSTRAINTS]; ///< the constraints
+    double tolerance;          ///< simplex size at which the search stops, in the bounded coordinates (1e-5)
+    int max_iterations;        ///< (400)
 } rc_opt_problem;
 
 /// Defaults: no parameters, tolerance 1e-5, 400 iterations.
@@ -53,15 +56,18 @@ RC_API rc_opt_problem rc_opt_defaults(void);
 
 /// One evaluated design.
 typedef struct {
-    double x[RC_OPT_MAX_PARAMS];  /* parameter values */
-    rc_status status;             /* RC_OK, why the design has no results (no trim, unstable, ...), or
-                                     RC_ERR_INPUT: it lacks a named result (e.g. a mode gone overdamped) */
-    double objective;             /* the result minimised (0 when status is not RC_OK) */
-    double con_value[RC_OPT_MAX_CONSTRAINTS]; /* each constraint's result (the worst mission's for -1) */
-    double violation;             /* sum of the constraints' relative violations; 0: feasible */
-    double merit;                 /* what the simplex compares (see rc_optimize) */
-    int evaluation, iteration;    /* 1-based count of designs; simplex iteration (0: the start) */
-    double size;                  /* simplex size after that iteration */
+    double x[RC_OPT_MAX_PARAMS];  ///< parameter values
+    rc_status status;             ///< RC_OK, why the design has no results (no trim, unstable, ...), or
+                                  ///< RC_ERR_INPUT: it lacks a named result (e.g. a mode gone overdamped)
+    double objective;             ///< the result minimised (0 when status is not RC_OK)
+    double con_value[RC_OPT_MAX_CONSTRAINTS]; ///< each constraint's result (the worst mission's for -1)
+    double violation;             ///< sum of the constraints' relative violations; 0: feasible
+    double merit;                 ///< what the simplex compares (see rc_optimize)
+    /// 1-based count of designs; simplex iteration (0: the start)
+    ///@{
+    int evaluation, iteration;
+    ///@}
+    double size;                  ///< simplex size after that iteration
 } rc_opt_eval;
 
 /// Called after each evaluation (the search path); may be NULL.
@@ -69,13 +75,13 @@ typedef void (*rc_opt_fn)(void *user, const rc_opt_eval *e);
 
 /// Everything a design's evaluation needs, prepared once.
 typedef struct {
-    const rc_vehicle_source *source;
-    const rc_mission *missions;
-    int n_missions;
-    rc_analysis_options analysis;  /* n_speeds 0 is enough */
-    bool need_sag;                 /* a constraint or the objective uses static_sag.* */
-    const rc_study *study;         /* the design engine of sweeps (may be NULL), on the same missions */
-    rc_study_workspace *ws;        /* its scratch (with study) */
+    const rc_vehicle_source *source; ///< the vehicle the parameters are set on
+    const rc_mission *missions; ///< n_missions missions evaluated for each design
+    int n_missions;           ///< entries of missions
+    rc_analysis_options analysis;  ///< n_speeds 0 is enough
+    bool need_sag;                 ///< a constraint or the objective uses static_sag.*
+    const rc_study *study;         ///< the design engine of sweeps (may be NULL), on the same missions
+    rc_study_workspace *ws;        ///< its scratch (with study)
 } rc_opt_context;
 
 /// Whether a result can be had from the design engine (rc_study_eval):
@@ -92,10 +98,13 @@ RC_API rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *
 
 /// The result of a search.
 typedef struct {
-    rc_opt_eval best;              /* the best design evaluated */
-    rc_opt_eval start;             /* the starting design */
+    rc_opt_eval best;              ///< the best design evaluated
+    rc_opt_eval start;             ///< the starting design
+    /// simplex iterations and designs evaluated
+    ///@{
     int iterations, evaluations;
-    bool converged;                /* simplex size below the tolerance */
+    ///@}
+    bool converged;                ///< simplex size below the tolerance
 } rc_opt_result;
 
 /// Minimise p's objective from x0 (inside the bounds). Each parameter is

@@ -12,17 +12,17 @@ RC_BEGIN_DECLS
 
 /// Everything a report is made from.
 typedef struct {
-    const rc_vehicle *vehicle;
-    const char *vehicle_file;     /* as given on the command line */
-    const rc_model *model;        /* for trim tables and sensitivity maps */
-    const rc_template *tpl;
-    const rc_results *results;
-    const char *date;             /* YYYY-MM-DD, printed and written as the PDF dates */
-    double dpi;                   /* PNG resolution of the figures */
-    bool animations;              /* render the `animations` sections (else they are left out) */
-    rc_progress_fn progress;      /* progress of the animations and pages, or NULL */
-    rc_note_fn note;              /* notes (a template section naming a mission not in the run), or NULL */
-    void *user;                   /* passed to progress and note */
+    const rc_vehicle *vehicle; ///< the vehicle reported on
+    const char *vehicle_file;     ///< as given on the command line
+    const rc_model *model;        ///< for trim tables and sensitivity maps
+    const rc_template *tpl;   ///< sections of the report
+    const rc_results *results; ///< the analysis results
+    const char *date;             ///< YYYY-MM-DD, printed and written as the PDF dates
+    double dpi;                   ///< PNG resolution of the figures
+    bool animations;              ///< render the `animations` sections (else they are left out)
+    rc_progress_fn progress;      ///< progress of the animations and pages, or NULL
+    rc_note_fn note;              ///< notes (a template section naming a mission not in the run), or NULL
+    void *user;                   ///< passed to progress and note
 } rc_report_input;
 
 /// A section that names missions not in the run shows those of them that are

@@ -23,11 +23,14 @@ RC_BEGIN_DECLS
 /// `duration`: the time density follows p(V) wherever the acceleration bound
 /// allows, and |a| <= a_max everywhere.
 typedef struct {
-    int n;                 /* knots of the piecewise-linear v(t) */
-    double *t, *v;         /* s, m/s; t[0] = 0 */
-    double lead_in;        /* s at vmin before the first sweep */
-    double a_max;          /* m/s^2 */
-    double duration;       /* s, of the sweeps (the lead-in excluded) */
+    int n;                 ///< knots of the piecewise-linear v(t)
+    /// s, m/s; t[0] = 0
+    ///@{
+    double *t, *v;
+    ///@}
+    double lead_in;        ///< s at vmin before the first sweep
+    double a_max;          ///< m/s^2
+    double duration;       ///< s, of the sweeps (the lead-in excluded)
 } rc_speed_history;
 
 /// Errors: RC_ERR_INPUT when the sweeps cannot cover [vmin, vmax] within the
@@ -48,8 +51,11 @@ RC_API int rc_welch(const double *x, int n, double fs, int nseg, int overlap, do
 
 /// Cascade of second-order sections b0 + b1 z^-1 + b2 z^-2 over 1 + a1 z^-1 + a2 z^-2.
 typedef struct {
-    int n;
+    int n;                    ///< sections used
+    /// numerator and denominator coefficients per section (a[i][0] = 1)
+    ///@{
     double b[4][3], a[4][3];
+    ///@}
 } rc_iir;
 
 /// The ISO 2631-1 weighting w as a digital filter at sample rate fs: each
@@ -63,50 +69,70 @@ RC_API double _Complex rc_iir_response(const rc_iir *f, double fs, double freq_h
 
 /* ---- the journey ---- */
 
+/// Options of a time-domain ride.
 typedef struct {
-    double duration;      /* s analysed (60) */
-    double lead_in;       /* s simulated at vmin before, not analysed (3) */
-    double a_max;         /* m/s^2, acceleration bound of the speed history (2) */
-    int sweeps;           /* monotone speed sweeps (1) */
-    uint64_t seed;        /* road phases (1; MT19937 uses the low 32 bits) */
-    double segment_s;     /* s, Welch segment (4: 0.25 Hz, every 5th point of the 0.05 Hz
-                             analysis grid), 50 % overlap */
-    double sample_rate;   /* Hz (400) */
-    int hist_bins;        /* speed histogram bins (30) */
-    bool linear_elements; /* dampers at the mean of bump and rebound, no friction */
-    bool frequency_domain;/* also run rc_analyze for the mission (true) */
-    rc_road_synth_options road;  /* length set from the journey */
+    double duration;      ///< s analysed (60)
+    double lead_in;       ///< s simulated at vmin before, not analysed (3)
+    double a_max;         ///< m/s^2, acceleration bound of the speed history (2)
+    int sweeps;           ///< monotone speed sweeps (1)
+    uint64_t seed;        ///< road phases (1; MT19937 uses the low 32 bits)
+    double segment_s;     ///< s, Welch segment (4: 0.25 Hz, every 5th point of the 0.05 Hz
+                          ///< analysis grid), 50 % overlap
+    double sample_rate;   ///< Hz (400)
+    int hist_bins;        ///< speed histogram bins (30)
+    bool linear_elements; ///< dampers at the mean of bump and rebound, no friction
+    bool frequency_domain; ///< also run rc_analyze for the mission (true)
+    rc_road_synth_options road;  ///< length set from the journey
 } rc_ride_options;
 
 RC_API rc_ride_options rc_ride_defaults(void);
 
+/// Results of a time-domain ride.
 typedef struct {
-    rc_sim_result *sim;       /* full time histories (lead-in included) */
-    int first;                /* first sample analysed (end of the lead-in) */
-    int n_f;                  /* Welch grid */
-    double df;                /* Hz */
-    int segments;             /* Welch segments averaged */
-    int saddle_x, saddle_z;   /* output indices in sim */
-    double *welch;            /* sim->n_out × n_f, (m/s^2)^2/Hz */
-    double *fd_psd;           /* 2 × n_f: frequency-domain mission mean of saddle x, z on the
-                                 Welch grid, or NULL */
-    double I_time, rms_x, rms_z;       /* m/s^2: ISO time-domain weighted, kx, kz included */
-    double vdv_time, vdv_x, vdv_z;     /* m/s^1.75 */
-    double I_frequency, vdv_estimated; /* frequency-domain I and 1.4 I T^(1/4) */
-    double travel_max[2], travel_min[2]; /* m, fork and shock */
-    double off_road[2], off_road_any;  /* fraction of analysed time with a tyre unloaded */
-    double tyre_load_min[2];           /* N */
-    double adhesion_time[2];           /* rms dynamic tyre load / mean load */
-    int hist_n;
-    double *hist_edges;       /* hist_n + 1, m/s */
-    double *hist_density;     /* hist_n, 1/(m/s): fraction of analysed time per unit speed */
-    double *mission_density;  /* hist_n: the mission's mean density over each bin */
-    double ks_distance;       /* sup |F_sim - F_mission| over the analysed samples */
-    double accel_max;         /* m/s^2, max |dv_ref/dt| */
-    rc_results *fd;           /* the frequency-domain analysis, or NULL */
-    rc_road_profile *profile;
-    rc_speed_history *history;
-    double wall_s;            /* not set by the library: the caller times it */
+    rc_sim_result *sim;       ///< full time histories (lead-in included)
+    int first;                ///< first sample analysed (end of the lead-in)
+    int n_f;                  ///< Welch grid
+    double df;                ///< Hz
+    int segments;             ///< Welch segments averaged
+    /// output indices in sim
+    ///@{
+    int saddle_x, saddle_z;
+    ///@}
+    double *welch;            ///< sim->n_out × n_f, (m/s^2)^2/Hz
+    double *fd_psd;           ///< 2 × n_f: frequency-domain mission mean of saddle x, z on the
+                              ///< Welch grid, or NULL
+    /// m/s^2: ISO time-domain weighted, kx, kz included
+    ///@{
+    double I_time, rms_x, rms_z;
+    ///@}
+    /// m/s^1.75
+    ///@{
+    double vdv_time, vdv_x, vdv_z;
+    ///@}
+    /// frequency-domain I and 1.4 I T^(1/4)
+    ///@{
+    double I_frequency, vdv_estimated;
+    ///@}
+    /// m, fork and shock
+    ///@{
+    double travel_max[2], travel_min[2];
+    ///@}
+    /// fraction of analysed time with a tyre unloaded
+    ///@{
+    double off_road[2], off_road_any;
+    ///@}
+    double tyre_load_min[2];           ///< N
+    double adhesion_time[2];           ///< rms dynamic tyre load / mean load
+    int hist_n;               ///< bins of the speed histogram
+    double *hist_edges;       ///< hist_n + 1, m/s
+    double *hist_density;     ///< hist_n, 1/(m/s): fraction of analysed time per unit speed
+    double *mission_density;  ///< hist_n: the mission's mean density over each bin
+    double ks_distance;       ///< sup |F_sim - F_mission| over the analysed samples
+    double accel_max;         ///< m/s^2, max |dv_ref/dt|
+    rc_results *fd;           ///< the frequency-domain analysis, or NULL
+    rc_road_profile *profile; ///< the synthesised road
+    rc_speed_history *history; ///< the speed history driven
+    double wall_s;            ///< not set by the library: the caller times it
 } rc_ride_result;
 
 /// Simulate a mission. Errors as rc_simulate and rc_analyze; `why` says where.

@@ -20,22 +20,25 @@ typedef enum { RC_RIG_UFF58, RC_RIG_CSV } rc_rig_format;
 /// A rig test: FRFs of every mapped output to the front and rear pad
 /// displacement, on the measured frequency axis.
 typedef struct {
-    char name[RC_RIG_NAME];
-    char data_file[4096];       /* resolved path of the measurement file */
-    rc_rig_format format;
-    double wheelbase;           /* m, between the pad centres (the tyre contact points) */
-    double speed;               /* m/s, surface speed of rolling pads; 0: wheels not rolling */
-    double coherence_min;       /* frequencies with a lower coherence are flagged (0.8) */
-    double low_band_max;        /* Hz: highest first measured frequency accepted (1) */
-    double static_load[2];      /* N, static tyre loads front, rear (0: not given) */
-    int n_out, n_acc;           /* outputs: n_acc accelerations, then the tyre loads if measured */
-    bool tyre_loads;            /* front_tyre_load and rear_tyre_load were measured */
-    char out_name[RC_FRF_MAX_OUT][RC_RIG_NAME];
-    int n_f;
-    double *freq;               /* n_f, Hz, strictly increasing */
-    double _Complex *H;         /* n_f × n_out × 2 (pad 0 front, 1 rear): (m/s^2)/m, tyre loads N/m */
-    double *coh;                /* n_f × n_out × 2, in [0, 1]; 1 where the file gives none */
-    bool has_coherence;         /* some coherence was read */
+    char name[RC_RIG_NAME];   ///< test name
+    char data_file[4096];       ///< resolved path of the measurement file
+    rc_rig_format format;     ///< format of data_file
+    double wheelbase;           ///< m, between the pad centres (the tyre contact points)
+    double speed;               ///< m/s, surface speed of rolling pads; 0: wheels not rolling
+    double coherence_min;       ///< frequencies with a lower coherence are flagged (0.8)
+    double low_band_max;        ///< Hz: highest first measured frequency accepted (1)
+    double static_load[2];      ///< N, static tyre loads front, rear (0: not given)
+    /// outputs: n_acc accelerations, then the tyre loads if measured
+    ///@{
+    int n_out, n_acc;
+    ///@}
+    bool tyre_loads;            ///< front_tyre_load and rear_tyre_load were measured
+    char out_name[RC_FRF_MAX_OUT][RC_RIG_NAME]; ///< name of each output
+    int n_f;                  ///< measured frequencies
+    double *freq;               ///< n_f, Hz, strictly increasing
+    double _Complex *H;         ///< n_f × n_out × 2 (pad 0 front, 1 rear): (m/s^2)/m, tyre loads N/m
+    double *coh;                ///< n_f × n_out × 2, in [0, 1]; 1 where the file gives none
+    bool has_coherence;         ///< some coherence was read
 } rc_rig_test;
 
 /// Read a test description and the measurement file it names (UFF 58 or

@@ -19,10 +19,13 @@ RC_BEGIN_DECLS
 /// cycle/m, n1 = 2, n2 = 1.5), ISO 8608 classes (n0 = 0.1 cycle/m,
 /// n1 = n2 = 2) and explicit parameters. A PSD per rad/m is S(k) = G(k/2pi)/(2pi).
 typedef struct {
-    char name[32];
-    double S0;     /* m^3 = m^2/(cycle/m), G at n0 */
-    double n0;     /* cycle/m, where S0 is given and the exponent changes */
-    double n1, n2; /* exponents below and above n0 */
+    char name[32];            ///< road name
+    double S0;     ///< m^3 = m^2/(cycle/m), G at n0
+    double n0;     ///< cycle/m, where S0 is given and the exponent changes
+    /// exponents below and above n0
+    ///@{
+    double n1, n2;
+    ///@}
 } rc_road;
 
 /// Road by class name: the paper's Table 2 ("very_good", "good", "average",

@@ -16,24 +16,29 @@ RC_BEGIN_DECLS
  * of spacing ds; periodic with period L. Between samples the profile is a
  * Catmull-Rom cubic (continuous slope). */
 
+/// Options of a synthesised road profile.
 typedef struct {
-    double length;       /* m, at least this long (rounded up to a power of two of samples) */
-    double ds;           /* m, sample spacing (0.02) */
-    double lambda_min;   /* m, shortest wavelength synthesised (0.2: the tyre's contact
-                            patch, some 0.1 m long, envelops shorter ones) */
-    uint64_t seed;
+    double length;       ///< m, at least this long (rounded up to a power of two of samples)
+    double ds;           ///< m, sample spacing (0.02)
+    double lambda_min;   ///< m, shortest wavelength synthesised (0.2: the tyre's contact
+                         ///< patch, some 0.1 m long, envelops shorter ones)
+    uint64_t seed;            ///< random generator seed
 } rc_road_synth_options;
 
 /// Defaults as marked; length 1000 m, seed 1.
 RC_API rc_road_synth_options rc_road_synth_defaults(void);
 
+/// A synthesised road profile.
 typedef struct {
-    int n;               /* samples */
-    double ds;           /* m */
-    double length;       /* m, n ds (the period) */
-    double omega_min, omega_max; /* cycle/m, the band synthesised: 1/L .. 1/lambda_min */
-    double variance;     /* m^2, sum of the cosines' mean squares (exact for the period) */
-    double *w;           /* n: elevation at s_i = i ds, m */
+    int n;               ///< samples
+    double ds;           ///< m
+    double length;       ///< m, n ds (the period)
+    /// cycle/m, the band synthesised: 1/L .. 1/lambda_min
+    ///@{
+    double omega_min, omega_max;
+    ///@}
+    double variance;     ///< m^2, sum of the cosines' mean squares (exact for the period)
+    double *w;           ///< n: elevation at s_i = i ds, m
 } rc_road_profile;
 
 /// Synthesise a profile of road r. Errors: RC_ERR_INPUT (bad options), RC_ERR_NOMEM.

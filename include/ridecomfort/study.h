@@ -21,10 +21,13 @@ RC_BEGIN_DECLS
 /// "geometry.swingarm_pivot[1]" or "suspension.rear.curve[2][1]".
 /// Diagnostics about it carry origin:line:col (line 0: origin alone).
 typedef struct {
-    const char *path;     /* borrowed */
-    double value;         /* finite */
-    const char *origin;   /* where it was written ("--set suspension.front.damping=800", a file), borrowed; NULL: "override" */
-    int line, col;        /* 1-based mark in origin, 0: none */
+    const char *path;     ///< borrowed
+    double value;         ///< finite
+    const char *origin;   ///< where it was written ("--set suspension.front.damping=800", a file), borrowed; NULL: "override"
+    /// 1-based mark in origin, 0: none
+    ///@{
+    int line, col;
+    ///@}
 } rc_override;
 
 /// A vehicle file read once (its `extends` merged), to which overrides are
@@ -80,8 +83,8 @@ RC_API const char *rc_study_mode_name(int k);
 
 /// What a study evaluates, as `analyze` does.
 typedef struct {
-    rc_grid grid;          /* frequency grid: 0-20 Hz in 0.05 Hz steps */
-    double frf_speed;      /* m/s, speed of the modal table (20, analyze --speed) */
+    rc_grid grid;          ///< frequency grid: 0-20 Hz in 0.05 Hz steps
+    double frf_speed;      ///< m/s, speed of the modal table (20, analyze --speed)
 } rc_study_options;
 
 /// Defaults: those of rc_analysis_defaults.
@@ -89,18 +92,21 @@ RC_API rc_study_options rc_study_defaults(void);
 
 /// The indices of one mission for one design.
 typedef struct {
-    double index_I, index_I0, index_Q, index_Q0; /* eq. 30-33: m/s^2, m/s^2/sqrt(m^3), as analyze */
-    double adhesion[2];    /* rms dynamic tyre load / static load, front, rear */
+    /// eq. 30-33: m/s^2, m/s^2/sqrt(m^3), as analyze
+    ///@{
+    double index_I, index_I0, index_Q, index_Q0;
+    ///@}
+    double adhesion[2];    ///< rms dynamic tyre load / static load, front, rear
 } rc_study_mission;
 
 /// Everything a sweep records about one design.
 typedef struct {
-    rc_status status;      /* RC_OK, or the design's named failure (no trim, unstable vehicle, ...) */
-    char message[160];     /* what failed and where; empty on success */
-    bool has_mode[RC_STUDY_N_MODES];   /* the mode was found among the oscillating ones */
-    double mode_freq_hz[RC_STUDY_N_MODES];   /* damped natural frequency at frf_speed, Hz */
-    double mode_damping[RC_STUDY_N_MODES];   /* damping ratio */
-    rc_study_mission mission[RC_STUDY_MAX_MISSIONS];
+    rc_status status;      ///< RC_OK, or the design's named failure (no trim, unstable vehicle, ...)
+    char message[160];     ///< what failed and where; empty on success
+    bool has_mode[RC_STUDY_N_MODES];   ///< the mode was found among the oscillating ones
+    double mode_freq_hz[RC_STUDY_N_MODES];   ///< damped natural frequency at frf_speed, Hz
+    double mode_damping[RC_STUDY_N_MODES];   ///< damping ratio
+    rc_study_mission mission[RC_STUDY_MAX_MISSIONS]; ///< per-mission results
 } rc_study_result;
 
 /// A base vehicle, the missions and the options, with what every design
@@ -142,11 +148,14 @@ RC_API rc_status rc_study_eval(const rc_study *s, rc_study_workspace *ws, const 
 
 /// One swept parameter: a path and its values (copied by rc_study_grid_create).
 typedef struct {
-    const char *path;
-    int n;                 /* 1 .. RC_STUDY_MAX_VALUES */
-    const double *values;  /* n finite values, in the order swept */
-    const char *origin;    /* where it was written, for diagnostics */
+    const char *path;         ///< vehicle parameter path
+    int n;                 ///< 1 .. RC_STUDY_MAX_VALUES
+    const double *values;  ///< n finite values, in the order swept
+    const char *origin;    ///< where it was written, for diagnostics
+    /// 1-based position in origin, 0: none
+    ///@{
     int line, col;
+    ///@}
 } rc_study_axis;
 
 /// The designs of a full factorial grid, design i = (i_0, ..., i_{n-1}) with

@@ -14,7 +14,7 @@ RC_BEGIN_DECLS
 typedef enum {
     RC_SEC_TITLE, RC_SEC_CONTENTS, RC_SEC_VEHICLE, RC_SEC_MODES, RC_SEC_FIGURE, RC_SEC_INDICES,
     RC_SEC_ADHESION, RC_SEC_METHOD, RC_SEC_TEXT, RC_SEC_ANIMATIONS,
-    RC_SEC_TIME_DOMAIN  /* simulated journeys on the very good and average roads (Fig. 11) */
+    RC_SEC_TIME_DOMAIN  ///< simulated journeys on the very good and average roads (Fig. 11)
 } rc_section_type;
 
 typedef enum {
@@ -26,32 +26,35 @@ typedef enum {
 /// One section of a report, in order. Text fields may hold placeholders:
 /// {vehicle} {speed} {speeds} {missions} {mission} {frequency} {date} {tool} {road}.
 typedef struct {
-    rc_section_type type;
-    rc_figure_kind figure;
-    char title[160];
-    char text[RC_TPL_TEXT];     /* introduction (markup) */
-    char caption[RC_TPL_TEXT];  /* figure or table caption */
-    int n_speeds;
-    double speeds[RC_TPL_MAX_LIST]; /* m/s */
-    int n_missions;
-    char missions[RC_TPL_MAX_LIST][64]; /* mission names; empty: all */
-    double freq_lo, freq_hi;    /* Hz */
-    double nyquist_freq;        /* Hz */
-    double speed;               /* m/s (Nyquist) */
-    int grid;                   /* sensitivity map points per axis */
-    bool new_page;
+    rc_section_type type;     ///< kind of section
+    rc_figure_kind figure;    ///< figure drawn, for a figure section
+    char title[160];          ///< title (may hold placeholders)
+    char text[RC_TPL_TEXT];     ///< introduction (markup)
+    char caption[RC_TPL_TEXT];  ///< figure or table caption
+    int n_speeds;             ///< entries of speeds; 0: the analysis' speeds
+    double speeds[RC_TPL_MAX_LIST]; ///< m/s
+    int n_missions;           ///< entries of missions
+    char missions[RC_TPL_MAX_LIST][64]; ///< mission names; empty: all
+    /// Hz
+    ///@{
+    double freq_lo, freq_hi;
+    ///@}
+    double nyquist_freq;        ///< Hz
+    double speed;               ///< m/s (Nyquist)
+    int grid;                   ///< sensitivity map points per axis
+    bool new_page;            ///< start the section on a new page
 } rc_section;
 
 /// A report template: sections with their settings, default missions.
 typedef struct {
-    char title[160];
-    bool letter;                /* US Letter instead of A4 */
-    char date[32];              /* ISO date (YYYY-MM-DD) or empty */
-    int n_missions;
-    char missions[RC_TPL_MAX_LIST][1024]; /* default mission files, resolved */
-    double frf_speed;           /* m/s */
-    int n_sections;
-    rc_section sections[RC_TPL_MAX_SECTIONS];
+    char title[160];          ///< title (may hold placeholders)
+    bool letter;                ///< US Letter instead of A4
+    char date[32];              ///< ISO date (YYYY-MM-DD) or empty
+    int n_missions;           ///< entries of missions
+    char missions[RC_TPL_MAX_LIST][1024]; ///< default mission files, resolved
+    double frf_speed;           ///< m/s
+    int n_sections;           ///< entries of sections
+    rc_section sections[RC_TPL_MAX_SECTIONS]; ///< the sections, in order
 } rc_template;
 
 RC_API const char *rc_figure_kind_name(rc_figure_kind k);

@@ -9,13 +9,13 @@ RC_BEGIN_DECLS
 
 /// Steady straight running at constant speed.
 typedef struct {
-    double speed;          /* m/s */
-    rc_state state;        /* coordinates, rates and drive torque at trim */
-    rc_forces forces;
-    double wheelbase;      /* m, between the contact points at trim */
-    double residual;       /* max |residual| of the equations of motion, N or N m */
-    int iterations;
-    char message[200];     /* why no trim was found, empty on success */
+    double speed;          ///< m/s
+    rc_state state;        ///< coordinates, rates and drive torque at trim
+    rc_forces forces;         ///< forces at trim
+    double wheelbase;      ///< m, between the contact points at trim
+    double residual;       ///< max |residual| of the equations of motion, N or N m
+    int iterations;           ///< solver iterations
+    char message[200];     ///< why no trim was found, empty on success
 } rc_trim;
 
 /// Find the trim at `speed` (m/s, > 0). Errors: RC_ERR_NO_TRIM (solver did not

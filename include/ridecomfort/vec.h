@@ -8,7 +8,10 @@ RC_BEGIN_DECLS
 
 /// A point or vector in the vehicle's plane: x forward, z up, metres.
 typedef struct {
+    /// m, forward and up
+    ///@{
     double x, z;
+    ///@}
 } rc_vec2;
 
 RC_END_DECLS

@@ -13,7 +13,10 @@ typedef enum { RC_W_NONE, RC_WK, RC_WD, RC_WC, RC_WE, RC_WH, RC_W_COUNT } rc_wei
 /// Parameters of a weighting (conventions.md table): corner frequencies in Hz,
 /// 0 for a stage at infinity (left out).
 typedef struct {
+    /// Hz, Q factors and gain of the filter
+    ///@{
     double f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K;
+    ///@}
 } rc_weighting_params;
 
 /// Parameters of w, or NULL for RC_W_NONE (static storage).
