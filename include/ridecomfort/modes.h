@@ -29,7 +29,7 @@ typedef struct {
 /// One eigenmode of the linearised vehicle.
 typedef struct {
     char name[32];            ///< name of the mode
-    rc_mode_kind kind;        ///< oscillating or not
+    rc_mode_kind kind;        ///< the motion that dominates (bounce, pitch, wheel hop, ...)
     /// 1/s, eigenvalue (im >= 0)
     ///@{
     double eigen_re, eigen_im;
