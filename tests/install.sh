@@ -47,7 +47,7 @@ soname=$(readelf -d "$libdir/libridecomfort.so" | sed -n 's/.*SONAME.*\[\(.*\)\]
 grep -q '^Requires.private:.*gsl' "$pc" || { echo "FAIL: Requires.private lacks gsl"; fail=1; }
 
 # the example, built against the installed headers and library only
-cc -std=c11 -Wall -Wextra -Werror "$src/examples/modes_i0.c" $(pkgconf --cflags --libs) -o "$tmp/modes_i0" ||
+cc -std=c11 -Wall -Wextra -Werror ${RC_EXAMPLE_CFLAGS:-} "$src/examples/modes_i0.c" $(pkgconf --cflags --libs) -o "$tmp/modes_i0" ||
     die "examples/modes_i0.c does not build with pkg-config --cflags --libs ridecomfort"
 mkdir "$tmp/work" && cd "$tmp/work" || exit 1
 LD_LIBRARY_PATH="$libdir" "$tmp/modes_i0" >"$tmp/example.out" 2>"$tmp/example.err" ||

@@ -89,8 +89,14 @@ endif
 
 # Install into a temporary destdir, move it, build examples/ against the
 # installed pkg-config file, run the installed command outside the source tree.
+# a sanitized library needs the example linked with the same runtime
+install_env = environment()
+if get_option('b_sanitize') != 'none'
+  install_env.set('RC_EXAMPLE_CFLAGS', '-fsanitize=' + get_option('b_sanitize'))
+endif
 test('install', find_program('sh'),
   args : [files('install.sh'), meson.project_build_root(), meson.project_source_root()],
+  env : install_env,
   depends : [ridecomfort_exe, ridecomfort_lib], suite : 'install', timeout : 600)
 
 # The renderer plugin: loaded by animate only; a missing one is a named error.
