@@ -189,5 +189,8 @@ int rc_cli_compare_run(rc_cli_compare_job *job);
 /// DATA/templates/design-review.yaml, DATA the installed data directory
 /// (rc_data_dir(): relative to the installed library, or $RIDECOMFORT_DATA_DIR).
 const char *rc_cli_default_template(void);
+/// Load the missions at paths[0..*n) into ms, or the default template's (up to
+/// max, *n updated) when none is given; prints diagnostics, returns the exit status.
+int rc_cli_load_missions(const char **paths, int *n, int max, rc_mission *ms);
 
 #endif

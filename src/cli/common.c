@@ -151,6 +151,26 @@ const char *rc_cli_default_template(void)
     return path;
 }
 
+int rc_cli_load_missions(const char **paths, int *n, int max, rc_mission *ms)
+{
+    static rc_template tpl; /* owns the default paths for the rest of the run */
+    rc_diag_list d = { 0 };
+    int bad = 0;
+    if (*n == 0) {
+        if (rc_config_load_template(rc_cli_default_template(), &tpl, &d) != RC_OK) {
+            rc_cli_print_diags(&d);
+            rc_diag_list_clear(&d);
+            return RC_EXIT_INPUT;
+        }
+        for (int k = 0; k < tpl.n_missions && k < max; k++) paths[(*n)++] = tpl.missions[k];
+    }
+    for (int k = 0; k < *n; k++) {
+        if (rc_config_load_mission(paths[k], &ms[k], &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        rc_diag_list_clear(&d);
+    }
+    return bad ? RC_EXIT_INPUT : RC_EXIT_OK;
+}
+
 /* One speed of an analysis within the plausible range (mission.h). */
 static int check_speed(const char *cmd, const char *what, double v)
 {

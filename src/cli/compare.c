@@ -79,21 +79,7 @@ static int parse(int argc, char **argv, compare_options *o)
 /* Missions: the given ones, or the default template's. */
 static int load_missions(compare_options *o, rc_mission *ms)
 {
-    static rc_template tpl;
-    rc_diag_list d = { 0 };
-    int bad = 0;
-    if (o->n_missions == 0) {
-        if (rc_config_load_template(rc_cli_default_template(), &tpl, &d) != RC_OK) {
-            rc_cli_print_diags(&d);
-            rc_diag_list_clear(&d);
-            return RC_EXIT_INPUT;
-        }
-        for (int k = 0; k < tpl.n_missions && k < MAX_MISSIONS; k++) o->missions[o->n_missions++] = tpl.missions[k];
-    }
-    for (int k = 0; k < o->n_missions; k++) {
-        if (rc_config_load_mission(o->missions[k], &ms[k], &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
-        rc_diag_list_clear(&d);
-    }
+    int bad = rc_cli_load_missions(o->missions, &o->n_missions, MAX_MISSIONS, ms) != RC_EXIT_OK;
     for (int k = 0; k < o->n_missions && !bad; k++)
         for (int j = 0; j < k; j++)
             if (!strcmp(ms[j].name, ms[k].name)) {
