@@ -35,7 +35,8 @@ static int parse_vary(const char *cmd, const rc_cli_option *o, const char *value
         return RC_EXIT_INPUT;
     }
     rc_fit_param *p = &fo->par[fo->n_par];
-    bool ok = eq && eq > value && (size_t)(eq - value) < sizeof p->path && !memchr(value, '[', (size_t)(eq - value));
+    /* the design studies' paths: keys and [index] (rc_vehicle_source_apply checks them against the file) */
+    bool ok = eq && eq > value && (size_t)(eq - value) < sizeof p->path;
     if (ok) {
         snprintf(p->path, sizeof p->path, "%.*s", (int)(eq - value), value);
         errno = 0;
@@ -46,8 +47,8 @@ static int parse_vary(const char *cmd, const rc_cli_option *o, const char *value
         ok = ok && end != hs && !*end && !errno && isfinite(p->lo) && isfinite(p->hi) && p->lo < p->hi;
     }
     if (!ok) {
-        fprintf(stderr, "ridecomfort %s: error: --vary: expected PATH=LO:HI with a numeric key path (no [index]) and "
-                "LO < HI, found '%s'\n", cmd, value);
+        fprintf(stderr, "ridecomfort %s: error: --vary: expected PATH=LO:HI with a numeric key path "
+                "(suspension.front.damping, geometry.swingarm_pivot[1]) and LO < HI, found '%s'\n", cmd, value);
         return RC_EXIT_INPUT;
     }
     fo->n_par++;
@@ -140,14 +141,79 @@ static void relative_path(const char *dir, const char *target, char *out, size_t
     strncat(out, b + last + 1, n - strlen(out) - 1);
 }
 
-static int cmp_path(const void *x, const void *y)
+static int cmp_str(const void *x, const void *y) { return strcmp(*(const char *const *)x, *(const char *const *)y); }
+
+/* The shortest text that reads back as exactly x. */
+static void exact_text(double x, char *out, size_t n)
 {
-    const rc_fit_param *const *a = x, *const *b = y;
-    return strcmp((*a)->path, (*b)->path);
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(out, n, "%.*g", prec, x);
+        if (strtod(out, NULL) == x) return;
+    }
 }
 
-/* fitted.yaml: the fitted keys nested under their path, sorted. */
-static int write_yaml(const fit_cli *o, const rc_fit_result *r, const rc_rig_test *t)
+/* The fitted parameter at `path`, or -1. */
+static int fitted_at(const rc_fit_result *r, const char *path)
+{
+    for (int j = 0; j < r->n_par; j++)
+        if (!strcmp(r->par[j].path, path)) return j;
+    return -1;
+}
+
+/* "# fitted, 95 % interval ..." of parameter j (which: the item of a nested sequence, or ""). */
+static void fit_comment(FILE *f, const rc_fit_result *r, int j, const char *which, bool first)
+{
+    fprintf(f, "%s%s%sfitted, 95 %% interval +-%.3g (%.6g to %.6g); start %.6g, bounds %g:%g", first ? "   # " : "; ",
+            which, which[0] ? " " : "", r->ci95[j], r->value[j] - r->ci95[j], r->value[j] + r->ci95[j], r->start[j], r->par[j].lo, r->par[j].hi);
+}
+
+/* Item `path` of a sequence: the fitted value (6 digits) or the file's (exact); false past the end. */
+static bool item_text(const rc_vehicle_source *src, const rc_fit_result *r, const char *path, char *out, size_t n)
+{
+    int j = fitted_at(r, path);
+    double v;
+    if (j >= 0) { snprintf(out, n, "%.6g", r->value[j]); return true; }
+    if (!rc_vehicle_source_value(src, path, &v)) return false;
+    exact_text(v, out, n);
+    return true;
+}
+
+/* A sequence key with fitted items (geometry.swingarm_pivot, suspension.rear.curve) written whole, one item a
+ * line, each fitted item's interval in the line's comment (a variant replaces the whole sequence). */
+static void write_sequence(FILE *f, const rc_vehicle_source *src, const rc_fit_result *r, const char *key, int indent)
+{
+    char path[RC_MAX_PATH_LEN + 32], text[40];
+    fputc('\n', f);
+    for (int i = 0;; i++) {
+        bool nested = false, first = true;
+        snprintf(path, sizeof path, "%s[%d]", key, i);
+        if (item_text(src, r, path, text, sizeof text)) fprintf(f, "%*s- %s", indent, "", text);
+        else {
+            snprintf(path, sizeof path, "%s[%d][0]", key, i);
+            if (!item_text(src, r, path, text, sizeof text)) break;
+            nested = true;
+            fprintf(f, "%*s- [%s", indent, "", text);
+            for (int k = 1;; k++) {
+                snprintf(path, sizeof path, "%s[%d][%d]", key, i, k);
+                if (!item_text(src, r, path, text, sizeof text)) break;
+                fprintf(f, ", %s", text);
+            }
+            fputc(']', f);
+        }
+        for (int k = 0; k < (nested ? 64 : 1); k++) {
+            if (nested) snprintf(path, sizeof path, "%s[%d][%d]", key, i, k);
+            else snprintf(path, sizeof path, "%s[%d]", key, i);
+            int j = fitted_at(r, path);
+            char which[16] = "";
+            if (nested) snprintf(which, sizeof which, "[%d]", k);
+            if (j >= 0) { fit_comment(f, r, j, which, first); first = false; }
+        }
+        fputc('\n', f);
+    }
+}
+
+/* fitted.yaml: the fitted keys nested under their path, sorted; a fitted sequence item brings its whole sequence. */
+static int write_yaml(const fit_cli *o, const rc_fit_result *r, const rc_rig_test *t, const rc_vehicle_source *src)
 {
     rc_outfile of;
     if (rc_out_open(&of, o->dir, "fitted.yaml")) return -1;
@@ -158,28 +224,39 @@ static int write_yaml(const fit_cli *o, const rc_fit_result *r, const rc_rig_tes
                   "# (start %.4g); intervals 95 %% (Student t) from the covariance s^2 (J^T J)^-1.\n",
             o->vehicle, t->name, t->data_file, r->n_res, r->freq[0], r->freq[r->n_f - 1], r->rms, r->rms_start);
     fprintf(of.f, "extends: %s\n", ext);
-    const rc_fit_param *sorted[RC_FIT_MAX_PAR];
-    for (int j = 0; j < r->n_par; j++) sorted[j] = &r->par[j];
-    qsort(sorted, (size_t)r->n_par, sizeof *sorted, cmp_path);
+    char keys[RC_FIT_MAX_PAR][RC_MAX_PATH_LEN];
+    const char *sorted[RC_FIT_MAX_PAR];
+    int nk = 0;
+    for (int j = 0; j < r->n_par; j++) {
+        char k[RC_MAX_PATH_LEN];
+        snprintf(k, sizeof k, "%.*s", (int)strcspn(r->par[j].path, "["), r->par[j].path);
+        bool dup = false;
+        for (int i = 0; i < nk; i++) dup |= !strcmp(keys[i], k);
+        if (!dup) { snprintf(keys[nk], RC_MAX_PATH_LEN, "%s", k); sorted[nk] = keys[nk]; nk++; }
+    }
+    qsort(sorted, (size_t)nk, sizeof *sorted, cmp_str);
     char prev[RC_MAX_PATH_LEN] = "";
-    for (int s = 0; s < r->n_par; s++) {
-        int j = (int)(sorted[s] - r->par);
+    for (int s = 0; s < nk; s++) {
         char cur[RC_MAX_PATH_LEN];
-        snprintf(cur, sizeof cur, "%s", r->par[j].path);
-        /* components shared with the previous path are already open */
+        snprintf(cur, sizeof cur, "%s", sorted[s]);
+        /* components shared with the previous key are already open */
         char *comp[16], *pcomp[16], pbuf[RC_MAX_PATH_LEN];
         int nc = 0, np = 0;
         snprintf(pbuf, sizeof pbuf, "%s", prev);
-        for (char *q = strtok(cur, "."); q && nc < 16; q = strtok(NULL, ".")) comp[nc++] = q;
         char *save;
+        for (char *q = strtok_r(cur, ".", &save); q && nc < 16; q = strtok_r(NULL, ".", &save)) comp[nc++] = q;
         for (char *q = strtok_r(pbuf, ".", &save); q && np < 16; q = strtok_r(NULL, ".", &save)) pcomp[np++] = q;
         int same = 0;
         while (same < nc - 1 && same < np - 1 && !strcmp(comp[same], pcomp[same])) same++;
         for (int k = same; k < nc - 1; k++) fprintf(of.f, "%*s%s:\n", 2 * k, "", comp[k]);
-        fprintf(of.f, "%*s%s: %.6g   # fitted, 95 %% interval +-%.3g (%.6g to %.6g); start %.6g, bounds %g:%g\n",
-                2 * (nc - 1), "", comp[nc - 1], r->value[j], r->ci95[j], r->value[j] - r->ci95[j], r->value[j] + r->ci95[j],
-                r->start[j], r->par[j].lo, r->par[j].hi);
-        snprintf(prev, sizeof prev, "%s", r->par[j].path);
+        fprintf(of.f, "%*s%s:", 2 * (nc - 1), "", comp[nc - 1]);
+        int j = fitted_at(r, sorted[s]);
+        if (j >= 0) {
+            fprintf(of.f, " %.6g", r->value[j]);
+            fit_comment(of.f, r, j, "", true);
+            fputc('\n', of.f);
+        } else write_sequence(of.f, src, r, sorted[s], 2 * nc);
+        snprintf(prev, sizeof prev, "%s", sorted[s]);
     }
     return rc_out_commit(&of);
 }
@@ -263,7 +340,7 @@ int rc_cli_fit(int argc, char **argv)
         rc_vehicle_source_apply(src, NULL, 0, &v, &d2);
         rc_diag_list_clear(&d2);
         int bad = rc_out_mkdirs(o.dir) != 0;
-        if (!bad) bad = write_yaml(&o, r, &t) != 0;
+        if (!bad) bad = write_yaml(&o, r, &t, src) != 0;
         if (!bad) bad = write_json(&o, r, &t) != 0;
         if (!bad) bad = rc_fit_report_write(r, t.name, v.name, date, o.dir, o.dpi) != 0;
         if (bad) { fprintf(stderr, "ridecomfort fit: error: cannot write the results in %s\n", o.dir); rc = RC_EXIT_FAIL; }

@@ -211,6 +211,44 @@ p = run([rc, "fit", start, "--frf", os.path.join(tmp, "noisy.yaml"), "--vary", "
 if "did you mean 'stiffness'" not in p.stderr or os.path.exists(out):
     fail(f"fit with a misspelt path: {p.stderr}")
 
+# Indexed parameter paths (the design studies' geometry.swingarm_pivot[1],
+# suspension.rear.curve[2][1]): tests/data/progressive-rear.yaml fitted to the
+# synthetic test of tests/data/rig/progressive-perturbed.yaml, whose moved
+# pivot height and curve point this check reads from that file, not from here.
+import yaml
+ptruth = os.path.join(src, "tests/data/rig/progressive-perturbed.yaml")
+pt = yaml.safe_load(open(ptruth))
+pwant = {"geometry.swingarm_pivot[1]": pt["geometry"]["swingarm_pivot"][1],
+         "suspension.rear.curve[2][1]": pt["suspension"]["rear"]["curve"][2][1]}
+run([synth, ptruth, os.path.join(tmp, "progressive")])
+pstart = os.path.join(src, "tests/data/progressive-rear.yaml")
+out = os.path.join(tmp, "fit-indexed")
+if not run([rc, "fit", pstart, "--frf", os.path.join(tmp, "progressive.yaml"), "--vary", "geometry.swingarm_pivot[1]=0.3:0.45",
+            "--vary", "suspension.rear.curve[2][1]=1000:3000", "-o", out]).returncode:
+    for par in json.load(open(os.path.join(out, "fit.json")))["parameters"]:
+        err = abs(par["value"] - pwant[par["path"]])
+        print(f"indexed {par['path']}: fitted {par['value']:.6g} +- {par['ci95']:.3g} (95 %), true {pwant[par['path']]:g}, "
+              f"start {par['start']:g}")
+        if not err <= par["ci95"] or not par["ci95"] < 0.02 * abs(par["value"]):
+            fail(f"indexed {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {pwant[par['path']]:g}")
+    # fitted.yaml writes the whole sequences, the other items as in the start file
+    fy = yaml.safe_load(open(os.path.join(out, "fitted.yaml")))
+    base = yaml.safe_load(open(pstart))
+    piv, curve = fy["geometry"]["swingarm_pivot"], fy["suspension"]["rear"]["curve"]
+    if len(piv) != 2 or piv[0] != 0.253 or curve[:2] != base["suspension"]["rear"]["curve"][:2] or curve[2][0] != 0.08:
+        fail(f"fitted.yaml sequences {piv} {curve}")
+    if not (abs(piv[1] - pwant["geometry.swingarm_pivot[1]"]) < 1e-3 and abs(curve[2][1] - 1930) < 30):
+        fail(f"fitted.yaml values {piv} {curve}")
+    # it is a valid vehicle whose FRFs are the prototype's: the indices agree
+    run([rc, "analyze", ptruth, *missions[:2], "-o", out + "-truth"])
+    if not run([rc, "analyze", os.path.join(out, "fitted.yaml"), *missions[:2], "-o", out + "-analysis"]).returncode:
+        got, ref = indices(out + "-analysis"), indices(out + "-truth")
+        close(float(got["uniform"]["I0 [m/s^2/sqrt(m^3)]"]), float(ref["uniform"]["I0 [m/s^2/sqrt(m^3)]"]), "indexed fit I0", 5e-3)
+p = run([rc, "fit", pstart, "--frf", os.path.join(tmp, "progressive.yaml"), "--vary", "geometry.swingarm_pivot[2]=0.3:0.45",
+         "-o", os.path.join(tmp, "fit-badindex")], 2)
+if "expected an index from 0 to 1, found [2]" not in p.stderr or os.path.exists(os.path.join(tmp, "fit-badindex")):
+    fail(f"fit with an index past the end: {p.stderr}")
+
 # The shipped example (vehicles/rig/): the README's worked example.
 proto = os.path.join(src, "vehicles/rig/prototype.yaml")
 rig = os.path.join(src, "vehicles/rig/scooter150-rig.yaml")
