@@ -84,7 +84,8 @@ double rc_weighted_rms(int n, double df, const double *psd, rc_weighting w, doub
 {
     double s = 0, prev = 0;
     for (int i = 0; i < n; i++) {
-        double f = i * df, wm = rc_weighting_mag(w, f), y = wm * wm * psd[i];
+        /* |W| of RC_W_NONE is 1 exactly: the PSD itself, without the weighting call */
+        double f = i * df, wm = w == RC_W_NONE ? 1 : rc_weighting_mag(w, f), y = wm * wm * psd[i];
         if (i > 0) {
             double f0 = f - df;
             if (f0 >= fmax) break;

@@ -303,24 +303,6 @@ static rc_status weights_at(const rc_study *s, int k, double p, double *wa, doub
     return st;
 }
 
-/* rc_weighted_rms with RC_W_NONE (|W| = 1 exactly), without the weighting calls. */
-static double unweighted_rms(int n, double df, const double *psd, double fmax)
-{
-    double s = 0, prev = 0;
-    for (int i = 0; i < n; i++) {
-        double f = i * df, y = psd[i];
-        if (i > 0) {
-            double f0 = f - df;
-            if (f0 >= fmax) break;
-            double h = df, t = 1;
-            if (f > fmax) { h = fmax - f0; t = h / df; }
-            s += 0.5 * h * (2 * prev + t * (y - prev));
-        }
-        prev = y;
-    }
-    return sqrt(s);
-}
-
 static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int k, rc_study_mission *out)
 {
     const int nf = ws->nf, j = s->mission_speed[k];
@@ -349,7 +331,7 @@ static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int 
     out->index_Q0 = idx.index_Q0;
     double fmax = (nf - 1) * s->opt.grid.df;
     for (int t = 0; t < 2; t++)
-        out->adhesion[t] = unweighted_rms(nf, s->opt.grid.df, ws->g[2 + t], fmax) / ws->static_load[j][t];
+        out->adhesion[t] = rc_weighted_rms(nf, s->opt.grid.df, ws->g[2 + t], RC_W_NONE, fmax) / ws->static_load[j][t];
     return RC_OK;
 }
 
