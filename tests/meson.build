@@ -55,6 +55,11 @@ test('report-missions', find_program('python3'),
   args : [files('report_missions.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 900)
 
+# every word of the report, the summary and a comparison sheet inside the text block, none over another
+test('report-margins', find_program('python3'),
+  args : [files('report_margins.py'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
+
 test('compare', find_program('python3'),
   args : [files('check_compare.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 300)

@@ -105,16 +105,46 @@ static void header_row(rc_layout *L, int ncol, const char *const *head, const do
     }
 }
 
+/* A cell wider than its column wraps within it (word wrap, the column's
+ * alignment); one that fits is drawn on one line as it always was. */
+static void body_cell(rc_layout *L, const char *cell, double x, double cw, char align, double rh)
+{
+    double w, h;
+    rc_text_size(L->cr, cell, BODY - 0.5, false, 0, &w, &h);
+    if (w <= cw - 8) {
+        double tx = align == 'r' ? x + cw - 4 : x + 4;
+        rc_text_draw(L->cr, cell, BODY - 0.5, tx, L->y + (rh - h) / 2, align == 'r' ? 1 : 0, 0, 0, false);
+        return;
+    }
+    PangoLayout *l = rc_text_layout(L->cr, cell, BODY - 0.5, false, cw - 8);
+    pango_layout_set_alignment(l, align == 'r' ? PANGO_ALIGN_RIGHT : PANGO_ALIGN_LEFT);
+    int iw, ih;
+    pango_layout_get_size(l, &iw, &ih);
+    cairo_move_to(L->cr, x + 4, L->y + (rh - (double)ih / PANGO_SCALE) / 2);
+    pango_cairo_show_layout(L->cr, l);
+    g_object_unref(l);
+}
+
+/* The height of a body row: one line, or the tallest wrapped cell. */
+static double body_row_height(rc_layout *L, int ncol, char (*cells)[RC_LAYOUT_CELL], const double *frac, double rowh)
+{
+    double W = rc_layout_width(L), w, h, rh = rowh;
+    for (int c = 0; c < ncol; c++) {
+        rc_text_size(L->cr, cells[c], BODY - 0.5, false, 0, &w, &h);
+        if (w <= frac[c] * W - 8) continue;
+        rc_text_size(L->cr, cells[c], BODY - 0.5, false, frac[c] * W - 8, &w, &h);
+        rh = fmax(rh, h + 0.55 * BODY);
+    }
+    return rh;
+}
+
 static void body_row(rc_layout *L, int ncol, char (*cells)[RC_LAYOUT_CELL], const double *frac,
                      const char *align, double rh)
 {
-    double x = L->margin, W = rc_layout_width(L), w, h;
+    double x = L->margin, W = rc_layout_width(L);
     for (int c = 0; c < ncol; c++) {
-        double cw = frac[c] * W;
-        rc_text_size(L->cr, cells[c], BODY - 0.5, false, 0, &w, &h);
-        double tx = align[c] == 'r' ? x + cw - 4 : x + 4;
-        rc_text_draw(L->cr, cells[c], BODY - 0.5, tx, L->y + (rh - h) / 2, align[c] == 'r' ? 1 : 0, 0, 0, false);
-        x += cw;
+        body_cell(L, cells[c], x, frac[c] * W, align[c], rh);
+        x += frac[c] * W;
     }
 }
 
@@ -136,7 +166,9 @@ void rc_layout_table(rc_layout *L, int ncol, const char *const *head, int nrow, 
         head_h = fmax(head_h, h + 6);
     }
     /* the caption, the header and the rows start on one page */
-    rc_layout_need(L, cap_h + head_h + rowh * nrow + 8);
+    double rows_h = 0;
+    for (int r = 0; r < nrow; r++) rows_h += body_row_height(L, ncol, cells[r], frac, rowh);
+    rc_layout_need(L, cap_h + head_h + rows_h + 8);
     if (cap[0]) {
         rc_text_paragraph(cr, cap, BODY - 0.5, L->margin, L->y, W, false);
         L->y += cap_h + 4;
@@ -146,15 +178,16 @@ void rc_layout_table(rc_layout *L, int ncol, const char *const *head, int nrow, 
     L->y += head_h;
     rule(L, 0.5);
     for (int r = 0; r < nrow; r++) {
-        if (L->y + rowh > rc_layout_bottom(L)) {
+        double rh = body_row_height(L, ncol, cells[r], frac, rowh);
+        if (L->y + rh > rc_layout_bottom(L)) {
             rc_layout_new_page(L);
             rule(L, 0.8);
             header_row(L, ncol, head, frac, align, head_h);
             L->y += head_h;
             rule(L, 0.5);
         }
-        body_row(L, ncol, cells[r], frac, align, rowh);
-        L->y += rowh;
+        body_row(L, ncol, cells[r], frac, align, rh);
+        L->y += rh;
     }
     rule(L, 0.8);
     L->y += 12;

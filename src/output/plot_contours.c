@@ -50,7 +50,40 @@ int rc_contour_segments(int nx, int ny, const double *x, const double *y, const 
     return count;
 }
 
-void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c)
+static bool boxes_meet(rc_box a, rc_box b)
+{
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+/* The label's box centred on a segment's start, kept inside the plot area. */
+static rc_box label_box(const frame *fr, const rc_segment *sg, double tw, double th)
+{
+    double px = map_x(fr, sg->x0), py = map_y(fr, sg->y0);
+    px = fmin(fmax(px, fr->x + tw / 2 + 2), fr->x + fr->w - tw / 2 - 2);
+    py = fmin(fmax(py, fr->y + th / 2 + 1), fr->y + fr->h - th / 2 - 1);
+    return (rc_box){ px - tw / 2 - 1, py - th / 2, tw + 2, th };
+}
+
+/* The segment nearest the goal whose label box meets no avoided box; the
+ * nearest of all when every one does. */
+static int label_segment(const frame *fr, const rc_segment *seg, int n, double gx, double gy, double tw, double th,
+                         const rc_box *avoid, int n_avoid)
+{
+    int best = 0, best_free = -1;
+    double bd = INFINITY, bd_free = INFINITY;
+    for (int k = 0; k < n; k++) {
+        double d = hypot(map_x(fr, seg[k].x0) - gx, map_y(fr, seg[k].y0) - gy);
+        if (d < bd) { bd = d; best = k; }
+        if (d >= bd_free) continue;
+        rc_box b = label_box(fr, &seg[k], tw, th);
+        bool clear = true;
+        for (int a = 0; a < n_avoid && clear; a++) clear = !boxes_meet(b, avoid[a]);
+        if (clear) { bd_free = d; best_free = k; }
+    }
+    return best_free >= 0 ? best_free : best;
+}
+
+void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c, const rc_box *avoid, int n_avoid)
 {
     int max = 4 * c->nx * c->ny;
     rc_segment *seg = malloc((size_t)max * sizeof *seg);
@@ -69,23 +102,16 @@ void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c)
         /* label on the segment nearest the middle of the plot, staggered
          * across levels along x so that labels do not stack */
         double gx = fr->x + fr->w * (0.3 + 0.4 * ((l % 3) / 2.0)), gy = fr->y + fr->h / 2;
-        int best = 0;
-        double bd = INFINITY;
-        for (int k = 0; k < n; k++) {
-            double d = hypot(map_x(fr, seg[k].x0) - gx, map_y(fr, seg[k].y0) - gy);
-            if (d < bd) { bd = d; best = k; }
-        }
         char lab[32];
         rc_plot_format_number(c->levels[l], fabs(c->levels[l]) >= 100 ? 1 : 0.1, lab, sizeof lab);
-        double tw, th, px = map_x(fr, seg[best].x0), py = map_y(fr, seg[best].y0);
+        double tw, th;
         text_size(cr, lab, FONT_SIZE - 1, &tw, &th);
-        px = fmin(fmax(px, fr->x + tw / 2 + 2), fr->x + fr->w - tw / 2 - 2);
-        py = fmin(fmax(py, fr->y + th / 2 + 1), fr->y + fr->h - th / 2 - 1);
+        rc_box b = label_box(fr, &seg[label_segment(fr, seg, n, gx, gy, tw, th, avoid, n_avoid)], tw, th);
         cairo_set_source_rgb(cr, 1, 1, 1);
-        cairo_rectangle(cr, px - tw / 2 - 1, py - th / 2, tw + 2, th);
+        cairo_rectangle(cr, b.x, b.y, b.w, b.h);
         cairo_fill(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text(cr, lab, FONT_SIZE - 1, px, py, 0.5, 0.5, 0, false);
+        text(cr, lab, FONT_SIZE - 1, b.x + b.w / 2, b.y + b.h / 2, 0.5, 0.5, 0, false);
     }
     free(seg);
 }

@@ -134,8 +134,12 @@ static inline void text(cairo_t *cr, const char *markup, double size, double x, 
 
 /// "−1.5", "0", "20": decimals from the tick step, Unicode minus.
 void rc_plot_format_number(double v, double step, char *out, size_t n);
-/// Iso-lines of a panel's contour map, labelled, inside the plot area.
-void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c);
+/// A rectangle on the page, points (x, y: top left).
+typedef struct { double x, y, w, h; } rc_box;
+/// Iso-lines of a panel's contour map, labelled inside the plot area; a
+/// label keeps clear of the n_avoid boxes (marked points and their labels)
+/// when a segment of its line allows.
+void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c, const rc_box *avoid, int n_avoid);
 /// Where the legend goes: an inner corner covering no data, else outside on
 /// the right (the plot area narrowed), else under the axis label (shortened;
 /// *xlab_bottom moves up). Returns false when the panel has no legend. The

@@ -95,6 +95,24 @@ static void draw_arrow(cairo_t *cr, double x0, double y0, double x1, double y1)
     cairo_fill(cr);
 }
 
+/* A title runs from the plot area's left edge to the panel's right edge;
+ * one that is too long there wraps. */
+static double title_height(cairo_t *cr, const char *title, double avail)
+{
+    double tw, th;
+    rc_text_size(cr, title, FONT_SIZE + 1, true, 0, &tw, &th);
+    if (tw > avail) rc_text_size(cr, title, FONT_SIZE + 1, true, avail, &tw, &th);
+    return th;
+}
+
+static void draw_title(cairo_t *cr, const char *title, const frame *fr, double x, double y, double w)
+{
+    double tw, th, avail = x + w - 2 - fr->x;
+    rc_text_size(cr, title, FONT_SIZE + 1, true, 0, &tw, &th);
+    if (tw <= avail) text(cr, title, FONT_SIZE + 1, fr->x, y + 2, 0, 0, 0, true);
+    else rc_text_paragraph(cr, title, FONT_SIZE + 1, fr->x, y + 2, avail, true);
+}
+
 /* The plot area inside the panel's rectangle: margins from the widest tick
  * label and the axis labels; ticks of both axes. */
 static void panel_frame(cairo_t *cr, const rc_panel *p, double x, double y, double w, double h, frame *fr,
@@ -102,7 +120,6 @@ static void panel_frame(cairo_t *cr, const rc_panel *p, double x, double y, doub
 {
     double tw, th;
     *title_h = 0;
-    if (p->title) { text_size(cr, p->title, FONT_SIZE + 1, &tw, &th); *title_h = th + 4; }
     *fr = (frame){ 0 };
     fr->xlog = p->x.scale == RC_SCALE_LOG;
     fr->ylog = p->y.scale == RC_SCALE_LOG;
@@ -114,6 +131,7 @@ static void panel_frame(cairo_t *cr, const rc_panel *p, double x, double y, doub
     double xlab_h = 0;
     if (p->x.label) { text_size(cr, p->x.label, FONT_SIZE, &tw, &th); xlab_h = th + 2; }
     double left = ylab_w + ytw + TICK_LEN + 4, bottom = FONT_SIZE * 1.4 + TICK_LEN + xlab_h + 2;
+    if (p->title) *title_h = title_height(cr, p->title, w - left - 2) + 4;
     double top = *title_h + 6, right = 10;
     fr->x = x + left;
     fr->y = y + top;
@@ -124,6 +142,19 @@ static void panel_frame(cairo_t *cr, const rc_panel *p, double x, double y, doub
 
 /* Polar panel: equal aspect, symmetric about the origin, circles at the
  * radius ticks and spokes every 45 degrees with their labels. */
+/* Ring labels sit along the 22.5° ray: label every k-th ring, counted from
+ * the outermost, so that neighbours (a ring step apart) do not overlap. */
+static int ring_label_stride(cairo_t *cr, const rc_ticks *rt, double scale)
+{
+    double wmax = 0, tw, th;
+    for (int i = 0; i < rt->n_major; i++) {
+        text_size(cr, rt->label[i], FONT_SIZE - 1, &tw, &th);
+        wmax = fmax(wmax, tw);
+    }
+    double gap = rt->n_major > 1 ? (rt->major[1] - rt->major[0]) * scale * 0.9239 : wmax + 2;
+    return gap > 0 ? (int)ceil((wmax + 2) / gap) : 1;
+}
+
 static void polar_grid(cairo_t *cr, const rc_panel *p, frame *fr)
 {
     double r = 0, lo, hi;
@@ -161,9 +192,11 @@ static void polar_grid(cairo_t *cr, const rc_panel *p, frame *fr)
     }
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    int every = ring_label_stride(cr, &rt, scale);
     for (int i = 0; i < rt.n_major; i++)
-        if (rt.major[i] > 0) text(cr, rt.label[i], FONT_SIZE - 1, cx + rt.major[i] * scale * 0.9239 + 1,
-                                  cy - rt.major[i] * scale * 0.3827, 0, 1, 0, false);
+        if (rt.major[i] > 0 && (rt.n_major - 1 - i) % every == 0)
+            text(cr, rt.label[i], FONT_SIZE - 1, cx + rt.major[i] * scale * 0.9239 + 1,
+                 cy - rt.major[i] * scale * 0.3827, 0, 1, 0, false);
     for (int a = 0; a < 8; a++) {
         char lab[16];
         snprintf(lab, sizeof lab, "%d\u00b0", a * 45);
@@ -264,7 +297,16 @@ static void draw_vectors(cairo_t *cr, const rc_panel *p, const frame *fr)
     }
 }
 
-/* Marked points: the label on the side with more room, not clipped. */
+/* A marked point's label box: on the side with more room, not clipped. */
+static rc_box point_label_box(cairo_t *cr, const rc_panel *p, const frame *fr, int k)
+{
+    double px = map_x(fr, p->mk[k].x), py = map_y(fr, p->mk[k].y), mw = 0, mh = 0;
+    if (p->mk[k].label) text_size(cr, p->mk[k].label, FONT_SIZE, &mw, &mh);
+    double room_r = fr->x + fr->w - px, room_l = px - fr->x;
+    double tx = room_r >= mw + 8 || room_r >= room_l ? px + 6 : px - 6 - mw;
+    return (rc_box){ tx - 1, py - mh - 3, mw + 2, mh };
+}
+
 static void draw_points(cairo_t *cr, const rc_panel *p, const frame *fr)
 {
     for (int k = 0; k < p->nmk; k++) {
@@ -274,17 +316,28 @@ static void draw_points(cairo_t *cr, const rc_panel *p, const frame *fr)
         cairo_arc(cr, px, py, 3.5, 0, 2 * M_PI);
         cairo_fill(cr);
         if (p->mk[k].label) {
-            double mw, mh;
-            text_size(cr, p->mk[k].label, FONT_SIZE, &mw, &mh);
-            double room_r = fr->x + fr->w - px, room_l = px - fr->x;
-            double tx = room_r >= mw + 8 || room_r >= room_l ? px + 6 : px - 6 - mw;
+            rc_box b = point_label_box(cr, p, fr, k);
             cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-            cairo_rectangle(cr, tx - 1, py - mh - 3, mw + 2, mh);
+            cairo_rectangle(cr, b.x, b.y, b.w, b.h);
             cairo_fill(cr);
             cairo_set_source_rgb(cr, 0, 0, 0);
-            text(cr, p->mk[k].label, FONT_SIZE, tx, py - 3, 0, 1, 0, false);
+            text(cr, p->mk[k].label, FONT_SIZE, b.x + 1, py - 3, 0, 1, 0, false);
         }
     }
+}
+
+/* Contours under the marked points: their labels keep clear of each point
+ * and its label. */
+static void draw_contours(cairo_t *cr, const rc_panel *p, const frame *fr)
+{
+    rc_box avoid[16];
+    int n = 0;
+    for (int k = 0; k < p->nmk && n + 2 <= 16; k++) {
+        double px = map_x(fr, p->mk[k].x), py = map_y(fr, p->mk[k].y);
+        avoid[n++] = (rc_box){ px - 4, py - 4, 8, 8 };
+        if (p->mk[k].label) avoid[n++] = point_label_box(cr, p, fr, k);
+    }
+    rc_plot_draw_contours(cr, fr, p->ct, avoid, n);
 }
 
 void rc_plot_draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, double w, double h)
@@ -301,12 +354,12 @@ void rc_plot_draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doub
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (p->x.label) text(cr, p->x.label, FONT_SIZE, fr.x + fr.w / 2, xlab_bottom, 0.5, 1, 0, false);
     if (p->y.label) text(cr, p->y.label, FONT_SIZE, x + 1, fr.y + fr.h / 2, 0.5, 0, -M_PI / 2, false);
-    if (p->title) text(cr, p->title, FONT_SIZE + 1, fr.x, y + 2, 0, 0, 0, true);
+    if (p->title) draw_title(cr, p->title, &fr, x, y, w);
 
     cairo_save(cr);
     cairo_rectangle(cr, fr.x, fr.y, fr.w, fr.h);
     cairo_clip(cr);
-    if (p->ct) rc_plot_draw_contours(cr, &fr, p->ct);
+    if (p->ct) draw_contours(cr, p, &fr);
     draw_markers(cr, p, &fr);
     for (int k = 0; k < p->ns; k++) draw_series(cr, &fr, &p->s[k]);
     draw_vectors(cr, p, &fr);

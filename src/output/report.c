@@ -246,9 +246,10 @@ static void indices_table(doc *d, const char *caption)
     const rc_results *r = d->c->r;
     static const char *const h[] = { "Mission", "Speeds", "I<sub>0</sub>", "Q<sub>0</sub>", "I [m/s<sup>2</sup>]",
                                      "ISO 2631-1 comfort reaction", "VDV<sub>est</sub> [m/s<sup>1.75</sup>]" };
-    static const double f[] = { 0.15, 0.17, 0.09, 0.09, 0.1, 0.28, 0.12 };
+    static const double f[] = { 0.14, 0.20, 0.08, 0.08, 0.09, 0.29, 0.12 };
+    static const double f_no_vdv[] = { 0.16, 0.21, 0.09, 0.09, 0.1, 0.35 };
     rc_layout_row cells[RC_TPL_MAX_LIST];
-    int n = 0;
+    int n = 0, n_vdv = 0;
     for (int k = 0; k < r->n_missions && n < RC_TPL_MAX_LIST; k++) {
         const rc_mission_result *m = &r->missions[k];
         const rc_speed_density *sd = &m->mission.speed;
@@ -263,10 +264,12 @@ static void indices_table(doc *d, const char *caption)
         snprintf(cells[n][5], 160, "%s", m->band);
         if (m->vdv >= 0) snprintf(cells[n][6], 160, "%.3g", m->vdv);
         else snprintf(cells[n][6], 160, "\u2014");
+        n_vdv += m->vdv >= 0;
         n++;
     }
     static const char al[] = "llrrrlr";
-    rc_layout_table(&d->L, 7, h, n, cells, f, al, caption);
+    /* the VDV estimate needs a mission duration: no column when no mission has one */
+    rc_layout_table(&d->L, n_vdv ? 7 : 6, h, n, cells, n_vdv ? f : f_no_vdv, al, caption);
     rc_report_validity_footnote(&d->L, r);
 }
 
@@ -388,7 +391,7 @@ static void method(doc *d)
         "(k<sub>x</sub><sup>2</sup>W<sub>x</sub><sup>2</sup>G<sub>xx</sub>)<sup>2</sup> + (k<sub>z</sub><sup>2</sup>"
         "W<sub>z</sub><sup>2</sup>G<sub>zz</sub>)<sup>2</sup> d\u03bd)<sup>1/4</sup>. Both integrals by the trapezoidal "
         "rule on the analysis grid, 0\u2013%g Hz in %g Hz steps (%d points), up to \u03bd<sub>R</sub>. The comfort "
-        "reaction bands are those of ISO 2631-1 Annex C; the estimated VDV is 1.4 I T<sup>1/4</sup>. The adhesion "
+        "reaction bands are those of ISO 2631-1 Annex C; the estimated VDV is 1.4 I T<sup>1/4</sup> for a mission that states its duration T. The adhesion "
         "index is the rms dynamic tyre load over the static load (0\u2013\u03bd<sub>R</sub>).",
         100 * share, 100 * change, (r->n_f - 1) * r->df, r->df, r->n_f);
     rc_layout_paragraph(&d->L, b, BODY);
