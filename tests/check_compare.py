@@ -136,16 +136,30 @@ cases = root.findall("./testsuite/testcase")
 fails = root.findall("./testsuite/testcase/failure")
 if root.tag != "testsuites" or int(root.get("tests")) != len(cases) or int(root.get("failures")) != len(fails):
     fail(f"junit.xml: totals {root.attrib} against {len(cases)} cases, {len(fails)} failures")
-if len(cases) != 3 or len(fails) != 2:
-    fail(f"junit.xml: {len(cases)} test cases and {len(fails)} failures, expected 3 (I0 x 2 missions + bounce) and 2")
-for k, f in enumerate(fails):
-    rb, rv = ref["base"]["missions"][k], ref["variant"]["missions"][k]
-    want = 100 * (rv["I0"] - rb["I0"]) / rb["I0"]
+# one test case per variant x threshold: the I0 limit applies to both missions and fails on both
+# (one case, one failure listing the two missions), the bounce damping limit holds
+if len(cases) != 2 or len(fails) != 1:
+    fail(f"junit.xml: {len(cases)} test cases and {len(fails)} failures, expected 2 (I0, bounce) and 1 (I0)")
+if [c.get("name") for c in cases] != ["I0 max_increase_percent -50", "modes.bounce.damping_ratio min 0.25"]:
+    fail(f"junit test case names: {[c.get('name') for c in cases]}")
+for f in fails:
     msg = f.get("message")
-    if "measured" not in msg or "max_increase_percent -50" not in msg:
+    mnames = [rb["name"] for rb in ref["base"]["missions"]]
+    if not msg.startswith("I0 max_increase_percent -50 fails on 2 of 2 missions:") or \
+            any(m + " measured " not in msg for m in mnames):
         fail(f"junit failure message: {msg}")
-    got = float(f.text.split("measured ")[1].split(",")[0])
-    near(got, want, 1e-8, 1e-10, "junit measured I0 change")
+    lines = f.text.strip().split("\n")
+    if len(lines) != 2:
+        fail(f"junit failure text: {len(lines)} lines, expected one per failing mission: {f.text}")
+    for k, line in enumerate(lines):
+        rb, rv = ref["base"]["missions"][k], ref["variant"]["missions"][k]
+        if not line.startswith(rb["name"] + ": measured ") or "limit max_increase_percent -50" not in line:
+            fail(f"junit failure line: {line}")
+            continue
+        want = 100 * (rv["I0"] - rb["I0"]) / rb["I0"]
+        got = float(line.split("measured ")[1].split(",")[0])
+        # %.10g of the % change against the change of two analyze runs' I0 (15 digits each)
+        near(got, want, 1e-8, 1e-10, "junit measured I0 change")
 checks = json.load(open(os.path.join(out3, "comparison.json")))["variants"][0]["checks"]
 if [c["pass"] for c in checks] != [False, False, True]:
     fail(f"checks: {checks}")
@@ -154,8 +168,13 @@ p = run(["compare", base, variant] + mission_args + ["--thresholds", os.path.joi
 if p.returncode != 0:
     fail(f"vehicles/thresholds.yaml on the shipped variant: status {p.returncode}, expected 0: {p.stderr}")
 root = ET.parse(os.path.join(tmp, "cmp4", "junit.xml")).getroot()
-if root.get("failures") != "0" or int(root.get("tests")) < 10:
-    fail(f"holding thresholds: junit {root.attrib}")
+# one case per threshold of the file that applies: its 10 limits (I0, Q0, two adhesion, two damping
+# ratios, bounce frequency min and max, front sag, and urban's own I0, which replaces the general
+# I0 limit on urban only, so both apply)
+thr_entries = 10
+if root.get("failures") != "0" or int(root.get("tests")) != thr_entries or \
+        len(root.findall("./testsuite/testcase")) != thr_entries:
+    fail(f"holding thresholds: junit {root.attrib}, expected {thr_entries} cases, no failure")
 
 # ---- bad thresholds files: status 2, the exact messages, nothing written ----
 bad = os.path.join(src, "tests", "data", "bad-thresholds")

@@ -2,7 +2,7 @@
 /* The comparison's machine-readable files: comparison.json (schema in
  * README.md), comparison.csv (one row per variant and mission), summary.md
  * (a Markdown table for a CI job summary) and junit.xml (one test case per
- * variant, threshold and mission). */
+ * variant and threshold; its failure lists each mission where it fails). */
 #include "comparison.h"
 
 #include <math.h>
@@ -317,13 +317,55 @@ static void xml_text(FILE *f, const char *s)
     }
 }
 
-static void junit_case(FILE *f, const rc_comparison *c, const rc_cmp_design *v, const rc_check *k)
+/* The checks of threshold t on variant v: how many, how many failed. */
+static void threshold_counts(const rc_cmp_design *v, int t, int *n, int *failed)
 {
-    const rc_threshold *th = &c->thresholds->item[k->threshold];
-    const char *mn = mission_name(v, k->mission);
-    char name[400], d[600];
-    snprintf(name, sizeof name, "%s%s%s %s %.6g", th->result, mn ? "@" : "", mn ? mn : "", rc_limit_kind_name(th->kind),
-             th->limit);
+    *n = *failed = 0;
+    for (int i = 0; i < v->n_checks; i++)
+        if (v->checks[i].threshold == t) { (*n)++; *failed += !v->checks[i].pass; }
+}
+
+/* The <failure> of threshold t on v: the missions where it fails in the
+ * message, and per mission the measured value, the limit and both values. */
+static void junit_failure(FILE *f, const rc_cmp_design *v, int t, const rc_threshold *th, const char *name,
+                          int failed, int n)
+{
+    fputs("      <failure type=\"threshold\" message=\"", f);
+    xml_text(f, name);
+    if (rc_result_scope(th->result) == 1) fprintf(f, " fails on %d of %d missions:", failed, n);
+    else fputs(" fails:", f);
+    for (int i = 0, first = 1; i < v->n_checks; i++) {
+        const rc_check *k = &v->checks[i];
+        if (k->threshold != t || k->pass) continue;
+        const char *mn = mission_name(v, k->mission);
+        fputs(first ? " " : "; ", f);
+        if (mn) { xml_text(f, mn); fputc(' ', f); }
+        fprintf(f, "measured %.6g", k->measured);
+        first = 0;
+    }
+    fputs("\">", f);
+    for (int i = 0; i < v->n_checks; i++) {
+        const rc_check *k = &v->checks[i];
+        if (k->threshold != t || k->pass) continue;
+        const char *mn = mission_name(v, k->mission);
+        if (mn) { xml_text(f, mn); fputs(": ", f); }
+        fprintf(f, "measured %.10g, limit %s %.10g; base %.10g, variant %.10g\n", k->measured,
+                rc_limit_kind_name(th->kind), th->limit, k->base, k->value);
+    }
+    fputs("</failure>\n", f);
+}
+
+/* One test case per variant and threshold: "I0 max_increase_percent 2" (a
+ * mission's own threshold "I0@urban ..."); its failure lists every mission
+ * (or the vehicle result) where the limit does not hold, one line each. */
+static void junit_case(FILE *f, const rc_comparison *c, const rc_cmp_design *v, int t)
+{
+    const rc_threshold *th = &c->thresholds->item[t];
+    int n, failed;
+    threshold_counts(v, t, &n, &failed);
+    char name[400];
+    snprintf(name, sizeof name, "%s%s%s %s %.6g", th->result, th->mission[0] ? "@" : "", th->mission,
+             rc_limit_kind_name(th->kind), th->limit);
     /* JUnit readers split the class name at dots: the file's stem with '_' for them */
     char stem[256];
     rc_comparison_stem(v->file, stem, sizeof stem);
@@ -333,26 +375,47 @@ static void junit_case(FILE *f, const rc_comparison *c, const rc_cmp_design *v, 
     xml_text(f, stem);
     fputs("\" name=\"", f);
     xml_text(f, name);
-    if (k->pass) { fputs("\"/>\n", f); return; }
-    describe_check(c, v, k, d, sizeof d);
-    fputs("\">\n      <failure type=\"threshold\" message=\"", f);
-    xml_text(f, d);
-    fprintf(f, "\">measured %.10g, limit %s %.10g; base %.10g, variant %.10g</failure>\n    </testcase>\n", k->measured,
-            rc_limit_kind_name(th->kind), th->limit, k->base, k->value);
+    if (!failed) { fputs("\"/>\n", f); return; }
+    fputs("\">\n", f);
+    junit_failure(f, v, t, th, name, failed, n);
+    fputs("    </testcase>\n", f);
+}
+
+/* Thresholds that apply to variant v (at least one check), and those failed. */
+static void variant_cases(const rc_comparison *c, const rc_cmp_design *v, int *cases, int *failures)
+{
+    *cases = *failures = 0;
+    for (int t = 0; c->thresholds && t < c->thresholds->n; t++) {
+        int n, failed;
+        threshold_counts(v, t, &n, &failed);
+        *cases += n > 0;
+        *failures += failed > 0;
+    }
 }
 
 static void write_junit(FILE *f, const rc_comparison *c)
 {
-    int total = 0;
-    for (int vi = 0; vi < c->n_variants; vi++) total += c->variants[vi].n_checks;
+    int total = 0, total_failed = 0;
+    for (int vi = 0; vi < c->n_variants; vi++) {
+        int n, nf;
+        variant_cases(c, &c->variants[vi], &n, &nf);
+        total += n;
+        total_failed += nf;
+    }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"ridecomfort compare\" tests=\"%d\" "
-            "failures=\"%d\" errors=\"0\">\n", total, rc_comparison_failures(c));
+            "failures=\"%d\" errors=\"0\">\n", total, total_failed);
     for (int vi = 0; vi < c->n_variants; vi++) {
         const rc_cmp_design *v = &c->variants[vi];
+        int n, nf;
+        variant_cases(c, v, &n, &nf);
         fputs("  <testsuite name=\"", f);
         xml_text(f, v->file);
-        fprintf(f, "\" tests=\"%d\" failures=\"%d\" errors=\"0\" skipped=\"0\">\n", v->n_checks, v->n_failed);
-        for (int i = 0; i < v->n_checks; i++) junit_case(f, c, v, &v->checks[i]);
+        fprintf(f, "\" tests=\"%d\" failures=\"%d\" errors=\"0\" skipped=\"0\">\n", n, nf);
+        for (int t = 0; c->thresholds && t < c->thresholds->n; t++) {
+            int nc, failed;
+            threshold_counts(v, t, &nc, &failed);
+            if (nc) junit_case(f, c, v, t);
+        }
         fputs("  </testsuite>\n", f);
     }
     fputs("</testsuites>\n", f);
