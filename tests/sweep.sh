@@ -134,6 +134,19 @@ bad "found no shard.json" $M "$tmp/j1"
 run "foreign shard" "$rc" sweep "$veh" --set suspension.front.damping=500:1000:5 --set suspension.rear.damping=900,1350,1801 \
     $missions -o "$tmp/foreign" --shard 2/3
 bad "expected a shard of the same sweep as" $M "$tmp/sh1" "$tmp/foreign" "$tmp/sh3"
+# a mission's CSV speed log is an input too: shards computed with another log (same mission
+# file, one speed changed) are refused, shards with the same log merge
+mkdir -p "$tmp/logA" "$tmp/logB"
+for d in logA logB; do cp "$src/tests/data/missions/log.yaml" "$src/tests/data/missions/speeds.csv" "$tmp/$d/"; done
+awk -F, 'NR == 3 { $2 = $2 + 0.5 } 1' OFS=, "$src/tests/data/missions/speeds.csv" > "$tmp/logB/speeds.csv"
+cmp -s "$tmp/logA/speeds.csv" "$tmp/logB/speeds.csv" && { echo "FAIL: the edited speed log is unchanged"; fail=1; }
+L="--set suspension.front.damping=500,1000"
+run "log shard 1/2" "$rc" sweep "$veh" $L --mission "$tmp/logA/log.yaml" -o "$tmp/logsh1" --shard 1/2 --jobs 1
+run "log shard 2/2" "$rc" sweep "$veh" $L --mission "$tmp/logA/log.yaml" -o "$tmp/logsh2" --shard 2/2 --jobs 1
+run "log shard 2/2, other log" "$rc" sweep "$veh" $L --mission "$tmp/logB/log.yaml" -o "$tmp/logsh2b" --shard 2/2 --jobs 1
+grep -q '"speed_log_fnv1a64"' "$tmp/logsh1/shard.json" || { echo "FAIL: shard.json does not record the speed log's hash"; fail=1; }
+run "merge, same speed log" "$rc" merge "$tmp/logsh1" "$tmp/logsh2" -o "$tmp/logm"
+bad "expected a shard of the same sweep as" $M "$tmp/logsh1" "$tmp/logsh2b"
 cp -r "$tmp/sh2" "$tmp/cut" && head -n 3 "$tmp/sh2/sweep.csv" > "$tmp/cut/sweep.csv"
 bad "(an incomplete shard)" $M "$tmp/sh1" "$tmp/cut" "$tmp/sh3"
 cp -r "$tmp/sh2" "$tmp/trunc" && head -c -20 "$tmp/sh2/sweep.csv" > "$tmp/trunc/sweep.csv"

@@ -19,6 +19,16 @@ RC_API rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag
 /// Errors as rc_config_load_vehicle.
 RC_API rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag_list *diags);
 
+/// Longest path rc_config_mission_files writes (with its terminating 0).
+#define RC_MISSION_FILE_LEN 4096
+
+/// The files a mission is read from: files[0] the mission file (path), then
+/// the CSV speed log it names (`distribution: log`), resolved as
+/// rc_config_load_mission does; for recording their content (sweep shards).
+/// Returns the count (at most max), or -1 when the file cannot be parsed or
+/// max is too small (validate it with rc_config_load_mission for diagnostics).
+RC_API int rc_config_mission_files(const char *path, char (*files)[RC_MISSION_FILE_LEN], int max);
+
 /// Read and validate a report template; mission paths are resolved relative
 /// to the template. Errors as rc_config_load_vehicle.
 RC_API rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags);

@@ -251,6 +251,13 @@ static int describe(const sweep_options *o, const rc_vehicle_source *src, const 
         snprintf(m->mission[k], sizeof m->mission[k], "%s", ms[k].name);
         snprintf(m->mission_file[k], sizeof m->mission_file[k], "%s", files[k]);
         if (rc_sweep_hash_file(files[k], m->mission_hash[k]) != 0) return -1;
+        static char used[2][RC_MISSION_FILE_LEN]; /* the mission file and its speed log */
+        int nu = rc_config_mission_files(files[k], used, 2);
+        if (nu < 1) return -1;
+        if (nu == 2) {
+            snprintf(m->mission_log[k], sizeof m->mission_log[k], "%s", used[1]);
+            if (rc_sweep_hash_file(used[1], m->mission_log_hash[k]) != 0) return -1;
+        }
     }
     m->frf_speed = o->speed;
     m->fmax = o->fmax;

@@ -279,3 +279,30 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
 done:
     return rc_finish_loading(&L, root, path, st);
 }
+
+/* The node at key of mapping m, or NULL. */
+static const rc_node *map_get(const rc_node *m, const char *key)
+{
+    int i = m && m->type == RC_N_MAP ? rc_map_find(m, key) : -1;
+    return i < 0 ? NULL : m->vals[i];
+}
+
+int rc_config_mission_files(const char *path, char (*files)[RC_MISSION_FILE_LEN], int max)
+{
+    if (max < 1 || snprintf(files[0], RC_MISSION_FILE_LEN, "%s", path) >= RC_MISSION_FILE_LEN) return -1;
+    rc_diag_list d = { 0 };
+    rc_loader L = { .diags = &d };
+    rc_node *root = rc_yaml_parse_file(&L, path);
+    int n = root ? 1 : -1;
+    const rc_node *sp = map_get(root, "speed"), *dist = map_get(sp, "distribution"), *fn = map_get(sp, "file");
+    if (n > 0 && dist && dist->type == RC_N_SCALAR && !strcmp(dist->text, "log") && fn && fn->type == RC_N_SCALAR) {
+        if (max < 2) n = -1;
+        else {
+            rc_relative_to(path, fn->text, files[1], RC_MISSION_FILE_LEN);
+            n = 2;
+        }
+    }
+    rc_finish_loading(&L, root, path, RC_OK);
+    rc_diag_list_clear(&d);
+    return n;
+}

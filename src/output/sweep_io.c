@@ -50,7 +50,10 @@ void rc_sweep_meta_identify(rc_sweep_meta *m)
 {
     uint64_t h = hash_str(FNV_BASIS, m->tool);
     for (int i = 0; i < m->n_inputs; i++) h = hash_str(h, m->input_hash[i]);
-    for (int k = 0; k < m->n_missions; k++) h = hash_str(hash_str(h, m->mission[k]), m->mission_hash[k]);
+    for (int k = 0; k < m->n_missions; k++) {
+        h = hash_str(hash_str(h, m->mission[k]), m->mission_hash[k]);
+        if (m->mission_log[k][0]) h = hash_str(h, m->mission_log_hash[k]);
+    }
     h = hash_num(hash_num(hash_num(h, m->frf_speed), m->fmax), m->df);
     for (int a = 0; a < m->n_axes; a++) {
         h = hash_str(h, m->path[a]);
@@ -116,7 +119,13 @@ char *rc_sweep_meta_text(const rc_sweep_meta *m)
         json_str(f, m->mission[k]);
         fputs(", \"file\": ", f);
         json_str(f, m->mission_file[k]);
-        fprintf(f, ", \"fnv1a64\": \"%s\"}%s\n", m->mission_hash[k], k + 1 < m->n_missions ? "," : "");
+        fprintf(f, ", \"fnv1a64\": \"%s\"", m->mission_hash[k]);
+        if (m->mission_log[k][0]) {
+            fputs(", \"speed_log\": ", f);
+            json_str(f, m->mission_log[k]);
+            fprintf(f, ", \"speed_log_fnv1a64\": \"%s\"", m->mission_log_hash[k]);
+        }
+        fprintf(f, "}%s\n", k + 1 < m->n_missions ? "," : "");
     }
     fputs("    ],\n    \"frf_speed_mps\": ", f);
     json_num(f, m->frf_speed);
@@ -222,6 +231,9 @@ int rc_sweep_meta_parse(const char *text, rc_sweep_meta *m)
             bad = str_after(l, "\"name\":", m->mission[k], sizeof m->mission[k]) ||
                   str_after(l, "\"file\":", m->mission_file[k], sizeof m->mission_file[k]) ||
                   str_after(l, "\"fnv1a64\":", m->mission_hash[k], sizeof m->mission_hash[k]);
+            if (!bad && strstr(l, "\"speed_log\":"))
+                bad = str_after(l, "\"speed_log\":", m->mission_log[k], sizeof m->mission_log[k]) ||
+                      str_after(l, "\"speed_log_fnv1a64\":", m->mission_log_hash[k], sizeof m->mission_log_hash[k]);
         } else if (!strncmp(l, "      {", 7) && section == 3) bad = parse_parameter(l, m);
     }
     if (!bad && (!m->id[0] || m->n_axes < 1 || m->designs < 1)) bad = -1;

@@ -21,6 +21,8 @@ typedef struct {
     char mission[RC_STUDY_MAX_MISSIONS][64];
     char mission_file[RC_STUDY_MAX_MISSIONS][1024];
     char mission_hash[RC_STUDY_MAX_MISSIONS][17];
+    char mission_log[RC_STUDY_MAX_MISSIONS][1024];     /* its CSV speed log, "" for none */
+    char mission_log_hash[RC_STUDY_MAX_MISSIONS][17];
     double frf_speed, fmax, df;         /* m/s, Hz, Hz */
     int n_axes;
     char path[RC_STUDY_MAX_AXES][RC_MAX_PATH_LEN];
