@@ -176,6 +176,27 @@ if root.get("failures") != "0" or int(root.get("tests")) != thr_entries or \
         len(root.findall("./testsuite/testcase")) != thr_entries:
     fail(f"holding thresholds: junit {root.attrib}, expected {thr_entries} cases, no failure")
 
+# ---- the work estimate covers every design's analysis ----
+# four missions, each a 50-bin histogram with 256 quadrature panels per piece: 16384 speed nodes
+# (RC_MAX_SPEED_NODES) x 400 frequency points = 6.55e6 terms each (analysis.h), 2.6e7 for one
+# analysis, within RC_WORK_LIMIT 5e7; base + variant are two analyses, 5.2e7, beyond it
+heavy = []
+for i in range(4):
+    h = os.path.join(tmp, f"heavy{i}.yaml")
+    edges = ", ".join("%g" % (5 + 0.6 * j) for j in range(51))
+    open(h, "w").write(f"name: heavy{i}\nspeed: {{distribution: histogram, edges: [{edges}], weights: [{', '.join(['1'] * 50)}]}}\n"
+                       "road: {class: average}\nquadrature_panels: 256\n")
+    heavy += ["--mission", h]
+o = os.path.join(tmp, "cmp-large")
+p = run(["compare", base, variant] + heavy + ["-o", o])
+if p.returncode != 2 or "--allow-large" not in p.stderr or "2 analyses" not in p.stderr:
+    fail(f"compare over the work limit: status {p.returncode}, expected 2 naming --allow-large: {p.stderr.strip()}")
+if os.path.exists(o):
+    fail("compare over the work limit: output written")
+p = run(["-v", "compare", base, variant] + heavy[:2] + ["-o", o, "--help"])
+if p.returncode != 0 or "--allow-large" not in p.stdout:
+    fail(f"compare --help does not list --allow-large: {p.stdout}")
+
 # ---- bad thresholds files: status 2, the exact messages, nothing written ----
 bad = os.path.join(src, "tests", "data", "bad-thresholds")
 for name in sorted(os.listdir(bad)):

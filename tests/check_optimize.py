@@ -110,7 +110,10 @@ cases = [
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I9"], "expected a result"),
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@motorway"], "expected a mission of this run"),
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0", "--constraint", "I0 < 3"], "expected 'RESULT"),
-    (["--vary", "suspension.rear.damping=300:1500", "--minimize", "modes.wobble.frequency_hz"], "lacks"),
+    # not a result of the design engine: every design a full analysis; 50 iterations keep the
+    # estimate (154 analyses of one mission) within the work limit, so the start design tells
+    (["--vary", "suspension.rear.damping=300:1500", "--minimize", "modes.wobble.frequency_hz",
+      "--max-iterations", "50"], "lacks"),
 ]
 for k, (args, msg) in enumerate(cases):
     o = os.path.join(tmp, f"bad{k}")
@@ -119,6 +122,21 @@ for k, (args, msg) in enumerate(cases):
         fail(f"optimize {' '.join(args)}: status {p.returncode}, expected 2 with '{msg}': {p.stderr.strip()}")
     if os.path.exists(o):
         fail(f"optimize {' '.join(args)}: {o} written on invalid input")
+
+# the work estimate before any design: up to N + 1 + iterations x (N + 2) designs of the engine
+# (each 401 frequency points x (1 + 1 mission) terms, analysis.h): --max-iterations 100000 with one
+# parameter is 300002 designs, 2.4e8 terms, beyond RC_WORK_LIMIT 5e7: status 2, nothing written
+o = os.path.join(tmp, "large")
+large = ["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@urban", "--max-iterations", "100000"]
+p = run(["optimize"] + base + [o] + large)
+if p.returncode != 2 or "--allow-large" not in p.stderr or "300002 designs" not in p.stderr:
+    fail(f"optimize over the work limit: status {p.returncode}, expected 2 naming --allow-large: {p.stderr.strip()}")
+if os.path.exists(o):
+    fail("optimize over the work limit: output written")
+# --allow-large lifts it (the search converges long before the iteration limit)
+p = run(["optimize"] + base + [o] + large + ["--allow-large", "--tolerance", "1e-3"])
+if p.returncode != 0 or not os.path.exists(os.path.join(o, "optimum.yaml")):
+    fail(f"optimize --allow-large: status {p.returncode}: {p.stderr.strip()}")
 
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)

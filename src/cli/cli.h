@@ -138,6 +138,12 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
 /// unless allow_large (--allow-large). Prints the error; returns the exit status.
 int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
                           double designs, double wheelbase_m, bool allow_large);
+/// The same for a command that runs `analyses` full analyses (compare: every
+/// design; optimize: the designs its search may evaluate) besides `designs`
+/// design-engine evaluations, holding `held` analyses' results at once: the
+/// terms are analyses times one analysis', the bytes held times.
+int rc_cli_check_work(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
+                      double analyses, double held, double designs, double wheelbase_m, bool allow_large);
 
 typedef struct rc_outdir rc_outdir;
 /// Set the output directory whose staging tree a SIGINT, SIGTERM or SIGHUP
@@ -181,6 +187,7 @@ typedef struct {
     int n_vehicles;                       /* files[0 .. n_vehicles-1] are vehicle files, the rest rig tests */
     const char *names[RC_CLI_MAX_VARIANTS + 1]; /* files as the outputs name them (NULL: as given) */
     bool inside;                          /* dir is inside the caller's own output directory: write it directly */
+    bool allow_large;                     /* --allow-large: no work limit (the caller checked its own) */
     double speed, dpi;                    /* modal table speed m/s (20), PNG resolution (150) */
 } rc_cli_compare_job;
 /// Run compare (prints errors); the exit status, RC_EXIT_THRESHOLD when a threshold fails.

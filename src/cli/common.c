@@ -184,6 +184,12 @@ static int check_speed(const char *cmd, const char *what, double v)
 int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
                           double designs, double wheelbase_m, bool allow_large)
 {
+    return rc_cli_check_work(cmd, ms, n_missions, opt, 1, 1, designs, wheelbase_m, allow_large);
+}
+
+/* Speeds and frequency range within what a ride analysis can mean. */
+static int check_ranges(const char *cmd, const rc_analysis_options *opt)
+{
     int rc = check_speed(cmd, "linearisation speed", opt->frf_speed);
     for (int i = 0; i < opt->n_speeds && !rc; i++) rc = check_speed(cmd, "speeds", opt->speeds[i]);
     if (!rc) rc = check_speed(cmd, "Nyquist speed", opt->nyquist_speed);
@@ -193,20 +199,33 @@ int rc_cli_check_analysis(const char *cmd, const rc_mission *ms, int n_missions,
                 "analysis can mean), found %g Hz\n", cmd, RC_MAX_FREQ_HZ, fmax);
         rc = RC_EXIT_INPUT;
     }
+    return rc;
+}
+
+int rc_cli_check_work(const char *cmd, const rc_mission *ms, int n_missions, const rc_analysis_options *opt,
+                      double analyses, double held, double designs, double wheelbase_m, bool allow_large)
+{
+    int rc = check_ranges(cmd, opt);
     if (rc) return rc;
-    rc_work w;
-    if (rc_analysis_work(ms, n_missions, opt, designs, wheelbase_m, &w) != RC_OK) {
+    rc_work one, all;
+    if (rc_analysis_work(ms, n_missions, opt, 0, wheelbase_m, &one) != RC_OK ||
+        rc_analysis_work(ms, n_missions, opt, designs, wheelbase_m, &all) != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
         return RC_EXIT_FAIL;
     }
+    /* every analysis after the first, and the design evaluations beyond one analysis */
+    double terms = all.evaluations + (analyses - 1) * one.evaluations, bytes = held * one.bytes;
     rc_cli_info("work estimate: %.3g quadrature terms (limit %.3g), %.0f MiB of results (limit %.0f MiB)",
-                w.evaluations, RC_WORK_LIMIT, w.bytes / 1048576, RC_MEMORY_LIMIT / 1048576);
-    if (allow_large || (w.evaluations <= RC_WORK_LIMIT && w.bytes <= RC_MEMORY_LIMIT)) return RC_EXIT_OK;
+                terms, RC_WORK_LIMIT, bytes / 1048576, RC_MEMORY_LIMIT / 1048576);
+    if (allow_large || (terms <= RC_WORK_LIMIT && bytes <= RC_MEMORY_LIMIT)) return RC_EXIT_OK;
+    char count[80] = "";
+    if (analyses != 1) snprintf(count, sizeof count, ", %.0f analyses", analyses);
+    const char *hint = analyses != 1 ? "fewer designs (variants, --max-iterations) or missions, fewer quadrature_panels"
+                                     : "a coarser grid (--df), a lower --fmax, fewer missions or a smaller sensitivity grid";
     fprintf(stderr, "ridecomfort %s: error: expected an analysis within %.3g quadrature terms and %.0f MiB, "
-            "found %.3g terms and %.0f MiB (%d frequency points, %d missions, %.0f designs): use a coarser grid "
-            "(--df), a lower --fmax, fewer missions or a smaller sensitivity grid, or --allow-large\n",
-            cmd, RC_WORK_LIMIT, RC_MEMORY_LIMIT / 1048576, w.evaluations, w.bytes / 1048576, opt->grid.n,
-            n_missions, designs);
+            "found %.3g terms and %.0f MiB (%d frequency points, %d missions%s, %.0f designs): use %s, or --allow-large\n",
+            cmd, RC_WORK_LIMIT, RC_MEMORY_LIMIT / 1048576, terms, bytes / 1048576, opt->grid.n,
+            n_missions, count, designs, hint);
     return RC_EXIT_INPUT;
 }
 

@@ -50,6 +50,8 @@ static int parse(int argc, char **argv, compare_options *o)
           .def = "SOURCE_DATE_EPOCH, or the base file's modification date", .help = "date of the sheet" },
         { .name = "dpi", .type = RC_OPT_NUMBER, .to.num = &o->dpi, .def = "150", .help = "PNG resolution of the figures",
           .min = 1, .max = 1200 },
+        { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
+          .help = "allow more work than the limit (the estimate of every design's analysis; -v prints it)" },
     };
     const rc_cli_command c = {
         "compare", "BASE.yaml [VARIANT.yaml...] [--frf TEST.yaml ...] [--mission M.yaml ...] [--thresholds T.yaml] -o DIR",
@@ -114,8 +116,8 @@ static int load_inputs(compare_options *o, loaded *ds, rc_mission *ms, rc_thresh
     return bad ? RC_EXIT_INPUT : RC_EXIT_OK;
 }
 
-/* Analysis of one design: modes at the given speed, |H*| at each mission's mean speed, static sag. */
-static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms, rc_cmp_design *out)
+/* What each design's analysis computes: modes at the given speed, |H*| at each mission's mean speed. */
+static rc_analysis_options analysis_options(const compare_options *o, const rc_mission *ms)
 {
     rc_analysis_options opt = rc_analysis_defaults();
     opt.frf_speed = o->speed;
@@ -126,6 +128,22 @@ static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms
         for (int s = 0; s < opt.n_speeds; s++) seen |= fabs(opt.speeds[s] - V) < 1e-9;
         if (!seen && opt.n_speeds < RC_MAX_SPEEDS) opt.speeds[opt.n_speeds++] = V;
     }
+    return opt;
+}
+
+/* The work estimate of every design's analysis, before any (the longest wheelbase: most speed nodes). */
+static int check_work(const compare_options *o, const loaded *ds, const rc_mission *ms)
+{
+    double p = 0;
+    for (int i = 0; i < o->n_files; i++) p = fmax(p, ds[i].measured ? ds[i].test.wheelbase : ds[i].vehicle.wheelbase);
+    rc_analysis_options opt = analysis_options(o, ms);
+    return rc_cli_check_work("compare", ms, o->n_missions, &opt, o->n_files, o->n_files, 0, p, o->allow_large);
+}
+
+/* Analysis of one design: modes at the given speed, |H*| at each mission's mean speed, static sag. */
+static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms, rc_cmp_design *out)
+{
+    rc_analysis_options opt = analysis_options(o, ms);
     if (!d->measured && rc_model_create(&d->vehicle, &d->model) != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: cannot build the model\n", d->vehicle.name);
         return RC_EXIT_FAIL;
@@ -224,6 +242,7 @@ int rc_cli_compare_run(rc_cli_compare_job *job)
     char date[16];
     if (!ds || !cd) rc = RC_EXIT_FAIL;
     if (!rc) rc = load_inputs(&o, ds, ms, &th);
+    if (!rc) rc = check_work(&o, ds, ms);
     if (!rc) rc = rc_cli_date("compare", o.date, NULL, o.files[0], date);
     for (int i = 0; i < o.n_files && !rc; i++) {
         cd[i].file = o.names[i] ? o.names[i] : o.files[i];

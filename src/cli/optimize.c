@@ -30,6 +30,7 @@ typedef struct {
     int n_missions;
     int max_iterations;
     double tolerance, speed, dpi;
+    bool allow_large;
 } optimize_options;
 
 /* The search path, one entry per design evaluated. */
@@ -97,6 +98,8 @@ static int parse(int argc, char **argv, optimize_options *o)
           .def = "SOURCE_DATE_EPOCH, or the vehicle file's modification date", .help = "date of the compare sheet" },
         { .name = "dpi", .type = RC_OPT_NUMBER, .to.num = &o->dpi, .def = "150", .help = "PNG resolution of the figures",
           .min = 1, .max = 1200 },
+        { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
+          .help = "allow more work than the limit (the estimate of the most designs the search may evaluate; -v prints it)" },
     };
     const rc_cli_command c = {
         "optimize", "VEHICLE.yaml --vary PATH=LO:HI [--vary ...] --minimize RESULT[@MISSION] [--constraint EXPR ...] -o DIR",
@@ -586,7 +589,7 @@ static int write_outputs(const outputs *w, const char *dir)
     rc_figure_destroy(f);
     /* the compare sheet of the optimum against the input, through the written variant file */
     rc_cli_compare_job job = { .n_files = 2, .n_vehicles = 2, .thresholds = NULL, .date = w->o->date, .speed = w->o->speed,
-                               .dpi = w->o->dpi };
+                               .dpi = w->o->dpi, .allow_large = true /* in the estimate of optimize */ };
     char optimum[4200], cdir[4200], shown[4200];
     snprintf(optimum, sizeof optimum, "%s/optimum.yaml", dir);
     snprintf(shown, sizeof shown, "%s/optimum.yaml", w->o->dir);
@@ -602,6 +605,29 @@ static int write_outputs(const outputs *w, const char *dir)
 }
 
 /* ---- the command ---- */
+
+/* Whether every result of p is one the design engine computes. */
+static bool engine_problem(const rc_opt_problem *p)
+{
+    bool ok = rc_opt_engine_result(p->objective);
+    for (int i = 0; i < p->n_constraints; i++) ok &= rc_opt_engine_result(p->con[i].result);
+    return ok;
+}
+
+/* The work estimate before the search: at most N + 1 designs to start and
+ * N + 2 per simplex iteration (reflection, expansion or contraction, and a
+ * shrink of N), each through the design engine or a full analysis, and the
+ * two analyses of the compare sheet. */
+static int check_work(const optimize_options *o, const rc_mission *ms, const rc_opt_problem *p, const rc_vehicle *base)
+{
+    double n = p->n_params, designs = (n + 1) + (double)o->max_iterations * (n + 2);
+    bool engine = engine_problem(p);
+    rc_analysis_options opt = rc_analysis_defaults();
+    opt.frf_speed = o->speed;
+    opt.n_speeds = 0;
+    return rc_cli_check_work("optimize", ms, o->n_missions, &opt, engine ? 2 : 2 + designs, 2, engine ? designs : 0,
+                             base->wheelbase, o->allow_large);
+}
 
 static int search(const optimize_options *o, const rc_vehicle_source *src, const rc_mission *ms, const rc_opt_problem *p,
                   rc_opt_result *res, path_log *log)
@@ -677,6 +703,7 @@ int rc_cli_optimize(int argc, char **argv)
     if (!rc && rc_vehicle_source_apply(src, NULL, 0, &base, &d) != RC_OK) { rc_cli_print_diags(&d); rc = RC_EXIT_INPUT; }
     rc_diag_list_clear(&d);
     char date[16];
+    if (!rc) rc = check_work(&o, ms, &p, &base);
     if (!rc) rc = rc_cli_date("optimize", o.date, NULL, o.vehicle, date);
     o.date = date;
     rc_opt_result res;
