@@ -35,6 +35,9 @@ Variants against a base design: DIR/comparison.pdf (keys that differ, modes, ind
 *--dpi*
 	PNG resolution of the figures (default: 150)
 
+*--allow-large*
+	run even when the work estimate of every design's analysis is beyond the limit (see README)
+
 *-q, --quiet*
 	no notes or progress on stderr (errors only)
 

@@ -41,6 +41,9 @@ Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints 
 *--dpi*
 	PNG resolution of the figures (default: 150)
 
+*--allow-large*
+	run even when the work estimate of the most designs the search may evaluate is beyond the limit (see README)
+
 *-q, --quiet*
 	no notes or progress on stderr (errors only)
 
