@@ -100,6 +100,8 @@ bad() { # expected message, command...
     got=$?
     [ "$got" -eq 2 ] || { echo "FAIL: '$want': exit status $got, expected 2"; cat "$tmp/err"; fail=1; }
     grep -qF -- "$want" "$tmp/err" || { echo "FAIL: expected '$want' in:"; cat "$tmp/err"; fail=1; }
+    # said once (issue 9: no repeated text), not once per swept value
+    [ "$(grep -cF -- "$want" "$tmp/err")" -le 1 ] || { echo "FAIL: '$want' repeated:"; cat "$tmp/err"; fail=1; }
     [ -e "$tmp/bad" ] && { echo "FAIL: '$want': output written"; fail=1; }
 }
 S="$rc sweep $veh --mission $ms/urban.yaml -o $tmp/bad"

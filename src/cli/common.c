@@ -35,9 +35,23 @@ static void print_source_line(const char *file, int line, int col)
     fclose(f);
 }
 
+/* Whether diagnostic i repeats an earlier one word for word (a bad key path
+ * is found once per swept value). */
+static bool repeats_earlier(const rc_diag_list *d, size_t i)
+{
+    const rc_diag *a = &d->items[i];
+    for (size_t j = 0; j < i; j++) {
+        const rc_diag *b = &d->items[j];
+        if (a->line == b->line && a->column == b->column && !strcmp(a->file, b->file) && !strcmp(a->message, b->message))
+            return true;
+    }
+    return false;
+}
+
 void rc_cli_print_diags(const rc_diag_list *d)
 {
     for (size_t i = 0; i < d->n; i++) {
+        if (repeats_earlier(d, i)) continue;
         char *s = rc_diag_format(d, i);
         if (!s) continue;
         fprintf(stderr, "%s\n", s);
