@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Time-domain simulation of the non-linear model against the linear theory. */
 #include <complex.h>
+#include <stdbool.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -295,6 +296,142 @@ static void test_damper_curve(void)
     rc_model_destroy(m);
 }
 
+/* Sum of a PSD over the Welch bins in [lo, hi) Hz; axis a (0 x, 1 z). */
+static double band(const rc_ride_result *r, int a, double lo, double hi, bool sim)
+{
+    double s = 0;
+    int o = a ? r->saddle_z : r->saddle_x;
+    for (int i = 0; i < r->n_f; i++) {
+        double f = i * r->df;
+        if (f >= lo && f < hi) s += sim ? r->welch[o * r->n_f + i] : r->fd_psd[a * r->n_f + i];
+    }
+    return s;
+}
+
+static rc_ride_result *ride_linear(const rc_model *m, const rc_mission *ms, double duration, double lambda_min)
+{
+    rc_ride_options o = rc_ride_defaults();
+    o.duration = duration;
+    o.linear_elements = true;
+    o.road.lambda_min = lambda_min;
+    rc_ride_result *r;
+    char why[256];
+    rc_status st = rc_ride(m, ms, &o, &r, why, sizeof why);
+    CHECK(st == RC_OK, "ride: %s %s", rc_status_str(st), why);
+    return st == RC_OK ? r : NULL;
+}
+
+/* The default run (60 s, seed 1, beta 4, 4 on 5-35 m/s, wavelengths down to
+ * 0.2 m) of the linear vehicle on the very good road against the
+ * frequency-domain mission PSD. Measured (seeds 1, 2, 3), ratio simulated /
+ * frequency domain of the PSD summed over each band:
+ *   1-15 Hz  x 1.026, 1.000, 1.101   z 1.070, 0.976, 1.094
+ *   2-4 Hz   x 1.015, 0.911, 1.105   z 1.073, 0.983, 1.188
+ *   4-8 Hz   x 1.207, 1.077, 1.128   z 1.123, 0.954, 0.918
+ *   8-15 Hz  x 1.011, 1.048, 1.085   z 0.990, 0.995, 1.123
+ *   1-2 Hz   x 2.418, 1.758, 1.967   z 1.432, 0.798, 0.893
+ * so: 1-15 Hz within 15 %, each octave from 2 Hz within 30 % (the Monte
+ * Carlo spread of one 60 s run, 29 Welch segments), 1-2 Hz z within 50 %
+ * (few independent long wavelengths at each speed: 240 s gives 1.005); the x
+ * axis below 2 Hz is not the road's: the sweep's own acceleration changes
+ * (2 m/s^2 at the ends) put 1.8-2.4 times the linear PSD there at 60 s and
+ * 1.12 at 240 s (a 4 times slower sweep), so only an upper bound of 3. */
+static void test_default_run(const rc_model *m)
+{
+    rc_mission ms = rc_mission_defaults();
+    ms.speed.a = ms.speed.b = 4;
+    rc_road_from_class("very_good", &ms.road);
+    rc_ride_result *r = ride_linear(m, &ms, 60, 0.2);
+    if (!r) return;
+    static const double lo[4] = { 2, 4, 8, 1 }, hi[4] = { 4, 8, 15.01, 2 };
+    for (int a = 0; a < 2; a++) {
+        double q = band(r, a, 1, 15.01, true) / band(r, a, 1, 15.01, false);
+        fprintf(stderr, "default run, saddle %c: 1-15 Hz %.3f", a ? 'z' : 'x', q);
+        CHECK_NEAR(q, 1, 0.15, 0);
+        for (int k = 0; k < 4; k++) {
+            double b = band(r, a, lo[k], hi[k], true) / band(r, a, lo[k], hi[k], false);
+            fprintf(stderr, ", %g-%g Hz %.3f", lo[k], hi[k], b);
+            if (k < 3) CHECK_NEAR(b, 1, 0.30, 0);
+            else if (a == 1) CHECK_NEAR(b, 1, 0.50, 0);
+            else CHECK(b < 3, "x below 2 Hz %g", b);
+        }
+        fprintf(stderr, "\n");
+    }
+    rc_ride_result_destroy(r);
+}
+
+/* The short wavelengths at low speed: uniform 5-8 m/s, where 8-15 Hz comes
+ * from wavelengths of 0.33-1 m. With the default 0.2 m band the simulated z
+ * PSD on 8-15 Hz is 1.061 (seed 1) and 1.052 (seed 2) of the linear one:
+ * within 20 %. With the band cut at 1 m (the old test band) it is 1e-4 of it,
+ * which this check catches (below 0.5). The profile's band reaches 20 Hz at
+ * the lowest speed: omega_max * vmin >= 20 Hz. */
+static void test_low_speed_band(const rc_model *m)
+{
+    rc_mission ms = rc_mission_defaults();
+    ms.speed.vmin = 5;
+    ms.speed.vmax = 8;
+    rc_road_from_class("very_good", &ms.road);
+    const double lambda[2] = { 0.2, 1.0 };
+    for (int k = 0; k < 2; k++) {
+        rc_ride_result *r = ride_linear(m, &ms, 60, lambda[k]);
+        if (!r) return;
+        double q = band(r, 1, 8, 15.01, true) / band(r, 1, 8, 15.01, false);
+        fprintf(stderr, "5-8 m/s, shortest wavelength %g m: z 8-15 Hz ratio %.4g, band to %.3g Hz at 5 m/s\n",
+                lambda[k], q, r->profile->omega_max * ms.speed.vmin);
+        if (k == 0) {
+            CHECK_NEAR(q, 1, 0.20, 0);
+            CHECK(r->profile->omega_max * ms.speed.vmin >= 20 - 1e-9, "band %g Hz", r->profile->omega_max * 5);
+        } else {
+            CHECK(q < 0.5, "1 m band: ratio %g", q);
+        }
+        rc_ride_result_destroy(r);
+    }
+}
+
+/* Fraction of the analysed samples whose forward speed is outside [vmin, vmax]. */
+static double outside(const rc_ride_result *r, const rc_speed_density *d, double *dev)
+{
+    const rc_sim_result *s = r->sim;
+    int n = 0;
+    *dev = 0;
+    for (int i = r->first; i < s->n; i++) {
+        n += s->speed[i] < d->vmin || s->speed[i] > d->vmax;
+        *dev = fmax(*dev, fabs(s->speed[i] - s->speed_ref[i]));
+    }
+    return (double)n / (s->n - r->first);
+}
+
+/* Speed controller: the full (non-linear) scooter on the very good road,
+ * mean-speed mission, 20 s (a sweep at the 2 m/s^2 bound over most of it) and
+ * 60 s. Before the reference went through the same low-pass as the measured
+ * speed, 5.4 % (20 s) and 1.6 % (60 s) of the time was outside 5-35 m/s;
+ * now 0 of the samples (measured): bound 0.5 %; the speed within 0.5 m/s of
+ * the reference (measured 0.21 and 0.24 m/s; the ride's own surge is in it). */
+static void test_speed_control(const rc_model *m)
+{
+    rc_mission ms = rc_mission_defaults();
+    ms.speed.a = ms.speed.b = 4;
+    rc_road_from_class("very_good", &ms.road);
+    const double dur[2] = { 20, 60 };
+    for (int k = 0; k < 2; k++) {
+        rc_ride_options o = rc_ride_defaults();
+        o.duration = dur[k];
+        o.frequency_domain = false;
+        rc_ride_result *r;
+        char why[256];
+        rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
+        CHECK(st == RC_OK, "ride %s", why);
+        if (st != RC_OK) return;
+        double dev, out = outside(r, &ms.speed, &dev);
+        fprintf(stderr, "speed control, %g s: outside the range %.4f of the time, max |v - v_ref| %.3f m/s\n",
+                dur[k], out, dev);
+        CHECK(out < 0.005, "outside %g", out);
+        CHECK(dev < 0.5, "deviation %g m/s", dev);
+        rc_ride_result_destroy(r);
+    }
+}
+
 int main(void)
 {
     test_damper_curve();
@@ -306,6 +443,9 @@ int main(void)
     test_sine(m, 20.0 / 12);
     test_seed(m);
     test_linear_psd(m);
+    test_default_run(m);
+    test_low_speed_band(m);
+    test_speed_control(m);
     rc_model_destroy(m);
     return CHECK_DONE();
 }

@@ -21,13 +21,23 @@ RC_BEGIN_DECLS
 /// sweeps (up, down, up, ...) over [vmin, vmax] whose time spent per unit
 /// speed is max(T' p(V), 1/a_max) per sweep, T' chosen so the sweeps last
 /// `duration`: the time density follows p(V) wherever the acceleration bound
-/// allows, and |a| <= a_max everywhere.
+/// allows, and |a| <= a_max everywhere. The reference driven is the
+/// piecewise-linear v(t) through the knots (held at its end values outside
+/// them) smoothed by a triangular kernel of half-width `smooth`: speed and
+/// acceleration continuous (the kernel keeps v within the knots' range and
+/// |a| <= a_max), so the planned acceleration has no step, whose 1/f
+/// spectrum would otherwise swamp the saddle's x PSD below 2 Hz.
 typedef struct {
     int n;                 ///< knots of the piecewise-linear v(t)
     /// s, m/s; t[0] = 0
     ///@{
     double *t, *v;
     ///@}
+    /// n: integrals of v from t[0] to t[i] (m) and of that (m s), for the kernel
+    ///@{
+    double *P, *Q;
+    ///@}
+    double smooth;         ///< s, half-width of the triangular kernel (1; 0: the knots' v(t) as it is)
     double lead_in;        ///< s at vmin before the first sweep
     double a_max;          ///< m/s^2
     double duration;       ///< s, of the sweeps (the lead-in excluded)
@@ -37,6 +47,11 @@ typedef struct {
 /// duration at a_max, RC_ERR_NOMEM.
 RC_API rc_status rc_speed_history_create(const rc_speed_density *d, double duration, double lead_in,
                                          double a_max, int sweeps, rc_speed_history **out);
+/// A history through given knots (t increasing from 0, v > 0), e.g. a replayed
+/// speed log; lead_in and duration as recorded, smooth as above (1 s).
+/// Errors: RC_ERR_INPUT (fewer than 2 knots, t not increasing), RC_ERR_NOMEM.
+RC_API rc_status rc_speed_history_from_knots(const double *t, const double *v, int n, double lead_in,
+                                            double a_max, rc_speed_history **out);
 RC_API void rc_speed_history_destroy(rc_speed_history *h);
 /// Reference speed and acceleration at t; an rc_speed_fn.
 RC_API void rc_speed_history_eval(const void *h, double t, double *v, double *a);

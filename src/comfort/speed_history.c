@@ -1,19 +1,48 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A reference speed history whose time spent at each speed follows a mission
- * density, with bounded acceleration. */
+ * density, or a replayed speed log, with bounded acceleration; smoothed by a
+ * triangular kernel so the planned acceleration is continuous. */
 #include "ridecomfort/ride.h"
 
 #include <math.h>
 #include <stdlib.h>
 
 #define GRID 2000 /* speed intervals per sweep */
+#define SMOOTH_S 1.0 /* s, half-width of the triangular kernel */
 
 void rc_speed_history_destroy(rc_speed_history *h)
 {
     if (!h) return;
     free(h->t);
     free(h->v);
+    free(h->P);
+    free(h->Q);
     free(h);
+}
+
+static rc_speed_history *history_alloc(int n)
+{
+    rc_speed_history *h = calloc(1, sizeof *h);
+    if (!h) return NULL;
+    size_t un = (size_t)n;
+    h->t = malloc(sizeof(double) * un);
+    h->v = malloc(sizeof(double) * un);
+    h->P = malloc(sizeof(double) * un);
+    h->Q = malloc(sizeof(double) * un);
+    if (!h->t || !h->v || !h->P || !h->Q) { rc_speed_history_destroy(h); return NULL; }
+    h->smooth = SMOOTH_S;
+    return h;
+}
+
+/* The integrals P (of v) and Q (of P) at the knots, exact for piecewise-linear v. */
+static void integrals(rc_speed_history *h)
+{
+    h->P[0] = h->Q[0] = 0;
+    for (int i = 1; i < h->n; i++) {
+        double u = h->t[i] - h->t[i - 1], v0 = h->v[i - 1], a = u > 0 ? (h->v[i] - v0) / u : 0;
+        h->P[i] = h->P[i - 1] + v0 * u + a * u * u / 2;
+        h->Q[i] = h->Q[i - 1] + h->P[i - 1] * u + v0 * u * u / 2 + a * u * u * u / 6;
+    }
 }
 
 /* Mean density over [a, b] by Simpson's rule on the interval (the grid is fine). */
@@ -48,10 +77,8 @@ rc_status rc_speed_history_create(const rc_speed_density *d, double duration, do
         if (sweep_time(pm, dv, mid, a_max) < per) lo = mid; else hi = mid;
     }
     double T = 0.5 * (lo + hi);
-    rc_speed_history *h = calloc(1, sizeof *h);
-    int n = 1 + (lead_in > 0) + sweeps * GRID;
-    if (h) { h->t = malloc(sizeof(double) * (size_t)n); h->v = malloc(sizeof(double) * (size_t)n); }
-    if (!h || !h->t || !h->v) { rc_speed_history_destroy(h); return RC_ERR_NOMEM; }
+    rc_speed_history *h = history_alloc(1 + (lead_in > 0) + sweeps * GRID);
+    if (!h) return RC_ERR_NOMEM;
     int k = 0;
     h->t[k] = 0; h->v[k++] = d->vmin;
     double t = 0;
@@ -68,21 +95,68 @@ rc_status rc_speed_history_create(const rc_speed_density *d, double duration, do
     h->lead_in = lead_in;
     h->a_max = a_max;
     h->duration = duration;
+    integrals(h);
     *out = h;
     return RC_OK;
+}
+
+rc_status rc_speed_history_from_knots(const double *t, const double *v, int n, double lead_in,
+                                      double a_max, rc_speed_history **out)
+{
+    *out = NULL;
+    if (n < 2 || t[0] != 0 || !(lead_in >= 0) || !(a_max > 0)) return RC_ERR_INPUT;
+    for (int i = 1; i < n; i++)
+        if (!(t[i] > t[i - 1]) || !(v[i] > 0)) return RC_ERR_INPUT;
+    rc_speed_history *h = history_alloc(n);
+    if (!h) return RC_ERR_NOMEM;
+    for (int i = 0; i < n; i++) { h->t[i] = t[i]; h->v[i] = v[i]; }
+    h->n = n;
+    h->lead_in = lead_in;
+    h->a_max = a_max;
+    h->duration = t[n - 1] - lead_in;
+    integrals(h);
+    *out = h;
+    return RC_OK;
+}
+
+/* The knots' piecewise-linear v(t), its integral P and P's integral Q at any
+ * t (held at the end values outside the knots). */
+static double raw(const rc_speed_history *h, double t, double *v, double *P, double *Q)
+{
+    int lo, last = h->n - 1;
+    if (t <= h->t[0]) lo = 0;
+    else if (t >= h->t[last]) lo = last;
+    else {
+        int hi = last;
+        lo = 0;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) / 2;
+            if (h->t[mid] <= t) lo = mid; else hi = mid;
+        }
+    }
+    double u = t - h->t[lo], v0 = h->v[lo], a = 0;
+    if (lo < last && t > h->t[0]) a = (h->v[lo + 1] - v0) / (h->t[lo + 1] - h->t[lo]);
+    *v = v0 + a * u;
+    *P = h->P[lo] + v0 * u + a * u * u / 2;
+    *Q = h->Q[lo] + h->P[lo] * u + v0 * u * u / 2 + a * u * u * u / 6;
+    return a;
 }
 
 void rc_speed_history_eval(const void *hv, double t, double *v, double *a)
 {
     const rc_speed_history *h = hv;
-    if (t <= h->t[0]) { *v = h->v[0]; *a = 0; return; }
-    if (t >= h->t[h->n - 1]) { *v = h->v[h->n - 1]; *a = 0; return; }
-    int lo = 0, hi = h->n - 1;
-    while (hi - lo > 1) {
-        int mid = (lo + hi) / 2;
-        if (h->t[mid] <= t) lo = mid; else hi = mid;
+    double tau = h->smooth;
+    if (!(tau > 0)) {
+        double P, Q;
+        *a = raw(h, t, v, &P, &Q);
+        return;
     }
-    double dt = h->t[hi] - h->t[lo];
-    *a = dt > 0 ? (h->v[hi] - h->v[lo]) / dt : 0;
-    *v = h->v[lo] + *a * (t - h->t[lo]);
+    /* triangular kernel (1 - |s|/tau)/tau on [-tau, tau]: the second
+     * difference of Q over tau^2 is the smoothed v, that of P its derivative */
+    double vm, Pm, Qm, v0, P0, Q0, vp, Pp, Qp;
+    raw(h, t - tau, &vm, &Pm, &Qm);
+    raw(h, t, &v0, &P0, &Q0);
+    raw(h, t + tau, &vp, &Pp, &Qp);
+    *v = (Qp - 2 * Q0 + Qm) / (tau * tau);
+    *a = (Pp - 2 * P0 + Pm) / (tau * tau);
 }

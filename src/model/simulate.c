@@ -9,8 +9,8 @@
  * explicit stability limit (about 3/|λ| ≈ 1 ms and more) is not below the
  * step the accuracy needs anyway to follow the road content that reaches
  * 175 Hz at 35 m/s (0.2 m shortest wavelength). An implicit method
- * (msbdf, rk4imp, bsimp) would need the 15×15 Jacobian by finite differences
- * (16 extra residual evaluations per Jacobian) for no larger step. Measured
+ * (msbdf, rk4imp, bsimp) would need the 17×17 Jacobian by finite differences
+ * (18 extra residual evaluations per Jacobian) for no larger step. Measured
  * on the reference scooter, 20 s of the mean-speed mission on the very good
  * road: rkf45 at rtol 1e-5 / atol 1e-6 took 41519 steps (249115 evaluations),
  * rkck 46166 steps (276997), rk8pd at 1e-6 / 1e-8 195236 steps (2538069);
@@ -24,14 +24,20 @@
  * continuous in the state: an embedded pair then only shortens a few steps
  * around each event instead of stalling on a force jump.
  *
- * State: q (7), q' (7), the integral of the speed error and the low-passed
- * speed (2). The speed controller sets the drive torque
+ * State: q (7), q' (7), the integral of the speed error, the low-passed
+ * speed and the low-passed reference (3). The speed controller sets the drive
+ * torque
  *     T = r [ m_eff (a_ref + kp e + ki ∫e) + F_drag(v_ref) + F_roll ]
- * with e = v_ref - v_f, v_f the forward speed through a first-order low-pass
- * (time constant 1 s: without it the controller answers the ride motion's own
- * surge at 2-5 Hz through the drive torque and its reaction, and the saddle's
- * x PSD there came out 4-10 times the linear model's, whose torque is
- * constant), kp = 1 1/s, ki = 0.1 1/s^2 (phase margin about 50°), r the rear wheel radius, m_eff the total mass plus the
+ * with e = LP(v_ref) - LP(v), both speeds through the same first-order
+ * low-pass (time constant 1 s: without it the controller answers the ride
+ * motion's own surge at 2-5 Hz through the drive torque and its reaction,
+ * and the saddle's x PSD there came out 4-10 times the linear model's, whose
+ * torque is constant). The planned acceleration a_ref is fed forward; the
+ * error compares like with like, so while the vehicle follows the plan e is
+ * zero. (Comparing the raw reference with the low-passed speed, as an earlier
+ * version did, read the filter's lag of a_ref * 1 s as a speed deficit and
+ * drove the vehicle ahead of the plan: 5.4 % of a 20 s mean-speed run was
+ * above vmax.) kp = 1 1/s, ki = 0.1 1/s^2, r the rear wheel radius, m_eff the total mass plus the
  * wheels' spin inertias over r², F_drag and F_roll feed-forward estimates
  * from the vehicle's aerodynamics and rolling resistance; the integral takes
  * up the rest. The surge and load transfer come from the torque through the
@@ -46,9 +52,10 @@
 #include <gsl/gsl_odeiv2.h>
 
 #define G_ACCEL 9.80665
-#define NY (2 * RC_NQ + 2)
+#define NY (2 * RC_NQ + 3)
 #define Y_INT (2 * RC_NQ)      /* integral of the speed error, m */
 #define Y_VF (2 * RC_NQ + 1)   /* low-passed forward speed, m/s */
+#define Y_VRF (2 * RC_NQ + 2)  /* low-passed reference speed, m/s */
 
 rc_sim_options rc_sim_defaults(void)
 {
@@ -78,7 +85,7 @@ static double drive_torque(const sim_ctx *c, double t, const double *y, double *
     const rc_vehicle *v = rc_model_vehicle(c->m);
     double vr, ar;
     c->o->speed(c->o->speed_ctx, t, &vr, &ar);
-    double e = vr - y[Y_VF];
+    double e = y[Y_VRF] - y[Y_VF];
     double drag = 0.5 * v->aero.air_density * v->aero.drag_area * vr * vr;
     if (vref_out) *vref_out = vr;
     return c->radius * (c->m_eff * (ar + c->o->speed_gain * e + c->o->speed_igain * y[Y_INT])
@@ -113,8 +120,9 @@ static int rhs(double t, const double *y, double *dy, void *params)
     rc_status st = rc_model_accel(c->m, &s, dy + RC_NQ);
     double vr, ar;
     c->o->speed(c->o->speed_ctx, t, &vr, &ar);
-    dy[Y_INT] = vr - y[Y_VF];
+    dy[Y_INT] = y[Y_VRF] - y[Y_VF];
     dy[Y_VF] = (y[RC_NQ + RC_Q_X] - y[Y_VF]) / c->o->speed_filter;
+    dy[Y_VRF] = (vr - y[Y_VRF]) / c->o->speed_filter;
     for (int i = 0; i < NY; i++)
         if (!isfinite(dy[i])) st = RC_ERR_INTEGRATION;
     if (st != RC_OK) { c->fail = st; return GSL_EBADFUNC; }
@@ -242,6 +250,7 @@ static rc_status initial_state(sim_ctx *c, double *y, char *why, size_t nw)
     memcpy(y + RC_NQ, s0.qd, sizeof s0.qd);
     y[Y_INT] = 0;
     y[Y_VF] = s0.qd[RC_Q_X];
+    y[Y_VRF] = vr;
     double t0 = drive_torque(c, 0, y, NULL);
     if (c->o->speed_igain > 0)
         y[Y_INT] = (s0.drive_torque - t0) / (c->radius * c->m_eff * c->o->speed_igain);
