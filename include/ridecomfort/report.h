@@ -23,6 +23,7 @@ typedef struct {
     rc_progress_fn progress;      ///< progress of the animations and pages, or NULL
     rc_note_fn note;              ///< notes (a template section naming a mission not in the run), or NULL
     void *user;                   ///< passed to progress and note
+    int animation_frames;         ///< frames per mode loop (8-480), or 0 for rc_anim_defaults()'s 48
 } rc_report_input;
 
 /// A section that names missions not in the run shows those of them that are

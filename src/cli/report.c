@@ -27,13 +27,14 @@ typedef struct {
     const char *missions[MAX_MISSIONS];
     int n_missions;
     double dpi;
+    int frames;
     bool no_anim;
     bool allow_large;
 } report_options;
 
 static int parse(int argc, char **argv, report_options *o)
 {
-    *o = (report_options){ .tpl_path = rc_cli_default_template(), .dpi = 150 };
+    *o = (report_options){ .tpl_path = rc_cli_default_template(), .dpi = 150, .frames = 48 };
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
           .def = "the template's", .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
@@ -51,6 +52,8 @@ static int parse(int argc, char **argv, report_options *o)
           .def = "150", .help = "PNG resolution of the figures", .min = 0, .max = 1200 },
         { .name = "no-animations", .type = RC_OPT_FLAG, .to.flag = &o->no_anim,
           .help = "leave out the animation sections (no OSMesa rendering)" },
+        { .name = "frames", .type = RC_OPT_INT, .to.i = &o->frames, .metavar = "N", .def = "48",
+          .help = "frames per mode animation loop", .min = 8, .max = 480 },
         { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
           .help = "run even when the work estimate is beyond the limit (see README)" },
     };
@@ -69,120 +72,156 @@ static int parse(int argc, char **argv, report_options *o)
     return rc;
 }
 
-int rc_cli_report(int argc, char **argv)
+/* The inputs of a report: a vehicle or a rig test, the template, the missions
+ * (the template's without --mission) and the date. Static: the vehicle and the
+ * test are large and the command runs once. */
+typedef struct {
+    rc_vehicle v;
+    rc_rig_test test;
+    rc_template tpl;
+    rc_mission ms[MAX_MISSIONS];
+    int n_missions;
+    const char *vehicle_file; /* the vehicle file, or the rig test's */
+    char date[16];
+} report_inputs;
+
+static int load_inputs(report_options *o, report_inputs *in)
 {
-    report_options o;
-    int rc = parse(argc, argv, &o);
-    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
-    const char *vehicle = o.vehicle, *tpl_path = o.tpl_path, *dir = o.dir, *date_opt = o.date;
-    const char **mission_paths = o.missions;
-    int n_missions = o.n_missions;
-    double dpi = o.dpi;
-    bool anim = !o.no_anim;
-    static rc_vehicle v;
-    static rc_rig_test test;
-    if (o.frf) {
+    int rc;
+    in->vehicle_file = o->vehicle;
+    if (o->frf) {
         rc_diag_list dt = { 0 };
-        rc = rc_cli_load_failed(o.frf, rc_config_load_rig(o.frf, &test, &dt), &dt);
+        rc = rc_cli_load_failed(o->frf, rc_config_load_rig(o->frf, &in->test, &dt), &dt);
         rc_diag_list_clear(&dt);
-        memset(&v, 0, sizeof v);
-        snprintf(v.name, sizeof v.name, "%s (rig test)", test.name);
-        vehicle = o.frf;
-    } else rc = rc_cli_load_vehicle(vehicle, &v);
-    static rc_template tpl;
+        memset(&in->v, 0, sizeof in->v);
+        snprintf(in->v.name, sizeof in->v.name, "%s (rig test)", in->test.name);
+        in->vehicle_file = o->frf;
+    } else rc = rc_cli_load_vehicle(o->vehicle, &in->v);
     rc_diag_list d = { 0 };
     int bad = rc;
-    int e = rc_cli_load_failed(tpl_path, rc_config_load_template(tpl_path, &tpl, &d), &d);
+    int e = rc_cli_load_failed(o->tpl_path, rc_config_load_template(o->tpl_path, &in->tpl, &d), &d);
     if (e > bad) bad = e;
     rc_diag_list_clear(&d);
     if (bad) return bad;
-    if (n_missions == 0) {
-        for (int k = 0; k < tpl.n_missions; k++) mission_paths[n_missions++] = tpl.missions[k];
-        if (n_missions == 0) {
-            fprintf(stderr, "ridecomfort report: error: %s lists no missions: give --mission\n", tpl_path);
+    if (o->n_missions == 0) {
+        for (int k = 0; k < in->tpl.n_missions; k++) o->missions[o->n_missions++] = in->tpl.missions[k];
+        if (o->n_missions == 0) {
+            fprintf(stderr, "ridecomfort report: error: %s lists no missions: give --mission\n", o->tpl_path);
             return RC_EXIT_INPUT;
         }
     }
-    rc_mission ms[MAX_MISSIONS];
-    for (int k = 0; k < n_missions; k++) {
-        e = rc_cli_load_failed(mission_paths[k], rc_config_load_mission(mission_paths[k], &ms[k], &d), &d);
+    in->n_missions = o->n_missions;
+    for (int k = 0; k < o->n_missions; k++) {
+        e = rc_cli_load_failed(o->missions[k], rc_config_load_mission(o->missions[k], &in->ms[k], &d), &d);
         if (e > bad) bad = e;
         rc_diag_list_clear(&d);
     }
     if (bad) return bad;
-    char date[16];
-    if ((rc = rc_cli_date("report", date_opt, tpl.date, vehicle, date))) return rc;
+    return rc_cli_date("report", o->date, in->tpl.date, in->vehicle_file, in->date);
+}
 
+/* The analysis the template's sections need: their speeds, the Nyquist
+ * section's frequency and speed; *designs, the sensitivity maps' designs. */
+static rc_analysis_options template_analysis(const rc_template *tpl, double *designs)
+{
     rc_analysis_options opt = rc_analysis_defaults();
-    opt.frf_speed = tpl.frf_speed;
+    opt.frf_speed = tpl->frf_speed;
     opt.n_speeds = 0;
-    for (int i = 0; i < tpl.n_sections; i++) {
-        const rc_section *s = &tpl.sections[i];
+    *designs = 0;
+    for (int i = 0; i < tpl->n_sections; i++) {
+        const rc_section *s = &tpl->sections[i];
         for (int k = 0; k < s->n_speeds; k++) add_speed(&opt, s->speeds[k]);
         if (s->type == RC_SEC_FIGURE && s->figure == RC_FIG_NYQUIST) {
             opt.nyquist_freq = s->nyquist_freq;
             opt.nyquist_speed = s->speed;
         }
+        if (s->type == RC_SEC_FIGURE && s->figure == RC_FIG_SENSITIVITY)
+            *designs += 2.0 * s->grid * s->grid; /* two maps of grid x grid designs */
     }
     if (opt.n_speeds == 0) add_speed(&opt, opt.frf_speed);
-    double designs = 0; /* a sensitivity figure: two maps of grid x grid designs */
-    for (int i = 0; i < tpl.n_sections; i++)
-        if (tpl.sections[i].type == RC_SEC_FIGURE && tpl.sections[i].figure == RC_FIG_SENSITIVITY)
-            designs += 2.0 * tpl.sections[i].grid * tpl.sections[i].grid;
-    if ((rc = rc_cli_check_analysis("report", ms, n_missions, &opt, o.frf ? 0 : designs,
-                                    o.frf ? test.wheelbase : v.wheelbase, o.allow_large))) {
-        rc_rig_test_free(&test);
-        return rc;
+    return opt;
+}
+
+static int exit_status(rc_status st)
+{
+    return st == RC_ERR_INPUT ? RC_EXIT_INPUT
+         : st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
+}
+
+/* report.pdf, the figures and results.json into the staging directory. */
+static int write_report(const report_options *o, const report_inputs *in, const rc_model *m,
+                        const rc_results *r, const char *stage)
+{
+    char why[400];
+    rc_report_input ri = { &in->v, in->vehicle_file, m, &in->tpl, r, in->date, o->dpi, !o->no_anim,
+                           rc_cli_show_progress() ? rc_cli_progress : NULL, rc_cli_library_note, NULL,
+                           o->frames };
+    rc_status st = rc_report_write(&ri, stage, why, sizeof why);
+    if (st != RC_OK) {
+        const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
+        fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
+        return exit_status(st);
     }
-    /* the inputs are valid: lock the output directory before the work, so that
-     * a second run on it fails at once; write into a staging directory that is
-     * swapped in for dir when complete */
+    rc_outfile of;
+    int wbad = rc_out_open(&of, stage, "results.json");
+    if (!wbad) {
+        if (rc_results_write_json(of.f, &in->v, r)) { rc_out_abort(&of); wbad = -1; }
+        else wbad = rc_out_commit(&of);
+    }
+    if (wbad) {
+        char what[4200];
+        snprintf(what, sizeof what, "cannot write %s/results.json", o->dir);
+        rc_cli_write_error(what);
+        return RC_EXIT_FAIL;
+    }
+    return RC_EXIT_OK;
+}
+
+/* Analysis and report in the locked output directory (swapped in when complete). */
+static int analyze_and_write(const report_options *o, const report_inputs *in, const rc_analysis_options *opt)
+{
     rc_outdir *od;
-    if ((rc = rc_cli_outdir_begin(dir, &od))) { rc_rig_test_free(&test); return rc; }
+    int rc = rc_cli_outdir_begin(o->dir, &od);
+    if (rc) return rc;
     rc_model *m = NULL;
-    if (!o.frf && rc_model_create(&v, &m) != RC_OK) {
+    if (!o->frf && rc_model_create(&in->v, &m) != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
-        rc_rig_test_free(&test);
         return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }
     rc_results *r;
     char why[400];
-    rc_frf_source src = { m, o.frf ? &test : NULL };
-    rc_status st = rc_analyze_source(&src, ms, n_missions, &opt, &r, why, sizeof why);
+    rc_frf_source src = { m, o->frf ? &in->test : NULL };
+    rc_status st = rc_analyze_source(&src, in->ms, in->n_missions, opt, &r, why, sizeof why);
     if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
+        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", in->v.name, rc_status_str(st), why);
         rc_model_destroy(m);
-        rc_rig_test_free(&test);
         return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);
     }
     rc_cli_validity_notes(r);
-    int exit_code = RC_EXIT_OK;
-    const char *stage = rc_outdir_path(od);
-    rc_report_input in = { &v, vehicle, m, &tpl, r, date, dpi, anim,
-                           rc_cli_show_progress() ? rc_cli_progress : NULL, rc_cli_library_note, NULL };
-    st = rc_report_write(&in, stage, why, sizeof why);
-    if (st != RC_OK) {
-        const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
-        fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
-        exit_code = st == RC_ERR_INPUT ? RC_EXIT_INPUT
-                  : st == RC_ERR_IO || st == RC_ERR_NOMEM || st == RC_ERR_GL ? RC_EXIT_FAIL : RC_EXIT_NUMERIC;
-    } else {
-        rc_outfile of;
-        int wbad = rc_out_open(&of, stage, "results.json");
-        if (!wbad) {
-            if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); wbad = -1; }
-            else wbad = rc_out_commit(&of);
-        }
-        if (wbad) {
-            char what[4200];
-            snprintf(what, sizeof what, "cannot write %s/results.json", dir);
-            rc_cli_write_error(what);
-            exit_code = RC_EXIT_FAIL;
-        }
-    }
-    exit_code = rc_cli_outdir_end(od, exit_code);
+    rc = rc_cli_outdir_end(od, write_report(o, in, m, r, rc_outdir_path(od)));
     rc_results_destroy(r);
     rc_model_destroy(m);
-    rc_rig_test_free(&test);
-    return exit_code;
+    return rc;
+}
+
+int rc_cli_report(int argc, char **argv)
+{
+    report_options o;
+    int rc = parse(argc, argv, &o);
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+    static report_inputs in;
+    if ((rc = load_inputs(&o, &in))) {
+        rc_rig_test_free(&in.test);
+        return rc;
+    }
+    double designs;
+    rc_analysis_options opt = template_analysis(&in.tpl, &designs);
+    /* the inputs are valid: lock the output directory before the work, so that
+     * a second run on it fails at once; write into a staging directory that is
+     * swapped in for dir when complete */
+    rc = rc_cli_check_analysis("report", in.ms, in.n_missions, &opt, o.frf ? 0 : designs,
+                               o.frf ? in.test.wheelbase : in.v.wheelbase, o.allow_large);
+    if (!rc) rc = analyze_and_write(&o, &in, &opt);
+    rc_rig_test_free(&in.test);
+    return rc;
 }

@@ -608,6 +608,7 @@ static rc_status render_animations(const rc_report_input *in, figure_set *fs, co
     rc_anim_options ao = rc_anim_defaults();
     ao.progress = in->progress;
     ao.progress_user = in->user;
+    if (in->animation_frames) ao.frames = in->animation_frames;
     rc_status st = rc_renderer_create(in->model, ao.width, ao.height, &ren, why, n);
     for (int i = 0; i < r->modes.n && i < RC_MAX_MODES && st == RC_OK; i++)
         if (!r->modes.mode[i].overdamped)

@@ -394,150 +394,200 @@ static void safe_name(const char *in, char *out, size_t n)
     out[k] = 0;
 }
 
+/* What every CSV of rc_results_write_csv shares: the frequency column, a
+ * scratch area of 8 * RC_FRF_MAX_OUT columns and the table being filled. */
+typedef struct {
+    const char *dir;
+    const rc_results *r;
+    const double *freq; /* n_f, Hz */
+    double *tmp;        /* 8 * RC_FRF_MAX_OUT columns of n_f */
+    csv_table *t;
+    size_t nfs;
+} csv_ctx;
+
+/* An empty table whose first column is the frequency. */
+static csv_table *csv_begin(const csv_ctx *c)
+{
+    memset(c->t, 0, sizeof *c->t);
+    csv_add(c->t, "frequency_hz", c->freq);
+    return c->t;
+}
+
+/* frf.csv: real and imaginary parts to each wheel; measured FRFs add their coherence. */
+static int write_frf_csv(const csv_ctx *c)
+{
+    const rc_results *r = c->r;
+    const int nf = r->n_f;
+    csv_table *t = csv_begin(c);
+    char h[128];
+    int bad = 0;
+    for (int o = 0; o < r->n_out; o++)
+        for (int k = 0; k < 2; k++)
+            for (int part = 0; part < 2; part++) {
+                double *col = &c->tmp[((size_t)(o * 4 + k * 2 + part)) * c->nfs];
+                for (int i = 0; i < nf; i++) {
+                    double complex v = r->H[((size_t)i * r->n_out + o) * 2 + k];
+                    col[i] = part ? cimag(v) : creal(v);
+                }
+                snprintf(h, sizeof h, "%s_%s_%s [%s]", r->out_name[o], k ? "rear" : "front", part ? "im" : "re", unit_of(r, o));
+                csv_add(t, h, col);
+            }
+    double *coh = r->measured ? malloc(c->nfs * 2 * r->n_out * sizeof *coh) : NULL;
+    for (int o = 0; o < r->n_out && coh; o++)
+        for (int k = 0; k < 2; k++) {
+            double *col = &coh[(size_t)(o * 2 + k) * c->nfs];
+            for (int i = 0; i < nf; i++) col[i] = r->coherence[((size_t)i * r->n_out + o) * 2 + k];
+            snprintf(h, sizeof h, "%s_%s_coherence", r->out_name[o], k ? "rear" : "front");
+            csv_add(t, h, col);
+        }
+    if (r->measured && !coh) bad = rc_out_nomem();
+    bad |= csv_write(c->dir, "frf.csv", t, nf);
+    free(coh);
+    return bad;
+}
+
+/* correlated_frf.csv, road_psd.csv and acceleration_psd.csv: one column per speed (and output). */
+static int write_speed_csvs(const csv_ctx *c)
+{
+    const rc_results *r = c->r;
+    char h[128];
+    csv_table *t = csv_begin(c);
+    for (int s = 0; s < r->n_speeds; s++)
+        for (int o = 0; o < r->n_acc; o++) {
+            snprintf(h, sizeof h, "%s_%gmps [(m/s^2)/m]", r->out_name[o], r->speeds[s]);
+            csv_add(t, h, &r->corr_mag[((size_t)s * r->n_acc + o) * c->nfs]);
+        }
+    int bad = csv_write(c->dir, "correlated_frf.csv", t, r->n_f);
+    t = csv_begin(c);
+    for (int s = 0; s < r->n_speeds; s++) {
+        snprintf(h, sizeof h, "road_%gmps [m^2/Hz]", r->speeds[s]);
+        csv_add(t, h, &r->road_psd[(size_t)s * c->nfs]);
+    }
+    bad |= csv_write(c->dir, "road_psd.csv", t, r->n_f);
+    t = csv_begin(c);
+    for (int s = 0; s < r->n_speeds; s++)
+        for (int o = 0; o < r->n_acc; o++) {
+            snprintf(h, sizeof h, "%s_%gmps [(m/s^2)^2/Hz]", r->out_name[o], r->speeds[s]);
+            csv_add(t, h, &r->acc_psd[((size_t)s * r->n_acc + o) * c->nfs]);
+        }
+    return bad | csv_write(c->dir, "acceleration_psd.csv", t, r->n_f);
+}
+
+/* nyquist.csv: loci at the Nyquist speed: front, rear, rotated rear, sum. */
+static int write_nyquist_csv(const csv_ctx *c)
+{
+    static const char *const names[4] = { "front", "rear", "rear_rotated", "sum" };
+    const rc_results *r = c->r;
+    char h[128];
+    csv_table *t = csv_begin(c);
+    size_t col = 0;
+    for (int o = 0; o < r->n_acc && col + 8 <= 8 * RC_FRF_MAX_OUT; o++)
+        for (int k = 0; k < 4; k++)
+            for (int part = 0; part < 2; part++, col++) {
+                double *y = &c->tmp[col * c->nfs];
+                for (int i = 0; i < r->n_f; i++) {
+                    double complex hf = r->H[((size_t)i * r->n_out + o) * 2], hr = r->H[((size_t)i * r->n_out + o) * 2 + 1];
+                    double complex rot = cexp(-I * 2 * M_PI * c->freq[i] * r->trim.wheelbase / r->nyquist_speed);
+                    double complex v = k == 0 ? hf : k == 1 ? hr : k == 2 ? hr * rot : hf + hr * rot;
+                    y[i] = part ? cimag(v) : creal(v);
+                }
+                snprintf(h, sizeof h, "%s_%s_%s [(m/s^2)/m]", r->out_name[o], names[k], part ? "im" : "re");
+                csv_add(t, h, y);
+            }
+    return csv_write(c->dir, "nyquist.csv", t, r->n_f);
+}
+
+/* mission_<name>.csv (weights, mean PSDs, limits without wheelbase filtering,
+ * weighted saddle PSDs) and speed_density_<name>.csv (301 points). */
+static int write_mission_csvs(const csv_ctx *c, const rc_mission_result *mr)
+{
+    const rc_results *r = c->r;
+    const int nf = r->n_f;
+    char h[128], nm[80], file[128];
+    safe_name(mr->mission.name, nm, sizeof nm);
+    csv_table *t = csv_begin(c);
+    csv_add(t, "wa [m^2/Hz]", mr->wa);
+    double *wr = &c->tmp[0], *wi = &c->tmp[c->nfs];
+    for (int i = 0; i < nf; i++) { wr[i] = creal(mr->w[i]); wi[i] = cimag(mr->w[i]); }
+    csv_add(t, "wr [m^2/Hz]", wr);
+    csv_add(t, "wi [m^2/Hz]", wi);
+    for (int o = 0; o < r->n_out; o++) {
+        snprintf(h, sizeof h, "%s_mean [%s]", r->out_name[o], o < r->n_acc ? "(m/s^2)^2/Hz" : "N^2/Hz");
+        csv_add(t, h, &mr->psd_mean[(size_t)o * c->nfs]);
+    }
+    for (int o = 0; o < r->n_out; o++) {
+        snprintf(h, sizeof h, "%s_no_wheelbase_filtering [%s]", r->out_name[o], o < r->n_acc ? "(m/s^2)^2/Hz" : "N^2/Hz");
+        csv_add(t, h, &mr->psd_nowb[(size_t)o * c->nfs]);
+    }
+    csv_add(t, "saddle_x_weighted [(m/s^2)^2/Hz]", mr->psd_weighted);
+    csv_add(t, "saddle_z_weighted [(m/s^2)^2/Hz]", mr->psd_weighted + nf);
+    snprintf(file, sizeof file, "mission_%s.csv", nm);
+    int bad = csv_write(c->dir, file, t, nf);
+    double *vv = &c->tmp[2 * c->nfs], *pp = &c->tmp[2 * c->nfs + 301];
+    const rc_speed_density *d = &mr->mission.speed;
+    for (int i = 0; i <= 300; i++) {
+        vv[i] = d->vmin + (d->vmax - d->vmin) * i / 300.0;
+        pp[i] = rc_speed_pdf(d, vv[i]);
+    }
+    memset(t, 0, sizeof *t);
+    csv_add(t, "speed_mps", vv);
+    csv_add(t, "density [1/(m/s)]", pp);
+    snprintf(file, sizeof file, "speed_density_%s.csv", nm);
+    return bad | csv_write(c->dir, file, t, 301);
+}
+
+/* indices.csv: one row per mission (text columns; adhesion empty when not measured). */
+static int write_indices_csv(const char *dir, const rc_results *r)
+{
+    rc_outfile of;
+    if (rc_out_open(&of, dir, "indices.csv") != 0) return -1;
+    fputs("mission,I [m/s^2],I0 [m/s^2/sqrt(m^3)],Q [m/s^2 Hz^-1/4],Q0,weighted_rms_x [m/s^2],weighted_rms_z [m/s^2],"
+          "comfort_band,adhesion_front,adhesion_rear,linearization_speed [m/s]\n", of.f);
+    for (int k = 0; k < r->n_missions; k++) {
+        const rc_mission_result *mr = &r->missions[k];
+        char adh[2][32];
+        for (int w = 0; w < 2; w++)
+            if (isfinite(mr->adhesion[w])) snprintf(adh[w], sizeof adh[w], "%.10g", mr->adhesion[w]);
+            else adh[w][0] = 0;
+        fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%s,%s,%.10g\n", mr->mission.name,
+                mr->idx.index_I, mr->idx.index_I0, mr->idx.index_Q, mr->idx.index_Q0, mr->idx.rms_x,
+                mr->idx.rms_z, mr->band, adh[0], adh[1], mr->speed_lin);
+    }
+    return rc_out_commit(&of);
+}
+
+/* modes.csv: one row per mode. */
+static int write_modes_csv(const char *dir, const rc_results *r)
+{
+    rc_outfile of;
+    if (rc_out_open(&of, dir, "modes.csv") != 0) return -1;
+    fputs("mode,frequency [Hz],damping_ratio,eigenvalue_re [1/s],eigenvalue_im [1/s],overdamped\n", of.f);
+    for (int i = 0; i < r->modes.n; i++) {
+        const rc_mode *m = &r->modes.mode[i];
+        fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%d\n", m->name, m->frequency_hz, m->damping_ratio,
+                m->eigen_re, m->eigen_im, m->overdamped);
+    }
+    return rc_out_commit(&of);
+}
+
 int rc_results_write_csv(const char *dir, const rc_results *r)
 {
-    int nf = r->n_f, bad = 0;
-    size_t nfs = (size_t)nf;
+    size_t nfs = (size_t)r->n_f;
     double *freq = malloc(nfs * sizeof *freq);
     double *tmp = malloc(nfs * 8 * RC_FRF_MAX_OUT * sizeof *tmp);
     csv_table *t = calloc(1, sizeof *t);
     if (!freq || !tmp || !t) { free(freq); free(tmp); free(t); return rc_out_nomem(); }
-    for (int i = 0; i < nf; i++) freq[i] = i * r->df;
-    char h[128];
-    /* FRFs */
-    csv_add(t, "frequency_hz", freq);
-    for (int o = 0; o < r->n_out; o++)
-        for (int k = 0; k < 2; k++)
-            for (int part = 0; part < 2; part++) {
-                double *c = &tmp[((size_t)(o * 4 + k * 2 + part)) * nfs];
-                for (int i = 0; i < nf; i++) {
-                    double complex v = r->H[((size_t)i * r->n_out + o) * 2 + k];
-                    c[i] = part ? cimag(v) : creal(v);
-                }
-                snprintf(h, sizeof h, "%s_%s_%s [%s]", r->out_name[o], k ? "rear" : "front", part ? "im" : "re", unit_of(r, o));
-                csv_add(t, h, c);
-            }
-    double *coh = r->measured ? malloc(nfs * 2 * r->n_out * sizeof *coh) : NULL;
-    for (int o = 0; o < r->n_out && coh; o++)
-        for (int k = 0; k < 2; k++) {
-            double *c = &coh[(size_t)(o * 2 + k) * nfs];
-            for (int i = 0; i < nf; i++) c[i] = r->coherence[((size_t)i * r->n_out + o) * 2 + k];
-            snprintf(h, sizeof h, "%s_%s_coherence", r->out_name[o], k ? "rear" : "front");
-            csv_add(t, h, c);
-        }
-    if (r->measured && !coh) bad = rc_out_nomem();
-    bad |= csv_write(dir, "frf.csv", t, nf);
-    free(coh);
-    /* correlated FRF magnitudes and acceleration PSDs */
-    memset(t, 0, sizeof *t);
-    csv_add(t, "frequency_hz", freq);
-    for (int s = 0; s < r->n_speeds; s++)
-        for (int o = 0; o < r->n_acc; o++) {
-            snprintf(h, sizeof h, "%s_%gmps [(m/s^2)/m]", r->out_name[o], r->speeds[s]);
-            csv_add(t, h, &r->corr_mag[((size_t)s * r->n_acc + o) * nfs]);
-        }
-    bad |= csv_write(dir, "correlated_frf.csv", t, nf);
-    memset(t, 0, sizeof *t);
-    csv_add(t, "frequency_hz", freq);
-    for (int s = 0; s < r->n_speeds; s++) {
-        snprintf(h, sizeof h, "road_%gmps [m^2/Hz]", r->speeds[s]);
-        csv_add(t, h, &r->road_psd[(size_t)s * nfs]);
-    }
-    bad |= csv_write(dir, "road_psd.csv", t, nf);
-    memset(t, 0, sizeof *t);
-    csv_add(t, "frequency_hz", freq);
-    for (int s = 0; s < r->n_speeds; s++)
-        for (int o = 0; o < r->n_acc; o++) {
-            snprintf(h, sizeof h, "%s_%gmps [(m/s^2)^2/Hz]", r->out_name[o], r->speeds[s]);
-            csv_add(t, h, &r->acc_psd[((size_t)s * r->n_acc + o) * nfs]);
-        }
-    bad |= csv_write(dir, "acceleration_psd.csv", t, nf);
-    /* Nyquist loci at the Nyquist speed: front, rear, rotated rear, sum */
-    memset(t, 0, sizeof *t);
-    csv_add(t, "frequency_hz", freq);
-    size_t col = 0;
-    for (int o = 0; o < r->n_acc && col + 8 <= 8 * RC_FRF_MAX_OUT; o++) {
-        static const char *const names[4] = { "front", "rear", "rear_rotated", "sum" };
-        for (int k = 0; k < 4; k++)
-            for (int part = 0; part < 2; part++, col++) {
-                double *c = &tmp[col * nfs];
-                for (int i = 0; i < nf; i++) {
-                    double complex hf = r->H[((size_t)i * r->n_out + o) * 2], hr = r->H[((size_t)i * r->n_out + o) * 2 + 1];
-                    double complex rot = cexp(-I * 2 * M_PI * freq[i] * r->trim.wheelbase / r->nyquist_speed);
-                    double complex v = k == 0 ? hf : k == 1 ? hr : k == 2 ? hr * rot : hf + hr * rot;
-                    c[i] = part ? cimag(v) : creal(v);
-                }
-                snprintf(h, sizeof h, "%s_%s_%s [(m/s^2)/m]", r->out_name[o], names[k], part ? "im" : "re");
-                csv_add(t, h, c);
-            }
-    }
-    bad |= csv_write(dir, "nyquist.csv", t, nf);
-    /* missions */
-    for (int k = 0; k < r->n_missions; k++) {
-        const rc_mission_result *mr = &r->missions[k];
-        char nm[80], file[128];
-        safe_name(mr->mission.name, nm, sizeof nm);
-        memset(t, 0, sizeof *t);
-        csv_add(t, "frequency_hz", freq);
-        csv_add(t, "wa [m^2/Hz]", mr->wa);
-        double *wr = &tmp[0], *wi = &tmp[nfs];
-        for (int i = 0; i < nf; i++) { wr[i] = creal(mr->w[i]); wi[i] = cimag(mr->w[i]); }
-        csv_add(t, "wr [m^2/Hz]", wr);
-        csv_add(t, "wi [m^2/Hz]", wi);
-        for (int o = 0; o < r->n_out; o++) {
-            snprintf(h, sizeof h, "%s_mean [%s]", r->out_name[o], o < r->n_acc ? "(m/s^2)^2/Hz" : "N^2/Hz");
-            csv_add(t, h, &mr->psd_mean[(size_t)o * nfs]);
-        }
-        for (int o = 0; o < r->n_out; o++) {
-            snprintf(h, sizeof h, "%s_no_wheelbase_filtering [%s]", r->out_name[o], o < r->n_acc ? "(m/s^2)^2/Hz" : "N^2/Hz");
-            csv_add(t, h, &mr->psd_nowb[(size_t)o * nfs]);
-        }
-        csv_add(t, "saddle_x_weighted [(m/s^2)^2/Hz]", mr->psd_weighted);
-        csv_add(t, "saddle_z_weighted [(m/s^2)^2/Hz]", mr->psd_weighted + nf);
-        snprintf(file, sizeof file, "mission_%s.csv", nm);
-        bad |= csv_write(dir, file, t, nf);
-        /* speed density on 301 points */
-        double *vv = &tmp[2 * nfs], *pp = &tmp[2 * nfs + 301];
-        const rc_speed_density *d = &mr->mission.speed;
-        for (int i = 0; i <= 300; i++) {
-            vv[i] = d->vmin + (d->vmax - d->vmin) * i / 300.0;
-            pp[i] = rc_speed_pdf(d, vv[i]);
-        }
-        memset(t, 0, sizeof *t);
-        csv_add(t, "speed_mps", vv);
-        csv_add(t, "density [1/(m/s)]", pp);
-        snprintf(file, sizeof file, "speed_density_%s.csv", nm);
-        bad |= csv_write(dir, file, t, 301);
-    }
+    for (int i = 0; i < r->n_f; i++) freq[i] = i * r->df;
+    const csv_ctx c = { dir, r, freq, tmp, t, nfs };
+    int bad = write_frf_csv(&c);
+    bad |= write_speed_csvs(&c);
+    bad |= write_nyquist_csv(&c);
+    for (int k = 0; k < r->n_missions; k++) bad |= write_mission_csvs(&c, &r->missions[k]);
     free(t);
     free(freq);
     free(tmp);
-    /* indices and modes tables (text columns) */
-    rc_outfile of;
-    if (rc_out_open(&of, dir, "indices.csv") == 0) {
-        fputs("mission,I [m/s^2],I0 [m/s^2/sqrt(m^3)],Q [m/s^2 Hz^-1/4],Q0,weighted_rms_x [m/s^2],weighted_rms_z [m/s^2],"
-              "comfort_band,adhesion_front,adhesion_rear,linearization_speed [m/s]\n", of.f);
-        for (int k = 0; k < r->n_missions; k++) {
-            const rc_mission_result *mr = &r->missions[k];
-            char adh[2][32];
-            for (int w = 0; w < 2; w++) /* empty when not measured */
-                if (isfinite(mr->adhesion[w])) snprintf(adh[w], sizeof adh[w], "%.10g", mr->adhesion[w]);
-                else adh[w][0] = 0;
-            fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%s,%s,%.10g\n", mr->mission.name,
-                    mr->idx.index_I, mr->idx.index_I0, mr->idx.index_Q, mr->idx.index_Q0, mr->idx.rms_x,
-                    mr->idx.rms_z, mr->band, adh[0], adh[1], mr->speed_lin);
-        }
-        bad |= rc_out_commit(&of);
-    } else bad = -1;
-    if (rc_out_open(&of, dir, "modes.csv") == 0) {
-        fputs("mode,frequency [Hz],damping_ratio,eigenvalue_re [1/s],eigenvalue_im [1/s],overdamped\n", of.f);
-        for (int i = 0; i < r->modes.n; i++) {
-            const rc_mode *m = &r->modes.mode[i];
-            fprintf(of.f, "%s,%.10g,%.10g,%.10g,%.10g,%d\n", m->name, m->frequency_hz, m->damping_ratio,
-                    m->eigen_re, m->eigen_im, m->overdamped);
-        }
-        bad |= rc_out_commit(&of);
-    } else bad = -1;
+    if (write_indices_csv(dir, r)) bad = -1;
+    if (write_modes_csv(dir, r)) bad = -1;
     return bad ? -1 : 0;
 }
 

@@ -137,7 +137,7 @@ int main(int argc, char **argv)
     rc_results *res;
     char why[300];
     if (rc_analyze(m, ms, 4, &ro, &res, why, sizeof why) != RC_OK) { fprintf(stderr, "%s\n", why); return 1; }
-    rc_report_input in = { &v, "vehicles/scooter150.yaml", m, &tpl, res, "2026-12-13", 150, false, NULL, NULL, NULL };
+    rc_report_input in = { &v, "vehicles/scooter150.yaml", m, &tpl, res, "2026-12-13", 150, false, NULL, NULL, NULL, 0 };
     if (rc_report_write(&in, dir, why, sizeof why) != RC_OK) { fprintf(stderr, "%s\n", why); return 1; }
     t_rep = now() - t_rep;
     rc_results_destroy(res);
