@@ -7,13 +7,8 @@ src=$2
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# the valgrind test setup (valgrind-wrap.sh) sets RC_WRAPPER: every ridecomfort
-# run below is then memchecked (the wrapper's status 1 is a memcheck error)
-if [ -n "${RC_WRAPPER:-}" ]; then
-    printf '#!/bin/sh\nexec %s "%s" "$@"\n' "$RC_WRAPPER" "$(command -v "$rc" || echo "$rc")" >"$tmp/rc-wrapped"
-    chmod +x "$tmp/rc-wrapped"
-    rc="$tmp/rc-wrapped"
-fi
+# under the valgrind setup RC_TEST_FRAMES gives shorter animation loops
+frames=${RC_TEST_FRAMES:-}
 
 expect_status() { # want, description, command...
     want=$1; what=$2; shift 2
@@ -60,7 +55,7 @@ expect_status 2 "missing option value" "$rc" modes "$src/vehicles/scooter150.yam
 expect_status 2 "two vehicles" "$rc" modes "$src/vehicles/scooter150.yaml" "$src/vehicles/scooter150.yaml"
 expect_status 2 "analyze bad --speeds" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/urban.yaml" --speeds 5,x -o "$tmp/bad-out"
 expect_status 2 "analyze half --nyquist" "$rc" analyze "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/urban.yaml" --nyquist 3 -o "$tmp/bad-out"
-expect_status 2 "report bad --dpi" "$rc" report "$src/vehicles/scooter150.yaml" --dpi 5000 -o "$tmp/bad-out"
+expect_status 2 "report bad --dpi" "$rc" report "$src/vehicles/scooter150.yaml" ${frames:+--frames $frames} --dpi 5000 -o "$tmp/bad-out"
 expect_status 2 "animate bad --frames" "$rc" animate "$src/vehicles/scooter150.yaml" --frames 7 -o "$tmp/bad-out"
 grep -q "error: --frames: expected a whole number from 8 to 480, found '7'" "$tmp/err" || { echo "FAIL: --frames message"; cat "$tmp/err"; fail=1; }
 [ -e "$tmp/bad-out" ] && { echo "FAIL: output written for a bad option value"; fail=1; }
@@ -133,7 +128,7 @@ PY
 
 # report: the default template's sections, figures in four formats, reproducible
 for run in a b; do
-    expect_status 0 "report run $run" "$rc" report "$src/vehicles/scooter150.yaml" -o "$tmp/rep-$run"
+    expect_status 0 "report run $run" "$rc" report "$src/vehicles/scooter150.yaml" ${frames:+--frames $frames} -o "$tmp/rep-$run"
 done
 diff -r "$tmp/rep-a" "$tmp/rep-b" >/dev/null || { echo "FAIL: two report runs differ"; diff -rq "$tmp/rep-a" "$tmp/rep-b"; fail=1; }
 pages=$(pdfinfo "$tmp/rep-a/report.pdf" | sed -n 's/^Pages: *//p')
@@ -156,14 +151,14 @@ done
 [ "$n_fig" -eq 10 ] || { echo "FAIL: $n_fig figures, expected 10"; fail=1; }
 [ -s "$tmp/rep-a/results.json" ] || { echo "FAIL: report without results.json"; fail=1; }
 # the summary template: two pages; Letter paper on request; a bad template is status 2
-expect_status 0 "summary report" "$rc" report "$src/vehicles/scooter150.yaml" --template "$src/templates/summary.yaml" -o "$tmp/sum"
+expect_status 0 "summary report" "$rc" report "$src/vehicles/scooter150.yaml" ${frames:+--frames $frames} --template "$src/templates/summary.yaml" -o "$tmp/sum"
 [ "$(pdfinfo "$tmp/sum/report.pdf" | sed -n 's/^Pages: *//p')" -eq 2 ] || { echo "FAIL: summary is not 2 pages"; fail=1; }
 sed 's/^paper: A4/paper: letter/' "$src/templates/summary.yaml" > "$tmp/letter.yaml"
 sed -i "s#\.\./vehicles#$src/vehicles#" "$tmp/letter.yaml"
-expect_status 0 "letter report" "$rc" report "$src/vehicles/scooter150.yaml" --template "$tmp/letter.yaml" -o "$tmp/let"
+expect_status 0 "letter report" "$rc" report "$src/vehicles/scooter150.yaml" ${frames:+--frames $frames} --template "$tmp/letter.yaml" -o "$tmp/let"
 pdfinfo "$tmp/let/report.pdf" | grep -q 'letter' || { echo "FAIL: letter paper"; fail=1; }
 for f in "$src"/tests/data/bad-templates/*.yaml; do
-    expect_status 2 "report $(basename "$f")" "$rc" report "$src/vehicles/scooter150.yaml" --template "$f" -o "$tmp/bad-rep"
+    expect_status 2 "report $(basename "$f")" "$rc" report "$src/vehicles/scooter150.yaml" ${frames:+--frames $frames} --template "$f" -o "$tmp/bad-rep"
     grep -Eq "^$f:[0-9]+:[0-9]+: error: " "$tmp/err" || { echo "FAIL: $(basename "$f"): no file:line:col"; fail=1; }
     [ -e "$tmp/bad-rep" ] && { echo "FAIL: report output written for a bad template"; fail=1; }
 done
@@ -173,11 +168,13 @@ for m in bounce pitch rear-hop front-hop; do
     [ -s "$tmp/rep-a/modes/$m.gif" ] && [ -s "$tmp/rep-a/modes/$m-keyframes.png" ] || { echo "FAIL: report lacks modes/$m"; fail=1; }
 done
 grep -q "Mode shapes" "$tmp/rep.txt" || { echo "FAIL: report lacks the mode shapes page"; fail=1; }
-expect_status 0 "report without animations" "$rc" report "$src/vehicles/scooter150.yaml" --no-animations -o "$tmp/rep-na"
+# report --frames N: N frames per loop (48 by default), as the GIF's provenance says
+grep -a -q "; ${frames:-48} frames in [0-9.]* s per " "$tmp/rep-a/modes/bounce.gif" || { echo "FAIL: report's bounce.gif is not ${frames:-48} frames"; fail=1; }
+expect_status 0 "report without animations" "$rc" report "$src/vehicles/scooter150.yaml" ${frames:+--frames $frames} --no-animations -o "$tmp/rep-na"
 [ -e "$tmp/rep-na/modes" ] && { echo "FAIL: --no-animations wrote modes/"; fail=1; }
 
 # animate: one GIF per oscillating mode and a bump ride; bad options are status 2
-expect_status 0 "animate" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim" --frames 24 --size 640x360
+expect_status 0 "animate" "$rc" animate "$src/vehicles/scooter150.yaml" -o "$tmp/anim" --frames ${frames:-24} --size 640x360
 for m in bounce pitch rear-hop front-hop; do
     head -c 6 "$tmp/anim/modes/$m.gif" | grep -q GIF89a || { echo "FAIL: animate $m.gif"; fail=1; }
 done

@@ -4,7 +4,10 @@ test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 # memcheck, and every `ridecomfort` the shell drivers start (valgrind-wrap.sh)
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
-  add_test_setup('valgrind', exe_wrapper : [find_program('valgrind-wrap.sh')], timeout_multiplier : 30)
+  # animations of 8 frames a loop (RC_TEST_FRAMES, honoured by cli.sh): a report's
+  # 4 x 48 llvmpipe frames take most of an hour under memcheck
+  add_test_setup('valgrind', exe_wrapper : [find_program('valgrind-wrap.sh')], timeout_multiplier : 30,
+    env : {'RC_TEST_FRAMES' : '8'})
 endif
 
 foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig', 'ride', 'simulate']

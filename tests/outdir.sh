@@ -21,11 +21,11 @@ trap cleanup EXIT
 v="$src/vehicles/scooter150.yaml"
 report() { # dir, extra...
     d=$1; shift
-    ${RC_WRAPPER:-} "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$d" "$@"
+    "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$d" "$@"
 }
 report_bg() { # dir: in the background, as the process $! itself (for kill)
     d=$1; shift
-    exec ${RC_WRAPPER:-} "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$d" "$@" >/dev/null 2>&1
+    exec "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$d" "$@" >/dev/null 2>&1
 }
 leftovers() { # parent dir name: staging or old trees beside it
     ls -A "$1" | grep -E "^\.$2\.(staging|old)-" || true

@@ -1,16 +1,31 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The exe_wrapper of `meson test --setup valgrind`: C test programs run under
-# memcheck; the shell test drivers run as they are, with RC_WRAPPER set, so
-# that every `ridecomfort` they start runs under memcheck (not sh itself).
-# Third-party leaks (fontconfig, Pango, OSMesa) are suppressed as in
-# .ci/lsan.supp (tests/valgrind.supp gives the reasons).
+# The exe_wrapper of `meson test --setup valgrind`. C test programs run under
+# memcheck. A test driver (sh or python3) runs as it is, not under memcheck,
+# but every argument that names the ridecomfort executable is replaced by a
+# script that runs it under memcheck: each ridecomfort a driver starts is
+# memchecked, whatever the driver (the pid is kept, so kill tests still work).
+# A memcheck error is exit status 99 (not one of ridecomfort's statuses), and
+# its report goes to stderr. Third-party leaks and loader noise are suppressed
+# by tests/valgrind.supp (each entry with its reason).
+# RC_TEST_FRAMES (set by the setup) makes the drivers render short animation
+# loops; what they check is unchanged.
 here=$(cd "$(dirname "$0")" && pwd)
-vg="valgrind -q --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite --suppressions=$here/valgrind.supp"
+vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite --suppressions=$here/valgrind.supp"
 case $(basename "$1") in
-sh|dash|bash)
-    RC_WRAPPER=$vg
-    export RC_WRAPPER
-    exec "$@" ;;
+sh|dash|bash|python3*) ;;
 *) exec $vg "$@" ;;
 esac
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for a do
+    shift
+    if [ "${a##*/}" = ridecomfort ] && [ -f "$a" ] && [ -x "$a" ]; then
+        real=$(cd "$(dirname "$a")" && pwd)/ridecomfort
+        printf '#!/bin/sh\nexec %s "%s" "$@"\n' "$vg" "$real" >"$tmp/ridecomfort"
+        chmod +x "$tmp/ridecomfort"
+        a=$tmp/ridecomfort
+    fi
+    set -- "$@" "$a"
+done
+"$@"

@@ -35,6 +35,9 @@ Design-review report laid out from a template: DIR/report.pdf, every figure in D
 *--no-animations*
 	leave out the animation sections (no OSMesa rendering)
 
+*--frames* _N_
+	frames per mode animation loop (default: 48)
+
 *--allow-large*
 	run even when the work estimate is beyond the limit (see README)
 
