@@ -47,10 +47,13 @@
 #include <string.h>
 
 #define LINE_MAX_UFF 512
+/* the most blank-separated fields a line of LINE_MAX_UFF - 1 characters holds */
+#define FIELDS_MAX_UFF (LINE_MAX_UFF / 2)
 
 typedef struct {
     char **line;   /* n lines, without the newline */
     int n;
+    int too_long;  /* the first line (1-based) longer than LINE_MAX_UFF - 2 characters; 0: none */
 } text_lines;
 
 static void lines_free(text_lines *t)
@@ -67,11 +70,13 @@ static bool lines_read(const char *path, text_lines *t)
     int cap = 0;
     t->n = 0;
     t->line = NULL;
+    t->too_long = 0;
     while (fgets(buf, sizeof buf, f)) {
         size_t l = strlen(buf);
         if (l == sizeof buf - 1 && buf[l - 1] != '\n') {
             int c;
             while ((c = fgetc(f)) != EOF && c != '\n') {}
+            if (!t->too_long) t->too_long = t->n + 1;
         }
         buf[strcspn(buf, "\r\n")] = 0;
         if (t->n == cap) {
@@ -281,9 +286,9 @@ static bool data_values(rc_loader *L, const char *file, text_lines *t, int a, in
 {
     int k = 0;
     for (int i = a; i < b; i++) {
-        char buf[LINE_MAX_UFF], *tok[64];
+        char buf[LINE_MAX_UFF], *tok[FIELDS_MAX_UFF];
         snprintf(buf, sizeof buf, "%s", t->line[i]);
-        int n = split(buf, tok, 64);
+        int n = split(buf, tok, FIELDS_MAX_UFF);
         for (int j = 0; j < n; j++) {
             double x;
             if (!parse_real(tok[j], &x)) {
@@ -308,9 +313,9 @@ static rc_node value_mark(const char *file, text_lines *t, int a, int b, int k)
 {
     int c = 0;
     for (int i = a; i < b; i++) {
-        char buf[LINE_MAX_UFF], *tok[64];
+        char buf[LINE_MAX_UFF], *tok[FIELDS_MAX_UFF];
         snprintf(buf, sizeof buf, "%s", t->line[i]);
-        int n = split(buf, tok, 64);
+        int n = split(buf, tok, FIELDS_MAX_UFF);
         if (k < c + n) return rc_file_mark(file, i + 1, (int)(tok[k - c] - buf) + 1);
         c += n;
     }
@@ -478,6 +483,12 @@ void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, int coh_type,
         return;
     }
     const char *file = rc_intern_file(L, path);
+    if (t.too_long) {
+        rc_node m = rc_file_mark(file, t.too_long, LINE_MAX_UFF - 1);
+        rc_err(L, &m, "UFF: expected lines of at most %d characters, found a longer one", LINE_MAX_UFF - 2);
+        lines_free(&t);
+        return;
+    }
     int found = 0;
     for (int i = 0; i < t.n; i++) {
         char b[LINE_MAX_UFF];

@@ -12,16 +12,21 @@ fuzz_seeds = {
   'rig' : [src / 'tests/data/rig', src / 'tests/data/bad-rig'],
   'uff' : [src / 'tests/data/rig', src / 'tests/data/bad-rig'],
 }
+# the rig harness links the measurement files its seed descriptions name
+fuzz_args = {
+  'rig' : ['-DRC_FUZZ_RIG_DATA="' + src / 'tests/data/rig' + ':' + src / 'tests/data/bad-rig' + '"'],
+}
 fuzz_exes = {}
 foreach name, seeds : fuzz_seeds
   harness = files('fuzz_' + name + '.c')
-  regress = executable('fuzz_regress_' + name, harness, 'driver.c',
+  args = fuzz_args.get(name, [])
+  regress = executable('fuzz_regress_' + name, harness, 'driver.c', c_args : args,
     dependencies : [ridecomfort_dep], include_directories : pub_inc)
   test('fuzz-' + name, regress, args : seeds + [meson.current_source_dir() / 'regressions' / name],
     suite : 'fuzz-regressions', timeout : 120)
   if get_option('fuzz')
     fuzz_exes += { name : executable('fuzz_' + name, harness,
-      c_args : ['-fsanitize=fuzzer'], link_args : ['-fsanitize=fuzzer'],
+      c_args : args + ['-fsanitize=fuzzer'], link_args : ['-fsanitize=fuzzer'],
       dependencies : [ridecomfort_dep], include_directories : pub_inc) }
   endif
 endforeach
