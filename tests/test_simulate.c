@@ -211,8 +211,10 @@ static double energy(const rc_model *m, const rc_sim_result *r, int i)
  * 8 mm above its trim at 10 m/s on a flat road, no longitudinal forces:
  * undamped, the energy stays within 1e-4 of the released excess; damped,
  * the energy lost equals the damper work, sum of c v^2 dt (trapezoid at
- * 400 Hz), within 1 %. */
-static void test_energy(double damping)
+ * 400 Hz), within 1 %; with Coulomb friction alone (30 N, smoothed over
+ * 0.01 m/s) the energy lost equals the friction work, sum of
+ * F tanh(v/vs) v dt, within 1 %. */
+static void test_energy(double damping, double friction)
 {
     rc_vehicle v;
     rc_model *m0 = load("tests/data/twodof.yaml", &v);
@@ -221,6 +223,8 @@ static void test_energy(double damping)
     v.swingarm.mass = v.fork.mass = 2;
     v.front_tyre.radial_stiffness = v.rear_tyre.radial_stiffness = 1.5e5;
     v.front.damping = v.rear.damping = damping;
+    v.front.friction = v.rear.friction = friction;
+    v.front.friction_velocity = v.rear.friction_velocity = 0.01;
     rc_model *m;
     rc_model_create(&v, &m);
     double V = 10;
@@ -249,13 +253,16 @@ static void test_energy(double damping)
     double work = 0, dt = 1 / r->sample_rate;
     for (int i = 0; i < r->n; i++) {
         double p = 0;
-        for (int w = 0; w < 2; w++) p += damping * r->travel_rate[w * r->n + i] * r->travel_rate[w * r->n + i];
+        for (int w = 0; w < 2; w++) {
+            double u = r->travel_rate[w * r->n + i];
+            p += damping * u * u + friction * tanh(u / 0.01) * u;
+        }
         work += (i == 0 || i == r->n - 1 ? 0.5 : 1.0) * p * dt;
     }
-    fprintf(stderr, "free decay, damping %g: released %.6g J, lost %.6g J, damper work %.6g J\n",
-            damping, excess, e0 - e1, work);
+    fprintf(stderr, "free decay, damping %g, friction %g: released %.6g J, lost %.6g J, damper work %.6g J\n",
+            damping, friction, excess, e0 - e1, work);
     CHECK(excess > 1, "released energy %g J", excess);
-    if (damping == 0) CHECK_NEAR(e1, e0, 0, 1e-4 * excess);
+    if (damping == 0 && friction == 0) CHECK_NEAR(e1, e0, 0, 1e-4 * excess);
     else CHECK_NEAR(e0 - e1, work, 0.01, 0);
     rc_sim_result_destroy(r);
     rc_sim_result_destroy(rt);
@@ -432,13 +439,203 @@ static void test_speed_control(const rc_model *m)
     }
 }
 
+/* Coulomb friction, single element: in the simulation the fork equation's
+ * residual gains friction tanh(v / friction_velocity) at fork rate v, the
+ * closed form of the smoothing; as a ratio to the linear damper's
+ * contribution c v at the same rate (which cancels the fork's geometric
+ * factor): F tanh(v/vs) / (c v), at v = vs/2, vs and 3 vs, within 2e-3
+ * (velocity products of order v, 1e-3 relative at these rates). */
+static void test_friction_force(void)
+{
+    rc_vehicle v;
+    rc_model *m0 = load("vehicles/scooter150.yaml", &v);
+    rc_trim t;
+    rc_trim_solve(m0, 20, &t);
+    rc_model_destroy(m0);
+    v.front.friction = 40;
+    v.front.friction_velocity = 0.01;
+    v.front_tyre.slip_stiffness = 0;
+    v.front_tyre.radial_damping = 0;
+    rc_model *m;
+    rc_model_create(&v, &m);
+    const double mult[3] = { 0.5, 1, 3 };
+    int f = RC_Q_FORK;
+    for (int k = 0; k < 3; k++) {
+        double u = mult[k] * v.front.friction_velocity, r0[RC_NQ], rl[RC_NQ], rn[RC_NQ];
+        rc_state s = t.state;
+        rc_model_residual(m, &s, NULL, r0);
+        s.qd[f] = u;
+        rc_model_residual(m, &s, NULL, rl);
+        s.nonlinear = true;
+        rc_model_residual(m, &s, NULL, rn);
+        double got = (rn[f] - rl[f]) / (rl[f] - r0[f]);
+        double want = v.front.friction * tanh(mult[k]) / (v.front.damping * u);
+        fprintf(stderr, "friction at %g vs: %.6g, closed form %.6g\n", mult[k], got, want);
+        CHECK_NEAR(got, want, 2e-3, 0);
+    }
+    rc_model_destroy(m);
+}
+
+/* A ride of the scooter v (non-linear elements unless `linear`), mean-speed
+ * mission on road `road` scaled by `scale` in S0, 20 s, seed 1. */
+static rc_ride_result *ride_vehicle(const rc_vehicle *v, const char *road, double scale, bool linear, double dur)
+{
+    rc_model *m;
+    if (rc_model_create(v, &m) != RC_OK) return NULL;
+    rc_mission ms = rc_mission_defaults();
+    ms.speed.a = ms.speed.b = 4;
+    rc_road_from_class(road, &ms.road);
+    ms.road.S0 *= scale;
+    rc_ride_options o = rc_ride_defaults();
+    o.duration = dur;
+    o.linear_elements = linear;
+    o.frequency_domain = false;
+    rc_ride_result *r = NULL;
+    char why[256];
+    rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
+    CHECK(st == RC_OK, "ride %s", why);
+    rc_model_destroy(m);
+    return r;
+}
+
+static double rms_of(const rc_ride_result *r, int out)
+{
+    const rc_sim_result *s = r->sim;
+    double s2 = 0;
+    for (int i = r->first; i < s->n; i++) s2 += s->acc[(size_t)out * s->n + i] * s->acc[(size_t)out * s->n + i];
+    return sqrt(s2 / (s->n - r->first));
+}
+
+/* Friction at small amplitude: with |v| << vs the smoothed Coulomb force
+ * F tanh(v/vs) is the viscous F/vs (closed form: tanh x = x - x^3/3), so the
+ * scooter with 50 N of friction (vs 0.1 m/s) in fork and shock, on the very
+ * good road scaled to 1e-4 of its S0 (travel rates up to 0.0124 m/s), gives
+ * the saddle z rms of the friction-free linear vehicle whose dampers have
+ * F/vs = 500 N s/m more: measured 0.00854152 against 0.00854155 m/s^2, tested
+ * within 0.1 % (tanh's cubic term at v/vs = 0.12 is 0.5 % of the force at the
+ * peaks only); friction raises the small-amplitude rms here (extra damping
+ * above the bounce frequency): the vehicle without it gives 0.00803745, which
+ * the test must tell apart (more than 3 %). */
+static void test_friction_small_amplitude(void)
+{
+    rc_vehicle v, veq;
+    rc_model_destroy(load("vehicles/scooter150.yaml", &v));
+    veq = v;
+    rc_suspension *sp[2] = { &v.front, &v.rear }, *se[2] = { &veq.front, &veq.rear };
+    for (int w = 0; w < 2; w++) {
+        sp[w]->friction = 50;
+        sp[w]->friction_velocity = 0.1;
+        se[w]->damping += 50 / 0.1;
+    }
+    rc_ride_result *a = ride_vehicle(&v, "very_good", 1e-4, false, 20);
+    rc_ride_result *b = ride_vehicle(&veq, "very_good", 1e-4, true, 20);
+    rc_ride_result *c = ride_vehicle(&v, "very_good", 1e-4, true, 20);
+    if (!a || !b || !c) return;
+    double ra = rms_of(a, a->saddle_z), rb = rms_of(b, b->saddle_z), rcl = rms_of(c, c->saddle_z);
+    double vmax = 0;
+    for (int i = a->first; i < a->sim->n; i++)
+        for (int w = 0; w < 2; w++) vmax = fmax(vmax, fabs(a->sim->travel_rate[w * a->sim->n + i]));
+    fprintf(stderr, "friction, small amplitude: saddle z rms %.6g, equivalent viscous %.6g, no friction %.6g m/s^2 "
+            "(max travel rate %.3g m/s)\n", ra, rb, rcl, vmax);
+    CHECK(vmax < 0.03, "travel rate %g not small against vs", vmax);
+    CHECK_NEAR(ra, rb, 1e-3, 0);
+    CHECK(fabs(rcl / rb - 1) > 0.03, "no friction %g, equivalent %g: the test cannot tell", rcl, rb);
+    rc_ride_result_destroy(a);
+    rc_ride_result_destroy(b);
+    rc_ride_result_destroy(c);
+}
+
+/* Bump/rebound asymmetry: fork bump 500, rebound 1000 N s/m (mean 750, the
+ * reference) against the symmetric 750, very good road, 20 s. The mean front
+ * tyre load is the static share whatever the damper (the mean vertical
+ * acceleration is 0), so the mean spring force along the fork is fixed and a
+ * change of the damper's mean force <f_d> = <c(v) v> moves the mean travel by
+ * -Δ<f_d>/k (closed form; k = 17650 N/m; the top-out stop, touched by 1 mm at
+ * the extremes, is counted with the damper). With rebound stiffer than bump
+ * <f_d> < 0: the fork packs down (mean travel up). Measured: shift 0.8018 mm
+ * against 0.7701 mm from the runs' own rates and travels (0.8003 mm with the
+ * damper alone, without the top-out's 0.8 N of mean force: the 400 Hz samples
+ * resolve the brief top-out contacts only roughly); tested within 5 %, both
+ * positive. */
+static void test_asymmetric_damper(void)
+{
+    rc_vehicle v, vs;
+    rc_model_destroy(load("vehicles/scooter150.yaml", &v));
+    vs = v;
+    v.front.damping_bump = 500;
+    v.front.damping_rebound = 1000;
+    rc_ride_result *a = ride_vehicle(&v, "very_good", 1, false, 20);
+    rc_ride_result *b = ride_vehicle(&vs, "very_good", 1, false, 20);
+    if (!a || !b) return;
+    const rc_sim_result *sa = a->sim, *sb = b->sim;
+    double ma = 0, mb = 0, fd = 0, fb = 0, kb = v.front.bumper_stiffness, st = v.front.stroke;
+    int n = sa->n - a->first;
+    for (int i = a->first; i < sa->n; i++) {
+        double u = sa->travel_rate[i], ub = sb->travel_rate[i], ca = sa->travel[i], cb = sb->travel[i];
+        ma += ca / n;
+        mb += cb / n;
+        /* damper and stop forces (model.c: k_b (c - stroke) beyond the stroke, k_b c below 0) */
+        fd += ((u > 0 ? 500 : 1000) * u + kb * (fmin(ca, 0) + fmax(ca - st, 0))) / n;
+        fb += (750 * ub + kb * (fmin(cb, 0) + fmax(cb - st, 0))) / n;
+    }
+    double want = -(fd - fb) / v.front.stiffness;
+    fprintf(stderr, "asymmetric fork damper: mean travel %.5g against %.5g m: shift %.4g m, closed form %.4g m "
+            "(<f_d> %.4g N), travel %.4g to %.4g m\n", ma, mb, ma - mb, want, fd, a->travel_min[0], a->travel_max[0]);
+    CHECK(want > 0 && ma - mb > 0, "the fork should pack down: shift %g, expected %g", ma - mb, want);
+    CHECK_NEAR(ma - mb, want, 0.05, 0);
+    rc_ride_result_destroy(a);
+    rc_ride_result_destroy(b);
+}
+
+/* Stops: the fork's bump stop moved to 2 mm above the static travel at 5 m/s,
+ * average road, 20 s. The stop engages (peak travel beyond the stroke) but
+ * holds: at the deepest point the stop force k_b (c_max - stroke) is at most
+ * the peak fork force the front tyre can push through, its peak load (the
+ * unsprung mass's own inertia aside: allowed 1.5 times; measured 682 N against
+ * 2503 N); without the stop (bumper_stiffness 0) the same journey goes beyond
+ * the stroke by more than 1.5 times the stop's penetration (measured 6.58 mm
+ * against 3.41 mm: the tyre in series limits what the stop can hold back). */
+static void test_bump_stop(void)
+{
+    rc_vehicle v;
+    rc_model *m = load("vehicles/scooter150.yaml", &v);
+    rc_trim t;
+    rc_trim_solve(m, 5, &t);
+    rc_forces f;
+    rc_model_forces(m, &t.state, &f);
+    rc_model_destroy(m);
+    v.front.stroke = f.travel[0] + 0.002;
+    rc_vehicle vn = v;
+    vn.front.bumper_stiffness = 0;
+    vn.rear.bumper_stiffness = v.rear.bumper_stiffness;
+    rc_ride_result *a = ride_vehicle(&v, "average", 1, false, 20);
+    rc_ride_result *b = ride_vehicle(&vn, "average", 1, false, 20);
+    if (!a || !b) return;
+    double load_max = 0;
+    for (int i = a->first; i < a->sim->n; i++) load_max = fmax(load_max, a->sim->tyre_load[i]);
+    double pen = a->travel_max[0] - v.front.stroke, pen_free = b->travel_max[0] - v.front.stroke;
+    fprintf(stderr, "bump stop at %.4g m: penetration %.4g m (stop force %.4g N, peak front load %.4g N); "
+            "without the stop %.4g m\n", v.front.stroke, pen, v.front.bumper_stiffness * pen, load_max, pen_free);
+    CHECK(pen > 0, "the stop did not engage (%g)", pen);
+    CHECK(v.front.bumper_stiffness * pen <= 1.5 * load_max, "stop force %g, peak load %g",
+          v.front.bumper_stiffness * pen, load_max);
+    CHECK(pen_free > 1.5 * pen, "without the stop %g, with %g", pen_free, pen);
+    rc_ride_result_destroy(a);
+    rc_ride_result_destroy(b);
+}
+
 int main(void)
 {
     test_damper_curve();
+    test_friction_force();
+    test_friction_small_amplitude();
+    test_asymmetric_damper();
+    test_bump_stop();
     rc_vehicle v;
     rc_model *m = load("vehicles/scooter150.yaml", &v);
-    test_energy(0);
-    test_energy(400);
+    test_energy(0, 0);
+    test_energy(400, 0);
+    test_energy(0, 30);
     test_sine(m, 5.0);
     test_sine(m, 20.0 / 12);
     test_seed(m);
