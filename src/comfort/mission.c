@@ -34,7 +34,23 @@ rc_mission rc_mission_defaults(void)
     return m;
 }
 
-double rc_speed_pdf(const rc_speed_density *d, double v)
+/* The constant of a beta density's log: ln B(a, b) + (a + b - 1) ln L. */
+typedef struct {
+    double lnbeta, lnL;
+} beta_const;
+
+static beta_const beta_constants(const rc_speed_density *d)
+{
+    beta_const c = { 0, 0 };
+    if (d->kind != RC_SPEED_HISTOGRAM && !(d->a == 1 && d->b == 1)) {
+        c.lnbeta = gsl_sf_lnbeta(d->a, d->b);
+        c.lnL = (d->a + d->b - 1) * log(d->vmax - d->vmin);
+    }
+    return c;
+}
+
+/* rc_speed_pdf with the constants computed once (the same bits). */
+static double speed_pdf(const rc_speed_density *d, const beta_const *c, double v)
 {
     if (v < d->vmin || v > d->vmax) return 0;
     if (d->kind == RC_SPEED_HISTOGRAM) {
@@ -43,11 +59,16 @@ double rc_speed_pdf(const rc_speed_density *d, double v)
         return 0;
     }
     double L = d->vmax - d->vmin, x = v - d->vmin, y = d->vmax - v;
-    double lp = (d->a - 1) * log(x) + (d->b - 1) * log(y) - gsl_sf_lnbeta(d->a, d->b)
-              - (d->a + d->b - 1) * log(L);
     if (d->a == 1 && d->b == 1) return 1 / L;
+    double lp = (d->a - 1) * log(x) + (d->b - 1) * log(y) - c->lnbeta - c->lnL;
     if ((x == 0 && d->a > 1) || (y == 0 && d->b > 1)) return 0;
     return exp(lp);
+}
+
+double rc_speed_pdf(const rc_speed_density *d, double v)
+{
+    beta_const c = beta_constants(d);
+    return speed_pdf(d, &c, v);
 }
 
 double rc_speed_mean(const rc_speed_density *d)
@@ -84,14 +105,14 @@ static int cmp_double(const void *pa, const void *pb)
 
 /* Gauss-Legendre in u = 1/V on [a, b] (u), appended to (v, w) with the
  * Jacobian dV = du / u^2 and the density. */
-static int panel(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double a,
-                 double b, double *v, double *w, int k)
+static int panel(const rc_speed_density *sd, const beta_const *bc, const gsl_integration_glfixed_table *t,
+                 double a, double b, double *v, double *w, int k)
 {
     for (size_t i = 0; i < GL_ORDER && k < RC_MAX_SPEED_NODES; i++) {
         double ui, wi;
         gsl_integration_glfixed_point(a, b, i, &ui, &wi, t);
         v[k] = 1 / ui;
-        w[k] = wi / (ui * ui) * rc_speed_pdf(sd, v[k]);
+        w[k] = wi / (ui * ui) * speed_pdf(sd, bc, v[k]);
         k++;
     }
     return k;
@@ -99,13 +120,13 @@ static int panel(const rc_speed_density *sd, const gsl_integration_glfixed_table
 
 /* [a, b] (u) as panels shrinking geometrically (by 2) towards one end, where
  * a beta density has its power-law behaviour. */
-static int graded(const rc_speed_density *sd, const gsl_integration_glfixed_table *t, double a,
-                  double b, bool toward_a, double *v, double *w, int k)
+static int graded(const rc_speed_density *sd, const beta_const *bc, const gsl_integration_glfixed_table *t,
+                  double a, double b, bool toward_a, double *v, double *w, int k)
 {
     double prev = toward_a ? a : b;
     for (int g = GRADING_LEVELS; g >= 0; g--) {
         double x = toward_a ? a + (b - a) * ldexp(1, -g) : b - (b - a) * ldexp(1, -g);
-        k = toward_a ? panel(sd, t, prev, x, v, w, k) : panel(sd, t, x, prev, v, w, k);
+        k = toward_a ? panel(sd, bc, t, prev, x, v, w, k) : panel(sd, bc, t, x, prev, v, w, k);
         prev = x;
     }
     return k;
@@ -114,6 +135,7 @@ static int graded(const rc_speed_density *sd, const gsl_integration_glfixed_tabl
 int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w)
 {
     const rc_speed_density *sd = &m->speed;
+    const beta_const bc = beta_constants(sd);
     gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
     if (!table) return 0;
     double br[RC_MAX_BINS + 4];
@@ -141,12 +163,12 @@ int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double
             bool at_vmin = grade_lo && q == P - 1 && c == sd->vmin;
             if (at_vmax && at_vmin) {
                 double mid = 0.5 * (a + b);
-                k = graded(sd, table, a, mid, true, v, w, k);
-                k = graded(sd, table, mid, b, false, v, w, k);
+                k = graded(sd, &bc, table, a, mid, true, v, w, k);
+                k = graded(sd, &bc, table, mid, b, false, v, w, k);
             } else if (at_vmax || at_vmin) {
-                k = graded(sd, table, a, b, at_vmax, v, w, k);
+                k = graded(sd, &bc, table, a, b, at_vmax, v, w, k);
             } else {
-                k = panel(sd, table, a, b, v, w, k);
+                k = panel(sd, &bc, table, a, b, v, w, k);
             }
         }
     }

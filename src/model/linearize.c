@@ -5,32 +5,39 @@
  * the default step 1e-5 keeps both below 1e-8 relative (checked by test). */
 #include "ridecomfort/linearize.h"
 
+#include "model_internal.h"
+
 #include <stdio.h>
 #include <string.h>
 
-/* d r / d x for the scalar x at *x, by a central difference of half-width h. */
-static void central(const rc_model *m, rc_state *s, double *x, double h, double *col)
+/* d r / d x and d(tyre loads) / d x for the scalar x at *x, by central
+ * differences of half-width h, from one model evaluation per side. */
+static void central(const rc_model *m, rc_state *s, double *x, double h, double col[RC_NQ], double lc[2])
 {
-    double rp[RC_NQ], rm[RC_NQ], x0 = *x;
+    double rp[RC_NQ], rm[RC_NQ], lp[2], lm[2], x0 = *x;
     *x = x0 + h;
-    rc_model_residual(m, s, NULL, rp);
+    rc_model_residual_loads(m, s, rp, lp);
     *x = x0 - h;
-    rc_model_residual(m, s, NULL, rm);
+    rc_model_residual_loads(m, s, rm, lm);
     *x = x0;
     for (int i = 0; i < RC_NQ; i++) col[i] = (rp[i] - rm[i]) / (2 * h);
+    for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
 }
 
-/* d(tyre loads)/dx by the same central difference. */
-static void central_load(const rc_model *m, rc_state *s, double *x, double h, double col[2])
+/* The rate terms C, C_road, Lqd, Lfd. */
+static void rate_terms(const rc_model *m, rc_state *s, double step, rc_linear *out)
 {
-    rc_forces fp, fm;
-    double x0 = *x;
-    *x = x0 + h;
-    rc_model_forces(m, s, &fp);
-    *x = x0 - h;
-    rc_model_forces(m, s, &fm);
-    *x = x0;
-    for (int w = 0; w < 2; w++) col[w] = (fp.tyre_load[w] - fm.tyre_load[w]) / (2 * h);
+    double col[RC_NQ], lc[2];
+    for (int j = 0; j < RC_NQ; j++) {
+        central(m, s, &s->qd[j], 10 * step, col, lc);
+        for (int i = 0; i < RC_NQ; i++) out->C[i * RC_NQ + j] = col[i];
+        for (int w = 0; w < 2; w++) out->Lqd[w * RC_NQ + j] = lc[w];
+    }
+    for (int r = 0; r < 2; r++) {
+        central(m, s, &s->road_rate[r], 10 * step, col, lc);
+        for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + r] = -col[i];
+        for (int w = 0; w < 2; w++) out->Lfd[w * 2 + r] = lc[w];
+    }
 }
 
 rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out)
@@ -39,32 +46,18 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
     out->n = RC_NQ;
     rc_state s = t->state;
     rc_model_mass_matrix(m, s.q, out->M);
-    double col[RC_NQ];
+    double col[RC_NQ], lc[2];
     for (int j = 0; j < RC_NQ; j++) {
-        central(m, &s, &s.q[j], step, col);
+        central(m, &s, &s.q[j], step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->K[i * RC_NQ + j] = col[i];
-        central(m, &s, &s.qd[j], 10 * step, col);
-        for (int i = 0; i < RC_NQ; i++) out->C[i * RC_NQ + j] = col[i];
-    }
-    for (int w = 0; w < 2; w++) {
-        central(m, &s, &s.road[w], step, col);
-        for (int i = 0; i < RC_NQ; i++) out->K_road[i * 2 + w] = -col[i];
-        central(m, &s, &s.road_rate[w], 10 * step, col);
-        for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + w] = -col[i];
-    }
-    double lc[2];
-    for (int j = 0; j < RC_NQ; j++) {
-        central_load(m, &s, &s.q[j], step, lc);
         for (int w = 0; w < 2; w++) out->Lq[w * RC_NQ + j] = lc[w];
-        central_load(m, &s, &s.qd[j], 10 * step, lc);
-        for (int w = 0; w < 2; w++) out->Lqd[w * RC_NQ + j] = lc[w];
     }
     for (int r = 0; r < 2; r++) {
-        central_load(m, &s, &s.road[r], step, lc);
+        central(m, &s, &s.road[r], step, col, lc);
+        for (int i = 0; i < RC_NQ; i++) out->K_road[i * 2 + r] = -col[i];
         for (int w = 0; w < 2; w++) out->Lf[w * 2 + r] = lc[w];
-        central_load(m, &s, &s.road_rate[r], 10 * step, lc);
-        for (int w = 0; w < 2; w++) out->Lfd[w * 2 + r] = lc[w];
     }
+    rate_terms(m, &s, step, out);
     out->static_load[0] = t->forces.tyre_load[0];
     out->static_load[1] = t->forces.tyre_load[1];
     out->wheelbase = t->wheelbase;
@@ -86,22 +79,6 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
 rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin)
 {
     rc_state s = t->state;
-    double col[RC_NQ], lc[2];
-    for (int j = 0; j < RC_NQ; j++) {
-        central(m, &s, &s.qd[j], 10 * step, col);
-        for (int i = 0; i < RC_NQ; i++) lin->C[i * RC_NQ + j] = col[i];
-    }
-    for (int w = 0; w < 2; w++) {
-        central(m, &s, &s.road_rate[w], 10 * step, col);
-        for (int i = 0; i < RC_NQ; i++) lin->C_road[i * 2 + w] = -col[i];
-    }
-    for (int j = 0; j < RC_NQ; j++) {
-        central_load(m, &s, &s.qd[j], 10 * step, lc);
-        for (int w = 0; w < 2; w++) lin->Lqd[w * RC_NQ + j] = lc[w];
-    }
-    for (int r = 0; r < 2; r++) {
-        central_load(m, &s, &s.road_rate[r], 10 * step, lc);
-        for (int w = 0; w < 2; w++) lin->Lfd[w * 2 + r] = lc[w];
-    }
+    rate_terms(m, &s, step, lin);
     return RC_OK;
 }

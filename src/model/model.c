@@ -3,6 +3,7 @@
  * rider, swingarm, fork sliders, two wheels), force elements, and the
  * equations of motion by virtual power. */
 #include "ridecomfort/model.h"
+#include "model_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -387,6 +388,18 @@ void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, 
         }
     }
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+}
+
+void rc_model_residual_loads(const rc_model *m, const rc_state *s, double *r, double load[2])
+{
+    kin k;
+    kinematics(m, s->q, s->qd, &k);
+    double Q[RC_NQ], h[RC_NQ];
+    rc_forces fo;
+    forces(m, s, &k, Q, h, &fo);
+    for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+    load[0] = fo.tyre_load[0];
+    load[1] = fo.tyre_load[1];
 }
 
 /* Cholesky factorisation and solve of the n×n SPD matrix A (overwritten) for b. */

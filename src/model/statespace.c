@@ -2,8 +2,11 @@
 #include "statespace.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <string.h>
 #include <lapacke.h>
+
+#define RC_EIGEN_LWORK_MAX 4096 /* doubles: OpenBLAS 0.3.21 dgeev asks 130 n for n <= 14 */
 
 rc_status rc_statespace_build(const rc_linear *lin, rc_statespace *ss)
 {
@@ -42,19 +45,50 @@ rc_status rc_statespace_build(const rc_linear *lin, rc_statespace *ss)
     return RC_OK;
 }
 
+/* dgeev's optimal workspace for order n, as LAPACKE_dgeev would query it
+ * each call: asked once per order (a race only repeats the same answer). */
+static lapack_int eigen_lwork(int n)
+{
+    static _Atomic lapack_int cache[RC_NS_MAX + 1];
+    lapack_int lw = atomic_load_explicit(&cache[n], memory_order_relaxed);
+    if (lw > 0) return lw;
+    char jl = 'N', jr = 'V';
+    lapack_int nn = n, ld = n, query = -1, info = 0;
+    double a[1], wr[1], wi[1], v[1], work = 0;
+    LAPACK_dgeev(&jl, &jr, &nn, a, &ld, wr, wi, v, &ld, v, &ld, &work, &query, &info);
+    lw = info == 0 && work >= 1 && work <= RC_EIGEN_LWORK_MAX ? (lapack_int)work : 0;
+    if (lw > 0) atomic_store_explicit(&cache[n], lw, memory_order_relaxed);
+    return lw;
+}
+
+/* LAPACK's dgeev called directly on a column-major copy: the same arguments
+ * LAPACKE_dgeev passes for a row-major matrix (leading dimensions n, the
+ * queried workspace), so the same bits, without its workspace query, heap
+ * buffers and transposes on every call. */
 rc_status rc_statespace_eigen(const rc_statespace *ss, double complex *lam, double complex *V)
 {
     const int ns = ss->ns;
     double A[RC_NS_MAX * RC_NS_MAX], wr[RC_NS_MAX], wi[RC_NS_MAX], vr[RC_NS_MAX * RC_NS_MAX], vl[1];
-    memcpy(A, ss->A, (size_t)(ns * ns) * sizeof *A);
-    if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', ns, A, ns, wr, wi, vl, 1, vr, ns) != 0)
-        return RC_ERR_EIGEN;
+    double work[RC_EIGEN_LWORK_MAX];
+    for (int r = 0; r < ns; r++)
+        for (int c = 0; c < ns; c++) {
+            double a = ss->A[r * ns + c];
+            if (isnan(a)) return RC_ERR_EIGEN; /* LAPACKE_dgeev's check */
+            A[c * ns + r] = a;
+        }
+    lapack_int lw = eigen_lwork(ns);
+    if (lw <= 0) return RC_ERR_EIGEN;
+    char jl = 'N', jr = 'V';
+    lapack_int nn = ns, ld = ns, info = 0;
+    LAPACK_dgeev(&jl, &jr, &nn, A, &ld, wr, wi, vl, &ld, vr, &ld, work, &lw, &info);
+    if (info != 0) return RC_ERR_EIGEN;
+    /* vr is column-major: vr[j * ns + k] is component k of vector j */
     for (int j = 0; j < ns; j++) {
         lam[j] = wr[j] + I * wi[j];
         for (int k = 0; k < ns; k++) {
-            if (wi[j] == 0) V[k * ns + j] = vr[k * ns + j];
-            else if (wi[j] > 0) V[k * ns + j] = vr[k * ns + j] + I * vr[k * ns + j + 1];
-            else V[k * ns + j] = vr[k * ns + j - 1] - I * vr[k * ns + j];
+            if (wi[j] == 0) V[k * ns + j] = vr[j * ns + k];
+            else if (wi[j] > 0) V[k * ns + j] = vr[j * ns + k] + I * vr[(j + 1) * ns + k];
+            else V[k * ns + j] = vr[(j - 1) * ns + k] - I * vr[j * ns + k];
         }
     }
     return RC_OK;
