@@ -79,6 +79,38 @@ for n in names:
                  f"{paper_Q0[n]:<8.1f} | {m['Q0']:<7.1f} | {rI:<16} | {rQ:<16} |")
 lines.append("")
 
+# ISO 2631-1 comfort bands and tyre adhesion (issue 10, item 5): the paper's
+# average road from the Table 3 run, and the same missions on the paper's
+# "good" road and ISO 8608 class A (mission variants written here)
+def road_variant(n, cls):
+    path = os.path.join(tmp, f"{n}-{cls}.yaml")
+    with open(mission[n]) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(text.replace("road: {class: average}", f"road: {{class: {cls}}}").replace(f"name: {n}", f"name: {n}-{cls}"))
+    return path
+
+
+other = {}
+for cls in ("good", "A"):
+    args = ["analyze", vehicle, "-o", os.path.join(tmp, "road-" + cls)]
+    for n in names:
+        args += ["--mission", road_variant(n, cls)]
+    subprocess.run([rc] + args, check=True, capture_output=True, text=True)
+    with open(os.path.join(tmp, "road-" + cls, "results.json")) as f:
+        other[cls] = {m["name"][: -len(cls) - 1]: m for m in json.load(f)["missions"]}
+lines.append("Comfort (ISO 2631-1 Annex C band of `I`) and tyre adhesion index (rms dynamic over static load,")
+lines.append("0-20 Hz) from the same runs; `I` also on the paper's \"good\" road and ISO 8608 class A:")
+lines.append("")
+lines.append("| mission    | I, average road (m/s²) | ISO 2631-1 band | adhesion front, rear | I good road (band) | I ISO A (band) | adhesion front, rear (good road) |")
+lines.append("|------------|------:|-----------------|------------|------|------|------------|")
+for n in names:
+    m, g, a = idx[n], other["good"][n], other["A"][n]
+    lines.append(f"| {labels[n]:<10} | {m['I']:.2f} | {m['comfort_band']} | "
+                 f"{m['adhesion_index']['front']:.2f}, {m['adhesion_index']['rear']:.2f} | {g['I']:.2f} ({g['comfort_band']}) | {a['I']:.2f} ({a['comfort_band']}) | "
+                 f"{g['adhesion_index']['front']:.2f}, {g['adhesion_index']['rear']:.2f} |")
+lines.append("")
+
 ref = main_road_I0()
 cf = [main_road_I0("front.damping", v) for v in (500, 1000)]
 cr = [main_road_I0("rear.damping", v) for v in (1000, 1800)]

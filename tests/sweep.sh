@@ -78,7 +78,7 @@ same "3 parameters, shards vs whole" "$tmp/t1" "$tmp/tm"
 # a design that does not trim is a row with its named status and empty cells, never NaN
 run "sweep with failures" "$rc" sweep "$veh" --set suspension.rear.stiffness=300,16000 --set suspension.front.damping=500,1000 \
     --mission "$ms/urban.yaml" -o "$tmp/f"
-grep -q '^0,300,500,no_trim,,,,,,,,,,,,,,,"no trim: ' "$tmp/f/sweep.csv" || { echo "FAIL: no_trim row"; head -n 2 "$tmp/f/sweep.csv"; fail=1; }
+grep -Eq '^0,300,500,no_trim,,,,,,,,,,,,,,,"?no trim: ' "$tmp/f/sweep.csv" || { echo "FAIL: no_trim row"; head -n 2 "$tmp/f/sweep.csv"; fail=1; }
 grep -q '"status": {"no_trim": 2, "ok": 2}' "$tmp/f/sweep.json" || { echo "FAIL: status counts"; fail=1; }
 grep -qi nan "$tmp/f/sweep.csv" "$tmp/f/sweep.json" "$tmp/f/figures/sweep-I0-urban.csv" && { echo "FAIL: NaN written"; fail=1; }
 

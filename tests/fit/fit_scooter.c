@@ -13,6 +13,21 @@
  *       vehicle file) and the target table; OUT.yaml: the fitted values as a
  *       vehicle file extending VEHICLE.yaml (give VEHICLE.yaml as an absolute
  *       path or one relative to OUT.yaml's folder).
+ *   fit_scooter search VEHICLE.yaml SOURCE_DIR SEED STARTS EVALS_PER_START
+ *                      POLISH_EVALS FIG12_WEIGHT SIGMA OUT.yaml
+ *       multi-start: STARTS local fits in a fixed order (start 0 from the
+ *       file, the others drawn by GSL's mt19937 seeded with SEED), each of
+ *       EVALS_PER_START evaluations, then the best polished (run_search).
+ *   fit_scooter reproduce START.yaml SOURCE_DIR EVALS FIG12_WEIGHT SHIPPED.yaml
+ *       `fit` from START.yaml, then every fitted value against SHIPPED.yaml's
+ *       (compare_shipped gives the tolerances); exit 1 on any difference.
+ *
+ * Reproducibility: nothing here is random but the seeded starts of `search`;
+ * a local fit stops on a fixed number of evaluations or on a simplex size of
+ * 1e-4 (in u) and restarts until a round gains less than 1e-4 (1 + J), so the
+ * same binary on the same inputs gives bit-identical values. How
+ * vehicles/scooter150.yaml was produced, and the test that reruns its last
+ * stage, are in tests/fit/meson.build and README.md.
  *
  * The paper gives the suspension settings (17650 / 16000 N/m, 750 / 1350
  * N s/m) and the results; everything in `params` below is fitted within the
@@ -29,6 +44,8 @@
 #include <string.h>
 
 #include <gsl/gsl_multimin.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
 
 #include "ridecomfort/study.h"
 #include "targets.h"
@@ -151,6 +168,12 @@ static double objective(const fit_state *s, const rc_measured *o)
                      rc_paper_Q0[2] / rc_paper_Q0[1], rc_paper_Q0[3] / rc_paper_Q0[1] };
     for (int k = 0; k < 4; k++) J += windowed((r[k] - rp[k]) / rp[k], RC_TOL_RATIO);
     for (int k = 0; k < 4; k++) J += s->fig12_weight * hinge((0.01 - o->trend[k]) / 0.005);
+    /* the missions need a trim off the stops at 5 and 35 m/s: travel 5-95 % of the stroke */
+    for (int sp = 0; sp < 2; sp++)
+        for (int k = 0; k < 2; k++) {
+            double tr = o->travel[sp][k];
+            J += isnan(tr) ? 100 : 10 * (hinge((RC_MIN_TRAVEL - tr) / 0.02) + hinge((tr - 1 + RC_MIN_TRAVEL) / 0.02));
+        }
     return J;
 }
 
@@ -175,44 +198,109 @@ static double f_eval(const gsl_vector *u, void *vs)
     return J;
 }
 
-static int run_fit(fit_state *s, long max_evals)
+/* u (unbounded) for the values x: x = lo + (hi - lo)(1 + sin u)/2 inverted */
+static void to_u(const double *x, gsl_vector *u)
 {
-    gsl_vector *u = gsl_vector_alloc(NP), *step = gsl_vector_alloc(NP);
     for (int i = 0; i < NP; i++) {
         const param *p = &params[i];
-        double x = s->x[i], t = 2 * (x - p->lo) / (p->hi - p->lo) - 1;
+        double t = 2 * (x[i] - p->lo) / (p->hi - p->lo) - 1;
         if (t < -1 || t > 1) {
-            fprintf(stderr, "%s = %g is outside its range [%g, %g]\n", p->path, x, p->lo, p->hi);
+            fprintf(stderr, "%s = %g is outside its range [%g, %g]\n", p->path, x[i], p->lo, p->hi);
             t = fmax(-1, fmin(1, t));
         }
         gsl_vector_set(u, i, asin(t));
     }
+}
+
+/* Nelder-Mead (nmsimplex2) from u, in place, for at most `budget` more
+ * evaluations; restarted with steps 0.4 and 0.15 alternately until a round
+ * gains less than 1e-4 (1 + J) or the budget is spent; returns J at u. */
+static double local_fit(fit_state *s, gsl_vector *u, long budget, bool verbose)
+{
+    gsl_vector *step = gsl_vector_alloc(NP);
     gsl_multimin_function fn = { f_eval, NP, s };
-    for (int round = 0; s->evals < max_evals; round++) {
+    long stop = s->evals + budget;
+    double end = f_eval(u, s);
+    for (int round = 0; s->evals < stop; round++) {
         gsl_vector_set_all(step, round % 2 ? 0.15 : 0.4);
         gsl_multimin_fminimizer *mz = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, NP);
         gsl_multimin_fminimizer_set(mz, &fn, u, step);
-        double start = f_eval(u, s);
-        for (int it = 0; s->evals < max_evals; it++) {
+        double start = end;
+        int it = 0;
+        for (; s->evals < stop; it++) {
             if (gsl_multimin_fminimizer_iterate(mz)) break;
             if (gsl_multimin_fminimizer_size(mz) < 1e-4) break;
-            if (it % 500 == 0) fprintf(stderr, "round %d, %ld evaluations: J = %.6g\n", round, s->evals, mz->fval);
+            if (verbose && it % 500 == 0) fprintf(stderr, "round %d, %ld evaluations: J = %.6g\n", round, s->evals, mz->fval);
         }
-        gsl_vector_memcpy(u, gsl_multimin_fminimizer_x(mz));
-        double end = mz->fval;
+        if (it > 0 && mz->fval < start) { /* fval is set by iterate only */
+            gsl_vector_memcpy(u, gsl_multimin_fminimizer_x(mz));
+            end = mz->fval;
+        }
         gsl_multimin_fminimizer_free(mz);
-        fprintf(stderr, "round %d done: J %.6g -> %.6g (%ld evaluations)\n", round, start, end, s->evals);
+        if (verbose) fprintf(stderr, "round %d done: J %.6g -> %.6g (%ld evaluations)\n", round, start, end, s->evals);
         if (round > 0 && start - end < 1e-4 * (1 + end)) break;
     }
-    for (int i = 0; i < NP; i++) s->x[i] = map(&params[i], gsl_vector_get(u, i));
-    gsl_vector_free(u);
     gsl_vector_free(step);
-    printf("# fitted values (%ld evaluations, objective %.6g); as --set overrides:\n", s->evals, value_at(s, s->x));
+    return end;
+}
+
+static void print_values(const fit_state *s)
+{
+    printf("# fitted values (%ld evaluations); as --set overrides:\n", s->evals);
     for (int i = 0; i < NP; i++) {
         double val = absolute(s->x, i);
         printf("%s=%.4g   # %.4g in [%g, %g]%s %s\n", params[i].path, val, s->x[i], params[i].lo, params[i].hi,
                params[i].kind == PATH ? "" : " (relative to the saddle)", params[i].source);
     }
+}
+
+static int run_fit(fit_state *s, long max_evals)
+{
+    gsl_vector *u = gsl_vector_alloc(NP);
+    to_u(s->x, u);
+    local_fit(s, u, max_evals, true);
+    for (int i = 0; i < NP; i++) s->x[i] = map(&params[i], gsl_vector_get(u, i));
+    gsl_vector_free(u);
+    print_values(s);
+    return 0;
+}
+
+/* Multi-start: start 0 is the file's values; start j > 0 draws every u_i
+ * from the seeded generator (GSL mt19937, SEED): the file's u_i plus a normal
+ * deviate of standard deviation SIGMA, or (SIGMA 0) uniformly over the whole
+ * range. Starts run
+ * in order, each a local fit of `per_start` evaluations; the best (lowest J,
+ * the earlier on a tie) is then polished with `polish` evaluations. */
+static int run_search(fit_state *s, unsigned long seed, int starts, long per_start, long polish, double sigma)
+{
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, seed);
+    gsl_vector *u0 = gsl_vector_alloc(NP), *u = gsl_vector_alloc(NP), *best = gsl_vector_alloc(NP);
+    to_u(s->x, u0);
+    double bestJ = INFINITY;
+    int bestj = -1;
+    for (int j = 0; j < starts; j++) {
+        for (int i = 0; i < NP; i++) {
+            double a = j == 0 ? gsl_vector_get(u0, i)
+                       : sigma > 0 ? gsl_vector_get(u0, i) + gsl_ran_gaussian(r, sigma) : asin(2 * gsl_rng_uniform(r) - 1);
+            gsl_vector_set(u, i, a);
+        }
+        double J = local_fit(s, u, per_start, false);
+        fprintf(stderr, "start %d: J = %.6g (%ld evaluations)\n", j, J, s->evals);
+        if (J < bestJ) {
+            bestJ = J;
+            bestj = j;
+            gsl_vector_memcpy(best, u);
+        }
+    }
+    fprintf(stderr, "best start %d, J = %.6g; polishing\n", bestj, bestJ);
+    local_fit(s, best, polish, true);
+    for (int i = 0; i < NP; i++) s->x[i] = map(&params[i], gsl_vector_get(best, i));
+    gsl_vector_free(u0);
+    gsl_vector_free(u);
+    gsl_vector_free(best);
+    gsl_rng_free(r);
+    print_values(s);
     return 0;
 }
 
@@ -245,6 +333,33 @@ static int write_vehicle(const char *path, const char *base, const double *x)
     return fclose(fp) == 0 ? 0 : -1;
 }
 
+/* `reproduce`: the fitted values (absolute) against those of the shipped
+ * file; each must agree within 5e-4 of its value (the shipped file rounds to
+ * 4 significant digits) plus 1e-3 of its range (room for another compiler or
+ * libm taking a slightly different Nelder-Mead path). */
+static bool compare_shipped(const fit_state *s, const char *shipped)
+{
+    rc_vehicle_source *ref;
+    rc_diag_list d = { 0 };
+    if (rc_vehicle_source_load(shipped, &ref, &d) != RC_OK) {
+        rc_diag_list_clear(&d);
+        fprintf(stderr, "cannot load %s\n", shipped);
+        return false;
+    }
+    bool all = true;
+    printf("%-40s %12s %12s %10s\n", "parameter", "refitted", "shipped", "tolerance");
+    for (int i = 0; i < NP; i++) {
+        double want = NAN, got = absolute(s->x, i);
+        bool have = rc_vehicle_source_value(ref, params[i].path, &want);
+        double tol = 5e-4 * fabs(want) + 1e-3 * (params[i].hi - params[i].lo);
+        bool ok = have && fabs(got - want) <= tol;
+        all = all && ok;
+        printf("%-40s %12.6g %12.6g %10.3g %s\n", params[i].path, got, want, tol, ok ? "ok" : "FAIL");
+    }
+    rc_vehicle_source_destroy(ref);
+    return all;
+}
+
 /* the starting values: the file's, rider ones relative to the saddle */
 static bool start_values(fit_state *s)
 {
@@ -262,8 +377,13 @@ static bool start_values(fit_state *s)
 
 int main(int argc, char **argv)
 {
-    if (argc < 3 || (strcmp(argv[1], "check") && strcmp(argv[1], "fit"))) {
+    bool search = argc > 1 && !strcmp(argv[1], "search"), repro = argc > 1 && !strcmp(argv[1], "reproduce");
+    if (argc < 3 || (strcmp(argv[1], "check") && strcmp(argv[1], "fit") && !search && !repro) || (search && argc < 11) ||
+        (repro && argc < 7)) {
         fprintf(stderr, "usage: fit_scooter fit VEHICLE.yaml [SOURCE_DIR] [EVALS] [FIG12_WEIGHT] [OUT.yaml]\n"
+                        "       fit_scooter search VEHICLE.yaml SOURCE_DIR SEED STARTS EVALS_PER_START POLISH_EVALS "
+                        "FIG12_WEIGHT SIGMA OUT.yaml\n"
+                        "       fit_scooter reproduce START.yaml SOURCE_DIR EVALS FIG12_WEIGHT SHIPPED.yaml\n"
                         "       fit_scooter check VEHICLE.yaml [SOURCE_DIR] [--trends=1111]\n");
         return 2;
     }
@@ -275,7 +395,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "cannot load %s\n", argv[2]);
         return 2;
     }
-    s.fig12_weight = argc > 5 ? atof(argv[5]) : 10;
+    s.fig12_weight = search ? atof(argv[8]) : argc > 5 ? atof(argv[5]) : 10;
     s.best = INFINITY;
     if (rc_targets_setup(&s.ctx, src, &v) != RC_OK) {
         fprintf(stderr, "cannot set up the targets for %s\n", argv[2]);
@@ -288,6 +408,15 @@ int main(int argc, char **argv)
             fprintf(stderr, "cannot write %s\n", argv[6]);
             rc = 1;
         }
+    } else if (repro) {
+        run_fit(&s, atol(argv[4]));
+        if (!compare_shipped(&s, argv[6])) rc = 1;
+    } else if (search) {
+        rc = run_search(&s, strtoul(argv[4], NULL, 10), atoi(argv[5]), atol(argv[6]), atol(argv[7]), atof(argv[9]));
+        if (write_vehicle(argv[10], argv[2], s.x) != 0) {
+            fprintf(stderr, "cannot write %s\n", argv[10]);
+            rc = 1;
+        }
     }
     fflush(stdout);
     rc_measured o;
@@ -298,7 +427,7 @@ int main(int argc, char **argv)
         unsigned trends;
         bool all = rc_targets_report(stdout, &o, &trends);
         /* check --trends=1-11: '1' = Fig. 12 trend k must hold, '-' = reported only */
-        const char *req = argc > 4 && !strncmp(argv[4], "--trends=", 9) ? argv[4] + 9 : "1111";
+        const char *req = !search && !repro && argc > 4 && !strncmp(argv[4], "--trends=", 9) ? argv[4] + 9 : "1111";
         for (int k = 0; k < 4 && req[k]; k++)
             if (req[k] == '1' && !(trends & (1u << k))) all = false;
         printf("objective %.6g, plausibility %.6g\n", objective(&s, &o), plausibility(&v));

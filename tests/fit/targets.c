@@ -164,6 +164,19 @@ static void frf_features(const rc_linear *lin, const rc_frf *f, double f_pitch, 
     o->hxr_peak_hz = peak_in(mag[1], NF, h, f_pitch - 0.5, f_pitch + 0.5);
 }
 
+/* the trims at the missions' end speeds (5 and 35 m/s): a vehicle whose
+ * suspension reaches a stop there has no linear analysis of the missions */
+static void end_trims(rc_model *m, const rc_vehicle *v, rc_measured *o)
+{
+    static const double speeds[2] = { 5, 35 };
+    const double stroke[2] = { v->front.stroke, v->rear.stroke };
+    for (int s = 0; s < 2; s++) {
+        rc_trim t;
+        bool ok = rc_trim_solve(m, speeds[s], &t) == RC_OK;
+        for (int k = 0; k < 2; k++) o->travel[s][k] = ok ? t.forces.travel[k] / stroke[k] : NAN;
+    }
+}
+
 rc_status rc_targets_measure(rc_targets_ctx *c, const rc_vehicle *v, rc_measured *o)
 {
     memset(o, 0, sizeof *o);
@@ -178,6 +191,7 @@ rc_status rc_targets_measure(rc_targets_ctx *c, const rc_vehicle *v, rc_measured
     rc_linearize(m, &t, RC_LINEARIZE_STEP, &lin);
     if ((st = rc_modes_compute(m, &t, &lin, &md)) != RC_OK) goto done;
     o->wheelbase = t.wheelbase;
+    end_trims(m, v, o);
     for (int k = 0; k < 4; k++) {
         o->mode_hz[k] = o->mode_zeta[k] = NAN;
         for (int i = 0; i < md.n; i++)
@@ -245,6 +259,15 @@ bool rc_targets_report(FILE *fp, const rc_measured *o, unsigned *trends)
     report_line(fp, "I0 urban/mean (+-2 %)", o->I0[3] / o->I0[1], rc_paper_I0[3] / rc_paper_I0[1], RC_TOL_RATIO, true, &all);
     report_line(fp, "Q0 main/mean (+-2 %)", o->Q0[2] / o->Q0[1], rc_paper_Q0[2] / rc_paper_Q0[1], RC_TOL_RATIO, true, &all);
     report_line(fp, "Q0 urban/mean (+-2 %)", o->Q0[3] / o->Q0[1], rc_paper_Q0[3] / rc_paper_Q0[1], RC_TOL_RATIO, true, &all);
+    for (int sp = 0; sp < 2; sp++)
+        for (int k = 0; k < 2; k++) {
+            double tr = o->travel[sp][k];
+            bool ok = tr >= RC_MIN_TRAVEL && tr <= 1 - RC_MIN_TRAVEL;
+            all = all && ok;
+            fprintf(fp, "%-34s %10.4g %10s %9s %s\n", sp ? (k ? "trim rear travel/stroke at 35 m/s" : "trim front travel/stroke at 35 m/s")
+                                                          : (k ? "trim rear travel/stroke at 5 m/s" : "trim front travel/stroke at 5 m/s"),
+                    tr, "0.05-0.95", "", ok ? "ok" : "FAIL");
+        }
     static const char *const tn[4] = { "Fig. 12 dI0 front damping 500->1000", "Fig. 12 |dI0 front| - |dI0 rear|",
                                        "Fig. 12 rear stiffness interior min", "Fig. 12 I0 drop, front 17.65->10 kN/m" };
     *trends = 0;

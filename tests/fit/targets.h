@@ -17,6 +17,7 @@
 #define RC_TOL_RATIO 0.02          /* relative */
 #define RC_MIN_HXR_PROMINENCE 0.02 /* a local maximum of |H_x,r| 2 % above the dip after it */
 #define RC_FIG12_NKR 6
+#define RC_MIN_TRAVEL 0.05         /* trim travel at 5 and 35 m/s: 5-95 % of the stroke */
 
 extern const double rc_paper_mode_hz[4], rc_paper_mode_zeta[4], rc_paper_I0[4], rc_paper_Q0[4];
 extern const double rc_paper_hzf_peaks[2], rc_fig12_kr[RC_FIG12_NKR];
@@ -37,6 +38,7 @@ typedef struct {
     double I0[4], Q0[4];
     double I0_ref_main, I0_cf[2], I0_cr[2], I0_kr[RC_FIG12_NKR], I0_kf10;
     double trend[4];                    /* > 0: the paper's Fig. 12 trend holds (relative margins) */
+    double travel[2][2];                /* trim travel / stroke at 5 and 35 m/s, front and rear; NAN: no trim */
 } rc_measured;
 
 rc_status rc_targets_setup(rc_targets_ctx *c, const char *src_dir, const rc_vehicle *v);
