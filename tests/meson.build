@@ -26,6 +26,9 @@ test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.
 # a full tmpfs (skipped without mount permission), a foreign directory
 test('outdir', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '12'],
   suite : 'cli', timeout : 600)
+# the same for fit (kill -9 at 8 points, the lock held by flock(1), a full tmpfs)
+test('outdir-fit', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '8', 'fit'],
+  suite : 'cli', timeout : 600)
 # allocation-failure sweeps (a -Dalloc_fail=true build): analyze, every one of
 # its allocations; report, every 250th
 if get_option('alloc_fail')

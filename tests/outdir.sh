@@ -1,31 +1,40 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
-# All-or-nothing output directories (src/output/output.h), on `report`:
+# All-or-nothing output directories (src/output/output.h), on `report` or `fit`:
 #   1. kill -9 at many points of a run: DIR is always the previous complete
 #      result, and the next run removes what the killed one left;
 #   2. SIGTERM: the run removes its own staging directory;
-#   3. a second run on a locked DIR fails at once with a clear message;
+#   3. a second run on a locked DIR fails at once with a clear message (a run
+#      in the background for report; for fit, which locks only once its
+#      result is computed, the lock held by flock(1) as a run holds it);
 #   4. a full file system (a small tmpfs; needs mount, skipped with a message
 #      otherwise): the error names the reason, DIR is intact, nothing is left;
 #   5. a non-empty directory that is not a previous result is never replaced.
-# Usage: outdir.sh RIDECOMFORT SOURCE_DIR [KILL_POINTS]
+# Usage: outdir.sh RIDECOMFORT SOURCE_DIR [KILL_POINTS] [report|fit]
 set -u
 rc=$1
 src=$2
 points=${3:-12}
+cmd=${4:-report}
 fail=0
 tmp=$(mktemp -d)
 mnt=
 cleanup() { [ -n "$mnt" ] && umount "$mnt" 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT
 v="$src/vehicles/scooter150.yaml"
-report() { # dir, extra...
-    d=$1; shift
-    "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$d" "$@"
+rig="$src/vehicles/rig/scooter150-rig.yaml"
+invoke() { # how ("exec" or ""), dir: the command into dir
+    case $cmd in
+    report) $1 "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$2" ;;
+    fit) $1 "$rc" fit "$v" --frf "$rig" --vary suspension.front.stiffness=8000:40000 \
+        --vary suspension.front.damping=200:3000 --vary suspension.rear.stiffness=8000:40000 \
+        --vary suspension.rear.damping=200:4000 --date 2026-01-01 -q -o "$2" ;;
+    esac
 }
+case $cmd in report|fit) ;; *) echo "unknown command $cmd"; exit 1 ;; esac
+report() { invoke "" "$1"; }
 report_bg() { # dir: in the background, as the process $! itself (for kill)
-    d=$1; shift
-    exec "$rc" report "$v" --no-animations --date 2026-01-01 -q -o "$d" "$@" >/dev/null 2>&1
+    invoke exec "$1" >/dev/null 2>&1
 }
 leftovers() { # parent dir name: staging or old trees beside it
     ls -A "$1" | grep -E "^\.$2\.(staging|old)-" || true
@@ -74,10 +83,16 @@ status=$?
 [ -z "$(leftovers "$tmp" out)" ] || { echo "FAIL: SIGTERM left $(leftovers "$tmp" out)"; fail=1; }
 diff -r "$tmp/ref" "$tmp/out" >/dev/null || { echo "FAIL: SIGTERM: the directory is not complete"; fail=1; }
 
-# 3. a second run on a directory being written fails at once
-report_bg "$tmp/out" &
+# 3. a second run on a directory being written fails at once (fit holds the
+# lock only while it writes: flock(1) holds it for the whole check instead)
+if [ "$cmd" = fit ]; then
+    flock "$tmp/.out.lock" sleep 2 &
+    sleep 0.5
+else
+    report_bg "$tmp/out" &
+    sleep "$(calc "$duration / 4")"
+fi
 pid=$!
-sleep "$(calc "$duration / 4")"
 s0=$(date +%s.%N)
 report "$tmp/out" 2>"$tmp/err"
 status=$?
@@ -92,16 +107,20 @@ mkdir "$tmp/mine" && echo data >"$tmp/mine/notes.txt"
 report "$tmp/mine" 2>"$tmp/err"
 [ $? -eq 1 ] && [ -f "$tmp/mine/notes.txt" ] || { echo "FAIL: a foreign directory was replaced"; fail=1; }
 
-# 4. a full file system: 7 MiB holds one report (4.9 MB) but not a second beside it
+# 4. a full file system: 7 MiB holds one report (4.9 MB) but not a second
+# beside it; for fit, 1.5 times its result
+size=7m
+[ "$cmd" = fit ] && size=$(( $(du -sk "$tmp/ref" | cut -f1) * 3 / 2 ))k
 mkdir "$tmp/small"
-if mount -t tmpfs -o size=7m tmpfs "$tmp/small" 2>/dev/null; then
+if mount -t tmpfs -o size=$size tmpfs "$tmp/small" 2>/dev/null; then
     mnt="$tmp/small"
     report "$mnt/out" || { echo "FAIL: first report on the small tmpfs"; fail=1; }
+    cp -a "$mnt/out" "$tmp/first"  # fit's fitted.yaml names the vehicle relative to DIR
     report "$mnt/out" 2>"$tmp/err"
     status=$?
     [ "$status" -eq 1 ] || { echo "FAIL: full disk: exit $status, expected 1"; fail=1; }
     grep -q "No space left on device" "$tmp/err" || { echo "FAIL: full disk: the reason is not named"; cat "$tmp/err"; fail=1; }
-    diff -r "$tmp/ref" "$mnt/out" >/dev/null || { echo "FAIL: full disk: the previous result was damaged"; fail=1; }
+    diff -r "$tmp/first" "$mnt/out" >/dev/null || { echo "FAIL: full disk: the previous result was damaged"; fail=1; }
     [ -z "$(leftovers "$mnt" out)" ] || { echo "FAIL: full disk left $(leftovers "$mnt" out)"; fail=1; }
     echo "full tmpfs: $(head -n 1 "$tmp/err")"
 else

@@ -212,13 +212,15 @@ static void write_sequence(FILE *f, const rc_vehicle_source *src, const rc_fit_r
     }
 }
 
-/* fitted.yaml: the fitted keys nested under their path, sorted; a fitted sequence item brings its whole sequence. */
-static int write_yaml(const fit_cli *o, const rc_fit_result *r, const rc_rig_test *t, const rc_vehicle_source *src)
+/* fitted.yaml: the fitted keys nested under their path, sorted; a fitted sequence item brings its whole sequence.
+ * Written in dir (the staging tree), to be o->dir. */
+static int write_yaml(const fit_cli *o, const char *dir, const rc_fit_result *r, const rc_rig_test *t,
+                      const rc_vehicle_source *src)
 {
     rc_outfile of;
-    if (rc_out_open(&of, o->dir, "fitted.yaml")) return -1;
+    if (rc_out_open(&of, dir, "fitted.yaml")) return -1;
     char ext[PATH_MAX];
-    relative_path(o->dir, o->vehicle, ext, sizeof ext);
+    relative_path(dir, o->vehicle, ext, sizeof ext); /* the staging tree is DIR's sibling: same relative path */
     fprintf(of.f, "# %s fitted to the rig test %s (%s) by ridecomfort " RC_VERSION " fit:\n"
                   "# %d residuals (log-magnitude and phase, %g-%g Hz, weighted by coherence), weighted rms %.4g\n"
                   "# (start %.4g); intervals 95 %% (Student t) from the covariance s^2 (J^T J)^-1.\n",
@@ -261,10 +263,10 @@ static int write_yaml(const fit_cli *o, const rc_fit_result *r, const rc_rig_tes
     return rc_out_commit(&of);
 }
 
-static int write_json(const fit_cli *o, const rc_fit_result *r, const rc_rig_test *t)
+static int write_json(const fit_cli *o, const char *dir, const rc_fit_result *r, const rc_rig_test *t)
 {
     rc_outfile of;
-    if (rc_out_open(&of, o->dir, "fit.json")) return -1;
+    if (rc_out_open(&of, dir, "fit.json")) return -1;
     rc_json j;
     rc_json_init(&j, of.f);
     rc_json_begin_object(&j);
@@ -309,6 +311,38 @@ static int write_json(const fit_cli *o, const rc_fit_result *r, const rc_rig_tes
     return rc_out_commit(&of);
 }
 
+/* Everything into a staging tree swapped in for o->dir when complete (output.h):
+ * the fit is computed first, so an input error leaves no trace at all. */
+static int write_outputs(const fit_cli *o, const rc_vehicle_source *src, const rc_fit_result *r, const rc_rig_test *t)
+{
+    char date[16];
+    report_date(o->date, o->frf, date);
+    static rc_vehicle v;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_vehicle_source_apply(src, NULL, 0, &v, &d);
+    rc_diag_list_clear(&d);
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort fit: error: %s: %s\n", o->vehicle, rc_status_str(st));
+        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
+    }
+    rc_outdir *od = NULL;
+    int rc = rc_cli_outdir_begin(o->dir, &od);
+    if (rc) return rc;
+    const char *dir = rc_outdir_path(od);
+    int bad = write_yaml(o, dir, r, t, src) != 0;
+    if (!bad) bad = write_json(o, dir, r, t) != 0;
+    if (!bad) bad = rc_fit_report_write(r, t->name, v.name, date, dir, o->dpi) != 0;
+    if (bad) {
+        char what[4200];
+        snprintf(what, sizeof what, "cannot write the results in %s", o->dir);
+        rc_cli_write_error(what);
+    }
+    rc = rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
+    for (int j = 0; j < r->n_par && !rc; j++)
+        rc_cli_note("%s = %.6g +- %.3g (95 %%), start %.6g", r->par[j].path, r->value[j], r->ci95[j], r->start[j]);
+    return rc;
+}
+
 int rc_cli_fit(int argc, char **argv)
 {
     fit_cli o;
@@ -332,21 +366,7 @@ int rc_cli_fit(int argc, char **argv)
         rc = st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }
     rc_diag_list_clear(&d);
-    if (!rc) {
-        char date[16];
-        report_date(o.date, o.frf, date);
-        static rc_vehicle v;
-        rc_diag_list d2 = { 0 };
-        rc_vehicle_source_apply(src, NULL, 0, &v, &d2);
-        rc_diag_list_clear(&d2);
-        int bad = rc_out_mkdirs(o.dir) != 0;
-        if (!bad) bad = write_yaml(&o, r, &t, src) != 0;
-        if (!bad) bad = write_json(&o, r, &t) != 0;
-        if (!bad) bad = rc_fit_report_write(r, t.name, v.name, date, o.dir, o.dpi) != 0;
-        if (bad) { fprintf(stderr, "ridecomfort fit: error: cannot write the results in %s\n", o.dir); rc = RC_EXIT_FAIL; }
-        for (int j = 0; j < r->n_par && !bad; j++)
-            rc_cli_note("%s = %.6g +- %.3g (95 %%), start %.6g", r->par[j].path, r->value[j], r->ci95[j], r->start[j]);
-    }
+    if (!rc) rc = write_outputs(&o, src, r, &t);
     rc_fit_result_destroy(r);
     rc_vehicle_source_destroy(src);
     rc_rig_test_free(&t);
