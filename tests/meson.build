@@ -22,6 +22,9 @@ endforeach
 
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
+# trim failures: what was found, the key at file:line:col, the likely cause
+test('trim-hint', find_program('sh'), args : [files('trim_hint.sh'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
 # all-or-nothing output: kill -9 at 12 points of a report, SIGTERM, the lock,
 # a full tmpfs (skipped without mount permission), a foreign directory
 test('outdir', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '12'],

@@ -233,8 +233,71 @@ static void test_free_length(void)
     unlink(path);
 }
 
+/* The static checks behind a trim failure (rc_trim_static_check) against the
+ * trim itself: the spring force the trim finds at rest (0.1 m/s, drag 0.01 %
+ * of the 20 m/s value) is what the statics estimate. With the stroke set so
+ * the spring holds 0.9x that force at full stroke, the check must report sag
+ * beyond the stroke on that end, with the estimated load within 5 % of the
+ * trim's (the estimate uses the design geometry, the trim the sagged one:
+ * measured 1.4-1.8 % on these vehicles); at 1.1x it must report nothing. A
+ * tyre with radial stiffness 1000 times too low (kN/m read as N/m) deflects
+ * more than its radius; lift 20 times the weight at 20 m/s lifts a tyre off. */
+static void test_trim_diagnosis(void)
+{
+    const char *files[] = { "vehicles/scooter150.yaml", "vehicles/sport-touring.yaml" };
+    for (int k = 0; k < 2; k++) {
+        rc_vehicle v;
+        rc_model *m = load(files[k], &v);
+        rc_trim t;
+        CHECK(rc_trim_solve(m, 0.1, &t) == RC_OK, "%s", t.message);
+        CHECK(t.failure.check == RC_TRIM_FOUND_NOTHING, "%s: failure %d on success", files[k], t.failure.check);
+        rc_trim_failure f;
+        rc_trim_static_check(m, 20, &f, NULL, 0);
+        CHECK(f.check == RC_TRIM_FOUND_NOTHING, "%s: check %d on a vehicle that trims", files[k], f.check);
+        for (int e = 0; e < 2; e++) {
+            for (int side = 0; side < 2; side++) {
+                rc_vehicle w = v;
+                rc_suspension *p = e == 0 ? &w.front : &w.rear;
+                double want = (side ? 1.1 : 0.9) * t.forces.spring_force[e];
+                if (p->n_curve) continue; /* both shipped vehicles have linear springs */
+                p->stroke = (want - p->preload) / p->stiffness;
+                rc_model *mw;
+                if (rc_model_create(&w, &mw) != RC_OK) exit(1);
+                char msg[200];
+                rc_trim_static_check(mw, 20, &f, msg, sizeof msg);
+                if (side) CHECK(f.check == RC_TRIM_FOUND_NOTHING, "%s end %d at 1.1x: %s", files[k], e, msg);
+                else {
+                    CHECK(f.check == RC_TRIM_SAG_BEYOND_STROKE && f.end == e, "%s end %d at 0.9x: %d %d %s", files[k],
+                          e, f.check, f.end, msg);
+                    CHECK_NEAR(f.found, t.forces.spring_force[e], 0.05, 0);
+                    CHECK_NEAR(f.limit, want, 1e-12, 1e-9);
+                    fprintf(stderr, "%s end %d: estimated %.1f N, trim %.1f N\n", files[k], e, f.found, t.forces.spring_force[e]);
+                }
+                rc_model_destroy(mw);
+            }
+        }
+        rc_vehicle w = v;
+        w.rear_tyre.radial_stiffness /= 1000;
+        rc_model *mw;
+        if (rc_model_create(&w, &mw) != RC_OK) exit(1);
+        rc_trim_static_check(mw, 20, &f, NULL, 0);
+        CHECK(f.check == RC_TRIM_TYRE_FLAT && f.end == 1, "%s: soft tyre: %d %d", files[k], f.check, f.end);
+        rc_model_destroy(mw);
+        w = v;
+        w.aero.lift_area = 20 * rc_model_total_mass(m) * G / (0.5 * v.aero.air_density * 400);
+        if (rc_model_create(&w, &mw) != RC_OK) exit(1);
+        rc_trim_static_check(mw, 20, &f, NULL, 0);
+        CHECK(f.check == RC_TRIM_TYRE_OFF && f.found < 0, "%s: lift: %d %g", files[k], f.check, f.found);
+        rc_trim_static_check(mw, 0.1, &f, NULL, 0);
+        CHECK(f.check == RC_TRIM_FOUND_NOTHING, "%s: lift at rest: %d", files[k], f.check);
+        rc_model_destroy(mw);
+        rc_model_destroy(m);
+    }
+}
+
 int main(void)
 {
+    test_trim_diagnosis();
     test_spring_forms();
     test_free_length();
     test_static_sag();

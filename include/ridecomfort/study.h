@@ -57,6 +57,12 @@ RC_API rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_ov
 /// path is not a number in the file.
 RC_API bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value);
 
+/// Where the value at a key path is written (after `extends`: in the file that
+/// sets it): *file (borrowed, valid while s lives), 1-based *line and *col;
+/// false when the files leave the key out.
+RC_API bool rc_vehicle_source_mark(const rc_vehicle_source *s, const char *path, const char **file, int *line,
+                                   int *col);
+
 /// Whether the vehicle schema checks the key at path against other keys
 /// (geometry, wheel radii, the rear spring's mounts and stroke, spring
 /// curves and free lengths): a grid validates such keys in every combination.

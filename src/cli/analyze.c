@@ -136,6 +136,7 @@ int rc_cli_analyze(int argc, char **argv)
     rc_status st = rc_analyze_source(&src, ms, o.n_missions, &o.opt, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
+        if (st == RC_ERR_NO_TRIM && !o.frf) rc_cli_trim_hint(o.vehicle, &v, o.opt.frf_speed);
         rc_model_destroy(m);
         rc_rig_test_free(&test);
         return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);

@@ -154,7 +154,7 @@ int rc_cli_animate(int argc, char **argv)
     rc_model *m = NULL;
     rc_trim t;
     rc_linear lin;
-    if ((rc = rc_cli_linear_model(&v, speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
+    if ((rc = rc_cli_linear_model(vehicle, &v, speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
     rc_modes md;
     rc_status st = rc_modes_compute(m, &t, &lin, &md);
     if (st != RC_OK) {

@@ -130,8 +130,15 @@ int rc_cli_parse_positive(const char *opt, const char *text, double *out);
 /// A document's date YYYY-MM-DD: opt (--date), else fixed (a template's, may be NULL),
 /// else SOURCE_DATE_EPOCH, else file's modification time; prints errors as "ridecomfort CMD".
 int rc_cli_date(const char *cmd, const char *opt, const char *fixed, const char *file, char out[16]);
-/// Build the model, trim and linearise; prints named errors and returns the exit status.
-int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin);
+/// Build the model of v (read from path), trim and linearise; prints named errors
+/// (a trim failure with rc_cli_trim_hint) and returns the exit status.
+int rc_cli_linear_model(const char *path, const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin);
+/// After a trim failure of the vehicle v read from path (NULL: nothing) at speed
+/// (m/s): a note naming the key behind what the trim found (src/cli/trim_hint.c)
+/// at its file:line:col, and the likely cause.
+void rc_cli_trim_hint(const char *path, const rc_vehicle *v, double speed);
+/// Print line `line` of file with a caret under column col (1-based).
+void rc_cli_print_source_line(const char *file, int line, int col);
 
 /// Before an analysis: plausible speeds and frequency range (mission.h), and the
 /// work estimate (rc_analysis_work) within RC_WORK_LIMIT and RC_MEMORY_LIMIT

@@ -12,7 +12,7 @@
 #include "cli.h"
 #include "output.h"
 
-static void print_source_line(const char *file, int line, int col)
+void rc_cli_print_source_line(const char *file, int line, int col)
 {
     FILE *f = fopen(file, "rb");
     if (!f) return;
@@ -57,7 +57,7 @@ void rc_cli_print_diags(const rc_diag_list *d)
         fprintf(stderr, "%s\n", s);
         free(s);
         if (d->items[i].line > 0)
-            print_source_line(d->items[i].file, d->items[i].line, d->items[i].column);
+            rc_cli_print_source_line(d->items[i].file, d->items[i].line, d->items[i].column);
     }
 }
 
@@ -94,7 +94,7 @@ int rc_cli_parse_positive(const char *opt, const char *text, double *out)
     return RC_EXIT_OK;
 }
 
-int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin)
+int rc_cli_linear_model(const char *path, const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin)
 {
     rc_status st = rc_model_create(v, m);
     if (st != RC_OK) {
@@ -104,6 +104,7 @@ int rc_cli_linear_model(const rc_vehicle *v, double speed, rc_model **m, rc_trim
     st = rc_trim_solve(*m, speed, t);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), t->message);
+        if (st == RC_ERR_NO_TRIM) rc_cli_trim_hint(path, v, speed);
         return RC_EXIT_NUMERIC;
     }
     rc_linearize(*m, t, RC_LINEARIZE_STEP, lin);

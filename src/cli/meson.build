@@ -13,6 +13,7 @@ ridecomfort_exe_sources = files(
     'sweep.c',
     'merge.c',
     'optimize.c',
+    'trim_hint.c',
   )
 ridecomfort_exe = executable('ridecomfort', ridecomfort_exe_sources,
   include_directories : [pub_inc, version_inc, output_inc],

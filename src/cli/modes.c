@@ -78,7 +78,7 @@ int rc_cli_modes(int argc, char **argv)
     rc_model *m = NULL;
     rc_trim t;
     rc_linear lin;
-    if ((rc = rc_cli_linear_model(&v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
+    if ((rc = rc_cli_linear_model(o.vehicle, &v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
     rc_modes md;
     rc_status st = rc_modes_compute(m, &t, &lin, &md);
     if (st != RC_OK) {
@@ -122,7 +122,7 @@ int rc_cli_linearize(int argc, char **argv)
     rc_model *m = NULL;
     rc_trim t;
     rc_linear lin;
-    if ((rc = rc_cli_linear_model(&v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
+    if ((rc = rc_cli_linear_model(o.vehicle, &v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
     rc_json j;
     rc_json_init(&j, stdout);
     rc_json_begin_object(&j);

@@ -194,6 +194,7 @@ static int analyze_and_write(const report_options *o, const report_inputs *in, c
     rc_status st = rc_analyze_source(&src, in->ms, in->n_missions, opt, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", in->v.name, rc_status_str(st), why);
+        if (st == RC_ERR_NO_TRIM && !o->frf) rc_cli_trim_hint(o->vehicle, &in->v, opt->frf_speed);
         rc_model_destroy(m);
         return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);
     }

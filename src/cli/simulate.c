@@ -258,6 +258,7 @@ int rc_cli_simulate(int argc, char **argv)
     rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
+        if (st == RC_ERR_NO_TRIM) rc_cli_trim_hint(a.vehicle, &v, rc_speed_mean(&ms.speed));
         rc_model_destroy(m);
         return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }

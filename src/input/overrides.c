@@ -259,11 +259,12 @@ rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_override 
     return L.nomem ? RC_ERR_NOMEM : L.errors ? RC_ERR_INPUT : RC_OK;
 }
 
-bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value)
+/* The node at a key path of the merged tree, or NULL. */
+static const rc_node *node_at(const rc_vehicle_source *s, const char *path)
 {
     segment seg[16];
     int ns;
-    if (!split_path(path, seg, 16, &ns)) return false;
+    if (!split_path(path, seg, 16, &ns)) return NULL;
     const rc_node *n = s->root;
     for (int i = 0; i < ns && n; i++) {
         if (seg[i].key[0]) {
@@ -273,6 +274,22 @@ bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, doubl
             n = n->type == RC_N_SEQ && seg[i].index < n->n ? n->vals[seg[i].index] : NULL;
         }
     }
+    return n;
+}
+
+bool rc_vehicle_source_mark(const rc_vehicle_source *s, const char *path, const char **file, int *line, int *col)
+{
+    const rc_node *n = node_at(s, path);
+    if (!n) return false;
+    *file = n->file;
+    *line = n->line;
+    *col = n->col;
+    return true;
+}
+
+bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, double *value)
+{
+    const rc_node *n = node_at(s, path);
     if (!n || !numeric_text(n)) return false;
     char clean[128];
     size_t k = 0;

@@ -7,6 +7,7 @@ model_lib = static_library('rcmodel', files(
     'vehicle.c',
     'model.c',
     'trim.c',
+    'trim_check.c',
     'linearize.c',
     'statespace.c',
     'modes.c',

@@ -5,6 +5,7 @@
 #include "ridecomfort/trim.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
@@ -146,6 +147,7 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     out->speed = speed;
     if (!(speed > 0) || !isfinite(speed)) {
         snprintf(out->message, sizeof out->message, "speed must be positive, got %g m/s", speed);
+        out->failure = (rc_trim_failure){ RC_TRIM_BAD_SPEED, -1, speed, 0, 0 };
         return RC_ERR_NO_TRIM;
     }
     const rc_vehicle *v = rc_model_vehicle(m);
@@ -180,14 +182,21 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     gsl_set_error_handler(old);
     if (status == GSL_ENOMEM) return RC_ERR_NOMEM;
     if (!found) {
+        out->failure = (rc_trim_failure){ square ? RC_TRIM_NO_CONVERGENCE : RC_TRIM_SINGULAR, -1, 0, 0, 0 };
         if (!square)
             snprintf(out->message, sizeof out->message,
                      "the trim equations are structurally singular at %g m/s (%d unknowns for %d equations)",
                      speed, c.nu, c.ne);
-        else
-            snprintf(out->message, sizeof out->message,
-                     "the trim solver did not converge at %g m/s (a wheel may lift off or a suspension "
-                     "reach its stop at this speed)", speed);
+        else {
+            /* what the statics say, when they say something */
+            rc_trim_static_check(m, speed, &out->failure, out->message, sizeof out->message);
+            if (out->failure.check == RC_TRIM_FOUND_NOTHING) {
+                out->failure = (rc_trim_failure){ RC_TRIM_NO_CONVERGENCE, -1, 0, 0, 0 };
+                snprintf(out->message, sizeof out->message,
+                         "the trim solver did not converge at %g m/s (a wheel may lift off or a suspension "
+                         "reach its stop at this speed)", speed);
+            }
+        }
         return RC_ERR_NO_TRIM;
     }
     unpack_full(&c, c.full, &out->state);
@@ -208,13 +217,17 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
         if (!(out->forces.tyre_load[i] > 0)) {
             snprintf(out->message, sizeof out->message,
                      "the %s tyre lifts off the road at %g m/s", end[i], speed);
+            out->failure = (rc_trim_failure){ RC_TRIM_TYRE_OFF, i, out->forces.tyre_load[i], 0, 0 };
             return RC_ERR_NO_TRIM;
         }
         if (out->forces.travel[i] < 0 || out->forces.travel[i] > susp[i]->stroke) {
+            bool top = out->forces.travel[i] < 0;
             snprintf(out->message, sizeof out->message,
                      "the %s suspension rests on its %s stop at %g m/s (travel %.4g m, stroke %.4g m)",
-                     end[i], out->forces.travel[i] < 0 ? "top-out" : "bump", speed,
+                     end[i], top ? "top-out" : "bump", speed,
                      out->forces.travel[i], susp[i]->stroke);
+            out->failure = (rc_trim_failure){ top ? RC_TRIM_ON_TOP_OUT : RC_TRIM_ON_BUMP_STOP, i,
+                                              out->forces.travel[i], top ? 0 : susp[i]->stroke, 0 };
             return RC_ERR_NO_TRIM;
         }
     }
