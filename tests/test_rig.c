@@ -127,7 +127,7 @@ static void test_magphase(void)
 }
 
 /* Velocity over displacement (times i w), tyre loads in kN/m, a units dataset
- * 164 skipped, an ordinary coherence (saddle_z, front pad) and a multiple
+ * 164 in SI (its factors 1: every label applies as written), an ordinary coherence (saddle_z, front pad) and a multiple
  * coherence (saddle_x, both pads). */
 static void test_velocity_coherence(void)
 {
@@ -155,6 +155,40 @@ static void test_velocity_coherence(void)
         CHECK_NEAR(t.coh[((size_t)i * 4 + 1) * 2 + 1], 1, 0, 0);
         CHECK_NEAR(t.coh[((size_t)i * 4 + 0) * 2 + 0], coh_x[i], 1e-6, 0);
         CHECK_NEAR(t.coh[((size_t)i * 4 + 0) * 2 + 1], coh_x[i], 1e-6, 0);
+    }
+    rc_rig_test_free(&t);
+}
+
+/* A units dataset 164 in feet and pounds force (factors 3.28083989501312334
+ * ft per m, 0.224808943099710480 lbf per N: the I-DEAS BG system as the
+ * description's example gives it). Each ordinate holds c f - i c f^2 (c as
+ * written in the file, E13.5) in file units of length^a force^b, a and b the
+ * record's exponents, so SI = file / factor^a...; where the exponents are 0
+ * the label gives the units (m, mm, g, kN). */
+static void test_units164(void)
+{
+    rc_rig_test t;
+    if (!load("units164.yaml", &t)) return;
+    CHECK(t.n_out == 4 && t.tyre_loads, "layout");
+    const double ft = 1 / 3.28083989501312334, lbf = 1 / 2.24808943099710480e-01;
+    /* [output][pad]: c and the scale to SI of numerator / denominator, and the power of i w */
+    static const double c[4][2] = { { 0.11, 0.12 }, { 0.21, 0.22 }, { 0.31, 0.32 }, { 0.41, 0.42 } };
+    const double scale[4][2] = {
+        { ft / 1, ft / ft },             /* ft/s^2 (exponent 1) over m (label); over ft (exponent 1) */
+        { ft / 1e-3, 9.80665 / ft },     /* ft/s (exponent 1) over mm (label); g (label) over ft */
+        { lbf / ft, 1e3 / 1 },           /* lbf (force exponent 1) over ft; kN (label) over m */
+        { lbf / 1, lbf / ft },           /* lbf over m; lbf over ft */
+    };
+    for (int i = 0; i < t.n_f; i++) {
+        double f = 1 + i;
+        CHECK_NEAR(t.freq[i], f, 1e-12, 0);
+        for (int o = 0; o < 4; o++)
+            for (int p = 0; p < 2; p++) {
+                double complex want = scale[o][p] * c[o][p] * (f - I * f * f);
+                if (o == 1 && p == 0) want *= I * 2 * M_PI * f; /* velocity over displacement */
+                CHECK_NEAR(creal(at(&t, i, o, p)), creal(want), 1e-5, 0);
+                CHECK_NEAR(cimag(at(&t, i, o, p)), cimag(want), 1e-5, 0);
+            }
     }
     rc_rig_test_free(&t);
 }
@@ -310,6 +344,7 @@ int main(void)
     test_double_uneven();
     test_magphase();
     test_velocity_coherence();
+    test_units164();
     test_coherence_type();
     test_general_type();
     test_csv();

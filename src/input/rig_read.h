@@ -39,7 +39,8 @@ typedef struct {
     int n, cap;
 } rc_fn_list;
 
-/// Read every dataset 58 of a UFF file (other datasets are skipped).
+/// Read every dataset 58 (ASCII) and 58b (binary) of a UFF file, the units of
+/// a dataset 164 applied to those after it (other datasets are skipped).
 /// mag_phase: complex pairs are magnitude and phase in degrees; coh_type: a
 /// further function type that holds coherence (0: only 6 and 26).
 /// Errors are recorded in L (file:line:col).
