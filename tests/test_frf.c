@@ -155,6 +155,16 @@ static void test_modal_vs_direct(void)
     }
     CHECK(worst < 1e-8, "modal vs direct: %g", worst);
     rc_frf_destroy(f);
+    /* the engine's FRF (compact QR, distinct eigenvalues here) likewise */
+    CHECK(rc_frf_create_fast(&l, &f) == RC_OK, "create fast");
+    worst = 0;
+    for (int i = 1; i <= 400; i++) {
+        rc_frf_eval(f, 0.05 * i, H);
+        rc_frf_direct(&l, 0.05 * i, Hd);
+        for (int o = 0; o < no * 2; o++) worst = fmax(worst, cabs(H[o] - Hd[o]) / fmax(cabs(Hd[o]), 1e-3));
+    }
+    CHECK(worst < 1e-8, "fast modal vs direct: %g", worst);
+    rc_frf_destroy(f);
     rc_model_destroy(mo);
 }
 
@@ -174,6 +184,21 @@ static void test_named_errors(void)
     one_dof(&l);
     l.M[RC_Q_Z * RC_NQ + RC_Q_PITCH] = 0.5; /* not symmetric */
     CHECK(rc_frf_create(&l, &f) == RC_ERR_NOT_SPD, "asymmetric M accepted");
+    /* the same named errors from the engine's FRF; the decoupled unit
+     * dynamics have repeated eigenvalues, which it leaves to dgeev */
+    one_dof(&l);
+    CHECK(rc_frf_create_fast(&l, &f) == RC_OK, "fast: repeated eigenvalues through dgeev");
+    double complex H[RC_FRF_MAX_OUT * 2];
+    double w = 2 * M_PI * 3;
+    double complex want = -w * w * (k + I * w * c) / (k - m * w * w + I * w * c);
+    rc_frf_eval(f, 3, H);
+    CHECK_NEAR(cabs(H[0] - want), 0, 0, 1e-9 * cabs(want));
+    rc_frf_destroy(f);
+    l.C[RC_Q_Z * RC_NQ + RC_Q_Z] = -50;
+    CHECK(rc_frf_create_fast(&l, &f) == RC_ERR_UNSTABLE, "fast: unstable system accepted");
+    one_dof(&l);
+    l.M[RC_Q_PITCH * RC_NQ + RC_Q_PITCH] = -1;
+    CHECK(rc_frf_create_fast(&l, &f) == RC_ERR_NOT_SPD, "fast: indefinite M accepted");
     CHECK(strlen(rc_status_str(RC_ERR_UNSTABLE)) > 10 && strstr(rc_status_str(RC_ERR_UNSTABLE), "unstable"), "name");
 }
 

@@ -2,6 +2,7 @@
 /* Parameter paths (study.h): overrides land on the right field, every other
  * field is untouched, and bad paths or values are errors at the override. */
 #include <complex.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -187,6 +188,40 @@ int main(void)
              * conjugate pair over one denominator): measured 1.7e-13 (1.0e-13 before
              * the pairing), well below 1e-12 */
             CHECK(worst < 1e-12, "grid FRF differs from rc_frf_eval_outputs by %g relative", worst);
+            /* the layout by output: the same values, bit for bit */
+            static double _Complex S[NF * 8];
+            rc_frf_eval_grid_split(f, NF, 0.05, 4, sel, S);
+            int moved = 0;
+            for (int i = 0; i < NF; i++)
+                for (int k = 0; k < 8; k++) moved += memcmp(&S[k * NF + i], &G[i * 8 + k], sizeof S[0]) != 0;
+            CHECK(moved == 0, "split grid layout changes %d of %d values", moved, NF * 8);
+            /* the engine's FRF (compact QR instead of dgeev) against rc_frf_create
+             * at the three mission speeds: the same FRF to the rounding of two
+             * eigen-decompositions (eigenvalues agree to 1e-15 relative). Measured
+             * 2.6e-10 at most (relative to |H| + 1e-6 max |H|), at the saddle_x
+             * and tyre-load notches below 1 Hz where dgeev's own FRF differs from
+             * the direct zgesv solve by as much (2.6e-10); peaks agree to 1e-13 */
+            for (int j = 0; j < 3; j++) {
+                rc_trim tj;
+                rc_linear lj;
+                rc_frf *fa, *fb;
+                if (rc_trim_solve(ma, speeds[j], &tj) != RC_OK) continue;
+                rc_linearize(ma, &tj, RC_LINEARIZE_STEP, &lj);
+                CHECK(rc_frf_create(&lj, &fa) == RC_OK && rc_frf_create_fast(&lj, &fb) == RC_OK, "FRFs at %g m/s", speeds[j]);
+                rc_frf_eval_grid_split(fa, NF, 0.05, 4, sel, G);
+                rc_frf_eval_grid_split(fb, NF, 0.05, 4, sel, S);
+                double err = 0, top = 0;
+                for (int k = 0; k < 8; k++)
+                    for (int i = 1; i < NF; i++) top = fmax(top, cabs(G[k * NF + i]));
+                for (int k = 0; k < 8; k++)
+                    for (int i = 1; i < NF; i++) {
+                        double e = cabs(S[k * NF + i] - G[k * NF + i]) / (cabs(G[k * NF + i]) + 1e-6 * top);
+                        if (e > err) err = e;
+                    }
+                CHECK(err < 1e-9, "fast FRF at %g m/s differs from dgeev's by %g relative", speeds[j], err);
+                rc_frf_destroy(fa);
+                rc_frf_destroy(fb);
+            }
             rc_frf_destroy(f);
         }
         rc_model_destroy(ma);

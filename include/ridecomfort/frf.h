@@ -21,6 +21,13 @@ typedef struct rc_frf rc_frf;
 /// RC_ERR_EIGEN, RC_ERR_SINGULAR (defective eigenvectors), RC_ERR_UNSTABLE
 /// (a growing mode: no steady response exists), RC_ERR_NOMEM.
 RC_API rc_status rc_frf_create(const rc_linear *lin, rc_frf **out);
+/// rc_frf_create with the eigen-decomposition by a compact Francis QR
+/// (balancing, Hessenberg reduction, double-shift QR, every eigenpair
+/// checked) instead of LAPACK dgeev, about a quarter of its cost for these
+/// 11-state systems, falling back to dgeev when the check fails: the same
+/// FRF to rounding (1e-13 relative), not the same bits. The design engine's
+/// FRFs (study.h); rc_analyze keeps rc_frf_create. Errors: as rc_frf_create.
+RC_API rc_status rc_frf_create_fast(const rc_linear *lin, rc_frf **out);
 /// Free; accepts NULL.
 RC_API void rc_frf_destroy(rc_frf *f);
 /// Number of outputs (comfort outputs + 2 tyre loads).
@@ -35,6 +42,10 @@ RC_API void rc_frf_eval_outputs(const rc_frf *f, double freq_hz, int n_sel, cons
 /// frequencies, with AVX2 chosen at run time where available, the same bits
 /// either way).
 RC_API void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double _Complex *H);
+/// rc_frf_eval_grid with the values by output and input: H[(2 j + w) n + i]
+/// for output sel[j], road input w (0 front) at frequency i df, so each
+/// output's front and rear FRFs are contiguous arrays (the same bits).
+RC_API void rc_frf_eval_grid_split(const rc_frf *f, int n, double df, int n_sel, const int *sel, double _Complex *H);
 /// Reference solution by one complex LU solve (LAPACK zgesv) of
 /// (K - w^2 M + i w C) Q = (K_road + i w C_road): same layout as rc_frf_eval.
 /// Errors: RC_ERR_SINGULAR.

@@ -42,8 +42,8 @@ struct rc_study {
 
 struct rc_study_workspace {
     int nf;
-    double complex *H;          /* n_speeds × n_f × N_OUT × 2 */
-    double complex *w, *hf, *hr;
+    double complex *H;          /* n_speeds × N_OUT × 2 × n_f: output, road input, frequency */
+    double complex *w;
     double *wa, *g[N_OUT];
     double wheelbase[RC_STUDY_MAX_MISSIONS + 1];
     double static_load[RC_STUDY_MAX_MISSIONS + 1][2];
@@ -188,7 +188,7 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
 void rc_study_workspace_destroy(rc_study_workspace *ws)
 {
     if (!ws) return;
-    free(ws->H); free(ws->w); free(ws->hf); free(ws->hr); free(ws->wa);
+    free(ws->H); free(ws->w); free(ws->wa);
     for (int o = 0; o < N_OUT; o++) free(ws->g[o]);
     free(ws);
 }
@@ -202,10 +202,8 @@ rc_status rc_study_workspace_create(const rc_study *s, rc_study_workspace **out)
     ws->nf = (int)nf;
     ws->H = malloc((size_t)s->n_speeds * nf * N_OUT * 2 * sizeof *ws->H);
     ws->w = malloc(nf * sizeof *ws->w);
-    ws->hf = malloc(nf * sizeof *ws->hf);
-    ws->hr = malloc(nf * sizeof *ws->hr);
     ws->wa = malloc(nf * sizeof *ws->wa);
-    bool ok = ws->H && ws->w && ws->hf && ws->hr && ws->wa;
+    bool ok = ws->H && ws->w && ws->wa;
     for (int o = 0; o < N_OUT; o++) ok = (ws->g[o] = malloc(nf * sizeof *ws->g[o])) && ok;
     if (!ok) { rc_study_workspace_destroy(ws); return RC_ERR_NOMEM; }
     *out = ws;
@@ -243,10 +241,10 @@ static rc_status frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc
     }
     if (sel[0] < 0 || sel[1] < 0) return RC_ERR_SINGULAR;
     rc_frf *f;
-    rc_status st = rc_frf_create(lin, &f);
+    rc_status st = rc_frf_create_fast(lin, &f);
     if (st != RC_OK) return st;
     double complex *H = &ws->H[(size_t)j * ws->nf * N_OUT * 2];
-    rc_frf_eval_grid(f, ws->nf, s->opt.grid.df, N_OUT, sel, H);
+    rc_frf_eval_grid_split(f, ws->nf, s->opt.grid.df, N_OUT, sel, H);
     rc_frf_destroy(f);
     return RC_OK;
 }
@@ -315,13 +313,8 @@ static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int 
         w = ws->w;
     }
     const double complex *H = &ws->H[(size_t)j * nf * N_OUT * 2];
-    for (int o = 0; o < N_OUT; o++) {
-        for (int i = 0; i < nf; i++) {
-            ws->hf[i] = H[((size_t)i * N_OUT + o) * 2];
-            ws->hr[i] = H[((size_t)i * N_OUT + o) * 2 + 1];
-        }
-        rc_mean_psd(nf, ws->hf, ws->hr, wa, w, ws->g[o], NULL);
-    }
+    for (int o = 0; o < N_OUT; o++)
+        rc_mean_psd(nf, &H[(size_t)(2 * o) * nf], &H[(size_t)(2 * o + 1) * nf], wa, w, ws->g[o], NULL);
     size_t nfs = (size_t)nf;
     rc_indices idx = rc_indices_compute_w(&s->missions[k], nf, s->opt.grid.df, &s->w2[2 * k * nfs],
                                           &s->w2[(2 * k + 1) * nfs], ws->g[0], ws->g[1]);

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <lapacke.h>
 
+#include "eigen.h"
 #include "statespace.h"
 
 struct rc_frf {
@@ -22,23 +23,16 @@ struct rc_frf {
     double Lf[4], Lfd[4];
 };
 
-rc_status rc_frf_create(const rc_linear *lin, rc_frf **out)
+/* The modal data of *f from the state space and its eigen-decomposition. */
+static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, const double complex *V, rc_frf *f)
 {
-    *out = NULL;
-    rc_statespace ss;
-    rc_status st = rc_statespace_build(lin, &ss);
-    if (st != RC_OK) return st;
-    rc_frf *f = calloc(1, sizeof *f);
-    if (!f) return RC_ERR_NOMEM;
-    const int ns = ss.ns, np = ss.np, n = RC_NQ;
+    const int ns = ss->ns, np = ss->np, n = RC_NQ;
     f->ns = ns;
     f->n_acc = lin->n_out;
-    double complex V[RC_NS_MAX * RC_NS_MAX];
-    if ((st = rc_statespace_eigen(&ss, f->lam, V)) != RC_OK) { free(f); return st; }
     double scale = 0;
     for (int k = 0; k < ns; k++) scale = fmax(scale, cabs(f->lam[k]));
     for (int k = 0; k < ns; k++)
-        if (creal(f->lam[k]) > 1e-9 * scale) { free(f); return RC_ERR_UNSTABLE; }
+        if (creal(f->lam[k]) > 1e-9 * scale) return RC_ERR_UNSTABLE;
 
     /* X = V^-1 [B0 B1] */
     double complex LU[RC_NS_MAX * RC_NS_MAX], X[RC_NS_MAX * 4];
@@ -46,10 +40,10 @@ rc_status rc_frf_create(const rc_linear *lin, rc_frf **out)
     memcpy(LU, V, (size_t)(ns * ns) * sizeof *LU);
     for (int r = 0; r < ns; r++)
         for (int w = 0; w < 2; w++) {
-            X[r * 4 + w] = ss.B0[r * 2 + w];
-            X[r * 4 + 2 + w] = ss.B1[r * 2 + w];
+            X[r * 4 + w] = ss->B0[r * 2 + w];
+            X[r * 4 + 2 + w] = ss->B1[r * 2 + w];
         }
-    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, ns, 4, LU, ns, ipiv, X, 4) != 0) { free(f); return RC_ERR_SINGULAR; }
+    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, ns, 4, LU, ns, ipiv, X, 4) != 0) return RC_ERR_SINGULAR;
     for (int k = 0; k < ns; k++)
         for (int w = 0; w < 2; w++) {
             f->X0[k * 2 + w] = X[k * 4 + w];
@@ -64,15 +58,40 @@ rc_status rc_frf_create(const rc_linear *lin, rc_frf **out)
     for (int w = 0; w < 2; w++)
         for (int k = 0; k < ns; k++) {
             double complex acc = 0;
-            for (int i = 0; i < np; i++) acc += lin->Lq[w * n + ss.pos[i]] * V[i * ns + k];
+            for (int i = 0; i < np; i++) acc += lin->Lq[w * n + ss->pos[i]] * V[i * ns + k];
             for (int c = 0; c < n; c++) acc += lin->Lqd[w * n + c] * V[(np + c) * ns + k];
             f->R[(lin->n_out + w) * ns + k] = acc;
         }
     memcpy(f->Lf, lin->Lf, sizeof f->Lf);
     memcpy(f->Lfd, lin->Lfd, sizeof f->Lfd);
+    return RC_OK;
+}
+
+/* fast: the compact QR of eigen.c first, dgeev when it declines (or its
+ * eigenvectors are too close to dependent for the modal solve). */
+static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
+{
+    *out = NULL;
+    rc_statespace ss;
+    rc_status st = rc_statespace_build(lin, &ss);
+    if (st != RC_OK) return st;
+    rc_frf *f = calloc(1, sizeof *f);
+    if (!f) return RC_ERR_NOMEM;
+    double complex V[RC_NS_MAX * RC_NS_MAX];
+    st = RC_ERR_EIGEN;
+    if (fast && rc_eigen_small(ss.ns, ss.A, f->lam, V)) st = frf_from_modes(lin, &ss, V, f);
+    if (st == RC_ERR_EIGEN || st == RC_ERR_SINGULAR) {
+        st = rc_statespace_eigen(&ss, f->lam, V);
+        if (st == RC_OK) st = frf_from_modes(lin, &ss, V, f);
+    }
+    if (st != RC_OK) { free(f); return st; }
     *out = f;
     return RC_OK;
 }
+
+rc_status rc_frf_create(const rc_linear *lin, rc_frf **out) { return frf_create(lin, false, out); }
+
+rc_status rc_frf_create_fast(const rc_linear *lin, rc_frf **out) { return frf_create(lin, true, out); }
 
 void rc_frf_destroy(rc_frf *f) { free(f); }
 
@@ -225,7 +244,7 @@ GRID_INLINE void grid_pair(const rc_frf *f, const grid_terms *t, int n_sel, int 
  * same order for every lane, so the compiler's vector code (SSE2, or AVX2
  * where target_clones picks it) gives the same bits as the scalar one. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
                        double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
@@ -238,12 +257,36 @@ static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, c
         else grid_single(f, t, n_sel, m, om, k, hr, hi);
 }
 
-void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)
+/* The chunk's sums as FRF values: output j, input w at frequency i0 + i in
+ * H[(i0 + i) * si + (2 j + w) * sj]. */
+static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
+                       double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t si, size_t sj,
+                       double complex *H)
 {
-    if (n_sel > GRID_MAX_SEL) {
-        for (int i = 0; i < n; i++) rc_frf_eval_outputs(f, i * df, n_sel, sel, &H[(size_t)i * n_sel * 2]);
-        return;
+    for (int j = 0; j < n_sel; j++) {
+        int o = sel[j];
+        for (int w = 0; w < 2; w++) {
+            double complex *h = &H[(size_t)i0 * si + (size_t)(2 * j + w) * sj];
+            if (o < f->n_acc) {
+                for (int i = 0; i < m; i++) {
+                    double complex s = I * om[i], x = hr[j][w][i] + I * hi[j][w][i];
+                    h[i * si] = s * x;
+                }
+            } else {
+                double lf = f->Lf[(o - f->n_acc) * 2 + w], lfd = f->Lfd[(o - f->n_acc) * 2 + w];
+                for (int i = 0; i < m; i++) {
+                    double complex s = I * om[i], x = hr[j][w][i] + I * hi[j][w][i];
+                    h[i * si] = x + lf + s * lfd;
+                }
+            }
+            if (i0 == 0) h[0] = 0; /* the FRF at 0 Hz is 0 */
+        }
     }
+}
+
+static void eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, size_t si, size_t sj,
+                      double complex *H)
+{
     grid_terms t;
     grid_prepare(f, n_sel, sel, &t);
     double hr[GRID_MAX_SEL][2][GRID_CHUNK], hi[GRID_MAX_SEL][2][GRID_CHUNK], om[GRID_CHUNK];
@@ -251,20 +294,30 @@ void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *s
         int m = n - i0 < GRID_CHUNK ? n - i0 : GRID_CHUNK;
         for (int i = 0; i < m; i++) om[i] = 2 * M_PI * ((i0 + i) * df);
         grid_chunk(f, &t, n_sel, m, om, hr, hi);
-        for (int i = 0; i < m; i++) {
-            double complex s = I * om[i];
-            double complex *h = &H[(size_t)(i0 + i) * n_sel * 2];
-            for (int j = 0; j < n_sel; j++) {
-                int o = sel[j];
-                for (int w = 0; w < 2; w++) {
-                    double complex x = hr[j][w][i] + I * hi[j][w][i];
-                    if (o < f->n_acc) h[j * 2 + w] = s * x;
-                    else h[j * 2 + w] = x + f->Lf[(o - f->n_acc) * 2 + w] + s * f->Lfd[(o - f->n_acc) * 2 + w];
-                }
-            }
-            if (i0 + i == 0) memset(h, 0, (size_t)(n_sel * 2) * sizeof *h); /* the FRF at 0 Hz is 0 */
-        }
+        grid_store(f, n_sel, sel, i0, m, om, hr, hi, si, sj, H);
     }
+}
+
+void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)
+{
+    if (n_sel > GRID_MAX_SEL) {
+        for (int i = 0; i < n; i++) rc_frf_eval_outputs(f, i * df, n_sel, sel, &H[(size_t)i * n_sel * 2]);
+        return;
+    }
+    eval_grid(f, n, df, n_sel, sel, (size_t)n_sel * 2, 1, H);
+}
+
+void rc_frf_eval_grid_split(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)
+{
+    if (n_sel > GRID_MAX_SEL) {
+        double complex h[RC_FRF_MAX_OUT * 2];
+        for (int i = 0; i < n; i++) {
+            rc_frf_eval_outputs(f, i * df, n_sel, sel, h);
+            for (int k = 0; k < 2 * n_sel; k++) H[(size_t)k * n + i] = h[k];
+        }
+        return;
+    }
+    eval_grid(f, n, df, n_sel, sel, 1, (size_t)n, H);
 }
 
 void rc_frf_eval(const rc_frf *f, double freq_hz, double complex *H)

@@ -10,6 +10,7 @@ model_lib = static_library('rcmodel', files(
     'trim_check.c',
     'linearize.c',
     'statespace.c',
+    'eigen.c',
     'modes.c',
     'frf.c',
     'forced.c',

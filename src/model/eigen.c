@@ -1,0 +1,456 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Eigenvalues and right eigenvectors of a small real matrix without LAPACK's
+ * per-call overhead: diagonal balancing by powers of 2 (exact, EISPACK
+ * balanc without permutations), Householder reduction to Hessenberg form
+ * (orthes) and the Francis double-shift QR with back-substitution (hqr2), as
+ * in the public-domain JAMA EigenvalueDecomposition. Only for distinct
+ * eigenvalues, each eigenpair checked against the original matrix; the
+ * caller falls back to dgeev when either check or the iteration limit fails. */
+#include "eigen.h"
+
+#include <math.h>
+#include <string.h>
+
+#define EPS 0x1p-52
+#define N RC_NS_MAX
+#define MAX_ITER_PER_ROOT 60
+
+typedef struct {
+    int n;
+    double H[N][N], V[N][N];
+    double d[N], e[N], ort[N], scale[N];
+} eig;
+
+/* EISPACK balanc, scaling only: B = D^-1 A D with D a diagonal of powers of 2. */
+static void balance(eig *s)
+{
+    const int n = s->n;
+    for (int i = 0; i < n; i++) s->scale[i] = 1;
+    for (int sweep = 0; sweep < 100; sweep++) {
+        bool noconv = false;
+        for (int i = 0; i < n; i++) {
+            double c = 0, r = 0;
+            for (int j = 0; j < n; j++)
+                if (j != i) { c += fabs(s->H[j][i]); r += fabs(s->H[i][j]); }
+            if (c == 0 || r == 0) continue;
+            double g = r / 2, f = 1, sum = c + r;
+            while (c < g) { f *= 2; c *= 4; }
+            g = r * 2;
+            while (c >= g) { f /= 2; c /= 4; }
+            if ((c + r) / f < 0.95 * sum) {
+                s->scale[i] *= f;
+                noconv = true;
+                for (int j = 0; j < n; j++) s->H[i][j] /= f;
+                for (int j = 0; j < n; j++) s->H[j][i] *= f;
+            }
+        }
+        if (!noconv) break;
+    }
+}
+
+/* Householder reduction to upper Hessenberg form, transformations in V. */
+static void orthes(eig *s)
+{
+    const int n = s->n, high = n - 1;
+    double (*H)[N] = s->H, (*V)[N] = s->V, *ort = s->ort;
+    for (int m = 1; m <= high - 1; m++) {
+        double scale = 0;
+        for (int i = m; i <= high; i++) scale += fabs(H[i][m - 1]);
+        if (scale == 0) continue;
+        double h = 0;
+        for (int i = high; i >= m; i--) {
+            ort[i] = H[i][m - 1] / scale;
+            h += ort[i] * ort[i];
+        }
+        double g = sqrt(h);
+        if (ort[m] > 0) g = -g;
+        h -= ort[m] * g;
+        ort[m] -= g;
+        for (int j = m; j < n; j++) {
+            double f = 0;
+            for (int i = high; i >= m; i--) f += ort[i] * H[i][j];
+            f /= h;
+            for (int i = m; i <= high; i++) H[i][j] -= f * ort[i];
+        }
+        for (int i = 0; i <= high; i++) {
+            double f = 0;
+            for (int j = high; j >= m; j--) f += ort[j] * H[i][j];
+            f /= h;
+            for (int j = m; j <= high; j++) H[i][j] -= f * ort[j];
+        }
+        ort[m] *= scale;
+        H[m][m - 1] = scale * g;
+    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) V[i][j] = i == j ? 1.0 : 0.0;
+    for (int m = high - 1; m >= 1; m--) {
+        if (H[m][m - 1] == 0) continue;
+        for (int i = m + 1; i <= high; i++) ort[i] = H[i][m - 1];
+        for (int j = m; j <= high; j++) {
+            double g = 0;
+            for (int i = m; i <= high; i++) g += ort[i] * V[i][j];
+            g = (g / ort[m]) / H[m][m - 1]; /* double division avoids underflow */
+            for (int i = m; i <= high; i++) V[i][j] += g * ort[i];
+        }
+    }
+}
+
+static void cdiv(double xr, double xi, double yr, double yi, double *qr, double *qi)
+{
+    if (fabs(yr) > fabs(yi)) {
+        double r = yi / yr, d = yr + r * yi;
+        *qr = (xr + r * xi) / d;
+        *qi = (xi - r * xr) / d;
+    } else {
+        double r = yr / yi, d = yi + r * yr;
+        *qr = (r * xr + xi) / d;
+        *qi = (r * xi - xr) / d;
+    }
+}
+
+/* A real pair of roots at (n-1, n): rotate it to upper triangular form. */
+static void real_pair(eig *s, int n, double p, double w, double z, double x)
+{
+    double (*H)[N] = s->H, (*V)[N] = s->V;
+    const int nn = s->n;
+    z = p >= 0 ? p + z : p - z;
+    s->d[n - 1] = x + z;
+    s->d[n] = z != 0 ? x - w / z : s->d[n - 1];
+    s->e[n - 1] = s->e[n] = 0;
+    x = H[n][n - 1];
+    double sc = fabs(x) + fabs(z), pp = x / sc, q = z / sc, r = sqrt(pp * pp + q * q);
+    pp /= r;
+    q /= r;
+    for (int j = n - 1; j < nn; j++) {
+        z = H[n - 1][j];
+        H[n - 1][j] = q * z + pp * H[n][j];
+        H[n][j] = q * H[n][j] - pp * z;
+    }
+    for (int i = 0; i <= n; i++) {
+        z = H[i][n - 1];
+        H[i][n - 1] = q * z + pp * H[i][n];
+        H[i][n] = q * H[i][n] - pp * z;
+    }
+    for (int i = 0; i < nn; i++) {
+        z = V[i][n - 1];
+        V[i][n - 1] = q * z + pp * V[i][n];
+        V[i][n] = q * V[i][n] - pp * z;
+    }
+}
+
+/* One double-shift QR step on rows l..n (shifts from x, y, w). */
+static void qr_step(eig *s, int l, int n, double x, double y, double w)
+{
+    double (*H)[N] = s->H, (*V)[N] = s->V;
+    const int nn = s->n;
+    double p = 0, q = 0, r = 0, z;
+    int m = n - 2;
+    for (;; m--) {
+        z = H[m][m];
+        r = x - z;
+        double sv = y - z;
+        p = (r * sv - w) / H[m + 1][m] + H[m][m + 1];
+        q = H[m + 1][m + 1] - z - r - sv;
+        r = H[m + 2][m + 1];
+        sv = fabs(p) + fabs(q) + fabs(r);
+        p /= sv;
+        q /= sv;
+        r /= sv;
+        if (m == l) break;
+        if (fabs(H[m][m - 1]) * (fabs(q) + fabs(r)) <
+            EPS * (fabs(p) * (fabs(H[m - 1][m - 1]) + fabs(z) + fabs(H[m + 1][m + 1]))))
+            break;
+    }
+    for (int i = m + 2; i <= n; i++) {
+        H[i][i - 2] = 0;
+        if (i > m + 2) H[i][i - 3] = 0;
+    }
+    for (int k = m; k <= n - 1; k++) {
+        bool notlast = k != n - 1;
+        if (k != m) {
+            p = H[k][k - 1];
+            q = H[k + 1][k - 1];
+            r = notlast ? H[k + 2][k - 1] : 0.0;
+            x = fabs(p) + fabs(q) + fabs(r);
+            if (x == 0) continue;
+            p /= x;
+            q /= x;
+            r /= x;
+        }
+        double sv = sqrt(p * p + q * q + r * r);
+        if (p < 0) sv = -sv;
+        if (sv == 0) continue;
+        if (k != m) H[k][k - 1] = -sv * x;
+        else if (l != m) H[k][k - 1] = -H[k][k - 1];
+        p += sv;
+        x = p / sv;
+        y = q / sv;
+        z = r / sv;
+        q /= p;
+        r /= p;
+        for (int j = k; j < nn; j++) {
+            p = H[k][j] + q * H[k + 1][j];
+            if (notlast) {
+                p += r * H[k + 2][j];
+                H[k + 2][j] -= p * z;
+            }
+            H[k][j] -= p * x;
+            H[k + 1][j] -= p * y;
+        }
+        int top = n < k + 3 ? n : k + 3;
+        for (int i = 0; i <= top; i++) {
+            p = x * H[i][k] + y * H[i][k + 1];
+            if (notlast) {
+                p += z * H[i][k + 2];
+                H[i][k + 2] -= p * r;
+            }
+            H[i][k] -= p;
+            H[i][k + 1] -= p * q;
+        }
+        for (int i = 0; i < nn; i++) {
+            p = x * V[i][k] + y * V[i][k + 1];
+            if (notlast) {
+                p += z * V[i][k + 2];
+                V[i][k + 2] -= p * r;
+            }
+            V[i][k] -= p;
+            V[i][k + 1] -= p * q;
+        }
+    }
+}
+
+/* Francis QR to quasi-triangular form: eigenvalues in d + i e. */
+static bool hqr(eig *s, double norm)
+{
+    double (*H)[N] = s->H;
+    int n = s->n - 1, iter = 0, total = 0;
+    double exshift = 0;
+    while (n >= 0) {
+        int l = n;
+        for (; l > 0; l--) {
+            double sv = fabs(H[l - 1][l - 1]) + fabs(H[l][l]);
+            if (sv == 0) sv = norm;
+            if (fabs(H[l][l - 1]) < EPS * sv) break;
+        }
+        if (l == n) {
+            H[n][n] += exshift;
+            s->d[n] = H[n][n];
+            s->e[n] = 0;
+            n--;
+            iter = 0;
+        } else if (l == n - 1) {
+            double w = H[n][n - 1] * H[n - 1][n], p = (H[n - 1][n - 1] - H[n][n]) / 2, q = p * p + w;
+            double z = sqrt(fabs(q));
+            H[n][n] += exshift;
+            H[n - 1][n - 1] += exshift;
+            double x = H[n][n];
+            if (q >= 0) {
+                real_pair(s, n, p, w, z, x);
+            } else {
+                s->d[n - 1] = s->d[n] = x + p;
+                s->e[n - 1] = z;
+                s->e[n] = -z;
+            }
+            n -= 2;
+            iter = 0;
+        } else {
+            if (++total > MAX_ITER_PER_ROOT * s->n) return false;
+            double x = H[n][n], y = H[n - 1][n - 1], w = H[n][n - 1] * H[n - 1][n];
+            if (iter == 10) { /* Wilkinson's ad hoc shift */
+                exshift += x;
+                for (int i = 0; i <= n; i++) H[i][i] -= x;
+                double sv = fabs(H[n][n - 1]) + fabs(H[n - 1][n - 2]);
+                x = y = 0.75 * sv;
+                w = -0.4375 * sv * sv;
+            }
+            if (iter == 30) { /* MATLAB's ad hoc shift */
+                double sv = (y - x) / 2;
+                sv = sv * sv + w;
+                if (sv > 0) {
+                    sv = sqrt(sv);
+                    if (y < x) sv = -sv;
+                    sv = x - w / ((y - x) / 2 + sv);
+                    for (int i = 0; i <= n; i++) H[i][i] -= sv;
+                    exshift += sv;
+                    x = y = w = 0.964;
+                }
+            }
+            iter++;
+            qr_step(s, l, n, x, y, w);
+        }
+    }
+    return true;
+}
+
+/* Back-substitution of the real eigenvector of root n in the triangular form. */
+static void back_real(eig *s, int n, double norm)
+{
+    double (*H)[N] = s->H;
+    double p = s->d[n], z = 0, sv = 0;
+    int l = n;
+    H[n][n] = 1;
+    for (int i = n - 1; i >= 0; i--) {
+        double w = H[i][i] - p, r = 0;
+        for (int j = l; j <= n; j++) r += H[i][j] * H[j][n];
+        if (s->e[i] < 0) {
+            z = w;
+            sv = r;
+            continue;
+        }
+        l = i;
+        if (s->e[i] == 0) {
+            H[i][n] = w != 0 ? -r / w : -r / (EPS * norm);
+        } else {
+            double x = H[i][i + 1], y = H[i + 1][i];
+            double q = (s->d[i] - p) * (s->d[i] - p) + s->e[i] * s->e[i];
+            double t = (x * sv - z * r) / q;
+            H[i][n] = t;
+            H[i + 1][n] = fabs(x) > fabs(z) ? (-r - w * t) / x : (-sv - y * t) / z;
+        }
+        double t = fabs(H[i][n]);
+        if ((EPS * t) * t > 1)
+            for (int j = i; j <= n; j++) H[j][n] /= t;
+    }
+}
+
+/* The same for the complex pair (n-1, n), q = e[n] < 0. */
+static void back_complex(eig *s, int n, double norm)
+{
+    double (*H)[N] = s->H;
+    double p = s->d[n], q = s->e[n], z = 0, r = 0, sv = 0;
+    int l = n - 1;
+    if (fabs(H[n][n - 1]) > fabs(H[n - 1][n])) {
+        H[n - 1][n - 1] = q / H[n][n - 1];
+        H[n - 1][n] = -(H[n][n] - p) / H[n][n - 1];
+    } else {
+        cdiv(0, -H[n - 1][n], H[n - 1][n - 1] - p, q, &H[n - 1][n - 1], &H[n - 1][n]);
+    }
+    H[n][n - 1] = 0;
+    H[n][n] = 1;
+    for (int i = n - 2; i >= 0; i--) {
+        double ra = 0, sa = 0;
+        for (int j = l; j <= n; j++) {
+            ra += H[i][j] * H[j][n - 1];
+            sa += H[i][j] * H[j][n];
+        }
+        double w = H[i][i] - p;
+        if (s->e[i] < 0) {
+            z = w;
+            r = ra;
+            sv = sa;
+            continue;
+        }
+        l = i;
+        if (s->e[i] == 0) {
+            cdiv(-ra, -sa, w, q, &H[i][n - 1], &H[i][n]);
+        } else {
+            double x = H[i][i + 1], y = H[i + 1][i];
+            double vr = (s->d[i] - p) * (s->d[i] - p) + s->e[i] * s->e[i] - q * q;
+            double vi = (s->d[i] - p) * 2.0 * q;
+            if (vr == 0 && vi == 0)
+                vr = EPS * norm * (fabs(w) + fabs(q) + fabs(x) + fabs(y) + fabs(z));
+            cdiv(x * r - z * ra + q * sa, x * sv - z * sa - q * ra, vr, vi, &H[i][n - 1], &H[i][n]);
+            if (fabs(x) > fabs(z) + fabs(q)) {
+                H[i + 1][n - 1] = (-ra - w * H[i][n - 1] + q * H[i][n]) / x;
+                H[i + 1][n] = (-sa - w * H[i][n] - q * H[i][n - 1]) / x;
+            } else {
+                cdiv(-r - y * H[i][n - 1], -sv - y * H[i][n], z, q, &H[i + 1][n - 1], &H[i + 1][n]);
+            }
+        }
+        double t = fmax(fabs(H[i][n - 1]), fabs(H[i][n]));
+        if ((EPS * t) * t > 1)
+            for (int j = i; j <= n; j++) {
+                H[j][n - 1] /= t;
+                H[j][n] /= t;
+            }
+    }
+}
+
+/* Eigenvectors of the quasi-triangular form, transformed back by V. */
+static void vectors(eig *s, double norm)
+{
+    const int nn = s->n;
+    for (int n = nn - 1; n >= 0; n--) {
+        if (s->e[n] == 0) back_real(s, n, norm);
+        else if (s->e[n] < 0) back_complex(s, n, norm);
+    }
+    double (*H)[N] = s->H, (*V)[N] = s->V;
+    for (int j = nn - 1; j >= 0; j--)
+        for (int i = 0; i < nn; i++) {
+            double z = 0;
+            for (int k = 0; k <= j; k++) z += V[i][k] * H[k][j];
+            V[i][j] = z;
+        }
+}
+
+static double cnorm1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
+
+/* |A v - lam v| small against |A| |v| for every pair (catches a failed QR);
+ * |.| of a complex number as |re| + |im|, within a factor sqrt 2 of the modulus. */
+static bool check(int n, const double *A, const double complex *lam, const double complex *V)
+{
+    double anorm = 0;
+    for (int i = 0; i < n; i++) {
+        double r = 0;
+        for (int j = 0; j < n; j++) r += fabs(A[i * n + j]);
+        anorm = fmax(anorm, r);
+    }
+    for (int k = 0; k < n; k++) {
+        double vmax = 0, rmax = 0;
+        for (int i = 0; i < n; i++) vmax = fmax(vmax, cnorm1(V[i * n + k]));
+        if (!(vmax > 0) || !isfinite(vmax)) return false;
+        for (int i = 0; i < n; i++) {
+            double rr = -(creal(lam[k]) * creal(V[i * n + k]) - cimag(lam[k]) * cimag(V[i * n + k]));
+            double ri = -(creal(lam[k]) * cimag(V[i * n + k]) + cimag(lam[k]) * creal(V[i * n + k]));
+            for (int j = 0; j < n; j++) {
+                rr += A[i * n + j] * creal(V[j * n + k]);
+                ri += A[i * n + j] * cimag(V[j * n + k]);
+            }
+            rmax = fmax(rmax, fabs(rr) + fabs(ri));
+        }
+        if (!(rmax <= 1e-10 * (anorm + cnorm1(lam[k])) * vmax)) return false;
+    }
+    return true;
+}
+
+/* Every eigenvalue apart from the others by 1e-6 of the largest: then each
+ * eigenvector is well determined and the modal solve well conditioned;
+ * repeated or nearly repeated roots are left to dgeev. */
+static bool distinct(const eig *s)
+{
+    double big = 0;
+    for (int i = 0; i < s->n; i++) big = fmax(big, fabs(s->d[i]) + fabs(s->e[i]));
+    for (int i = 0; i < s->n; i++)
+        for (int j = i + 1; j < s->n; j++)
+            if (!(fabs(s->d[i] - s->d[j]) + fabs(s->e[i] - s->e[j]) > 1e-6 * big)) return false;
+    return true;
+}
+
+bool rc_eigen_small(int n, const double *A, double complex *lam, double complex *V)
+{
+    if (n < 1 || n > N) return false;
+    eig s;
+    s.n = n;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            s.H[i][j] = A[i * n + j];
+            if (!isfinite(s.H[i][j])) return false;
+        }
+    balance(&s);
+    orthes(&s);
+    double norm = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = i > 0 ? i - 1 : 0; j < n; j++) norm += fabs(s.H[i][j]);
+    if (!hqr(&s, norm) || norm == 0 || !distinct(&s)) return false;
+    vectors(&s, norm);
+    for (int j = 0; j < n; j++) {
+        lam[j] = s.d[j] + I * s.e[j];
+        for (int k = 0; k < n; k++) {
+            double sc = s.scale[k];
+            if (s.e[j] == 0) V[k * n + j] = sc * s.V[k][j];
+            else if (s.e[j] > 0) V[k * n + j] = sc * s.V[k][j] + I * (sc * s.V[k][j + 1]);
+            else V[k * n + j] = sc * s.V[k][j - 1] - I * (sc * s.V[k][j]);
+        }
+    }
+    return check(n, A, lam, V);
+}

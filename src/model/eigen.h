@@ -1,0 +1,19 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Eigen-decomposition of a small real matrix (n <= RC_NS_MAX) by a compact
+ * Francis QR (eigen.c), for the design engine's FRFs. */
+#ifndef RC_EIGEN_H
+#define RC_EIGEN_H
+
+#include <complex.h>
+#include <stdbool.h>
+#include "statespace.h"
+
+/* Eigenvalues lam[n] and right eigenvectors V (n×n row-major, column k for
+ * lam[k]) of A (n×n row-major), complex pairs adjacent with the positive
+ * imaginary part first, as rc_statespace_eigen gives them (vectors scaled
+ * differently). false when the QR did not converge, two eigenvalues are
+ * within 1e-6 of the largest of each other, or an eigenpair fails
+ * |A v - lam v| <= 1e-10 (|A| + |lam|) |v| (the caller then uses dgeev). */
+bool rc_eigen_small(int n, const double *A, double complex *lam, double complex *V);
+
+#endif
