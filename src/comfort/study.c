@@ -301,6 +301,27 @@ static rc_status weights_at(const rc_study *s, int k, double p, double *wa, doub
     return st;
 }
 
+/* rc_mean_psd (comfort.c) without the no-wheelbase-filtering limit, written
+ * on the real and imaginary parts so that it vectorises: the same operations
+ * (the complex product of -fcx-limited-range: re = a c - b d, im = a d + b c),
+ * so the same bits; no FMA contraction in ISO C. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static void mean_psd(int n, const double complex *hf, const double complex *hr, const double *wa,
+                     const double complex *w, double *psd)
+{
+    const double *f = (const double *)hf, *r = (const double *)hr, *ww = (const double *)w;
+    for (int i = 0; i < n; i++) {
+        double fr = f[2 * i], fi = f[2 * i + 1], rr = r[2 * i], ri = -r[2 * i + 1]; /* conj(hr) */
+        double af = fr * fr + fi * fi;
+        double ar = rr * rr + ri * ri;
+        double cr = fr * rr - fi * ri, ci = fr * ri + fi * rr;
+        double p = (af + ar) * wa[i] + 2 * (cr * ww[2 * i] - ci * ww[2 * i + 1]);
+        psd[i] = p < 0 ? 0 : p; /* rounding only: the exact value is a mean of |.|^2 */
+    }
+}
+
 static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int k, rc_study_mission *out)
 {
     const int nf = ws->nf, j = s->mission_speed[k];
@@ -314,7 +335,7 @@ static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int 
     }
     const double complex *H = &ws->H[(size_t)j * nf * N_OUT * 2];
     for (int o = 0; o < N_OUT; o++)
-        rc_mean_psd(nf, &H[(size_t)(2 * o) * nf], &H[(size_t)(2 * o + 1) * nf], wa, w, ws->g[o], NULL);
+        mean_psd(nf, &H[(size_t)(2 * o) * nf], &H[(size_t)(2 * o + 1) * nf], wa, w, ws->g[o]);
     size_t nfs = (size_t)nf;
     rc_indices idx = rc_indices_compute_w(&s->missions[k], nf, s->opt.grid.df, &s->w2[2 * k * nfs],
                                           &s->w2[(2 * k + 1) * nfs], ws->g[0], ws->g[1]);

@@ -34,20 +34,29 @@ static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, c
     for (int k = 0; k < ns; k++)
         if (creal(f->lam[k]) > 1e-9 * scale) return RC_ERR_UNSTABLE;
 
-    /* X = V^-1 [B0 B1] */
+    /* X = V^-1 [B0 B1] by LAPACK's zgesv on column-major copies, as
+     * LAPACKE_zgesv does for row-major data (NaN check included), without
+     * its heap buffers and transposes */
     double complex LU[RC_NS_MAX * RC_NS_MAX], X[RC_NS_MAX * 4];
     lapack_int ipiv[RC_NS_MAX];
-    memcpy(LU, V, (size_t)(ns * ns) * sizeof *LU);
+    for (int r = 0; r < ns; r++)
+        for (int c = 0; c < ns; c++) {
+            if (isnan(creal(V[r * ns + c])) || isnan(cimag(V[r * ns + c]))) return RC_ERR_SINGULAR;
+            LU[c * ns + r] = V[r * ns + c];
+        }
     for (int r = 0; r < ns; r++)
         for (int w = 0; w < 2; w++) {
-            X[r * 4 + w] = ss->B0[r * 2 + w];
-            X[r * 4 + 2 + w] = ss->B1[r * 2 + w];
+            X[w * ns + r] = ss->B0[r * 2 + w];
+            X[(2 + w) * ns + r] = ss->B1[r * 2 + w];
+            if (isnan(ss->B0[r * 2 + w]) || isnan(ss->B1[r * 2 + w])) return RC_ERR_SINGULAR;
         }
-    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, ns, 4, LU, ns, ipiv, X, 4) != 0) return RC_ERR_SINGULAR;
+    lapack_int nn = ns, nrhs = 4, info = 0;
+    LAPACK_zgesv(&nn, &nrhs, (lapack_complex_double *)LU, &nn, ipiv, (lapack_complex_double *)X, &nn, &info);
+    if (info != 0) return RC_ERR_SINGULAR;
     for (int k = 0; k < ns; k++)
         for (int w = 0; w < 2; w++) {
-            f->X0[k * 2 + w] = X[k * 4 + w];
-            f->X1[k * 2 + w] = X[k * 4 + 2 + w];
+            f->X0[k * 2 + w] = X[w * ns + k];
+            f->X1[k * 2 + w] = X[(2 + w) * ns + k];
         }
     for (int o = 0; o < lin->n_out; o++)
         for (int k = 0; k < ns; k++) {

@@ -8,38 +8,56 @@
 
 #define RC_EIGEN_LWORK_MAX 4096 /* doubles: OpenBLAS 0.3.21 dgeev asks 130 n for n <= 14 */
 
+/* M^-1 [K C K_road C_road] into X (column-major, n × nb) by LAPACK's dpotrf
+ * and dpotrs called directly on column-major copies: what LAPACKE does for a
+ * row-major 'L' problem (its NaN checks included), without its heap buffers
+ * and transposes. Cholesky also proves M positive definite. */
+static rc_status solve_mass(const rc_linear *lin, double *X)
+{
+    const int n = RC_NQ, nb = 2 * n + 4;
+    double L[RC_NQ * RC_NQ];
+    for (int r = 0; r < n; r++) {
+        for (int c = 0; c < n; c++) {
+            double a = lin->M[r * n + c], b = lin->M[c * n + r];
+            if (fabs(a - b) > 1e-12 * (fabs(a) + fabs(b)) + 1e-300) return RC_ERR_NOT_SPD;
+            if (c <= r && isnan(a)) return RC_ERR_NOT_SPD;
+            L[c * n + r] = a;
+            X[c * n + r] = lin->K[r * n + c];
+            X[(n + c) * n + r] = lin->C[r * n + c];
+        }
+        for (int w = 0; w < 2; w++) {
+            X[(2 * n + w) * n + r] = lin->K_road[r * 2 + w];
+            X[(2 * n + 2 + w) * n + r] = lin->C_road[r * 2 + w];
+        }
+    }
+    for (int k = 0; k < n * nb; k++)
+        if (isnan(X[k])) return RC_ERR_NOT_SPD;
+    char uplo = 'L';
+    lapack_int nn = n, ld = n, nrhs = nb, info = 0;
+    LAPACK_dpotrf(&uplo, &nn, L, &ld, &info);
+    if (info != 0) return RC_ERR_NOT_SPD;
+    LAPACK_dpotrs(&uplo, &nn, &nrhs, L, &ld, X, &ld, &info);
+    return info == 0 ? RC_OK : RC_ERR_NOT_SPD;
+}
+
 rc_status rc_statespace_build(const rc_linear *lin, rc_statespace *ss)
 {
     memset(ss, 0, sizeof *ss);
     const int n = RC_NQ;
     for (int i = 0; i < n; i++)
         if (!rc_coord_is_cyclic(i)) ss->pos[ss->np++] = i;
-    const int np = ss->np, ns = np + n, nb = 2 * n + 4;
+    const int np = ss->np, ns = np + n;
     ss->ns = ns;
-    /* M^-1 [K C K_road C_road] by Cholesky, which also proves M SPD */
-    double L[RC_NQ * RC_NQ], B[RC_NQ * (2 * RC_NQ + 4)];
-    memcpy(L, lin->M, sizeof L);
-    for (int r = 0; r < n; r++) {
-        for (int c = 0; c < n; c++) {
-            double a = lin->M[r * n + c], b = lin->M[c * n + r];
-            if (fabs(a - b) > 1e-12 * (fabs(a) + fabs(b)) + 1e-300) return RC_ERR_NOT_SPD;
-            B[r * nb + c] = lin->K[r * n + c];
-            B[r * nb + n + c] = lin->C[r * n + c];
-        }
-        for (int w = 0; w < 2; w++) {
-            B[r * nb + 2 * n + w] = lin->K_road[r * 2 + w];
-            B[r * nb + 2 * n + 2 + w] = lin->C_road[r * 2 + w];
-        }
-    }
-    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', n, L, n) != 0) return RC_ERR_NOT_SPD;
-    if (LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'L', n, nb, L, n, B, nb) != 0) return RC_ERR_NOT_SPD;
+    double X[RC_NQ * (2 * RC_NQ + 4)]; /* column-major: X[c * n + r] */
+    rc_status st = solve_mass(lin, X);
+    if (st != RC_OK) return st;
     for (int i = 0; i < np; i++) ss->A[i * ns + np + ss->pos[i]] = 1;
     for (int r = 0; r < n; r++) {
-        for (int c = 0; c < np; c++) ss->A[(np + r) * ns + c] = -B[r * nb + ss->pos[c]];
-        for (int c = 0; c < n; c++) ss->A[(np + r) * ns + np + c] = -B[r * nb + n + c];
+        for (int c = 0; c < np; c++) ss->A[(np + r) * ns + c] = -X[ss->pos[c] * n + r];
+        for (int c = 0; c < n; c++) ss->A[(np + r) * ns + np + c] = -X[(n + c) * n + r];
         for (int w = 0; w < 2; w++) {
-            ss->B0[(np + r) * 2 + w] = B[r * nb + 2 * n + w];
-            ss->B1[(np + r) * 2 + w] = B[r * nb + 2 * n + 2 + w];
+            ss->B0[(np + r) * 2 + w] = X[(2 * n + w) * n + r];
+            ss->B1[(np + r) * 2 + w] = X[(2 * n + 2 + w) * n + r];
         }
     }
     return RC_OK;
