@@ -452,5 +452,15 @@ bool rc_eigen_small(int n, const double *A, double complex *lam, double complex 
             else V[k * n + j] = sc * s.V[k][j - 1] - I * (sc * s.V[k][j]);
         }
     }
+    /* each vector scaled by a power of 2 (exactly) to a largest |re| + |im|
+     * in [0.5, 1), as comparable in size as dgeev's unit vectors */
+    for (int j = 0; j < n; j++) {
+        double big = 0;
+        for (int k = 0; k < n; k++) big = fmax(big, fabs(creal(V[k * n + j])) + fabs(cimag(V[k * n + j])));
+        int e;
+        if (!(big > 0) || !isfinite(big)) return false;
+        frexp(big, &e);
+        for (int k = 0; k < n; k++) V[k * n + j] = ldexp(creal(V[k * n + j]), -e) + I * ldexp(cimag(V[k * n + j]), -e);
+    }
     return check(n, A, lam, V);
 }

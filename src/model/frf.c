@@ -24,7 +24,83 @@ struct rc_frf {
 };
 
 /* The modal data of *f from the state space and its eigen-decomposition. */
-static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, const double complex *V, rc_frf *f)
+/* X = V^-1 [B0 B1] by Gaussian elimination with partial pivoting on V
+ * augmented with the four right-hand sides (row-major, n + 4 columns), in C
+ * for the engine's small systems: zgesv's overhead is most of its cost here.
+ * false for a pivot below 1e-13 of the largest entry of V (nearly dependent
+ * eigenvectors: the caller uses dgeev and zgesv instead). */
+static bool modal_solve_small(int ns, const double complex *V, const rc_statespace *ss, double complex *X)
+{
+    enum { W = RC_NS_MAX + 4 };
+    double complex a[RC_NS_MAX][W];
+    double big = 0;
+    for (int r = 0; r < ns; r++) {
+        for (int c = 0; c < ns; c++) {
+            a[r][c] = V[r * ns + c];
+            big = fmax(big, fabs(creal(a[r][c])) + fabs(cimag(a[r][c])));
+        }
+        for (int w = 0; w < 2; w++) {
+            a[r][ns + w] = ss->B0[r * 2 + w];
+            a[r][ns + 2 + w] = ss->B1[r * 2 + w];
+        }
+    }
+    if (!(big > 0) || !isfinite(big)) return false;
+    const int nc = ns + 4;
+    for (int k = 0; k < ns; k++) {
+        int p = k;
+        double pm = 0;
+        for (int r = k; r < ns; r++) {
+            double m = fabs(creal(a[r][k])) + fabs(cimag(a[r][k]));
+            if (m > pm) { pm = m; p = r; }
+        }
+        if (!(pm > 1e-13 * big)) return false;
+        if (p != k)
+            for (int c = k; c < nc; c++) { double complex t = a[k][c]; a[k][c] = a[p][c]; a[p][c] = t; }
+        double complex inv = 1 / a[k][k];
+        for (int r = k + 1; r < ns; r++) {
+            double complex l = a[r][k] * inv;
+            for (int c = k + 1; c < nc; c++) a[r][c] -= l * a[k][c];
+        }
+    }
+    for (int j = 0; j < 4; j++)
+        for (int r = ns - 1; r >= 0; r--) {
+            double complex acc = a[r][ns + j];
+            for (int c = r + 1; c < ns; c++) acc -= a[r][c] * X[c * 4 + j];
+            X[r * 4 + j] = acc / a[r][r];
+        }
+    for (int k = 0; k < ns * 4; k++)
+        if (!isfinite(creal(X[k])) || !isfinite(cimag(X[k]))) return false;
+    return true;
+}
+
+/* X = V^-1 [B0 B1] (ns × 4 row-major) by LAPACK's zgesv on column-major
+ * copies, as LAPACKE_zgesv does for row-major data (NaN check included),
+ * without its heap buffers and transposes. */
+static bool modal_solve_lapack(int ns, const double complex *V, const rc_statespace *ss, double complex *Xr)
+{
+    double complex LU[RC_NS_MAX * RC_NS_MAX], X[RC_NS_MAX * 4];
+    lapack_int ipiv[RC_NS_MAX];
+    for (int r = 0; r < ns; r++)
+        for (int c = 0; c < ns; c++) {
+            if (isnan(creal(V[r * ns + c])) || isnan(cimag(V[r * ns + c]))) return false;
+            LU[c * ns + r] = V[r * ns + c];
+        }
+    for (int r = 0; r < ns; r++)
+        for (int w = 0; w < 2; w++) {
+            X[w * ns + r] = ss->B0[r * 2 + w];
+            X[(2 + w) * ns + r] = ss->B1[r * 2 + w];
+            if (isnan(ss->B0[r * 2 + w]) || isnan(ss->B1[r * 2 + w])) return false;
+        }
+    lapack_int nn = ns, nrhs = 4, info = 0;
+    LAPACK_zgesv(&nn, &nrhs, (lapack_complex_double *)LU, &nn, ipiv, (lapack_complex_double *)X, &nn, &info);
+    if (info != 0) return false;
+    for (int r = 0; r < ns; r++)
+        for (int j = 0; j < 4; j++) Xr[r * 4 + j] = X[j * ns + r];
+    return true;
+}
+
+static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, const double complex *V, bool fast,
+                                rc_frf *f)
 {
     const int ns = ss->ns, np = ss->np, n = RC_NQ;
     f->ns = ns;
@@ -34,29 +110,12 @@ static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, c
     for (int k = 0; k < ns; k++)
         if (creal(f->lam[k]) > 1e-9 * scale) return RC_ERR_UNSTABLE;
 
-    /* X = V^-1 [B0 B1] by LAPACK's zgesv on column-major copies, as
-     * LAPACKE_zgesv does for row-major data (NaN check included), without
-     * its heap buffers and transposes */
-    double complex LU[RC_NS_MAX * RC_NS_MAX], X[RC_NS_MAX * 4];
-    lapack_int ipiv[RC_NS_MAX];
-    for (int r = 0; r < ns; r++)
-        for (int c = 0; c < ns; c++) {
-            if (isnan(creal(V[r * ns + c])) || isnan(cimag(V[r * ns + c]))) return RC_ERR_SINGULAR;
-            LU[c * ns + r] = V[r * ns + c];
-        }
-    for (int r = 0; r < ns; r++)
-        for (int w = 0; w < 2; w++) {
-            X[w * ns + r] = ss->B0[r * 2 + w];
-            X[(2 + w) * ns + r] = ss->B1[r * 2 + w];
-            if (isnan(ss->B0[r * 2 + w]) || isnan(ss->B1[r * 2 + w])) return RC_ERR_SINGULAR;
-        }
-    lapack_int nn = ns, nrhs = 4, info = 0;
-    LAPACK_zgesv(&nn, &nrhs, (lapack_complex_double *)LU, &nn, ipiv, (lapack_complex_double *)X, &nn, &info);
-    if (info != 0) return RC_ERR_SINGULAR;
+    double complex X[RC_NS_MAX * 4];
+    if (!(fast ? modal_solve_small(ns, V, ss, X) : modal_solve_lapack(ns, V, ss, X))) return RC_ERR_SINGULAR;
     for (int k = 0; k < ns; k++)
         for (int w = 0; w < 2; w++) {
-            f->X0[k * 2 + w] = X[w * ns + k];
-            f->X1[k * 2 + w] = X[(2 + w) * ns + k];
+            f->X0[k * 2 + w] = X[k * 4 + w];
+            f->X1[k * 2 + w] = X[k * 4 + 2 + w];
         }
     for (int o = 0; o < lin->n_out; o++)
         for (int k = 0; k < ns; k++) {
@@ -88,10 +147,10 @@ static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
     if (!f) return RC_ERR_NOMEM;
     double complex V[RC_NS_MAX * RC_NS_MAX];
     st = RC_ERR_EIGEN;
-    if (fast && rc_eigen_small(ss.ns, ss.A, f->lam, V)) st = frf_from_modes(lin, &ss, V, f);
+    if (fast && rc_eigen_small(ss.ns, ss.A, f->lam, V)) st = frf_from_modes(lin, &ss, V, true, f);
     if (st == RC_ERR_EIGEN || st == RC_ERR_SINGULAR) {
         st = rc_statespace_eigen(&ss, f->lam, V);
-        if (st == RC_OK) st = frf_from_modes(lin, &ss, V, f);
+        if (st == RC_OK) st = frf_from_modes(lin, &ss, V, false, f);
     }
     if (st != RC_OK) { free(f); return st; }
     *out = f;
