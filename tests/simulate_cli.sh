@@ -32,6 +32,10 @@ assert 0.9 < mass < 1 + 1e-9, mass  # 0.946 measured for this 20 s run
 # 1 % lift-off): I within 30 %, 1.22 measured; the 5 % check is test_simulate (240 s, linear vehicle)
 assert abs(d["I_time"] / d["I_frequency"] - 1) < 0.30, (d["I_time"], d["I_frequency"])
 PY
+# a timed speed log is replayed (10 s of it here), and says so
+"$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/tests/data/missions/replay.yaml" --duration 10 -o "$tmp/r"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['speed_source'] == 'log replay' and d['duration_s'] == 10, d['speed_source']" "$tmp/r/simulation.json"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['speed_source'] == 'density sweep'" "$tmp/a/simulation.json"
 set +e
 "$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/mean-speed.yaml" --road nowhere -o "$tmp/d" 2>/dev/null
 s=$?

@@ -624,6 +624,93 @@ static void test_bump_stop(void)
     rc_ride_result_destroy(b);
 }
 
+/* Speed-log replay: tests/data/missions/replay.csv (10 Hz for 60 s,
+ * v = 15 + 4 sin(2 pi t/30) + 1.5 sin(2 pi t/9), |a| <= 1.885 m/s^2 within the
+ * 2 m/s^2 bound) replayed by the scooter on the very good road. The simulated
+ * speed follows the log, interpolated in time: max |v - v_log| below
+ * 0.35 m/s (measured 0.308: where the log starts accelerating at 1.885 m/s^2
+ * from the lead-in, the 1 s triangular kernel's value at a kink is a tau/6 =
+ * 0.314 m/s off; elsewhere it takes 4 % off the 9 s component, 0.06 m/s); the KS distance of
+ * the simulated speed to the log's own samples below 0.03 (both cover the
+ * same 60 s). A log that steps by 6 m/s in 0.1 s is followed within the
+ * bound: the reference's |a| <= 2 m/s^2 and the speed reaches the step's
+ * level 3 s later (6 m/s at 2 m/s^2) within 0.5 m/s. */
+static int cmp_d(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double log_at(const rc_speed_log *g, double t)
+{
+    if (t <= 0) return g->v[0];
+    for (int i = 1; i < g->n; i++)
+        if (g->t[i] >= t) return g->v[i - 1] + (g->v[i] - g->v[i - 1]) * (t - g->t[i - 1]) / (g->t[i] - g->t[i - 1]);
+    return g->v[g->n - 1];
+}
+
+static void test_replay(const rc_model *m)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/tests/data/missions/replay.yaml", RC_SOURCE_DIR);
+    rc_mission ms;
+    rc_speed_log g;
+    rc_diag_list dl;
+    memset(&dl, 0, sizeof dl);
+    rc_status st = rc_config_load_mission_log(path, &ms, &g, &dl);
+    rc_diag_list_clear(&dl);
+    CHECK(st == RC_OK && g.n == 601, "replay mission: %s, %d samples", rc_status_str(st), g.n);
+    if (st != RC_OK || g.n != 601) return;
+    CHECK_NEAR(g.t[600], 60, 0, 1e-12);
+    rc_ride_options o = rc_ride_defaults();
+    o.duration = 60;
+    o.replay = &g;
+    rc_ride_result *r;
+    char why[256];
+    st = rc_ride(m, &ms, &o, &r, why, sizeof why);
+    CHECK(st == RC_OK, "replay ride %s", why);
+    if (st != RC_OK) { rc_speed_log_free(&g); return; }
+    const rc_sim_result *s = r->sim;
+    int n = s->n - r->first;
+    double dev = 0, *v = malloc(sizeof(double) * (size_t)n), *lv = malloc(sizeof(double) * (size_t)g.n);
+    for (int i = 0; i < n; i++) {
+        double t = (r->first + i) / s->sample_rate - o.lead_in;
+        v[i] = s->speed[r->first + i];
+        dev = fmax(dev, fabs(v[i] - log_at(&g, t)));
+    }
+    memcpy(lv, g.v, sizeof(double) * (size_t)g.n);
+    qsort(v, (size_t)n, sizeof *v, cmp_d);
+    qsort(lv, (size_t)g.n, sizeof *lv, cmp_d);
+    double ks = 0;
+    for (int i = 0, j = 0; i < n; i++) { /* empirical CDFs at the simulated samples */
+        while (j < g.n && lv[j] <= v[i]) j++;
+        ks = fmax(ks, fabs((double)(i + 1) / n - (double)j / g.n));
+    }
+    fprintf(stderr, "replay: max |v - v_log| %.4f m/s, KS to the log %.4f, to the mission histogram %.4f\n",
+            dev, ks, r->ks_distance);
+    CHECK(dev < 0.35, "deviation %g m/s", dev);
+    CHECK(ks < 0.03, "KS %g", ks);
+    free(v);
+    free(lv);
+    rc_ride_result_destroy(r);
+    /* a step beyond the bound */
+    double st_t[4] = { 0, 10, 10.1, 30 }, st_v[4] = { 10, 10, 16, 16 };
+    rc_speed_log step = { 4, st_t, st_v };
+    rc_speed_history *h;
+    CHECK(rc_speed_history_replay(&step, 30, 3, 2, &h) == RC_OK, "step history");
+    double amax = 0, vr, a;
+    for (int i = 0; i < 3300; i++) {
+        rc_speed_history_eval(h, i * 0.01, &vr, &a);
+        amax = fmax(amax, fabs(a));
+    }
+    rc_speed_history_eval(h, 3 + 10 + 3 + h->smooth, &vr, &a);
+    fprintf(stderr, "replayed step: max |a_ref| %.4f m/s^2, v_ref 3 s after the step %.4f m/s\n", amax, vr);
+    CHECK(amax <= 2 + 1e-9, "step acceleration %g", amax);
+    CHECK_NEAR(vr, 16, 0, 1e-9);
+    rc_speed_history_destroy(h);
+    rc_speed_log_free(&g);
+}
+
 int main(void)
 {
     test_damper_curve();
@@ -643,6 +730,7 @@ int main(void)
     test_default_run(m);
     test_low_speed_band(m);
     test_speed_control(m);
+    test_replay(m);
     rc_model_destroy(m);
     return CHECK_DONE();
 }

@@ -19,6 +19,12 @@ RC_API rc_status rc_config_load_vehicle(const char *path, rc_vehicle *v, rc_diag
 /// Errors as rc_config_load_vehicle.
 RC_API rc_status rc_config_load_mission(const char *path, rc_mission *m, rc_diag_list *diags);
 
+/// As rc_config_load_mission; when the mission's speed is a log with a time
+/// (`speed.time_column`, or `speed.sample_rate` in Hz), also its samples in
+/// *log (free with rc_speed_log_free); otherwise log->n = 0.
+RC_API rc_status rc_config_load_mission_log(const char *path, rc_mission *m, rc_speed_log *log,
+                                            rc_diag_list *diags);
+
 /// Longest path rc_config_mission_files writes (with its terminating 0).
 #define RC_MISSION_FILE_LEN 4096
 

@@ -42,6 +42,19 @@ typedef struct {
     double density[RC_MAX_BINS];       ///< 1/(m/s), integrates to 1
 } rc_speed_density;
 
+/// A timed speed log (a mission's `distribution: log` with `time_column` or
+/// `sample_rate`), for replaying it in time (rc_ride_options.replay).
+typedef struct {
+    int n;          ///< samples
+    /// n: time from the first sample (s, increasing) and speed (m/s)
+    ///@{
+    double *t, *v;
+    ///@}
+} rc_speed_log;
+
+/// Free a log's samples (not the struct); accepts NULL.
+RC_API void rc_speed_log_free(rc_speed_log *log);
+
 /// Density at v (1/(m/s)); 0 outside [vmin, vmax].
 RC_API double rc_speed_pdf(const rc_speed_density *d, double v);
 /// Mean and standard deviation (m/s).

@@ -52,6 +52,16 @@ RC_API rc_status rc_speed_history_create(const rc_speed_density *d, double durat
 /// Errors: RC_ERR_INPUT (fewer than 2 knots, t not increasing), RC_ERR_NOMEM.
 RC_API rc_status rc_speed_history_from_knots(const double *t, const double *v, int n, double lead_in,
                                             double a_max, rc_speed_history **out);
+/// A replayed speed log: after the lead-in at the log's first speed, the log
+/// (linear between samples) played forward, then backward, then forward ...
+/// until `duration` is filled (the mirror keeps the history continuous and
+/// the time spent at each speed the log's), then limited to |a| <= a_max by
+/// a forward pass (v_i within v_{i-1} ± a_max Δt: a log that accelerates
+/// harder is followed as fast as the bound allows, late). Errors:
+/// RC_ERR_INPUT (fewer than 2 samples, t not increasing from 0, v <= 0,
+/// duration <= 0), RC_ERR_NOMEM.
+RC_API rc_status rc_speed_history_replay(const rc_speed_log *log, double duration, double lead_in, double a_max,
+                                         rc_speed_history **out);
 RC_API void rc_speed_history_destroy(rc_speed_history *h);
 /// Reference speed and acceleration at t; an rc_speed_fn.
 RC_API void rc_speed_history_eval(const void *h, double t, double *v, double *a);
@@ -98,6 +108,8 @@ typedef struct {
     bool linear_elements; ///< dampers at the mean of bump and rebound, no friction
     bool frequency_domain; ///< also run rc_analyze for the mission (true)
     rc_road_synth_options road;  ///< length set from the journey
+    const rc_speed_log *replay;  ///< NULL: a sweep following the mission's density; else this log
+                                 ///< replayed (rc_speed_history_replay) for `duration`
 } rc_ride_options;
 
 RC_API rc_ride_options rc_ride_defaults(void);

@@ -23,8 +23,7 @@ typedef struct {
 
 static int parse(int argc, char **argv, sim_args *a)
 {
-    memset(a, 0, sizeof *a);
-    a->duration = 60;
+    memset(a, 0, sizeof *a); /* duration 0: not given (60 s, or a replayed log's length) */
     a->seed = 1;
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRING, .to.str = &a->mission, .metavar = "M.yaml",
@@ -32,7 +31,8 @@ static int parse(int argc, char **argv, sim_args *a)
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &a->dir, .metavar = "DIR",
           .help = "output directory (created)" },
         { .name = "duration", .type = RC_OPT_NUMBER, .to.num = &a->duration, .metavar = "T", .unit = "s",
-          .def = "60", .help = "journey analysed (after a 3 s lead-in at the lowest speed)", .min = 4, .max = 36000 },
+          .def = "60", .help = "journey analysed (after a 3 s lead-in at the lowest speed); a timed speed log "
+          "(speed.time_column or speed.sample_rate) is replayed, for its own length by default", .min = 4, .max = 36000 },
         { .name = "seed", .type = RC_OPT_NUMBER, .to.num = &a->seed, .metavar = "N", .def = "1",
           .help = "seed of the road's random phases (MT19937, 0 to 4294967295)", .min = -1, .max = 4294967295.0 },
         { .name = "road", .type = RC_OPT_STRING, .to.str = &a->road, .metavar = "CLASS",
@@ -94,6 +94,7 @@ static void write_json(FILE *f, const rc_vehicle *v, const rc_mission *ms, const
     rc_json_key(&j, "mission"); rc_json_string(&j, ms->name);
     rc_json_key(&j, "seed"); rc_json_number(&j, (double)o->seed);
     rc_json_key(&j, "duration_s"); rc_json_number(&j, o->duration);
+    rc_json_key(&j, "speed_source"); rc_json_string(&j, o->replay ? "log replay" : "density sweep");
     rc_json_key(&j, "lead_in_s"); rc_json_number(&j, o->lead_in);
     rc_json_key(&j, "sample_rate_hz"); rc_json_number(&j, r->sim->sample_rate);
     rc_json_key(&j, "road");
@@ -230,6 +231,8 @@ static int write_all(const char *dir, const rc_vehicle *v, const rc_mission *ms,
     return rc_out_commit(&of);
 }
 
+static int run(const sim_args *pa, const rc_vehicle *pv, rc_mission *pms, const rc_speed_log *log);
+
 int rc_cli_simulate(int argc, char **argv)
 {
     sim_args a;
@@ -238,10 +241,23 @@ int rc_cli_simulate(int argc, char **argv)
     rc_vehicle v;
     if ((rc = rc_cli_load_vehicle(a.vehicle, &v))) return rc;
     rc_mission ms;
+    rc_speed_log log;
     rc_diag_list d = { 0 };
-    rc = rc_cli_load_failed(a.mission, rc_config_load_mission(a.mission, &ms, &d), &d);
+    rc = rc_cli_load_failed(a.mission, rc_config_load_mission_log(a.mission, &ms, &log, &d), &d);
     rc_diag_list_clear(&d);
     if (rc) return rc;
+    rc = run(&a, &v, &ms, &log);
+    rc_speed_log_free(&log);
+    return rc;
+}
+
+static int run(const sim_args *pa, const rc_vehicle *pv, rc_mission *pms, const rc_speed_log *log)
+{
+    sim_args a = *pa;
+    rc_vehicle v = *pv;
+    rc_mission ms = *pms;
+    int rc;
+    if (!(a.duration > 0)) a.duration = log->n ? fmin(fmax(log->t[log->n - 1], 4), 36000) : 60;
     if (a.road && rc_road_from_class(a.road, &ms.road) != RC_OK) {
         fprintf(stderr, "ridecomfort simulate: error: --road: expected very_good, good, average, poor, "
                         "very_poor or ISO 8608 A-H, found %s\n", a.road);
@@ -252,9 +268,11 @@ int rc_cli_simulate(int argc, char **argv)
     rc_ride_options o = rc_ride_defaults();
     o.duration = a.duration;
     o.seed = (uint64_t)a.seed;
+    o.replay = log->n ? log : NULL;
     rc_ride_result *r;
     char why[300];
-    rc_cli_info("simulating %g s of %s on the %s road", a.duration, ms.name, ms.road.name);
+    rc_cli_info("simulating %g s of %s on the %s road%s", a.duration, ms.name, ms.road.name,
+                o.replay ? ", replaying its speed log" : "");
     rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);

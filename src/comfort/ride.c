@@ -204,7 +204,9 @@ static rc_status frequency_domain(rc_ride_result *r, const rc_model *m, const rc
 
 static rc_status prepare(rc_ride_result *r, const rc_mission *ms, const rc_ride_options *o, double wheelbase)
 {
-    rc_status st = rc_speed_history_create(&ms->speed, o->duration, o->lead_in, o->a_max, o->sweeps, &r->history);
+    rc_status st = o->replay ? rc_speed_history_replay(o->replay, o->duration, o->lead_in, o->a_max, &r->history)
+                             : rc_speed_history_create(&ms->speed, o->duration, o->lead_in, o->a_max, o->sweeps,
+                                                       &r->history);
     if (st != RC_OK) return st;
     for (int i = 1; i < r->history->n; i++) {
         double a = fabs(r->history->v[i] - r->history->v[i - 1]) / (r->history->t[i] - r->history->t[i - 1]);
@@ -250,7 +252,9 @@ static rc_status run(rc_ride_result *r, const rc_model *m, const rc_mission *ms,
     const rc_vehicle *v = rc_model_vehicle(m);
     rc_status st = prepare(r, ms, o, v->wheelbase);
     if (st != RC_OK) {
-        if (!r->history)
+        if (!r->history && o->replay)
+            snprintf(why, nw, "mission %s: the speed log cannot be replayed (%d samples)", ms->name, o->replay->n);
+        else if (!r->history)
             snprintf(why, nw, "mission %s: a sweep over %g-%g m/s at most %g m/s^2 needs more than %g s, found %g s",
                      ms->name, ms->speed.vmin, ms->speed.vmax, o->a_max,
                      (ms->speed.vmax - ms->speed.vmin) / o->a_max * o->sweeps, o->duration);

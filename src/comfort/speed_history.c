@@ -119,6 +119,92 @@ rc_status rc_speed_history_from_knots(const double *t, const double *v, int n, d
     return RC_OK;
 }
 
+/* Knots of the mirrored log from time t0 until t0 + duration, into t, v
+ * (capacity cap); returns the count. */
+static int mirror(const rc_speed_log *log, double t0, double duration, double *t, double *v, int cap)
+{
+    double span = log->t[log->n - 1], end = t0 + duration;
+    int k = 0;
+    for (int pass = 0; k < cap; pass++) {
+        for (int j = 0; j < log->n && k < cap; j++) {
+            int i = pass % 2 == 0 ? j : log->n - 1 - j;
+            if (j == 0 && pass > 0) continue; /* the turning sample is already there */
+            double ti = t0 + pass * span + (pass % 2 == 0 ? log->t[i] : span - log->t[i]);
+            if (ti >= end) {
+                double tp = t[k - 1], vp = v[k - 1];
+                t[k] = end;
+                v[k++] = vp + (log->v[i] - vp) * (end - tp) / (ti - tp);
+                return k;
+            }
+            t[k] = ti;
+            v[k++] = log->v[i];
+        }
+    }
+    return k;
+}
+
+/* Knots at most DT_FINE apart (linear between the given ones), so the
+ * acceleration bound can act within a long interval of the log. */
+#define DT_FINE 0.05 /* s */
+
+static int fine_count(const double *t, int n)
+{
+    long c = 1;
+    for (int i = 1; i < n; i++) c += (long)ceil((t[i] - t[i - 1]) / DT_FINE - 1e-9);
+    return c > 200000000L ? -1 : (int)c;
+}
+
+static void refine(const double *t, const double *v, int n, double *ft, double *fv)
+{
+    int k = 0;
+    ft[k] = t[0]; fv[k++] = v[0];
+    for (int i = 1; i < n; i++) {
+        int m = (int)ceil((t[i] - t[i - 1]) / DT_FINE - 1e-9);
+        if (m < 1) m = 1;
+        for (int j = 1; j <= m; j++) {
+            double u = (double)j / m;
+            ft[k] = j == m ? t[i] : t[i - 1] + u * (t[i] - t[i - 1]);
+            fv[k++] = j == m ? v[i] : v[i - 1] + u * (v[i] - v[i - 1]);
+        }
+    }
+}
+
+rc_status rc_speed_history_replay(const rc_speed_log *log, double duration, double lead_in, double a_max,
+                                  rc_speed_history **out)
+{
+    *out = NULL;
+    if (!log || log->n < 2 || log->t[0] != 0 || !(duration > 0) || !(lead_in >= 0) || !(a_max > 0))
+        return RC_ERR_INPUT;
+    for (int i = 0; i < log->n; i++)
+        if (!(log->v[i] > 0) || (i > 0 && !(log->t[i] > log->t[i - 1]))) return RC_ERR_INPUT;
+    double passes = ceil(duration / log->t[log->n - 1]) + 1;
+    if (passes * log->n > 2e8) return RC_ERR_INPUT;
+    int cap = (int)(passes * log->n) + 2;
+    double *t = malloc(sizeof(double) * (size_t)cap), *v = malloc(sizeof(double) * (size_t)cap);
+    if (!t || !v) { free(t); free(v); return RC_ERR_NOMEM; }
+    int k = 0;
+    t[k] = 0; v[k++] = log->v[0];
+    if (lead_in > 0) k += mirror(log, lead_in, duration, t + 1, v + 1, cap - 1);
+    else k = mirror(log, 0, duration, t, v, cap);
+    int nf = fine_count(t, k);
+    rc_speed_history *h = nf > 0 ? history_alloc(nf) : NULL;
+    if (!h) { free(t); free(v); return nf > 0 ? RC_ERR_NOMEM : RC_ERR_INPUT; }
+    refine(t, v, k, h->t, h->v);
+    free(t);
+    free(v);
+    for (int i = 1; i < nf; i++) { /* the acceleration bound */
+        double dv = a_max * (h->t[i] - h->t[i - 1]);
+        h->v[i] = fmin(fmax(h->v[i], h->v[i - 1] - dv), h->v[i - 1] + dv);
+    }
+    h->n = nf;
+    h->lead_in = lead_in;
+    h->a_max = a_max;
+    h->duration = duration;
+    integrals(h);
+    *out = h;
+    return RC_OK;
+}
+
 /* The knots' piecewise-linear v(t), its integral P and P's integral Q at any
  * t (held at the end values outside the knots). */
 static double raw(const rc_speed_history *h, double t, double *v, double *P, double *Q)

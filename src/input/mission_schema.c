@@ -109,11 +109,21 @@ static void read_histogram(rc_scope *s, rc_speed_density *d, bool have_min, bool
 }
 
 /* speed: a histogram made from a CSV speed log. */
-static void read_log(rc_scope *s, const char *mission_path, rc_speed_density *d, bool have_min, bool have_max)
+static void read_log(rc_scope *s, const char *mission_path, rc_speed_density *d, bool have_min, bool have_max,
+                     rc_speed_log *keep)
 {
     const rc_node *fn = rc_string_node(s, "file", true, "the path of a CSV speed log");
     const rc_node *cn = rc_string_node(s, "column", false, "a column name");
     double nb = rc_number(s, "bins", false, 20, RC_POSITIVE, "number of histogram bins");
+    /* timed logs can be replayed by `simulate`: a time column or a fixed rate */
+    const rc_node *tn = rc_string_node(s, "time_column", false, "the name of a time column in s");
+    rc_speed_log_timing timing = { tn ? tn->text : NULL,
+                                   rc_number(s, "sample_rate", false, 0, RC_POSITIVE, "log sample rate in Hz") };
+    if (tn && timing.sample_rate > 0) {
+        char p2[512];
+        const rc_node *n = rc_find(s, "sample_rate", p2, sizeof p2);
+        rc_err(s->L, n, "%s: expected either speed.time_column or speed.sample_rate, found both", p2);
+    }
     if (!fn || s->L->errors) return;
     if (nb != floor(nb) || nb > RC_MAX_BINS) {
         char p2[512];
@@ -123,14 +133,14 @@ static void read_log(rc_scope *s, const char *mission_path, rc_speed_density *d,
     }
     char csv[4096];
     rc_relative_to(mission_path, fn->text, csv, sizeof csv);
-    rc_read_speed_log(s->L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max);
+    rc_read_speed_log(s->L, fn, csv, cn ? cn->text : NULL, (int)nb, d, have_min, have_max, &timing, keep);
     return;
 }
 
-static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density *d)
+static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density *d, rc_speed_log *keep)
 {
     static const char *const keys[] = { "min", "max", "distribution", "a", "b", "mean", "std", "edges",
-                                        "weights", "file", "column", "bins", NULL };
+                                        "weights", "file", "column", "bins", "time_column", "sample_rate", NULL };
     rc_scope s;
     rc_open_scope(top, &s, "speed", true, keys);
     if (!s.map) return;
@@ -151,7 +161,7 @@ static void read_speed(rc_scope *top, const char *mission_path, rc_speed_density
         read_histogram(&s, d, have_min, have_max);
         return;
     } else if (!strcmp(dist, "log")) {
-        read_log(&s, mission_path, d, have_min, have_max);
+        read_log(&s, mission_path, d, have_min, have_max, keep);
         return;
     } else {
         rc_err(s.L, dn, "speed.distribution: expected uniform, beta, histogram or log, found %s", rc_describe(dn, b, sizeof b));
@@ -230,7 +240,31 @@ static void read_road(rc_scope *top, rc_road *road)
     }
 }
 
+void rc_speed_log_free(rc_speed_log *log)
+{
+    if (!log) return;
+    free(log->t);
+    free(log->v);
+    log->t = log->v = NULL;
+    log->n = 0;
+}
+
+static rc_status load_mission(const char *path, rc_mission *ms, rc_speed_log *keep, rc_diag_list *diags);
+
 rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list *diags)
+{
+    return load_mission(path, ms, NULL, diags);
+}
+
+rc_status rc_config_load_mission_log(const char *path, rc_mission *ms, rc_speed_log *log, rc_diag_list *diags)
+{
+    *log = (rc_speed_log){ 0 };
+    rc_status st = load_mission(path, ms, log, diags);
+    if (st != RC_OK) rc_speed_log_free(log);
+    return st;
+}
+
+static rc_status load_mission(const char *path, rc_mission *ms, rc_speed_log *keep, rc_diag_list *diags)
 {
     *ms = rc_mission_defaults();
     rc_loader L = { .diags = diags };
@@ -245,7 +279,7 @@ rc_status rc_config_load_mission(const char *path, rc_mission *ms, rc_diag_list 
     rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
     rc_check_keys(&top);
     rc_read_name(&top, path, "a mission name", ms->name, sizeof ms->name);
-    read_speed(&top, path, &ms->speed);
+    read_speed(&top, path, &ms->speed, keep);
     check_speed_range(&top, &ms->speed);
 
     read_road(&top, &ms->road);

@@ -3,14 +3,44 @@
 #include "speed_log.h"
 
 #include <errno.h>
+#include <stdbool.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* A CSV speed log (m/s) turned into a histogram density. */
+/* Index of the header field named `name` (quotes and spaces around it
+ * ignored), or -1. */
+static int header_index(char **fields, int nf, const char *name)
+{
+    for (int i = 0; i < nf; i++) {
+        char *s = fields[i];
+        while (*s == ' ' || *s == '"') s++;
+        size_t l = strcspn(s, "\" ");
+        if (strlen(name) == l && !strncmp(s, name, l)) return i;
+    }
+    return -1;
+}
+
+/* Append x to *a (size *n, capacity *cap); false on allocation failure. */
+static bool append(double **a, int n, int *cap, double x)
+{
+    if (n == *cap) {
+        int c = *cap ? 2 * *cap : 256;
+        double *na = realloc(*a, (size_t)c * sizeof *na);
+        if (!na) return false;
+        *a = na;
+        *cap = c;
+    }
+    (*a)[n] = x;
+    return true;
+}
+
+/* A CSV speed log (m/s) turned into a histogram density; with a time column
+ * or a sample rate, the timed samples too (into keep, when not NULL). */
 void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const char *column, int n_bins,
-                       rc_speed_density *d, bool have_min, bool have_max)
+                       rc_speed_density *d, bool have_min, bool have_max, const rc_speed_log_timing *timing,
+                       rc_speed_log *keep)
 {
     FILE *f = fopen(csv, "rb");
     if (!f) {
@@ -19,8 +49,9 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
     }
     const char *file = rc_intern_file(L, csv);
     char line[4096];
-    int ln = 0, col = column ? -1 : 0, n = 0, cap = 0;
-    double *v = NULL;
+    int ln = 0, col = column ? -1 : 0, tcol = -1, n = 0, cap = 0, tcap = 0;
+    double *v = NULL, *tv = NULL;
+    const char *tname = timing ? timing->time_column : NULL;
     bool header_done = false;
     while (fgets(line, sizeof line, f)) {
         ln++;
@@ -43,13 +74,13 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
             strtod(fields[0], &end);
             bool numeric = end != fields[0];
             if (!numeric) {
+                if (tname && (tcol = header_index(fields, nf, tname)) < 0) {
+                    rc_node tmp = { .file = file, .line = ln, .col = 1 };
+                    rc_err(L, &tmp, "speed.time_column: expected a column named '%s' in the header, found none", tname);
+                    break;
+                }
                 if (column) {
-                    for (int i = 0; i < nf; i++) {
-                        char *s = fields[i];
-                        while (*s == ' ' || *s == '"') s++;
-                        size_t l = strcspn(s, "\" ");
-                        if (strlen(column) == l && !strncmp(s, column, l)) col = i;
-                    }
+                    col = header_index(fields, nf, column);
                     if (col < 0) {
                         rc_node tmp = { .file = file, .line = ln, .col = 1 };
                         rc_err(L, &tmp, "speed.column: expected a column named '%s' in the header, found none", column);
@@ -60,11 +91,29 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
                 }
                 continue;
             }
-            if (column) {
+            if (column || tname) {
                 rc_node tmp = { .file = file, .line = ln, .col = 1 };
-                rc_err(L, &tmp, "speed.column: expected a header line naming '%s', found numbers", column);
+                rc_err(L, &tmp, "speed.%s: expected a header line naming '%s', found numbers",
+                       column ? "column" : "time_column", column ? column : tname);
                 break;
             }
+        }
+        if (tcol >= nf) {
+            rc_node tmp = { .file = file, .line = ln, .col = (int)strlen(line) + 1 };
+            rc_err(L, &tmp, "speed log: expected at least %d columns, found %d", tcol + 1, nf);
+            break;
+        }
+        if (tcol >= 0) {
+            char *end;
+            double x = strtod(fields[tcol], &end);
+            while (*end == ' ') end++;
+            if (end == fields[tcol] || *end || !isfinite(x) || (n > 0 && !(x > tv[n - 1]))) {
+                rc_node tmp = { .file = file, .line = ln, .col = (int)(fields[tcol] - line) + 1 };
+                rc_err(L, &tmp, "speed log: expected a time in s later than the previous row's, found '%s'",
+                       fields[tcol]);
+                break;
+            }
+            if (!append(&tv, n, &tcap, x)) { rc_nomem(L); break; }
         }
         if (col >= nf) {
             rc_node tmp = { .file = file, .line = ln, .col = (int)strlen(line) + 1 };
@@ -87,20 +136,16 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
             rc_err(L, &tmp, "speed log: expected at most %d speeds, found more", RC_SPEED_LOG_MAX);
             break;
         }
-        if (n == cap) {
-            cap = cap ? 2 * cap : 256;
-            double *nv = realloc(v, (size_t)cap * sizeof *nv);
-            if (!nv) { rc_nomem(L); break; }
-            v = nv;
-        }
-        v[n++] = x;
+        if (!append(&v, n, &cap, x)) { rc_nomem(L); break; }
+        n++;
     }
     fclose(f);
-    if (L->errors || L->nomem) { free(v); return; }
+    if (L->errors || L->nomem) { free(v); free(tv); return; }
     if (n < 2) {
         rc_node tmp = { .file = file, .line = ln > 0 ? ln : 1, .col = 1 };
         rc_err(L, &tmp, "speed log: expected at least 2 speeds, found %d", n);
         free(v);
+        free(tv);
         return;
     }
     double lo = v[0], hi = v[0];
@@ -110,6 +155,7 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
     if (!(d->vmax > d->vmin)) {
         rc_err(L, at, "speed.file: expected speeds spanning a range, found all at %g m/s", lo);
         free(v);
+        free(tv);
         return;
     }
     int outside = 0;
@@ -117,6 +163,7 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
     if (outside) {
         rc_err(L, at, "speed.file: expected speeds within [%g, %g] m/s, found %d outside", d->vmin, d->vmax, outside);
         free(v);
+        free(tv);
         return;
     }
     d->kind = RC_SPEED_HISTOGRAM;
@@ -129,5 +176,15 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
         if (b >= n_bins) b = n_bins - 1;
         d->density[b] += 1.0 / (n * h);
     }
+    if (keep && timing && (tv || timing->sample_rate > 0)) {
+        keep->n = n;
+        keep->v = v;
+        keep->t = tv ? tv : malloc(sizeof(double) * (size_t)n);
+        if (!keep->t) { rc_nomem(L); free(v); *keep = (rc_speed_log){ 0 }; return; }
+        double t0 = tv ? tv[0] : 0;
+        for (int i = 0; i < n; i++) keep->t[i] = tv ? tv[i] - t0 : i / timing->sample_rate;
+        return;
+    }
     free(v);
+    free(tv);
 }
