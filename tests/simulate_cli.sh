@@ -27,11 +27,35 @@ for k in ["welch_psd", "frequency_domain_psd"]:
 # edges, less only by the samples the speed controller's lag puts outside [vmin, vmax]
 e, h = d["speed_histogram"]["edges_mps"], d["speed_histogram"]["density"]
 mass = sum(h[i] * (e[i + 1] - e[i]) for i in range(len(h)))
-assert 0.9 < mass < 1 + 1e-9, mass  # 0.946 measured for this 20 s run
+assert 0.99 < mass < 1 + 1e-9, mass  # 1.0 measured for this 20 s run (0.946 before the controller's fix)
 # 20 s of the mean-speed mission on the very good road (a sweep at up to 2 m/s^2 and about
 # 1 % lift-off): I within 30 %, 1.22 measured; the 5 % check is test_simulate (240 s, linear vehicle)
 assert abs(d["I_time"] / d["I_frequency"] - 1) < 0.30, (d["I_time"], d["I_frequency"])
 PY
+# two roads in one run (the paper's Fig. 11): both in simulation.json (roads[], the first also at the
+# top level), per-road CSVs and excerpts, one Fig. 11 with four curves per axis
+run --road very_good,average -o "$tmp/two"
+python3 - "$tmp/two/simulation.json" "$tmp/two/figures/fig11-simulated-psd.csv" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert [r["road"]["class"] for r in d["roads"]] == ["very_good", "average"], d["roads"]
+assert d["road"] == d["roads"][0]["road"] and d["I_time"] == d["roads"][0]["I_time"]
+assert d["roads"][1]["road"]["S0"] == 64e-6
+# the average road is 16 times the very good one in S0: I about 4 times (3.95 measured for 60 s, 20 s here)
+q = d["roads"][1]["I_time"] / d["roads"][0]["I_time"]
+assert 3 < q < 5, q
+series = {tuple(l.split(",")[:2]) for l in open(sys.argv[2]).read().splitlines()[1:]}
+want = {(p, f"{r} road {k}") for p in "01" for r in ("very good", "average") for k in ("linear", "non-linear")}
+assert series == want, series
+PY
+for f in psd-average.csv time_history-average.csv speed_histogram-average.csv figures/time-history-average.pdf; do
+    [ -s "$tmp/two/$f" ] || { echo "FAIL: two roads: $f missing"; exit 1; }
+done
+set +e
+run --road very_good,nowhere -o "$tmp/e" 2>/dev/null
+s=$?
+set -e
+[ "$s" = 2 ] && [ ! -e "$tmp/e" ] || { echo "FAIL: --road very_good,nowhere: exit $s or output written"; exit 1; }
 # a timed speed log is replayed (10 s of it here), and says so
 "$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/tests/data/missions/replay.yaml" --duration 10 -o "$tmp/r"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['speed_source'] == 'log replay' and d['duration_s'] == 10, d['speed_source']" "$tmp/r/simulation.json"

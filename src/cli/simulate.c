@@ -35,8 +35,10 @@ static int parse(int argc, char **argv, sim_args *a)
           "(speed.time_column or speed.sample_rate) is replayed, for its own length by default", .min = 4, .max = 36000 },
         { .name = "seed", .type = RC_OPT_NUMBER, .to.num = &a->seed, .metavar = "N", .def = "1",
           .help = "seed of the road's random phases (MT19937, 0 to 4294967295)", .min = -1, .max = 4294967295.0 },
-        { .name = "road", .type = RC_OPT_STRING, .to.str = &a->road, .metavar = "CLASS",
-          .help = "road class instead of the mission's (very_good ... very_poor, ISO 8608 A-H)" },
+        { .name = "road", .type = RC_OPT_STRING, .to.str = &a->road, .metavar = "CLASS[,CLASS]",
+          .help = "road class instead of the mission's (very_good ... very_poor, ISO 8608 A-H); several, "
+          "comma-separated (e.g. very_good,average: the paper's Fig. 11), each ridden with the same speed "
+          "history and seed" },
     };
     const rc_cli_command c = {
         "simulate", "VEHICLE.yaml --mission M.yaml -o DIR [OPTIONS]",
@@ -84,68 +86,91 @@ static void saddle_psd(rc_json *j, const char *key, const double *x, const doubl
     rc_json_end_object(j);
 }
 
-static void write_json(FILE *f, const rc_vehicle *v, const rc_mission *ms, const rc_ride_result *r,
-                       const rc_ride_options *o)
+/* The keys of one road's run (simulation.json, at the top level for the
+ * first road and in `roads` for every road). */
+static void write_run(rc_json *j, const rc_mission *ms, const rc_ride_result *r, const rc_ride_options *o)
+{
+    rc_json_key(j, "road");
+    rc_json_begin_object(j);
+    rc_json_key(j, "class"); rc_json_string(j, ms->road.name);
+    rc_json_key(j, "S0"); rc_json_number(j, rc_road_reference_level(&ms->road));
+    rc_json_key(j, "S0_unit"); rc_json_string(j, "m^3 = m^2/(cycle/m), G at 1/(2 pi) cycle/m");
+    rc_json_key(j, "shortest_wavelength_m"); rc_json_number(j, o->road.lambda_min);
+    rc_json_key(j, "profile_length_m"); rc_json_number(j, r->profile->length);
+    rc_json_key(j, "profile_variance_m2"); rc_json_number(j, r->profile->variance);
+    rc_json_end_object(j);
+    rc_json_key(j, "welch");
+    rc_json_begin_object(j);
+    rc_json_key(j, "window"); rc_json_string(j, "Hann");
+    rc_json_key(j, "segment_s"); rc_json_number(j, o->segment_s);
+    rc_json_key(j, "overlap"); rc_json_number(j, 0.5);
+    rc_json_key(j, "segments"); rc_json_number(j, r->segments);
+    rc_json_end_object(j);
+    double *fr = malloc(sizeof(double) * (size_t)r->n_f);
+    for (int i = 0; fr && i < r->n_f; i++) fr[i] = i * r->df;
+    if (fr) vector(j, "frequency_hz", fr, r->n_f);
+    free(fr);
+    saddle_psd(j, "welch_psd", &r->welch[r->saddle_x * r->n_f], &r->welch[r->saddle_z * r->n_f], r->n_f);
+    saddle_psd(j, "frequency_domain_psd", r->fd_psd, r->fd_psd + r->n_f, r->n_f);
+    rc_json_key(j, "psd_unit"); rc_json_string(j, "(m/s^2)^2/Hz, one-sided");
+    rc_json_key(j, "I_time"); rc_json_number(j, r->I_time);
+    rc_json_key(j, "I_frequency"); rc_json_number(j, r->I_frequency);
+    rc_json_key(j, "rms_x_time"); rc_json_number(j, r->rms_x);
+    rc_json_key(j, "rms_z_time"); rc_json_number(j, r->rms_z);
+    rc_json_key(j, "vdv_time"); rc_json_number(j, r->vdv_time);
+    rc_json_key(j, "vdv_estimated"); rc_json_number(j, r->vdv_estimated);
+    rc_json_key(j, "index_unit"); rc_json_string(j, "I and rms m/s^2, VDV m/s^1.75");
+    pair(j, "peak_travel_m", r->travel_max);
+    pair(j, "min_travel_m", r->travel_min);
+    pair(j, "tyre_off_road_fraction", r->off_road);
+    rc_json_key(j, "either_tyre_off_road_fraction"); rc_json_number(j, r->off_road_any);
+    pair(j, "adhesion_index_time", r->adhesion_time);
+    rc_json_key(j, "speed_histogram");
+    rc_json_begin_object(j);
+    vector(j, "edges_mps", r->hist_edges, r->hist_n + 1);
+    vector(j, "density", r->hist_density, r->hist_n);
+    rc_json_end_object(j);
+    vector(j, "speed_density", r->mission_density, r->hist_n);
+    rc_json_key(j, "speed_ks_distance"); rc_json_number(j, r->ks_distance);
+    rc_json_key(j, "max_reference_acceleration_mps2"); rc_json_number(j, r->accel_max);
+    rc_json_key(j, "integrator");
+    rc_json_begin_object(j);
+    rc_json_key(j, "stepper"); rc_json_string(j, "rkf45");
+    rc_json_key(j, "steps"); rc_json_number(j, (double)r->sim->steps);
+    rc_json_key(j, "failed_steps"); rc_json_number(j, (double)r->sim->failed_steps);
+    rc_json_end_object(j);
+}
+
+#define MAX_ROADS 4 /* --road CLASS[,CLASS...] */
+
+/* The runs of one command: the same mission, speed history and seed on each road. */
+typedef struct {
+    int n;
+    rc_mission ms[MAX_ROADS];
+    rc_ride_result *r[MAX_ROADS];
+} sim_runs;
+
+static void write_json(FILE *f, const rc_vehicle *v, const sim_runs *s, const rc_ride_options *o)
 {
     rc_json j;
     rc_json_init(&j, f);
     rc_json_begin_object(&j);
     rc_json_key(&j, "vehicle"); rc_json_string(&j, v->name);
-    rc_json_key(&j, "mission"); rc_json_string(&j, ms->name);
+    rc_json_key(&j, "mission"); rc_json_string(&j, s->ms[0].name);
     rc_json_key(&j, "seed"); rc_json_number(&j, (double)o->seed);
     rc_json_key(&j, "duration_s"); rc_json_number(&j, o->duration);
     rc_json_key(&j, "speed_source"); rc_json_string(&j, o->replay ? "log replay" : "density sweep");
     rc_json_key(&j, "lead_in_s"); rc_json_number(&j, o->lead_in);
-    rc_json_key(&j, "sample_rate_hz"); rc_json_number(&j, r->sim->sample_rate);
-    rc_json_key(&j, "road");
-    rc_json_begin_object(&j);
-    rc_json_key(&j, "class"); rc_json_string(&j, ms->road.name);
-    rc_json_key(&j, "S0"); rc_json_number(&j, rc_road_reference_level(&ms->road));
-    rc_json_key(&j, "S0_unit"); rc_json_string(&j, "m^3 = m^2/(cycle/m), G at 1/(2 pi) cycle/m");
-    rc_json_key(&j, "shortest_wavelength_m"); rc_json_number(&j, o->road.lambda_min);
-    rc_json_key(&j, "profile_length_m"); rc_json_number(&j, r->profile->length);
-    rc_json_key(&j, "profile_variance_m2"); rc_json_number(&j, r->profile->variance);
-    rc_json_end_object(&j);
-    rc_json_key(&j, "welch");
-    rc_json_begin_object(&j);
-    rc_json_key(&j, "window"); rc_json_string(&j, "Hann");
-    rc_json_key(&j, "segment_s"); rc_json_number(&j, o->segment_s);
-    rc_json_key(&j, "overlap"); rc_json_number(&j, 0.5);
-    rc_json_key(&j, "segments"); rc_json_number(&j, r->segments);
-    rc_json_end_object(&j);
-    double *fr = malloc(sizeof(double) * (size_t)r->n_f);
-    for (int i = 0; fr && i < r->n_f; i++) fr[i] = i * r->df;
-    if (fr) vector(&j, "frequency_hz", fr, r->n_f);
-    free(fr);
-    saddle_psd(&j, "welch_psd", &r->welch[r->saddle_x * r->n_f], &r->welch[r->saddle_z * r->n_f], r->n_f);
-    saddle_psd(&j, "frequency_domain_psd", r->fd_psd, r->fd_psd + r->n_f, r->n_f);
-    rc_json_key(&j, "psd_unit"); rc_json_string(&j, "(m/s^2)^2/Hz, one-sided");
-    rc_json_key(&j, "I_time"); rc_json_number(&j, r->I_time);
-    rc_json_key(&j, "I_frequency"); rc_json_number(&j, r->I_frequency);
-    rc_json_key(&j, "rms_x_time"); rc_json_number(&j, r->rms_x);
-    rc_json_key(&j, "rms_z_time"); rc_json_number(&j, r->rms_z);
-    rc_json_key(&j, "vdv_time"); rc_json_number(&j, r->vdv_time);
-    rc_json_key(&j, "vdv_estimated"); rc_json_number(&j, r->vdv_estimated);
-    rc_json_key(&j, "index_unit"); rc_json_string(&j, "I and rms m/s^2, VDV m/s^1.75");
-    pair(&j, "peak_travel_m", r->travel_max);
-    pair(&j, "min_travel_m", r->travel_min);
-    pair(&j, "tyre_off_road_fraction", r->off_road);
-    rc_json_key(&j, "either_tyre_off_road_fraction"); rc_json_number(&j, r->off_road_any);
-    pair(&j, "adhesion_index_time", r->adhesion_time);
-    rc_json_key(&j, "speed_histogram");
-    rc_json_begin_object(&j);
-    vector(&j, "edges_mps", r->hist_edges, r->hist_n + 1);
-    vector(&j, "density", r->hist_density, r->hist_n);
-    rc_json_end_object(&j);
-    vector(&j, "speed_density", r->mission_density, r->hist_n);
-    rc_json_key(&j, "speed_ks_distance"); rc_json_number(&j, r->ks_distance);
-    rc_json_key(&j, "max_reference_acceleration_mps2"); rc_json_number(&j, r->accel_max);
-    rc_json_key(&j, "integrator");
-    rc_json_begin_object(&j);
-    rc_json_key(&j, "stepper"); rc_json_string(&j, "rkf45");
-    rc_json_key(&j, "steps"); rc_json_number(&j, (double)r->sim->steps);
-    rc_json_key(&j, "failed_steps"); rc_json_number(&j, (double)r->sim->failed_steps);
-    rc_json_end_object(&j);
+    rc_json_key(&j, "sample_rate_hz"); rc_json_number(&j, s->r[0]->sim->sample_rate);
+    write_run(&j, &s->ms[0], s->r[0], o);
+    rc_json_key(&j, "roads");
+    rc_json_begin_array(&j, false);
+    for (int k = 0; k < s->n; k++) {
+        rc_json_begin_object(&j);
+        write_run(&j, &s->ms[k], s->r[k], o);
+        rc_json_end_object(&j);
+    }
+    rc_json_end_array(&j);
     rc_json_end_object(&j);
     rc_json_finish(&j);
 }
@@ -183,26 +208,43 @@ static void write_hist(FILE *f, const rc_ride_result *r)
                 r->mission_density[i]);
 }
 
-/* DIR/figures: Fig. 11 for this run's road, a time-history excerpt (the 10 s
- * after the lead-in), the speed histogram against the density. */
-static int write_figures(const char *dir, const rc_mission *ms, const rc_ride_result *r, const char *date)
+/* File name of road k: the first road's as given, the others' with
+ * "-<class>" before the extension. */
+static void road_file(char *out, size_t n, const char *base, const char *ext, const sim_runs *s, int k)
+{
+    if (k == 0) snprintf(out, n, "%s%s", base, ext);
+    else snprintf(out, n, "%s-%s%s", base, s->ms[k].road.name, ext);
+}
+
+/* DIR/figures: Fig. 11 with every road (the paper's: very good and average),
+ * a time-history excerpt per road (the 10 s after the lead-in), the speed
+ * histogram against the density (first road). */
+static int write_figures(const char *dir, const sim_runs *s, const char *date)
 {
     char fd[4200], iso[40];
     snprintf(fd, sizeof fd, "%s/figures", dir);
     snprintf(iso, sizeof iso, "%sT00:00:00Z", date);
     if (rc_out_mkdirs(fd)) return -1;
-    char lab[80];
-    snprintf(lab, sizeof lab, "%s road", ms->road.name);
-    const char *labels[1] = { lab };
-    const rc_ride_result *runs[1] = { r };
-    double t0 = r->first / r->sim->sample_rate;
-    rc_figure *f[3] = {
-        rc_simfig_psd("fig11-simulated-psd", 540, 1, runs, labels),
-        rc_simfig_history("time-history", 540, r, t0, t0 + 10),
-        rc_simfig_speed("speed-histogram", 540, r),
-    };
+    char lab[MAX_ROADS][80];
+    const char *labels[MAX_ROADS];
+    const rc_ride_result *runs[MAX_ROADS];
+    for (int k = 0; k < s->n; k++) {
+        snprintf(lab[k], sizeof lab[k], "%s road", s->ms[k].road.name);
+        for (char *c = lab[k]; *c; c++)
+            if (*c == '_') *c = ' '; /* very_good -> very good */
+        labels[k] = lab[k];
+        runs[k] = s->r[k];
+    }
+    rc_figure *f[MAX_ROADS + 2] = { rc_simfig_psd("fig11-simulated-psd", 540, s->n, runs, labels),
+                                    rc_simfig_speed("speed-histogram", 540, s->r[0]) };
+    for (int k = 0; k < s->n; k++) {
+        char name[120];
+        road_file(name, sizeof name, "time-history", "", s, k);
+        double t0 = s->r[k]->first / s->r[k]->sim->sample_rate;
+        f[2 + k] = rc_simfig_history(name, 540, s->r[k], t0, t0 + 10);
+    }
     int bad = 0;
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < s->n + 2; k++) {
         if (!f[k]) { bad = -1; continue; }
         rc_figure_set_date(f[k], iso);
         if (rc_figure_write(f[k], fd, 150)) bad = -1;
@@ -213,25 +255,27 @@ static int write_figures(const char *dir, const rc_mission *ms, const rc_ride_re
 
 typedef void (*writer)(FILE *, const rc_ride_result *);
 
-static int write_all(const char *dir, const rc_vehicle *v, const rc_mission *ms, const rc_ride_result *r,
-                     const rc_ride_options *o)
+static int write_all(const char *dir, const rc_vehicle *v, const sim_runs *s, const rc_ride_options *o)
 {
     if (rc_out_mkdirs(dir)) return -1;
-    static const char *const names[] = { "time_history.csv", "psd.csv", "speed_histogram.csv" };
+    static const char *const names[] = { "time_history", "psd", "speed_histogram" };
     const writer w[] = { write_history, write_psd, write_hist };
-    for (int k = 0; k < 3; k++) {
-        rc_outfile of;
-        if (rc_out_open(&of, dir, names[k])) return -1;
-        w[k](of.f, r);
-        if (rc_out_commit(&of)) return -1;
-    }
+    for (int r = 0; r < s->n; r++)
+        for (int k = 0; k < 3; k++) {
+            char name[120];
+            road_file(name, sizeof name, names[k], ".csv", s, r);
+            rc_outfile of;
+            if (rc_out_open(&of, dir, name)) return -1;
+            w[k](of.f, s->r[r]);
+            if (rc_out_commit(&of)) return -1;
+        }
     rc_outfile of;
     if (rc_out_open(&of, dir, "simulation.json")) return -1;
-    write_json(of.f, v, ms, r, o);
+    write_json(of.f, v, s, o);
     return rc_out_commit(&of);
 }
 
-static int run(const sim_args *pa, const rc_vehicle *pv, rc_mission *pms, const rc_speed_log *log);
+static int run(const sim_args *a, const rc_vehicle *v, const rc_mission *ms, const rc_speed_log *log);
 
 int rc_cli_simulate(int argc, char **argv)
 {
@@ -251,54 +295,76 @@ int rc_cli_simulate(int argc, char **argv)
     return rc;
 }
 
-static int run(const sim_args *pa, const rc_vehicle *pv, rc_mission *pms, const rc_speed_log *log)
+/* --road: one class or a comma-separated list of up to MAX_ROADS; none: the mission's. */
+static int parse_roads(const char *list, const rc_mission *ms, sim_runs *s)
+{
+    s->n = 0;
+    if (!list) { s->ms[s->n++] = *ms; return RC_EXIT_OK; }
+    const char *p = list;
+    for (;;) {
+        size_t l = strcspn(p, ",");
+        char name[64];
+        snprintf(name, sizeof name, "%.*s", (int)(l < sizeof name ? l : sizeof name - 1), p);
+        s->ms[s->n] = *ms;
+        if (s->n == MAX_ROADS || l >= sizeof name || rc_road_from_class(name, &s->ms[s->n].road) != RC_OK) {
+            fprintf(stderr, "ridecomfort simulate: error: --road: expected up to %d of very_good, good, average, "
+                            "poor, very_poor or ISO 8608 A-H, separated by commas, found %s\n", MAX_ROADS, list);
+            return RC_EXIT_INPUT;
+        }
+        s->n++;
+        if (!p[l]) return RC_EXIT_OK;
+        p += l + 1;
+    }
+}
+
+static int ride_all(const rc_model *m, const sim_args *a, const rc_vehicle *v, const rc_ride_options *o, sim_runs *s)
+{
+    for (int k = 0; k < s->n; k++) {
+        char why[300];
+        rc_cli_info("simulating %g s of %s on the %s road%s", a->duration, s->ms[k].name, s->ms[k].road.name,
+                    o->replay ? ", replaying its speed log" : "");
+        rc_status st = rc_ride(m, &s->ms[k], o, &s->r[k], why, sizeof why);
+        if (st != RC_OK) {
+            fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), why);
+            if (st == RC_ERR_NO_TRIM) rc_cli_trim_hint(a->vehicle, v, rc_speed_mean(&s->ms[k].speed));
+            return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+        }
+        const rc_ride_result *r = s->r[k];
+        rc_cli_note("%s, %s road: I time %.4g, frequency %.4g m/s^2; tyre off the road %.2f %% of the time "
+                    "(front %.2f %%)", s->ms[k].name, s->ms[k].road.name, r->I_time, r->I_frequency,
+                    100 * r->off_road_any, 100 * r->off_road[0]);
+    }
+    return RC_EXIT_OK;
+}
+
+static int run(const sim_args *pa, const rc_vehicle *v, const rc_mission *ms, const rc_speed_log *log)
 {
     sim_args a = *pa;
-    rc_vehicle v = *pv;
-    rc_mission ms = *pms;
-    int rc;
     if (!(a.duration > 0)) a.duration = log->n ? fmin(fmax(log->t[log->n - 1], 4), 36000) : 60;
-    if (a.road && rc_road_from_class(a.road, &ms.road) != RC_OK) {
-        fprintf(stderr, "ridecomfort simulate: error: --road: expected very_good, good, average, poor, "
-                        "very_poor or ISO 8608 A-H, found %s\n", a.road);
-        return RC_EXIT_INPUT;
-    }
+    sim_runs s;
+    memset(&s, 0, sizeof s);
+    int rc = parse_roads(a.road, ms, &s);
+    if (rc) return rc;
     rc_model *m;
-    if (rc_model_create(&v, &m) != RC_OK) return RC_EXIT_FAIL;
+    if (rc_model_create(v, &m) != RC_OK) return RC_EXIT_FAIL;
     rc_ride_options o = rc_ride_defaults();
     o.duration = a.duration;
     o.seed = (uint64_t)a.seed;
     o.replay = log->n ? log : NULL;
-    rc_ride_result *r;
-    char why[300];
-    rc_cli_info("simulating %g s of %s on the %s road%s", a.duration, ms.name, ms.road.name,
-                o.replay ? ", replaying its speed log" : "");
-    rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
-    if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
-        if (st == RC_ERR_NO_TRIM) rc_cli_trim_hint(a.vehicle, &v, rc_speed_mean(&ms.speed));
-        rc_model_destroy(m);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
-    }
-    rc_cli_note("%s: I time %.4g, frequency %.4g m/s^2; tyre off the road %.2f %% of the time (front %.2f %%)",
-                ms.name, r->I_time, r->I_frequency, 100 * r->off_road_any, 100 * r->off_road[0]);
+    rc = ride_all(m, &a, v, &o, &s);
     char date[16];
-    if ((rc = rc_cli_date("simulate", NULL, NULL, a.vehicle, date))) {
-        rc_ride_result_destroy(r);
-        rc_model_destroy(m);
-        return rc;
-    }
+    if (!rc) rc = rc_cli_date("simulate", NULL, NULL, a.vehicle, date);
     /* all or nothing: DIR is the previous result or the whole new one */
     rc_outdir *od = NULL;
-    rc = rc_cli_outdir_begin(a.dir, &od);
+    if (!rc) rc = rc_cli_outdir_begin(a.dir, &od);
     if (!rc) {
         const char *tmp = rc_outdir_path(od);
-        int bad = write_all(tmp, &v, &ms, r, &o);
-        if (!bad) bad = write_figures(tmp, &ms, r, date);
+        int bad = write_all(tmp, v, &s, &o);
+        if (!bad) bad = write_figures(tmp, &s, date);
         if (bad) fprintf(stderr, "ridecomfort: error: cannot write results in %s\n", a.dir);
         rc = rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
     }
-    rc_ride_result_destroy(r);
+    for (int k = 0; k < s.n; k++) rc_ride_result_destroy(s.r[k]);
     rc_model_destroy(m);
     return rc;
 }
