@@ -46,7 +46,7 @@ def differ(a, b):
     # weights of a sweep are a Taylor series in the wheelbase (remainder < 6e-11
     # relative, mission.h) where analyze computes them at the wheelbase itself
     return abs(float(a) - float(b)) > 3e-10 * abs(float(b))
-row = [r for r in rows if r["suspension.front.damping"] == "625" and r["suspension.rear.damping"] == "1350"][0]
+row = [r for r in rows if r["suspension.front.damping [N s/m]"] == "625" and r["suspension.rear.damping [N s/m]"] == "1350"][0]
 bad = 0
 for ind in csv.DictReader(open(sys.argv[2] + "/indices.csv")):
     m = ind["mission"]
@@ -81,6 +81,23 @@ run "sweep with failures" "$rc" sweep "$veh" --set suspension.rear.stiffness=300
 grep -Eq '^0,300,500,no_trim,,,,,,,,,,,,,,,"?no trim: ' "$tmp/f/sweep.csv" || { echo "FAIL: no_trim row"; head -n 2 "$tmp/f/sweep.csv"; fail=1; }
 grep -q '"status": {"no_trim": 2, "ok": 2}' "$tmp/f/sweep.json" || { echo "FAIL: status counts"; fail=1; }
 grep -qi nan "$tmp/f/sweep.csv" "$tmp/f/sweep.json" "$tmp/f/figures/sweep-I0-urban.csv" && { echo "FAIL: NaN written"; fail=1; }
+
+# parameter columns carry the key's unit from the vehicle schema (its descriptions in
+# src/input/vehicle_schema.c: "damping coefficient in N s/m", a point "z in m", "lift area Cl*A in
+# m^2, positive upwards", "longitudinal slip stiffness in N per unit slip", "rolling resistance
+# coefficient" without a unit, "Coulomb friction force in N" for a key the file leaves out)
+U="--set suspension.front.damping=500,900 --set geometry.swingarm_pivot[1]=0.36,0.37 --set aerodynamics.lift_area=0.04,0.05"
+U="$U --set tyres.rear.slip_stiffness=15000,18000 --set tyres.rear.rolling_resistance=0.01,0.02 --set suspension.front.friction=0,5"
+run "units sweep" "$rc" sweep "$veh" $U --mission "$ms/urban.yaml" -o "$tmp/units" --jobs 2
+want='design,suspension.front.damping [N s/m],geometry.swingarm_pivot[1] [m],aerodynamics.lift_area [m^2],tyres.rear.slip_stiffness [N],tyres.rear.rolling_resistance [1],suspension.front.friction [N],status,'
+case "$(head -n 1 "$tmp/units/sweep.csv")" in
+    "$want"*) ;;
+    *) echo "FAIL: parameter columns without their units: $(head -n 1 "$tmp/units/sweep.csv" | cut -c 1-220)"; fail=1 ;;
+esac
+grep -q '"path": "suspension.front.damping", "unit": "N s/m"' "$tmp/units/sweep.json" || { echo "FAIL: sweep.json lacks the unit"; fail=1; }
+# the unit is the schema's: the same as in the schema's error for a bad value of the key
+"$rc" sweep "$veh" --set suspension.front.damping=-1,1 --mission "$ms/urban.yaml" -o "$tmp/bad" 2>"$tmp/err"
+grep -q "(damping coefficient in N s/m)" "$tmp/err" || { echo "FAIL: the schema's damping description changed"; cat "$tmp/err"; fail=1; }
 
 # GNU parallel runs the shards as separate processes
 if command -v parallel >/dev/null 2>&1; then

@@ -6,6 +6,7 @@
 #define RIDECOMFORT_STUDY_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include "ridecomfort/diag.h"
 #include "ridecomfort/status.h"
 #include "ridecomfort/mission.h"
@@ -62,6 +63,11 @@ RC_API bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path
 /// false when the files leave the key out.
 RC_API bool rc_vehicle_source_mark(const rc_vehicle_source *s, const char *path, const char **file, int *line,
                                    int *col);
+/// The SI unit of the numeric key at path as the schema describes it ("N s/m"
+/// for suspension.front.damping, "m" for geometry.swingarm_pivot[1], "1" for a
+/// dimensionless number) into unit (n bytes): true, or false when path is not
+/// a numeric key of the vehicle schema.
+RC_API bool rc_vehicle_source_unit(const rc_vehicle_source *s, const char *path, char *unit, size_t n);
 
 /// Whether the vehicle schema checks the key at path against other keys
 /// (geometry, wheel radii, the rear spring's mounts and stroke, spring

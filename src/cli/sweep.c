@@ -269,6 +269,7 @@ static int describe(const sweep_options *o, const rc_vehicle_source *src, const 
         m->n_axes = a + 1;
         memcpy(m->values[a], ax[a].values, (size_t)ax[a].n * sizeof *m->values[a]);
         m->has_ref[a] = rc_vehicle_source_value(src, ax[a].path, &m->ref[a]);
+        if (!rc_vehicle_source_unit(src, ax[a].path, m->unit[a], sizeof m->unit[a])) return -1;
     }
     m->designs = designs;
     rc_sweep_meta_identify(m);

@@ -303,6 +303,47 @@ bool rc_vehicle_source_value(const rc_vehicle_source *s, const char *path, doubl
     return true;
 }
 
+/* The unit in a schema description: what follows its last " in " up to a
+ * comma ("lift area Cl*A in m^2, positive upwards": m^2; "slip stiffness in
+ * N per unit slip": N); "1" for a dimensionless number (no " in "). */
+static void unit_of(const char *what, char *out, size_t n)
+{
+    const char *p = NULL;
+    for (const char *q = strstr(what, " in "); q; q = strstr(q + 1, " in ")) p = q + 4;
+    if (!p) { snprintf(out, n, "1"); return; }
+    size_t len = strcspn(p, ",");
+    const char *per = strstr(p, " per unit ");
+    if (per && (size_t)(per - p) < len) len = (size_t)(per - p);
+    snprintf(out, n, "%.*s", (int)len, p);
+}
+
+bool rc_vehicle_source_unit(const rc_vehicle_source *s, const char *path, char *unit, size_t n)
+{
+    segment seg[16];
+    int ns;
+    if (!split_path(path, seg, 16, &ns)) return false;
+    const rc_node *leaf = node_at(s, path);
+    if (leaf && leaf->as_number && leaf->what) { unit_of(leaf->what, unit, n); return true; }
+    if (leaf) return false;
+    /* an optional key the file leaves out: added with a value, the walk tells what it is */
+    rc_diag_list d = { 0 };
+    rc_loader L = { .diags = &d };
+    memcpy(L.extends, s->extends, sizeof L.extends);
+    rc_node *root = rc_node_copy(s->root);
+    rc_override ov = { path, 1, NULL, 0, 0 };
+    rc_node *added = root ? apply_one(&L, root, &ov) : NULL;
+    bool ok = false;
+    if (added) {
+        rc_vehicle v;
+        rc_vehicle_walk(&L, root, s->path, &v);
+        ok = added->as_number && added->what;
+        if (ok) unit_of(added->what, unit, n);
+    }
+    rc_node_free(root);
+    rc_diag_list_clear(&d);
+    return ok;
+}
+
 rc_status rc_config_load_vehicle_with(const char *path, const rc_override *ov, int n, rc_vehicle *v,
                                       rc_diag_list *diags)
 {

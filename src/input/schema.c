@@ -135,6 +135,7 @@ bool rc_number_node(rc_scope *s, const rc_node *v, const char *path, rc_sign_rul
     const char *why;
     double x;
     ((rc_node *)v)->as_number = true; /* bookkeeping for parameter paths (study.h) */
+    ((rc_node *)v)->what = what;
     if (!parse_number(v, &x, &why)) {
         if (why)
             rc_err(s->L, v, "%s: expected a finite number (%s), found %s '%s'", path, what, why, v->text);

@@ -40,6 +40,7 @@ struct rc_node {
     rc_node **keys;         /* map keys (scalars) */
     rc_node **vals;         /* map values or sequence items */
     bool as_number;         /* read by the schema walk as a number */
+    const char *what;       /* then the schema's description of it, "damping coefficient in N s/m" (static) */
     bool flagged;           /* an error points at this node */
 };
 

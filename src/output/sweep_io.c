@@ -137,6 +137,8 @@ char *rc_sweep_meta_text(const rc_sweep_meta *m)
     for (int a = 0; a < m->n_axes; a++) {
         fputs("      {\"path\": ", f);
         json_str(f, m->path[a]);
+        fputs(", \"unit\": ", f);
+        json_str(f, m->unit[a]);
         fputs(", \"reference\": ", f);
         if (m->has_ref[a]) json_num(f, m->ref[a]);
         else fputs("null", f);
@@ -183,7 +185,9 @@ static int parse_parameter(const char *l, rc_sweep_meta *m)
 {
     if (m->n_axes >= RC_STUDY_MAX_AXES) return -1;
     int a = m->n_axes;
-    if (str_after(l, "\"path\":", m->path[a], sizeof m->path[a])) return -1;
+    if (str_after(l, "\"path\":", m->path[a], sizeof m->path[a]) ||
+        str_after(l, "\"unit\":", m->unit[a], sizeof m->unit[a]))
+        return -1;
     const char *r = strstr(l, "\"reference\": ");
     const char *v = strstr(l, "\"values\": [");
     if (!r || !v) return -1;
@@ -257,10 +261,20 @@ static void csv_str(FILE *f, const char *s)
 static const char *const mission_cols[6] = { "I [m/s^2]", "I0 [m/s^2/sqrt(m^3)]", "Q [m/s^2 Hz^-1/4]", "Q0",
                                              "adhesion_front", "adhesion_rear" };
 
+void rc_sweep_axis_label(const rc_sweep_meta *m, int a, char *out, size_t n)
+{
+    snprintf(out, n, "%s [%s]", m->path[a], m->unit[a]);
+}
+
 void rc_sweep_csv_header(FILE *f, const rc_sweep_meta *m)
 {
     fputs("design", f);
-    for (int a = 0; a < m->n_axes; a++) { fputc(',', f); csv_str(f, m->path[a]); }
+    for (int a = 0; a < m->n_axes; a++) {
+        char h[RC_MAX_PATH_LEN + 40];
+        rc_sweep_axis_label(m, a, h, sizeof h);
+        fputc(',', f);
+        csv_str(f, h);
+    }
     fputs(",status", f);
     for (int k = 0; k < RC_STUDY_N_MODES; k++)
         fprintf(f, ",%s_frequency [Hz],%s_damping_ratio", rc_study_mode_name(k), rc_study_mode_name(k));
@@ -576,10 +590,11 @@ static rc_figure *line_figure(const summary *s)
     double *x = malloc((size_t)n * sizeof *x), *y = malloc((size_t)n * sizeof *y);
     if (!f || !x || !y) { rc_figure_destroy(f); free(x); free(y); return NULL; }
     rc_panel *p = rc_figure_panel(f, 0, 0);
-    char xl[300];
-    markup(m->path[a], xl, sizeof xl);
+    char xl[300], xc[200];
+    rc_sweep_axis_label(m, a, xc, sizeof xc);
+    markup(xc, xl, sizeof xl);
     rc_panel_title(p, "I<sub>0</sub> over the sweep");
-    rc_panel_x_axis(p, xl, m->path[a], RC_SCALE_LINEAR, NAN, NAN);
+    rc_panel_x_axis(p, xl, xc, RC_SCALE_LINEAR, NAN, NAN);
     rc_panel_y_axis(p, I0_LABEL, "I0 [m/s^2/sqrt(m^3)]", RC_SCALE_LINEAR, NAN, NAN);
     for (int k = 0; k < m->n_missions; k++) {
         int c = 0;
@@ -626,9 +641,11 @@ static rc_figure *map_figure(const summary *s, int k)
     const double *zk = &s->z[(size_t)k * np * per];
     double levels[32];
     int nl = contour_levels(zk, per * np, levels, 32);
-    char xl[300], yl[300], mn[160];
-    markup(m->path[ax], xl, sizeof xl);
-    markup(m->path[ay], yl, sizeof yl);
+    char xl[300], yl[300], mn[160], xc[200], yc[200];
+    rc_sweep_axis_label(m, ax, xc, sizeof xc);
+    rc_sweep_axis_label(m, ay, yc, sizeof yc);
+    markup(xc, xl, sizeof xl);
+    markup(yc, yl, sizeof yl);
     markup(m->mission[k], mn, sizeof mn);
     for (int p = 0; p < np; p++) {
         rc_panel *pa = rc_figure_panel(f, p / cols, p % cols);
@@ -639,8 +656,8 @@ static rc_figure *map_figure(const summary *s, int k)
             snprintf(t, sizeof t, "%s = %g", pn, m->values[s->eff[2]][s->panel_value[p]]);
         } else snprintf(t, sizeof t, "I<sub>0</sub>, %s mission", mn);
         rc_panel_title(pa, t);
-        rc_panel_x_axis(pa, xl, m->path[ax], RC_SCALE_LINEAR, m->values[ax][0], m->values[ax][nx - 1]);
-        rc_panel_y_axis(pa, yl, m->path[ay], RC_SCALE_LINEAR, m->values[ay][0], m->values[ay][ny - 1]);
+        rc_panel_x_axis(pa, xl, xc, RC_SCALE_LINEAR, m->values[ax][0], m->values[ax][nx - 1]);
+        rc_panel_y_axis(pa, yl, yc, RC_SCALE_LINEAR, m->values[ay][0], m->values[ay][ny - 1]);
         rc_panel_contour(pa, nx, ny, m->values[ax], m->values[ay], zk + p * per, nl, levels, "I0");
         if (m->has_ref[ax] && m->has_ref[ay]) rc_panel_point(pa, m->ref[ax], m->ref[ay], "reference");
     }

@@ -26,6 +26,7 @@ typedef struct {
     double frf_speed, fmax, df;         /* m/s, Hz, Hz */
     int n_axes;
     char path[RC_STUDY_MAX_AXES][RC_MAX_PATH_LEN];
+    char unit[RC_STUDY_MAX_AXES][32];   /* the key's SI unit (rc_vehicle_source_unit) */
     int n[RC_STUDY_MAX_AXES];
     double *values[RC_STUDY_MAX_AXES];  /* owned */
     bool has_ref[RC_STUDY_MAX_AXES];
@@ -45,6 +46,8 @@ char *rc_sweep_meta_text(const rc_sweep_meta *m);
 /// Read a meta back from that text; 0 or -1.
 int rc_sweep_meta_parse(const char *text, rc_sweep_meta *m);
 
+/// "suspension.front.damping [N s/m]": the column of parameter a (CSV, figures).
+void rc_sweep_axis_label(const rc_sweep_meta *m, int a, char *out, size_t n);
 /// The header line of sweep.csv.
 void rc_sweep_csv_header(FILE *f, const rc_sweep_meta *m);
 /// One row: design i with parameter values x[] and its result.
