@@ -170,6 +170,16 @@ typedef struct {
     ///@}
 } rc_study_axis;
 
+/// Parse a swept parameter as a user writes it (`sweep --set`, a template's
+/// `set:`): "PATH=LO:HI:N" (N evenly spaced values, both ends included; N = 1
+/// needs LO = HI) or "PATH=v1,v2,..." (distinct values, in that order). The
+/// path into path (np bytes), the values malloc'd into *values (*n of them;
+/// the caller frees). Errors: RC_ERR_INPUT with why ("expected a range
+/// LO:HI:N, found '500:1000'"), RC_ERR_NOMEM. The path is not checked here
+/// (rc_study_grid_create does).
+RC_API rc_status rc_study_axis_parse(const char *text, char *path, size_t np, double **values, int *n, char *why,
+                                     size_t nwhy);
+
 /// The designs of a full factorial grid, design i = (i_0, ..., i_{n-1}) with
 /// the last axis varying fastest.
 typedef struct rc_study_grid rc_study_grid;

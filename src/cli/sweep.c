@@ -30,75 +30,16 @@ typedef struct {
     double speed, fmax, df;
 } sweep_options;
 
-/* A number of a --set value; false with an error printed. */
-static bool set_number(const char *origin, const char *t, size_t len, double *x)
-{
-    char buf[64], *end;
-    if (len == 0 || len >= sizeof buf) goto bad;
-    memcpy(buf, t, len);
-    buf[len] = 0;
-    errno = 0;
-    *x = strtod(buf, &end);
-    if (*end || errno || !isfinite(*x)) goto bad;
-    return true;
-bad:
-    fprintf(stderr, "ridecomfort sweep: error: %s: expected a finite number, found '%.*s'\n", origin, (int)len, t);
-    return false;
-}
-
 /* PATH=LO:HI:N or PATH=v1,v2,...: the axis (values malloc'd). */
 static int parse_set(const char *arg, char *origin, size_t no, char *path, size_t np, double **values, int *n)
 {
     snprintf(origin, no, "--set %s", arg);
-    *values = NULL;
-    const char *eq = strchr(arg, '=');
-    if (!eq || eq == arg || (size_t)(eq - arg) >= np || !eq[1]) {
-        fprintf(stderr, "ridecomfort sweep: error: %s: expected PATH=LO:HI:N or PATH=v1,v2,..., found '%s'\n", origin, arg);
+    char why[400];
+    rc_status st = rc_study_axis_parse(arg, path, np, values, n, why, sizeof why);
+    if (st == RC_ERR_NOMEM) return RC_EXIT_FAIL;
+    if (st != RC_OK) {
+        fprintf(stderr, "ridecomfort sweep: error: %s: %s\n", origin, why);
         return RC_EXIT_INPUT;
-    }
-    snprintf(path, np, "%.*s", (int)(eq - arg), arg);
-    const char *spec = eq + 1;
-    if (strchr(spec, ':')) {
-        const char *c1 = strchr(spec, ':'), *c2 = strchr(c1 + 1, ':');
-        double lo, hi, cnt;
-        if (!c2 || strchr(c2 + 1, ':')) {
-            fprintf(stderr, "ridecomfort sweep: error: %s: expected a range LO:HI:N, found '%s'\n", origin, spec);
-            return RC_EXIT_INPUT;
-        }
-        if (!set_number(origin, spec, (size_t)(c1 - spec), &lo) || !set_number(origin, c1 + 1, (size_t)(c2 - c1 - 1), &hi) ||
-            !set_number(origin, c2 + 1, strlen(c2 + 1), &cnt))
-            return RC_EXIT_INPUT;
-        if (cnt != floor(cnt) || cnt < 1 || cnt > RC_STUDY_MAX_VALUES || (cnt == 1 && lo != hi) || (cnt > 1 && !(hi > lo))) {
-            fprintf(stderr, "ridecomfort sweep: error: %s: expected LO < HI and a whole N from 2 to %d (or LO = HI with N = 1), found '%s'%s\n",
-                    origin, RC_STUDY_MAX_VALUES, spec, cnt == 0 ? " (an empty grid)" : "");
-            return RC_EXIT_INPUT;
-        }
-        *n = (int)cnt;
-        if (!(*values = malloc((size_t)*n * sizeof **values))) return RC_EXIT_FAIL;
-        for (int k = 0; k < *n; k++) (*values)[k] = k == *n - 1 ? hi : lo + (hi - lo) * k / (*n - 1.0);
-        return RC_EXIT_OK;
-    }
-    int cap = 1;
-    for (const char *c = spec; *c; c++) cap += *c == ',';
-    if (cap > RC_STUDY_MAX_VALUES) {
-        fprintf(stderr, "ridecomfort sweep: error: %s: expected at most %d values, found %d\n", origin, RC_STUDY_MAX_VALUES, cap);
-        return RC_EXIT_INPUT;
-    }
-    if (!(*values = malloc((size_t)cap * sizeof **values))) return RC_EXIT_FAIL;
-    *n = 0;
-    for (const char *t = spec;; t++) {
-        size_t len = strcspn(t, ",");
-        if (!set_number(origin, t, len, &(*values)[*n])) { free(*values); *values = NULL; return RC_EXIT_INPUT; }
-        for (int k = 0; k < *n; k++)
-            if ((*values)[k] == (*values)[*n]) {
-                fprintf(stderr, "ridecomfort sweep: error: %s: expected distinct values, found %.*s twice\n", origin, (int)len, t);
-                free(*values);
-                *values = NULL;
-                return RC_EXIT_INPUT;
-            }
-        (*n)++;
-        t += len;
-        if (!*t) break;
     }
     return RC_EXIT_OK;
 }

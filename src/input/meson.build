@@ -6,6 +6,7 @@ input_lib = static_library('rcinput', files(
     'schema.c',
     'vehicle_schema.c',
     'overrides.c',
+    'axis_spec.c',
     'speed_log.c',
     'mission_schema.c',
     'template_schema.c',
