@@ -69,6 +69,11 @@ test('report-margins', find_program('python3'),
   args : [files('report_margins.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 300)
 
+# a template's sweep figure: data equal to `ridecomfort sweep`, bad set: items at their file:line:col
+test('report-sweep', find_program('python3'),
+  args : [files('check_report_sweep.py'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
+
 test('compare', find_program('python3'),
   args : [files('check_compare.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 300)

@@ -13,6 +13,8 @@ exe, src = sys.argv[1], sys.argv[2]
 PANELS = {"frf": 8, "nyquist": 2, "correlated_frf": 2, "road_psd": 1, "acceleration_psd": 2,
           "mission_psd": 2, "speed_density": 1, "mission_comparison": 2, "weighted_psd": 2,
           "sensitivity": 2,
+          # templates/design-study.yaml: a line plot, a map (rc_sweep_plot_figure, sweep_io.c)
+          "sweep": 1,
           # the time_domain section (templates/validation.yaml)
           "sim11-linear-vs-nonlinear-psd": 2, "sim-history-very-good": 3, "sim-history-average": 3,
           "sim-speed-histogram": 1}

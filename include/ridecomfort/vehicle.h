@@ -127,11 +127,6 @@ RC_API const char *rc_body_name(rc_body_id b);
 /// Design position of the front axle (m): (wheelbase, front radius).
 RC_API rc_vec2 rc_vehicle_front_axle(const rc_vehicle *v);
 
-/// Set the value at a vehicle-file key path such as
-/// "suspension.front.damping" (the parameters sweeps vary); false if the path
-/// is not one of them. No validation: the caller keeps values physical.
-RC_API bool rc_vehicle_set(rc_vehicle *v, const char *path, double value);
-
 /// Index of the comfort point with this name, or -1.
 RC_API int rc_vehicle_find_point(const rc_vehicle *v, const char *name);
 

@@ -11,6 +11,7 @@
 #include "output.h"
 #include "rc_version.h"
 #include "results_io.h"
+#include "study_figures.h"
 #include "ridecomfort/report.h"
 
 #define MAX_MISSIONS 16
@@ -142,6 +143,21 @@ static rc_analysis_options template_analysis(const rc_template *tpl, double *des
     return opt;
 }
 
+/* Every sweep figure's `set:` against the vehicle file (errors at the
+ * template's marks, before any work); their designs are added to *designs. */
+static int check_sweeps(const report_options *o, const report_inputs *in, double *designs)
+{
+    if (o->frf) return RC_EXIT_OK;
+    double n = 0;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_report_check_sweeps(&in->tpl, in->vehicle_file, in->ms, in->n_missions, &n, &d);
+    if (st == RC_ERR_NOMEM) fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(st));
+    else if (st != RC_OK) rc_cli_print_diags(&d);
+    rc_diag_list_clear(&d);
+    *designs += n;
+    return st == RC_OK ? RC_EXIT_OK : st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
+}
+
 static int exit_status(rc_status st)
 {
     return st == RC_ERR_INPUT ? RC_EXIT_INPUT
@@ -220,7 +236,8 @@ int rc_cli_report(int argc, char **argv)
     /* the inputs are valid: lock the output directory before the work, so that
      * a second run on it fails at once; write into a staging directory that is
      * swapped in for dir when complete */
-    rc = rc_cli_check_analysis("report", in.ms, in.n_missions, &opt, o.frf ? 0 : designs,
+    rc = check_sweeps(&o, &in, &designs);
+    if (!rc) rc = rc_cli_check_analysis("report", in.ms, in.n_missions, &opt, o.frf ? 0 : designs,
                                o.frf ? in.test.wheelbase : in.v.wheelbase, o.allow_large);
     if (!rc) rc = analyze_and_write(&o, &in, &opt);
     rc_rig_test_free(&in.test);

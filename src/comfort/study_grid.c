@@ -21,6 +21,7 @@ struct rc_study_grid {
     int n_axes;
     char path[RC_STUDY_MAX_AXES][RC_MAX_PATH_LEN];
     char origin[RC_STUDY_MAX_AXES][256];
+    int line[RC_STUDY_MAX_AXES], col[RC_STUDY_MAX_AXES]; /* mark in origin (0: none) */
     int n[RC_STUDY_MAX_AXES];
     double *values[RC_STUDY_MAX_AXES];
     long size;
@@ -47,7 +48,7 @@ double rc_study_grid_value(const rc_study_grid *g, long i, int a) { return g->va
 
 static rc_override override_of(const rc_study_grid *g, int a, double value)
 {
-    rc_override o = { g->path[a], value, g->origin[a], 0, 0 };
+    rc_override o = { g->path[a], value, g->origin[a], g->line[a], g->col[a] };
     return o;
 }
 
@@ -137,17 +138,19 @@ rc_status rc_study_grid_create(const rc_study *s, const rc_vehicle_source *src, 
     for (int a = 0; a < n_axes; a++) {
         const rc_study_axis *x = &axes[a];
         snprintf(g->origin[a], sizeof g->origin[a], "%s", x->origin ? x->origin : "--set");
+        g->line[a] = x->line;
+        g->col[a] = x->col;
         if (!x->path || strlen(x->path) >= RC_MAX_PATH_LEN) {
-            rc_diag_add(diags, g->origin[a], 0, 0, "expected a key path of fewer than %d characters", RC_MAX_PATH_LEN);
+            rc_diag_add(diags, g->origin[a], g->line[a], g->col[a], "expected a key path of fewer than %d characters", RC_MAX_PATH_LEN);
             continue;
         }
         snprintf(g->path[a], sizeof g->path[a], "%s", x->path);
         for (int b = 0; b < a; b++)
             if (!strcmp(g->path[b], g->path[a]))
-                rc_diag_add(diags, g->origin[a], 0, 0, "%s: expected each parameter once, found it again (first in %s)",
+                rc_diag_add(diags, g->origin[a], g->line[a], g->col[a], "%s: expected each parameter once, found it again (first in %s)",
                             x->path, g->origin[b]);
         if (x->n < 1 || x->n > RC_STUDY_MAX_VALUES) {
-            rc_diag_add(diags, g->origin[a], 0, 0, "%s: expected 1 to %d values, found %d (an empty grid)", x->path,
+            rc_diag_add(diags, g->origin[a], g->line[a], g->col[a], "%s: expected 1 to %d values, found %d (an empty grid)", x->path,
                         RC_STUDY_MAX_VALUES, x->n);
             continue;
         }
@@ -158,7 +161,7 @@ rc_status rc_study_grid_create(const rc_study *s, const rc_vehicle_source *src, 
         else g->size = -1; /* beyond any limit */
     }
     if (diags->n == errors && !allow_large && (g->size < 0 || g->size > RC_STUDY_MAX_DESIGNS))
-        rc_diag_add(diags, g->origin[n_axes - 1], 0, 0,
+        rc_diag_add(diags, g->origin[n_axes - 1], g->line[n_axes - 1], g->col[n_axes - 1],
                     "expected a grid of at most %ld designs (--allow-large for more), found %s", RC_STUDY_MAX_DESIGNS,
                     g->size < 0 ? "more than can be counted" : "more");
     if (diags->n == errors && g->size < 0)

@@ -8,13 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ridecomfort/study.h"
 #include "schema.h"
 
 const char *rc_figure_kind_name(rc_figure_kind k)
 {
     static const char *const names[RC_FIG_COUNT] = {
         "frf", "nyquist", "correlated_frf", "road_psd", "acceleration_psd", "mission_psd",
-        "speed_density", "mission_comparison", "weighted_psd", "sensitivity",
+        "speed_density", "mission_comparison", "weighted_psd", "sensitivity", "sweep",
     };
     return (k >= 0 && k < RC_FIG_COUNT) ? names[k] : "?";
 }
@@ -101,10 +102,60 @@ static void read_section_settings(rc_scope *s, rc_section *sc, double frf_speed)
     sc->new_page = rc_bool_field(s, "new_page", false);
 }
 
+/* One item of `set:`: the parameter as `sweep --set` takes it; its design count (0: invalid). */
+static long read_set_item(rc_scope *s, const rc_node *e, const char *path, rc_section *sc)
+{
+    char b[300], why[400], key[RC_MAX_PATH_LEN];
+    if (e->type != RC_N_SCALAR || strlen(e->text) >= RC_TPL_SET_LEN) {
+        rc_err(s->L, e, "%s: expected PATH=LO:HI:N or PATH=v1,v2,... (as sweep --set), found %s", path,
+               e->type == RC_N_SCALAR ? "a longer text" : rc_describe(e, b, sizeof b));
+        return 0;
+    }
+    double *values = NULL;
+    int n = 0;
+    rc_status st = rc_study_axis_parse(e->text, key, sizeof key, &values, &n, why, sizeof why);
+    free(values);
+    if (st == RC_ERR_NOMEM) { rc_nomem(s->L); return 0; }
+    if (st != RC_OK) { rc_err(s->L, e, "%s: %s", path, why); return 0; }
+    int j = sc->n_set++;
+    snprintf(sc->set[j], sizeof sc->set[j], "%s", e->text);
+    sc->set_line[j] = e->line;
+    sc->set_col[j] = e->col;
+    return n;
+}
+
+/* set: the swept parameters of a sweep figure (required there, nowhere else). */
+static void read_set(rc_scope *s, rc_section *sc)
+{
+    char p[512], b[300];
+    const rc_node *v = rc_find(s, "set", p, sizeof p);
+    bool sweep = sc->type == RC_SEC_FIGURE && sc->figure == RC_FIG_SWEEP;
+    if (!v) {
+        if (sweep) rc_err(s->L, s->map, "%s: expected the swept parameters (a sequence of PATH=LO:HI:N), found nothing "
+                          "(missing key)", p);
+        return;
+    }
+    if (!sweep) { rc_err(s->L, v, "%s: expected only in a section with figure: sweep, found it here", p); return; }
+    if (v->type != RC_N_SEQ || v->n < 1 || v->n > RC_TPL_MAX_SET) {
+        rc_err(s->L, v, "%s: expected a sequence of 1 to %d PATH=LO:HI:N or PATH=v1,v2,..., found %s", p, RC_TPL_MAX_SET,
+               v->type == RC_N_SEQ ? "another length" : rc_describe(v, b, sizeof b));
+        return;
+    }
+    double designs = 1;
+    for (int i = 0; i < v->n; i++) {
+        char ip[540];
+        snprintf(ip, sizeof ip, "%s[%d]", p, i);
+        designs *= (double)read_set_item(s, v->vals[i], ip, sc);
+    }
+    if (designs > RC_TPL_MAX_SWEEP)
+        rc_err(s->L, v, "%s: expected a sweep of at most %d designs in a report (ridecomfort sweep for more), found %.0f",
+               p, RC_TPL_MAX_SWEEP, designs);
+}
+
 static void read_sections(rc_scope *top, const rc_node *root, rc_template *t)
 {
     static const char *const sec_keys[] = { "type", "figure", "title", "text", "caption", "speeds", "missions",
-                                            "frequency", "nyquist_frequency", "speed", "grid", "new_page", NULL };
+                                            "frequency", "nyquist_frequency", "speed", "grid", "set", "new_page", NULL };
     char b[300], p[512];
     rc_loader *L = top->L;
     const rc_node *secs = rc_find(top, "sections", p, sizeof p);
@@ -128,6 +179,7 @@ static void read_sections(rc_scope *top, const rc_node *root, rc_template *t)
         rc_check_keys(&s);
         if (!read_section_kind(&s, sc)) continue;
         read_section_settings(&s, sc, t->frf_speed);
+        read_set(&s, sc);
         t->n_sections++;
     }
 }
@@ -135,6 +187,7 @@ static void read_sections(rc_scope *top, const rc_node *root, rc_template *t)
 rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list *diags)
 {
     memset(t, 0, sizeof *t);
+    snprintf(t->file, sizeof t->file, "%s", path);
     t->frf_speed = 20;
     rc_loader L = { .diags = diags };
     rc_node *root = rc_yaml_parse_file(&L, path);

@@ -215,7 +215,7 @@ static double damper_force(const rc_suspension *p, double v, bool nonlinear)
     if (!nonlinear) return p->damping * v;
     bool bump = v > 0;
     /* the curve scales with `damping` (their mean as loaded), so a sweep of the
-     * mean damping (rc_vehicle_set) moves the whole curve */
+     * mean damping (a design's `damping` written into rc_vehicle) moves the whole curve */
     double mean = 0.5 * (p->damping_bump + p->damping_rebound);
     if (mean == 0) return p->damping * v + (p->friction > 0 ? p->friction * tanh(v / p->friction_velocity) : 0);
     double k = p->damping / mean;

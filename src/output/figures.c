@@ -327,99 +327,6 @@ rc_figure *rc_fig_density(const rc_report_ctx *c, const rc_section *s, const cha
     return f;
 }
 
-/* I0 of the first mission of the section on a grid of two suspension
- * parameters (Fig. 12 of the paper), with the reference setting marked. */
-rc_figure *rc_fig_sensitivity(const rc_report_ctx *c, const rc_section *s, const char *name, double w, char *why,
-                                  size_t nwhy, rc_status *st)
-{
-    const rc_results *r = c->r;
-    const rc_mission_result *ms[RC_TPL_MAX_LIST];
-    int nm = rc_section_missions(r, s, ms);
-    *st = RC_OK;
-    if (nm == 0) { snprintf(why, nwhy, "sensitivity map: no mission"); *st = RC_ERR_INPUT; return NULL; }
-    const rc_mission *mission = &ms[0]->mission;
-    rc_grid grid = { r->n_f, r->df };
-    rc_design_workspace *ws = NULL;
-    *st = rc_design_workspace_create(mission, 1, grid, r->trim.wheelbase, &ws);
-    if (*st != RC_OK) return NULL;
-    rc_figure *f = rc_figure_create(name, w, 260, 1, 2);
-    if (!f) { rc_design_workspace_destroy(ws); *st = RC_ERR_NOMEM; return NULL; }
-    const rc_vehicle *v0 = c->in->vehicle;
-    static const struct { const char *xp, *yp, *xl, *yl; double xs, ys; } maps[2] = {
-        { "suspension.front.damping", "suspension.rear.damping", "Front suspension damping [N s/m]",
-          "Rear suspension damping [N s/m]", 1, 1 },
-        { "suspension.front.stiffness", "suspension.rear.stiffness", "Front suspension stiffness [kN/m]",
-          "Rear suspension stiffness [kN/m]", 1e-3, 1e-3 },
-    };
-    int n = s->grid;
-    double *xv = malloc((size_t)n * sizeof *xv), *yv = malloc((size_t)n * sizeof *yv), *z = malloc((size_t)n * n * sizeof *z);
-    if (!xv || !yv || !z) *st = RC_ERR_NOMEM;
-    for (int mi = 0; mi < 2 && *st == RC_OK; mi++) {
-        double x0 = mi ? v0->front.stiffness : v0->front.damping, y0 = mi ? v0->rear.stiffness : v0->rear.damping;
-        /* the paper's ranges around the reference: damping 2/3 to 4/3, stiffness 0.55 to 1.25 */
-        double xlo = mi ? 0.55 * x0 : 0.65 * x0, xhi = mi ? 1.15 * x0 : 1.35 * x0;
-        double ylo = mi ? 0.6 * y0 : 0.7 * y0, yhi = mi ? 1.25 * y0 : 1.35 * y0;
-        for (int i = 0; i < n; i++) {
-            xv[i] = xlo + (xhi - xlo) * i / (n - 1.0);
-            yv[i] = ylo + (yhi - ylo) * i / (n - 1.0);
-        }
-        double zmin = INFINITY, zmax = -INFINITY;
-        for (int j = 0; j < n && *st == RC_OK; j++)
-            for (int i = 0; i < n && *st == RC_OK; i++) {
-                rc_vehicle vd = *v0;
-                rc_vehicle_set(&vd, maps[mi].xp, xv[i]);
-                rc_vehicle_set(&vd, maps[mi].yp, yv[j]);
-                rc_model *md;
-                *st = rc_model_create(&vd, &md);
-                if (*st != RC_OK) break;
-                rc_indices idx;
-                *st = rc_design_indices(ws, md, &r->trim.state, &idx);
-                rc_model_destroy(md);
-                if (*st != RC_OK) {
-                    snprintf(why, nwhy, "sensitivity map: %s = %g, %s = %g: %s", maps[mi].xp, xv[i], maps[mi].yp, yv[j],
-                             rc_status_str(*st));
-                    break;
-                }
-                z[j * n + i] = idx.index_I0;
-                zmin = fmin(zmin, idx.index_I0);
-                zmax = fmax(zmax, idx.index_I0);
-            }
-        if (*st != RC_OK) break;
-        rc_ticks lt;
-        rc_ticks_linear(zmin, zmax, 7, false, &lt);
-        double levels[32];
-        int nl = 0;
-        for (int k = 0; k < lt.n_major && nl < 32; k++)
-            if (lt.major[k] > zmin && lt.major[k] < zmax) levels[nl++] = lt.major[k];
-        double xs[41], ys[41];
-        for (int i = 0; i < n; i++) { xs[i] = xv[i] * maps[mi].xs; ys[i] = yv[i] * maps[mi].ys; }
-        rc_panel *p = rc_figure_panel(f, 0, mi);
-        char lab[200], mn[96];
-        rc_text_escape(mission->name, mn, sizeof mn);
-        snprintf(lab, sizeof lab, "%s I<sub>0</sub>, %s mission", mi ? "b)" : "a)", mn);
-        rc_panel_title(p, lab);
-        rc_panel_x_axis(p, maps[mi].xl, maps[mi].xl, RC_SCALE_LINEAR, xs[0], xs[n - 1]);
-        rc_panel_y_axis(p, maps[mi].yl, maps[mi].yl, RC_SCALE_LINEAR, ys[0], ys[n - 1]);
-        rc_panel_contour(p, n, n, xs, ys, z, nl, levels, "I0");
-        double zref = NAN;
-        {
-            rc_model *md;
-            rc_indices idx;
-            if (rc_model_create(v0, &md) == RC_OK) {
-                if (rc_design_indices(ws, md, &r->trim.state, &idx) == RC_OK) zref = idx.index_I0;
-                rc_model_destroy(md);
-            }
-        }
-        snprintf(lab, sizeof lab, "reference, I<sub>0</sub> = %.1f", zref);
-        rc_panel_point(p, x0 * maps[mi].xs, y0 * maps[mi].ys, lab);
-    }
-    free(xv); free(yv); free(z);
-    rc_design_workspace_destroy(ws);
-    if (*st != RC_OK) { rc_figure_destroy(f); return NULL; }
-    return f;
-}
-
-
 rc_status rc_fig_build(const rc_report_ctx *c, const rc_section *s, const char *name, double w, rc_figure **out,
                        char *why, size_t n)
 {
@@ -436,6 +343,7 @@ rc_status rc_fig_build(const rc_report_ctx *c, const rc_section *s, const char *
     case RC_FIG_MISSION_COMPARISON: f = rc_fig_missions(c, s, name, w, MEAN_COMPARE); break;
     case RC_FIG_WEIGHTED_PSD: f = rc_fig_missions(c, s, name, w, WEIGHTED); break;
     case RC_FIG_SENSITIVITY: f = rc_fig_sensitivity(c, s, name, w, why, n, &st); break;
+    case RC_FIG_SWEEP: f = rc_fig_sweep(c, s, name, w, why, n, &st); break;
     default:
         snprintf(why, n, "%s: unknown figure kind %d", name, (int)s->figure);
         return RC_ERR_INPUT;

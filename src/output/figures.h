@@ -4,6 +4,7 @@
 #define RC_FIGURES_H
 
 #include "plot.h"
+#include "study_figures.h"
 #include "ridecomfort/report.h"
 
 typedef struct {
@@ -32,8 +33,13 @@ rc_figure *rc_fig_per_speed(const rc_report_ctx *c, const rc_section *s, const c
 rc_figure *rc_fig_road(const rc_report_ctx *c, const rc_section *s, const char *name, double w);
 rc_figure *rc_fig_missions(const rc_report_ctx *c, const rc_section *s, const char *name, double w, mission_plot kind);
 rc_figure *rc_fig_density(const rc_report_ctx *c, const rc_section *s, const char *name, double w);
-/// The I0 maps of Fig. 12 (a sweep of the fast path); *st and why on failure.
+/* study_figures.c: through the design engine of `ridecomfort sweep` (study.h) */
+/// The I0 maps of Fig. 12 (front/rear damping, front/rear stiffness); *st and why on failure.
 rc_figure *rc_fig_sensitivity(const rc_report_ctx *c, const rc_section *s, const char *name, double w, char *why,
                               size_t nwhy, rc_status *st);
+/// A template's sweep figure (`set:`); *st and why on failure (RC_ERR_INPUT
+/// with the template's file:line:col for a bad parameter).
+rc_figure *rc_fig_sweep(const rc_report_ctx *c, const rc_section *s, const char *name, double w, char *why,
+                        size_t nwhy, rc_status *st);
 
 #endif

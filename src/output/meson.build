@@ -14,6 +14,7 @@ output_lib = static_library('rcoutput', files(
     'plot_legends.c',
     'plot_panels.c',
     'figures.c',
+    'study_figures.c',
     'sim_figures.c',
     'layout.c',
     'report.c',

@@ -55,6 +55,7 @@ void rc_figure_destroy(rc_figure *f)
 }
 
 const char *rc_figure_name(const rc_figure *f) { return f->name; }
+double rc_figure_height(const rc_figure *f) { return f->h; }
 
 bool rc_figure_ok(const rc_figure *f)
 {

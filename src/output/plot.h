@@ -53,6 +53,8 @@ typedef struct rc_panel rc_panel;
 rc_figure *rc_figure_create(const char *name, double width_pt, double height_pt, int rows, int cols);
 void rc_figure_destroy(rc_figure *f);
 const char *rc_figure_name(const rc_figure *f);
+/// Height in points, as created.
+double rc_figure_height(const rc_figure *f);
 /// False when an allocation failed while the figure was built (a series,
 /// marker or map is missing from it).
 bool rc_figure_ok(const rc_figure *f);

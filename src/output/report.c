@@ -33,7 +33,7 @@ static bool needs_model(const rc_report_input *in, const rc_section *s)
 {
     if (in->model) return false;
     return s->type == RC_SEC_VEHICLE || s->type == RC_SEC_MODES || s->type == RC_SEC_ANIMATIONS || s->type == RC_SEC_TIME_DOMAIN
-        || (s->type == RC_SEC_FIGURE && s->figure == RC_FIG_SENSITIVITY);
+        || (s->type == RC_SEC_FIGURE && (s->figure == RC_FIG_SENSITIVITY || s->figure == RC_FIG_SWEEP));
 }
 
 /* ---- placeholders ---- */
@@ -553,7 +553,8 @@ static rc_status build_figures(const rc_report_ctx *c, figure_set *fs, double W,
         rc_figure_set_date(fs->fig[i], date);
         if (in->progress) in->progress(in->user, "report: figures", fig_count, n_figs);
         /* figures are drawn at their own aspect in the report */
-        fs->height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260 : 240;
+        fs->height[i] = s->figure == RC_FIG_FRF ? 600 : s->figure == RC_FIG_NYQUIST ? 270 : s->figure == RC_FIG_SENSITIVITY ? 260
+                      : s->figure == RC_FIG_SWEEP ? rc_figure_height(fs->fig[i]) : 240;
     }
     return RC_OK;
 }

@@ -464,6 +464,31 @@ static long z_slot(const summary *s, long i)
     return ((long)panel * ny + iy) * nx + idx[s->eff[0]];
 }
 
+/* Design i (rows in order): its status token, and when ok its parameter
+ * values x[] and each mission's I0. */
+static void summary_add(summary *s, long i, const char *st, const double *x, const double *I0)
+{
+    const rc_sweep_meta *m = s->m;
+    s->rows++;
+    int j = 0;
+    while (j < s->n_status && strcmp(s->status_name[j], st)) j++;
+    if (j == s->n_status && j < 16) snprintf(s->status_name[s->n_status++], 32, "%s", st);
+    if (j < 16) s->status_count[j]++;
+    if (strcmp(st, "ok")) return;
+    s->ok++;
+    long slot = s->z ? z_slot(s, i) : -1;
+    size_t stride = s->z ? (size_t)s->n_panels * m->n[s->eff[0]] * (s->n_eff >= 2 ? m->n[s->eff[1]] : 1) : 0;
+    for (int k = 0; k < m->n_missions; k++) {
+        if (I0[k] < s->min[k]) {
+            s->min[k] = I0[k];
+            s->at_min[k] = i;
+            for (int a = 0; a < m->n_axes; a++) s->x_min[k][a] = x[a];
+        }
+        if (I0[k] > s->max[k]) { s->max[k] = I0[k]; s->at_max[k] = i; }
+        if (slot >= 0) s->z[k * stride + (size_t)slot] = I0[k];
+    }
+}
+
 static int summary_row(summary *s, char **f, int nf)
 {
     const rc_sweep_meta *m = s->m;
@@ -471,26 +496,10 @@ static int summary_row(summary *s, char **f, int nf)
     if (nf != base + 6 * m->n_missions + 1) return -1;
     long i = strtol(f[0], NULL, 10);
     if (i != s->rows) return -1;
-    s->rows++;
-    const char *st = f[1 + m->n_axes];
-    int j = 0;
-    while (j < s->n_status && strcmp(s->status_name[j], st)) j++;
-    if (j == s->n_status && j < 16) snprintf(s->status_name[s->n_status++], 32, "%s", st);
-    if (j < 16) s->status_count[j]++;
-    if (strcmp(st, "ok")) return 0;
-    s->ok++;
-    long slot = s->z ? z_slot(s, i) : -1;
-    size_t stride = s->z ? (size_t)s->n_panels * m->n[s->eff[0]] * (s->n_eff >= 2 ? m->n[s->eff[1]] : 1) : 0;
-    for (int k = 0; k < m->n_missions; k++) {
-        double I0 = field_num(f[base + 6 * k + 1]);
-        if (I0 < s->min[k]) {
-            s->min[k] = I0;
-            s->at_min[k] = i;
-            for (int a = 0; a < m->n_axes; a++) s->x_min[k][a] = field_num(f[1 + a]);
-        }
-        if (I0 > s->max[k]) { s->max[k] = I0; s->at_max[k] = i; }
-        if (slot >= 0) s->z[k * stride + (size_t)slot] = I0;
-    }
+    double x[RC_STUDY_MAX_AXES], I0[RC_STUDY_MAX_MISSIONS];
+    for (int a = 0; a < m->n_axes; a++) x[a] = field_num(f[1 + a]);
+    for (int k = 0; k < m->n_missions; k++) I0[k] = field_num(f[base + 6 * k + 1]);
+    summary_add(s, i, f[1 + m->n_axes], x, I0);
     return 0;
 }
 
@@ -582,11 +591,11 @@ static void markup(const char *in, char *out, size_t n)
 #define I0_LABEL "I<sub>0</sub> [m s<sup>-2</sup> m<sup>-3/2</sup>]"
 
 /* One parameter: I0 of every mission against it (finite points only). */
-static rc_figure *line_figure(const summary *s)
+static rc_figure *line_figure(const summary *s, const char *name, double w)
 {
     const rc_sweep_meta *m = s->m;
     int a = s->eff[0], n = m->n[a];
-    rc_figure *f = rc_figure_create("sweep-I0", 480, 320, 1, 1);
+    rc_figure *f = rc_figure_create(name, w, w * 320 / 480, 1, 1);
     double *x = malloc((size_t)n * sizeof *x), *y = malloc((size_t)n * sizeof *y);
     if (!f || !x || !y) { rc_figure_destroy(f); free(x); free(y); return NULL; }
     rc_panel *p = rc_figure_panel(f, 0, 0);
@@ -626,15 +635,13 @@ static int contour_levels(const double *z, size_t n, double *levels, int max)
 }
 
 /* Two or more parameters: I0 maps of mission k, one panel per value of the third. */
-static rc_figure *map_figure(const summary *s, int k)
+static rc_figure *map_figure(const summary *s, int k, const char *name, double width)
 {
     const rc_sweep_meta *m = s->m;
     int ax = s->eff[0], ay = s->eff[1], nx = m->n[ax], ny = m->n[ay];
     int np = s->n_panels, cols = np < 3 ? np : 3, rows = (np + cols - 1) / cols;
-    char name[128], stem[80];
-    file_stem(m->mission[k], stem, sizeof stem);
-    snprintf(name, sizeof name, "sweep-I0-%s", stem);
     double w = np == 1 ? 480 : 180 * cols, h = np == 1 ? 400 : 170 * rows;
+    if (width > 0) { h *= width / w; w = width; }
     rc_figure *f = rc_figure_create(name, w, h, rows, cols);
     if (!f) return NULL;
     size_t per = (size_t)nx * ny;
@@ -672,7 +679,10 @@ static int write_figures(const char *dir, const summary *s, char *why, size_t nw
     if (rc_out_mkdirs(figdir) != 0) { snprintf(why, nwhy, "cannot create %s", figdir); return -1; }
     int n = s->n_eff == 1 ? 1 : s->m->n_missions;
     for (int k = 0; k < n; k++) {
-        rc_figure *f = s->n_eff == 1 ? line_figure(s) : map_figure(s, k);
+        char name[128], stem[80];
+        file_stem(s->m->mission[k], stem, sizeof stem);
+        snprintf(name, sizeof name, "sweep-I0-%s", stem);
+        rc_figure *f = s->n_eff == 1 ? line_figure(s, "sweep-I0", 480) : map_figure(s, k, name, 0);
         int bad = !f || rc_figure_write(f, figdir, 100) != 0;
         rc_figure_destroy(f);
         if (bad) { snprintf(why, nwhy, "cannot write the figures in %s", figdir); return -1; }
@@ -692,4 +702,37 @@ int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text
     if (!bad && write_json(dir, meta_text, &s) != 0) { snprintf(why, nwhy, "cannot write %s/sweep.json", dir); bad = -1; }
     free(s.z);
     return bad;
+}
+
+/* ---- a sweep evaluated in memory (a report's sweep figure) ---- */
+
+struct rc_sweep_plot {
+    summary s;
+};
+
+rc_sweep_plot *rc_sweep_plot_create(const rc_sweep_meta *m)
+{
+    rc_sweep_plot *p = calloc(1, sizeof *p);
+    if (p && summary_init(&p->s, m) != 0) { free(p->s.z); free(p); return NULL; }
+    return p;
+}
+
+void rc_sweep_plot_add(rc_sweep_plot *p, long i, const double *x, const rc_study_result *r)
+{
+    double I0[RC_STUDY_MAX_MISSIONS];
+    for (int k = 0; k < p->s.m->n_missions; k++) I0[k] = r->mission[k].index_I0;
+    summary_add(&p->s, i, rc_study_status_name(r->status), x, I0);
+}
+
+rc_figure *rc_sweep_plot_figure(const rc_sweep_plot *p, int k, const char *name, double w)
+{
+    if (p->s.n_eff == 0 || !p->s.z) return NULL;
+    return p->s.n_eff == 1 ? line_figure(&p->s, name, w) : map_figure(&p->s, k, name, w);
+}
+
+void rc_sweep_plot_destroy(rc_sweep_plot *p)
+{
+    if (!p) return;
+    free(p->s.z);
+    free(p);
 }

@@ -64,4 +64,18 @@ int rc_sweep_read_shard(const char *path, char **meta_text, int *k, int *n, long
 int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text, const rc_sweep_meta *m,
                     const char *date, char *why, size_t nwhy);
 
+/// The figures of a sweep evaluated in memory (a report's sweep figure), from
+/// the same code as those of rc_sweep_finish.
+typedef struct rc_sweep_plot rc_sweep_plot;
+/// For the sweep m (borrowed, must outlive it); NULL: no memory.
+rc_sweep_plot *rc_sweep_plot_create(const rc_sweep_meta *m);
+/// Design i (in design order) with parameter values x[] and its result.
+void rc_sweep_plot_add(rc_sweep_plot *p, long i, const double *x, const rc_study_result *r);
+/// The figure `name`, w points wide: I0 of every mission against one varied
+/// parameter, or mission k's I0 map (small multiples over a third); NULL
+/// when no parameter varies or no memory.
+struct rc_figure *rc_sweep_plot_figure(const rc_sweep_plot *p, int k, const char *name, double w);
+/// Free; accepts NULL.
+void rc_sweep_plot_destroy(rc_sweep_plot *p);
+
 #endif
