@@ -140,6 +140,9 @@ bad "expected each parameter once" $S --set suspension.front.damping=1,2 --set s
 bad "--shard: expected K/N with 1 <= K <= N, found '0/3'" $S --set suspension.front.damping=1,2 --shard 0/3
 bad "--shard: expected K/N with 1 <= K <= N, found '4/3'" $S --set suspension.front.damping=1,2 --shard 4/3
 bad "--shard: expected K/N with 1 <= K <= N, found '1/x'" $S --set suspension.front.damping=1,2 --shard 1/x
+# the work estimate of analyze before any design (the mission weights once): --df 1e-4 to 20 Hz is
+# 200001 points x 4 missions, 2.1e8 quadrature terms, beyond RC_WORK_LIMIT 5e7 (as in cli.sh)
+bad "or --allow-large" "$rc" sweep "$veh" --set suspension.front.damping=1,2 $missions --df 1e-4 -o "$tmp/bad"
 # --allow-large lifts the limit (one design of the 1001000 computed, as a shard)
 run "allow-large" "$rc" sweep "$veh" --mission "$ms/urban.yaml" -o "$tmp/large" --set suspension.front.damping=500:1000:1000 \
     --set suspension.rear.damping=900:1800:1001 --allow-large --shard 1001000/1001000

@@ -30,7 +30,7 @@ Full factorial parameter sweep: DIR/sweep.csv (one row per design: parameter val
 	compute only shard K of N (contiguous designs) for `ridecomfort merge`
 
 *--allow-large*
-	allow a grid of more than 1000000 designs
+	allow a grid of more than 1000000 designs, or more work than the limit (the mission weights of the frequency grid; see README)
 
 *--speed* _V_
 	speed of the modal columns, m/s (default: 20)

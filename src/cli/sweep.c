@@ -80,7 +80,7 @@ static int parse(int argc, char **argv, sweep_options *o)
         { .name = "shard", .type = RC_OPT_STRING, .to.str = &o->shard, .metavar = "K/N",
           .help = "compute only shard K of N (contiguous designs) for `ridecomfort merge`" },
         { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
-          .help = "allow a grid of more than 1000000 designs" },
+          .help = "allow a grid of more than 1000000 designs, or more work than the limit (-v prints the estimate)" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s", .def = "20",
           .help = "speed of the modal columns" },
         { .name = "fmax", .type = RC_OPT_NUMBER, .to.num = &o->fmax, .metavar = "F", .unit = "Hz", .def = "20",
@@ -250,6 +250,25 @@ static int write_outputs(const sweep_options *o, const rc_study_grid *g, const r
     return rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
 }
 
+/* The work estimate of what a sweep does once, before it (the mission
+ * weights on the frequency grid: the term that --fmax/--df and the missions'
+ * quadrature make large); the designs themselves are bounded by the grid's
+ * own limit (RC_STUDY_MAX_DESIGNS). */
+static int check_work(const sweep_options *o, const rc_vehicle_source *src, const rc_mission *ms,
+                      const rc_study_options *so)
+{
+    rc_vehicle v;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_vehicle_source_apply(src, NULL, 0, &v, &d);
+    rc_diag_list_clear(&d);
+    if (st != RC_OK) return RC_EXIT_OK; /* loaded and validated before: cannot fail but for memory */
+    rc_analysis_options opt = rc_analysis_defaults();
+    opt.grid = so->grid;
+    opt.frf_speed = so->frf_speed;
+    opt.n_speeds = 0;
+    return rc_cli_check_work("sweep", ms, o->n_missions, &opt, 1, 1, 0, v.wheelbase, o->allow_large);
+}
+
 static int run(sweep_options *o, rc_study_axis *ax)
 {
     int k, n, rc;
@@ -270,6 +289,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
     so.frf_speed = o->speed;
     so.grid.n = (int)floor(o->fmax / o->df + 0.5) + 1;
     so.grid.df = o->df;
+    if ((rc = check_work(o, src, ms, &so))) goto done;
     char why[300];
     rc_status s = rc_study_create(src, ms, o->n_missions, &so, &st, why, sizeof why);
     if (s != RC_OK) {
