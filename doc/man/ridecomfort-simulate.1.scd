@@ -21,13 +21,13 @@ Integrate the non-linear model in time over a synthesised road with a speed hist
 	output directory (created)
 
 *--duration* _T_
-	journey analysed (after a 3 s lead-in at the lowest speed), s (default: 60)
+	journey analysed (after a 3 s lead-in at the lowest speed); a timed speed log (speed.time\_column or speed.sample\_rate) is replayed, for its own length by default, s (default: 60)
 
 *--seed* _N_
 	seed of the road's random phases (MT19937, 0 to 4294967295) (default: 1)
 
-*--road* _CLASS_
-	road class instead of the mission's (very\_good ... very\_poor, ISO 8608 A-H)
+*--road* _CLASS[,CLASS]_
+	road class instead of the mission's (very\_good ... very\_poor, ISO 8608 A-H); several, comma-separated (e.g. very\_good,average: the paper's Fig. 11), each ridden with the same speed history and seed; the first road's results at the top level of simulation.json, every road's in its _roads_, the other roads' files named -_class_
 
 *-q, --quiet*
 	no notes or progress on stderr (errors only)
