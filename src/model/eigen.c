@@ -460,7 +460,8 @@ bool rc_eigen_small(int n, const double *A, double complex *lam, double complex 
         int e;
         if (!(big > 0) || !isfinite(big)) return false;
         frexp(big, &e);
-        for (int k = 0; k < n; k++) V[k * n + j] = ldexp(creal(V[k * n + j]), -e) + I * ldexp(cimag(V[k * n + j]), -e);
+        double sc = ldexp(1, -e); /* a power of 2: the products are exact */
+        for (int k = 0; k < n; k++) V[k * n + j] = creal(V[k * n + j]) * sc + I * (cimag(V[k * n + j]) * sc);
     }
     return check(n, A, lam, V);
 }
