@@ -132,30 +132,55 @@ static int graded(const rc_speed_density *sd, const beta_const *bc, const gsl_in
     return k;
 }
 
-int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w)
+/* The pieces between breaks (vmin, vmax, histogram edges, the road's corner
+ * speed) and the panels of each: everything the nodes depend on. */
+typedef struct {
+    int nb;
+    double br[RC_MAX_BINS + 4];
+    int panels[RC_MAX_BINS + 4];
+} node_plan;
+
+static void plan_nodes(const rc_mission *m, double freq_hz, double wheelbase, node_plan *pl)
+{
+    const rc_speed_density *sd = &m->speed;
+    int nb = 0;
+    pl->br[nb++] = sd->vmin;
+    pl->br[nb++] = sd->vmax;
+    if (sd->kind == RC_SPEED_HISTOGRAM)
+        for (int i = 1; i < sd->n_bins; i++) pl->br[nb++] = sd->edges[i];
+    double corner = freq_hz / m->road.n0; /* road exponent changes at V = f / n0 */
+    if (corner > sd->vmin && corner < sd->vmax) pl->br[nb++] = corner;
+    qsort(pl->br, (size_t)nb, sizeof *pl->br, cmp_double);
+    pl->nb = nb;
+    int P0 = m->quad_panels > 0 ? m->quad_panels : 8;
+    for (int p = 0; p + 1 < nb; p++) {
+        double c = pl->br[p], d = pl->br[p + 1];
+        /* periods of exp(i 2 pi f p u) over the piece: two panels each */
+        pl->panels[p] = d > c ? P0 + (int)ceil(2 * freq_hz * wheelbase * (1 / c - 1 / d)) : 0;
+    }
+}
+
+static bool same_plan(const node_plan *a, const node_plan *b)
+{
+    if (a->nb != b->nb) return false;
+    for (int p = 0; p < a->nb; p++)
+        if (a->br[p] != b->br[p] || (p + 1 < a->nb && a->panels[p] != b->panels[p])) return false;
+    return true;
+}
+
+static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integration_glfixed_table *table,
+                      double *v, double *w)
 {
     const rc_speed_density *sd = &m->speed;
     const beta_const bc = beta_constants(sd);
-    gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
-    if (!table) return 0;
-    double br[RC_MAX_BINS + 4];
-    int nb = 0;
-    br[nb++] = sd->vmin;
-    br[nb++] = sd->vmax;
-    if (sd->kind == RC_SPEED_HISTOGRAM)
-        for (int i = 1; i < sd->n_bins; i++) br[nb++] = sd->edges[i];
-    double corner = freq_hz / m->road.n0; /* road exponent changes at V = f / n0 */
-    if (corner > sd->vmin && corner < sd->vmax) br[nb++] = corner;
-    qsort(br, (size_t)nb, sizeof *br, cmp_double);
     bool grade_lo = sd->kind == RC_SPEED_BETA && sd->a != 1; /* at vmin: largest u */
     bool grade_hi = sd->kind == RC_SPEED_BETA && sd->b != 1; /* at vmax: smallest u */
-    int k = 0, P0 = m->quad_panels > 0 ? m->quad_panels : 8;
-    for (int p = 0; p + 1 < nb; p++) {
-        double c = br[p], d = br[p + 1];
+    int k = 0;
+    for (int p = 0; p + 1 < pl->nb; p++) {
+        double c = pl->br[p], d = pl->br[p + 1];
         if (!(d > c)) continue;
         double ua = 1 / d, ub = 1 / c;
-        /* periods of exp(i 2 pi f p u) over the piece: two panels each */
-        int P = P0 + (int)ceil(2 * freq_hz * wheelbase * (ub - ua));
+        int P = pl->panels[p];
         double h = (ub - ua) / P;
         for (int q = 0; q < P; q++) {
             double a = ua + q * h, b = q == P - 1 ? ub : ua + (q + 1) * h;
@@ -172,6 +197,16 @@ int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double
             }
         }
     }
+    return k;
+}
+
+int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w)
+{
+    gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
+    if (!table) return 0;
+    node_plan pl;
+    plan_nodes(m, freq_hz, wheelbase, &pl);
+    int k = fill_nodes(m, &pl, table, v, w);
     gsl_integration_glfixed_table_free(table);
     return k;
 }
@@ -184,25 +219,40 @@ struct rc_mission_weights {
     double complex *mom;               /* n × TAYLOR_TERMS */
 };
 
+/* The nodes of consecutive frequencies are the same whenever their plan is
+ * (above the road's corner speed range the panels change only every few
+ * frequencies): they are reused, the same values. e^(i x) as cos x + i sin x,
+ * what cexp gives for a purely imaginary argument (exp(0) = 1 exactly). */
 static rc_status compute_moments(rc_mission_weights *mw, double p0)
 {
     double *v = malloc(RC_MAX_SPEED_NODES * sizeof *v), *w = malloc(RC_MAX_SPEED_NODES * sizeof *w);
-    if (!v || !w) { free(v); free(w); return RC_ERR_NOMEM; }
+    gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
+    node_plan plan[2];
+    if (!v || !w || !table) { free(v); free(w); gsl_integration_glfixed_table_free(table); return RC_ERR_NOMEM; }
     mw->p0 = p0;
+    int n = 0, cur = 0;
+    bool have = false;
     for (int i = 0; i < mw->grid.n; i++) {
         double f = i * mw->grid.df, om = 2 * M_PI * f;
         double complex *M = &mw->mom[i * TAYLOR_TERMS];
         memset(M, 0, TAYLOR_TERMS * sizeof *M);
         mw->wa[i] = 0;
         if (f == 0) continue;
-        int n = rc_speed_nodes(&mw->m, f, p0 + 0.5, v, w);
+        plan_nodes(&mw->m, f, p0 + 0.5, &plan[cur]);
+        if (!have || !same_plan(&plan[cur], &plan[1 - cur])) {
+            n = fill_nodes(&mw->m, &plan[cur], table, v, w);
+            have = true;
+            cur = 1 - cur;
+        }
         for (int j = 0; j < n; j++) {
             double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
-            double complex e = g * cexp(I * om * p0 / v[j]), d = I * om / v[j];
+            double x = om * p0 / v[j], sn = sin(x), cs = cos(x);
+            double complex e = g * CMPLX(cs, sn), d = I * om / v[j];
             mw->wa[i] += g;
             for (int t = 0; t < TAYLOR_TERMS; t++) { M[t] += e; e *= d; }
         }
     }
+    gsl_integration_glfixed_table_free(table);
     free(v);
     free(w);
     return RC_OK;
