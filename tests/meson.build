@@ -22,6 +22,9 @@ endforeach
 
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
+# implausible speeds and frequencies: options and files, exit 2, file:line:col
+test('plausibility', find_program('sh'), args : [files('plausibility.sh'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
 # trim failures: what was found, the key at file:line:col, the likely cause
 test('trim-hint', find_program('sh'), args : [files('trim_hint.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 300)

@@ -45,7 +45,7 @@ static int parse(int argc, char **argv, compare_options *o)
           .help = "a rig test's measured FRFs as a further variant (model against measurement)",
           .cap = MAX_VARIANTS, .n = &o->n_frf },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s", .def = "20",
-          .help = "speed of the modal table" },
+          .help = "speed of the modal table", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",
           .def = "SOURCE_DATE_EPOCH, or the base file's modification date", .help = "date of the sheet" },
         { .name = "dpi", .type = RC_OPT_NUMBER, .to.num = &o->dpi, .metavar = "N", .unit = "pixels per inch", .def = "150",

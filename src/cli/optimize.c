@@ -93,7 +93,7 @@ static int parse(int argc, char **argv, optimize_options *o)
         { .name = "tolerance", .type = RC_OPT_NUMBER, .to.num = &o->tolerance, .metavar = "T", .def = "1e-5",
           .help = "simplex size at which the search stops, in the bounded coordinates (rad)" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s", .def = "20",
-          .help = "speed of the modes (modes.* results)" },
+          .help = "speed of the modes (modes.* results)", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",
           .def = "SOURCE_DATE_EPOCH, or the vehicle file's modification date", .help = "date of the compare sheet" },
         { .name = "dpi", .type = RC_OPT_NUMBER, .to.num = &o->dpi, .metavar = "N", .unit = "pixels per inch", .def = "150",

@@ -82,9 +82,9 @@ static int parse(int argc, char **argv, sweep_options *o)
         { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &o->allow_large,
           .help = "allow a grid of more than 1000000 designs, or more work than the limit (-v prints the estimate)" },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s", .def = "20",
-          .help = "speed of the modal columns" },
+          .help = "speed of the modal columns", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "fmax", .type = RC_OPT_NUMBER, .to.num = &o->fmax, .metavar = "F", .unit = "Hz", .def = "20",
-          .help = "upper end of the frequency grid" },
+          .help = "upper end of the frequency grid", .max = RC_MAX_FREQ_HZ },
         { .name = "df", .type = RC_OPT_NUMBER, .to.num = &o->df, .metavar = "D", .unit = "Hz", .def = "0.05",
           .help = "grid spacing" },
     };

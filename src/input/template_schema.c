@@ -74,6 +74,35 @@ static bool read_section_kind(rc_scope *s, rc_section *sc)
     return true;
 }
 
+/* A speed (item of a list at key when item >= 0) within the plausible range of
+ * a ride analysis (mission.h), else an error at its node. */
+static void check_speed(rc_scope *s, const char *key, int item, double v)
+{
+    if (v > RC_MIN_SPEED_MPS && v <= RC_MAX_SPEED_MPS) return;
+    char p[512];
+    const rc_node *n = rc_find(s, key, p, sizeof p);
+    if (n && item >= 0 && n->type == RC_N_SEQ && item < n->n) {
+        n = n->vals[item];
+        snprintf(p + strlen(p), sizeof p - strlen(p), "[%d]", item);
+    }
+    rc_err(s->L, n ? n : s->map, "%s: expected a speed above %g m/s and at most %g m/s (a ride analysis is about "
+           "steady running), found %g m/s", p, RC_MIN_SPEED_MPS, RC_MAX_SPEED_MPS, v);
+}
+
+/* A frequency at key (item as above) at most RC_MAX_FREQ_HZ. */
+static void check_frequency(rc_scope *s, const char *key, int item, double f)
+{
+    if (f <= RC_MAX_FREQ_HZ) return;
+    char p[512];
+    const rc_node *n = rc_find(s, key, p, sizeof p);
+    if (n && item >= 0 && n->type == RC_N_SEQ && item < n->n) {
+        n = n->vals[item];
+        snprintf(p + strlen(p), sizeof p - strlen(p), "[%d]", item);
+    }
+    rc_err(s->L, n ? n : s->map, "%s: expected at most %g Hz (beyond what a ride analysis can mean), found %g Hz", p,
+           RC_MAX_FREQ_HZ, f);
+}
+
 /* Texts, speeds, missions, frequency range, Nyquist settings, map grid, new_page. */
 static void read_section_settings(rc_scope *s, rc_section *sc, double frf_speed)
 {
@@ -82,6 +111,7 @@ static void read_section_settings(rc_scope *s, rc_section *sc, double frf_speed)
     rc_text_field(s, "text", sc->text, sizeof sc->text);
     rc_text_field(s, "caption", sc->caption, sizeof sc->caption);
     sc->n_speeds = rc_number_list(s, "speeds", sc->speeds, RC_TPL_MAX_LIST, RC_POSITIVE, "speed in m/s");
+    for (int i = 0; i < sc->n_speeds; i++) check_speed(s, "speeds", i, sc->speeds[i]);
     sc->n_missions = rc_string_list(s, "missions", sc->missions, RC_TPL_MAX_LIST);
     double fr[2] = { 0, 20 };
     int nfr = rc_number_list(s, "frequency", fr, 2, RC_NONNEG, "frequency in Hz");
@@ -89,10 +119,13 @@ static void read_section_settings(rc_scope *s, rc_section *sc, double frf_speed)
         const rc_node *n = rc_find(s, "frequency", p, sizeof p);
         rc_err(s->L, n, "%s: expected [low, high] in Hz with low < high, found %s", p, nfr == 1 ? "one value" : "a reversed range");
     }
+    if (nfr == 2) check_frequency(s, "frequency", 1, fr[1]);
     sc->freq_lo = fr[0];
     sc->freq_hi = fr[1];
     sc->nyquist_freq = rc_number(s, "nyquist_frequency", false, 13.2, RC_POSITIVE, "marked frequency in Hz");
+    check_frequency(s, "nyquist_frequency", -1, sc->nyquist_freq);
     sc->speed = rc_number(s, "speed", false, frf_speed, RC_POSITIVE, "speed in m/s");
+    if (rc_has(s, "speed")) check_speed(s, "speed", -1, sc->speed);
     double g = rc_number(s, "grid", false, 11, RC_POSITIVE, "map points per axis");
     if (g != floor(g) || g < 3 || g > 41) {
         const rc_node *n = rc_find(s, "grid", p, sizeof p);
@@ -199,6 +232,7 @@ rc_status rc_config_load_template(const char *path, rc_template *t, rc_diag_list
     rc_text_field(&top, "title", t->title, sizeof t->title);
     read_paper_and_date(&top, t);
     t->frf_speed = rc_number(&top, "frf_speed", false, 20, RC_POSITIVE, "linearisation speed of the FRF figures in m/s");
+    if (rc_has(&top, "frf_speed")) check_speed(&top, "frf_speed", -1, t->frf_speed);
     char names[RC_TPL_MAX_LIST][64];
     t->n_missions = rc_string_list(&top, "missions", names, RC_TPL_MAX_LIST);
     for (int i = 0; i < t->n_missions; i++) rc_relative_to(path, names[i], t->missions[i], sizeof t->missions[i]);
