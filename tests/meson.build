@@ -44,6 +44,10 @@ if get_option('alloc_fail')
   test('alloc-fail-report', find_program('sh'),
     args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'report', '1', '250'],
     suite : 'alloc-fail', timeout : 1200)
+  # the rig test's loaders (rig schema, UFF 58), every allocation, every 60th under memcheck
+  test('alloc-fail-frf', find_program('sh'),
+    args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'frf'],
+    env : ['LEAKS=60'], suite : 'alloc-fail', timeout : 1200)
 endif
 subdir('bench')
 subdir('rig')

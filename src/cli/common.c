@@ -172,18 +172,19 @@ int rc_cli_load_missions(const char **paths, int *n, int max, rc_mission *ms)
     rc_diag_list d = { 0 };
     int bad = 0;
     if (*n == 0) {
-        if (rc_config_load_template(rc_cli_default_template(), &tpl, &d) != RC_OK) {
-            rc_cli_print_diags(&d);
-            rc_diag_list_clear(&d);
-            return RC_EXIT_INPUT;
-        }
+        const char *t = rc_cli_default_template();
+        bad = rc_cli_load_failed(t, rc_config_load_template(t, &tpl, &d), &d);
+        rc_diag_list_clear(&d);
+        if (bad) return bad;
         for (int k = 0; k < tpl.n_missions && k < max; k++) paths[(*n)++] = tpl.missions[k];
     }
+    /* the worst status wins: out of memory (1) is reported as such, not as invalid input */
     for (int k = 0; k < *n; k++) {
-        if (rc_config_load_mission(paths[k], &ms[k], &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        int e = rc_cli_load_failed(paths[k], rc_config_load_mission(paths[k], &ms[k], &d), &d);
+        if (e == RC_EXIT_FAIL || (e && !bad)) bad = e;
         rc_diag_list_clear(&d);
     }
-    return bad ? RC_EXIT_INPUT : RC_EXIT_OK;
+    return bad;
 }
 
 /* One speed of an analysis within the plausible range (mission.h). */

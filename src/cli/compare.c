@@ -82,7 +82,8 @@ static int parse(int argc, char **argv, compare_options *o)
 /* Missions: the given ones, or the default template's. */
 static int load_missions(compare_options *o, rc_mission *ms)
 {
-    int bad = rc_cli_load_missions(o->missions, &o->n_missions, MAX_MISSIONS, ms) != RC_EXIT_OK;
+    int bad = rc_cli_load_missions(o->missions, &o->n_missions, MAX_MISSIONS, ms);
+    if (bad) return bad;
     for (int k = 0; k < o->n_missions && !bad; k++)
         for (int j = 0; j < k; j++)
             if (!strcmp(ms[j].name, ms[k].name)) {
@@ -99,22 +100,27 @@ static int load_inputs(compare_options *o, loaded *ds, rc_mission *ms, rc_thresh
     int bad = 0;
     for (int i = 0; i < o->n_files; i++) {
         rc_diag_list d = { 0 };
+        int e;
         if (i >= o->n_vehicles) {
             ds[i].measured = true;
-            int e = rc_cli_load_failed(o->files[i], rc_config_load_rig(o->files[i], &ds[i].test, &d), &d);
+            e = rc_cli_load_failed(o->files[i], rc_config_load_rig(o->files[i], &ds[i].test, &d), &d);
             if (e > bad) bad = e;
             snprintf(ds[i].vehicle.name, sizeof ds[i].vehicle.name, "%s (rig test)", ds[i].test.name);
-        } else if (rc_cli_load_vehicle(o->files[i], &ds[i].vehicle)) bad = 1;
-        else if (rc_config_flatten(o->files[i], &ds[i].flat, &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        } else if ((e = rc_cli_load_vehicle(o->files[i], &ds[i].vehicle))) {
+            if (e > bad) bad = e;
+        } else if ((e = rc_cli_load_failed(o->files[i], rc_config_flatten(o->files[i], &ds[i].flat, &d), &d)) && e > bad)
+            bad = e;
         rc_diag_list_clear(&d);
     }
-    if (load_missions(o, ms)) bad = 1;
+    int em = load_missions(o, ms);
+    if (em == RC_EXIT_FAIL || (em && !bad)) bad = em;
     if (o->thresholds) {
         rc_diag_list d = { 0 };
-        if (rc_config_load_thresholds(o->thresholds, th, &d) != RC_OK) { rc_cli_print_diags(&d); bad = 1; }
+        int e = rc_cli_load_failed(o->thresholds, rc_config_load_thresholds(o->thresholds, th, &d), &d);
+        if (e == RC_EXIT_FAIL || (e && !bad)) bad = e;
         rc_diag_list_clear(&d);
     }
-    return bad ? RC_EXIT_INPUT : RC_EXIT_OK;
+    return bad == RC_EXIT_FAIL ? RC_EXIT_FAIL : bad ? RC_EXIT_INPUT : RC_EXIT_OK;
 }
 
 /* What each design's analysis computes: modes at the given speed, |H*| at each mission's mean speed. */

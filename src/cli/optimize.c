@@ -695,13 +695,14 @@ int rc_cli_optimize(int argc, char **argv)
     rc_vehicle_source *src = NULL;
     rc_diag_list d = { 0 };
     rc_mission ms[MAX_MISSIONS];
-    if (rc_vehicle_source_load(o.vehicle, &src, &d) != RC_OK) { rc_cli_print_diags(&d); rc = RC_EXIT_INPUT; }
+    rc = rc_cli_load_failed(o.vehicle, rc_vehicle_source_load(o.vehicle, &src, &d), &d);
     rc_diag_list_clear(&d);
-    if (load_missions(&o, ms)) rc = RC_EXIT_INPUT;
+    int em = load_missions(&o, ms);
+    if (em == RC_EXIT_FAIL || (em && !rc)) rc = em;
     rc_opt_problem p;
     if (!rc) rc = build_problem(&o, src, ms, &p);
     rc_vehicle base;
-    if (!rc && rc_vehicle_source_apply(src, NULL, 0, &base, &d) != RC_OK) { rc_cli_print_diags(&d); rc = RC_EXIT_INPUT; }
+    if (!rc) rc = rc_cli_load_failed(o.vehicle, rc_vehicle_source_apply(src, NULL, 0, &base, &d), &d);
     rc_diag_list_clear(&d);
     char date[16];
     if (!rc) rc = check_work(&o, ms, &p, &base);

@@ -173,6 +173,7 @@ void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
             for (int k = 1; k < nf; k++) {
                 if (!parse_header(L, file, (int)(fld[k] - line) + 1, strip(fld[k]), &c[k])) continue;
                 c[k].rec = record_of(out, file, c[k].name, c[k].pad, c[k].part == PART_COH);
+                if (c[k].rec < 0) { rc_nomem(L); break; }
                 for (int j = 1; j < k; j++)
                     if (c[j].rec == c[k].rec && c[j].part == c[k].part) {
                         rc_node m = rc_file_mark(file, 1, (int)(fld[k] - line) + 1);
@@ -180,6 +181,7 @@ void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
                     }
             }
             if (nc < 3) { rc_node m = rc_file_mark(file, 1, 1); rc_err(L, &m, "CSV header: expected frequency_hz and FRF columns, found %d column(s)", nc); }
+            if (L->nomem) break;
             if (!L->errors) check_pairs(L, file, c + 1, nc - 1);
             if (L->errors) break;
             continue;
@@ -213,7 +215,7 @@ void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
         if (rows == cap) {
             cap = cap ? 2 * cap : 512;
             for (int i = 0; i < out->n; i++)
-                if (!grow(&out->rec[i], cap)) { rc_err(L, NULL, "out of memory reading %s", path); ok = false; }
+                if (!grow(&out->rec[i], cap)) { rc_nomem(L); ok = false; }
             if (!ok) break;
         }
         for (int i = 0; i < out->n; i++) { out->rec[i].x[rows] = v[0]; out->rec[i].y[rows] = 0; }

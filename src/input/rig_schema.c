@@ -210,7 +210,7 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
     if (!sx || !sz) rc_err(L, at, "outputs: expected saddle_x and saddle_z (the comfort indices need both), found %s missing",
                            !sx && !sz ? "both" : !sx ? "saddle_x" : "saddle_z");
     if (loads == 1) rc_err(L, at, "outputs: expected both front_tyre_load and rear_tyre_load or neither, found one");
-    if (L->errors) return;
+    if (L->errors || L->nomem) return;
     const rc_fn_record *axis = NULL;
     int rec[RC_FRF_MAX_OUT][2], crec[RC_FRF_MAX_OUT][2];
     static const char *const pads[2] = { "front", "rear" };
@@ -245,7 +245,7 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
             }
         }
     }
-    if (L->errors || !axis) return;
+    if (L->errors || L->nomem || !axis) return;
     t->n_f = axis->n;
     t->n_out = n;
     t->n_acc = n - loads;
@@ -255,7 +255,7 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
     t->H = malloc(cells * sizeof *t->H);
     t->coh = malloc(cells * sizeof *t->coh);
     double complex *y = malloc((size_t)t->n_f * sizeof *y);
-    if (!t->freq || !t->H || !t->coh || !y) { free(y); rc_err(L, NULL, "out of memory"); return; }
+    if (!t->freq || !t->H || !t->coh || !y) { free(y); rc_nomem(L); return; }
     memcpy(t->freq, axis->x, (size_t)t->n_f * sizeof *t->freq);
     for (int j = 0; j < n; j++) {
         const channel *c = &map->out[order[j]];
@@ -334,7 +334,7 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
     memset(&map, 0, sizeof map);
     if (csv) read_csv_map(&top, &map);
     else read_uff_map(&top, &map);
-    if (L.errors) goto done;
+    if (L.errors || L.nomem) goto done;
     int before = L.errors;
     if (csv) rc_frf_csv_read(&L, t->data_file, &recs);
     else rc_uff58_read(&L, t->data_file, mag_phase, (int)ct, &recs);

@@ -542,7 +542,7 @@ static void finish58(rc_loader *L, header58 *h, const double *v, const value_loc
     r.y = malloc((size_t)n * sizeof *r.y);
     if (!r.x || !r.y) {
         free(r.x); free(r.y);
-        rc_err(L, NULL, "out of memory reading %s", r.file);
+        rc_nomem(L);
         return;
     }
     for (int i = 0; i < n && ok; i++) {
@@ -580,6 +580,7 @@ static void finish58(rc_loader *L, header58 *h, const double *v, const value_loc
     }
     r.n = n;
     rc_fn_record *slot = ok ? rc_fn_list_add(out) : NULL;
+    if (ok && !slot) rc_nomem(L); /* the record is not dropped silently */
     if (slot) *slot = r;
     else { free(r.x); free(r.y); }
 }
@@ -626,7 +627,7 @@ static int dataset58(rc_loader *L, const char *file, const text_lines *t, int st
     if (!header58_read(L, file, t, start, o->coh_type, &o->units, &h) || h.skip) return end;
     double *v = malloc((size_t)h.n * h.per * sizeof *v);
     if (!v) {
-        rc_err(L, NULL, "out of memory reading %s", file);
+        rc_nomem(L);
         return end;
     }
     value_loc w = { .file = file, .t = t, .a = start + 12, .b = end };
@@ -743,7 +744,7 @@ static int dataset58b(rc_loader *L, const char *file, const text_lines *t, int s
     if (h.skip) return end;
     double *v = malloc((size_t)h.n * h.per * sizeof *v);
     if (!v) {
-        rc_err(L, NULL, "out of memory reading %s", file);
+        rc_nomem(L);
         return end;
     }
     value_loc w = { .file = file, .t = t, .binary = true, .data_off = data, .size = size };
@@ -819,7 +820,7 @@ void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, int coh_type,
     }
     if (nomem) {
         lines_free(&t);
-        rc_err(L, NULL, "out of memory reading %s", path);
+        rc_nomem(L);
         return;
     }
     const char *file = rc_intern_file(L, path);
