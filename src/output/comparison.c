@@ -538,6 +538,7 @@ static void body(rc_layout *L, void *user)
 rc_status rc_comparison_write_pdf(const rc_comparison *c, const char *dir, char *why, size_t n)
 {
     static const double width = 595.276 - 120;
+    why[0] = 0;
     sheet *s = calloc(1, sizeof *s);
     rc_layout *L = calloc(1, sizeof *L);
     if (!s || !L) { free(s); free(L); return RC_ERR_NOMEM; }
@@ -555,9 +556,10 @@ rc_status rc_comparison_write_pdf(const rc_comparison *c, const char *dir, char 
     for (int i = 0; i < s->n_fig && st == RC_OK; i++)
         if (rc_figure_write(s->fig[i], figdir, c->dpi) != 0) {
             st = RC_ERR_IO;
-            snprintf(why, n, "cannot write figure %s in %s", rc_figure_name(s->fig[i]), figdir);
+            snprintf(why, n, "cannot write figure %s in %s%s%s", rc_figure_name(s->fig[i]), figdir,
+                     rc_out_last_error()[0] ? ": " : "", rc_out_last_error());
         }
-    if (st == RC_ERR_NOMEM) snprintf(why, n, "out of memory building the figures");
+    if (st == RC_ERR_NOMEM && !why[0]) snprintf(why, n, "while building the figures");
     for (int i = 0; i < s->n_fig; i++) rc_figure_destroy(s->fig[i]);
     free(s);
     free(L);

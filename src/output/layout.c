@@ -296,8 +296,8 @@ rc_status rc_layout_write_pdf(rc_layout *L, const char *dir, const char *name, r
         rc_text_nomem = false;
         rc_out_abort(&o);
         rc_out_nomem();
-        snprintf(why, n, "cannot write %s/%s", dir, name);
-        return RC_ERR_IO;
+        snprintf(why, n, "while writing %s/%s", dir, name);
+        return RC_ERR_NOMEM;
     }
     if (cs != CAIRO_STATUS_SUCCESS) {
         rc_out_abort(&o);
@@ -305,7 +305,7 @@ rc_status rc_layout_write_pdf(rc_layout *L, const char *dir, const char *name, r
         return RC_ERR_IO;
     }
     if (rc_out_commit(&o) != 0) {
-        snprintf(why, n, "cannot write %s/%s", dir, name);
+        snprintf(why, n, "cannot write %s/%s: %s", dir, name, rc_out_last_error());
         return RC_ERR_IO;
     }
     return RC_OK;

@@ -644,7 +644,8 @@ static rc_status write_figures(const rc_report_input *in, const figure_set *fs, 
     if (rc_out_mkdirs(figdir) != 0) { snprintf(why, n, "cannot create %s", figdir); return RC_ERR_IO; }
     for (int i = 0; i < in->tpl->n_sections; i++)
         if (fs->fig[i] && rc_figure_write(fs->fig[i], figdir, in->dpi) != 0) {
-            snprintf(why, n, "cannot write figure %s in %s", rc_figure_name(fs->fig[i]), figdir);
+            snprintf(why, n, "cannot write figure %s in %s%s%s", rc_figure_name(fs->fig[i]), figdir,
+                     rc_out_last_error()[0] ? ": " : "", rc_out_last_error());
             return RC_ERR_IO;
         }
     for (int i = 0; i < in->tpl->n_sections; i++)
