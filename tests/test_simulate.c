@@ -662,6 +662,22 @@ static void test_replay(const rc_model *m)
     CHECK(st == RC_OK && g.n == 601, "replay mission: %s, %d samples", rc_status_str(st), g.n);
     if (st != RC_OK || g.n != 601) return;
     CHECK_NEAR(g.t[600], 60, 0, 1e-12);
+    /* the same log timed by `sample_rate: 10` instead: the same times (i / 10 s) */
+    snprintf(path, sizeof path, "%s/tests/data/missions/replay-rate.yaml", RC_SOURCE_DIR);
+    rc_mission ms2;
+    rc_speed_log g2;
+    st = rc_config_load_mission_log(path, &ms2, &g2, &dl);
+    rc_diag_list_clear(&dl);
+    CHECK(st == RC_OK && g2.n == 601, "sample-rate mission: %s, %d samples", rc_status_str(st), g2.n);
+    double dt_max = 0;
+    for (int i = 0; i < g2.n && i < g.n; i++) dt_max = fmax(dt_max, fabs(g2.t[i] - g.t[i]) + fabs(g2.v[i] - g.v[i]));
+    CHECK_NEAR(dt_max, 0, 0, 1e-12);
+    rc_speed_log_free(&g2);
+    /* a log without a time is not timed: nothing to replay */
+    snprintf(path, sizeof path, "%s/tests/data/missions/log.yaml", RC_SOURCE_DIR);
+    st = rc_config_load_mission_log(path, &ms2, &g2, &dl);
+    rc_diag_list_clear(&dl);
+    CHECK(st == RC_OK && g2.n == 0 && !g2.t, "untimed log: %s, %d samples", rc_status_str(st), g2.n);
     rc_ride_options o = rc_ride_defaults();
     o.duration = 60;
     o.replay = &g;
