@@ -213,12 +213,15 @@ static rc_status prepare(fit_ctx *c, const rc_rig_test *t, const rc_model *m0, r
             size_t dst = (size_t)a * r->n_out * 2 + q, from = (size_t)i * t->n_out * 2 + q;
             double g2 = fmin(t->coh[from], 0.999);
             r->H_meas[dst] = t->H[from];
-            r->weight[dst] = t->H[from] == 0 ? 0 : t->has_coherence ? g2 / (1 - g2) : 1;
+            /* a channel on its own axis is fitted at its measured points only (not where it was interpolated) */
+            bool here = !t->measured || t->measured[from];
+            r->weight[dst] = t->H[from] == 0 || !here ? 0 : t->has_coherence ? g2 / (1 - g2) : 1;
+            r->n_res += r->weight[dst] > 0 ? 2 : 0;
         }
     }
     free(idx);
-    if (st == RC_OK && r->n_f * r->n_out * 4 <= r->n_par) {
-        snprintf(c->why, sizeof c->why, "%d residuals for %d parameters", r->n_f * r->n_out * 4, r->n_par);
+    if (st == RC_OK && r->n_res <= r->n_par) {
+        snprintf(c->why, sizeof c->why, "%d residuals for %d parameters", r->n_res, r->n_par);
         st = RC_ERR_NOT_IDENTIFIABLE;
     }
     return st;
@@ -256,7 +259,9 @@ static rc_status statistics(fit_ctx *c, const gsl_matrix *Ju, const double *u, d
                       "; fix one of them", r->cond, c->o->cond_max, r->par[a].path, r->par[b].path);
         st = RC_ERR_NOT_IDENTIFIABLE;
     }
-    double s2 = N > P ? chi2 / (double)(N - P) : 0, t975 = gsl_cdf_tdist_Pinv(0.975, (double)(N - P));
+    /* degrees of freedom: the residuals with a weight (zero-weight rows carry no data) */
+    size_t Nw = (size_t)r->n_res;
+    double s2 = Nw > P ? chi2 / (double)(Nw - P) : 0, t975 = gsl_cdf_tdist_Pinv(0.975, (double)(Nw > P ? Nw - P : 1));
     double cov[RC_FIT_MAX_PAR * RC_FIT_MAX_PAR];
     for (size_t i = 0; i < P && st == RC_OK; i++)
         for (size_t j = 0; j < P; j++) {
@@ -307,7 +312,7 @@ static double weighted_rms(const rc_fit_result *r, const double complex *H)
     residuals(r, H, res);
     for (size_t q = 0; q < 2 * cells; q++) sum += res[q] * res[q];
     free(res);
-    return sqrt(sum / (double)(2 * cells));
+    return sqrt(sum / (double)r->n_res);
 }
 
 /* Levenberg-Marquardt from u0; leaves the solution in u and chi^2. */
@@ -417,7 +422,6 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
     if (st == RC_OK) st = model_frf(&c, r->value, r->H_fit);
     free(c.v);
     if (st == RC_OK) {
-        r->n_res = r->n_f * r->n_out * 4;
         r->rms_start = weighted_rms(r, r->H_start);
         r->rms = weighted_rms(r, r->H_fit);
         *out = r;

@@ -9,6 +9,7 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stddef.h>
 
 static double complex geometric(double complex a, double complex b, double t)
 {
@@ -16,19 +17,38 @@ static double complex geometric(double complex a, double complex b, double t)
     return a * cexp(t * clog(b / a));
 }
 
+/* Channel (out, pad) of t: n points at x, values at H[i * stride], coherence at coh[i * stride]. */
+typedef struct {
+    int n;
+    size_t stride;
+    const double *x, *coh;
+    const double complex *H;
+} channel;
+
+static channel channel_of(const rc_rig_test *t, int out, int pad)
+{
+    int q = out * 2 + pad;
+    if (t->ch_freq) {
+        int a = t->ch_off[q];
+        return (channel){ t->ch_off[q + 1] - a, 1, t->ch_freq + a, t->ch_coh + a, t->ch_H + a };
+    }
+    return (channel){ t->n_f, (size_t)t->n_out * 2, t->freq, t->coh + q, t->H + q };
+}
+
 bool rc_rig_interp(const rc_rig_test *t, int out, int pad, double f, double complex *H, double *coh)
 {
-    int n = t->n_f, no = t->n_out;
-    const double *x = t->freq;
+    channel c = channel_of(t, out, pad);
+    int n = c.n;
+    const double *x = c.x;
     if (!(f <= x[n - 1] * (1 + 1e-12))) return false;
-#define AT(i) (((size_t)(i) * no + out) * 2 + pad)
+#define AT(i) ((size_t)(i) * c.stride)
     if (f <= x[0]) {
         /* below the band: the quasi-static limit of a response per pad
          * displacement (acceleration and dynamic load vanish as f^2) */
         if (x[0] > t->low_band_max) return false;
         double r = x[0] > 0 ? f / x[0] : 1;
-        *H = t->H[AT(0)] * r * r;
-        *coh = t->coh[AT(0)];
+        *H = c.H[AT(0)] * r * r;
+        *coh = c.coh[AT(0)];
         return true;
     }
     int lo = 0, hi = n - 1;
@@ -38,8 +58,8 @@ bool rc_rig_interp(const rc_rig_test *t, int out, int pad, double f, double comp
         else hi = mid;
     }
     double s = (f - x[lo]) / (x[hi] - x[lo]);
-    *H = geometric(t->H[AT(lo)], t->H[AT(hi)], s);
-    *coh = t->coh[AT(lo)] + s * (t->coh[AT(hi)] - t->coh[AT(lo)]);
+    *H = geometric(c.H[AT(lo)], c.H[AT(hi)], s);
+    *coh = c.coh[AT(lo)] + s * (c.coh[AT(hi)] - c.coh[AT(lo)]);
 #undef AT
     return true;
 }

@@ -30,9 +30,17 @@ void rc_rig_test_free(rc_rig_test *t)
     free(t->freq);
     free(t->H);
     free(t->coh);
+    free(t->measured);
+    free(t->ch_freq);
+    free(t->ch_H);
+    free(t->ch_coh);
     t->freq = NULL;
     t->H = NULL;
     t->coh = NULL;
+    t->measured = NULL;
+    t->ch_freq = NULL;
+    t->ch_H = NULL;
+    t->ch_coh = NULL;
 }
 
 static bool is_load(const char *name)
@@ -191,6 +199,100 @@ static bool same_axis(const rc_fn_record *a, const rc_fn_record *b)
     return true;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The common axis: every channel's frequencies inside the band all of them cover, sorted, once each. */
+static bool common_axis(rc_loader *L, const rc_fn_record *const *rec, int nch, const char *const *what, rc_rig_test *t)
+{
+    int wlo = 0, whi = 0, total = 0;
+    for (int q = 0; q < nch; q++) {
+        if (rec[q]->x[0] > rec[wlo]->x[0]) wlo = q;
+        if (rec[q]->x[rec[q]->n - 1] < rec[whi]->x[rec[whi]->n - 1]) whi = q;
+        total += rec[q]->n;
+    }
+    double lo = rec[wlo]->x[0], hi = rec[whi]->x[rec[whi]->n - 1];
+    if (!(lo < hi)) {
+        rc_node m = rc_file_mark(rec[wlo]->file, rec[wlo]->line, 1);
+        rc_err(L, &m, "%s: expected frequencies overlapping those of every other FRF, found %g-%g Hz against %g-%g Hz (%s)",
+               what[wlo], lo, rec[wlo]->x[rec[wlo]->n - 1], rec[whi]->x[0], hi, what[whi]);
+        return false;
+    }
+    t->freq = malloc((size_t)total * sizeof *t->freq);
+    if (!t->freq) return false;
+    int n = 0;
+    for (int q = 0; q < nch; q++)
+        for (int i = 0; i < rec[q]->n; i++)
+            if (rec[q]->x[i] >= lo && rec[q]->x[i] <= hi) t->freq[n++] = rec[q]->x[i];
+    qsort(t->freq, (size_t)n, sizeof *t->freq, cmp_double);
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        if (k == 0 || t->freq[i] - t->freq[k - 1] > 1e-9 * fmax(1, t->freq[i])) t->freq[k++] = t->freq[i];
+    t->n_f = k;
+    return true;
+}
+
+/* Whether channel (o, k) was measured at f. */
+static bool measured_at(const rc_rig_test *t, int q, double f)
+{
+    const double *x = t->ch_freq + t->ch_off[q];
+    int lo = 0, hi = t->ch_off[q + 1] - t->ch_off[q] - 1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        if (fabs(x[mid] - f) <= 1e-9 * fmax(1, f)) return true;
+        if (x[mid] < f) lo = mid + 1;
+        else hi = mid - 1;
+    }
+    return false;
+}
+
+/* Each channel on its own axis (converted, signed), then every channel on the common axis. */
+static void fill_channels(rc_loader *L, const rc_fn_list *l, const channel_map *map, const int *order, int (*rec)[2],
+                          int (*crec)[2], bool csv, rc_rig_test *t)
+{
+    int n = t->n_out;
+    t->ch_off[0] = 0;
+    for (int q = 0; q < 2 * n; q++) t->ch_off[q + 1] = t->ch_off[q] + l->rec[rec[q / 2][q % 2]].n;
+    size_t total = (size_t)t->ch_off[2 * n], cells = (size_t)t->n_f * n * 2;
+    t->ch_freq = malloc(total * sizeof *t->ch_freq);
+    t->ch_H = malloc(total * sizeof *t->ch_H);
+    t->ch_coh = malloc(total * sizeof *t->ch_coh);
+    t->H = malloc(cells * sizeof *t->H);
+    t->coh = malloc(cells * sizeof *t->coh);
+    t->measured = malloc(cells);
+    if (!t->ch_freq || !t->ch_H || !t->ch_coh || !t->H || !t->coh || !t->measured) { rc_nomem(L); return; }
+    for (int j = 0; j < n; j++) {
+        const channel *c = &map->out[order[j]];
+        snprintf(t->out_name[j], RC_RIG_NAME, "%s", c->name);
+        for (int k = 0; k < 2; k++) {
+            const rc_fn_record *r = &l->rec[rec[j][k]];
+            int a = t->ch_off[j * 2 + k];
+            memcpy(t->ch_freq + a, r->x, (size_t)r->n * sizeof *r->x);
+            if (!convert(L, r, c->name, t->ch_H + a)) continue;
+            double sign = csv ? 1 : (r->resp_dir < 0 ? -1 : 1) * (r->ref_dir < 0 ? -1 : 1);
+            const rc_fn_record *cr = crec[j][k] >= 0 ? &l->rec[crec[j][k]] : NULL;
+            t->has_coherence |= cr != NULL;
+            for (int i = 0; i < r->n; i++) {
+                t->ch_H[a + i] *= sign;
+                t->ch_coh[a + i] = cr ? fmin(1, creal(cr->y[i])) : 1;
+            }
+        }
+    }
+    if (L->errors || L->nomem) return;
+    bool everywhere = true;
+    for (int i = 0; i < t->n_f; i++)
+        for (int q = 0; q < 2 * n; q++) {
+            size_t at = (size_t)i * n * 2 + q;
+            rc_rig_interp(t, q / 2, q % 2, t->freq[i], &t->H[at], &t->coh[at]);
+            t->measured[at] = measured_at(t, q, t->freq[i]);
+            everywhere &= t->measured[at];
+        }
+    if (everywhere) { free(t->measured); t->measured = NULL; }
+}
+
 /* Fill t's arrays from the records, in map order (accelerations, then tyre loads). */
 static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, bool csv, const rc_node *at,
                      rc_rig_test *t)
@@ -211,8 +313,10 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
                            !sx && !sz ? "both" : !sx ? "saddle_x" : "saddle_z");
     if (loads == 1) rc_err(L, at, "outputs: expected both front_tyre_load and rear_tyre_load or neither, found one");
     if (L->errors || L->nomem) return;
-    const rc_fn_record *axis = NULL;
     int rec[RC_FRF_MAX_OUT][2], crec[RC_FRF_MAX_OUT][2];
+    const rc_fn_record *chan[RC_FRF_MAX_OUT * 2] = { 0 };
+    char names[RC_FRF_MAX_OUT * 2][RC_RIG_NAME + 8];
+    const char *what[RC_FRF_MAX_OUT * 2];
     static const char *const pads[2] = { "front", "rear" };
     for (int j = 0; j < n; j++) {
         const channel *c = &map->out[order[j]];
@@ -230,50 +334,25 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
                             map->pad[k].node, "XYZ"[map->pad[k].dir - 1], pads[k]);
             } else {
                 const rc_fn_record *r = &l->rec[rec[j][k]];
-                if (!axis) axis = r;
-                else if (!same_axis(r, axis)) {
-                    rc_node m = rc_file_mark(r->file, r->line, 1);
-                    rc_err(L, &m, "%s %s: expected the frequencies of the FRF at line %d (%d points), found %d points or other values",
-                           c->name, pads[k], axis->line, axis->n, r->n);
+                chan[j * 2 + k] = r;
+                snprintf(names[j * 2 + k], sizeof names[0], "%s %s", c->name, pads[k]);
+                what[j * 2 + k] = names[j * 2 + k];
+                /* a coherence goes with its own FRF's frequencies */
+                if (crec[j][k] >= 0 && !same_axis(&l->rec[crec[j][k]], r)) {
+                    const rc_fn_record *cr = &l->rec[crec[j][k]];
+                    rc_node m = rc_file_mark(cr->file, cr->line, 1);
+                    rc_err(L, &m, "coherence of %s: expected the frequencies of its FRF at line %d (%d points), found %d points "
+                           "or other values", names[j * 2 + k], r->line, r->n, cr->n);
                 }
-            }
-            if (crec[j][k] >= 0 && axis && !same_axis(&l->rec[crec[j][k]], axis)) {
-                const rc_fn_record *r = &l->rec[crec[j][k]];
-                rc_node m = rc_file_mark(r->file, r->line, 1);
-                rc_err(L, &m, "coherence of %s: expected the frequencies of the FRFs (%d points), found %d points or other values",
-                       c->name, axis->n, r->n);
             }
         }
     }
-    if (L->errors || L->nomem || !axis) return;
-    t->n_f = axis->n;
+    if (L->errors || L->nomem) return;
     t->n_out = n;
     t->n_acc = n - loads;
     t->tyre_loads = loads > 0;
-    size_t cells = (size_t)t->n_f * n * 2;
-    t->freq = malloc((size_t)t->n_f * sizeof *t->freq);
-    t->H = malloc(cells * sizeof *t->H);
-    t->coh = malloc(cells * sizeof *t->coh);
-    double complex *y = malloc((size_t)t->n_f * sizeof *y);
-    if (!t->freq || !t->H || !t->coh || !y) { free(y); rc_nomem(L); return; }
-    memcpy(t->freq, axis->x, (size_t)t->n_f * sizeof *t->freq);
-    for (int j = 0; j < n; j++) {
-        const channel *c = &map->out[order[j]];
-        snprintf(t->out_name[j], RC_RIG_NAME, "%s", c->name);
-        for (int k = 0; k < 2; k++) {
-            const rc_fn_record *r = &l->rec[rec[j][k]];
-            if (!convert(L, r, c->name, y)) continue;
-            double sign = csv ? 1 : (r->resp_dir < 0 ? -1 : 1) * (r->ref_dir < 0 ? -1 : 1);
-            const rc_fn_record *cr = crec[j][k] >= 0 ? &l->rec[crec[j][k]] : NULL;
-            t->has_coherence |= cr != NULL;
-            for (int i = 0; i < t->n_f; i++) {
-                size_t q = ((size_t)i * n + j) * 2 + k;
-                t->H[q] = sign * y[i];
-                t->coh[q] = cr ? fmin(1, creal(cr->y[i])) : 1;
-            }
-        }
-    }
-    free(y);
+    if (common_axis(L, chan, 2 * n, what, t)) fill_channels(L, l, map, order, rec, crec, csv, t);
+    else if (!L->errors) rc_nomem(L);
 }
 
 rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags)

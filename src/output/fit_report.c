@@ -59,14 +59,16 @@ static void residual_panel(rc_panel *p, const rc_fit_result *r, int k, double *x
     for (int s = 0; s < 2; s++) {
         for (int i = 0; i < r->n_f; i++) {
             double sum = 0;
+            int used = 0;   /* the outputs fitted at this frequency (weight > 0) */
             for (int o = 0; o < r->n_out; o++) {
                 size_t q = ((size_t)i * r->n_out + o) * 2 + k;
                 double complex ratio = r->H_meas[q] != 0 && H[s][q] != 0 ? H[s][q] / r->H_meas[q] : 1;
                 double lm = log(cabs(ratio)), ph = carg(ratio);
                 sum += r->weight[q] * (lm * lm + ph * ph);
+                used += r->weight[q] > 0;
             }
             x[i] = r->freq[i];
-            y[i] = sqrt(sum / (2.0 * r->n_out));
+            y[i] = used ? sqrt(sum / (2.0 * used)) : 0;
         }
         rc_panel_series(p, label[s], r->n_f, x, y, s + 1, s ? RC_LINE_SOLID : RC_LINE_DASHED);
     }

@@ -211,6 +211,70 @@ p = run([rc, "fit", start, "--frf", os.path.join(tmp, "noisy.yaml"), "--vary", "
 if "did you mean 'stiffness'" not in p.stderr or os.path.exists(out):
     fail(f"fit with a misspelt path: {p.stderr}")
 
+# Channels on their own frequency axes: the noisy test (0.1-25 Hz every 0.1 Hz)
+# with its saddle_z FRFs and coherences (node 1, direction 3) taken from a
+# second synthetic test on 0.15-22.9 Hz every 0.13 Hz (seed 2). The usable band
+# is the intersection, 0.15-22.9 Hz; each channel is interpolated from its own
+# points; fit uses each channel's measured points only.
+def uff_datasets(path):
+    text, out, cur = open(path).read().split("\n"), [], None
+    for line in text:
+        if line.strip() == "-1":
+            if cur is None:
+                cur = []
+            else:
+                out.append(cur)
+                cur = None
+        elif cur is not None:
+            cur.append(line)
+    return out
+
+def is_saddle_z(ds):
+    f = ds[6].split()
+    return ds[0].strip() == "58" and f[5] == "1" and f[6] in ("3", "-3")
+
+other = synth_test("axis-b", "--fmin", "0.15", "--df", "0.13", "--fmax", "22.9", "--seed", "2")
+a_sets = [d for d in uff_datasets(os.path.join(tmp, "noisy.uff")) if not is_saddle_z(d)]
+b_sets = [d for d in uff_datasets(os.path.join(tmp, "axis-b.uff")) if is_saddle_z(d)]
+with open(os.path.join(tmp, "two-axes.uff"), "w") as f:
+    for d in a_sets + b_sets:
+        f.write("    -1\n" + "\n".join(d) + "\n    -1\n")
+open(os.path.join(tmp, "two-axes.yaml"), "w").write(open(test).read().replace("data: noisy.uff", "data: two-axes.uff"))
+two = os.path.join(tmp, "two-axes.yaml")
+out = os.path.join(tmp, "frf-two-axes")
+if not run([rc, "analyze", "--frf", two, *missions, "-o", out]).returncode:
+    res = json.load(open(os.path.join(out, "results.json")))
+    band = res["measured"]["band_hz"]
+    if [round(x, 9) for x in band] != [0.15, 22.9]:
+        fail(f"two axes: band {band}, expected the intersection [0.15, 22.9]")
+    got = indices(out)
+    for m in ("uniform", "mean-speed"):
+        for key in ("I0 [m/s^2/sqrt(m^3)]", "Q0"):
+            close(float(got[m][key]), float(model[m][key]), f"two axes {m} {key}", 5e-3)
+    print("two axes: I0 uniform %s (model %s)" % (got["uniform"]["I0 [m/s^2/sqrt(m^3)]"], model["uniform"]["I0 [m/s^2/sqrt(m^3)]"]))
+refused([rc, "analyze", "--frf", two, *missions, "--fmax", "23"], "two axes beyond the intersection", "not extrapolated")
+out = os.path.join(tmp, "fit-two-axes")
+if not run([rc, "fit", start, "--frf", two, *vary, "-o", out]).returncode:
+    fit = json.load(open(os.path.join(out, "fit.json")))
+    # residuals at measured points only: 14 channels x 228 points of 0.2-22.9 Hz (every 0.1 Hz) and the two
+    # saddle_z channels x 176 points of 0.15-22.9 Hz (every 0.13 Hz), two residuals each
+    if fit["residuals"] != 2 * (14 * 228 + 2 * 176):
+        fail(f"two axes: fit used {fit['residuals']} residuals, expected {2 * (14 * 228 + 2 * 176)}")
+    for par in fit["parameters"]:
+        if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
+            fail(f"two axes fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
+    if not abs(fit["weighted_rms"] - 0.1118) <= 0.01:
+        fail(f"two axes: weighted rms residual {fit['weighted_rms']:.4g}, expected the noise level 0.112 +- 0.01")
+# axes that do not overlap: refused
+synth_test("axis-c", "--fmin", "26", "--fmax", "30", "--seed", "3")
+c_sets = [d for d in uff_datasets(os.path.join(tmp, "axis-c.uff")) if is_saddle_z(d)]
+with open(os.path.join(tmp, "no-overlap.uff"), "w") as f:
+    for d in a_sets + c_sets:
+        f.write("    -1\n" + "\n".join(d) + "\n    -1\n")
+open(os.path.join(tmp, "no-overlap.yaml"), "w").write(open(test).read().replace("data: noisy.uff", "data: no-overlap.uff"))
+refused([rc, "analyze", "--frf", os.path.join(tmp, "no-overlap.yaml"), *missions], "axes without overlap",
+        "expected frequencies overlapping those of every other FRF")
+
 # Indexed parameter paths (the design studies' geometry.swingarm_pivot[1],
 # suspension.rear.curve[2][1]): tests/data/progressive-rear.yaml fitted to the
 # synthetic test of tests/data/rig/progressive-perturbed.yaml, whose moved
