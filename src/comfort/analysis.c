@@ -319,7 +319,10 @@ static rc_status reference_frf(const rc_frf_source *src, const rc_analysis_optio
         r->band[1] = t->freq[t->n_f - 1];
         snprintf(r->source_name, sizeof r->source_name, "%s", t->name);
         if (opt->relinearize) {
-            snprintf(why, n, "--relinearize needs a vehicle model, not measured FRFs");
+            /* a rig test is one FRF at one pad speed: there is no model to linearise at the quadrature's speeds */
+            snprintf(why, n, "--relinearize needs a vehicle model, not measured FRFs: it linearises the model again at "
+                     "every speed node of each mission, and %s is one measurement at one pad speed (%g m/s); fit a model "
+                     "to it (ridecomfort fit) and analyze fitted.yaml with --relinearize", t->name, t->speed);
             return RC_ERR_INPUT;
         }
     }

@@ -118,7 +118,9 @@ def refused(args, what, needle):
         fail(f"{what}: stderr lacks '{needle}':\n{p.stderr}")
 
 refused([rc, "analyze", "--frf", test, *missions, "--fmax", "30"], "beyond the band", "not extrapolated")
-refused([rc, "analyze", "--frf", test, *missions, "--relinearize"], "relinearize", "needs a vehicle model")
+refused([rc, "analyze", "--frf", test, *missions, "--relinearize"], "relinearize",
+        "needs a vehicle model, not measured FRFs: it linearises the model again at every speed node of each mission, "
+        "and noisy is one measurement at one pad speed (20 m/s)")
 refused([rc, "analyze", "--frf", test, truth, *missions], "both sources", "not both")
 refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/wrong-count.yaml"), *missions],
         "malformed UFF", "wrong-count.uff:16:1: error: UFF 58 record 12: expected 12 values")
