@@ -5,8 +5,8 @@
 #      result, and the next run removes what the killed one left;
 #   2. SIGTERM: the run removes its own staging directory;
 #   3. a second run on a locked DIR fails at once with a clear message (a run
-#      in the background for report; for fit, which locks only once its
-#      result is computed, the lock held by flock(1) as a run holds it);
+#      in the background holds the lock from its start, fit and report alike),
+#      in much less time than a run that does its work;
 #   4. a full file system (a small tmpfs; needs mount, skipped with a message
 #      otherwise): the error names the reason, DIR is intact, nothing is left;
 #   5. a non-empty directory that is not a previous result is never replaced.
@@ -83,15 +83,10 @@ status=$?
 [ -z "$(leftovers "$tmp" out)" ] || { echo "FAIL: SIGTERM left $(leftovers "$tmp" out)"; fail=1; }
 diff -r "$tmp/ref" "$tmp/out" >/dev/null || { echo "FAIL: SIGTERM: the directory is not complete"; fail=1; }
 
-# 3. a second run on a directory being written fails at once (fit holds the
-# lock only while it writes: flock(1) holds it for the whole check instead)
-if [ "$cmd" = fit ]; then
-    flock "$tmp/.out.lock" sleep 2 &
-    sleep 0.5
-else
-    report_bg "$tmp/out" &
-    sleep "$(calc "$duration / 4")"
-fi
+# 3. a second run on a directory being written fails at once: the first one
+# holds the lock from its start (fit too: it locks before fitting)
+report_bg "$tmp/out" &
+sleep "$(calc "$duration / 4")"
 pid=$!
 s0=$(date +%s.%N)
 report "$tmp/out" 2>"$tmp/err"
@@ -100,7 +95,10 @@ s1=$(date +%s.%N)
 wait "$pid"
 [ "$status" -eq 1 ] || { echo "FAIL: second run on a locked directory: exit $status, expected 1"; fail=1; }
 grep -q "being written by another ridecomfort run" "$tmp/err" || { echo "FAIL: lock message"; cat "$tmp/err"; fail=1; }
-[ "$(calc "($s1 - $s0) < 1")" = 1 ] || { echo "FAIL: the second run did not fail at once"; fail=1; }
+# "at once": in less than half the time of a run that does its work (a
+# bound relative to this machine's own run, so load and sanitizers scale both)
+[ "$(calc "($s1 - $s0) < $duration / 2")" = 1 ] ||
+    { echo "FAIL: the second run did not fail at once ($(calc "$s1 - $s0") s, a run takes $duration s)"; fail=1; }
 
 # 5. someone else's directory is never replaced
 mkdir "$tmp/mine" && echo data >"$tmp/mine/notes.txt"

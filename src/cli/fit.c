@@ -312,9 +312,10 @@ static int write_json(const fit_cli *o, const char *dir, const rc_fit_result *r,
     return rc_out_commit(&of);
 }
 
-/* Everything into a staging tree swapped in for o->dir when complete (output.h):
- * the fit is computed first, so an input error leaves no trace at all. */
-static int write_outputs(const fit_cli *o, const rc_vehicle_source *src, const rc_fit_result *r, const rc_rig_test *t)
+/* Everything into the staging tree of od (output.h), swapped in for o->dir
+ * by the caller when complete. */
+static int write_outputs(const fit_cli *o, rc_outdir *od, const rc_vehicle_source *src, const rc_fit_result *r,
+                         const rc_rig_test *t)
 {
     char date[16];
     report_date(o->date, o->frf, date);
@@ -326,9 +327,6 @@ static int write_outputs(const fit_cli *o, const rc_vehicle_source *src, const r
         fprintf(stderr, "ridecomfort fit: error: %s: %s\n", o->vehicle, rc_status_str(st));
         return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
     }
-    rc_outdir *od = NULL;
-    int rc = rc_cli_outdir_begin(o->dir, &od);
-    if (rc) return rc;
     const char *dir = rc_outdir_path(od);
     int bad = write_yaml(o, dir, r, t, src) != 0;
     if (!bad) bad = write_json(o, dir, r, t) != 0;
@@ -338,10 +336,7 @@ static int write_outputs(const fit_cli *o, const rc_vehicle_source *src, const r
         snprintf(what, sizeof what, "cannot write the results in %s", o->dir);
         rc_cli_write_error(what);
     }
-    rc = rc_cli_outdir_end(od, bad ? RC_EXIT_FAIL : RC_EXIT_OK);
-    for (int j = 0; j < r->n_par && !rc; j++)
-        rc_cli_note("%s = %.6g +- %.3g (95 %%), start %.6g", r->par[j].path, r->value[j], r->ci95[j], r->start[j]);
-    return rc;
+    return bad ? RC_EXIT_FAIL : RC_EXIT_OK;
 }
 
 int rc_cli_fit(int argc, char **argv)
@@ -358,6 +353,15 @@ int rc_cli_fit(int argc, char **argv)
     rc = rc_cli_load_failed(o.vehicle, rc_vehicle_source_load(o.vehicle, &src, &d), &d);
     rc_diag_list_clear(&d);
     if (rc) { rc_rig_test_free(&t); return rc; }
+    /* the output directory is locked before the fit: a second run on it
+     * fails at once, not after its own fit (an input error found by the fit
+     * still leaves nothing: the staging tree is removed) */
+    rc_outdir *od = NULL;
+    if ((rc = rc_cli_outdir_begin(o.dir, &od))) {
+        rc_vehicle_source_destroy(src);
+        rc_rig_test_free(&t);
+        return rc;
+    }
     rc_fit_result *r = NULL;
     char why[600];
     rc_status st = rc_fit(src, &t, &o.fo, &r, &d, why, sizeof why);
@@ -367,7 +371,10 @@ int rc_cli_fit(int argc, char **argv)
         rc = st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
     }
     rc_diag_list_clear(&d);
-    if (!rc) rc = write_outputs(&o, src, r, &t);
+    if (!rc) rc = write_outputs(&o, od, src, r, &t);
+    rc = rc_cli_outdir_end(od, rc);
+    for (int j = 0; !rc && j < r->n_par; j++)
+        rc_cli_note("%s = %.6g +- %.3g (95 %%), start %.6g", r->par[j].path, r->value[j], r->ci95[j], r->start[j]);
     rc_fit_result_destroy(r);
     rc_vehicle_source_destroy(src);
     rc_rig_test_free(&t);

@@ -710,12 +710,13 @@ int rc_cli_optimize(int argc, char **argv)
     o.date = date;
     rc_opt_result res;
     path_log log = { 0 };
-    if (!rc) rc = search(&o, src, ms, &p, &res, &log);
-    if (!rc) {
+    /* locked before the search: a second run on DIR fails at once */
+    rc_outdir *od = NULL;
+    if (!rc && !(rc = rc_cli_outdir_begin(o.dir, &od))) {
+        rc = search(&o, src, ms, &p, &res, &log);
         outputs w = { &o, src, &base, &p, ms, &res, &log };
-        rc_outdir *od = NULL;
-        rc = rc_cli_outdir_begin(o.dir, &od);
-        if (!rc) rc = rc_cli_outdir_end(od, write_outputs(&w, rc_outdir_path(od)));
+        if (!rc) rc = write_outputs(&w, rc_outdir_path(od));
+        rc = rc_cli_outdir_end(od, rc);
     }
     free(log.e);
     rc_vehicle_source_destroy(src);
