@@ -36,7 +36,7 @@ test('outdir', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, 
 test('outdir-fit', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '8', 'fit'],
   suite : 'cli', timeout : 600)
 # allocation-failure sweeps (a -Dalloc_fail=true build): analyze, every one of
-# its allocations; report, every 250th
+# its allocations; report, every 250th; analyze --frf, every one
 if get_option('alloc_fail')
   test('alloc-fail-analyze', find_program('sh'),
     args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'analyze'],

@@ -70,7 +70,7 @@ static int quantize_one(const frames *f, int k, GifByteType **index, ColorMapObj
         int size = 256;
         cmap[k] = GifMakeMapObject(256, NULL);
         index[k] = malloc(np);
-        bad = !cmap[k] || !index[k];
+        bad = !cmap[k] || !index[k] ? 2 : 0; /* 2: out of memory */
         if (!bad) {
             pthread_mutex_lock(&quantize_lock);
             bad = GifQuantizeBuffer((unsigned)f->w, (unsigned)f->h, &size, R, G, B, index[k], cmap[k]->Colors) != GIF_OK;
@@ -107,7 +107,7 @@ static void quantize_loop(quantizer *q, bool wait)
     if (!R || !G || !B) {
         free(R); free(G); free(B);
         pthread_mutex_lock(&q->lock);
-        q->failed = 1;
+        q->failed = 2; /* out of memory */
         pthread_mutex_unlock(&q->lock);
         return;
     }
@@ -118,9 +118,10 @@ static void quantize_loop(quantizer *q, bool wait)
         if (q->next >= q->f->n || !q->ready[q->next]) { pthread_mutex_unlock(&q->lock); break; }
         int k = q->next++;
         pthread_mutex_unlock(&q->lock);
-        if (quantize_one(q->f, k, q->index, q->cmap, R, G, B) || gif_put_frame(q, k)) {
+        int e = quantize_one(q->f, k, q->index, q->cmap, R, G, B);
+        if (e || gif_put_frame(q, k)) {
             pthread_mutex_lock(&q->lock);
-            q->failed = 1;
+            if (q->failed != 2) q->failed = e == 2 ? 2 : 1;
             pthread_mutex_unlock(&q->lock);
         }
     }
@@ -325,15 +326,19 @@ typedef struct {
     const char *what;
     int first, step;
     const rc_anim_options *o;
+    bool nomem;               /* a frame's overlay text could not be laid out (rc_text_nomem of this thread) */
 } render_job;
 
 static void render_frames(render_job *j)
 {
+    rc_text_nomem = false;
     for (int k = j->first; k < j->fr->n; k += j->step) {
         j->render(j->r, k, j->fr->rgb[k], j->user);
         if (j->q) quantizer_frame_done(j->q, k);
         if (j->first == 0 && j->o->progress) j->o->progress(j->o->progress_user, j->what, k + 1, j->fr->n);
     }
+    j->nomem = rc_text_nomem;
+    rc_text_nomem = false;
 }
 
 static void *render_worker(void *arg)
@@ -359,10 +364,14 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     quantizer q = { .f = fr };
     q.index = calloc((size_t)fr->n, sizeof *q.index);
     q.cmap = calloc((size_t)fr->n, sizeof *q.cmap);
-    if (!q.index || !q.cmap) { free(q.index); free(q.cmap); return RC_ERR_NOMEM; }
+    q.ready = calloc((size_t)fr->n, sizeof *q.ready);
+    if (!q.index || !q.cmap || !q.ready) {
+        free(q.index); free(q.cmap); free(q.ready);
+        snprintf(why, n, "while drawing %s", base);
+        return RC_ERR_NOMEM;
+    }
     pthread_mutex_init(&q.lock, NULL);
     pthread_cond_init(&q.more, NULL);
-    q.ready = calloc((size_t)fr->n, sizeof *q.ready);
     char file[160];
     snprintf(file, sizeof file, "%s.%s", base, o->webp ? "webp" : "gif");
     rc_outfile gif_file;
@@ -388,6 +397,9 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     free(q.ready);
     pthread_mutex_destroy(&q.lock);
     pthread_cond_destroy(&q.more);
+    /* out of memory drawing a frame's text or quantising: nothing of this animation is written */
+    bool nomem = main_job.nomem || (helper && helper_job.nomem) || q.failed == 2;
+    if (nomem) q.failed = 1;
     int bad = 0;
     if (gif_ok) {
         int err;
@@ -408,6 +420,7 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     for (int k = 0; k < fr->n; k++) { free(q.index[k]); GifFreeMapObject(q.cmap[k]); }
     free(q.index);
     free(q.cmap);
+    if (nomem) { snprintf(why, n, "while drawing %s/%s", dir, file); return RC_ERR_NOMEM; }
     if (bad == -2) return RC_ERR_IO;
     if (bad) { snprintf(why, n, "cannot write %s/%s", dir, file); return RC_ERR_IO; }
     int nk = o->keyframes > 0 ? o->keyframes : 6, which[32];
@@ -421,7 +434,14 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
         labels[i] = lab[i];
     }
     snprintf(file, sizeof file, "%s-keyframes.png", base);
-    if (write_keyframes(fr, nk, labels, which, dir, file, tg->keyframes)) {
+    rc_text_nomem = false;
+    int kbad = write_keyframes(fr, nk, labels, which, dir, file, tg->keyframes);
+    if (rc_text_nomem) { /* a label could not be laid out */
+        rc_text_nomem = false;
+        snprintf(why, n, "while drawing %s/%s", dir, file);
+        return RC_ERR_NOMEM;
+    }
+    if (kbad) {
         snprintf(why, n, "cannot write %s/%s", dir, file);
         return RC_ERR_IO;
     }

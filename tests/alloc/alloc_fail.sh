@@ -10,7 +10,7 @@
 # a leak on the failure path is a failure.
 # Usage: alloc_fail.sh RIDECOMFORT-ALLOCFAIL SOURCE_DIR COMMAND [DENSE STRIDE]
 #   COMMAND: analyze (loading, analysis, results), report (also the template
-#   and the report), animate (mode and forced-response GIFs, 4 frames at
+#   and the report), animate (mode and forced-response GIFs, 8 frames at
 #   160x90), compare (two vehicles, the thresholds file) or frf (analyze of a
 #   rig test: the rig schema and its UFF file)
 set -u
@@ -24,7 +24,7 @@ run() {
     case $cmd in
     analyze) $vg "$rc" analyze "$v" --mission "$m" -o "$tmp/out" ;;
     report) $vg "$rc" report "$v" --mission "$m" --no-animations --date 2026-01-01 -q -o "$tmp/out" ;;
-    animate) $vg "$rc" animate "$v" --frames 4 --size 160x90 -q -o "$tmp/out" ;;
+    animate) $vg "$rc" animate "$v" --frames 8 --size 160x90 -q -o "$tmp/out" ;;
     compare) $vg "$rc" compare "$v" "$src/vehicles/scooter150-soft-front.yaml" --mission "$m" \
         --thresholds "$src/vehicles/thresholds.yaml" --date 2026-01-01 -q -o "$tmp/out" ;;
     frf) $vg "$rc" analyze --frf "$src/vehicles/rig/scooter150-rig.yaml" --mission "$m" -o "$tmp/out" ;;
