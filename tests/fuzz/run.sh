@@ -3,6 +3,7 @@
 # Run the libFuzzer harnesses of a -Dfuzz=true build for a fixed number of
 # executions each (CI), or as long a campaign as asked:
 #   tests/fuzz/run.sh BUILD_DIR RUNS [NAME ...]      (RUNS -1: until stopped)
+# RC_FUZZ_ARGS adds libFuzzer options (e.g. -max_total_time=SECONDS).
 # The corpus grows in BUILD_DIR/fuzz-corpus/NAME (seeded from the files below);
 # a crash, timeout or out-of-memory input is written to BUILD_DIR/fuzz-artifacts/
 # and ends the run with status 1: copy it into tests/fuzz/regressions/NAME/.
@@ -37,10 +38,12 @@ for n in $names; do
     done
     # -max_len 8 KiB: twice the largest shipped file; -timeout 10 s per input and
     # -rss_limit_mb 2048: the budget of issue 9's checks
+    start=$(date +%s)
+    # shellcheck disable=SC2086 # RC_FUZZ_ARGS: options split on blanks
     "$build/tests/fuzz/fuzz_$n" -runs="$runs" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
-        -artifact_prefix="$build/fuzz-artifacts/$n-" -print_final_stats=1 \
+        -artifact_prefix="$build/fuzz-artifacts/$n-" -print_final_stats=1 ${RC_FUZZ_ARGS:-} \
         "$corpus" 2>"$build/fuzz-$n.log" || {
         echo "fuzz_$n: FAILED (see $build/fuzz-$n.log and $build/fuzz-artifacts/)"; tail -n 30 "$build/fuzz-$n.log"; exit 1; }
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-$n.log")
-    echo "fuzz_$n: $execs executions, no crash, timeout or out-of-memory"
+    echo "fuzz_$n: $execs executions in $(($(date +%s) - start)) s, no crash, timeout or out-of-memory"
 done
