@@ -10,7 +10,10 @@ fuzz_seeds = {
   'template' : [src / 'templates', src / 'tests/data/bad-templates'],
   'thresholds' : [src / 'vehicles/thresholds.yaml', src / 'tests/data/bad-thresholds'],
   'rig' : [src / 'tests/data/rig', src / 'tests/data/bad-rig'],
-  'uff' : [src / 'tests/data/rig', src / 'tests/data/bad-rig'],
+  # seeds/uff: binary 58b copies of tests/data/rig's single-even (little endian),
+  # double-uneven (big endian, double) and velocity-coherence (little endian),
+  # written by binary58() of tests/rig/check_uff58b.py
+  'uff' : [src / 'tests/data/rig', src / 'tests/data/bad-rig', src / 'tests/fuzz/seeds/uff'],
 }
 # the rig harness links the measurement files its seed descriptions name
 fuzz_args = {

@@ -18,7 +18,8 @@ seeds() {
     speed_log) echo "$src/tests/data/missions $src/tests/data/bad-missions" ;;
     template) echo "$src/templates $src/tests/data/bad-templates" ;;
     thresholds) echo "$src/tests/data/bad-thresholds" ;;
-    rig|uff) echo "$src/tests/data/rig $src/tests/data/bad-rig" ;;
+    rig) echo "$src/tests/data/rig $src/tests/data/bad-rig" ;;
+    uff) echo "$src/tests/data/rig $src/tests/data/bad-rig $src/tests/fuzz/seeds/uff" ;;
     esac
 }
 mkdir -p "$build/fuzz-artifacts"
