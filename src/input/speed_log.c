@@ -38,6 +38,8 @@ static bool append(double **a, int n, int *cap, double x)
 
 /* A CSV speed log (m/s) turned into a histogram density; with a time column
  * or a sample rate, the timed samples too (into keep, when not NULL). */
+#define RC_LOG_MAX_COLUMNS 64
+
 void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const char *column, int n_bins,
                        rc_speed_density *d, bool have_min, bool have_max, const rc_speed_log_timing *timing,
                        rc_speed_log *keep)
@@ -55,18 +57,30 @@ void rc_read_speed_log(rc_loader *L, const rc_node *at, const char *csv, const c
     bool header_done = false;
     while (fgets(line, sizeof line, f)) {
         ln++;
+        size_t len = strlen(line);
+        if (len == sizeof line - 1 && line[len - 1] != '\n' && !feof(f)) {
+            rc_node tmp = { .file = file, .line = ln, .col = (int)sizeof line };
+            rc_err(L, &tmp, "speed log: expected lines of at most %d characters, found a longer one", (int)sizeof line - 2);
+            break;
+        }
         line[strcspn(line, "\r\n")] = 0;
         if (!line[0] || line[0] == '#') continue;
         /* split on commas */
-        char *fields[64];
+        char *fields[RC_LOG_MAX_COLUMNS];
         int nf = 0;
         char *p = line;
-        while (nf < 64) {
-            fields[nf++] = p;
+        for (;;) {
             char *c = strchr(p, ',');
-            if (!c) break;
+            if (nf == RC_LOG_MAX_COLUMNS) break;
+            fields[nf++] = p;
+            if (!c) { p = NULL; break; }
             *c = 0;
             p = c + 1;
+        }
+        if (p) {
+            rc_node tmp = { .file = file, .line = ln, .col = (int)(p - line) + 1 };
+            rc_err(L, &tmp, "speed log: expected at most %d columns, found more", RC_LOG_MAX_COLUMNS);
+            break;
         }
         if (!header_done) {
             header_done = true;

@@ -1,0 +1,2 @@
+speed: {distribution: log, file: log-long-line.csv, column: speed}
+road: {class: average}

@@ -1,0 +1,2 @@
+speed: {distribution: log, file: log-many-columns.csv, column: speed}
+road: {class: average}
