@@ -256,109 +256,150 @@ static void add_line(rc_renderer *r, rc_body_id b0, rc_vec2 p0, rc_body_id b1, r
     me->b0 = b0; me->b1 = b1; me->p0 = p0; me->p1 = p1; me->y = y;
 }
 
-/* The vehicle's geometry, in design coordinates, from the vehicle file. */
-static void build_vehicle(rc_renderer *r)
+/* The points the vehicle's geometry is built from, in design coordinates (m). */
+typedef struct {
+    const rc_vehicle *v;
+    double up[2], nrm[2];     /* along the steering axis and normal to it */
+    rc_vec2 fa, piv;          /* front axle, swingarm pivot */
+    double foot[2], head[2];  /* fork foot (axle less the offset), steering head */
+    rc_vec2 saddle, bar_p, foot_p;
+} vehicle_points;
+
+static vehicle_points vehicle_points_of(const rc_vehicle *v)
 {
-    const rc_vehicle *v = rc_model_vehicle(r->model);
-    mesh_data d = { 0 };
-    double Rf = v->front_wheel.radius, Rr = v->rear_wheel.radius, p = v->wheelbase;
-    double up[2] = { -sin(v->caster), cos(v->caster) }, nrm[2] = { cos(v->caster), sin(v->caster) };
-    rc_vec2 fa = rc_vehicle_front_axle(v);
-    double foot[2] = { fa.x - v->fork_offset * nrm[0], fa.z - v->fork_offset * nrm[1] };
-    double head[2] = { foot[0] + 0.62 * up[0], foot[1] + 0.62 * up[1] };
-    rc_vec2 piv = v->swingarm_pivot;
+    vehicle_points g = { .v = v, .up = { -sin(v->caster), cos(v->caster) }, .nrm = { cos(v->caster), sin(v->caster) } };
+    g.fa = rc_vehicle_front_axle(v);
+    g.foot[0] = g.fa.x - v->fork_offset * g.nrm[0];
+    g.foot[1] = g.fa.z - v->fork_offset * g.nrm[1];
+    g.head[0] = g.foot[0] + 0.62 * g.up[0];
+    g.head[1] = g.foot[1] + 0.62 * g.up[1];
+    g.piv = v->swingarm_pivot;
     int si = rc_vehicle_find_point(v, "saddle"), hi = rc_vehicle_find_point(v, "handlebar"), fi = rc_vehicle_find_point(v, "footpeg");
-    rc_vec2 saddle = v->points[si].position;
-    rc_vec2 bar_p = hi >= 0 ? v->points[hi].position : (rc_vec2){ head[0] - 0.1, head[1] + 0.1 };
-    rc_vec2 foot_p = fi >= 0 ? v->points[fi].position : (rc_vec2){ saddle.x + 0.3, 0.3 };
+    g.saddle = v->points[si].position;
+    g.bar_p = hi >= 0 ? v->points[hi].position : (rc_vec2){ g.head[0] - 0.1, g.head[1] + 0.1 };
+    g.foot_p = fi >= 0 ? v->points[fi].position : (rc_vec2){ g.saddle.x + 0.3, 0.3 };
+    return g;
+}
 
-    /* frame: body shell under the saddle, floorboard, leg shield along the steering axis, handlebar */
+/* frame: body shell under the saddle, floorboard, leg shield along the steering axis, handlebar */
+static void build_frame(rc_renderer *r, mesh_data *d, const vehicle_points *g)
+{
+    const rc_vec2 piv = g->piv, saddle = g->saddle, bar_p = g->bar_p;
     double floor_z = fmax(piv.z - 0.05, 0.22);
-    box(&d, 0.5 * (saddle.x - 0.25 + piv.x + 0.05), 0, 0.5 * (floor_z + saddle.z - 0.05),
+    box(d, 0.5 * (saddle.x - 0.25 + piv.x + 0.05), 0, 0.5 * (floor_z + saddle.z - 0.05),
         0.5 * (piv.x + 0.05 - (saddle.x - 0.25)) + 0.15, 0.14, 0.5 * (saddle.z - 0.05 - floor_z), 0);
-    bar(&d, piv.x - 0.05, floor_z, head[0] - 0.08, floor_z, 0, 0.18, 0.035);
-    bar(&d, head[0] - 0.1 * up[0] + 0.02, floor_z, head[0], head[1], 0, 0.2, 0.05);
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_FRAME, 0.78f, 0.12f, 0.10f);
-    box(&d, saddle.x, 0, saddle.z + 0.02, 0.24, 0.14, 0.04, 0);
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_FRAME, 0.15f, 0.15f, 0.16f);
+    bar(d, piv.x - 0.05, floor_z, g->head[0] - 0.08, floor_z, 0, 0.18, 0.035);
+    bar(d, g->head[0] - 0.1 * g->up[0] + 0.02, floor_z, g->head[0], g->head[1], 0, 0.2, 0.05);
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_FRAME, 0.78f, 0.12f, 0.10f);
+    box(d, saddle.x, 0, saddle.z + 0.02, 0.24, 0.14, 0.04, 0);
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_FRAME, 0.15f, 0.15f, 0.16f);
     double hb0[3] = { bar_p.x, -0.33, bar_p.z }, hb1[3] = { bar_p.x, 0.33, bar_p.z };
-    cylinder(&d, hb0, hb1, 0.014, 10);
-    double st0[3] = { head[0], 0, head[1] }, st1[3] = { bar_p.x, 0, bar_p.z };
-    cylinder(&d, st0, st1, 0.02, 10);
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_FRAME, 0.2f, 0.2f, 0.22f);
+    cylinder(d, hb0, hb1, 0.014, 10);
+    double st0[3] = { g->head[0], 0, g->head[1] }, st1[3] = { bar_p.x, 0, bar_p.z };
+    cylinder(d, st0, st1, 0.02, 10);
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_FRAME, 0.2f, 0.2f, 0.22f);
+}
 
-    /* rider: torso, head, thighs, shins, arms */
+/* rider: torso, head, thighs, shins, arms */
+static void build_rider(rc_renderer *r, mesh_data *d, const vehicle_points *g)
+{
+    const rc_vec2 saddle = g->saddle, bar_p = g->bar_p, foot_p = g->foot_p;
     double hip[3] = { saddle.x - 0.04, 0, saddle.z + 0.08 };
     double sh[3] = { hip[0] + 0.06, 0, hip[2] + 0.48 };
     double knee[2] = { foot_p.x - 0.02, saddle.z + 0.02 };
     for (int side = -1; side <= 1; side += 2) {
         double y = 0.11 * side;
         double a[3] = { hip[0], y, hip[2] }, k[3] = { knee[0], y, knee[1] }, f[3] = { foot_p.x + 0.04, y, foot_p.z + 0.05 };
-        cylinder(&d, a, k, 0.065, 12);
-        cylinder(&d, k, f, 0.05, 12);
+        cylinder(d, a, k, 0.065, 12);
+        cylinder(d, k, f, 0.05, 12);
         double s0[3] = { sh[0], 0.2 * side, sh[2] - 0.03 }, el[3] = { 0.5 * (sh[0] + bar_p.x), 0.25 * side, 0.5 * (sh[2] + bar_p.z) - 0.06 };
         double hnd[3] = { bar_p.x, 0.28 * side, bar_p.z };
-        cylinder(&d, s0, el, 0.04, 10);
-        cylinder(&d, el, hnd, 0.035, 10);
+        cylinder(d, s0, el, 0.04, 10);
+        cylinder(d, el, hnd, 0.035, 10);
     }
-    cylinder(&d, hip, sh, 0.15, 16);
-    sphere(&d, sh[0] + 0.03, 0, sh[2] + 0.13, 0.11, 16, 10);
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_FRAME, 0.22f, 0.36f, 0.62f);
+    cylinder(d, hip, sh, 0.15, 16);
+    sphere(d, sh[0] + 0.03, 0, sh[2] + 0.13, 0.11, 16, 10);
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_FRAME, 0.22f, 0.36f, 0.62f);
+}
 
-    /* fork stanchions (frame) and sliders (fork), both sides */
+/* fork stanchions (frame) and sliders (fork), both sides */
+static void build_fork(rc_renderer *r, mesh_data *d, const vehicle_points *g)
+{
+    const double *up = g->up, *foot = g->foot, *head = g->head;
     for (int side = -1; side <= 1; side += 2) {
         double y = 0.085 * side;
         double a[3] = { head[0], y, head[1] }, b[3] = { foot[0] + 0.24 * up[0], y, foot[1] + 0.24 * up[1] };
-        cylinder(&d, a, b, 0.02, 12);
+        cylinder(d, a, b, 0.02, 12);
     }
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_FRAME, 0.8f, 0.8f, 0.82f);
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_FRAME, 0.8f, 0.8f, 0.82f);
     for (int side = -1; side <= 1; side += 2) {
         double y = 0.085 * side;
         double a[3] = { foot[0] - 0.02 * up[0], y, foot[1] - 0.02 * up[1] }, b[3] = { foot[0] + 0.3 * up[0], y, foot[1] + 0.3 * up[1] };
-        cylinder(&d, a, b, 0.028, 12);
-        double ax[3] = { fa.x, y, fa.z };
+        cylinder(d, a, b, 0.028, 12);
+        double ax[3] = { g->fa.x, y, g->fa.z };
         double ft[3] = { foot[0], y, foot[1] };
-        cylinder(&d, ft, ax, 0.02, 8);
+        cylinder(d, ft, ax, 0.02, 8);
     }
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_FORK, 0.25f, 0.25f, 0.27f);
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_FORK, 0.25f, 0.25f, 0.27f);
+}
 
-    /* swingarm or engine unit */
+/* swingarm or engine unit, and the shock: body (from the upper mount) and rod
+ * (to the lower), stretching; the separate damper likewise */
+static void build_rear(rc_renderer *r, mesh_data *d, const vehicle_points *g)
+{
+    const rc_vehicle *v = g->v;
+    const rc_vec2 piv = g->piv;
+    double Rr = v->rear_wheel.radius;
     bool engine = v->swingarm.mass > 12;
     if (engine) {
         double len = piv.x;
-        box(&d, 0.5 * piv.x, 0.12, 0.5 * (piv.z + Rr), 0.5 * len + 0.06, 0.07, 0.06 + 0.5 * fabs(piv.z - Rr), atan2(piv.z - Rr, piv.x));
-        box(&d, 0.65 * piv.x, -0.05, piv.z - 0.04, 0.2 * len + 0.05, 0.12, 0.09, 0);
+        box(d, 0.5 * piv.x, 0.12, 0.5 * (piv.z + Rr), 0.5 * len + 0.06, 0.07, 0.06 + 0.5 * fabs(piv.z - Rr), atan2(piv.z - Rr, piv.x));
+        box(d, 0.65 * piv.x, -0.05, piv.z - 0.04, 0.2 * len + 0.05, 0.12, 0.09, 0);
     } else {
-        for (int side = -1; side <= 1; side += 2) bar(&d, 0, Rr, piv.x, piv.z, 0.1 * side, 0.02, 0.035);
+        for (int side = -1; side <= 1; side += 2) bar(d, 0, Rr, piv.x, piv.z, 0.1 * side, 0.02, 0.035);
     }
-    add_mesh(r, &d, ATTACH_BODY, RC_BODY_SWINGARM, 0.45f, 0.46f, 0.48f);
-
-    /* shock: body (from the upper mount) and rod (to the lower), stretching; spring coil on the body */
+    add_mesh(r, d, ATTACH_BODY, RC_BODY_SWINGARM, 0.45f, 0.46f, 0.48f);
     double ysh = engine ? -0.14 : 0;
     add_line(r, RC_BODY_FRAME, v->rear.upper_mount, RC_BODY_SWINGARM, v->rear.lower_mount, ysh, 0.022, 0.85f, 0.65f, 0.05f);
     add_line(r, RC_BODY_SWINGARM, v->rear.lower_mount, RC_BODY_FRAME, v->rear.upper_mount, ysh, 0.011, 0.8f, 0.8f, 0.82f);
     if (v->rear.separate_damper)
         add_line(r, RC_BODY_FRAME, v->rear.damper_upper_mount, RC_BODY_SWINGARM, v->rear.damper_lower_mount, -ysh,
                  0.016, 0.3f, 0.3f, 0.32f);
+}
 
-    /* wheels: tyre, rim, hub, spokes */
+/* wheels: tyre, rim, hub, spokes */
+static void build_wheels(rc_renderer *r, mesh_data *d, const rc_vehicle *v)
+{
     const rc_wheel *wh[2] = { &v->rear_wheel, &v->front_wheel };
     rc_body_id wb[2] = { RC_BODY_REAR_WHEEL, RC_BODY_FRONT_WHEEL };
-    double cx[2] = { 0, p }, cz[2] = { Rr, Rf };
+    double cx[2] = { 0, v->wheelbase }, cz[2] = { v->rear_wheel.radius, v->front_wheel.radius };
     for (int k = 0; k < 2; k++) {
         double R = wh[k]->radius, tr = 0.055;
-        torus(&d, cx[k], cz[k], R - tr, tr, 40, 10);
-        add_mesh(r, &d, ATTACH_BODY, wb[k], 0.08f, 0.08f, 0.09f);
+        torus(d, cx[k], cz[k], R - tr, tr, 40, 10);
+        add_mesh(r, d, ATTACH_BODY, wb[k], 0.08f, 0.08f, 0.09f);
         double a[3] = { cx[k], -0.045, cz[k] }, b[3] = { cx[k], 0.045, cz[k] };
-        torus(&d, cx[k], cz[k], R - 2 * tr, 0.012, 32, 4);
+        torus(d, cx[k], cz[k], R - 2 * tr, 0.012, 32, 4);
         for (int s = 0; s < 5; s++) {
             double ang = 2 * M_PI * s / 5;
-            bar(&d, cx[k], cz[k], cx[k] + (R - 2 * tr) * cos(ang), cz[k] + (R - 2 * tr) * sin(ang), 0, 0.012, 0.012);
+            bar(d, cx[k], cz[k], cx[k] + (R - 2 * tr) * cos(ang), cz[k] + (R - 2 * tr) * sin(ang), 0, 0.012, 0.012);
         }
-        add_mesh(r, &d, ATTACH_BODY, wb[k], 0.72f, 0.72f, 0.74f);
-        cylinder(&d, a, b, 0.045, 16);
-        add_mesh(r, &d, ATTACH_BODY, wb[k], 0.85f, 0.12f, 0.85f); /* magenta hubs: the tests find them */
+        add_mesh(r, d, ATTACH_BODY, wb[k], 0.72f, 0.72f, 0.74f);
+        cylinder(d, a, b, 0.045, 16);
+        add_mesh(r, d, ATTACH_BODY, wb[k], 0.85f, 0.12f, 0.85f); /* magenta hubs: the tests find them */
     }
+}
+
+/* The vehicle's geometry, in design coordinates, from the vehicle file. */
+static void build_vehicle(rc_renderer *r)
+{
+    const rc_vehicle *v = rc_model_vehicle(r->model);
+    const vehicle_points g = vehicle_points_of(v);
+    mesh_data d = { 0 };
+    build_frame(r, &d, &g);
+    build_rider(r, &d, &g);
+    build_fork(r, &d, &g);
+    build_rear(r, &d, &g);
+    build_wheels(r, &d, v);
 }
 
 static void mat_mul(const float a[16], const float b[16], float out[16])
@@ -434,6 +475,58 @@ rc_status rc_renderer_create(const rc_model *m, int width, int height, rc_render
     return st;
 }
 
+/* The shader program and its uniforms; false with why set on failure. */
+static bool link_program(rc_renderer *r, char *why, size_t n)
+{
+    GLuint vs = shader(GL_VERTEX_SHADER, vs_src, why, n), fs = vs ? shader(GL_FRAGMENT_SHADER, fs_src, why, n) : 0;
+    if (!vs || !fs) return false;
+    r->prog = glCreateProgram();
+    glAttachShader(r->prog, vs);
+    glAttachShader(r->prog, fs);
+    glLinkProgram(r->prog);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(r->prog, GL_LINK_STATUS, &ok);
+    if (!ok) { snprintf(why, n, "shader program link failed"); return false; }
+    r->u_model = glGetUniformLocation(r->prog, "model");
+    r->u_viewproj = glGetUniformLocation(r->prog, "viewproj");
+    r->u_color = glGetUniformLocation(r->prog, "color");
+    r->u_light = glGetUniformLocation(r->prog, "light");
+    return true;
+}
+
+/* 4x multisampled FBO, resolved into a single-sample one for reading; false
+ * with why set when either is incomplete. */
+static bool make_framebuffers(rc_renderer *r, int width, int height, char *why, size_t n)
+{
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    int samples = max_samples >= 4 ? 4 : max_samples;
+    glGenFramebuffers(1, &r->fbo_ms);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+    glGenRenderbuffers(1, &r->rb_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
+    glGenRenderbuffers(1, &r->rb_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth);
+    GLenum fst = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glGenFramebuffers(1, &r->fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+    glGenRenderbuffers(1, &r->rb_resolve);
+    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_resolve);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_resolve);
+    if (fst != GL_FRAMEBUFFER_COMPLETE || glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        snprintf(why, n, "multisampled framebuffer incomplete (%d samples)", samples);
+        return false;
+    }
+    return true;
+}
+
 static rc_status renderer_create(const rc_model *m, int width, int height, rc_renderer **out, char *why, size_t n)
 {
     *out = NULL;
@@ -460,44 +553,7 @@ static rc_status renderer_create(const rc_model *m, int width, int height, rc_re
         renderer_free(r);
         return RC_ERR_GL;
     }
-    GLuint vs = shader(GL_VERTEX_SHADER, vs_src, why, n), fs = vs ? shader(GL_FRAGMENT_SHADER, fs_src, why, n) : 0;
-    if (!vs || !fs) { renderer_free(r); return RC_ERR_GL; }
-    r->prog = glCreateProgram();
-    glAttachShader(r->prog, vs);
-    glAttachShader(r->prog, fs);
-    glLinkProgram(r->prog);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(r->prog, GL_LINK_STATUS, &ok);
-    if (!ok) { snprintf(why, n, "shader program link failed"); renderer_free(r); return RC_ERR_GL; }
-    r->u_model = glGetUniformLocation(r->prog, "model");
-    r->u_viewproj = glGetUniformLocation(r->prog, "viewproj");
-    r->u_color = glGetUniformLocation(r->prog, "color");
-    r->u_light = glGetUniformLocation(r->prog, "light");
-    /* 4x multisampled FBO, resolved into a single-sample one for reading */
-    GLint max_samples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    int samples = max_samples >= 4 ? 4 : max_samples;
-    glGenFramebuffers(1, &r->fbo_ms);
-    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
-    glGenRenderbuffers(1, &r->rb_color);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
-    glGenRenderbuffers(1, &r->rb_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->rb_depth);
-    GLenum fst = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    glGenFramebuffers(1, &r->fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
-    glGenRenderbuffers(1, &r->rb_resolve);
-    glBindRenderbuffer(GL_RENDERBUFFER, r->rb_resolve);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_resolve);
-    if (fst != GL_FRAMEBUFFER_COMPLETE || glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        snprintf(why, n, "multisampled framebuffer incomplete (%d samples)", samples);
+    if (!link_program(r, why, n) || !make_framebuffers(r, width, height, why, n)) {
         renderer_free(r);
         return RC_ERR_GL;
     }
