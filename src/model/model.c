@@ -514,19 +514,14 @@ static rc_status setup_spring(spring_damper *s, const rc_suspension *p)
     return RC_OK;
 }
 
-rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
+/* The kinematic tree: body origins at their design positions, joints from
+ * each parent (frame floating; swingarm and wheels revolute; fork prismatic
+ * along the steering axis, `up`). */
+static void setup_joints(rc_model *m, const double up[2])
 {
-    *out = NULL;
-    rc_model *m = calloc(1, sizeof *m);
-    if (!m) return RC_ERR_NOMEM;
-    m->v = *v;
-    v = &m->v;
-    m->g = G_ACCEL;
-
+    const rc_vehicle *v = &m->v;
     rc_vec2 rear_axle = { 0, v->rear_wheel.radius };
     rc_vec2 front_axle = rc_vehicle_front_axle(v);
-    double up[2] = { -sin(v->caster), cos(v->caster) }; /* along the steering axis, upwards */
-
     /* design positions of the body origins */
     double origin[RC_NBODY][2] = {
         [RC_BODY_FRAME] = { 0, 0 },
@@ -556,7 +551,13 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     m->joint[RC_BODY_FORK].d[0] = up[0];
     m->joint[RC_BODY_FORK].d[1] = up[1];
 
-    /* bodies; the rider is rigidly attached to the frame */
+}
+
+/* Masses, inertias and centres of mass of the bodies; the rider is rigidly
+ * attached to the frame. */
+static void setup_bodies(rc_model *m)
+{
+    const rc_vehicle *v = &m->v;
     const rc_body *fr = &v->frame, *ri = &v->rider;
     double mf = fr->mass + ri->mass;
     rc_vec2 cf = { (fr->mass * fr->com.x + ri->mass * ri->com.x) / mf,
@@ -578,6 +579,14 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     m->mass[RC_BODY_FRONT_WHEEL] = v->front_wheel.mass;
     m->inertia[RC_BODY_FRONT_WHEEL] = v->front_wheel.spin_inertia;
 
+}
+
+/* Spring-damper geometry: the front along the steering axis, the rear
+ * between its mounts (and its separate damper); the aerodynamic centre. */
+static void setup_suspension_mounts(rc_model *m, const double up[2])
+{
+    const rc_vehicle *v = &m->v;
+    rc_vec2 front_axle = rc_vehicle_front_axle(v);
     /* front spring-damper along the steering axis: from the axle's foot on the
      * axis (fork) to a point 0.5 m above it (frame); its length is l0 - travel */
     spring_damper *sf = &m->susp[RC_FRONT];
@@ -601,8 +610,22 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     }
     to_local(m, RC_BODY_FRAME, v->aero.centre_of_pressure, m->cp);
 
-    rc_status st = setup_spring(sf, &v->front);
-    if (st == RC_OK) st = setup_spring(sr, &v->rear);
+}
+
+rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
+{
+    *out = NULL;
+    rc_model *m = calloc(1, sizeof *m);
+    if (!m) return RC_ERR_NOMEM;
+    m->v = *v;
+    v = &m->v;
+    m->g = G_ACCEL;
+    double up[2] = { -sin(v->caster), cos(v->caster) }; /* along the steering axis, upwards */
+    setup_joints(m, up);
+    setup_bodies(m);
+    setup_suspension_mounts(m, up);
+    rc_status st = setup_spring(&m->susp[RC_FRONT], &v->front);
+    if (st == RC_OK) st = setup_spring(&m->susp[RC_REAR], &v->rear);
     if (st != RC_OK) { rc_model_destroy(m); return st; }
     *out = m;
     return RC_OK;
