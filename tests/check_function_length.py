@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Fails when a function in src/ is longer than LIMIT lines (issue 8: functions
-over ~80 lines are split where a name explains a step).
+"""Fails when a function in src/ is longer than LIMIT (80) lines (issue 8:
+functions over ~80 lines are split where a name explains a step); the meson
+test `function-length` runs it.
 
 A function's length is the number of lines from its opening brace to its closing
 brace, both included (the signature is not counted). The scanner blanks comments,

@@ -141,3 +141,8 @@ test('results-schema', find_program('python3'),
 test('api-docs', find_program('sh'),
   args : [files('api_docs.sh'), doxyfile],
   suite : 'docs', timeout : 120)
+
+# Every function in src/ within 80 lines, brace to brace (issue 8: split where a
+# name explains a step); the script's allow-list is empty.
+test('function-length', find_program('python3'),
+  args : [files('check_function_length.py'), meson.project_source_root()], suite : 'style')
