@@ -21,6 +21,7 @@ output_lib = static_library('rcoutput', files(
     'fit_report.c',
     'validity_note.c',
     'report_sim.c',
+    'report_measured.c',
     'comparison.c',
     'comparison_io.c',
   ),

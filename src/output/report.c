@@ -19,6 +19,7 @@
 #include "figures.h"
 #include "layout.h"
 #include "validity_note.h"
+#include "report_measured.h"
 #include "report_sim.h"
 #include "text.h"
 
@@ -129,9 +130,16 @@ static void title_page(doc *d)
     rc_text_escape(in->vehicle->name, e, sizeof e);
     d->L.y += rc_text_paragraph(d->L.cr, e, 16, d->L.margin, d->L.y, W, false) + 10;
     char file[300];
-    rc_text_escape(in->vehicle_file, file, sizeof file);
-    snprintf(b, sizeof b, "Vehicle file: <tt>%s</tt>", file);
-    d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
+    if (d->c->r->measured) {
+        char frf[2000];
+        rc_measured_title_lines(d->c->r, in->vehicle_file, b, sizeof b, frf, sizeof frf);
+        d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
+        d->L.y += rc_text_paragraph(d->L.cr, frf, BODY, d->L.margin, d->L.y, W, false) + 4;
+    } else {
+        rc_text_escape(in->vehicle_file, file, sizeof file);
+        snprintf(b, sizeof b, "Vehicle file: <tt>%s</tt>", file);
+        d->L.y += rc_text_paragraph(d->L.cr, b, BODY, d->L.margin, d->L.y, W, false) + 4;
+    }
     if (in->vehicle->based_on[0]) {
         rc_text_escape(in->vehicle->based_on, file, sizeof file);
         snprintf(b, sizeof b, "Variant of: <tt>%s</tt>", file);
@@ -321,7 +329,8 @@ static void method_tables(doc *d)
         snprintf(c2[n][1], RC_LAYOUT_CELL, "%s / %s", rc_weighting_name(m->weight_x), rc_weighting_name(m->weight_z));
         snprintf(c2[n][2], RC_LAYOUT_CELL, "%g / %g", m->kx, m->kz);
         snprintf(c2[n][3], RC_LAYOUT_CELL, "%g", m->freq_max);
-        snprintf(c2[n][4], RC_LAYOUT_CELL, "%.2f", r->missions[k].speed_lin);
+        if (r->measured) snprintf(c2[n][4], RC_LAYOUT_CELL, "measured");
+        else snprintf(c2[n][4], RC_LAYOUT_CELL, "%.2f", r->missions[k].speed_lin);
         snprintf(c2[n][5], RC_LAYOUT_CELL, "%d panels \u00d7 %d points, %g\u2013%g m/s", m->quad_panels,
                  RC_SPEED_GL_ORDER, m->speed.vmin, m->speed.vmax);
     }
@@ -373,10 +382,17 @@ static void method(doc *d)
         "w<sub>i</sub>), with the mission weights w<sub>a</sub>, w<sub>r</sub>, w<sub>i</sub> (the integrals of G, "
         "G cos(\u03c9p/V) and G sin(\u03c9p/V) over p(V)) computed by Gauss-Legendre quadrature in 1/V, with breaks at "
         "the road's corner speed \u03bd/\u03a9<sub>0</sub> and at histogram edges, two more panels per period of the "
-        "wheelbase phase and panels graded towards the ends of beta densities. Each mission uses the FRF "
-        "linearised at its mean speed V<sub>lin</sub>.",
+        "wheelbase phase and panels graded towards the ends of beta densities.",
     };
-    for (size_t i = 0; i < sizeof fixed / sizeof *fixed; i++) rc_layout_paragraph(&d->L, fixed[i], BODY);
+    /* measured FRFs (a rig test) replace the model and its FRFs */
+    if (r->measured) rc_measured_method(&d->L, r);
+    for (size_t i = r->measured ? 2 : 0; i < sizeof fixed / sizeof *fixed; i++) {
+        char b[2400];
+        snprintf(b, sizeof b, "%s%s", fixed[i], i + 1 < sizeof fixed / sizeof *fixed ? ""
+                 : r->measured ? " The measured FRFs serve every mission speed."
+                 : " Each mission uses the FRF linearised at its mean speed V<sub>lin</sub>.");
+        rc_layout_paragraph(&d->L, b, BODY);
+    }
     method_tables(d);
     double share, change;
     x_share(r, &share, &change);
@@ -480,6 +496,7 @@ static void render(rc_layout *L, void *user)
         expand(c, s, s->title, title_s, sizeof title_s);
         expand(c, s, s->text, text_s, sizeof text_s);
         expand(c, s, s->caption, cap, sizeof cap);
+        rc_measured_caption(c->r, s, cap, sizeof cap);
         if (s->type == RC_SEC_ANIMATIONS && !c->in->animations) continue;
         if (needs_model(c->in, s)) continue;
         if (s->new_page && d->L.y > d->L.margin + 1) rc_layout_new_page(&d->L);

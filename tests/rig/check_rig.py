@@ -339,6 +339,19 @@ if not run([rc, "report", "--frf", rig, *ex_missions, "--no-animations", "-o", o
         fail("report --frf: results.json not measured or report.pdf missing")
     if any(f.endswith("sensitivity.pdf") for f in os.listdir(os.path.join(out, "figures"))):
         fail("report --frf drew a sensitivity map (needs a model)")
+    # the text describes the measured FRFs, not a model: title page (test file,
+    # channels, band), the FRF caption (no mode markers) and the method
+    txt = " ".join(subprocess.run(["pdftotext", os.path.join(out, "report.pdf"), "-"], capture_output=True,
+                                  text=True).stdout.split())
+    for want in ("Rig test file: " + rig, "Measured FRFs of the rig test scooter150-rig (no vehicle model): channels "
+                 "saddle_x, saddle_z", "measured band 0.2–25 Hz", "per unit pad displacement", "no modes are marked",
+                 "Measured FRFs. No vehicle model", "p the rig's pad distance", "The measured FRFs serve every mission speed"):
+        if want not in txt:
+            fail(f"report --frf: the text lacks {want!r}")
+    for model in ("Vehicle file:", "dashed lines mark", "multibody model", "linearised at its mean speed",
+                  "wheelbase at trim"):
+        if model in txt:
+            fail(f"report --frf: the text still describes the model: {model!r}")
 out = os.path.join(tmp, "ex-compare")
 if not run([rc, "compare", proto, "--frf", rig, *ex_missions, "-o", out]).returncode:
     cmpj = json.load(open(os.path.join(out, "comparison.json")))
