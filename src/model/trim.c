@@ -141,6 +141,54 @@ rc_status rc_trim_solve(const rc_model *m, double speed, rc_trim *out)
     return rc_trim_solve_from(m, speed, NULL, out);
 }
 
+/* Why no trim was found: structurally singular, or what the statics say, or
+ * no convergence. */
+static void no_trim_failure(const rc_model *m, double speed, const trim_ctx *c, int square, rc_trim *out)
+{
+    out->failure = (rc_trim_failure){ square ? RC_TRIM_NO_CONVERGENCE : RC_TRIM_SINGULAR, -1, 0, 0, 0 };
+    if (!square) {
+        snprintf(out->message, sizeof out->message,
+                 "the trim equations are structurally singular at %g m/s (%d unknowns for %d equations)",
+                 speed, c->nu, c->ne);
+        return;
+    }
+    /* what the statics say, when they say something */
+    rc_trim_static_check(m, speed, &out->failure, out->message, sizeof out->message);
+    if (out->failure.check == RC_TRIM_FOUND_NOTHING) {
+        out->failure = (rc_trim_failure){ RC_TRIM_NO_CONVERGENCE, -1, 0, 0, 0 };
+        snprintf(out->message, sizeof out->message,
+                 "the trim solver did not converge at %g m/s (a wheel may lift off or a suspension "
+                 "reach its stop at this speed)", speed);
+    }
+}
+
+/* A solved trim that is not a running vehicle: a tyre off the road or a
+ * suspension on a stop (RC_ERR_NO_TRIM with the failure), else RC_OK. */
+static rc_status check_contacts(const rc_vehicle *v, double speed, rc_trim *out)
+{
+    static const char *const end[2] = { "front", "rear" };
+    const rc_suspension *susp[2] = { &v->front, &v->rear };
+    for (int i = 0; i < 2; i++) {
+        if (!(out->forces.tyre_load[i] > 0)) {
+            snprintf(out->message, sizeof out->message,
+                     "the %s tyre lifts off the road at %g m/s", end[i], speed);
+            out->failure = (rc_trim_failure){ RC_TRIM_TYRE_OFF, i, out->forces.tyre_load[i], 0, 0 };
+            return RC_ERR_NO_TRIM;
+        }
+        if (out->forces.travel[i] < 0 || out->forces.travel[i] > susp[i]->stroke) {
+            bool top = out->forces.travel[i] < 0;
+            snprintf(out->message, sizeof out->message,
+                     "the %s suspension rests on its %s stop at %g m/s (travel %.4g m, stroke %.4g m)",
+                     end[i], top ? "top-out" : "bump", speed,
+                     out->forces.travel[i], susp[i]->stroke);
+            out->failure = (rc_trim_failure){ top ? RC_TRIM_ON_TOP_OUT : RC_TRIM_ON_BUMP_STOP, i,
+                                              out->forces.travel[i], top ? 0 : susp[i]->stroke, 0 };
+            return RC_ERR_NO_TRIM;
+        }
+    }
+    return RC_OK;
+}
+
 rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *guess, rc_trim *out)
 {
     memset(out, 0, sizeof *out);
@@ -182,21 +230,7 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     gsl_set_error_handler(old);
     if (status == GSL_ENOMEM) return RC_ERR_NOMEM;
     if (!found) {
-        out->failure = (rc_trim_failure){ square ? RC_TRIM_NO_CONVERGENCE : RC_TRIM_SINGULAR, -1, 0, 0, 0 };
-        if (!square)
-            snprintf(out->message, sizeof out->message,
-                     "the trim equations are structurally singular at %g m/s (%d unknowns for %d equations)",
-                     speed, c.nu, c.ne);
-        else {
-            /* what the statics say, when they say something */
-            rc_trim_static_check(m, speed, &out->failure, out->message, sizeof out->message);
-            if (out->failure.check == RC_TRIM_FOUND_NOTHING) {
-                out->failure = (rc_trim_failure){ RC_TRIM_NO_CONVERGENCE, -1, 0, 0, 0 };
-                snprintf(out->message, sizeof out->message,
-                         "the trim solver did not converge at %g m/s (a wheel may lift off or a suspension "
-                         "reach its stop at this speed)", speed);
-            }
-        }
+        no_trim_failure(m, speed, &c, square, out);
         return RC_ERR_NO_TRIM;
     }
     unpack_full(&c, c.full, &out->state);
@@ -210,26 +244,5 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     rc_model_point(m, RC_BODY_FRONT_WHEEL, fa, out->state.q, pf, NULL);
     rc_model_point(m, RC_BODY_REAR_WHEEL, ra, out->state.q, pr, NULL);
     out->wheelbase = pf[0] - pr[0];
-
-    static const char *const end[2] = { "front", "rear" };
-    const rc_suspension *susp[2] = { &v->front, &v->rear };
-    for (int i = 0; i < 2; i++) {
-        if (!(out->forces.tyre_load[i] > 0)) {
-            snprintf(out->message, sizeof out->message,
-                     "the %s tyre lifts off the road at %g m/s", end[i], speed);
-            out->failure = (rc_trim_failure){ RC_TRIM_TYRE_OFF, i, out->forces.tyre_load[i], 0, 0 };
-            return RC_ERR_NO_TRIM;
-        }
-        if (out->forces.travel[i] < 0 || out->forces.travel[i] > susp[i]->stroke) {
-            bool top = out->forces.travel[i] < 0;
-            snprintf(out->message, sizeof out->message,
-                     "the %s suspension rests on its %s stop at %g m/s (travel %.4g m, stroke %.4g m)",
-                     end[i], top ? "top-out" : "bump", speed,
-                     out->forces.travel[i], susp[i]->stroke);
-            out->failure = (rc_trim_failure){ top ? RC_TRIM_ON_TOP_OUT : RC_TRIM_ON_BUMP_STOP, i,
-                                              out->forces.travel[i], top ? 0 : susp[i]->stroke, 0 };
-            return RC_ERR_NO_TRIM;
-        }
-    }
-    return RC_OK;
+    return check_contacts(v, speed, out);
 }
