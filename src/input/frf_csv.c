@@ -144,6 +144,97 @@ static bool grow(rc_fn_record *r, int cap)
     return x && y;
 }
 
+/* The header row: frequency_hz first, then FRF columns, each once and in
+ * complete pairs; *nc set to the number of columns. False after an error. */
+static bool read_header_row(rc_loader *L, const char *file, const char *line, char **fld, int nf, column *c,
+                            rc_fn_list *out, int *nc)
+{
+    if (nf > MAX_COLS) { rc_node m = rc_file_mark(file, 1, 1); rc_err(L, &m, "CSV header: expected at most %d columns", MAX_COLS); return false; }
+    const char *h0 = strip(fld[0]);
+    if (strcmp(h0, "frequency_hz") && strcmp(h0, "frequency_hz [Hz]")) {
+        rc_node m = rc_file_mark(file, 1, 1);
+        rc_err(L, &m, "CSV header: expected frequency_hz as the first column, found '%s'", h0);
+        return false;
+    }
+    *nc = nf;
+    for (int k = 1; k < nf; k++) {
+        if (!parse_header(L, file, (int)(fld[k] - line) + 1, strip(fld[k]), &c[k])) continue;
+        c[k].rec = record_of(out, file, c[k].name, c[k].pad, c[k].part == PART_COH);
+        if (c[k].rec < 0) { rc_nomem(L); break; }
+        for (int j = 1; j < k; j++)
+            if (c[j].rec == c[k].rec && c[j].part == c[k].part) {
+                rc_node m = rc_file_mark(file, 1, (int)(fld[k] - line) + 1);
+                rc_err(L, &m, "CSV header: expected each column once, found %s twice", fld[k]);
+            }
+    }
+    if (*nc < 3) { rc_node m = rc_file_mark(file, 1, 1); rc_err(L, &m, "CSV header: expected frequency_hz and FRF columns, found %d column(s)", *nc); }
+    if (L->nomem) return false;
+    if (!L->errors) check_pairs(L, file, c + 1, *nc - 1);
+    return !L->errors;
+}
+
+/* The numbers of a data row into v, the frequency above prev; false after an error. */
+static bool read_row_numbers(rc_loader *L, const char *file, int ln, const char *line, char **fld, int nf, double prev,
+                             double *v)
+{
+    for (int k = 0; k < nf; k++) {
+        char *end;
+        errno = 0;
+        v[k] = strtod(fld[k], &end);
+        while (*end == ' ') end++;
+        if (end == fld[k] || *end || errno || !isfinite(v[k])) {
+            rc_node m = rc_file_mark(file, ln, (int)(fld[k] - line) + 1);
+            rc_err(L, &m, "CSV row: expected a finite number, found '%s'", fld[k]);
+            return false;
+        }
+    }
+    if (!(v[0] > prev) || v[0] < 0) {
+        rc_node m = rc_file_mark(file, ln, 1);
+        rc_err(L, &m, "CSV row: expected increasing non-negative frequencies, found %g Hz after %g Hz", v[0], prev);
+        return false;
+    }
+    return true;
+}
+
+/* Row `row` of every record from the row's numbers: real and imaginary parts
+ * summed, coherences checked, magnitude and phase once both are known. */
+static bool store_row(rc_loader *L, const char *file, int ln, const char *line, char **fld, int nf, const column *c,
+                      const double *v, rc_fn_list *out, int row)
+{
+    bool ok = true;
+    for (int i = 0; i < out->n; i++) { out->rec[i].x[row] = v[0]; out->rec[i].y[row] = 0; }
+    for (int k = 1; k < nf && ok; k++) {
+        rc_fn_record *r = &out->rec[c[k].rec];
+        double complex *y = &r->y[row];
+        switch (c[k].part) {
+        case PART_RE: *y += v[k]; break;
+        case PART_IM: *y += I * v[k]; break;
+        case PART_COH:
+            *y = v[k];
+            if (!(v[k] >= 0 && v[k] <= 1 + 1e-6)) {
+                rc_node m = rc_file_mark(file, ln, (int)(fld[k] - line) + 1);
+                rc_err(L, &m, "CSV row: expected a coherence in [0, 1], found %g", v[k]);
+                ok = false;
+            }
+            break;
+        default: break;
+        }
+    }
+    for (int k = 1; k < nf && ok; k++) {
+        if (c[k].part != PART_MAG) continue;
+        double ph = 0;
+        for (int j = 1; j < nf; j++)
+            if (c[j].rec == c[k].rec && c[j].part == PART_PHASE) ph = v[j];
+        if (v[k] < 0) {
+            rc_node m = rc_file_mark(file, ln, (int)(fld[k] - line) + 1);
+            rc_err(L, &m, "CSV row: expected a non-negative magnitude, found %g", v[k]);
+            ok = false;
+        }
+        out->rec[c[k].rec].y[row] = v[k] * cexp(I * ph * M_PI / 180);
+    }
+    return ok;
+}
+
 void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
 {
     FILE *f = fopen(path, "rb");
@@ -162,28 +253,7 @@ void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
         char *fld[MAX_COLS + 1];
         int nf = split_commas(line, fld, MAX_COLS + 1);
         if (ln == 1) {
-            if (nf > MAX_COLS) { rc_node m = rc_file_mark(file, 1, 1); rc_err(L, &m, "CSV header: expected at most %d columns", MAX_COLS); break; }
-            const char *h0 = strip(fld[0]);
-            if (strcmp(h0, "frequency_hz") && strcmp(h0, "frequency_hz [Hz]")) {
-                rc_node m = rc_file_mark(file, 1, 1);
-                rc_err(L, &m, "CSV header: expected frequency_hz as the first column, found '%s'", h0);
-                break;
-            }
-            nc = nf;
-            for (int k = 1; k < nf; k++) {
-                if (!parse_header(L, file, (int)(fld[k] - line) + 1, strip(fld[k]), &c[k])) continue;
-                c[k].rec = record_of(out, file, c[k].name, c[k].pad, c[k].part == PART_COH);
-                if (c[k].rec < 0) { rc_nomem(L); break; }
-                for (int j = 1; j < k; j++)
-                    if (c[j].rec == c[k].rec && c[j].part == c[k].part) {
-                        rc_node m = rc_file_mark(file, 1, (int)(fld[k] - line) + 1);
-                        rc_err(L, &m, "CSV header: expected each column once, found %s twice", fld[k]);
-                    }
-            }
-            if (nc < 3) { rc_node m = rc_file_mark(file, 1, 1); rc_err(L, &m, "CSV header: expected frequency_hz and FRF columns, found %d column(s)", nc); }
-            if (L->nomem) break;
-            if (!L->errors) check_pairs(L, file, c + 1, nc - 1);
-            if (L->errors) break;
+            if (!read_header_row(L, file, line, fld, nf, c, out, &nc)) break;
             continue;
         }
         if (!line[0]) continue;
@@ -193,63 +263,16 @@ void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
             break;
         }
         double v[MAX_COLS];
-        bool ok = true;
-        for (int k = 0; k < nf && ok; k++) {
-            char *end;
-            errno = 0;
-            v[k] = strtod(fld[k], &end);
-            while (*end == ' ') end++;
-            if (end == fld[k] || *end || errno || !isfinite(v[k])) {
-                rc_node m = rc_file_mark(file, ln, (int)(fld[k] - line) + 1);
-                rc_err(L, &m, "CSV row: expected a finite number, found '%s'", fld[k]);
-                ok = false;
-            }
-        }
-        if (!ok) break;
-        if (!(v[0] > prev) || v[0] < 0) {
-            rc_node m = rc_file_mark(file, ln, 1);
-            rc_err(L, &m, "CSV row: expected increasing non-negative frequencies, found %g Hz after %g Hz", v[0], prev);
-            break;
-        }
+        if (!read_row_numbers(L, file, ln, line, fld, nf, prev, v)) break;
         prev = v[0];
         if (rows == cap) {
+            bool ok = true;
             cap = cap ? 2 * cap : 512;
             for (int i = 0; i < out->n; i++)
                 if (!grow(&out->rec[i], cap)) { rc_nomem(L); ok = false; }
             if (!ok) break;
         }
-        for (int i = 0; i < out->n; i++) { out->rec[i].x[rows] = v[0]; out->rec[i].y[rows] = 0; }
-        for (int k = 1; k < nf && ok; k++) {
-            rc_fn_record *r = &out->rec[c[k].rec];
-            double complex *y = &r->y[rows];
-            switch (c[k].part) {
-            case PART_RE: *y += v[k]; break;
-            case PART_IM: *y += I * v[k]; break;
-            case PART_COH:
-                *y = v[k];
-                if (!(v[k] >= 0 && v[k] <= 1 + 1e-6)) {
-                    rc_node m = rc_file_mark(file, ln, (int)(fld[k] - line) + 1);
-                    rc_err(L, &m, "CSV row: expected a coherence in [0, 1], found %g", v[k]);
-                    ok = false;
-                }
-                break;
-            default: break;
-            }
-        }
-        /* magnitude and phase once both are known */
-        for (int k = 1; k < nf && ok; k++) {
-            if (c[k].part != PART_MAG) continue;
-            double ph = 0;
-            for (int j = 1; j < nf; j++)
-                if (c[j].rec == c[k].rec && c[j].part == PART_PHASE) ph = v[j];
-            if (v[k] < 0) {
-                rc_node m = rc_file_mark(file, ln, (int)(fld[k] - line) + 1);
-                rc_err(L, &m, "CSV row: expected a non-negative magnitude, found %g", v[k]);
-                ok = false;
-            }
-            out->rec[c[k].rec].y[rows] = v[k] * cexp(I * ph * M_PI / 180);
-        }
-        if (!ok) break;
+        if (!store_row(L, file, ln, line, fld, nf, c, v, out, rows)) break;
         rows++;
     }
     fclose(f);
