@@ -355,6 +355,31 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
     else if (!L->errors) rc_nomem(L);
 }
 
+/* The test's name and numbers (wheelbase, speed, thresholds, static tyre
+ * loads); returns coherence_type (0: the UFF default). */
+static double read_test_numbers(rc_scope *top, const char *path, rc_rig_test *t)
+{
+    rc_read_name(top, path, "a test name", t->name, sizeof t->name);
+    t->wheelbase = rc_number(top, "wheelbase", true, 1, RC_POSITIVE, "distance between the pad centres in m");
+    t->speed = rc_number(top, "speed", false, 0, RC_NONNEG, "surface speed of the pads in m/s (0: not rolling)");
+    t->coherence_min = rc_number(top, "coherence_min", false, 0.8, RC_NONNEG, "coherence threshold");
+    t->low_band_max = rc_number(top, "low_band_max", false, 1, RC_POSITIVE, "highest accepted first frequency in Hz");
+    double sl[2] = { 0, 0 };
+    char p[300];
+    double ct = rc_number(top, "coherence_type", false, 0, RC_POSITIVE, "a UFF function type");
+    if (ct != floor(ct) || ct == 4 || ct == 5 || ct > 1000) {
+        const rc_node *n = rc_find(top, "coherence_type", p, sizeof p);
+        rc_err(top->L, n, "%s: expected a whole UFF function type other than 4 and 5 (FRFs), found %s", p, n ? n->text : "?");
+    }
+    if (rc_has(top, "static_tyre_load") && rc_number_list(top, "static_tyre_load", sl, 2, RC_POSITIVE, "load in N") != 2) {
+        const rc_node *n = rc_find(top, "static_tyre_load", p, sizeof p);
+        rc_err(top->L, n, "static_tyre_load: expected [front, rear] in N");
+    }
+    t->static_load[0] = sl[0];
+    t->static_load[1] = sl[1];
+    return ct;
+}
+
 rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags)
 {
     memset(t, 0, sizeof *t);
@@ -372,24 +397,8 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
                                             "low_band_max", "static_tyre_load", "coherence_type", "inputs", "outputs", NULL };
     rc_scope top = { .L = &L, .map = root, .allowed = top_keys };
     rc_check_keys(&top);
-    rc_read_name(&top, path, "a test name", t->name, sizeof t->name);
-    t->wheelbase = rc_number(&top, "wheelbase", true, 1, RC_POSITIVE, "distance between the pad centres in m");
-    t->speed = rc_number(&top, "speed", false, 0, RC_NONNEG, "surface speed of the pads in m/s (0: not rolling)");
-    t->coherence_min = rc_number(&top, "coherence_min", false, 0.8, RC_NONNEG, "coherence threshold");
-    t->low_band_max = rc_number(&top, "low_band_max", false, 1, RC_POSITIVE, "highest accepted first frequency in Hz");
-    double sl[2] = { 0, 0 };
+    double ct = read_test_numbers(&top, path, t);
     char p[300];
-    double ct = rc_number(&top, "coherence_type", false, 0, RC_POSITIVE, "a UFF function type");
-    if (ct != floor(ct) || ct == 4 || ct == 5 || ct > 1000) {
-        const rc_node *n = rc_find(&top, "coherence_type", p, sizeof p);
-        rc_err(&L, n, "%s: expected a whole UFF function type other than 4 and 5 (FRFs), found %s", p, n ? n->text : "?");
-    }
-    if (rc_has(&top, "static_tyre_load") && rc_number_list(&top, "static_tyre_load", sl, 2, RC_POSITIVE, "load in N") != 2) {
-        const rc_node *n = rc_find(&top, "static_tyre_load", p, sizeof p);
-        rc_err(&L, n, "static_tyre_load: expected [front, rear] in N");
-    }
-    t->static_load[0] = sl[0];
-    t->static_load[1] = sl[1];
     const rc_node *dn = rc_string_node(&top, "data", true, "the path of a UFF 58 or CSV file");
     const rc_node *fn = rc_string_node(&top, "format", false, "uff58 or csv");
     const rc_node *on = rc_string_node(&top, "ordinate", false, "real_imaginary or magnitude_phase");
