@@ -143,6 +143,6 @@ test('api-docs', find_program('sh'),
   suite : 'docs', timeout : 120)
 
 # Every function in src/ within 80 lines, brace to brace (issue 8: split where a
-# name explains a step); the script's allow-list is empty.
+# name explains a step); the script's allow-list names each exception and why.
 test('function-length', find_program('python3'),
   args : [files('check_function_length.py'), meson.project_source_root()], suite : 'style')
