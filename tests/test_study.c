@@ -115,7 +115,7 @@ int main(void)
 
     double x = 0;
     CHECK(rc_vehicle_source_value(src, "suspension.front.damping", &x) && x == 750, "base value %g", x);
-    CHECK(rc_vehicle_source_value(src, "geometry.swingarm_pivot[1]", &x) && x == 0.367, "base value %g", x); /* as written in vehicles/scooter150.yaml (refit, issue 10) */
+    CHECK(rc_vehicle_source_value(src, "geometry.swingarm_pivot[1]", &x) && x == 0.3406, "base value %g", x); /* as written in vehicles/scooter150.yaml (reproducible refit, issue 10) */
     CHECK(!rc_vehicle_source_value(src, "name", &x), "name is not a number");
 
     /* errors: each names the override and says what was expected */

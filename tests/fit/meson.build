@@ -12,3 +12,14 @@ test('paper-targets', fit_scooter,
   args : ['check', meson.project_source_root() / 'vehicles' / 'scooter150.yaml', meson.project_source_root(),
           '--trends=' + paper_trends],
   suite : 'unit', timeout : 120)
+
+# The fit reproduced (issue 10): vehicles/scooter150.yaml is the last stage of
+# the documented fit (README.md, "Reproduction of the paper"), rounded to 4
+# significant digits. This reruns that stage, `fit_scooter fit
+# scooter150-stage1.yaml . 2000 0` (2000 Nelder-Mead evaluations, about 15 s
+# of CPU), and checks every fitted value against the shipped file within 5e-4
+# of the value plus 1e-3 of its range (fit_scooter.c, compare_shipped).
+test('fit-reproduce', fit_scooter,
+  args : ['reproduce', meson.current_source_dir() / 'scooter150-stage1.yaml', meson.project_source_root(),
+          '2000', '0', meson.project_source_root() / 'vehicles' / 'scooter150.yaml'],
+  suite : ['unit', 'slow'], timeout : 300)

@@ -262,11 +262,11 @@ bool rc_targets_report(FILE *fp, const rc_measured *o, unsigned *trends)
     for (int sp = 0; sp < 2; sp++)
         for (int k = 0; k < 2; k++) {
             double tr = o->travel[sp][k];
-            bool ok = tr >= RC_MIN_TRAVEL && tr <= 1 - RC_MIN_TRAVEL;
+            bool ok = tr >= RC_MIN_TRAVEL_CHECK && tr <= 1 - RC_MIN_TRAVEL_CHECK;
             all = all && ok;
             fprintf(fp, "%-34s %10.4g %10s %9s %s\n", sp ? (k ? "trim rear travel/stroke at 35 m/s" : "trim front travel/stroke at 35 m/s")
                                                           : (k ? "trim rear travel/stroke at 5 m/s" : "trim front travel/stroke at 5 m/s"),
-                    tr, "0.05-0.95", "", ok ? "ok" : "FAIL");
+                    tr, "0.04-0.96", "", ok ? "ok" : "FAIL");
         }
     static const char *const tn[4] = { "Fig. 12 dI0 front damping 500->1000", "Fig. 12 |dI0 front| - |dI0 rear|",
                                        "Fig. 12 rear stiffness interior min", "Fig. 12 I0 drop, front 17.65->10 kN/m" };

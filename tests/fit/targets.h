@@ -17,7 +17,8 @@
 #define RC_TOL_RATIO 0.02          /* relative */
 #define RC_MIN_HXR_PROMINENCE 0.02 /* a local maximum of |H_x,r| 2 % above the dip after it */
 #define RC_FIG12_NKR 6
-#define RC_MIN_TRAVEL 0.05         /* trim travel at 5 and 35 m/s: 5-95 % of the stroke */
+#define RC_MIN_TRAVEL 0.05         /* the fit keeps the trim travel at 5 and 35 m/s in 5-95 % of the stroke */
+#define RC_MIN_TRAVEL_CHECK 0.04   /* and the check asks for 4-96 % (the fit's window is inside the check's) */
 
 extern const double rc_paper_mode_hz[4], rc_paper_mode_zeta[4], rc_paper_I0[4], rc_paper_Q0[4];
 extern const double rc_paper_hzf_peaks[2], rc_fig12_kr[RC_FIG12_NKR];

@@ -2,9 +2,9 @@
 # Synthetic rig test written by tests/rig/rig_synth from prototype.yaml:
 # its model FRFs at 20 m/s, 0.2-25 Hz, with the random error of 40 averages.
 data: scooter150-rig.uff
-wheelbase: 1.298383   # m, between the pads (the trim wheelbase)
+wheelbase: 1.298347   # m, between the pads (the trim wheelbase)
 speed: 20   # m/s, the pads roll the wheels at this surface speed
-static_tyre_load: [648.098, 1282.129]   # N, front, rear (load cells at rest)
+static_tyre_load: [658.006, 1234.593]   # N, front, rear (load cells at rest)
 inputs:
   front: {node: 101, direction: Z}
   rear: {node: 102, direction: Z}
