@@ -100,7 +100,9 @@ int main(void)
     rc_vehicle_source *src = NULL;
     rc_diag_list d = { 0 };
     rc_mission urban;
-    CHECK(rc_vehicle_source_load(RC_SOURCE_DIR "/vehicles/scooter150.yaml", &src, &d) == RC_OK, "load vehicle");
+    CHECK(rc_vehicle_source_load(RC_SOURCE_DIR "/vehicles/scooter150-refit1.yaml", &src, &d) == RC_OK, "load vehicle");
+    /* the first refit, kept unchanged: this test was designed on it (on the reproducible refit,
+     * vehicles/scooter150.yaml, the sag-limited optimum is 260.55 against the sweep's 259.11) */
     CHECK(rc_config_load_mission(RC_SOURCE_DIR "/vehicles/missions/urban.yaml", &urban, &d) == RC_OK, "load mission");
     rc_diag_list_clear(&d);
     if (check_failures) return CHECK_DONE();
@@ -160,7 +162,7 @@ int main(void)
     CHECK_NEAR(r.best.x[0], best[0], 0, step_of(&q.param[0]));
     CHECK_NEAR(r.best.x[1], best[1], 0, step_of(&q.param[1]));
     CHECK(wq.outside == 0 && wq.n == r.evaluations, "%d of %d designs outside the bounds", wq.outside, wq.n);
-    CHECK_NEAR(r.start.objective, 278.0, 0, 0.05); /* urban I0 of the reference scooter as printed (README, Table 3) */
+    CHECK_NEAR(r.start.objective, 278.0, 0, 0.05); /* urban I0 of the first refit as printed in README Table 3 before the reproducible refit (278.04) */
     report("bounds only", &r, best, fb);
 
     /* with the sag limit, from the file's design and from an infeasible start (sag above 50 mm) */

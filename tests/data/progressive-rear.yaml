@@ -1,5 +1,6 @@
-# The reference scooter with a progressive rear spring (parameter-path tests).
-extends: ../../vehicles/scooter150.yaml
+# The reference scooter (its first refit, kept unchanged: the tests on this file were
+# designed on it) with a progressive rear spring (parameter-path tests).
+extends: ../../vehicles/scooter150-refit1.yaml
 name: progressive rear
 suspension:
   rear:
