@@ -175,7 +175,8 @@ static int write_report(const report_options *o, const report_inputs *in, const 
     rc_status st = rc_report_write(&ri, stage, why, sizeof why);
     if (st != RC_OK) {
         const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
-        fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
+        fprintf(stderr, "ridecomfort: error: %s%s%s%s%s\n", rc_status_str(st), why[0] ? ": " : "", why,
+                reason[0] ? ": " : "", reason);
         return exit_status(st);
     }
     rc_outfile of;

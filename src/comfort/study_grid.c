@@ -26,6 +26,7 @@ struct rc_study_grid {
     double *values[RC_STUDY_MAX_AXES];
     long size;
     bool direct;                         /* every axis is one double of rc_vehicle */
+    bool nomem;                          /* an allocation failed while checking the axes */
     long offset[RC_STUDY_MAX_AXES];      /* its byte offset, -1: never differs from the base */
 };
 
@@ -78,7 +79,9 @@ static void check_axis(rc_study_grid *g, int a, rc_diag_list *diags)
     for (int k = 0; k < g->n[a]; k++) {
         rc_override o = override_of(g, a, g->values[a][k]);
         rc_vehicle v;
-        if (rc_vehicle_source_apply(g->src, &o, 1, &v, diags) != RC_OK) {
+        rc_status st = rc_vehicle_source_apply(g->src, &o, 1, &v, diags);
+        if (st == RC_ERR_NOMEM) { g->nomem = true; return; }
+        if (st != RC_OK) {
             if (diags->n >= 20) return; /* enough said */
             continue;
         }
@@ -115,7 +118,7 @@ static void check_coupled(rc_study_grid *g, rc_diag_list *diags)
             r /= g->n[ax[j]];
         }
         rc_vehicle v;
-        rc_vehicle_source_apply(g->src, o, nc, &v, diags);
+        if (rc_vehicle_source_apply(g->src, o, nc, &v, diags) == RC_ERR_NOMEM) { g->nomem = true; return; }
     }
 }
 
@@ -166,9 +169,13 @@ rc_status rc_study_grid_create(const rc_study *s, const rc_vehicle_source *src, 
                     g->size < 0 ? "more than can be counted" : "more");
     if (diags->n == errors && g->size < 0)
         rc_diag_add(diags, g->origin[n_axes - 1], 0, 0, "expected a grid whose size fits a long, found more designs");
-    for (int a = 0; a < n_axes && diags->n == errors; a++) check_axis(g, a, diags);
-    if (diags->n == errors) check_coupled(g, diags);
-    if (diags->n != errors) { rc_study_grid_destroy(g); return RC_ERR_INPUT; }
+    for (int a = 0; a < n_axes && diags->n == errors && !g->nomem; a++) check_axis(g, a, diags);
+    if (diags->n == errors && !g->nomem) check_coupled(g, diags);
+    if (g->nomem || diags->n != errors) {
+        bool nomem = g->nomem;
+        rc_study_grid_destroy(g);
+        return nomem ? RC_ERR_NOMEM : RC_ERR_INPUT;
+    }
     *out = g;
     return RC_OK;
 }

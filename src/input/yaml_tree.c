@@ -492,5 +492,6 @@ rc_status rc_finish_loading(rc_loader *L, rc_node *root, const char *path, rc_st
 /* The status of a file that could not be parsed: unreadable (no mark) or invalid. */
 rc_status rc_parse_status(const rc_loader *L)
 {
+    if (L->nomem) return RC_ERR_NOMEM;
     return (L->diags->n && L->diags->items[L->diags->n - 1].line == 0) ? RC_ERR_IO : RC_ERR_INPUT;
 }

@@ -48,7 +48,8 @@ static rc_status engine_open(const rc_report_ctx *c, const rc_section *s, bool f
     if (!c->in->vehicle_file) { snprintf(why, n, "%s: needs the vehicle file (rc_report_input.vehicle_file)", what); return RC_ERR_INPUT; }
     rc_diag_list d = { 0 };
     rc_status st = rc_vehicle_source_load(c->in->vehicle_file, &e->src, &d);
-    if (st != RC_OK) first_diag(&d, what, why, n);
+    if (st == RC_ERR_NOMEM) snprintf(why, n, "%s", what);
+    else if (st != RC_OK) first_diag(&d, what, why, n);
     rc_diag_list_clear(&d);
     if (st != RC_OK) return st;
     rc_mission ms[RC_TPL_MAX_LIST];
@@ -96,6 +97,7 @@ static rc_status map_values(const engine *e, const char *xp, const char *yp, con
     rc_study_grid *g = NULL;
     rc_status st = rc_study_grid_create(e->study, e->src, ax, 2, false, &g, &d);
     if (st == RC_ERR_INPUT) first_diag(&d, "sensitivity map", why, nwhy);
+    else if (st == RC_ERR_NOMEM) snprintf(why, nwhy, "sensitivity map");
     rc_diag_list_clear(&d);
     if (st != RC_OK) return st;
     /* the grid's first axis varies slowest: design j n + i is (xv[i], yv[j]) */
@@ -105,19 +107,19 @@ static rc_status map_values(const engine *e, const char *xp, const char *yp, con
     return m.failed != RC_OK ? m.failed : st;
 }
 
-/* The reference design's I0 (NAN when it fails). */
-static double reference_I0(const engine *e)
+/* The reference design's I0 into *z; the failure's status otherwise. */
+static rc_status reference_I0(const engine *e, double *z)
 {
     rc_study_workspace *ws = NULL;
     rc_study_result res;
-    double z = NAN;
     rc_diag_list d = { 0 };
-    if (rc_study_workspace_create(e->study, &ws) == RC_OK && rc_study_eval(e->study, ws, NULL, 0, &res, &d) == RC_OK &&
-        res.status == RC_OK)
-        z = res.mission[0].index_I0;
+    rc_status st = rc_study_workspace_create(e->study, &ws);
+    if (st == RC_OK) st = rc_study_eval(e->study, ws, NULL, 0, &res, &d);
+    if (st == RC_OK) st = res.status;
+    if (st == RC_OK) *z = res.mission[0].index_I0;
     rc_diag_list_clear(&d);
     rc_study_workspace_destroy(ws);
-    return z;
+    return st;
 }
 
 static const struct { const char *xp, *yp, *xl, *yl; double xs, ys; } maps[2] = {
@@ -166,7 +168,10 @@ rc_figure *rc_fig_sensitivity(const rc_report_ctx *c, const rc_section *s, const
     double *xv = malloc((size_t)n * sizeof *xv), *yv = malloc((size_t)n * sizeof *yv), *z = malloc((size_t)n * n * sizeof *z);
     if (!f || !xv || !yv || !z) *st = RC_ERR_NOMEM;
     const rc_vehicle *v0 = c->in->vehicle;
-    double zref = *st == RC_OK ? reference_I0(&e) : NAN;
+    double zref = NAN;
+    if (*st == RC_OK && (*st = reference_I0(&e, &zref)) != RC_OK)
+        snprintf(why, nwhy, "sensitivity map: the reference design%s%s", *st == RC_ERR_NOMEM ? "" : ": ",
+                 *st == RC_ERR_NOMEM ? "" : rc_status_str(*st));
     for (int mi = 0; mi < 2 && *st == RC_OK; mi++) {
         double x0 = mi ? v0->front.stiffness : v0->front.damping, y0 = mi ? v0->rear.stiffness : v0->rear.damping;
         /* the paper's ranges around the reference: damping 2/3 to 4/3, stiffness 0.55 to 1.25 */
