@@ -386,8 +386,8 @@ static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, c
     if (!o->webp && !gif_ok) q.failed = 1;
     pthread_t th, th2;
     int threaded = !o->webp && q.ready && pthread_create(&th, NULL, quantize_worker, &q) == 0;
-    render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, rc_renderer_helper(r) ? 2 : 1, o };
-    render_job helper_job = { rc_renderer_helper(r), fr, o->webp ? NULL : &q, render, user, what, 1, 2, o };
+    render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, rc_renderer_helper(r) ? 2 : 1, o, false };
+    render_job helper_job = { rc_renderer_helper(r), fr, o->webp ? NULL : &q, render, user, what, 1, 2, o, false };
     int helper = rc_renderer_helper(r) && pthread_create(&th2, NULL, render_worker, &helper_job) == 0;
     if (!helper) main_job.step = 1;
     render_frames(&main_job);
