@@ -10,6 +10,16 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_gamma.h>
 
+/* cs + i sn exactly (what C11's CMPLX does; clang 14 with glibc 2.36 lacks
+ * it): a complex is an array of its real and imaginary parts (C11 6.2.5). */
+static inline double complex complex_of(double re, double im)
+{
+    double complex z;
+    ((double *)&z)[0] = re;
+    ((double *)&z)[1] = im;
+    return z;
+}
+
 #define GL_ORDER RC_SPEED_GL_ORDER
 #define GRADING_LEVELS 12
 #define TAYLOR_TERMS 9      /* moments j = 0..8: remainder x^9/9! < 6e-11 for x <= 0.3 */
@@ -247,7 +257,7 @@ static rc_status compute_moments(rc_mission_weights *mw, double p0)
         for (int j = 0; j < n; j++) {
             double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
             double x = om * p0 / v[j], sn = sin(x), cs = cos(x);
-            double complex e = g * CMPLX(cs, sn), d = I * om / v[j];
+            double complex e = g * complex_of(cs, sn), d = I * om / v[j];
             mw->wa[i] += g;
             for (int t = 0; t < TAYLOR_TERMS; t++) { M[t] += e; e *= d; }
         }
