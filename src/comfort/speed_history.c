@@ -45,6 +45,19 @@ static void integrals(rc_speed_history *h)
     }
 }
 
+/* The history's knot count and bounds, its integrals, into *out. */
+static rc_status finish(rc_speed_history *h, int n, double lead_in, double a_max, double duration,
+                        rc_speed_history **out)
+{
+    h->n = n;
+    h->lead_in = lead_in;
+    h->a_max = a_max;
+    h->duration = duration;
+    integrals(h);
+    *out = h;
+    return RC_OK;
+}
+
 /* Mean density over [a, b] by Simpson's rule on the interval (the grid is fine). */
 static double mean_pdf(const rc_speed_density *d, double a, double b)
 {
@@ -91,13 +104,7 @@ rc_status rc_speed_history_create(const rc_speed_density *d, double duration, do
             h->t[k] = t;
             h->v[k++] = (s % 2 == 0) ? d->vmin + (i + 1) * dv : d->vmax - (i + 1) * dv;
         }
-    h->n = k;
-    h->lead_in = lead_in;
-    h->a_max = a_max;
-    h->duration = duration;
-    integrals(h);
-    *out = h;
-    return RC_OK;
+    return finish(h, k, lead_in, a_max, duration, out);
 }
 
 rc_status rc_speed_history_from_knots(const double *t, const double *v, int n, double lead_in,
@@ -110,13 +117,7 @@ rc_status rc_speed_history_from_knots(const double *t, const double *v, int n, d
     rc_speed_history *h = history_alloc(n);
     if (!h) return RC_ERR_NOMEM;
     for (int i = 0; i < n; i++) { h->t[i] = t[i]; h->v[i] = v[i]; }
-    h->n = n;
-    h->lead_in = lead_in;
-    h->a_max = a_max;
-    h->duration = t[n - 1] - lead_in;
-    integrals(h);
-    *out = h;
-    return RC_OK;
+    return finish(h, n, lead_in, a_max, t[n - 1] - lead_in, out);
 }
 
 /* Knots of the mirrored log from time t0 until t0 + duration, into t, v
@@ -196,13 +197,7 @@ rc_status rc_speed_history_replay(const rc_speed_log *log, double duration, doub
         double dv = a_max * (h->t[i] - h->t[i - 1]);
         h->v[i] = fmin(fmax(h->v[i], h->v[i - 1] - dv), h->v[i - 1] + dv);
     }
-    h->n = nf;
-    h->lead_in = lead_in;
-    h->a_max = a_max;
-    h->duration = duration;
-    integrals(h);
-    *out = h;
-    return RC_OK;
+    return finish(h, nf, lead_in, a_max, duration, out);
 }
 
 /* The knots' piecewise-linear v(t), its integral P and P's integral Q at any

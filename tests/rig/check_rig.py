@@ -6,6 +6,7 @@
 # perturbed vehicle itself, and malformed inputs must be refused with exit 2
 # and nothing written.
 # Usage: check_rig.py RIDECOMFORT RIG_SYNTH SOURCE_DIR
+from uff_text import datasets
 import csv, json, os, shutil, subprocess, sys, tempfile
 
 rc, synth, src = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -219,17 +220,7 @@ if "did you mean 'stiffness'" not in p.stderr or os.path.exists(out):
 # is the intersection, 0.15-22.9 Hz; each channel is interpolated from its own
 # points; fit uses each channel's measured points only.
 def uff_datasets(path):
-    text, out, cur = open(path).read().split("\n"), [], None
-    for line in text:
-        if line.strip() == "-1":
-            if cur is None:
-                cur = []
-            else:
-                out.append(cur)
-                cur = None
-        elif cur is not None:
-            cur.append(line)
-    return out
+    return datasets(open(path).read())
 
 def is_saddle_z(ds):
     f = ds[6].split()

@@ -10,6 +10,7 @@
 # script computes from the bytes it wrote. End to end: analyze --frf on a
 # binary copy of a synthetic test gives the ASCII run's indices, byte for byte.
 # Usage: check_uff58b.py RIDECOMFORT RIG_DUMP RIG_SYNTH SOURCE_DIR
+from uff_text import datasets
 import os, re, shutil, struct, subprocess, sys, tempfile
 
 rc, dump, synth, src = sys.argv[1:5]
@@ -24,19 +25,6 @@ def fail(msg):
     print("FAIL " + msg)
 
 
-def datasets(text):
-    """The datasets of an ASCII UFF file: lists of lines between -1 lines (number line first)."""
-    out, cur = [], None
-    for line in text.split("\n"):
-        if line.strip() == "-1":
-            if cur is None:
-                cur = []
-            else:
-                out.append(cur)
-                cur = None
-        elif cur is not None:
-            cur.append(line)
-    return out
 
 
 def binary58(ds, endian, double=False, newline=False, fp=2, nbytes=None, tweak=None):
