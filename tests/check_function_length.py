@@ -23,14 +23,6 @@ LIMIT = 80
 # Keep this list short and justified; an entry that no longer exceeds the
 # limit (or no longer exists) is an error, so the list cannot go stale.
 ALLOW = {
-    # grew to 89 lines with the animations' allocation-failure handling that
-    # landed at the issue-8 deadline (caaf8d1); to be split (render, quantise,
-    # write) with the next change to anim.c
-    'src/output/anim.c:animate': 'not yet split',
-    # 159 lines: rewritten on main (timed logs, long-line check) while this
-    # branch split it; the split (split_fields, read_header, read_field,
-    # histogram, keep_timed) is to be redone on the new version
-    'src/input/speed_log.c:rc_read_speed_log': 'not yet split',
 }
 
 

@@ -356,96 +356,151 @@ typedef struct {
     rc_image *keyframes;      /* receives the keyframe strip, or NULL */
 } anim_target;
 
-static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, const anim_target *tg,
-                         render_fn render, void *user, char *why, size_t n)
+/* The quantiser's per-frame arrays, lock and frame delay; false when out of memory. */
+static bool quantizer_init(quantizer *q, const frames *fr, const rc_anim_options *o)
 {
-    const char *dir = tg->dir, *base = tg->base, *what = tg->what;
-    double period_s = tg->period_s;
-    quantizer q = { .f = fr };
-    q.index = calloc((size_t)fr->n, sizeof *q.index);
-    q.cmap = calloc((size_t)fr->n, sizeof *q.cmap);
-    q.ready = calloc((size_t)fr->n, sizeof *q.ready);
-    if (!q.index || !q.cmap || !q.ready) {
-        free(q.index); free(q.cmap); free(q.ready);
-        snprintf(why, n, "while drawing %s", base);
-        return RC_ERR_NOMEM;
+    *q = (quantizer){ .f = fr };
+    q->index = calloc((size_t)fr->n, sizeof *q->index);
+    q->cmap = calloc((size_t)fr->n, sizeof *q->cmap);
+    q->ready = calloc((size_t)fr->n, sizeof *q->ready);
+    if (!q->index || !q->cmap || !q->ready) {
+        free(q->index); free(q->cmap); free(q->ready);
+        return false;
     }
-    pthread_mutex_init(&q.lock, NULL);
-    pthread_cond_init(&q.more, NULL);
-    char file[160];
-    snprintf(file, sizeof file, "%s.%s", base, o->webp ? "webp" : "gif");
-    rc_outfile gif_file;
-    bool gif_ok = false;
-    if (!o->webp && rc_out_open(&gif_file, dir, file) == 0) {
-        q.gif = gif_open(gif_file.f, fr->w, fr->h, tg->comment);
-        if (!q.gif) rc_out_abort(&gif_file);
-        gif_ok = q.gif != NULL;
+    pthread_mutex_init(&q->lock, NULL);
+    pthread_cond_init(&q->more, NULL);
+    q->delay = (int)lround(100 * o->period_s / fr->n);
+    if (q->delay < 2) q->delay = 2;
+    return true;
+}
+
+/* The frames' palettes and indices left by a failed GIF, and the arrays. */
+static void quantizer_free(quantizer *q)
+{
+    for (int k = 0; k < q->f->n; k++) { free(q->index[k]); GifFreeMapObject(q->cmap[k]); }
+    free(q->index);
+    free(q->cmap);
+}
+
+/* DIR/<file> opened and the GIF's header written into it; false (nothing
+ * left open) when either fails. */
+static bool gif_begin(quantizer *q, rc_outfile *out, const anim_target *tg, const char *file)
+{
+    if (rc_out_open(out, tg->dir, file) != 0) return false;
+    q->gif = gif_open(out->f, q->f->w, q->f->h, tg->comment);
+    if (!q->gif) rc_out_abort(out);
+    return q->gif != NULL;
+}
+
+/* The GIF closed: committed when every frame went in, else removed; -1 when
+ * it was never opened (out NULL). */
+static int gif_end(quantizer *q, rc_outfile *out)
+{
+    if (!out) return -1;
+    int err;
+    int bad = q->failed | (EGifCloseFile(q->gif, &err) != GIF_OK);
+    if (bad) {
+        rc_out_abort(out);
+        return bad;
     }
-    q.delay = (int)lround(100 * o->period_s / fr->n);
-    if (q.delay < 2) q.delay = 2;
-    if (!o->webp && !gif_ok) q.failed = 1;
+    return rc_out_commit(out);
+}
+
+/* The animated WebP; -2 (and the reason) when this build has no WebP support. */
+static int webp_out(const frames *fr, const anim_target *tg, const char *file, const rc_anim_options *o,
+                    char *why, size_t n)
+{
+#ifdef RC_HAVE_WEBP
+    (void)why;
+    (void)n;
+    return write_webp(fr, tg->dir, file, o->period_s, tg->comment);
+#else
+    (void)fr;
+    (void)tg;
+    (void)file;
+    (void)o;
+    snprintf(why, n, "this build has no WebP support (libwebp-dev was not found)");
+    return -2;
+#endif
+}
+
+/* Every frame rendered, by the renderer and its helper context (when it has
+ * one) on a second thread, the GIF's quantiser (q; NULL for WebP) on a third,
+ * appending frames as they are ready; true when a frame's text or the
+ * quantising ran out of memory. */
+static bool render_all(rc_renderer *r, frames *fr, const rc_anim_options *o, quantizer *q, render_fn render,
+                       void *user, const char *what)
+{
     pthread_t th, th2;
-    int threaded = !o->webp && q.ready && pthread_create(&th, NULL, quantize_worker, &q) == 0;
-    render_job main_job = { r, fr, o->webp ? NULL : &q, render, user, what, 0, rc_renderer_helper(r) ? 2 : 1, o, false };
-    render_job helper_job = { rc_renderer_helper(r), fr, o->webp ? NULL : &q, render, user, what, 1, 2, o, false };
+    int threaded = q && pthread_create(&th, NULL, quantize_worker, q) == 0;
+    render_job main_job = { r, fr, q, render, user, what, 0, rc_renderer_helper(r) ? 2 : 1, o, false };
+    render_job helper_job = { rc_renderer_helper(r), fr, q, render, user, what, 1, 2, o, false };
     int helper = rc_renderer_helper(r) && pthread_create(&th2, NULL, render_worker, &helper_job) == 0;
     if (!helper) main_job.step = 1;
     render_frames(&main_job);
     if (helper) pthread_join(th2, NULL);
     if (threaded) pthread_join(th, NULL);
-    else if (!o->webp) quantize_loop(&q, false);
-    free(q.ready);
-    pthread_mutex_destroy(&q.lock);
-    pthread_cond_destroy(&q.more);
-    /* out of memory drawing a frame's text or quantising: nothing of this animation is written */
-    bool nomem = main_job.nomem || (helper && helper_job.nomem) || q.failed == 2;
-    if (nomem) q.failed = 1;
-    int bad = 0;
-    if (gif_ok) {
-        int err;
-        bad = q.failed | (EGifCloseFile(q.gif, &err) != GIF_OK);
-        if (bad) rc_out_abort(&gif_file);
-        else bad = rc_out_commit(&gif_file);
-    } else if (!o->webp) {
-        bad = -1;
-    }
-#ifdef RC_HAVE_WEBP
-    if (o->webp) bad = write_webp(fr, dir, file, o->period_s, tg->comment);
-#else
-    if (o->webp) {
-        snprintf(why, n, "this build has no WebP support (libwebp-dev was not found)");
-        bad = -2;
-    }
-#endif
-    for (int k = 0; k < fr->n; k++) { free(q.index[k]); GifFreeMapObject(q.cmap[k]); }
-    free(q.index);
-    free(q.cmap);
-    if (nomem) { snprintf(why, n, "while drawing %s/%s", dir, file); return RC_ERR_NOMEM; }
-    if (bad == -2) return RC_ERR_IO;
-    if (bad) { snprintf(why, n, "cannot write %s/%s", dir, file); return RC_ERR_IO; }
+    else if (q) quantize_loop(q, false);
+    return main_job.nomem || (helper && helper_job.nomem) || (q && q->failed == 2);
+}
+
+/* DIR/<base>-keyframes.png: o->keyframes frames (6 by default, at most 32)
+ * evenly spaced, labelled by time in the loop or by phase. */
+static rc_status keyframe_strip(const frames *fr, const rc_anim_options *o, const anim_target *tg, char *why,
+                                size_t n)
+{
     int nk = o->keyframes > 0 ? o->keyframes : 6, which[32];
-    char lab[32][32];
+    char lab[32][32], file[160];
     const char *labels[32];
     if (nk > 32) nk = 32;
     for (int i = 0; i < nk; i++) {
         which[i] = i * fr->n / nk;
-        if (period_s > 0) snprintf(lab[i], sizeof lab[i], "t = %.2f s", period_s * which[i] / fr->n);
+        if (tg->period_s > 0) snprintf(lab[i], sizeof lab[i], "t = %.2f s", tg->period_s * which[i] / fr->n);
         else snprintf(lab[i], sizeof lab[i], "%.0f\u00b0", 360.0 * which[i] / fr->n);
         labels[i] = lab[i];
     }
-    snprintf(file, sizeof file, "%s-keyframes.png", base);
+    snprintf(file, sizeof file, "%s-keyframes.png", tg->base);
     rc_text_nomem = false;
-    int kbad = write_keyframes(fr, nk, labels, which, dir, file, tg->keyframes);
+    int kbad = write_keyframes(fr, nk, labels, which, tg->dir, file, tg->keyframes);
     if (rc_text_nomem) { /* a label could not be laid out */
         rc_text_nomem = false;
-        snprintf(why, n, "while drawing %s/%s", dir, file);
+        snprintf(why, n, "while drawing %s/%s", tg->dir, file);
         return RC_ERR_NOMEM;
     }
     if (kbad) {
-        snprintf(why, n, "cannot write %s/%s", dir, file);
+        snprintf(why, n, "cannot write %s/%s", tg->dir, file);
         return RC_ERR_IO;
     }
     return RC_OK;
+}
+
+/* One animation: its frames rendered and written as GIF or WebP, then its
+ * keyframe strip. */
+static rc_status animate(rc_renderer *r, frames *fr, const rc_anim_options *o, const anim_target *tg,
+                         render_fn render, void *user, char *why, size_t n)
+{
+    quantizer q;
+    if (!quantizer_init(&q, fr, o)) {
+        snprintf(why, n, "while drawing %s", tg->base);
+        return RC_ERR_NOMEM;
+    }
+    char file[160];
+    snprintf(file, sizeof file, "%s.%s", tg->base, o->webp ? "webp" : "gif");
+    rc_outfile gif_file;
+    bool gif_ok = !o->webp && gif_begin(&q, &gif_file, tg, file);
+    if (!o->webp && !gif_ok) q.failed = 1;
+    bool nomem = render_all(r, fr, o, o->webp ? NULL : &q, render, user, tg->what);
+    free(q.ready);
+    pthread_mutex_destroy(&q.lock);
+    pthread_cond_destroy(&q.more);
+    /* out of memory drawing a frame's text or quantising: nothing of this animation is written */
+    if (nomem) q.failed = 1;
+    int bad = o->webp ? (nomem ? 0 : webp_out(fr, tg, file, o, why, n)) : gif_end(&q, gif_ok ? &gif_file : NULL);
+    quantizer_free(&q);
+    if (nomem) { snprintf(why, n, "while drawing %s/%s", tg->dir, file); return RC_ERR_NOMEM; }
+    if (bad == -2) return RC_ERR_IO;
+    if (bad) { snprintf(why, n, "cannot write %s/%s", tg->dir, file); return RC_ERR_IO; }
+    return keyframe_strip(fr, o, tg, why, n);
 }
 
 rc_anim_options rc_anim_defaults(void)
