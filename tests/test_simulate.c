@@ -23,67 +23,133 @@ static rc_model *load(const char *name, rc_vehicle *v)
     return m;
 }
 
-/* Linear vehicle (the scooter with symmetric damping, no friction) on the very
- * good road, speeds 12-28 m/s (beta 4, 4), road wavelengths down to 1 m
- * (12 Hz at 12 m/s and more above, so 1-12 Hz is fully excited at every
- * speed) where the front tyre keeps contact 99.5 % of the time: the
- * simulated Welch PSDs of the saddle against the frequency-domain mission
- * mean (the same model linearised at the mean speed) on 1-12 Hz.
- * - bias: the mean of log(sim/linear) over the band within ±0.08 at 240 s
- *   (Welch with 119 segments: standard error of one bin about 0.1, of the
- *   band mean of 45 correlated bins about 0.02; the rest is the lift-off and
- *   the speed-dependent trim);
- * - the rms of log(sim/linear) shrinks with the duration like 1/sqrt(T):
- *   60 s against 240 s, a ratio of at least 1.5 (2 expected);
- * - I from the ISO time-domain filters within 5 % of the frequency-domain I
- *   at 240 s. */
-static void log_stats(const rc_ride_result *r, double *bias, double *rms)
+/* Sum of a PSD over the Welch bins in [lo, hi) Hz; axis a (0 x, 1 z). */
+static double band(const rc_ride_result *r, int a, double lo, double hi, bool sim)
 {
-    double s = 0, s2 = 0;
-    int n = 0;
+    double s = 0;
+    int o = a ? r->saddle_z : r->saddle_x;
     for (int i = 0; i < r->n_f; i++) {
         double f = i * r->df;
-        if (f < 1 || f > 12) continue;
-        for (int a = 0; a < 2; a++) {
-            int o = a ? r->saddle_z : r->saddle_x;
-            double l = log(r->welch[o * r->n_f + i] / r->fd_psd[a * r->n_f + i]);
-            s += l;
-            s2 += l * l;
-            n++;
-        }
+        if (f >= lo && f < hi) s += sim ? r->welch[o * r->n_f + i] : r->fd_psd[a * r->n_f + i];
     }
-    *bias = s / n;
-    *rms = sqrt(s2 / n);
+    return s;
 }
 
+/* Expected value of the Welch estimate (Hann, r->segments' length) of a
+ * stationary signal whose one-sided PSD is the frequency-domain mission mean
+ * on its fine grid (0.05 Hz): E[G_w(f)] = int_0^inf G(f') [K(f - f') +
+ * K(f + f')] df', K(d) = |W(d)|^2 / (fs sum w^2), W the window's DTFT
+ * (Bendat & Piersol, Random Data, 4th ed., section 11.5.2: the estimate is
+ * the true spectrum smoothed by the window's spectral window). Where the PSD
+ * rises steeply (saddle x from 1 Hz to the pitch resonance) the smoothing
+ * alone lifts the estimate by 10-15 % above the PSD's own value. Fills
+ * e[a * r->n_f + i] for the Welch bins, axis a (0 x, 1 z). */
+static void expected_welch(const rc_ride_result *r, double *e)
+{
+    const rc_results *fd = r->fd;
+    int nseg = (int)floor(r->sim->sample_rate / r->df + 0.5), nk = 2 * fd->n_f + r->n_f * 8;
+    double fs = r->sim->sample_rate, u = 0, *K = malloc(sizeof(double) * (size_t)nk);
+    for (int i = 0; i < nseg; i++) u += pow(0.5 - 0.5 * cos(2 * M_PI * i / nseg), 2);
+    for (int m = 0; m < nk; m++) { /* K at offsets m * fd->df, m >= 0 (K is even) */
+        double complex W = 0;
+        for (int i = 0; i < nseg; i++) W += (0.5 - 0.5 * cos(2 * M_PI * i / nseg)) * cexp(-I * 2 * M_PI * m * fd->df * i / fs);
+        K[m] = creal(W * conj(W)) / (fs * u);
+    }
+    int k = (int)floor(r->df / fd->df + 0.5);
+    for (int a = 0; a < 2; a++) {
+        const double *G = &fd->missions[0].psd_mean[(size_t)(a ? fd->saddle_z : fd->saddle_x) * fd->n_f];
+        for (int i = 0; i < r->n_f; i++) {
+            double s = 0;
+            for (int j = 0; j < fd->n_f; j++) {
+                int dm = abs(i * k - j), sm = i * k + j;
+                double w = (j == 0 || j == fd->n_f - 1) ? 0.5 : 1;
+                s += w * G[j] * (K[dm] + (sm < nk ? K[sm] : 0)) * fd->df;
+            }
+            e[a * r->n_f + i] = s;
+        }
+    }
+    free(K);
+}
+
+/* Sum of the simulated (sim) or expected Welch PSD over the bins in [lo, hi) Hz; axis a (0 x, 1 z). */
+static double band_e(const rc_ride_result *r, const double *e, int a, double lo, double hi, bool sim)
+{
+    double s = 0;
+    int o = a ? r->saddle_z : r->saddle_x;
+    for (int i = 0; i < r->n_f; i++) {
+        double f = i * r->df;
+        if (f >= lo && f < hi) s += sim ? r->welch[o * r->n_f + i] : e[a * r->n_f + i];
+    }
+    return s;
+}
+
+/* Linear vehicle (the scooter with symmetric damping, no friction) at a
+ * constant 20 m/s (a uniform density over 19.95-20.05 m/s: the sweep's
+ * acceleration is 0.1 m/s over the journey), very good road, wavelengths
+ * down to 0.2 m (100 Hz at 20 m/s), 60 s and 240 s, seed 1: the simulated
+ * Welch PSDs of the saddle against the frequency-domain mission PSD of the
+ * same model linearised at 20 m/s, as the Welch estimator sees it
+ * (expected_welch). Measured (seeds 1, 2, 3): PSD summed over 1-15 Hz,
+ * simulated / expected, x 1.031, 0.997, 1.036 and z 1.075, 0.960, 1.044 at
+ * 60 s; x 1.003, 1.003, 1.001 and z 1.003, 1.004, 0.996 at 240 s; x on
+ * 1-2 Hz at 240 s 1.236, 1.179, 1.160 of the frequency-domain PSD itself,
+ * 1.114 of the expected Welch (seed 1; rms of the log ratio over 1-15 Hz
+ * 0.140 at 60 s, 0.055 at 240 s). Tested, seed 1:
+ * - 1-15 Hz within 10 % at 60 s and within 5 % at 240 s, both axes (one bin's
+ *   Welch standard error at 240 s, 119 segments: about 0.09; the band's 57
+ *   correlated bins average it to about 0.02);
+ * - x on 1-2 Hz within 20 % of the expected Welch at 240 s (4 bins: standard
+ *   error about 0.05; the 1 Hz bin also leaks the sub-Hz excess of the
+ *   simulated surge under speed control, 64 times the linear PSD at 0.25 Hz);
+ * - Monte Carlo error: the rms of log(sim / expected) over the 1-15 Hz bins
+ *   of both axes shrinks like 1/sqrt(T): 60 s against 240 s a ratio of at
+ *   least 1.5 (2 expected);
+ * - I from the ISO time-domain filters within 5 % of the frequency-domain I
+ *   at 240 s. */
 static void test_linear_psd(const rc_model *m)
 {
     rc_mission ms = rc_mission_defaults();
-    ms.speed.vmin = 12;
-    ms.speed.vmax = 28;
-    ms.speed.a = ms.speed.b = 4;
+    ms.speed.vmin = 19.95;
+    ms.speed.vmax = 20.05;
+    ms.speed.a = ms.speed.b = 1;
     rc_road_from_class("very_good", &ms.road);
-    double bias[2], rms[2], I_t = 0, I_f = 0;
-    const double dur[2] = { 60, 240 };
+    double rms[2], I_t = 0, I_f = 0;
+    const double dur[2] = { 60, 240 }, tol[2] = { 0.10, 0.05 };
     for (int k = 0; k < 2; k++) {
         rc_ride_options o = rc_ride_defaults();
         o.duration = dur[k];
         o.linear_elements = true;
-        o.road.lambda_min = 1.0;
         rc_ride_result *r;
         char why[256];
         rc_status st = rc_ride(m, &ms, &o, &r, why, sizeof why);
         CHECK(st == RC_OK, "ride: %s %s", rc_status_str(st), why);
         if (st != RC_OK) return;
-        log_stats(r, &bias[k], &rms[k]);
-        fprintf(stderr, "duration %g s: bias %.4f rms %.4f, I time %.4f frequency %.4f, off road %.4f, KS %.4f\n",
-                dur[k], bias[k], rms[k], r->I_time, r->I_frequency, r->off_road_any, r->ks_distance);
+        double *e = malloc(sizeof(double) * 2 * (size_t)r->n_f), s2 = 0, q[2], q12;
+        int n = 0;
+        expected_welch(r, e);
+        for (int i = 0; i < r->n_f; i++) {
+            double f = i * r->df;
+            if (f < 1 || f >= 15.01) continue;
+            for (int a = 0; a < 2; a++) {
+                double l = log(r->welch[(a ? r->saddle_z : r->saddle_x) * r->n_f + i] / e[a * r->n_f + i]);
+                s2 += l * l;
+                n++;
+            }
+        }
+        rms[k] = sqrt(s2 / n);
+        for (int a = 0; a < 2; a++) q[a] = band_e(r, e, a, 1, 15.01, true) / band_e(r, e, a, 1, 15.01, false);
+        q12 = band_e(r, e, 0, 1, 2, true) / band_e(r, e, 0, 1, 2, false);
+        fprintf(stderr, "constant 20 m/s, %g s: 1-15 Hz simulated / expected Welch x %.4f z %.4f, x 1-2 Hz %.4f "
+                "(%.4f of the PSD itself), rms log ratio %.4f, I time %.4f frequency %.4f\n", dur[k], q[0], q[1], q12,
+                band_e(r, e, 0, 1, 2, true) / band(r, 0, 1, 2, false), rms[k], r->I_time, r->I_frequency);
+        CHECK_NEAR(q[0], 1, tol[k], 0);
+        CHECK_NEAR(q[1], 1, tol[k], 0);
+        if (k == 1) CHECK_NEAR(q12, 1, 0.20, 0);
         I_t = r->I_time;
         I_f = r->I_frequency;
-        CHECK(r->ks_distance < 0.06, "KS distance %g", r->ks_distance);
+        free(e);
         rc_ride_result_destroy(r);
     }
-    CHECK_NEAR(bias[1], 0, 0, 0.08);
     CHECK(rms[0] / rms[1] > 1.5, "Monte Carlo error 60 s %g, 240 s %g", rms[0], rms[1]);
     CHECK_NEAR(I_t, I_f, 0.05, 0);
 }
@@ -303,18 +369,6 @@ static void test_damper_curve(void)
     rc_model_destroy(m);
 }
 
-/* Sum of a PSD over the Welch bins in [lo, hi) Hz; axis a (0 x, 1 z). */
-static double band(const rc_ride_result *r, int a, double lo, double hi, bool sim)
-{
-    double s = 0;
-    int o = a ? r->saddle_z : r->saddle_x;
-    for (int i = 0; i < r->n_f; i++) {
-        double f = i * r->df;
-        if (f >= lo && f < hi) s += sim ? r->welch[o * r->n_f + i] : r->fd_psd[a * r->n_f + i];
-    }
-    return s;
-}
-
 static rc_ride_result *ride_linear(const rc_model *m, const rc_mission *ms, double duration, double lambda_min)
 {
     rc_ride_options o = rc_ride_defaults();
@@ -328,28 +382,68 @@ static rc_ride_result *ride_linear(const rc_model *m, const rc_mission *ms, doub
     return st == RC_OK ? r : NULL;
 }
 
+/* Power of a one-sided PSD (per Hz, spacing df) over [lo, hi) Hz. */
+static double power_in(const double *psd, int n, double df, double lo, double hi)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++)
+        if (i * df >= lo && i * df < hi) s += psd[i] * df;
+    return s;
+}
+
+/* The speed history's own contribution to the saddle's x PSD: the planned
+ * acceleration a_ref(t) of the analysed samples, its 4 s Welch power on
+ * 1-2 Hz (*w4) and its whole-record Hann periodogram's (*whole: the
+ * journey's length as one segment, resolution 1/60 Hz, so its sub-Hz power
+ * cannot reach 1 Hz through the window). */
+static void history_power(const rc_ride_result *r, double *w4, double *whole)
+{
+    const rc_sim_result *s = r->sim;
+    int n = s->n - 1 - r->first, nseg = (int)floor(s->sample_rate / r->df + 0.5);
+    double *a = malloc(sizeof(double) * (size_t)n), *p = malloc(sizeof(double) * (size_t)(n / 2 + 1)), v;
+    for (int i = 0; i < n; i++) rc_speed_history_eval(r->history, (r->first + i) / s->sample_rate, &v, &a[i]);
+    rc_welch(a, n, s->sample_rate, nseg, nseg / 2, p);
+    *w4 = power_in(p, nseg / 2 + 1, r->df, 1, 2);
+    rc_welch(a, n, s->sample_rate, n, 0, p);
+    *whole = power_in(p, n / 2 + 1, s->sample_rate / n, 1, 2);
+    free(a);
+    free(p);
+}
+
 /* The default run (60 s, seed 1, beta 4, 4 on 5-35 m/s, wavelengths down to
  * 0.2 m) of the linear vehicle on the very good road against the
  * frequency-domain mission PSD. Measured (seeds 1, 2, 3), ratio simulated /
  * frequency domain of the PSD summed over each band:
- *   1-15 Hz  x 1.026, 1.000, 1.101   z 1.070, 0.976, 1.094
- *   2-4 Hz   x 1.015, 0.911, 1.105   z 1.073, 0.983, 1.188
- *   4-8 Hz   x 1.207, 1.077, 1.128   z 1.123, 0.954, 0.918
- *   8-15 Hz  x 1.011, 1.048, 1.085   z 0.990, 0.995, 1.123
- *   1-2 Hz   x 2.418, 1.758, 1.967   z 1.432, 0.798, 0.893
+ *   1-15 Hz  x 1.023, 1.040, 1.038   z 1.069, 0.986, 1.093
+ *   2-4 Hz   x 1.100, 0.926, 1.067   z 1.085, 0.993, 1.168
+ *   4-8 Hz   x 1.130, 0.984, 1.066   z 1.140, 0.975, 0.943
+ *   8-15 Hz  x 1.003, 1.052, 1.032   z 0.991, 0.998, 1.118
+ *   1-2 Hz   x 2.798, 2.234, 2.441   z 1.425, 0.793, 0.884
  * so: 1-15 Hz within 15 %, each octave from 2 Hz within 30 % (the Monte
  * Carlo spread of one 60 s run, 29 Welch segments), 1-2 Hz z within 50 %
- * (few independent long wavelengths at each speed: 240 s gives 1.005); the x
- * axis below 2 Hz is not the road's: the sweep's own acceleration changes
- * (2 m/s^2 at the ends) put 1.8-2.4 times the linear PSD there at 60 s and
- * 1.12 at 240 s (a 4 times slower sweep), so only an upper bound of 3. */
+ * (few independent long wavelengths at each speed: 240 s gives 1.005).
+ * The x axis on 1-2 Hz is not the road's: the same journey on the road at
+ * 1e-10 of its S0 (the speed history alone) gives 1.492 of the linear PSD
+ * there, 0.001 of it on z; the PSD of the road run minus that of the flat
+ * run is 1.306, 0.742, 0.949 (seeds 1-3) of the linear one: tested within
+ * 50 % like z. The flat run's x power on 1-2 Hz is the Welch power of the
+ * planned acceleration a_ref (the surge; 1.12 of it measured: pitch from the
+ * load transfer adds some; tested within 30 %), and that is leakage: a_ref
+ * has 0.036 (m/s^2)^2/Hz at 0.25 Hz, 1e6 times the road's x PSD there, and
+ * the 4 s Hann window's sidelobes carry a part of it to 1-2 Hz, while the
+ * whole-record periodogram (no leakage that far) finds 1e-4 of the 4 s
+ * Welch power on 1-2 Hz (tested below 1e-2): the smoothed history has
+ * essentially no content there of its own. */
 static void test_default_run(const rc_model *m)
 {
     rc_mission ms = rc_mission_defaults();
     ms.speed.a = ms.speed.b = 4;
     rc_road_from_class("very_good", &ms.road);
     rc_ride_result *r = ride_linear(m, &ms, 60, 0.2);
-    if (!r) return;
+    rc_mission flat_ms = ms;
+    flat_ms.road.S0 *= 1e-10;
+    rc_ride_result *flat = ride_linear(m, &flat_ms, 60, 0.2);
+    if (!r || !flat) return;
     static const double lo[4] = { 2, 4, 8, 1 }, hi[4] = { 4, 8, 15.01, 2 };
     for (int a = 0; a < 2; a++) {
         double q = band(r, a, 1, 15.01, true) / band(r, a, 1, 15.01, false);
@@ -360,11 +454,22 @@ static void test_default_run(const rc_model *m)
             fprintf(stderr, ", %g-%g Hz %.3f", lo[k], hi[k], b);
             if (k < 3) CHECK_NEAR(b, 1, 0.30, 0);
             else if (a == 1) CHECK_NEAR(b, 1, 0.50, 0);
-            else CHECK(b < 3, "x below 2 Hz %g", b);
         }
         fprintf(stderr, "\n");
     }
+    double fd_x = band(r, 0, 1, 2, false), hx = band(flat, 0, 1, 2, true), hz = band(flat, 1, 1, 2, true);
+    double excess = (band(r, 0, 1, 2, true) - hx) / fd_x, w4, whole;
+    history_power(r, &w4, &whole);
+    fprintf(stderr, "default run, x 1-2 Hz: speed history alone %.4f of the linear PSD (z %.4g), road run minus it "
+            "%.4f; flat x power %.4g against a_ref's 4 s Welch %.4g and whole-record %.4g (m/s^2)^2\n",
+            hx / fd_x, hz / band(r, 1, 1, 2, false), excess, hx * r->df, w4, whole);
+    CHECK_NEAR(excess, 1, 0.50, 0);
+    CHECK(hx / fd_x > 0.5, "the speed history's x PSD on 1-2 Hz %g of the linear one", hx / fd_x);
+    CHECK(hz / band(r, 1, 1, 2, false) < 0.01, "the speed history's z PSD on 1-2 Hz");
+    CHECK_NEAR(hx * r->df, w4, 0.30, 0);
+    CHECK(whole < 1e-2 * w4, "a_ref's own 1-2 Hz power %g against the 4 s Welch %g", whole, w4);
     rc_ride_result_destroy(r);
+    rc_ride_result_destroy(flat);
 }
 
 /* The short wavelengths at low speed: uniform 5-8 m/s, where 8-15 Hz comes
