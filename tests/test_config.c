@@ -1,93 +1,32 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Vehicle files: the shipped ones load, variants merge, and every bad input
  * in tests/data/bad/ gives exactly the messages of its .expected file. */
-#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "check.h"
+#include "bad_inputs.h"
 #include "ridecomfort/ridecomfort.h"
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) { free(s); s = NULL; }
-    if (s) s[n] = 0;
-    fclose(f);
-    return s;
-}
-
-static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
-
-/* All diagnostics, one per line, with the directory prefix removed. */
-static char *messages(const rc_diag_list *d, const char *prefix)
-{
-    size_t cap = 1, pl = strlen(prefix);
-    for (size_t i = 0; i < d->n; i++) cap += strlen(d->items[i].message) + strlen(d->items[i].file) + 32;
-    char *out = calloc(1, cap);
-    for (size_t i = 0; i < d->n; i++) {
-        char *s = rc_diag_format(d, i);
-        const char *t = s;
-        while (strstr(t, prefix) == t) t += pl;
-        strcat(out, t);
-        strcat(out, "\n");
-        free(s);
-    }
-    return out;
-}
 
 /* Every .yaml in tests/data/<sub> is rejected with its .expected messages. */
 typedef enum { VEHICLE, MISSION, TEMPLATE } input_kind;
 
+static rc_status load_kind(const char *path, const char *name, rc_diag_list *d, void *user)
+{
+    (void)name;
+    static rc_vehicle v;
+    static rc_mission ms;
+    static rc_template tp;
+    input_kind kind = *(const input_kind *)user;
+    return kind == MISSION ? rc_config_load_mission(path, &ms, d)
+         : kind == TEMPLATE ? rc_config_load_template(path, &tp, d)
+         : rc_config_load_vehicle(path, &v, d);
+}
+
 static void test_bad_dir(const char *sub, input_kind kind)
 {
-    char dir[1024], prefix[1100];
-    snprintf(dir, sizeof dir, "%s/tests/data/%s", RC_SOURCE_DIR, sub);
-    snprintf(prefix, sizeof prefix, "%s/", dir);
-    DIR *dd = opendir(dir);
-    CHECK(dd != NULL, "no %s", dir);
-    if (!dd) return;
-    char *names[256];
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(dd)) && n < 256) {
-        size_t l = strlen(e->d_name);
-        if (l > 5 && !strcmp(e->d_name + l - 5, ".yaml")) names[n++] = strdup(e->d_name);
-    }
-    closedir(dd);
-    qsort(names, (size_t)n, sizeof *names, cmp_str);
-    CHECK(n >= (kind == TEMPLATE ? 4 : 10), "only %d bad inputs in %s", n, sub);
-    for (int i = 0; i < n; i++) {
-        char path[1400], exp_path[1400];
-        snprintf(path, sizeof path, "%s%s", prefix, names[i]);
-        snprintf(exp_path, sizeof exp_path, "%.*s.expected", (int)(strlen(path) - 5), path);
-        static rc_vehicle v;
-        static rc_mission ms;
-        static rc_template tp;
-        rc_diag_list d = { 0 };
-        rc_status st = kind == MISSION ? rc_config_load_mission(path, &ms, &d)
-                     : kind == TEMPLATE ? rc_config_load_template(path, &tp, &d)
-                     : rc_config_load_vehicle(path, &v, &d);
-        CHECK(st == RC_ERR_INPUT, "%s: status %s", names[i], rc_status_str(st));
-        char *got = messages(&d, prefix);
-        if (getenv("RC_REGEN_EXPECTED")) {
-            FILE *f = fopen(exp_path, "wb");
-            if (f) { fputs(got, f); fclose(f); }
-        }
-        char *want = slurp(exp_path);
-        CHECK(want != NULL, "%s: no .expected file", names[i]);
-        if (want) CHECK(!strcmp(got, want), "%s:\n--- got\n%s--- expected\n%s", names[i], got, want);
-        free(got);
-        free(want);
-        rc_diag_list_clear(&d);
-        free(names[i]);
-    }
+    check_bad_inputs(sub, kind == TEMPLATE ? 4 : 10, load_kind, &kind);
 }
 
 static void load_ok(const char *rel, rc_vehicle *v)

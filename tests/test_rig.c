@@ -4,28 +4,12 @@
  * and every malformed file in tests/data/bad-rig/ rejected with exactly the
  * messages of its .expected file. */
 #include <complex.h>
-#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
+#include "bad_inputs.h"
 #include "ridecomfort/ridecomfort.h"
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) { free(s); s = NULL; }
-    if (s) s[n] = 0;
-    fclose(f);
-    return s;
-}
-
-static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
 static bool load(const char *rel, rc_rig_test *t)
 {
@@ -279,63 +263,19 @@ static void test_interp(void)
     CHECK(!rc_rig_interp(&t, 0, 0, 0.25, &h, &c), "refuses below a band starting above low_band_max");
 }
 
-/* All diagnostics, one per line, with the directory prefix removed. */
-static char *messages(const rc_diag_list *d, const char *prefix)
+/* A malformed rig test is rejected with nothing left allocated. */
+static rc_status load_bad(const char *path, const char *name, rc_diag_list *d, void *user)
 {
-    size_t cap = 1, pl = strlen(prefix);
-    for (size_t i = 0; i < d->n; i++) cap += strlen(d->items[i].message) + strlen(d->items[i].file) + 32;
-    char *out = calloc(1, cap);
-    for (size_t i = 0; i < d->n; i++) {
-        char *s = rc_diag_format(d, i);
-        const char *t = s;
-        while (strstr(t, prefix) == t) t += pl;
-        strcat(out, t);
-        strcat(out, "\n");
-        free(s);
-    }
-    return out;
+    (void)user;
+    rc_rig_test t;
+    rc_status st = rc_config_load_rig(path, &t, d);
+    CHECK(t.H == NULL && t.freq == NULL, "%s: arrays left after an error", name);
+    return st;
 }
 
 static void test_bad(void)
 {
-    char dir[1024], prefix[1100];
-    snprintf(dir, sizeof dir, "%s/tests/data/bad-rig", RC_SOURCE_DIR);
-    snprintf(prefix, sizeof prefix, "%s/", dir);
-    DIR *dd = opendir(dir);
-    CHECK(dd != NULL, "no %s", dir);
-    if (!dd) return;
-    char *names[128];
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(dd)) && n < 128) {
-        size_t l = strlen(e->d_name);
-        if (l > 5 && !strcmp(e->d_name + l - 5, ".yaml")) names[n++] = strdup(e->d_name);
-    }
-    closedir(dd);
-    qsort(names, (size_t)n, sizeof *names, cmp_str);
-    CHECK(n >= 15, "only %d bad rig tests", n);
-    for (int i = 0; i < n; i++) {
-        char path[1400], exp_path[1400];
-        snprintf(path, sizeof path, "%s%s", prefix, names[i]);
-        snprintf(exp_path, sizeof exp_path, "%.*s.expected", (int)(strlen(path) - 5), path);
-        rc_rig_test t;
-        rc_diag_list d = { 0 };
-        rc_status st = rc_config_load_rig(path, &t, &d);
-        CHECK(st == RC_ERR_INPUT, "%s: status %s", names[i], rc_status_str(st));
-        CHECK(t.H == NULL && t.freq == NULL, "%s: arrays left after an error", names[i]);
-        char *got = messages(&d, prefix);
-        if (getenv("RC_REGEN_EXPECTED")) {
-            FILE *f = fopen(exp_path, "wb");
-            if (f) { fputs(got, f); fclose(f); }
-        }
-        char *want = slurp(exp_path);
-        CHECK(want != NULL, "%s: no .expected file", names[i]);
-        if (want) CHECK(!strcmp(got, want), "%s:\n--- got\n%s--- expected\n%s", names[i], got, want);
-        free(got);
-        free(want);
-        rc_diag_list_clear(&d);
-        free(names[i]);
-    }
+    check_bad_inputs("bad-rig", 15, load_bad, NULL);
 }
 
 int main(void)
