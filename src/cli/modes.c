@@ -37,6 +37,27 @@ static int parse(int argc, char **argv, const char *cmd, int allow_json, options
     return rc_cli_parse(&c, argc, argv, &o->vehicle);
 }
 
+/* What both subcommands start from: the options, the vehicle, its trim and
+ * linear model at the speed. Non-zero: stop with that status (RC_CLI_HELP
+ * after --help), nothing left to free. */
+typedef struct {
+    options o;
+    rc_vehicle v;
+    rc_model *m;
+    rc_trim t;
+    rc_linear lin;
+} linear_run;
+
+static int start(int argc, char **argv, const char *cmd, int allow_json, linear_run *l)
+{
+    l->m = NULL;
+    int rc = parse(argc, argv, cmd, allow_json, &l->o);
+    if (!rc) rc = rc_cli_load_vehicle(l->o.vehicle, &l->v);
+    if (!rc) rc = rc_cli_linear_model(l->o.vehicle, &l->v, l->o.speed, &l->m, &l->t, &l->lin);
+    if (rc) rc_model_destroy(l->m);
+    return rc;
+}
+
 static void write_modes_json(const rc_vehicle *v, double speed, const rc_modes *md)
 {
     rc_json j;
@@ -70,29 +91,23 @@ static void write_modes_table(const rc_vehicle *v, const rc_trim *t, const rc_mo
 
 int rc_cli_modes(int argc, char **argv)
 {
-    options o;
-    int rc = parse(argc, argv, "modes", 1, &o);
+    linear_run l;
+    int rc = start(argc, argv, "modes", 1, &l);
     if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
-    rc_vehicle v;
-    if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
-    rc_model *m = NULL;
-    rc_trim t;
-    rc_linear lin;
-    if ((rc = rc_cli_linear_model(o.vehicle, &v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
     rc_modes md;
-    rc_status st = rc_modes_compute(m, &t, &lin, &md);
+    rc_status st = rc_modes_compute(l.m, &l.t, &l.lin, &md);
     if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s at %g m/s\n", v.name, rc_status_str(st), o.speed);
+        fprintf(stderr, "ridecomfort: error: %s: %s at %g m/s\n", l.v.name, rc_status_str(st), l.o.speed);
         for (int i = 0; st == RC_ERR_UNSTABLE && i < md.n; i++)
             if (md.mode[i].eigen_re > 0)
                 fprintf(stderr, "  mode '%s': eigenvalue %.4g%+.4gi 1/s\n", md.mode[i].name,
                         md.mode[i].eigen_re, md.mode[i].eigen_im);
-        rc_model_destroy(m);
+        rc_model_destroy(l.m);
         return RC_EXIT_NUMERIC;
     }
-    if (o.json) write_modes_json(&v, o.speed, &md);
-    else write_modes_table(&v, &t, &md);
-    rc_model_destroy(m);
+    if (l.o.json) write_modes_json(&l.v, l.o.speed, &md);
+    else write_modes_table(&l.v, &l.t, &md);
+    rc_model_destroy(l.m);
     return RC_EXIT_OK;
 }
 
@@ -112,24 +127,16 @@ static void pair(rc_json *j, const char *key, const double x[2])
     rc_json_end_array(j);
 }
 
-int rc_cli_linearize(int argc, char **argv)
+/* The trim and the linear matrices as JSON on stdout. */
+static void write_linear_json(const rc_vehicle *v, const rc_trim *t, const rc_linear *lin)
 {
-    options o;
-    int rc = parse(argc, argv, "linearize", 0, &o);
-    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
-    rc_vehicle v;
-    if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
-    rc_model *m = NULL;
-    rc_trim t;
-    rc_linear lin;
-    if ((rc = rc_cli_linear_model(o.vehicle, &v, o.speed, &m, &t, &lin))) { rc_model_destroy(m); return rc; }
     rc_json j;
     rc_json_init(&j, stdout);
     rc_json_begin_object(&j);
-    rc_json_key(&j, "vehicle"); rc_json_string(&j, v.name);
+    rc_json_key(&j, "vehicle"); rc_json_string(&j, v->name);
     rc_results_json_provenance(&j);
-    rc_json_key(&j, "speed_mps"); rc_json_number(&j, t.speed);
-    rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, t.wheelbase);
+    rc_json_key(&j, "speed_mps"); rc_json_number(&j, t->speed);
+    rc_json_key(&j, "wheelbase_m"); rc_json_number(&j, t->wheelbase);
     rc_json_key(&j, "coordinates");
     rc_json_begin_array(&j, true);
     for (int k = 0; k < RC_NQ; k++) rc_json_string(&j, rc_coord_name(k));
@@ -143,39 +150,47 @@ int rc_cli_linearize(int argc, char **argv)
     rc_json_begin_array(&j, true);
     for (int k = 0; k < RC_NQ; k++) rc_json_bool(&j, rc_coord_is_cyclic(k));
     rc_json_end_array(&j);
-    rc_json_key(&j, "trim"); coord_object(&j, t.state.q);
-    rc_json_key(&j, "trim_rates"); coord_object(&j, t.state.qd);
+    rc_json_key(&j, "trim"); coord_object(&j, t->state.q);
+    rc_json_key(&j, "trim_rates"); coord_object(&j, t->state.qd);
     rc_json_key(&j, "trim_forces");
     rc_json_begin_object(&j);
-    rc_json_key(&j, "drive_torque_Nm"); rc_json_number(&j, t.state.drive_torque);
-    pair(&j, "tyre_load_N", t.forces.tyre_load);
-    pair(&j, "tyre_deflection_m", t.forces.tyre_deflection);
-    pair(&j, "tyre_longitudinal_N", t.forces.tyre_long);
-    pair(&j, "suspension_travel_m", t.forces.travel);
-    pair(&j, "spring_force_N", t.forces.spring_force);
-    rc_json_key(&j, "drag_N"); rc_json_number(&j, t.forces.drag);
-    rc_json_key(&j, "lift_N"); rc_json_number(&j, t.forces.lift);
-    rc_json_key(&j, "max_residual"); rc_json_number(&j, t.residual);
+    rc_json_key(&j, "drive_torque_Nm"); rc_json_number(&j, t->state.drive_torque);
+    pair(&j, "tyre_load_N", t->forces.tyre_load);
+    pair(&j, "tyre_deflection_m", t->forces.tyre_deflection);
+    pair(&j, "tyre_longitudinal_N", t->forces.tyre_long);
+    pair(&j, "suspension_travel_m", t->forces.travel);
+    pair(&j, "spring_force_N", t->forces.spring_force);
+    rc_json_key(&j, "drag_N"); rc_json_number(&j, t->forces.drag);
+    rc_json_key(&j, "lift_N"); rc_json_number(&j, t->forces.lift);
+    rc_json_key(&j, "max_residual"); rc_json_number(&j, t->residual);
     rc_json_end_object(&j);
-    rc_json_key(&j, "M"); rc_json_matrix(&j, lin.M, RC_NQ, RC_NQ);
-    rc_json_key(&j, "C"); rc_json_matrix(&j, lin.C, RC_NQ, RC_NQ);
-    rc_json_key(&j, "K"); rc_json_matrix(&j, lin.K, RC_NQ, RC_NQ);
-    rc_json_key(&j, "C_road"); rc_json_matrix(&j, lin.C_road, RC_NQ, 2);
-    rc_json_key(&j, "K_road"); rc_json_matrix(&j, lin.K_road, RC_NQ, 2);
+    rc_json_key(&j, "M"); rc_json_matrix(&j, lin->M, RC_NQ, RC_NQ);
+    rc_json_key(&j, "C"); rc_json_matrix(&j, lin->C, RC_NQ, RC_NQ);
+    rc_json_key(&j, "K"); rc_json_matrix(&j, lin->K, RC_NQ, RC_NQ);
+    rc_json_key(&j, "C_road"); rc_json_matrix(&j, lin->C_road, RC_NQ, 2);
+    rc_json_key(&j, "K_road"); rc_json_matrix(&j, lin->K_road, RC_NQ, 2);
     rc_json_key(&j, "outputs");
     rc_json_begin_array(&j, false);
-    for (int r = 0; r < lin.n_out; r++) {
+    for (int r = 0; r < lin->n_out; r++) {
         rc_json_begin_object(&j);
-        rc_json_key(&j, "name"); rc_json_string(&j, lin.out_name[r]);
+        rc_json_key(&j, "name"); rc_json_string(&j, lin->out_name[r]);
         rc_json_key(&j, "row");
         rc_json_begin_array(&j, true);
-        for (int k = 0; k < RC_NQ; k++) rc_json_number(&j, lin.D[r * RC_NQ + k]);
+        for (int k = 0; k < RC_NQ; k++) rc_json_number(&j, lin->D[r * RC_NQ + k]);
         rc_json_end_array(&j);
         rc_json_end_object(&j);
     }
     rc_json_end_array(&j);
     rc_json_end_object(&j);
     rc_json_finish(&j);
-    rc_model_destroy(m);
+}
+
+int rc_cli_linearize(int argc, char **argv)
+{
+    linear_run l;
+    int rc = start(argc, argv, "linearize", 0, &l);
+    if (rc) return rc == RC_CLI_HELP ? RC_EXIT_OK : rc;
+    write_linear_json(&l.v, &l.t, &l.lin);
+    rc_model_destroy(l.m);
     return RC_EXIT_OK;
 }
