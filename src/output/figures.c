@@ -199,21 +199,39 @@ rc_figure *rc_fig_nyquist(const rc_report_ctx *c, const rc_section *s, const cha
     return f;
 }
 
+/* A figure of two panels side by side, a) horizontal and b) vertical, and
+ * the results' frequency axis in *fr (NULL, nothing allocated, when out of
+ * memory). */
+static rc_figure *hv_figure(const rc_results *r, const char *name, double w, double **fr)
+{
+    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
+    *fr = malloc((size_t)r->n_f * sizeof **fr);
+    if (!f || !*fr) { free(*fr); rc_figure_destroy(f); return NULL; }
+    freq_axis(*fr, r);
+    return f;
+}
+
+/* Panel a (0 horizontal, 1 vertical) of an hv_figure, titled, its frequency
+ * axis over the section's range. */
+static rc_panel *hv_panel(rc_figure *f, const rc_section *s, int a)
+{
+    rc_panel *p = rc_figure_panel(f, 0, a);
+    rc_panel_title(p, a ? "b) vertical" : "a) horizontal");
+    rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
+    return p;
+}
+
 /* Two panels (horizontal, vertical) of a quantity per speed. */
 rc_figure *rc_fig_per_speed(const rc_report_ctx *c, const rc_section *s, const char *name, double w, bool psd)
 {
     const rc_results *r = c->r;
-    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
-    double *fr = malloc((size_t)r->n_f * sizeof *fr);
-    if (!f || !fr) { free(fr); rc_figure_destroy(f); return NULL; }
-    freq_axis(fr, r);
+    double *fr;
+    rc_figure *f = hv_figure(r, name, w, &fr);
+    if (!f) return NULL;
     for (int a = 0; a < 2; a++) {
         int o = a ? r->saddle_z : r->saddle_x;
-        rc_panel *p = rc_figure_panel(f, 0, a);
+        rc_panel *p = hv_panel(f, s, a);
         char lab[160], csv[96];
-        snprintf(lab, sizeof lab, "%s", a ? "b) vertical" : "a) horizontal");
-        rc_panel_title(p, lab);
-        rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
         if (psd) {
             snprintf(lab, sizeof lab, "PSD of %s acc. [(m/s<sup>2</sup>)<sup>2</sup>/Hz]", axis_name(o, r));
             snprintf(csv, sizeof csv, "PSD %s [(m/s^2)^2/Hz]", axis_name(o, r));
@@ -267,16 +285,13 @@ rc_figure *rc_fig_missions(const rc_report_ctx *c, const rc_section *s, const ch
     const rc_results *r = c->r;
     const rc_mission_result *ms[RC_TPL_MAX_LIST];
     int nm = rc_section_missions(r, s, ms);
-    rc_figure *f = rc_figure_create(name, w, 240, 1, 2);
-    double *fr = malloc((size_t)r->n_f * sizeof *fr);
-    if (!f || !fr) { free(fr); rc_figure_destroy(f); return NULL; }
-    freq_axis(fr, r);
+    double *fr;
+    rc_figure *f = hv_figure(r, name, w, &fr);
+    if (!f) return NULL;
     for (int a = 0; a < 2; a++) {
         int o = a ? r->saddle_z : r->saddle_x;
-        rc_panel *p = rc_figure_panel(f, 0, a);
+        rc_panel *p = hv_panel(f, s, a);
         char lab[200], csv[96];
-        rc_panel_title(p, a ? "b) vertical" : "a) horizontal");
-        rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, s->freq_lo, s->freq_hi);
         snprintf(lab, sizeof lab, "mean PSD of %s acc. [(m/s<sup>2</sup>)<sup>2</sup>/Hz]", axis_name(o, r));
         snprintf(csv, sizeof csv, "mean PSD %s [(m/s^2)^2/Hz]", axis_name(o, r));
         rc_panel_y_axis(p, lab, csv, RC_SCALE_LINEAR, NAN, NAN);

@@ -37,8 +37,21 @@ static int phase_line(const rc_fit_result *r, const double complex *H, int o, in
     return n;
 }
 
-static void mag_panel(rc_panel *p, const rc_fit_result *r, int o, int k, double *x, double *y)
+static const char *const pad_name[2] = { "front", "rear" };
+
+/* Panel (row, k): |H| of output o (saddle `axis`) to pad k, measured, start
+ * and fitted; no lines when the test has no such output (o < 0). */
+static void mag_panel(rc_figure *f, int row, const rc_fit_result *r, int o, const char *axis, int k, bool legend,
+                      double *x, double *y)
 {
+    rc_panel *p = rc_figure_panel(f, row, k);
+    char t[160];
+    snprintf(t, sizeof t, "|H| saddle %s, %s pad", axis, pad_name[k]);
+    rc_panel_title(p, t);
+    if (!legend) rc_panel_legend(p, false);
+    rc_panel_x_axis(p, "frequency (Hz)", "frequency [Hz]", RC_SCALE_LINEAR, NAN, NAN);
+    rc_panel_y_axis(p, "(m/s<sup>2</sup>)/m", "magnitude [(m/s^2)/m]", RC_SCALE_LOG, NAN, NAN);
+    if (o < 0) return;
     const double complex *H[3] = { r->H_meas, r->H_start, r->H_fit };
     static const char *const label[3] = { "measured", "start", "fitted" };
     static const rc_line_style style[3] = { RC_LINE_SOLID, RC_LINE_DASHED, RC_LINE_SOLID };
@@ -81,17 +94,11 @@ rc_figure *rc_fit_figure(const rc_fit_result *r, double width)
     double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
     if (!f || !x || !y) { free(x); free(y); rc_figure_destroy(f); return NULL; }
     int oz = out_index(r, "saddle_z"), ox = out_index(r, "saddle_x");
-    static const char *const pad[2] = { "front", "rear" };
     char t[160];
     for (int k = 0; k < 2; k++) {
-        rc_panel *p = rc_figure_panel(f, 0, k);
-        snprintf(t, sizeof t, "|H| saddle z, %s pad", pad[k]);
-        rc_panel_title(p, t);
-        rc_panel_x_axis(p, "frequency (Hz)", "frequency [Hz]", RC_SCALE_LINEAR, NAN, NAN);
-        rc_panel_y_axis(p, "(m/s<sup>2</sup>)/m", "magnitude [(m/s^2)/m]", RC_SCALE_LOG, NAN, NAN);
-        if (oz >= 0) mag_panel(p, r, oz, k, x, y);
-        p = rc_figure_panel(f, 1, k);
-        snprintf(t, sizeof t, "phase saddle z, %s pad", pad[k]);
+        mag_panel(f, 0, r, oz, "z", k, true, x, y);
+        rc_panel *p = rc_figure_panel(f, 1, k);
+        snprintf(t, sizeof t, "phase saddle z, %s pad", pad_name[k]);
         rc_panel_title(p, t);
         rc_panel_legend(p, false);
         rc_panel_x_axis(p, "frequency (Hz)", "frequency [Hz]", RC_SCALE_LINEAR, NAN, NAN);
@@ -103,15 +110,9 @@ rc_figure *rc_fit_figure(const rc_fit_result *r, double width)
             int m = phase_line(r, H[s], oz, k, x, y);
             rc_panel_series(p, label[s], m, x, y, s, s == 1 ? RC_LINE_DASHED : RC_LINE_SOLID);
         }
-        p = rc_figure_panel(f, 2, k);
-        snprintf(t, sizeof t, "|H| saddle x, %s pad", pad[k]);
-        rc_panel_title(p, t);
-        rc_panel_legend(p, false);
-        rc_panel_x_axis(p, "frequency (Hz)", "frequency [Hz]", RC_SCALE_LINEAR, NAN, NAN);
-        rc_panel_y_axis(p, "(m/s<sup>2</sup>)/m", "magnitude [(m/s^2)/m]", RC_SCALE_LOG, NAN, NAN);
-        if (ox >= 0) mag_panel(p, r, ox, k, x, y);
+        mag_panel(f, 2, r, ox, "x", k, false, x, y);
         p = rc_figure_panel(f, 3, k);
-        snprintf(t, sizeof t, "weighted residual, %s pad", pad[k]);
+        snprintf(t, sizeof t, "weighted residual, %s pad", pad_name[k]);
         rc_panel_title(p, t);
         rc_panel_x_axis(p, "frequency (Hz)", "frequency [Hz]", RC_SCALE_LINEAR, NAN, NAN);
         rc_panel_y_axis(p, "&#8730;w &#183; |ln(H/H<sub>m</sub>)|", "weighted residual [1]", RC_SCALE_LOG, NAN, NAN);
