@@ -88,6 +88,30 @@ static int parse(int argc, char **argv, analyze_options *o)
     return rc ? rc : check(o, fmax, df, nyq, n_nyq);
 }
 
+/* The missions (the worst load status wins), each within the frequency grid. */
+static int load_missions(analyze_options *o, rc_mission *ms)
+{
+    int bad = rc_cli_load_missions(o->missions, &o->n_missions, MAX_MISSIONS, ms);
+    double f_max = (o->opt.grid.n - 1) * o->opt.grid.df;
+    for (int k = 0; k < o->n_missions && !bad; k++)
+        if (ms[k].freq_max > f_max + 1e-9) {
+            fprintf(stderr, "ridecomfort analyze: error: %s: frequency_max %g Hz is beyond the grid (--fmax %g)\n",
+                    o->missions[k], ms[k].freq_max, f_max);
+            bad = RC_EXIT_INPUT;
+        }
+    return bad;
+}
+
+/* results.json and one CSV per curve into the staging directory. */
+static int write_results(const analyze_options *o, const rc_vehicle *v, const rc_results *r, const char *stage)
+{
+    if (!rc_cli_write_results_json(stage, v, r) && !rc_results_write_csv(stage, r)) return RC_EXIT_OK;
+    char what[4200];
+    snprintf(what, sizeof what, "cannot write results in %s", o->dir);
+    rc_cli_write_error(what);
+    return RC_EXIT_FAIL;
+}
+
 int rc_cli_analyze(int argc, char **argv)
 {
     analyze_options o;
@@ -96,28 +120,9 @@ int rc_cli_analyze(int argc, char **argv)
     static rc_vehicle v;
     rc_rig_test test;
     memset(&test, 0, sizeof test);
-    if (o.frf) {
-        rc_diag_list d = { 0 };
-        rc = rc_cli_load_failed(o.frf, rc_config_load_rig(o.frf, &test, &d), &d);
-        rc_diag_list_clear(&d);
-        if (rc) return rc;
-        memset(&v, 0, sizeof v);
-        snprintf(v.name, sizeof v.name, "%s", test.name);
-    } else if ((rc = rc_cli_load_vehicle(o.vehicle, &v))) return rc;
+    if ((rc = rc_cli_load_source(o.vehicle, o.frf, "", &v, &test))) return rc;
     rc_mission ms[MAX_MISSIONS];
-    int bad = 0;
-    for (int k = 0; k < o.n_missions; k++) {
-        rc_diag_list d = { 0 };
-        int e = rc_cli_load_failed(o.missions[k], rc_config_load_mission(o.missions[k], &ms[k], &d), &d);
-        if (e > bad) bad = e;
-        rc_diag_list_clear(&d);
-    }
-    for (int k = 0; k < o.n_missions && !bad; k++)
-        if (ms[k].freq_max > (o.opt.grid.n - 1) * o.opt.grid.df + 1e-9) {
-            fprintf(stderr, "ridecomfort analyze: error: %s: frequency_max %g Hz is beyond the grid (--fmax %g)\n",
-                    o.missions[k], ms[k].freq_max, (o.opt.grid.n - 1) * o.opt.grid.df);
-            bad = RC_EXIT_INPUT;
-        }
+    int bad = load_missions(&o, ms);
     rc_model *m = NULL;
     if (!bad) bad = rc_cli_check_analysis("analyze", ms, o.n_missions, &o.opt, 0, o.frf ? test.wheelbase : v.wheelbase, o.allow_large);
     if (!bad && !o.frf && rc_model_create(&v, &m) != RC_OK) {
@@ -131,40 +136,16 @@ int rc_cli_analyze(int argc, char **argv)
     if (!bad) bad = rc_cli_outdir_begin(o.dir, &od);
     if (bad) { rc_model_destroy(m); rc_rig_test_free(&test); return bad; }
     rc_results *r;
-    char why[400];
     rc_frf_source src = { m, o.frf ? &test : NULL };
-    rc_status st = rc_analyze_source(&src, ms, o.n_missions, &o.opt, &r, why, sizeof why);
-    if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v.name, rc_status_str(st), why);
-        if (st == RC_ERR_NO_TRIM && !o.frf) rc_cli_trim_hint(o.vehicle, &v, o.opt.frf_speed);
-        rc_model_destroy(m);
-        rc_rig_test_free(&test);
-        return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);
+    bad = rc_cli_analysis(&src, o.vehicle, &v, ms, o.n_missions, &o.opt, &r);
+    if (!bad) {
+        if (r->measured && r->n_low_coherence)
+            rc_cli_note("%s: coherence below %g at %d of %d frequencies (listed in results.json: measured.low_coherence_hz)",
+                        test.name, r->coherence_min, r->n_low_coherence, r->n_f);
+        bad = write_results(&o, &v, r, rc_outdir_path(od));
+        rc_results_destroy(r);
     }
-    rc_cli_validity_notes(r);
-    if (r->measured && r->n_low_coherence)
-        rc_cli_note("%s: coherence below %g at %d of %d frequencies (listed in results.json: measured.low_coherence_hz)",
-                    test.name, r->coherence_min, r->n_low_coherence, r->n_f);
-    int exit_code = RC_EXIT_OK;
-    {
-        const char *dir = rc_outdir_path(od);
-        rc_outfile of;
-        int out_bad = rc_out_open(&of, dir, "results.json");
-        if (!out_bad) {
-            if (rc_results_write_json(of.f, &v, r)) { rc_out_abort(&of); out_bad = -1; }
-            else out_bad = rc_out_commit(&of);
-        }
-        if (!out_bad) out_bad = rc_results_write_csv(dir, r);
-        if (out_bad) {
-            char what[4200];
-            snprintf(what, sizeof what, "cannot write results in %s", o.dir);
-            rc_cli_write_error(what);
-            exit_code = RC_EXIT_FAIL;
-        }
-        exit_code = rc_cli_outdir_end(od, exit_code);
-    }
-    rc_results_destroy(r);
     rc_model_destroy(m);
     rc_rig_test_free(&test);
-    return exit_code;
+    return rc_cli_outdir_end(od, bad);
 }

@@ -206,5 +206,18 @@ const char *rc_cli_default_template(void);
 /// Load the missions at paths[0..*n) into ms, or the default template's (up to
 /// max, *n updated) when none is given; prints diagnostics, returns the exit status.
 int rc_cli_load_missions(const char **paths, int *n, int max, rc_mission *ms);
+/// The vehicle file `vehicle`, or with frf (not NULL) the rig test in *test;
+/// then *v is empty but for its name (the test's, then name_suffix). Prints
+/// diagnostics, returns the exit status.
+int rc_cli_load_source(const char *vehicle, const char *frf, const char *name_suffix, rc_vehicle *v,
+                       rc_rig_test *test);
+/// rc_analyze_source of src and, on success, the validity notes; on failure
+/// the error line (with the trim hint when the model has no trim: vehicle v
+/// read from vehicle_file) and the exit status.
+int rc_cli_analysis(const rc_frf_source *src, const char *vehicle_file, const rc_vehicle *v, const rc_mission *ms,
+                    int n_missions, const rc_analysis_options *opt, rc_results **r);
+/// DIR/results.json of the results, written atomically; non-zero (nothing
+/// written) when it cannot be.
+int rc_cli_write_results_json(const char *dir, const rc_vehicle *v, const rc_results *r);
 
 #endif

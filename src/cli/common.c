@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "output.h"
+#include "results_io.h"
 
 void rc_cli_print_source_line(const char *file, int line, int col)
 {
@@ -304,4 +305,43 @@ void rc_cli_write_error(const char *what)
 {
     const char *reason = rc_out_last_error();
     fprintf(stderr, "ridecomfort: error: %s%s%s\n", what, reason[0] ? ": " : "", reason);
+}
+
+int rc_cli_load_source(const char *vehicle, const char *frf, const char *name_suffix, rc_vehicle *v,
+                       rc_rig_test *test)
+{
+    if (!frf) return rc_cli_load_vehicle(vehicle, v);
+    rc_diag_list d = { 0 };
+    int rc = rc_cli_load_failed(frf, rc_config_load_rig(frf, test, &d), &d);
+    rc_diag_list_clear(&d);
+    if (rc) return rc;
+    memset(v, 0, sizeof *v);
+    snprintf(v->name, sizeof v->name, "%s%s", test->name, name_suffix);
+    return RC_EXIT_OK;
+}
+
+int rc_cli_analysis(const rc_frf_source *src, const char *vehicle_file, const rc_vehicle *v, const rc_mission *ms,
+                    int n_missions, const rc_analysis_options *opt, rc_results **r)
+{
+    char why[400];
+    rc_status st = rc_analyze_source(src, ms, n_missions, opt, r, why, sizeof why);
+    if (st == RC_OK) {
+        rc_cli_validity_notes(*r);
+        return RC_EXIT_OK;
+    }
+    fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), why);
+    if (st == RC_ERR_NO_TRIM && !src->measured) rc_cli_trim_hint(vehicle_file, v, opt->frf_speed);
+    return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+}
+
+int rc_cli_write_results_json(const char *dir, const rc_vehicle *v, const rc_results *r)
+{
+    rc_outfile of;
+    int bad = rc_out_open(&of, dir, "results.json");
+    if (bad) return bad;
+    if (rc_results_write_json(of.f, v, r)) {
+        rc_out_abort(&of);
+        return -1;
+    }
+    return rc_out_commit(&of);
 }

@@ -89,15 +89,8 @@ typedef struct {
 static int load_inputs(report_options *o, report_inputs *in)
 {
     int rc;
-    in->vehicle_file = o->vehicle;
-    if (o->frf) {
-        rc_diag_list dt = { 0 };
-        rc = rc_cli_load_failed(o->frf, rc_config_load_rig(o->frf, &in->test, &dt), &dt);
-        rc_diag_list_clear(&dt);
-        memset(&in->v, 0, sizeof in->v);
-        snprintf(in->v.name, sizeof in->v.name, "%s (rig test)", in->test.name);
-        in->vehicle_file = o->frf;
-    } else rc = rc_cli_load_vehicle(o->vehicle, &in->v);
+    in->vehicle_file = o->frf ? o->frf : o->vehicle;
+    rc = rc_cli_load_source(o->vehicle, o->frf, " (rig test)", &in->v, &in->test);
     rc_diag_list d = { 0 };
     int bad = rc;
     int e = rc_cli_load_failed(o->tpl_path, rc_config_load_template(o->tpl_path, &in->tpl, &d), &d);
@@ -112,12 +105,7 @@ static int load_inputs(report_options *o, report_inputs *in)
         }
     }
     in->n_missions = o->n_missions;
-    for (int k = 0; k < o->n_missions; k++) {
-        e = rc_cli_load_failed(o->missions[k], rc_config_load_mission(o->missions[k], &in->ms[k], &d), &d);
-        if (e > bad) bad = e;
-        rc_diag_list_clear(&d);
-    }
-    if (bad) return bad;
+    if ((bad = rc_cli_load_missions(o->missions, &in->n_missions, MAX_MISSIONS, in->ms))) return bad;
     return rc_cli_date("report", o->date, in->tpl.date, in->vehicle_file, in->date);
 }
 
@@ -179,13 +167,7 @@ static int write_report(const report_options *o, const report_inputs *in, const 
                 reason[0] ? ": " : "", reason);
         return exit_status(st);
     }
-    rc_outfile of;
-    int wbad = rc_out_open(&of, stage, "results.json");
-    if (!wbad) {
-        if (rc_results_write_json(of.f, &in->v, r)) { rc_out_abort(&of); wbad = -1; }
-        else wbad = rc_out_commit(&of);
-    }
-    if (wbad) {
+    if (rc_cli_write_results_json(stage, &in->v, r)) {
         char what[4200];
         snprintf(what, sizeof what, "cannot write %s/results.json", o->dir);
         rc_cli_write_error(what);
@@ -206,16 +188,11 @@ static int analyze_and_write(const report_options *o, const report_inputs *in, c
         return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }
     rc_results *r;
-    char why[400];
     rc_frf_source src = { m, o->frf ? &in->test : NULL };
-    rc_status st = rc_analyze_source(&src, in->ms, in->n_missions, opt, &r, why, sizeof why);
-    if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", in->v.name, rc_status_str(st), why);
-        if (st == RC_ERR_NO_TRIM && !o->frf) rc_cli_trim_hint(o->vehicle, &in->v, opt->frf_speed);
+    if ((rc = rc_cli_analysis(&src, o->vehicle, &in->v, in->ms, in->n_missions, opt, &r))) {
         rc_model_destroy(m);
-        return rc_cli_outdir_end(od, st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC);
+        return rc_cli_outdir_end(od, rc);
     }
-    rc_cli_validity_notes(r);
     rc = rc_cli_outdir_end(od, write_report(o, in, m, r, rc_outdir_path(od)));
     rc_results_destroy(r);
     rc_model_destroy(m);
