@@ -58,6 +58,12 @@ typedef struct {
 /// table is still filled; unstable modes have eigen_re > 0).
 RC_API rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                                   rc_modes *out);
+/// rc_modes_compute with the eigen-decomposition by the compact Francis QR
+/// of rc_frf_create_fast (dgeev when its checks fail): the same table to
+/// rounding (eigenvalues to about 1e-14 relative), not the same bits. The
+/// design engine's modes (study.h). Errors: as rc_modes_compute.
+RC_API rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                                       rc_modes *out);
 
 RC_END_DECLS
 

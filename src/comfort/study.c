@@ -273,7 +273,7 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
         rc_status st;
         if (j == 0) {
             rc_modes md;
-            st = rc_modes_compute(m, tt, &lin, &md);
+            st = rc_modes_compute_fast(m, tt, &lin, &md);
             if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
             take_modes(&md, res);
         }

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "eigen.h"
 #include "statespace.h"
 
 typedef struct {
@@ -79,18 +80,11 @@ static void name_modes(rc_modes *out)
     }
 }
 
-rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
-                           rc_modes *out)
+/* The modal table from the eigen-decomposition lam_all, V of ss.A. */
+static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_statespace *ss,
+                                  const double complex *lam_all, const double complex *V, rc_modes *out)
 {
-    memset(out, 0, sizeof *out);
-    const int n = RC_NQ;
-    rc_statespace ss;
-    rc_status st = rc_statespace_build(lin, &ss);
-    if (st != RC_OK) return st;
-    const int np = ss.np, ns = ss.ns;
-    double complex lam_all[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
-    if ((st = rc_statespace_eigen(&ss, lam_all, V)) != RC_OK) return st;
-
+    const int n = RC_NQ, np = ss->np, ns = ss->ns;
     rc_body_kin bk[RC_NBODY];
     rc_model_bodies(m, t->state.q, bk);
     double scale = 0;
@@ -144,4 +138,28 @@ rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear 
     qsort(out->mode, (size_t)out->n, sizeof out->mode[0], cmp_modes);
     name_modes(out);
     return unstable ? RC_ERR_UNSTABLE : RC_OK;
+}
+
+rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                           rc_modes *out)
+{
+    memset(out, 0, sizeof *out);
+    rc_statespace ss;
+    rc_status st = rc_statespace_build(lin, &ss);
+    if (st != RC_OK) return st;
+    double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
+    if ((st = rc_statespace_eigen(&ss, lam, V)) != RC_OK) return st;
+    return modes_from_eigen(m, t, &ss, lam, V, out);
+}
+
+rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                                rc_modes *out)
+{
+    memset(out, 0, sizeof *out);
+    rc_statespace ss;
+    rc_status st = rc_statespace_build(lin, &ss);
+    if (st != RC_OK) return st;
+    double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
+    if (!rc_eigen_small(ss.ns, ss.A, lam, V) && (st = rc_statespace_eigen(&ss, lam, V)) != RC_OK) return st;
+    return modes_from_eigen(m, t, &ss, lam, V, out);
 }

@@ -70,7 +70,7 @@ static void stages(double seconds, rc_grid grid)
         for (int j = 0; j < 3; j++) rc_linearize(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
         double c = cpu();
         rc_modes md;
-        rc_modes_compute(m, &t0, &l0, &md);
+        rc_modes_compute_fast(m, &t0, &l0, &md);
         double d = cpu();
         rc_frf *f[3];
         for (int j = 0; j < 3; j++) rc_frf_create_fast(&lm[j], &f[j]); /* the engine's FRFs */
@@ -97,7 +97,7 @@ static void stages(double seconds, rc_grid grid)
         t[0] += b - a; t[1] += c - b; t[2] += d - c; t[3] += e - d; t[4] += g - e;
         n++;
     }
-    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (dgeev) %.1f, "
+    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (compact QR) %.1f, "
            "FRF set-up x3 (state space, compact QR, residues) %.1f, FRF on %d points x3: per point %.1f, over the grid %.1f\n",
            n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
     printf("  FRF set-up x3 with LAPACK dgeev (as rc_analyze) instead of the engine's compact QR: %.1f\n", 1e6 * t[7] / n);
