@@ -325,6 +325,44 @@ static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, c
         else grid_single(f, t, n_sel, m, om, k, hr, hi);
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
+#define GRID_UNROLL _Pragma("GCC unroll 8")
+#else
+#define GRID_UNROLL
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define GRID4_NAME grid4_avx512
+#define GRID4_W 8
+#define GRID4_ATTR __attribute__((target("avx512f")))
+#include "frf_grid4.h"
+#undef GRID4_NAME
+#undef GRID4_W
+#undef GRID4_ATTR
+#define GRID4_NAME grid4_avx2
+#define GRID4_W 4
+#define GRID4_ATTR __attribute__((target("avx2")))
+#include "frf_grid4.h"
+#undef GRID4_NAME
+#undef GRID4_W
+#undef GRID4_ATTR
+#define GRID4_DISPATCH 1
+#endif
+
+/* The sums of one chunk (all GRID_CHUNK frequencies, om[] padded past m):
+ * four outputs by AVX-512 or AVX2 when this CPU has them (runtime
+ * dispatch, as target_clones), else and for other counts by grid_chunk:
+ * the same bits either way. */
+static void grid_sums(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
+                      double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+#ifdef GRID4_DISPATCH
+    if (n_sel == 4 && __builtin_cpu_supports("avx512f")) { grid4_avx512(f, t, om, hr, hi); return; }
+    if (n_sel == 4 && __builtin_cpu_supports("avx2")) { grid4_avx2(f, t, om, hr, hi); return; }
+#endif
+    grid_chunk(f, t, n_sel, m, om, hr, hi);
+}
+
 /* The chunk's sums as FRF values: output j, input w at frequency i0 + i in
  * H[(i0 + i) * si + (2 j + w) * sj]. */
 static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
@@ -361,7 +399,8 @@ static void eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *s
     for (int i0 = 0; i0 < n; i0 += GRID_CHUNK) {
         int m = n - i0 < GRID_CHUNK ? n - i0 : GRID_CHUNK;
         for (int i = 0; i < m; i++) om[i] = 2 * M_PI * ((i0 + i) * df);
-        grid_chunk(f, &t, n_sel, m, om, hr, hi);
+        for (int i = m; i < GRID_CHUNK; i++) om[i] = om[m - 1]; /* computed, not stored */
+        grid_sums(f, &t, n_sel, m, om, hr, hi);
         grid_store(f, n_sel, sel, i0, m, om, hr, hi, si, sj, H);
     }
 }
