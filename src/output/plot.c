@@ -15,6 +15,7 @@
 
 #include "output.h"
 #include "plot_internal.h"
+#include "png_out.h"
 
 
 /* strdup that passes NULL through */
@@ -259,7 +260,7 @@ static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
     cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_flush(s);
-    if (png && st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png_stream(s, write_stream, o.f);
+    if (png && st == CAIRO_STATUS_SUCCESS) st = rc_png_write(s, o.f);
     cairo_surface_finish(s);
     if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
     cairo_surface_destroy(s);
