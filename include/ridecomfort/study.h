@@ -97,6 +97,7 @@ RC_API const char *rc_study_mode_name(int k);
 typedef struct {
     rc_grid grid;          ///< frequency grid: 0-20 Hz in 0.05 Hz steps
     double frf_speed;      ///< m/s, speed of the modal table (20, analyze --speed)
+    int jobs;              ///< threads for the set-up (one mission's weights each), 1; the same bits for any
 } rc_study_options;
 
 /// Defaults: those of rc_analysis_defaults.

@@ -149,7 +149,7 @@ static int write_merged(const char *out, shard **by_k, int N, const char *header
     int bad = 0;
     for (int k = 0; k < N && !bad; k++) bad = copy_rows(by_k[k], csv.f);
     char why[600] = "cannot copy the rows";
-    if (!bad) bad = fflush(csv.f) != 0 || rc_sweep_finish(dir, csv.tmp, by_k[0]->meta, m, NULL, why, sizeof why) != 0;
+    if (!bad) bad = fflush(csv.f) != 0 || rc_sweep_finish(dir, csv.tmp, by_k[0]->meta, m, NULL, 1, why, sizeof why) != 0;
     if (!bad) bad = rc_out_commit(&csv) != 0;
     else rc_out_abort(&csv);
     if (bad) fprintf(stderr, "ridecomfort merge: error: %s: %s\n", out, why);

@@ -242,7 +242,7 @@ static int write_outputs(const sweep_options *o, const rc_study_grid *g, const r
     int bad = st != RC_OK || fflush(csv.f) != 0 || ferror(csv.f);
     if (bad) snprintf(why, sizeof why, "%s", st == RC_ERR_NOMEM ? "out of memory" : "cannot write sweep.csv");
     else if (o->shard) bad = rc_sweep_write_shard(dir, text, k, n, first, count) != 0;
-    else bad = rc_sweep_finish(dir, csv.tmp, text, m, NULL, why, sizeof why) != 0;
+    else bad = rc_sweep_finish(dir, csv.tmp, text, m, NULL, o->jobs, why, sizeof why) != 0;
     if (!bad) bad = rc_out_commit(&csv) != 0;
     else rc_out_abort(&csv);
     free(text);
@@ -289,6 +289,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
     so.frf_speed = o->speed;
     so.grid.n = (int)floor(o->fmax / o->df + 0.5) + 1;
     so.grid.df = o->df;
+    so.jobs = o->jobs;
     if ((rc = check_work(o, src, ms, &so))) goto done;
     char why[300];
     rc_status s = rc_study_create(src, ms, o->n_missions, &so, &st, why, sizeof why);

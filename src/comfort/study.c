@@ -74,7 +74,7 @@ const char *rc_study_status_name(rc_status st)
 rc_study_options rc_study_defaults(void)
 {
     rc_analysis_options a = rc_analysis_defaults();
-    rc_study_options o = { a.grid, a.frf_speed };
+    rc_study_options o = { a.grid, a.frf_speed, 1 };
     return o;
 }
 
@@ -139,6 +139,51 @@ static rc_status base_weights(rc_study *s)
     return st;
 }
 
+/* Mission k's weights at the base's wheelbase p and its |W|^2. */
+static rc_status setup_mission(rc_study *s, int k, double p)
+{
+    const rc_mission *m = &s->missions[k];
+    const size_t nf = (size_t)s->opt.grid.n;
+    rc_status st = rc_mission_weights_create(m, s->opt.grid, p, &s->weights[k]);
+    for (size_t i = 0; i < nf && st == RC_OK; i++) {
+        double wx = rc_weighting_mag(m->weight_x, i * s->opt.grid.df);
+        double wz = rc_weighting_mag(m->weight_z, i * s->opt.grid.df);
+        s->w2[(2 * k) * nf + i] = wx * wx;
+        s->w2[(2 * k + 1) * nf + i] = wz * wz;
+    }
+    return st;
+}
+
+typedef struct {
+    rc_study *s;
+    double wheelbase;
+    atomic_int next;
+    rc_status st[RC_STUDY_MAX_MISSIONS];
+} setup_work;
+
+static void *setup_worker(void *arg)
+{
+    setup_work *w = arg;
+    for (int k; (k = atomic_fetch_add(&w->next, 1)) < w->s->n_missions;) w->st[k] = setup_mission(w->s, k, w->wheelbase);
+    return NULL;
+}
+
+/* Every mission's set-up, on up to opt.jobs threads (each mission alone, so
+ * the same bits for any count); the first failing mission's status. */
+static rc_status setup_missions(rc_study *s, double wheelbase)
+{
+    setup_work w = { .s = s, .wheelbase = wheelbase };
+    atomic_init(&w.next, 0);
+    pthread_t th[RC_STUDY_MAX_MISSIONS];
+    int nt = 0, want = s->opt.jobs < s->n_missions ? s->opt.jobs : s->n_missions;
+    while (nt + 1 < want && pthread_create(&th[nt], NULL, setup_worker, &w) == 0) nt++;
+    setup_worker(&w);
+    for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
+    for (int k = 0; k < s->n_missions; k++)
+        if (w.st[k] != RC_OK) return w.st[k];
+    return RC_OK;
+}
+
 rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
                           const rc_study_options *opt, rc_study **out, char *why, size_t n)
 {
@@ -165,17 +210,11 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
         if (st != RC_OK) snprintf(why, n, "base design at %g m/s: %s", opt->frf_speed, t.message);
     }
     rc_model_destroy(m);
-    if (st == RC_OK) s->guess = t.state;
-    for (int k = 0; k < n_missions && st == RC_OK; k++) {
-        s->missions[k] = missions[k];
-        s->n_missions = k + 1;
-        st = rc_mission_weights_create(&missions[k], opt->grid, t.wheelbase, &s->weights[k]);
-        for (size_t i = 0; i < nf && st == RC_OK; i++) {
-            double wx = rc_weighting_mag(missions[k].weight_x, i * opt->grid.df);
-            double wz = rc_weighting_mag(missions[k].weight_z, i * opt->grid.df);
-            s->w2[(2 * k) * nf + i] = wx * wx;
-            s->w2[(2 * k + 1) * nf + i] = wz * wz;
-        }
+    if (st == RC_OK) {
+        s->guess = t.state;
+        for (int k = 0; k < n_missions; k++) s->missions[k] = missions[k];
+        s->n_missions = n_missions;
+        st = setup_missions(s, t.wheelbase);
     }
     if (st != RC_OK) { rc_study_destroy(s); return st; }
     plan_speeds(s);

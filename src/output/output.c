@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -69,11 +70,43 @@ int rc_out_open(rc_outfile *o, const char *dir, const char *name)
     return 0;
 }
 
+/* The staging trees of the output directories being written: a file
+ * committed below one is synced with the whole tree by rc_outdir_commit
+ * (sync_tree, before the tree is swapped in), not on its own; an fsync per
+ * file made ext4 commit its journal once per file. */
+enum { MAX_STAGING = 8 };
+static pthread_mutex_t staging_lock = PTHREAD_MUTEX_INITIALIZER;
+static const char *staging_dirs[MAX_STAGING];
+
+static void staging_set(const char *dir, bool on)
+{
+    pthread_mutex_lock(&staging_lock);
+    for (int i = 0; i < MAX_STAGING; i++)
+        if (on ? !staging_dirs[i] : staging_dirs[i] == dir) {
+            staging_dirs[i] = on ? dir : NULL;
+            break;
+        }
+    pthread_mutex_unlock(&staging_lock);
+}
+
+static bool below_staging(const char *path)
+{
+    bool below = false;
+    pthread_mutex_lock(&staging_lock);
+    for (int i = 0; i < MAX_STAGING && !below; i++)
+        if (staging_dirs[i]) {
+            size_t n = strlen(staging_dirs[i]);
+            below = n > 0 && !strncmp(path, staging_dirs[i], n) && path[n] == '/';
+        }
+    pthread_mutex_unlock(&staging_lock);
+    return below;
+}
+
 int rc_out_commit(rc_outfile *o)
 {
     int err = 0;
     if (fflush(o->f) != 0 || ferror(o->f)) err = errno ? errno : EIO;
-    if (!err && fsync(fileno(o->f)) != 0) err = errno;
+    if (!err && !below_staging(o->path) && fsync(fileno(o->f)) != 0) err = errno;
     if (fclose(o->f) != 0 && !err) err = errno;
     o->f = NULL;
     if (!err && rename(o->tmp, o->path) != 0) err = errno;
@@ -298,7 +331,10 @@ rc_status rc_outdir_begin(const char *dir, rc_outdir **out, char *why, size_t n)
     if (st == RC_OK) {
         snprintf(o->staging, sizeof o->staging, "%s/.%s.staging-XXXXXX", o->parent, o->name);
         if (!mkdtemp(o->staging)) { st = io_error(why, n, "cannot create a staging directory in", o->parent, errno); o->staging[0] = 0; }
-        else chmod(o->staging, 0755);
+        else {
+            chmod(o->staging, 0755);
+            staging_set(o->staging, true);
+        }
     }
     if (st != RC_OK) {
         rc_outdir_abort(o);
@@ -331,6 +367,7 @@ static int swap_in(rc_outdir *o)
 rc_status rc_outdir_commit(rc_outdir *o, char *why, size_t n)
 {
     int err;
+    staging_set(o->staging, false); /* complete: synced here as a whole */
     int fd = open(o->staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     err = fd < 0 ? errno : sync_tree(fd, 0);
     if (fd >= 0) close(fd);
@@ -359,6 +396,7 @@ void rc_outdir_abort_signal_safe(rc_outdir *o)
 void rc_outdir_abort(rc_outdir *o)
 {
     if (!o) return;
+    staging_set(o->staging, false);
     rc_outdir_abort_signal_safe(o);
     if (o->lock_fd >= 0) close(o->lock_fd);
     free(o);

@@ -271,8 +271,16 @@ static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
 
 int rc_figure_write(rc_figure *f, const char *dir, double dpi)
 {
+    return rc_figure_write_parts(f, dir, dpi, RC_FIGURE_SVG | RC_FIGURE_OTHERS);
+}
+
+int rc_figure_write_parts(rc_figure *f, const char *dir, double dpi, int parts)
+{
     if (!rc_figure_ok(f)) return rc_out_nomem(); /* something is missing: write nothing */
-    int bad = render(f, dir, "pdf", dpi) | render(f, dir, "svg", dpi) | render(f, dir, "png", dpi);
+    bool svg = parts & RC_FIGURE_SVG, others = parts & RC_FIGURE_OTHERS;
+    int bad = (others ? render(f, dir, "pdf", dpi) : 0) | (svg ? render(f, dir, "svg", dpi) : 0);
+    if (!others) return bad ? -1 : 0;
+    bad |= render(f, dir, "png", dpi);
     char name[160];
     snprintf(name, sizeof name, "%s.csv", f->name);
     rc_outfile o;

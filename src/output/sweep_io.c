@@ -5,6 +5,10 @@
 #include "sweep_io.h"
 
 #include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdbool.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -671,34 +675,75 @@ static rc_figure *map_figure(const summary *s, int k, const char *name, double w
     return f;
 }
 
-static int write_figures(const char *dir, const summary *s, char *why, size_t nwhy)
+typedef struct {
+    const char *figdir;
+    int n;
+    rc_figure *f[RC_STUDY_MAX_MISSIONS];
+    atomic_int next;
+    bool bad[RC_STUDY_MAX_MISSIONS], nomem[RC_STUDY_MAX_MISSIONS];
+} figure_work;
+
+/* Figure k's files of `parts`; its failure recorded in w. */
+static void write_figure(figure_work *w, int k, int parts)
+{
+    bool bad = !w->f[k] || rc_figure_write_parts(w->f[k], w->figdir, 100, parts) != 0;
+    if (bad && !w->bad[k]) w->nomem[k] = !w->f[k] || !strcmp(rc_out_last_error(), "out of memory");
+    w->bad[k] |= bad;
+}
+
+static void *figure_worker(void *arg)
+{
+    figure_work *w = arg;
+    for (int k; (k = atomic_fetch_add(&w->next, 1)) < w->n;) write_figure(w, k, RC_FIGURE_OTHERS);
+    return NULL;
+}
+
+/* The line plot of one parameter or each mission's I0 map: the SVGs in
+ * order on this thread (plot.h), the other files on up to `jobs` threads,
+ * each figure's its own, so the same bytes for any count. An allocation
+ * failure in a thread is recorded in this one (rc_out_last_error). */
+static int write_figures(const char *dir, const summary *s, int jobs, char *why, size_t nwhy)
 {
     if (s->n_eff == 0 || !s->z) return 0;
+    figure_work w = { .n = s->n_eff == 1 ? 1 : s->m->n_missions };
     char figdir[4200];
     snprintf(figdir, sizeof figdir, "%s/figures", dir);
+    w.figdir = figdir;
     if (rc_out_mkdirs(figdir) != 0) { snprintf(why, nwhy, "cannot create %s", figdir); return -1; }
-    int n = s->n_eff == 1 ? 1 : s->m->n_missions;
-    for (int k = 0; k < n; k++) {
+    for (int k = 0; k < w.n; k++) {
         char name[128], stem[80];
         file_stem(s->m->mission[k], stem, sizeof stem);
         snprintf(name, sizeof name, "sweep-I0-%s", stem);
-        rc_figure *f = s->n_eff == 1 ? line_figure(s, "sweep-I0", 480) : map_figure(s, k, name, 0);
-        int bad = !f || rc_figure_write(f, figdir, 100) != 0;
-        rc_figure_destroy(f);
-        if (bad) { snprintf(why, nwhy, "cannot write the figures in %s", figdir); return -1; }
+        w.f[k] = s->n_eff == 1 ? line_figure(s, "sweep-I0", 480) : map_figure(s, k, name, 0);
+        write_figure(&w, k, RC_FIGURE_SVG);
     }
-    return 0;
+    atomic_init(&w.next, 0);
+    pthread_t th[RC_STUDY_MAX_MISSIONS];
+    int nt = 0, want = jobs < w.n ? jobs : w.n;
+    while (nt + 1 < want && pthread_create(&th[nt], NULL, figure_worker, &w) == 0) nt++;
+    figure_worker(&w);
+    for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
+    int bad = 0;
+    for (int k = 0; k < w.n; k++) {
+        if (w.bad[k] && !bad) {
+            if (w.nomem[k]) rc_out_nomem();
+            snprintf(why, nwhy, "cannot write the figures in %s", figdir);
+            bad = -1;
+        }
+        rc_figure_destroy(w.f[k]);
+    }
+    return bad;
 }
 
 int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text, const rc_sweep_meta *m,
-                    const char *date, char *why, size_t nwhy)
+                    const char *date, int jobs, char *why, size_t nwhy)
 {
     (void)date;
     why[0] = 0;
     summary s;
     if (summary_init(&s, m) != 0) { snprintf(why, nwhy, "out of memory for the figures"); free(s.z); return -1; }
     int bad = read_csv(csv_path, &s, why, nwhy);
-    if (!bad) bad = write_figures(dir, &s, why, nwhy);
+    if (!bad) bad = write_figures(dir, &s, jobs, why, nwhy);
     if (!bad && write_json(dir, meta_text, &s) != 0) { snprintf(why, nwhy, "cannot write %s/sweep.json", dir); bad = -1; }
     free(s.z);
     return bad;

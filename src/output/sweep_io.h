@@ -60,9 +60,10 @@ int rc_sweep_read_shard(const char *path, char **meta_text, int *k, int *n, long
                         char *why, size_t nwhy);
 
 /// From the complete CSV at csv_path: DIR/sweep.json and DIR/figures/ (date
-/// for the PDF metadata). 0 or -1 with why.
+/// for the PDF metadata), the figures on up to `jobs` threads (the same
+/// bytes for any count). 0 or -1 with why.
 int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text, const rc_sweep_meta *m,
-                    const char *date, char *why, size_t nwhy);
+                    const char *date, int jobs, char *why, size_t nwhy);
 
 /// The figures of a sweep evaluated in memory (a report's sweep figure), from
 /// the same code as those of rc_sweep_finish.
