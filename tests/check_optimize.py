@@ -111,7 +111,8 @@ cases = [
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@motorway"], "expected a mission of this run"),
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0", "--constraint", "I0 < 3"], "expected 'RESULT"),
     # not a result of the design engine: every design a full analysis; 50 iterations keep the
-    # estimate (154 analyses of one mission) within the work limit, so the start design tells
+    # estimate (1 + 2 x 51 + 50 x 3 designs and the compare sheet's 2: 255 analyses of one
+    # mission, 3.2e7 terms) within the work limit, so the start design tells
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "modes.wobble.frequency_hz",
       "--max-iterations", "50"], "lacks"),
 ]
@@ -123,13 +124,15 @@ for k, (args, msg) in enumerate(cases):
     if os.path.exists(o):
         fail(f"optimize {' '.join(args)}: {o} written on invalid input")
 
-# the work estimate before any design: up to N + 1 + iterations x (N + 2) designs of the engine
-# (each 401 frequency points x (1 + 1 mission) terms, analysis.h): --max-iterations 100000 with one
-# parameter is 300002 designs, 2.4e8 terms, beyond RC_WORK_LIMIT 5e7: status 2, nothing written
+# the work estimate before any design: the start and up to min(--max-evaluations, (N + 1) x
+# (iterations + 1) + iterations x (N + 2)) designs of the engine (each 401 frequency points x
+# (1 + 1 mission) terms, analysis.h): --max-iterations 100000 and --max-evaluations 1000000 with
+# one parameter is 1 + 500002 designs, 4e8 terms, beyond RC_WORK_LIMIT 5e7: status 2, nothing written
 o = os.path.join(tmp, "large")
-large = ["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@urban", "--max-iterations", "100000"]
+large = ["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@urban", "--max-iterations", "100000",
+         "--max-evaluations", "1000000"]
 p = run(["optimize"] + base + [o] + large)
-if p.returncode != 2 or "--allow-large" not in p.stderr or "300002 designs" not in p.stderr:
+if p.returncode != 2 or "--allow-large" not in p.stderr or "500003 designs" not in p.stderr:
     fail(f"optimize over the work limit: status {p.returncode}, expected 2 naming --allow-large: {p.stderr.strip()}")
 if os.path.exists(o):
     fail("optimize over the work limit: output written")

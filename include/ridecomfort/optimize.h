@@ -47,11 +47,13 @@ typedef struct {
     int objective_mission;    ///< mission index of the objective, -1: every mission
     int n_constraints;        ///< entries of con
     rc_opt_constraint con[RC_OPT_MAX_CONSTRAINTS]; ///< the constraints
-    double tolerance;          ///< simplex size at which the search stops, in the bounded coordinates (1e-5)
-    int max_iterations;        ///< (400)
+    double tolerance;          ///< simplex size at which a run stops, in the bounded coordinates (1e-5 rad)
+    int max_iterations;        ///< simplex iterations at most, over all runs (400)
+    int max_evaluations;       ///< designs evaluated at most, the start not counted (2000)
+    double initial_step;       ///< first step of each run, a fraction of each parameter's range (0.25)
 } rc_opt_problem;
 
-/// Defaults: no parameters, tolerance 1e-5, 400 iterations.
+/// Defaults: no parameters, tolerance 1e-5, 400 iterations, 2000 evaluations, initial step 0.25.
 RC_API rc_opt_problem rc_opt_defaults(void);
 
 /// One evaluated design.
@@ -67,6 +69,7 @@ typedef struct {
     ///@{
     int evaluation, iteration;
     ///@}
+    int restart;                  ///< simplex run of the design: 0 the first, k the k-th restart
     double size;                  ///< simplex size after that iteration
 } rc_opt_eval;
 
@@ -104,12 +107,20 @@ typedef struct {
     ///@{
     int iterations, evaluations;
     ///@}
-    bool converged;                ///< simplex size below the tolerance
+    int restarts;                  ///< simplex runs after the first
+    bool converged;                ///< the last run's simplex below the tolerance and no better design in it
 } rc_opt_result;
 
 /// Minimise p's objective from x0 (inside the bounds). Each parameter is
 /// searched in the unbounded coordinate u with x = lo + (hi - lo)(1 + sin u)/2,
-/// so every design evaluated lies within its bounds. Constraints by an extreme
+/// so every design evaluated lies within its bounds. Nelder-Mead with
+/// restarts: each run starts a fresh simplex at the best design so far, its
+/// first step initial_step of each range (towards the wider side), and ends
+/// when the simplex size (GSL's mean vertex distance from the centroid, in u)
+/// is below tolerance; the search ends, converged, after the first run that
+/// finds no better design (always at least one restart when the first run
+/// improves on x0), or unconverged at max_iterations or max_evaluations
+/// (never more designs than that, the start besides). Constraints by an extreme
 /// barrier with violation ordering: a feasible design's merit is its
 /// objective; an infeasible one's is B (1 + violation), and a failed design's
 /// 10 B, with B = 1e6 (1 + |objective at x0|), above every feasible merit; so

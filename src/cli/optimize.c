@@ -28,8 +28,8 @@ typedef struct {
     int n_constraints;
     const char *missions[MAX_MISSIONS];
     int n_missions;
-    int max_iterations;
-    double tolerance, speed, dpi;
+    int max_iterations, max_evaluations;
+    double tolerance, initial_step, speed, dpi;
     bool allow_large;
 } optimize_options;
 
@@ -51,10 +51,11 @@ static void show_progress(path_log *p, const rc_opt_eval *e)
         p->have_best = true;
     }
     if (p->have_best)
-        fprintf(stderr, "\roptimize: %d designs, iteration %d, best %s %.6g   ", e->evaluation, e->iteration,
-                p->objective, p->best);
+        fprintf(stderr, "\roptimize: %d designs, iteration %d (run %d), best %s %.6g   ", e->evaluation, e->iteration,
+                e->restart + 1, p->objective, p->best);
     else
-        fprintf(stderr, "\roptimize: %d designs, iteration %d, none feasible yet   ", e->evaluation, e->iteration);
+        fprintf(stderr, "\roptimize: %d designs, iteration %d (run %d), none feasible yet   ", e->evaluation, e->iteration,
+                e->restart + 1);
     fflush(stderr);
 }
 
@@ -74,7 +75,8 @@ static void record(void *user, const rc_opt_eval *e)
 
 static int parse(int argc, char **argv, optimize_options *o)
 {
-    *o = (optimize_options){ .max_iterations = 400, .tolerance = 1e-5, .speed = 20, .dpi = 150 };
+    *o = (optimize_options){ .max_iterations = 400, .max_evaluations = 2000, .tolerance = 1e-5, .initial_step = 0.25,
+                             .speed = 20, .dpi = 150 };
     const rc_cli_option opts[] = {
         { .name = "vary", .type = RC_OPT_STRINGS, .to.str = o->vary, .metavar = "PATH=LO:HI",
           .help = "a numeric vehicle key and its bounds (the key's SI unit)", .cap = RC_OPT_MAX_PARAMS, .n = &o->n_vary },
@@ -89,9 +91,13 @@ static int parse(int argc, char **argv, optimize_options *o)
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
         { .name = "max-iterations", .type = RC_OPT_INT, .to.i = &o->max_iterations, .metavar = "N", .def = "400",
-          .help = "simplex iterations at most", .min = 1, .max = 100000 },
+          .help = "simplex iterations at most, over all restarts", .min = 1, .max = 100000 },
+        { .name = "max-evaluations", .type = RC_OPT_INT, .to.i = &o->max_evaluations, .metavar = "N", .def = "2000",
+          .help = "designs evaluated at most (the start besides)", .min = 1, .max = 10000000 },
         { .name = "tolerance", .type = RC_OPT_NUMBER, .to.num = &o->tolerance, .metavar = "T", .def = "1e-5",
-          .help = "simplex size at which the search stops, in the bounded coordinates (rad)" },
+          .help = "simplex size at which a run stops, in the bounded coordinates (rad)" },
+        { .name = "initial-step", .type = RC_OPT_NUMBER, .to.num = &o->initial_step, .metavar = "F", .def = "0.25",
+          .help = "first step of each simplex run, a fraction of each parameter's range", .min = 0, .max = 0.5 },
         { .name = "speed", .type = RC_OPT_NUMBER, .to.num = &o->speed, .metavar = "V", .unit = "m/s", .def = "20",
           .help = "speed of the modes (modes.* results)", .min = RC_MIN_SPEED_MPS, .max = RC_MAX_SPEED_MPS },
         { .name = "date", .type = RC_OPT_STRING, .to.str = &o->date, .metavar = "YYYY-MM-DD",
@@ -106,7 +112,11 @@ static int parse(int argc, char **argv, optimize_options *o)
         "optimize", "VEHICLE.yaml --vary PATH=LO:HI [--vary ...] --minimize RESULT[@MISSION] [--constraint EXPR ...] -o DIR",
         "Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints by an extreme\n"
         "barrier: DIR/optimum.yaml (a variant that extends the input), optimum.json, path.csv,\n"
-        "convergence.{pdf,svg,png,csv} and DIR/compare/ (compare of the optimum against the input).",
+        "convergence.{pdf,svg,png,csv} and DIR/compare/ (compare of the optimum against the input).\n"
+        "Stopping rule: each simplex run starts fresh at the best design so far (first step\n"
+        "--initial-step of each range) and ends when its size is below --tolerance; the search\n"
+        "restarts until a run finds no better design (converged), or stops at --max-iterations\n"
+        "or --max-evaluations (not converged).",
         opts, RC_CLI_COUNT(opts), 1, 1,
         "Results: I, I0, Q, Q0, weighted_rms_x, weighted_rms_z, adhesion_index.front|rear,\n"
         "point_weighted_rms.<output>, modes.<mode>.frequency_hz|damping_ratio, static_sag.front|rear.\n"
@@ -238,6 +248,8 @@ static int build_problem(const optimize_options *o, const rc_vehicle_source *src
     *p = rc_opt_defaults();
     p->tolerance = o->tolerance;
     p->max_iterations = o->max_iterations;
+    p->max_evaluations = o->max_evaluations;
+    p->initial_step = o->initial_step;
     p->n_params = o->n_vary;
     int rc = RC_EXIT_OK;
     for (int i = 0; i < o->n_vary && !rc; i++) {
@@ -281,14 +293,14 @@ static const char *status_text(const rc_opt_eval *e)
 
 static void write_path_csv(FILE *f, const rc_opt_problem *p, const path_log *log)
 {
-    fputs("evaluation,iteration", f);
+    fputs("evaluation,iteration,restart", f);
     for (int i = 0; i < p->n_params; i++) fprintf(f, ",%s", p->param[i].path);
     fprintf(f, ",%s [%s]", p->objective, rc_result_unit(p->objective));
     for (int i = 0; i < p->n_constraints; i++) fprintf(f, ",%s [%s]", p->con[i].result, rc_result_unit(p->con[i].result));
     fputs(",violation,merit,simplex_size [rad],status\n", f);
     for (int k = 0; k < log->n; k++) {
         const rc_opt_eval *e = &log->e[k];
-        fprintf(f, "%d,%d", e->evaluation, e->iteration);
+        fprintf(f, "%d,%d,%d", e->evaluation, e->iteration, e->restart);
         for (int i = 0; i < p->n_params; i++) fprintf(f, ",%.10g", e->x[i]);
         if (e->status == RC_OK) fprintf(f, ",%.10g", e->objective);
         else fputc(',', f);
@@ -473,9 +485,9 @@ static void write_optimum_yaml(FILE *f, const char *dir, const optimize_options 
     relative_path(dir, o->vehicle, rel, sizeof rel);
     fprintf(f, "# The optimum of ridecomfort %s optimize on %s:\n", RC_VERSION, o->vehicle);
     describe_problem(f, p, ms);
-    fprintf(f, "# %s: %.10g at the start, %.10g here; %d iterations, %d designs, %s.\n", p->objective,
-            res->start.objective, res->best.objective, res->iterations, res->evaluations,
-            res->converged ? "converged" : "stopped at the iteration limit");
+    fprintf(f, "# %s: %.10g at the start, %.10g here; %d iterations, %d restarts, %d designs, %s.\n", p->objective,
+            res->start.objective, res->best.objective, res->iterations, res->restarts, res->evaluations,
+            res->converged ? "converged" : "stopped at the iteration or evaluation limit");
     fputs("extends: ", f);
     yaml_string(f, rel);
     fputs("\nname: ", f);
@@ -540,6 +552,7 @@ static void write_optimum_json(FILE *f, const rc_opt_problem *p, const rc_missio
     json_eval(&j, "start", p, &res->start);
     json_eval(&j, "optimum", p, &res->best);
     rc_json_key(&j, "iterations"); rc_json_number(&j, res->iterations);
+    rc_json_key(&j, "restarts"); rc_json_number(&j, res->restarts);
     rc_json_key(&j, "evaluations"); rc_json_number(&j, res->evaluations);
     rc_json_key(&j, "converged"); rc_json_bool(&j, res->converged);
     rc_json_end_object(&j);
@@ -615,13 +628,16 @@ static bool engine_problem(const rc_opt_problem *p)
     return ok;
 }
 
-/* The work estimate before the search: at most N + 1 designs to start and
- * N + 2 per simplex iteration (reflection, expansion or contraction, and a
- * shrink of N), each through the design engine or a full analysis, and the
- * two analyses of the compare sheet. */
+/* The work estimate before the search: the start, and at most
+ * --max-evaluations designs or, if fewer, N + 1 to start each simplex run (a
+ * run takes at least one iteration: at most iterations + 1 runs) and N + 2 per
+ * simplex iteration (reflection, expansion or contraction, and a shrink of N),
+ * each through the design engine or a full analysis, and the two analyses of
+ * the compare sheet. */
 static int check_work(const optimize_options *o, const rc_mission *ms, const rc_opt_problem *p, const rc_vehicle *base)
 {
-    double n = p->n_params, designs = (n + 1) + (double)o->max_iterations * (n + 2);
+    double n = p->n_params, it = o->max_iterations;
+    double designs = 1 + fmin((double)o->max_evaluations, (n + 1) * (it + 1) + it * (n + 2));
     bool engine = engine_problem(p);
     rc_analysis_options opt = rc_analysis_defaults();
     opt.frf_speed = o->speed;
@@ -681,9 +697,9 @@ static int search(const optimize_options *o, const rc_vehicle_source *src, const
                 "violation %.3g)\n", res->evaluations, status_text(&res->best), res->best.violation);
         return RC_EXIT_NUMERIC;
     }
-    rc_cli_note("%s: %.6g at the start, %.6g at the optimum; %d iterations, %d designs%s", p->objective,
-                res->start.objective, res->best.objective, res->iterations, res->evaluations,
-                res->converged ? "" : " (iteration limit reached)");
+    rc_cli_note("%s: %.6g at the start, %.6g at the optimum; %d iterations, %d restarts, %d designs%s", p->objective,
+                res->start.objective, res->best.objective, res->iterations, res->restarts, res->evaluations,
+                res->converged ? "" : " (iteration or evaluation limit reached)");
     return RC_EXIT_OK;
 }
 

@@ -11,7 +11,6 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multimin.h>
 
-#define INITIAL_STEP 0.6  /* rad in the bounded coordinate: about a fifth of the range from mid-range */
 
 rc_opt_problem rc_opt_defaults(void)
 {
@@ -20,6 +19,8 @@ rc_opt_problem rc_opt_defaults(void)
     p.objective_mission = -1;
     p.tolerance = 1e-5;
     p.max_iterations = 400;
+    p.max_evaluations = 2000;
+    p.initial_step = 0.25;
     return p;
 }
 
@@ -190,6 +191,8 @@ typedef struct {
     double barrier;
     int evaluations, iteration;
     double size;
+    int restart;               /* restarts before this simplex run */
+    bool capped;               /* the evaluation limit was reached */
     rc_status error;           /* an input error stops the search */
     rc_opt_eval best;
     bool have_best;
@@ -213,6 +216,8 @@ static double merit_fn(const gsl_vector *u, void *params)
 {
     search *s = params;
     if (s->error != RC_OK) return GSL_NAN;
+    /* beyond the evaluation limit nothing is evaluated; the run stops after this iteration */
+    if (s->evaluations >= s->p->max_evaluations) { s->capped = true; return 100 * s->barrier; }
     double x[RC_OPT_MAX_PARAMS];
     for (int i = 0; i < s->p->n_params; i++) x[i] = to_x(&s->p->param[i], gsl_vector_get(u, (size_t)i));
     rc_opt_eval e;
@@ -221,11 +226,58 @@ static double merit_fn(const gsl_vector *u, void *params)
     e.merit = merit_of(s, &e);
     e.evaluation = ++s->evaluations;
     e.iteration = s->iteration;
+    e.restart = s->restart;
     e.size = s->size;
     if (!s->have_best || e.merit < s->best.merit) { s->best = e; s->have_best = true; }
     if (s->fn) s->fn(s->user, &e);
     return e.merit;
 }
+
+/* ---- one simplex run ---- */
+
+/* The first step of a simplex from u, parameter i: a change of x by the problem's fraction of
+ * the range as a step in the bounded coordinate, towards the wider side of the range (the
+ * narrower side when flip, if the step fits there: restarts alternate). */
+static double first_step(const rc_opt_param *q, double frac, double u, bool flip)
+{
+    double x = to_x(q, u), t = (x - q->lo) / (q->hi - q->lo);
+    bool down = (t > 0.5) != flip;
+    if (down && t - frac < 0) down = false;
+    else if (!down && t + frac > 1) down = true;
+    double to = down ? t - frac : t + frac;
+    return to_u(q, q->lo + (q->hi - q->lo) * to) - to_u(q, x);
+}
+
+/* One Nelder-Mead run from the design x (nmsimplex2, a fresh simplex); ends when its size is
+ * below the tolerance (*converged), at the iteration or evaluation limit, or on an error. */
+static rc_status simplex_run(search *s, gsl_multimin_fminimizer *mm, gsl_vector *u, gsl_vector *step,
+                             const double *x, rc_opt_result *out, bool *converged)
+{
+    const rc_opt_problem *p = s->p;
+    *converged = false;
+    for (int i = 0; i < p->n_params; i++) {
+        double ui = to_u(&p->param[i], x[i]);
+        gsl_vector_set(u, (size_t)i, ui);
+        gsl_vector_set(step, (size_t)i, first_step(&p->param[i], p->initial_step, ui, s->restart % 2));
+    }
+    gsl_multimin_function f = { merit_fn, (size_t)p->n_params, s };
+    s->size = 0;
+    int gs = gsl_multimin_fminimizer_set(mm, &f, u, step);
+    if (s->error != RC_OK) return s->error;
+    if (gs != GSL_SUCCESS) return RC_ERR_NOMEM;
+    while (out->iterations < p->max_iterations && !s->capped) {
+        s->iteration = ++out->iterations;
+        gs = gsl_multimin_fminimizer_iterate(mm);
+        if (s->error != RC_OK) return s->error;
+        s->size = gsl_multimin_fminimizer_size(mm);
+        if (gs != GSL_SUCCESS || s->capped) break;
+        if (gsl_multimin_test_size(s->size, p->tolerance) == GSL_SUCCESS) { *converged = true; break; }
+    }
+    return RC_OK;
+}
+
+/* Whether a restart found a better design than the best before it (by more than rounding). */
+static bool improved(double before, double after) { return after < before - 1e-12 * fabs(before); }
 
 rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const double *x0, rc_opt_result *out,
                       rc_opt_fn fn, void *user, rc_diag_list *diags)
@@ -238,36 +290,28 @@ rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const do
     if (st != RC_OK) return st;
     if (out->start.status == RC_ERR_INPUT) { out->best = out->start; return RC_OK; } /* names it lacks */
     if (out->start.status == RC_OK) s.barrier = 1e6 * (1 + fabs(out->start.objective));
+    out->start.merit = merit_of(&s, &out->start);
+    s.best = out->start;
+    s.have_best = true;
     gsl_set_error_handler_off();
     gsl_vector *u = gsl_vector_alloc(n), *step = gsl_vector_alloc(n);
     gsl_multimin_fminimizer *mm = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, n);
     if (!u || !step || !mm) st = RC_ERR_NOMEM;
-    for (size_t i = 0; i < n && st == RC_OK; i++) {
-        double ui = to_u(&p->param[i], x0[i]);
-        gsl_vector_set(u, i, ui);
-        /* step towards the inside of the range from a start at a bound */
-        gsl_vector_set(step, i, ui > 0 ? -INITIAL_STEP : INITIAL_STEP);
-    }
-    gsl_multimin_function f = { merit_fn, n, &s };
-    if (st == RC_OK && gsl_multimin_fminimizer_set(mm, &f, u, step) != GSL_SUCCESS && s.error == RC_OK)
-        st = RC_ERR_NOMEM;
-    if (st == RC_OK) st = s.error;
-    for (int it = 1; it <= p->max_iterations && st == RC_OK; it++) {
-        s.iteration = it;
-        int gs = gsl_multimin_fminimizer_iterate(mm);
-        if (s.error != RC_OK) { st = s.error; break; }
-        s.size = gsl_multimin_fminimizer_size(mm);
-        out->iterations = it;
-        if (gs != GSL_SUCCESS) break;
-        if (gsl_multimin_test_size(s.size, p->tolerance) == GSL_SUCCESS) { out->converged = true; break; }
+    /* restarts: a fresh simplex from the best design until a run finds nothing better */
+    for (int run = 0; st == RC_OK; run++) {
+        double before = s.best.merit, x[RC_OPT_MAX_PARAMS];
+        memcpy(x, s.best.x, sizeof x);
+        s.restart = run;
+        bool converged;
+        st = simplex_run(&s, mm, u, step, x, out, &converged);
+        out->restarts = run;
+        if (st != RC_OK || !converged) break;               /* a limit: not converged */
+        if (!improved(before, s.best.merit)) { out->converged = true; break; }
     }
     gsl_multimin_fminimizer_free(mm);
     gsl_vector_free(u);
     gsl_vector_free(step);
     out->evaluations = s.evaluations;
-    out->best = s.have_best ? s.best : out->start;
-    /* the start is a candidate too (the simplex may never return to it exactly) */
-    out->start.merit = merit_of(&s, &out->start);
-    if (out->start.merit < out->best.merit) out->best = out->start;
+    out->best = s.best;
     return st;
 }
