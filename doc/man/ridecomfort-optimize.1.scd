@@ -12,6 +12,8 @@ ridecomfort-optimize - Nelder-Mead search for the best design within bounds and 
 
 Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints by an extreme barrier: DIR/optimum.yaml (a variant that extends the input), optimum.json, path.csv, convergence.{pdf,svg,png,csv} and DIR/compare/ (compare of the optimum against the input).
 
+Stopping rule: each simplex run starts a fresh simplex at the best design found so far, its first step *--initial-step* of each parameter's range, and ends when the simplex size (in the bounded coordinates) is below *--tolerance*. The search restarts until a run finds no better design (converged), or stops, not converged, at *--max-iterations* simplex iterations (over all runs) or *--max-evaluations* designs. The same inputs give the same designs and the same output bytes.
+
 # OPTIONS
 
 *--vary* _PATH=LO:HI_
@@ -27,10 +29,16 @@ Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints 
 	output directory (created)
 
 *--max-iterations* _N_
-	simplex iterations at most (default: 400)
+	simplex iterations at most, over all restarts (default: 400)
+
+*--max-evaluations* _N_
+	designs evaluated at most, the start besides (default: 2000)
 
 *--tolerance* _T_
-	simplex size at which the search stops, in the bounded coordinates (rad) (default: 1e-5)
+	simplex size at which a run stops, in the bounded coordinates (rad) (default: 1e-5)
+
+*--initial-step* _F_
+	first step of each simplex run, a fraction of each parameter's range, 0 < F <= 0.5 (default: 0.25)
 
 *--speed* _V_
 	speed of the modes (modes.\* results), m/s (default: 20)
