@@ -1,6 +1,5 @@
-# The reference scooter (its first refit, kept unchanged: the tests on this file were
-# designed on it) with a progressive rear spring (parameter-path tests).
-extends: ../../vehicles/scooter150-refit1.yaml
+# The reference scooter with a progressive rear spring (parameter-path tests).
+extends: ../../vehicles/scooter150.yaml
 name: progressive rear
 suspension:
   rear:

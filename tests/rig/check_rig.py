@@ -291,10 +291,13 @@ if not run([rc, "fit", pstart, "--frf", os.path.join(tmp, "progressive.yaml"), "
     # fitted.yaml writes the whole sequences, the other items as in the start file
     fy = yaml.safe_load(open(os.path.join(out, "fitted.yaml")))
     base = yaml.safe_load(open(pstart))
+    # the pivot's x as in the start file, which has it from the vehicle it extends
+    pivot_x = yaml.safe_load(open(os.path.join(os.path.dirname(pstart), base["extends"])))["geometry"]["swingarm_pivot"][0]
     piv, curve = fy["geometry"]["swingarm_pivot"], fy["suspension"]["rear"]["curve"]
-    if len(piv) != 2 or piv[0] != 0.253 or curve[:2] != base["suspension"]["rear"]["curve"][:2] or curve[2][0] != 0.08:
+    if len(piv) != 2 or piv[0] != pivot_x or curve[:2] != base["suspension"]["rear"]["curve"][:2] or curve[2][0] != 0.08:
         fail(f"fitted.yaml sequences {piv} {curve}")
-    if not (abs(piv[1] - pwant["geometry.swingarm_pivot[1]"]) < 1e-3 and abs(curve[2][1] - 1930) < 30):
+    if not (abs(piv[1] - pwant["geometry.swingarm_pivot[1]"]) < 1e-3 and
+            abs(curve[2][1] - pwant["suspension.rear.curve[2][1]"]) < 30):
         fail(f"fitted.yaml values {piv} {curve}")
     # it is a valid vehicle whose FRFs are the prototype's: the indices agree
     run([rc, "analyze", ptruth, *missions[:2], "-o", out + "-truth"])
