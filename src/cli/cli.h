@@ -206,6 +206,9 @@ const char *rc_cli_default_template(void);
 /// Load the missions at paths[0..*n) into ms, or the default template's (up to
 /// max, *n updated) when none is given; prints diagnostics, returns the exit status.
 int rc_cli_load_missions(const char **paths, int *n, int max, rc_mission *ms);
+/// The exit status of a failed computation: out of memory 1, invalid input 2,
+/// any other failure (numerical: no trim, unstable, no convergence) 3.
+int rc_cli_exit_status(rc_status st);
 /// The vehicle file `vehicle`, or with frf (not NULL) the rig test in *test;
 /// then *v is empty but for its name (the test's, then name_suffix). Prints
 /// diagnostics, returns the exit status.

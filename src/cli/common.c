@@ -307,6 +307,11 @@ void rc_cli_write_error(const char *what)
     fprintf(stderr, "ridecomfort: error: %s%s%s\n", what, reason[0] ? ": " : "", reason);
 }
 
+int rc_cli_exit_status(rc_status st)
+{
+    return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+}
+
 int rc_cli_load_source(const char *vehicle, const char *frf, const char *name_suffix, rc_vehicle *v,
                        rc_rig_test *test)
 {
@@ -331,7 +336,7 @@ int rc_cli_analysis(const rc_frf_source *src, const char *vehicle_file, const rc
     }
     fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), why);
     if (st == RC_ERR_NO_TRIM && !src->measured) rc_cli_trim_hint(vehicle_file, v, opt->frf_speed);
-    return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+    return rc_cli_exit_status(st);
 }
 
 int rc_cli_write_results_json(const char *dir, const rc_vehicle *v, const rc_results *r)

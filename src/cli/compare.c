@@ -163,7 +163,7 @@ static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms
     if (st == RC_OK && !d->measured) st = rc_static_sag(d->model, out->set.static_sag, why, sizeof why);
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", d->vehicle.name, rc_status_str(st), why);
-        return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+        return rc_cli_exit_status(st);
     }
     out->vehicle = &d->vehicle;
     out->set.r = d->r;

@@ -368,7 +368,7 @@ int rc_cli_fit(int argc, char **argv)
     if (st == RC_ERR_INPUT && d.n) rc = rc_cli_load_failed(o.vehicle, st, &d);
     else if (st != RC_OK) {
         fprintf(stderr, "ridecomfort fit: error: %s: %s\n", rc_status_str(st), why);
-        rc = st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+        rc = rc_cli_exit_status(st);
     }
     rc_diag_list_clear(&d);
     if (!rc) rc = write_outputs(&o, od, src, r, &t);

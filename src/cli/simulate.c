@@ -327,7 +327,7 @@ static int ride_all(const rc_model *m, const sim_args *a, const rc_vehicle *v, c
         if (st != RC_OK) {
             fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), why);
             if (st == RC_ERR_NO_TRIM) rc_cli_trim_hint(a->vehicle, v, rc_speed_mean(&s->ms[k].speed));
-            return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+            return rc_cli_exit_status(st);
         }
         const rc_ride_result *r = s->r[k];
         rc_cli_note("%s, %s road: I time %.4g, frequency %.4g m/s^2; tyre off the road %.2f %% of the time "

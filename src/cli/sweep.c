@@ -295,7 +295,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
     rc_status s = rc_study_create(src, ms, o->n_missions, &so, &st, why, sizeof why);
     if (s != RC_OK) {
         fprintf(stderr, "ridecomfort sweep: error: %s: %s: %s\n", o->vehicle, rc_status_str(s), why);
-        rc = s == RC_ERR_NOMEM ? RC_EXIT_FAIL : s == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
+        rc = rc_cli_exit_status(s);
         goto done;
     }
     s = rc_study_grid_create(st, src, ax, o->n_set, o->allow_large, &g, &d);
