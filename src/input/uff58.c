@@ -604,19 +604,30 @@ static bool long_line(rc_loader *L, const char *file, const text_lines *t, int a
     return false;
 }
 
+/* The index of the closing "-1" line of a dataset (searched from line
+ * `from`), the lines from `first` on checked for length; t->n, with the error
+ * naming the dataset by `what`, when a line is too long or the file ends
+ * before the closing line. */
+static int dataset_close(rc_loader *L, const char *file, const text_lines *t, int first, int from, const char *what)
+{
+    int end = from;
+    while (end < t->n && !is_delim(line_of(t, end))) end++;
+    if (long_line(L, file, t, first, end)) return t->n;
+    if (end >= t->n) {
+        rc_node m = rc_file_mark(file, t->n, 1);
+        rc_err(L, &m, "%s: expected a closing -1 line, found the end of the file (truncated)", what);
+    }
+    return end;
+}
+
 /* One ASCII dataset 58 whose number is on line `start` (0-based); returns the
  * index of its closing "-1" line, or t->n when missing. */
 static int dataset58(rc_loader *L, const char *file, const text_lines *t, int start, const read_opts *o, rc_fn_list *out)
 {
-    int end = start + 1;
-    while (end < t->n && !is_delim(line_of(t, end))) end++;
-    if (long_line(L, file, t, start, end)) return t->n;
-    if (end >= t->n) {
-        rc_node m = rc_file_mark(file, t->n, 1);
-        rc_err(L, &m, "UFF 58 dataset starting at line %d: expected a closing -1 line, found the end of the file (truncated)",
-               start + 1);
-        return t->n;
-    }
+    char what[64];
+    snprintf(what, sizeof what, "UFF 58 dataset starting at line %d", start + 1);
+    int end = dataset_close(L, file, t, start, start + 1, what);
+    if (end >= t->n) return t->n;
     if (end - start < 12) {
         rc_node m = rc_file_mark(file, end + 1, 1);
         rc_err(L, &m, "UFF 58 dataset starting at line %d: expected records 1 to 12, found %d lines (truncated record)",
@@ -765,15 +776,10 @@ static int dataset58b(rc_loader *L, const char *file, const text_lines *t, int s
 /* A units dataset 164 whose number is on line `start`; returns its closing line. */
 static int dataset164(rc_loader *L, const char *file, const text_lines *t, int start, units164 *u)
 {
-    int end = start + 1;
-    while (end < t->n && !is_delim(line_of(t, end))) end++;
-    if (long_line(L, file, t, start, end)) return t->n;
-    if (end >= t->n) {
-        rc_node m = rc_file_mark(file, t->n, 1);
-        rc_err(L, &m, "UFF 164 dataset starting at line %d: expected a closing -1 line, found the end of the file (truncated)",
-               start + 1);
-        return t->n;
-    }
+    char what[64];
+    snprintf(what, sizeof what, "UFF 164 dataset starting at line %d", start + 1);
+    int end = dataset_close(L, file, t, start, start + 1, what);
+    if (end >= t->n) return t->n;
     char b[LINE_MAX_UFF], *tok[8];
     const char *s = end - start >= 4 ? line_of(t, start + 2) : "";
     snprintf(b, sizeof b, "%s", s);
@@ -800,14 +806,9 @@ static int dataset164(rc_loader *L, const char *file, const text_lines *t, int s
 /* The end of a dataset we skip. */
 static int skip_dataset(rc_loader *L, const char *file, const text_lines *t, int i, const char *num)
 {
-    int end = i + 2;
-    while (end < t->n && !is_delim(line_of(t, end))) end++;
-    if (long_line(L, file, t, i, end)) return t->n;
-    if (end >= t->n) {
-        rc_node m = rc_file_mark(file, t->n, 1);
-        rc_err(L, &m, "UFF dataset %s at line %d: expected a closing -1 line, found the end of the file (truncated)", num, i + 2);
-    }
-    return end;
+    char what[LINE_MAX_UFF + 64];
+    snprintf(what, sizeof what, "UFF dataset %s at line %d", num, i + 2);
+    return dataset_close(L, file, t, i, i + 2, what);
 }
 
 void rc_uff58_read(rc_loader *L, const char *path, bool mag_phase, int coh_type, rc_fn_list *out)
