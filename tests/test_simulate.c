@@ -652,6 +652,125 @@ static void test_friction_small_amplitude(void)
     rc_ride_result_destroy(c);
 }
 
+/* First harmonic at f Hz of x (n samples from i0 at fs): amplitude and phase as a + i b. */
+static double complex harmonic(const double *x, int i0, int n, double fs, double f)
+{
+    double a = 0, b = 0;
+    for (int i = i0; i < i0 + n; i++) {
+        a += 2.0 / n * x[i] * sin(2 * M_PI * f * i / fs);
+        b += 2.0 / n * x[i] * cos(2 * M_PI * f * i / fs);
+    }
+    return a + I * b;
+}
+
+/* Describing function of the smoothed Coulomb force F tanh(u / vs) for
+ * u = U sin(theta): the viscous coefficient whose force has the same first
+ * harmonic, c_eq = (F / (pi U)) int_0^2pi tanh(U sin(theta) / vs) sin(theta)
+ * dtheta (harmonic balance; for U >> vs it tends to Den Hartog's 4 F / (pi U),
+ * the equivalent viscous damping of dry friction: Den Hartog, "Forced
+ * vibrations with combined Coulomb and viscous friction", Trans. ASME 53,
+ * 1931; Den Hartog, Mechanical Vibrations, 4th ed., section 8.2). */
+static double friction_ceq(double F, double vs, double U)
+{
+    const int n = 4000;
+    double s = 0;
+    for (int i = 0; i < n; i++) {
+        double th = 2 * M_PI * (i + 0.5) / n;
+        s += tanh(U * sin(th) / vs) * sin(th) * 2 * M_PI / n;
+    }
+    return F * s / (M_PI * U);
+}
+
+typedef struct { double complex u[2], z; } sine_response;
+
+/* The 2-DOF test vehicle with real unsprung masses (test_energy's) on a 3 mm
+ * sine road at f Hz, 10 m/s, 8 s: first harmonics over the last 4 s of the
+ * travel rates and the saddle's vertical acceleration. */
+static sine_response friction_sine(const double damping[2], double friction, double vs, double f, double amp)
+{
+    rc_vehicle v;
+    rc_model_destroy(load("tests/data/twodof.yaml", &v));
+    v.front_wheel.mass = v.rear_wheel.mass = 6;
+    v.swingarm.mass = v.fork.mass = 2;
+    v.front_tyre.radial_stiffness = v.rear_tyre.radial_stiffness = 1.5e5;
+    v.front.damping = damping[0];
+    v.rear.damping = damping[1];
+    v.front.friction = v.rear.friction = friction;
+    v.front.friction_velocity = v.rear.friction_velocity = vs;
+    rc_model *m;
+    rc_model_create(&v, &m);
+    double V = 10;
+    sine_road road = { amp, V / f };
+    rc_sim_options o = rc_sim_defaults();
+    o.duration = 8;
+    o.road = sine_eval;
+    o.road_ctx = &road;
+    o.road_start = 3.3;
+    o.speed = const_speed;
+    o.speed_ctx = &V;
+    o.speed_gain = o.speed_igain = 0;
+    o.linear_elements = friction == 0;
+    rc_sim_result *r;
+    char why[256];
+    sine_response out = { { 0, 0 }, 0 };
+    rc_status st = rc_simulate(m, &o, &r, why, sizeof why);
+    CHECK(st == RC_OK, "simulate %s", why);
+    if (st == RC_OK) {
+        int n = (int)floor(4 * f + 0.5) * (int)floor(r->sample_rate / f + 0.5), i0 = r->n - 1 - n;
+        for (int w = 0; w < 2; w++) out.u[w] = harmonic(&r->travel_rate[w * r->n], i0, n, r->sample_rate, f);
+        out.z = harmonic(&r->acc[1 * r->n], i0, n, r->sample_rate, f);
+        rc_sim_result_destroy(r);
+    }
+    rc_model_destroy(m);
+    return out;
+}
+
+/* Coulomb friction by harmonic balance: 40 N of friction in both
+ * suspensions of the 2-DOF vehicle beside 400 N s/m of damping, 3 mm sine
+ * road at 4 Hz (at the bounce modes, 3.9 and 4.4 Hz) and 6 Hz (above them),
+ * friction smoothed over vs = 5 mm/s. The friction run's travel-rate
+ * amplitudes U_w (0.09-0.35 m/s, 18-70 vs: dry friction nearly everywhere in
+ * the cycle) give each suspension its equivalent viscous coefficient
+ * c_eq(U_w) (friction_ceq, within 0.1 % of Den Hartog's 4 F / (pi U) here);
+ * the friction-free vehicle with 400 + c_eq then has the same first
+ * harmonics. Measured: 4 Hz U 0.1243, 0.1106 against 0.1245, 0.1087 m/s,
+ * saddle z 5.145 against 5.065 m/s^2, phase 0.043 rad; 6 Hz U 0.351, 0.0925
+ * against 0.3456, 0.0926 m/s, saddle 3.715 against 3.773, phase 0.017 rad.
+ * Tested: amplitudes within 3 %, phase within 0.08 rad (harmonic balance
+ * drops the friction force's odd harmonics, a third of the first's amplitude
+ * for a square wave, filtered by the masses). Friction must matter and its
+ * sign is the damping's: at the modes it lowers the saddle's amplitude
+ * (9.415 without it), above them it raises it (2.756 without it); tested
+ * more than 10 % apart, each in its direction. Where c_eq is many times the
+ * viscous damping (2 Hz, 10 mm road, vs 1 mm/s: c_eq 4720 N s/m at the
+ * front) the motion is far from sinusoidal and the front travel rate is 12 %
+ * off (the saddle still within 1 %): the limit of the method, not tested. */
+static void test_friction_harmonic(double f, double amp, double vs, bool raises)
+{
+    const double F = 40, c0[2] = { 400, 400 };
+    sine_response fr = friction_sine(c0, F, vs, f, amp), lin0 = friction_sine(c0, 0, vs, f, amp);
+    double ceq[2], c1[2];
+    for (int w = 0; w < 2; w++) {
+        ceq[w] = friction_ceq(F, vs, cabs(fr.u[w]));
+        c1[w] = c0[w] + ceq[w];
+    }
+    sine_response eq = friction_sine(c1, 0, vs, f, amp);
+    fprintf(stderr, "friction, %g Hz sine: travel-rate amplitudes %.4g, %.4g m/s (c_eq %.4g, %.4g N s/m; Coulomb limit "
+            "%.4g, %.4g), equivalent viscous %.4g, %.4g m/s; saddle z %.4g against %.4g m/s^2 (phase %.4f rad), "
+            "without friction %.4g\n", f, cabs(fr.u[0]), cabs(fr.u[1]), ceq[0], ceq[1], 4 * F / (M_PI * cabs(fr.u[0])),
+            4 * F / (M_PI * cabs(fr.u[1])), cabs(eq.u[0]), cabs(eq.u[1]), cabs(fr.z), cabs(eq.z), carg(fr.z / eq.z),
+            cabs(lin0.z));
+    for (int w = 0; w < 2; w++) {
+        CHECK(cabs(fr.u[w]) > 10 * vs, "travel rate %g not large against vs", cabs(fr.u[w]));
+        CHECK_NEAR(cabs(eq.u[w]), cabs(fr.u[w]), 0.03, 0);
+    }
+    CHECK_NEAR(cabs(eq.z), cabs(fr.z), 0.03, 0);
+    CHECK_NEAR(carg(fr.z / eq.z), 0, 0, 0.08);
+    double q = cabs(lin0.z) / cabs(fr.z);
+    CHECK(raises ? q < 0.9 : q > 1.1, "friction-free %g against %g: friction should %s the saddle's amplitude",
+          cabs(lin0.z), cabs(fr.z), raises ? "raise" : "lower");
+}
+
 /* Bump/rebound asymmetry: fork bump 500, rebound 1000 N s/m (mean 750, the
  * reference) against the symmetric 750, very good road, 20 s. The mean front
  * tyre load is the static share whatever the damper (the mean vertical
@@ -839,6 +958,8 @@ int main(void)
     test_damper_curve();
     test_friction_force();
     test_friction_small_amplitude();
+    test_friction_harmonic(4, 3e-3, 0.005, false);
+    test_friction_harmonic(6, 3e-3, 0.005, true);
     test_asymmetric_damper();
     test_bump_stop();
     rc_vehicle v;
