@@ -251,12 +251,14 @@ static void test_sine(const rc_model *m, double wavelength)
 }
 
 /* Mechanical energy of the model at a sample: kinetic 1/2 q'M q', gravity,
- * linear springs (no preload, no stop engaged in this test) and tyres. */
-static double energy(const rc_model *m, const rc_sim_result *r, int i)
+ * linear springs (no preload), tyres and the stops (model.c: k_b (c - stroke)
+ * beyond the stroke, k_b c below travel 0, so 1/2 k_b (c - stroke)^2 and
+ * 1/2 k_b c^2); the stops' share into *stop unless NULL. */
+static double energy(const rc_model *m, const rc_sim_result *r, int i, double *stop)
 {
     const rc_vehicle *v = rc_model_vehicle(m);
     const double *q = &r->q[(size_t)i * RC_NQ], *qd = &r->qd[(size_t)i * RC_NQ];
-    double M[RC_NQ * RC_NQ], T = 0, U = 0;
+    double M[RC_NQ * RC_NQ], T = 0, U = 0, S = 0;
     rc_model_mass_matrix(m, q, M);
     for (int a = 0; a < RC_NQ; a++)
         for (int b = 0; b < RC_NQ; b++) T += 0.5 * qd[a] * M[a * RC_NQ + b] * qd[b];
@@ -267,9 +269,12 @@ static double energy(const rc_model *m, const rc_sim_result *r, int i)
     const rc_tyre *ty[2] = { &v->front_tyre, &v->rear_tyre };
     for (int w = 0; w < 2; w++) {
         double c = r->travel[w * r->n + i], d = r->tyre_deflection[w * r->n + i];
-        U += 0.5 * s[w]->stiffness * c * c;
+        double e = s[w]->bumper_stiffness, p = c > s[w]->stroke ? c - s[w]->stroke : (c < 0 ? c : 0);
+        U += 0.5 * s[w]->stiffness * c * c + 0.5 * e * p * p;
+        S += 0.5 * e * p * p;
         if (d > 0) U += 0.5 * ty[w]->radial_stiffness * d * d;
     }
+    if (stop) *stop = S;
     return T + U;
 }
 
@@ -309,13 +314,13 @@ static void test_energy(double damping, double friction)
     rc_sim_result *r;
     char why[256];
     CHECK(rc_simulate(m, &o, &r, why, sizeof why) == RC_OK, "simulate %s", why);
-    double e0 = energy(m, r, 0), e1 = energy(m, r, r->n - 1);
+    double e0 = energy(m, r, 0, NULL), e1 = energy(m, r, r->n - 1, NULL);
     rc_sim_result *rt;
     rc_sim_options ot = o;
     ot.initial = &t.state;
     ot.duration = 0.01;
     rc_simulate(m, &ot, &rt, why, sizeof why);
-    double excess = e0 - energy(m, rt, 0);
+    double excess = e0 - energy(m, rt, 0, NULL);
     double work = 0, dt = 1 / r->sample_rate;
     for (int i = 0; i < r->n; i++) {
         double p = 0;
@@ -333,6 +338,104 @@ static void test_energy(double damping, double friction)
     rc_sim_result_destroy(r);
     rc_sim_result_destroy(rt);
     rc_model_destroy(m);
+}
+
+/* The 2-DOF vehicle with real unsprung masses (test_energy's), both bump
+ * stops 15 mm above the static travel, undamped, dropped from h above its
+ * trim at 10 m/s: `duration` s from the release; the stops at bump_stiffness. */
+static rc_sim_result *drop(double h, double bump_stiffness, rc_model **mout, double stroke[2], double *e_static)
+{
+    rc_vehicle v;
+    rc_model_destroy(load("tests/data/twodof.yaml", &v));
+    v.front_wheel.mass = v.rear_wheel.mass = 6;
+    v.swingarm.mass = v.fork.mass = 2;
+    v.front_tyre.radial_stiffness = v.rear_tyre.radial_stiffness = 1.5e5;
+    rc_model *m;
+    rc_model_create(&v, &m);
+    double V = 10;
+    rc_trim t;
+    CHECK(rc_trim_solve(m, V, &t) == RC_OK, "trim");
+    rc_forces f;
+    rc_model_forces(m, &t.state, &f);
+    rc_model_destroy(m);
+    v.front.stroke = stroke[0] = f.travel[0] + 0.015;
+    v.rear.stroke = stroke[1] = f.travel[1] + 0.015;
+    v.front.bumper_stiffness = v.rear.bumper_stiffness = bump_stiffness;
+    rc_model_create(&v, &m);
+    rc_state s0 = t.state;
+    s0.q[RC_Q_Z] += h;
+    rc_sim_options o = rc_sim_defaults();
+    o.speed = const_speed;
+    o.speed_ctx = &V;
+    o.speed_gain = o.speed_igain = 0;
+    o.rtol = 1e-8;
+    o.atol = 1e-10;
+    o.initial = &t.state; /* the energy at rest first */
+    o.duration = 0.01;
+    rc_sim_result *r;
+    char why[256];
+    CHECK(rc_simulate(m, &o, &r, why, sizeof why) == RC_OK, "simulate %s", why);
+    *e_static = energy(m, r, 0, NULL);
+    rc_sim_result_destroy(r);
+    o.initial = &s0;
+    o.duration = 1.5;
+    CHECK(rc_simulate(m, &o, &r, why, sizeof why) == RC_OK, "simulate %s", why);
+    *mout = m;
+    return r;
+}
+
+/* Drop onto the stops: released 0.1 m above its trim (the tyres 0.1 m off
+ * the road less their static deflection), the 2-DOF vehicle (200 kg sprung,
+ * springs 1e5 and 1.2e5 N/m, tyres 1.5e5 N/m) lands with 204 J more than
+ * at rest, which its springs cannot store within the 15 mm left to the bump
+ * stops (1/2 k (c_s + 15 mm)^2 - 1/2 k c_s^2 is a few tens of J per
+ * suspension), so the stops (1e6 N/m) engage and share it with the tyres in
+ * series. Measured: energy within 6.2e-5 J of the release over 1.5 s, the
+ * stops' peak energy 50.9 J, penetration 8.26 mm front and 10.09 mm rear
+ * (energy bound 20.2 mm), without the stops 36.8 and 31.5 mm past the
+ * stroke. Physical checks, undamped:
+ * - the stops engage, front and rear;
+ * - energy (kinetic, gravity, springs, tyres and the stops' 1/2 k_b p^2)
+ *   stays the released energy within 1e-4 of the excess over the whole
+ *   1.5 s of landings and rebounds (the top-out stop is hit in the air), while
+ *   the stops' own share at its peak is more than 100 times that error:
+ *   a stop force that were not the gradient of 1/2 k_b p^2, or missing,
+ *   would break the balance;
+ * - the peak penetration p of each stop within what the energy allows,
+ *   1/2 k_b p^2 <= the excess;
+ * - without the stops (bumper_stiffness 0) the same drop goes deeper past
+ *   the stroke, by more than 1.5 times the penetration (the springs alone
+ *   must absorb it). */
+static void test_stop_drop(void)
+{
+    rc_model *m, *mf;
+    double stroke[2], es, esf, kb = 1e6;
+    rc_sim_result *r = drop(0.1, kb, &m, stroke, &es), *rf = drop(0.1, 0, &mf, stroke, &esf);
+    double e0 = energy(m, r, 0, NULL), excess = e0 - es, dev = 0, stop_max = 0, pen[2] = { -1, -1 }, pf[2] = { -1, -1 };
+    for (int i = 0; i < r->n; i++) {
+        double st, e = energy(m, r, i, &st);
+        dev = fmax(dev, fabs(e - e0));
+        stop_max = fmax(stop_max, st);
+        for (int w = 0; w < 2; w++) {
+            pen[w] = fmax(pen[w], r->travel[w * r->n + i] - stroke[w]);
+            pf[w] = fmax(pf[w], rf->travel[w * rf->n + i] - stroke[w]);
+        }
+    }
+    fprintf(stderr, "drop 0.1 m onto the stops: excess %.5g J, energy within %.3g J, stops' peak energy %.4g J; "
+            "penetration front %.4g rear %.4g m (energy bound %.4g m), without the stops %.4g, %.4g m\n",
+            excess, dev, stop_max, pen[0], pen[1], sqrt(2 * excess / kb), pf[0], pf[1]);
+    CHECK(excess > 150, "released energy %g J", excess);
+    CHECK(dev < 1e-4 * excess, "energy error %g J of %g J", dev, excess);
+    CHECK(stop_max > 100 * dev, "stop energy %g J against the error %g J", stop_max, dev);
+    for (int w = 0; w < 2; w++) {
+        CHECK(pen[w] > 0, "stop %d did not engage (%g m)", w, pen[w]);
+        CHECK(0.5 * kb * pen[w] * pen[w] <= excess, "penetration %g m beyond the energy's bound", pen[w]);
+        CHECK(pf[w] > 1.5 * pen[w], "without the stop %g m, with %g m", pf[w], pen[w]);
+    }
+    rc_sim_result_destroy(r);
+    rc_sim_result_destroy(rf);
+    rc_model_destroy(m);
+    rc_model_destroy(mf);
 }
 
 /* Bump and rebound damping: the simulation's damper force follows the bump
@@ -817,10 +920,11 @@ static void test_asymmetric_damper(void)
  * average road, 20 s. The stop engages (peak travel beyond the stroke) but
  * holds: at the deepest point the stop force k_b (c_max - stroke) is at most
  * the peak fork force the front tyre can push through, its peak load (the
- * unsprung mass's own inertia aside: allowed 1.5 times; measured 682 N against
- * 2503 N); without the stop (bumper_stiffness 0) the same journey goes beyond
- * the stroke by more than 1.5 times the stop's penetration (measured 6.58 mm
- * against 3.41 mm: the tyre in series limits what the stop can hold back). */
+ * unsprung mass's own inertia aside: allowed 1.5 times; measured 736 N against
+ * 2582 N); without the stop (bumper_stiffness 0) the same journey goes beyond
+ * the stroke by more than 1.5 times the stop's penetration (measured 6.94 mm
+ * against 3.68 mm: the tyre in series limits what the stop can hold back).
+ * The energy check of the stops is test_stop_drop. */
 static void test_bump_stop(void)
 {
     rc_vehicle v;
@@ -962,6 +1066,7 @@ int main(void)
     test_friction_harmonic(6, 3e-3, 0.005, true);
     test_asymmetric_damper();
     test_bump_stop();
+    test_stop_drop();
     rc_vehicle v;
     rc_model *m = load("vehicles/scooter150.yaml", &v);
     test_energy(0, 0);
