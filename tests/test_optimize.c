@@ -8,10 +8,10 @@
  *  - interior optimum: front damping x rear damping, bounds only;
  *  - optimum on a bound: rear damping x rear stiffness, stiffness >= 14 kN/m;
  *  - constrained: rear static sag at most 35 mm (active: a softer spring lowers
- *    I0), from the file's design and from an infeasible start; every
- *    constraint holds at the optimum.
+ *    I0), from the file's design, from an infeasible start and by coarse runs
+ *    that need their restarts; every constraint holds at the optimum.
  * Also: every design within its bounds, the evaluation limit, and two runs
- * giving the same bytes. */
+ * giving the same designs. */
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -194,6 +194,15 @@ static void rear_suspension(const rc_opt_context *c)
     optimize(c, &p, 750, 8000, &r); /* rear sag 67 mm */
     CHECK(r.start.violation > 0, "the start should violate the sag limit");
     check_constrained("sag limit, infeasible start", &r, &w);
+    /* the restarts at work: a coarse search (first step 5 % of each range, runs ending at 1e-2
+     * rad) stops in one run at 722.2 N s/m, I0 258.58 (measured with the restarts switched off:
+     * 78 N s/m from the sweep's best, beyond its spacing); restarted it reaches the resolution */
+    rc_opt_problem coarse = p;
+    coarse.initial_step = 0.05;
+    coarse.tolerance = 1e-2;
+    optimize(c, &coarse, 1350, 16000, &r);
+    CHECK(r.restarts >= 1, "coarse: %d restarts", r.restarts);
+    check_constrained("sag limit, coarse runs", &r, &w);
 }
 
 int main(void)
