@@ -237,7 +237,7 @@ int rc_cli_check_work(const char *cmd, const rc_mission *ms, int n_missions, con
     if (allow_large || (terms <= RC_WORK_LIMIT && bytes <= RC_MEMORY_LIMIT)) return RC_EXIT_OK;
     char count[80] = "";
     if (analyses != 1) snprintf(count, sizeof count, ", %.0f analyses", analyses);
-    const char *hint = analyses != 1 ? "fewer designs (variants, --max-iterations) or missions, fewer quadrature_panels"
+    const char *hint = analyses != 1 ? "fewer designs (variants, --max-evaluations) or missions, fewer quadrature_panels"
                                      : "a coarser grid (--df), a lower --fmax, fewer missions or a smaller sensitivity grid";
     fprintf(stderr, "ridecomfort %s: error: expected an analysis within %.3g quadrature terms and %.0f MiB, "
             "found %.3g terms and %.0f MiB (%d frequency points, %d missions%s, %.0f designs): use %s, or --allow-large\n",
