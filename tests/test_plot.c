@@ -160,10 +160,39 @@ static void test_render(void)
     CHECK(system(cmd) == 0, "cleanup");
 }
 
+/* Shaded bands: the CSV has every point's value and each band's ends,
+ * half-way to the unflagged neighbours (hand-computed below). */
+static void test_flag_bands(void)
+{
+    rc_figure *f = rc_figure_create("bands", 200, 100, 1, 1);
+    rc_panel *p = rc_figure_panel(f, 0, 0);
+    /* flagged (v < 0.8): x = 0 (run at the start), 2 and 3, 6 (run at the end) */
+    const double x[7] = { 0, 1, 2, 3, 4, 5, 6 }, v[7] = { 0.5, 0.9, 0.7, 0.1, 0.8, 0.95, 0.2 };
+    rc_panel_flag_bands(p, "low", "coherence [1]", 7, x, v, 0.8);
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *o = open_memstream(&buf, &len);
+    rc_figure_csv(f, o);
+    fclose(o);
+    /* bands [0, 0.5] (the first point to half-way to x = 1), [1.5, 3.5], [5.5, 6]
+     * (0.8 itself is not below the threshold) */
+    CHECK(strstr(buf, "0,coherence [1] below 0.8,0,0.5,,band end \n") != NULL, "first band:\n%s", buf);
+    CHECK(strstr(buf, "0,coherence [1] below 0.8,1.5,3.5,,band end \n") != NULL, "middle band");
+    CHECK(strstr(buf, "0,coherence [1] below 0.8,5.5,6,,band end \n") != NULL, "last band");
+    CHECK(strstr(buf, "0,coherence [1],4,0.8,,coherence [1]\n") != NULL, "a value row");
+    int rows = 0;
+    for (char *c = buf; *c; c++) rows += *c == '\n';
+    CHECK(rows == 1 + 7 + 3, "csv rows %d: header, 7 values, 3 bands", rows);
+    CHECK(rc_figure_ok(f), "figure ok");
+    free(buf);
+    rc_figure_destroy(f);
+}
+
 int main(void)
 {
     test_ticks();
     test_contours();
     test_render();
+    test_flag_bands();
     return CHECK_DONE();
 }

@@ -81,6 +81,11 @@ typedef struct {
     double fixed_I0, fixed_Q0;
     ///@}
     rc_validity validity;      ///< of the linear assumptions (rc_mission_validity)
+    /// measured FRFs: the share of I^2 (0 to 1) from the grid frequencies
+    /// where a saddle channel of that axis (x or z, to either pad) has a
+    /// coherence below coherence_min: the weighted PSD of each axis kept only
+    /// there, integrated as I^2 is (rc_indices_compute); 0 for the model
+    double low_coherence_share;
 } rc_mission_result;
 
 /// Everything rc_analyze computes: trim, modes, FRFs, speed PSDs and the missions' results.

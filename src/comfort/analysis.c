@@ -179,6 +179,28 @@ static rc_status relinearized(const rc_model *m, const rc_results *r, const rc_a
     return st;
 }
 
+/* Measured FRFs: the share of mr's I^2 from the frequencies where a saddle
+ * channel of the axis has a low coherence (the mean PSD kept only there). */
+static rc_status low_coherence_share(const rc_results *r, rc_mission_result *mr)
+{
+    int nf = r->n_f;
+    mr->low_coherence_share = 0;
+    if (!r->measured || !r->coherence || !(mr->idx.index_I > 0)) return RC_OK;
+    double *g = malloc(2 * (size_t)nf * sizeof *g);
+    if (!g) return RC_ERR_NOMEM;
+    int sel[2] = { r->saddle_x, r->saddle_z };
+    for (int a = 0; a < 2; a++)
+        for (int i = 0; i < nf; i++) {
+            const double *c = &r->coherence[((size_t)i * r->n_out + sel[a]) * 2];
+            bool low = c[0] < r->coherence_min || c[1] < r->coherence_min;
+            g[(size_t)a * nf + i] = low ? mr->psd_mean[(size_t)sel[a] * nf + i] : 0;
+        }
+    rc_indices low = rc_indices_compute(&mr->mission, nf, r->df, g, g + nf);
+    mr->low_coherence_share = (low.index_I * low.index_I) / (mr->idx.index_I * mr->idx.index_I);
+    free(g);
+    return RC_OK;
+}
+
 /* Everything of one mission from the FRF H at its linearisation; the
  * adhesion index needs the tyre loads and their static values. */
 static rc_status mission_eval(const rc_results *r, rc_mission_result *mr, const double complex *H,
@@ -226,6 +248,7 @@ static rc_status mission_eval(const rc_results *r, rc_mission_result *mr, const 
             mr->adhesion[k] = rms / static_load[k];
         }
     }
+    if (st == RC_OK) st = low_coherence_share(r, mr);
     rc_mission_weights_destroy(mw);
     free(hf);
     free(hr);

@@ -16,6 +16,7 @@
 #include "layout.h"
 #include "output.h"
 #include "rc_version.h"
+#include "figures.h"
 #include "plot.h"
 #include "text.h"
 
@@ -373,6 +374,7 @@ static rc_figure *frf_overlay(const rc_comparison *c, const char *name, double w
             rc_panel_x_axis(p, "Frequency [Hz]", "frequency [Hz]", RC_SCALE_LINEAR, 0, (rb->n_f - 1) * rb->df);
             if (phase) { rc_panel_y_axis(p, "phase [rad]", "phase [rad]", RC_SCALE_LINEAR, -M_PI, M_PI); rc_panel_y_pi(p); }
             else rc_panel_y_axis(p, "(m/s<sup>2</sup>)/m", z ? "|H_z| [(m/s^2)/m]" : "|H_x| [(m/s^2)/m]", RC_SCALE_LINEAR, 0, NAN);
+            bool shaded = false;
             for (int d = 0; d <= c->n_variants; d++) {
                 const rc_cmp_design *ds = design(c, d);
                 const rc_results *r = ds->set.r;
@@ -388,6 +390,11 @@ static rc_figure *frf_overlay(const rc_comparison *c, const char *name, double w
                 rc_comparison_stem(ds->file, stem, sizeof stem);
                 rc_text_escape(stem, lab, sizeof lab);
                 rc_panel_series(p, lab, n, x, y, d % 8, (rc_line_style)(d % 4));
+                if (r->measured && !shaded && r->n_f == rb->n_f) { /* the first rig test's low coherence */
+                    for (int i = 0; i < r->n_f; i++) x[i] = i * r->df;
+                    rc_fig_low_coherence(p, r, o, k, x, y, false);
+                    shaded = true;
+                }
             }
         }
     free(x);
@@ -406,9 +413,22 @@ static rc_status build_figures(sheet *s, double w)
         rc_figure_set_date(f, date);
         s->fig_h[s->n_fig] = 600;
         line_key(s->c, key, sizeof key);
+        char shade[300] = "";
+        for (int d = 0; d <= s->c->n_variants; d++) {
+            const rc_results *r = design(s->c, d)->set.r;
+            char stem[160], e[200];
+            rc_comparison_stem(design(s->c, d)->file, stem, sizeof stem);
+            rc_text_escape(stem, e, sizeof e);
+            if (r->measured && r->n_f == s->c->base->set.r->n_f) {
+                snprintf(shade, sizeof shade, " Shaded: the frequencies where the coherence of %s's channel is below "
+                         "its threshold %g (%d grid frequencies on some saddle channel).", e, r->coherence_min,
+                         r->n_low_coherence);
+                break;
+            }
+        }
         snprintf(s->caption[s->n_fig], sizeof s->caption[0], "Saddle accelerations per unit road displacement under "
                  "the front and rear wheel, magnitude and phase, at the FRF speed of each design (a rig test: as "
-                 "measured), every design on shared axes. %s", key);
+                 "measured), every design on shared axes.%s %s", shade, key);
         s->fig[s->n_fig++] = f;
     }
     static const char *const kinds[3] = { "hstar", "mean-psd", "weighted-psd" };

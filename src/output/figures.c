@@ -84,6 +84,16 @@ static void mode_markers(rc_panel *p, const rc_results *r, double lo, double hi)
     }
 }
 
+void rc_fig_low_coherence(rc_panel *p, const rc_results *r, int o, int k, const double *fr, double *coh, bool legend)
+{
+    if (!r->measured || !r->coherence) return;
+    for (int i = 0; i < r->n_f; i++) coh[i] = r->coherence[((size_t)i * r->n_out + o) * 2 + k];
+    char lab[120], csv[120];
+    snprintf(lab, sizeof lab, "\u03b3<sup>2</sup> &lt; %g", r->coherence_min);
+    snprintf(csv, sizeof csv, "coherence %s %s [1]", r->out_name[o], k ? "rear" : "front");
+    rc_panel_flag_bands(p, legend ? lab : NULL, csv, r->n_f, fr, coh, r->coherence_min);
+}
+
 static const char *axis_name(int o, const rc_results *r)
 {
     return o == r->saddle_x ? "horizontal" : "vertical";
@@ -134,6 +144,8 @@ rc_figure *rc_fig_frf(const rc_report_ctx *c, const rc_section *s, const char *n
             rc_panel_y_axis(pp, "phase [rad]", csv, RC_SCALE_LINEAR, -M_PI, M_PI);
             rc_panel_y_pi(pp);
             rc_panel_series(pp, NULL, np, pf, ph, 5, RC_LINE_SOLID);
+            rc_fig_low_coherence(pm, r, o, k, fr, mag, a == 0 && k == 0);
+            rc_fig_low_coherence(pp, r, o, k, fr, mag, false);
         }
     }
     free(fr); free(mag); free(ph); free(pf);

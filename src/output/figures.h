@@ -26,6 +26,12 @@ bool rc_section_note(const rc_results *r, const rc_section *s, char *out, size_t
 rc_status rc_fig_build(const rc_report_ctx *c, const rc_section *s, const char *name, double w, rc_figure **out,
                        char *why, size_t n);
 
+/// Measured FRFs (r->measured): shade on p the grid frequencies where the
+/// coherence of output o to pad k is below the test's threshold (nothing for
+/// the model); fr: the grid (n_f, Hz), coh: n_f scratch; legend: an entry
+/// "γ² < threshold" in p's legend.
+void rc_fig_low_coherence(rc_panel *p, const rc_results *r, int o, int k, const double *fr, double *coh, bool legend);
+
 /* Each returns a new figure `name` of width w (points), or NULL. */
 rc_figure *rc_fig_frf(const rc_report_ctx *c, const rc_section *s, const char *name, double w);
 rc_figure *rc_fig_nyquist(const rc_report_ctx *c, const rc_section *s, const char *name, double w);

@@ -39,6 +39,12 @@ rc_figure *rc_figure_create(const char *name, double width_pt, double height_pt,
     return f;
 }
 
+static void free_bands(flag_bands *b)
+{
+    if (!b) return;
+    free(b->label); free(b->csv); free(b->x); free(b->v); free(b);
+}
+
 void rc_figure_destroy(rc_figure *f)
 {
     if (!f) return;
@@ -51,6 +57,7 @@ void rc_figure_destroy(rc_figure *f)
         for (int k = 0; k < p->nmk; k++) free(p->mk[k].label);
         free(p->s); free(p->v); free(p->vec); free(p->mk);
         if (p->ct) { free(p->ct->x); free(p->ct->y); free(p->ct->z); free(p->ct->csv_name); free(p->ct); }
+        free_bands(p->fb);
     }
     free(f);
 }
@@ -170,6 +177,38 @@ void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double
     p->ct = c;
 }
 
+void rc_panel_flag_bands(rc_panel *p, const char *label, const char *csv_name, int n, const double *x, const double *v,
+                         double threshold)
+{
+    flag_bands *b = calloc(1, sizeof *b);
+    if (!b) { p->failed = true; return; }
+    b->label = dup_str(label);
+    b->csv = dup_str(csv_name);
+    b->n = n;
+    b->threshold = threshold;
+    b->x = malloc((size_t)n * sizeof *b->x);
+    b->v = malloc((size_t)n * sizeof *b->v);
+    if (!b->x || !b->v || (label && !b->label) || (csv_name && !b->csv)) { free_bands(b); p->failed = true; return; }
+    memcpy(b->x, x, (size_t)n * sizeof *x);
+    memcpy(b->v, v, (size_t)n * sizeof *v);
+    free_bands(p->fb);
+    p->fb = b;
+}
+
+static bool flagged(const flag_bands *b, int i) { return b->v[i] < b->threshold; }
+
+int rc_plot_next_band(const flag_bands *b, int from, double *lo, double *hi)
+{
+    int i = from;
+    while (i < b->n && !flagged(b, i)) i++;
+    if (i >= b->n) return -1;
+    int k = i;
+    while (k + 1 < b->n && flagged(b, k + 1)) k++;
+    *lo = i > 0 ? 0.5 * (b->x[i - 1] + b->x[i]) : b->x[i];
+    *hi = k + 1 < b->n ? 0.5 * (b->x[k] + b->x[k + 1]) : b->x[k];
+    return k + 1;
+}
+
 /* Markup to plain text for CSV headers. */
 static void plain(const char *m, char *out, size_t n)
 {
@@ -181,6 +220,17 @@ static void plain(const char *m, char *out, size_t n)
         else if (!tag && *p != ',' && *p != '"') out[k++] = *p;
     }
     out[k] = 0;
+}
+
+/* The values behind a panel's shaded bands, then each band's ends. */
+static void bands_csv(FILE *o, int i, const flag_bands *b, const char *xs)
+{
+    char vs[160];
+    plain(b->csv, vs, sizeof vs);
+    for (int j = 0; j < b->n; j++) fprintf(o, "%d,%s,%.10g,%.10g,%s,%s\n", i, vs, b->x[j], b->v[j], xs, vs);
+    double lo, hi;
+    for (int j = rc_plot_next_band(b, 0, &lo, &hi); j >= 0; j = rc_plot_next_band(b, j, &lo, &hi))
+        fprintf(o, "%d,%s below %.10g,%.10g,%.10g,%s,band end %s\n", i, vs, b->threshold, lo, hi, xs, xs);
 }
 
 void rc_figure_csv(const rc_figure *f, FILE *o)
@@ -209,6 +259,7 @@ void rc_figure_csv(const rc_figure *f, FILE *o)
             plain(p->mk[k].label, sn, sizeof sn);
             fprintf(o, "%d,point %s,%.10g,%.10g,%s,%s\n", i, sn, p->mk[k].x, p->mk[k].y, xs, ys);
         }
+        if (p->fb) bands_csv(o, i, p->fb, xs);
         if (p->ct) {
             char zs[160];
             plain(p->ct->csv_name, zs, sizeof zs);

@@ -79,6 +79,14 @@ void rc_panel_series(rc_panel *p, const char *label, int n, const double *x, con
                      rc_line_style style);
 /// Vertical marker line with a label at the top (modal frequencies).
 void rc_panel_vline(rc_panel *p, double x, const char *label);
+/// Shaded vertical bands where v[i] < threshold (n points, x increasing):
+/// a flagged point covers the half-intervals to its neighbours, so a run of
+/// flagged points is one band. label (markup): the legend entry, a shaded
+/// swatch (NULL: none); the CSV has every point (x, v) as the series
+/// csv_name and each band's ends (series "<csv_name> below <threshold>", x
+/// the start, y the end). One per panel.
+void rc_panel_flag_bands(rc_panel *p, const char *label, const char *csv_name, int n, const double *x, const double *v,
+                         double threshold);
 /// Arrow from (x0, y0) to (x1, y1) with a label at its head.
 void rc_panel_vector(rc_panel *p, double x0, double y0, double x1, double y1, const char *label, int color);
 /// A marked point (filled circle) with a label.

@@ -45,6 +45,13 @@ typedef struct {
 } mark;
 
 typedef struct {
+    char *label, *csv;   /* legend markup; plain CSV name of the values */
+    int n;
+    double *x, *v;       /* n: the points and their values */
+    double threshold;    /* a point is flagged where v < threshold */
+} flag_bands;
+
+typedef struct {
     int nx, ny, nlev;
     double *x, *y, *z;
     double levels[32];
@@ -71,6 +78,7 @@ struct rc_panel {
     mark *mk;
     int nmk;
     contour *ct;
+    flag_bands *fb;      /* NULL: no shaded bands */
     bool failed;         /* an allocation failed: something is missing */
 };
 
@@ -147,6 +155,12 @@ void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c, const
 /// *shortened).
 bool rc_plot_place_legend(cairo_t *cr, const rc_panel *p, frame *fr, double y, double h, double *lx, double *ly,
                           double *xlab_bottom, bool *narrowed, bool *shortened);
+/// The next band of b: the first run of flagged points from index `from`,
+/// its ends in *lo, *hi (x units); returns the index after the run, -1 when
+/// there is none.
+int rc_plot_next_band(const flag_bands *b, int from, double *lo, double *hi);
+/// The fill of shaded bands (and of their legend swatch).
+static inline void rc_plot_band_color(cairo_t *cr) { cairo_set_source_rgba(cr, 0.90, 0.62, 0.0, 0.22); }
 /// Legend box with one line sample and label per labelled series.
 void rc_plot_draw_legend(cairo_t *cr, const rc_panel *p, double lx, double ly);
 /// Height of the legend box (0 without a legend).

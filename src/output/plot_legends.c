@@ -4,12 +4,19 @@
 
 /* Legend: entries of the labelled series; rectangle chosen among the inner
  * corners as the one covering the fewest data points, else outside right. */
+/* Shaded bands have a legend entry when labelled and some point is flagged. */
+static bool band_entry(const rc_panel *p)
+{
+    double lo, hi;
+    return p->fb && p->fb->label && p->fb->label[0] && rc_plot_next_band(p->fb, 0, &lo, &hi) >= 0;
+}
+
 static int legend_entries(const rc_panel *p)
 {
     if (p->no_legend) return 0;
     int n = 0;
     for (int k = 0; k < p->ns; k++) n += p->s[k].label && p->s[k].label[0];
-    return n;
+    return n + band_entry(p);
 }
 
 static void legend_size(cairo_t *cr, const rc_panel *p, double *w, double *h)
@@ -20,6 +27,12 @@ static void legend_size(cairo_t *cr, const rc_panel *p, double *w, double *h)
         if (!p->s[k].label || !p->s[k].label[0]) continue;
         double tw, th;
         text_size(cr, p->s[k].label, FONT_SIZE, &tw, &th);
+        *w = fmax(*w, tw);
+        *h += th + 1;
+    }
+    if (band_entry(p)) {
+        double tw, th;
+        text_size(cr, p->fb->label, FONT_SIZE, &tw, &th);
         *w = fmax(*w, tw);
         *h += th + 1;
     }
@@ -69,6 +82,15 @@ void rc_plot_draw_legend(cairo_t *cr, const rc_panel *p, double lx, double ly)
         cairo_set_source_rgb(cr, 0, 0, 0);
         text(cr, p->s[k].label, FONT_SIZE, lx + 25, y, 0, 0, 0, false);
         y += th + 1;
+    }
+    if (band_entry(p)) {
+        double tw, th;
+        text_size(cr, p->fb->label, FONT_SIZE, &tw, &th);
+        cairo_rectangle(cr, lx + 4, y + 1, 18, th - 2);
+        rc_plot_band_color(cr);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text(cr, p->fb->label, FONT_SIZE, lx + 25, y, 0, 0, 0, false);
     }
 }
 

@@ -278,6 +278,22 @@ static void draw_markers(cairo_t *cr, const rc_panel *p, const frame *fr)
     }
 }
 
+/* Shaded bands (low coherence) under everything else of the plot area. */
+static void draw_bands(cairo_t *cr, const rc_panel *p, const frame *fr)
+{
+    if (!p->fb) return;
+    double lo, hi;
+    for (int j = rc_plot_next_band(p->fb, 0, &lo, &hi); j >= 0; j = rc_plot_next_band(p->fb, j, &lo, &hi)) {
+        double x0 = map_x(fr, lo), x1 = map_x(fr, hi);
+        if (!isfinite(x0) || !isfinite(x1)) continue;
+        /* a band of one point at the end of the axis stays visible */
+        if (x1 - x0 < 1) { x0 -= 0.5; x1 += 0.5; }
+        cairo_rectangle(cr, x0, fr->y, x1 - x0, fr->h);
+    }
+    rc_plot_band_color(cr);
+    cairo_fill(cr);
+}
+
 static void draw_vectors(cairo_t *cr, const rc_panel *p, const frame *fr)
 {
     for (int k = 0; k < p->nvec; k++) {
@@ -359,6 +375,7 @@ void rc_plot_draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doub
     cairo_save(cr);
     cairo_rectangle(cr, fr.x, fr.y, fr.w, fr.h);
     cairo_clip(cr);
+    draw_bands(cr, p, &fr);
     if (p->ct) draw_contours(cr, p, &fr);
     draw_markers(cr, p, &fr);
     for (int k = 0; k < p->ns; k++) draw_series(cr, &fr, &p->s[k]);

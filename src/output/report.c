@@ -263,6 +263,7 @@ static void indices_table(doc *d, const char *caption)
         const rc_speed_density *sd = &m->mission.speed;
         rc_text_escape(m->mission.name, cells[n][0], 160);
         if (!m->validity.valid) strncat(cells[n][0], " \u2020", 159 - strlen(cells[n][0])); /* flag: footnote below */
+        if (rc_measured_low_coherence_mark(r, k)) strncat(cells[n][0], " \u2021", 159 - strlen(cells[n][0]));
         if (sd->kind == RC_SPEED_BETA && sd->a == 1 && sd->b == 1) snprintf(cells[n][1], 160, "uniform %g\u2013%g", sd->vmin, sd->vmax);
         else if (sd->kind == RC_SPEED_BETA) snprintf(cells[n][1], 160, "\u03b2 a=%.3g b=%.3g", sd->a, sd->b);
         else snprintf(cells[n][1], 160, "histogram, mean %.1f", rc_speed_mean(sd));
@@ -278,6 +279,7 @@ static void indices_table(doc *d, const char *caption)
     static const char al[] = "llrrrlr";
     /* the VDV estimate needs a mission duration: no column when no mission has one */
     rc_layout_table(&d->L, n_vdv ? 7 : 6, h, n, cells, n_vdv ? f : f_no_vdv, al, caption);
+    rc_measured_coherence_note(&d->L, r);
     rc_report_validity_footnote(&d->L, r);
 }
 

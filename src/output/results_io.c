@@ -273,6 +273,7 @@ static void write_mission_indices(rc_json *j, const rc_results *r, const rc_miss
     rc_json_key(j, "rear"); rc_json_number(j, mr->adhesion[1]);
     rc_json_end_object(j);
     json_pair(j, "static_tyre_load_N", mr->static_load[0], mr->static_load[1]);
+    if (r->measured) { rc_json_key(j, "low_coherence_share_of_I2"); rc_json_number(j, mr->low_coherence_share); }
     write_validity(j, &mr->validity);
     rc_json_key(j, "point_weighted_rms_mps2");
     rc_json_begin_object(j);

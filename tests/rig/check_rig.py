@@ -99,6 +99,81 @@ for name, opts, rtol in cases:
             for m in names:
                 close(float(again[m]["I0 [m/s^2/sqrt(m^3)]"]), float(got[m]["I0 [m/s^2/sqrt(m^3)]"]), f"roundtrip {m} I0", 1e-6)
 
+# Low coherence in the report (issue 13): a synthetic test whose coherence
+# is at most 0.6 on 2.5-3.6 Hz (the bounce resonance, rig_synth --dip).
+def trapezoid(y, df):
+    return sum(0.5 * df * (y[i - 1] + y[i]) for i in range(1, len(y)))
+
+dip = synth_test("dip", "--dip", "2.5,3.6,0.6", "--seed", "4")
+out = os.path.join(tmp, "report-dip")
+if not run([rc, "report", "--frf", dip, *missions, "--no-animations", "-o", out]).returncode:
+    res = json.load(open(os.path.join(out, "results.json")))
+    coh, thr = res["measured"]["coherence"], res["measured"]["coherence_min"]
+    df = res["frequency_hz"][1] - res["frequency_hz"][0]
+    shares = {}
+    for m in res["missions"]:
+        # independent of the C code: the weighted PSD of each axis kept where
+        # that axis's saddle channel (either pad) is below the threshold, and
+        # the trapezoid of I^2 (freq_max 20 Hz = the grid's end)
+        total = low = 0
+        for axis in ("saddle_x", "saddle_z"):
+            g = m["psd_weighted_mean"][axis]
+            flag = [min(coh[axis]["front"][i], coh[axis]["rear"][i]) < thr for i in range(len(g))]
+            total += trapezoid(g, df)
+            low += trapezoid([v if f else 0 for v, f in zip(g, flag)], df)
+        shares[m["name"]] = low / total
+        close(m["low_coherence_share_of_I2"], low / total, f"dip {m['name']} low-coherence share of I^2", 1e-9)
+    print("dip: share of I^2 below coherence 0.8: " + ", ".join(f"{k} {100 * v:.1f} %" for k, v in shares.items()))
+    # the bounce resonance under the dip: well above the 1 % that marks a mission
+    if not all(v > 0.05 for v in shares.values()):
+        fail(f"dip: shares {shares}, expected each above 5 % (the dip covers the bounce resonance)")
+    txt = " ".join(subprocess.run(["pdftotext", os.path.join(out, "report.pdf"), "-"], capture_output=True,
+                                  text=True).stdout.split())
+    for m, v in shares.items():
+        want = f"{m} \u2021 {100 * v:.2g} %"
+        if want not in txt:
+            fail(f"report dip: the index note lacks {want!r}")
+    for want in ("Shaded: the frequencies where that panel's channel has a coherence", "threshold 0.8",
+                 "these indices rest on low-coherence data"):
+        if want not in txt:
+            fail(f"report dip: the text lacks {want!r}")
+    # the FRF figure's CSV: each panel's coherence on the grid and its bands,
+    # the bands' ends half-way between the flagged grid points and the next
+    rows = list(csv.reader(open(os.path.join(out, "figures", "fig01-frf.csv"))))[1:]
+    for panel, axis, pad in ((0, "saddle_x", "front"), (5, "saddle_z", "rear")):
+        name = f"coherence {axis} {pad} [1]"
+        vals = [(float(r[2]), float(r[3])) for r in rows if r[0] == str(panel) and r[1] == name]
+        bands = [(float(r[2]), float(r[3])) for r in rows if r[0] == str(panel) and r[1] == name + " below 0.8"]
+        # the CSV writes 10 significant digits
+        if len(vals) != len(coh[axis][pad]) or any(abs(v - c) > 1e-9 for (_, v), c in zip(vals, coh[axis][pad])):
+            fail(f"dip figure panel {panel}: the coherence column is not results.json's")
+        want, i = [], 0
+        while i < len(vals):
+            if vals[i][1] < thr:
+                j = i
+                while j + 1 < len(vals) and vals[j + 1][1] < thr:
+                    j += 1
+                lo = vals[i][0] if i == 0 else 0.5 * (vals[i - 1][0] + vals[i][0])
+                hi = vals[j][0] if j + 1 == len(vals) else 0.5 * (vals[j][0] + vals[j + 1][0])
+                want.append((round(lo, 9), round(hi, 9)))
+                i = j
+            i += 1
+        # gamma^2 < 0.8 below 0.613 Hz and on the dip (2.45-3.65 Hz on the grid: the
+        # coherence interpolated from 0.98 at 2.4 Hz to 0.6 at 2.5 Hz is 0.79 at 2.45 Hz)
+        if [(round(a, 9), round(b, 9)) for a, b in bands] != want or want != [(0.0, 0.625), (2.425, 3.675)]:
+            fail(f"dip figure panel {panel}: bands {bands}, expected {want} and [(0, 0.625), (2.425, 3.675)]")
+# compare: the rig test's low coherence shaded on the model-against-measurement overlay
+out = os.path.join(tmp, "compare-dip")
+if not run([rc, "compare", truth, "--frf", dip, *missions[:2], "-o", out]).returncode:
+    rows = list(csv.reader(open(os.path.join(out, "figures", "cmp01-frf.csv"))))[1:]
+    bands = sorted({(r[0], r[2], r[3]) for r in rows if r[1].endswith(" below 0.8")})
+    if len(bands) != 16 or any((b[1], b[2]) not in (("0", "0.625"), ("2.425", "3.675")) for b in bands):
+        fail(f"compare dip: bands {bands}, expected 2 on each of the 8 panels")
+    txt = " ".join(subprocess.run(["pdftotext", os.path.join(out, "comparison.pdf"), "-"], capture_output=True,
+                                  text=True).stdout.split())
+    if "Shaded: the frequencies where the coherence of dip's channel is below its threshold 0.8" not in txt:
+        fail("compare dip: the overlay's caption does not say what is shaded")
+
 # Byte-identical runs.
 a, b = os.path.join(tmp, "rep-a"), os.path.join(tmp, "rep-b")
 test = os.path.join(tmp, "noisy.yaml")
@@ -339,7 +414,8 @@ if not run([rc, "report", "--frf", rig, *ex_missions, "--no-animations", "-o", o
                                   text=True).stdout.split())
     for want in ("Rig test file: " + rig, "Measured FRFs of the rig test scooter150-rig (no vehicle model): channels "
                  "saddle_x, saddle_z", "measured band 0.2–25 Hz", "per unit pad displacement", "no modes are marked",
-                 "Measured FRFs. No vehicle model", "p the rig's pad distance", "The measured FRFs serve every mission speed"):
+                 "Measured FRFs. No vehicle model", "p the rig's pad distance", "The measured FRFs serve every mission speed",
+                 "Measured FRFs, coherence threshold 0.8: share of", "No mission takes more than 1 %"):
         if want not in txt:
             fail(f"report --frf: the text lacks {want!r}")
     for model in ("Vehicle file:", "dashed lines mark", "multibody model", "linearised at its mean speed",

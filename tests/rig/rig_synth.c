@@ -5,6 +5,7 @@
  *
  *   rig_synth VEHICLE.yaml OUT [--speed V] [--fmin F] [--fmax F] [--df D]
  *             [--averages N] [--seed S] [--magphase] [--uneven] [--no-coherence] [--exact]
+ *             [--dip F0,F1,G2]
  *
  * writes OUT.uff and OUT.yaml. The FRFs are the model's at speed V (default
  * 20 m/s: the test description then says `speed: V`, a rig whose pads roll
@@ -16,7 +17,9 @@
  * N averages (Bendat & Piersol, Random Data, 4th ed., eq. 9.90): relative
  * standard deviation e = sqrt(1 - gamma^2) / (|gamma| sqrt(2 N)) in
  * magnitude and e rad in phase, Gaussian, from GSL's MT19937 with the seed.
- * Default 0.1-25 Hz every 0.1 Hz, N = 40, seed 1; --exact leaves the noise out. */
+ * Default 0.1-25 Hz every 0.1 Hz, N = 40, seed 1; --exact leaves the noise out.
+ * --dip lowers every channel's coherence to at most G2 from F0 to F1 Hz (a
+ * band where the rig excites poorly; the noise grows with it). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -33,9 +36,14 @@ typedef struct {
     int averages;
     unsigned long seed;
     int magphase, uneven, coherence, exact;
+    double dip[3];   /* F0, F1 (Hz), G2: coherence at most G2 on [F0, F1]; F1 < F0: none */
 } synth_options;
 
-static double coherence_at(double f) { return 0.98 - 0.5 * exp(-f / 0.6); }
+static double coherence_at(const synth_options *o, double f)
+{
+    double g2 = 0.98 - 0.5 * exp(-f / 0.6);
+    return f >= o->dip[0] && f <= o->dip[1] && g2 > o->dip[2] ? o->dip[2] : g2;
+}
 
 static void record6(FILE *o, int ftype, int id, int rnode, int rdir, int fnode, int fdir)
 {
@@ -88,7 +96,7 @@ static void dataset(FILE *o, const synth_options *so, int n, const double *f, co
 
 static int parse(int argc, char **argv, synth_options *o, const char **veh, const char **out)
 {
-    *o = (synth_options){ 20, 0.1, 25, 0.1, 40, 1, 0, 0, 1, 0 };
+    *o = (synth_options){ 20, 0.1, 25, 0.1, 40, 1, 0, 0, 1, 0, { 1, 0, 1 } };
     *veh = *out = NULL;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -102,13 +110,20 @@ static int parse(int argc, char **argv, synth_options *o, const char **veh, cons
         else if (!strcmp(a, "--uneven")) o->uneven = 1;
         else if (!strcmp(a, "--no-coherence")) o->coherence = 0;
         else if (!strcmp(a, "--exact")) o->exact = 1;
+        else if (!strcmp(a, "--dip") && v) {
+            if (sscanf(v, "%lf,%lf,%lf", &o->dip[0], &o->dip[1], &o->dip[2]) != 3 || !(o->dip[2] > 0 && o->dip[2] <= 1)) {
+                fprintf(stderr, "rig_synth: --dip F0,F1,G2 with 0 < G2 <= 1\n");
+                return 2;
+            }
+            i++;
+        }
         else if (a[0] != '-' && !*veh) *veh = a;
         else if (a[0] != '-' && !*out) *out = a;
         else { fprintf(stderr, "rig_synth: unknown argument '%s'\n", a); return 2; }
     }
     if (!*veh || !*out || !(o->speed > 0) || !(o->fmin > 0) || !(o->fmax > o->fmin) || !(o->df > 0) || o->averages < 1) {
         fprintf(stderr, "usage: rig_synth VEHICLE.yaml OUT [--speed V] [--fmin F] [--fmax F] [--df D] [--averages N] "
-                "[--seed S] [--magphase] [--uneven] [--no-coherence] [--exact]\n");
+                "[--seed S] [--magphase] [--uneven] [--no-coherence] [--exact] [--dip F0,F1,G2]\n");
         return 2;
     }
     return 0;
@@ -164,7 +179,7 @@ int main(int argc, char **argv)
         const char *name = load ? (out == lin.n_out ? "front_tyre_load" : "rear_tyre_load") : lin.out_name[out];
         for (int pad = 0; pad < 2; pad++) {
             for (int i = 0; i < n; i++) {
-                double g2 = coherence_at(f[i]);
+                double g2 = coherence_at(&so, f[i]);
                 double e = so.exact ? 0 : sqrt(1 - g2) / (sqrt(g2) * sqrt(2.0 * so.averages));
                 double dm = gsl_ran_gaussian(rng, e), dp = gsl_ran_gaussian(rng, e);
                 y[i] = H[((size_t)i * no + out) * 2 + pad] * (1 + dm) * cexp(I * dp);
