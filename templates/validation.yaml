@@ -10,7 +10,7 @@ sections:
   - type: contents
     title: Contents
   - type: indices
-    title: Comfort indices of {vehicle} (frequency domain)
+    title: Comfort indices (frequency domain)
     text: >-
       The frequency-domain indices of the paper's method. A dagger marks a mission whose linear
       assumptions fail one of the checks listed under the table.

@@ -60,6 +60,10 @@ double rc_figure_height(const rc_figure *f);
 bool rc_figure_ok(const rc_figure *f);
 /// Creation date written into PDF output (ISO 8601, e.g. "2026-12-13T00:00:00Z").
 void rc_figure_set_date(rc_figure *f, const char *iso8601);
+/* Stacked panels (e.g. time histories) with aligned axes: the plot areas of
+ * each column get the widest left margin and right gap (tick labels, an
+ * outside legend) of that column's panels. */
+void rc_figure_align_columns(rc_figure *f, bool on);
 rc_panel *rc_figure_panel(rc_figure *f, int row, int col);
 
 void rc_panel_title(rc_panel *p, const char *markup);

@@ -87,6 +87,7 @@ struct rc_figure {
     char date[32];       /* PDF creation date, ISO 8601 */
     double w, h;
     int rows, cols;
+    bool align_columns;  /* the plot areas of a column share their left and right edges */
     rc_panel panel[MAX_PANELS];
 };
 

@@ -356,15 +356,34 @@ static void draw_contours(cairo_t *cr, const rc_panel *p, const frame *fr)
     rc_plot_draw_contours(cr, fr, p->ct, avoid, n);
 }
 
-void rc_plot_draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, double w, double h)
+/* The plot area of p in its rectangle, the legend placed (lx, ly, the axis
+ * label's bottom); with margins (left, right >= 0) the area's left edge and
+ * right gap forced to them, an outside legend moved into the right gap. */
+static bool panel_layout(cairo_t *cr, const rc_panel *p, double x, double y, double w, double h, const double *margins,
+                         frame *fr, double *title_h, double *lx, double *ly, double *xlab_bottom)
+{
+    bool narrowed, shortened;
+    *xlab_bottom = y + h - 1;
+    panel_frame(cr, p, x, y, w, h, fr, title_h);
+    bool has_legend = rc_plot_place_legend(cr, p, fr, y, h, lx, ly, xlab_bottom, &narrowed, &shortened);
+    if (margins && !p->polar) {
+        double was_x = fr->x, was_right = fr->x + fr->w;
+        fr->x = x + margins[0];
+        fr->w = w - margins[0] - margins[1];
+        if (has_legend && narrowed) *lx = fr->x + fr->w + 6;
+        else if (has_legend) *lx += *lx > 0.5 * (was_x + was_right) ? fr->x + fr->w - was_right : fr->x - was_x;
+        narrowed = true;
+    }
+    if (narrowed) make_ticks(p, true, fr->w, &fr->tx);
+    if (shortened) make_ticks(p, false, fr->h, &fr->ty);
+    return has_legend;
+}
+
+static void draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, double w, double h, const double *margins)
 {
     frame fr;
-    double title_h, lx = 0, ly = 0, xlab_bottom = y + h - 1;
-    bool narrowed, shortened;
-    panel_frame(cr, p, x, y, w, h, &fr, &title_h);
-    bool has_legend = rc_plot_place_legend(cr, p, &fr, y, h, &lx, &ly, &xlab_bottom, &narrowed, &shortened);
-    if (narrowed) make_ticks(p, true, fr.w, &fr.tx);
-    if (shortened) make_ticks(p, false, fr.h, &fr.ty);
+    double title_h, lx = 0, ly = 0, xlab_bottom;
+    bool has_legend = panel_layout(cr, p, x, y, w, h, margins, &fr, &title_h, &lx, &ly, &xlab_bottom);
     if (p->polar) polar_grid(cr, p, &fr);
     else cartesian_grid(cr, &fr);
     cairo_set_source_rgb(cr, 0, 0, 0);
@@ -390,12 +409,35 @@ void rc_plot_draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, doub
     if (has_legend) rc_plot_draw_legend(cr, p, lx, ly);
 }
 
+void rc_plot_draw_panel(cairo_t *cr, const rc_panel *p, double x, double y, double w, double h)
+{
+    draw_panel(cr, p, x, y, w, h, NULL);
+}
+
+void rc_figure_align_columns(rc_figure *f, bool on) { f->align_columns = on; }
+
+/* The widest left margin and right gap of column c's panels at pw x ph. */
+static void column_margins(cairo_t *cr, const rc_figure *f, int c, double pw, double ph, double m[2])
+{
+    m[0] = m[1] = 0;
+    for (int r = 0; r < f->rows; r++) {
+        frame fr;
+        double title_h, lx = 0, ly = 0, xb;
+        panel_layout(cr, &f->panel[r * f->cols + c], 0, 0, pw, ph, NULL, &fr, &title_h, &lx, &ly, &xb);
+        m[0] = fmax(m[0], fr.x);
+        m[1] = fmax(m[1], pw - fr.x - fr.w);
+    }
+}
+
 void rc_figure_draw(rc_figure *f, cairo_t *cr, double x, double y, double w, double h)
 {
     cairo_save(cr);
     double pw = w / f->cols, ph = h / f->rows;
-    for (int r = 0; r < f->rows; r++)
-        for (int c = 0; c < f->cols; c++)
-            rc_plot_draw_panel(cr, &f->panel[r * f->cols + c], x + c * pw, y + r * ph, pw, ph);
+    for (int c = 0; c < f->cols; c++) {
+        double m[2];
+        if (f->align_columns) column_margins(cr, f, c, pw, ph, m);
+        for (int r = 0; r < f->rows; r++)
+            draw_panel(cr, &f->panel[r * f->cols + c], x + c * pw, y + r * ph, pw, ph, f->align_columns ? m : NULL);
+    }
     cairo_restore(cr);
 }

@@ -86,7 +86,9 @@ void rc_time_domain_render(rc_layout *L, const rc_time_domain *td, const char *c
     if (caption && caption[0]) snprintf(cap, sizeof cap, "%s", caption);
     else snprintf(cap, sizeof cap, "Mean PSD of the saddle accelerations over the %s mission: linear (frequency "
                   "domain, dashed) against non-linear (Welch of the simulation, 4 s Hann segments, solid), very good "
-                  "and average roads; the paper's Fig. 11.", m);
+                  "and average roads; the paper's Fig. 11. Below 2 Hz the horizontal non-linear curves also hold the "
+                  "speed sweep's own surge acceleration, carried up from below 1 Hz by the window's leakage (the "
+                  "linear method assumes a constant speed).", m);
     rc_layout_figure(L, td->fig[0], td->height[0], cap);
     rc_layout_figure(L, td->fig[1], td->height[1], "Five seconds of the journey on the very good road.");
     rc_layout_figure(L, td->fig[2], td->height[2], "The same five seconds on the average road: the front tyre "

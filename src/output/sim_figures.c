@@ -49,6 +49,7 @@ rc_figure *rc_simfig_history(const char *name, double w, const rc_ride_result *r
     rc_figure *f = rc_figure_create(name, w, 420, 3, 1);
     double *t = malloc(sizeof(double) * (size_t)n);
     if (!f || !t) { free(t); rc_figure_destroy(f); return NULL; }
+    rc_figure_align_columns(f, true); /* one time axis for the three panels */
     for (int i = 0; i < n; i++) t[i] = (i0 + i) / s->sample_rate;
     rc_panel *pa = rc_figure_panel(f, 0, 0), *pb = rc_figure_panel(f, 1, 0), *pc = rc_figure_panel(f, 2, 0);
     rc_panel_title(pa, "a) saddle accelerations");
