@@ -14,6 +14,7 @@
 RC_BEGIN_DECLS
 
 #define RC_RIG_NAME 80
+#define RC_RIG_MAX_FILES 16   /* measurement files of one test description */
 
 typedef enum { RC_RIG_UFF58, RC_RIG_CSV } rc_rig_format;
 
@@ -21,7 +22,8 @@ typedef enum { RC_RIG_UFF58, RC_RIG_CSV } rc_rig_format;
 /// displacement, on the measured frequency axis.
 typedef struct {
     char name[RC_RIG_NAME];   ///< test name
-    char data_file[4096];       ///< resolved path of the measurement file
+    char data_file[4096];       ///< resolved path of the (first) measurement file
+    int n_data_files;           ///< measurement files read (`data` may list several, one format)
     rc_rig_format format;     ///< format of data_file
     double wheelbase;           ///< m, between the pad centres (the tyre contact points)
     double speed;               ///< m/s, surface speed of rolling pads; 0: wheels not rolling

@@ -57,7 +57,7 @@ static int parse(int argc, char **argv, analyze_options *o)
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
           .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
-        { .name = "frf", .type = RC_OPT_STRING, .to.str = &o->frf, .metavar = "TEST.yaml",
+        { .name = "frf", .type = RC_OPT_CUSTOM, .to.custom = &o->frf, .parse = rc_cli_one_rig_test, .metavar = "TEST.yaml",
           .help = "measured FRFs of a rig test instead of a vehicle model (schema in vehicles/README.md)" },
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },

@@ -209,6 +209,11 @@ int rc_cli_load_missions(const char **paths, int *n, int max, rc_mission *ms);
 /// The exit status of a failed computation: out of memory 1, invalid input 2,
 /// any other failure (numerical: no trim, unstable, no convergence) 3.
 int rc_cli_exit_status(rc_status st);
+/// The parser of a command's one --frf TEST.yaml (RC_OPT_CUSTOM, to.custom a
+/// const char **): a second --frf is an input error saying why tests at
+/// several pad speeds are not combined (compare takes several).
+int rc_cli_one_rig_test(const char *cmd, const rc_cli_option *o, const char *value);
+
 /// The vehicle file `vehicle`, or with frf (not NULL) the rig test in *test;
 /// then *v is empty but for its name (the test's, then name_suffix). Prints
 /// diagnostics, returns the exit status.

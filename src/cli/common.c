@@ -312,6 +312,20 @@ int rc_cli_exit_status(rc_status st)
     return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : st == RC_ERR_INPUT ? RC_EXIT_INPUT : RC_EXIT_NUMERIC;
 }
 
+int rc_cli_one_rig_test(const char *cmd, const rc_cli_option *o, const char *value)
+{
+    const char **dst = o->to.custom;
+    if (*dst) {
+        fprintf(stderr, "ridecomfort %s: error: --frf: expected one rig test, found %s after %s: a test's FRFs, measured "
+                "at one pad speed, serve every mission speed, and tests at several pad speeds are not combined (one test "
+                "per run; see the rig assumptions in vehicles/README.md); `ridecomfort compare` puts several tests side "
+                "by side\n", cmd, value, *dst);
+        return RC_EXIT_INPUT;
+    }
+    *dst = value;
+    return RC_EXIT_OK;
+}
+
 int rc_cli_load_source(const char *vehicle, const char *frf, const char *name_suffix, rc_vehicle *v,
                        rc_rig_test *test)
 {

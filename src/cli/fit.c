@@ -75,7 +75,7 @@ static int parse(int argc, char **argv, fit_cli *o)
 {
     *o = (fit_cli){ .fo = rc_fit_defaults(), .dpi = 150 };
     const rc_cli_option opts[] = {
-        { .name = "frf", .type = RC_OPT_STRING, .to.str = &o->frf, .metavar = "TEST.yaml",
+        { .name = "frf", .type = RC_OPT_CUSTOM, .to.custom = &o->frf, .parse = rc_cli_one_rig_test, .metavar = "TEST.yaml",
           .help = "the rig test (schema in vehicles/README.md)" },
         { .name = "vary", .type = RC_OPT_CUSTOM, .to.custom = &o->fo, .metavar = "PATH=LO:HI",
           .help = "a parameter to fit (vehicle key path, SI) within its bounds; repeatable", .parse = parse_vary },

@@ -39,7 +39,7 @@ static int parse(int argc, char **argv, report_options *o)
     const rc_cli_option opts[] = {
         { .name = "mission", .type = RC_OPT_STRINGS, .to.str = o->missions, .metavar = "M.yaml",
           .def = "the template's", .help = "mission file", .cap = MAX_MISSIONS, .n = &o->n_missions },
-        { .name = "frf", .type = RC_OPT_STRING, .to.str = &o->frf, .metavar = "TEST.yaml",
+        { .name = "frf", .type = RC_OPT_CUSTOM, .to.custom = &o->frf, .parse = rc_cli_one_rig_test, .metavar = "TEST.yaml",
           .help = "report of a rig test's measured FRFs instead of a vehicle model (no vehicle, modes, "
                   "sensitivity or animation sections)" },
         { .name = "template", .type = RC_OPT_STRING, .to.str = &o->tpl_path, .metavar = "T.yaml",

@@ -235,7 +235,26 @@ static bool store_row(rc_loader *L, const char *file, int ln, const char *line, 
     return ok;
 }
 
+static void read_file(rc_loader *L, const char *path, rc_fn_list *out);
+
+/* The file's records are read on their own (a CSV's columns are matched
+ * within the file) and appended to out: a test may have several CSV files,
+ * each with its own frequency axis. */
 void rc_frf_csv_read(rc_loader *L, const char *path, rc_fn_list *out)
+{
+    rc_fn_list mine = { 0 };
+    read_file(L, path, &mine);
+    int i = 0;
+    for (; i < mine.n; i++) {
+        rc_fn_record *r = rc_fn_list_add(out);
+        if (!r) { rc_nomem(L); break; }
+        *r = mine.rec[i];
+    }
+    for (int k = 0; k < i; k++) { mine.rec[k].x = NULL; mine.rec[k].y = NULL; } /* moved to out */
+    rc_fn_list_free(&mine);
+}
+
+static void read_file(rc_loader *L, const char *path, rc_fn_list *out)
 {
     FILE *f = fopen(path, "rb");
     if (!f) {

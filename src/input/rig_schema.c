@@ -140,8 +140,10 @@ static void read_csv_map(rc_scope *top, channel_map *map)
     }
 }
 
-/* The FRF record of output channel c and pad k (UFF by node and direction, CSV by name). */
-static int find_record(const rc_fn_list *l, const channel_map *map, const channel *c, int k, bool csv, bool coherence)
+/* The FRF record of output channel c and pad k (UFF by node and direction,
+ * CSV by name); -2 when there are several FRFs, *dup then the second. */
+static int find_record(const rc_fn_list *l, const channel_map *map, const channel *c, int k, bool csv, bool coherence,
+                       int *dup)
 {
     int found = -1;
     for (int i = 0; i < l->n; i++) {
@@ -157,7 +159,7 @@ static int find_record(const rc_fn_list *l, const channel_map *map, const channe
             match = r->resp_node == c->node && abs(r->resp_dir) == c->dir && ref;
         }
         if (match && (found < 0 || !coherence)) {
-            if (found >= 0 && !coherence) return -2;
+            if (found >= 0 && !coherence) { *dup = i; return -2; }
             found = i;
         }
     }
@@ -321,11 +323,15 @@ static void assemble(rc_loader *L, const rc_fn_list *l, const channel_map *map, 
     for (int j = 0; j < n; j++) {
         const channel *c = &map->out[order[j]];
         for (int k = 0; k < 2; k++) {
-            rec[j][k] = find_record(l, map, c, k, csv, false);
-            crec[j][k] = find_record(l, map, c, k, csv, true);
-            if (rec[j][k] == -2)
-                rc_err(L, c->at, "outputs.%s: expected one FRF to the %s pad in %s, found several", c->name, pads[k],
-                       l->n ? l->rec[0].file : "the file");
+            int dup = 0;
+            rec[j][k] = find_record(l, map, c, k, csv, false, &dup);
+            crec[j][k] = find_record(l, map, c, k, csv, true, &dup);
+            if (rec[j][k] == -2) {
+                const rc_fn_record *r = &l->rec[dup];
+                rc_node m = rc_file_mark(r->file, r->line, 1);
+                rc_err(L, &m, "outputs.%s: expected one FRF to the %s pad in the data, found another here", c->name,
+                       pads[k]);
+            }
             else if (rec[j][k] < 0) {
                 if (csv) rc_err(L, c->at, "outputs.%s: expected columns %s_%s_re and _im (or _mag and _phase_deg) in the CSV, found none",
                                 c->name, c->name, pads[k]);
@@ -361,11 +367,16 @@ static double read_test_numbers(rc_scope *top, const char *path, rc_rig_test *t)
 {
     rc_read_name(top, path, "a test name", t->name, sizeof t->name);
     t->wheelbase = rc_number(top, "wheelbase", true, 1, RC_POSITIVE, "distance between the pad centres in m");
-    t->speed = rc_number(top, "speed", false, 0, RC_NONNEG, "surface speed of the pads in m/s (0: not rolling)");
+    char p[300];
+    const rc_node *sp = rc_find(top, "speed", p, sizeof p);
+    if (sp && sp->type == RC_N_SEQ)
+        /* a rig rolled at several speeds: each speed is a test of its own */
+        rc_err(top->L, sp, "speed: expected one pad speed in m/s, found a sequence (tests at several pad speeds: one "
+               "description each, analysed one at a time; their FRFs are not combined)");
+    else t->speed = rc_number(top, "speed", false, 0, RC_NONNEG, "surface speed of the pads in m/s (0: not rolling)");
     t->coherence_min = rc_number(top, "coherence_min", false, 0.8, RC_NONNEG, "coherence threshold");
     t->low_band_max = rc_number(top, "low_band_max", false, 1, RC_POSITIVE, "highest accepted first frequency in Hz");
     double sl[2] = { 0, 0 };
-    char p[300];
     double ct = rc_number(top, "coherence_type", false, 0, RC_POSITIVE, "a UFF function type");
     if (ct != floor(ct) || ct == 4 || ct == 5 || ct > 1000) {
         const rc_node *n = rc_find(top, "coherence_type", p, sizeof p);
@@ -378,6 +389,78 @@ static double read_test_numbers(rc_scope *top, const char *path, rc_rig_test *t)
     t->static_load[0] = sl[0];
     t->static_load[1] = sl[1];
     return ct;
+}
+
+/* The nodes of `data`: one path or a sequence of 1 to RC_RIG_MAX_FILES paths;
+ * returns how many (0 after an error). */
+static int data_nodes(rc_scope *top, const rc_node **items)
+{
+    char p[300], b[300];
+    const rc_node *d = rc_find(top, "data", p, sizeof p);
+    if (!d) {
+        rc_err(top->L, top->map, "data: expected the path of a UFF 58 or CSV file, found nothing (missing key)");
+        return 0;
+    }
+    if (d->type == RC_N_SCALAR) {
+        items[0] = d;
+        return 1;
+    }
+    if (d->type != RC_N_SEQ || d->n < 1 || d->n > RC_RIG_MAX_FILES) {
+        rc_err(top->L, d, "data: expected the path of a UFF 58 or CSV file, or a sequence of 1 to %d of them, found %s",
+               RC_RIG_MAX_FILES, rc_describe(d, b, sizeof b));
+        return 0;
+    }
+    for (int i = 0; i < d->n; i++) {
+        items[i] = d->vals[i];
+        if (d->vals[i]->type != RC_N_SCALAR) {
+            rc_err(top->L, d->vals[i], "data[%d]: expected the path of a UFF 58 or CSV file, found %s", i,
+                   rc_describe(d->vals[i], b, sizeof b));
+            return 0;
+        }
+    }
+    return d->n;
+}
+
+/* The format of the data files: `format`, else each file's extension; one
+ * format for all of them. False after an error. */
+static bool data_format(rc_loader *L, const char *path, const rc_node *const *items, int n, const rc_node *fn,
+                        bool *csv)
+{
+    for (int i = 0; i < n; i++) {
+        char f[4096];
+        rc_relative_to(path, items[i]->text, f, sizeof f);
+        size_t l = strlen(f);
+        bool c = l > 4 && !strcmp(f + l - 4, ".csv");
+        if (i == 0) *csv = c;
+        else if (!fn && c != *csv) {
+            rc_err(L, items[i], "data[%d]: expected a %s file as data[0] (one format per test), found %s", i,
+                   *csv ? "CSV" : "UFF 58", items[i]->text);
+            return false;
+        }
+    }
+    if (fn) {
+        if (!strcmp(fn->text, "csv")) *csv = true;
+        else if (!strcmp(fn->text, "uff58")) *csv = false;
+        else {
+            rc_err(L, fn, "format: expected uff58 or csv, found %s", fn->text);
+            return false;
+        }
+    }
+    return true;
+}
+
+/* Every data file's records into recs, in the order of `data`. */
+static void read_data(rc_loader *L, const char *path, const rc_node *const *items, int n, bool csv, bool mag_phase,
+                      int coh_type, rc_rig_test *t, rc_fn_list *recs)
+{
+    for (int i = 0; i < n; i++) {
+        char f[4096];
+        rc_relative_to(path, items[i]->text, f, sizeof f);
+        if (i == 0) snprintf(t->data_file, sizeof t->data_file, "%s", f);
+        if (csv) rc_frf_csv_read(L, f, recs);
+        else rc_uff58_read(L, f, mag_phase, coh_type, recs);
+    }
+    t->n_data_files = n;
 }
 
 rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *diags)
@@ -399,7 +482,9 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
     rc_check_keys(&top);
     double ct = read_test_numbers(&top, path, t);
     char p[300];
-    const rc_node *dn = rc_string_node(&top, "data", true, "the path of a UFF 58 or CSV file");
+    const rc_node *items[RC_RIG_MAX_FILES];
+    int n_data = data_nodes(&top, items);
+    const rc_node *dn = n_data ? items[0] : NULL;
     const rc_node *fn = rc_string_node(&top, "format", false, "uff58 or csv");
     const rc_node *on = rc_string_node(&top, "ordinate", false, "real_imaginary or magnitude_phase");
     bool mag_phase = false;
@@ -407,15 +492,8 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
         if (!strcmp(on->text, "magnitude_phase")) mag_phase = true;
         else if (strcmp(on->text, "real_imaginary")) rc_err(&L, on, "ordinate: expected real_imaginary or magnitude_phase, found %s", on->text);
     }
-    if (!dn) goto done;
-    rc_relative_to(path, dn->text, t->data_file, sizeof t->data_file);
-    size_t l = strlen(t->data_file);
-    bool csv = l > 4 && !strcmp(t->data_file + l - 4, ".csv");
-    if (fn) {
-        if (!strcmp(fn->text, "csv")) csv = true;
-        else if (!strcmp(fn->text, "uff58")) csv = false;
-        else rc_err(&L, fn, "format: expected uff58 or csv, found %s", fn->text);
-    }
+    bool csv = false;
+    if (!dn || !data_format(&L, path, items, n_data, fn, &csv)) goto done;
     if (csv && on) rc_err(&L, on, "ordinate: expected no ordinate for a CSV file (its column names give the form)");
     t->format = csv ? RC_RIG_CSV : RC_RIG_UFF58;
     channel_map map;
@@ -424,11 +502,10 @@ rc_status rc_config_load_rig(const char *path, rc_rig_test *t, rc_diag_list *dia
     else read_uff_map(&top, &map);
     if (L.errors || L.nomem) goto done;
     int before = L.errors;
-    if (csv) rc_frf_csv_read(&L, t->data_file, &recs);
-    else rc_uff58_read(&L, t->data_file, mag_phase, (int)ct, &recs);
+    read_data(&L, path, items, n_data, csv, mag_phase, (int)ct, t, &recs);
     if (L.errors > before) goto done;
     if (csv && map.n_out == 0) {
-        /* every FRF of the file, in file order */
+        /* every FRF of the files, in file order */
         for (int i = 0; i < recs.n && map.n_out < RC_FRF_MAX_OUT; i++) {
             bool seen = false;
             for (int j = 0; j < map.n_out; j++) seen |= !strcmp(map.out[j].name, recs.rec[i].name);

@@ -5,11 +5,11 @@
 # accepts; `analyze --frf` on it must give the indices of `analyze` on the
 # perturbed vehicle itself, and malformed inputs must be refused with exit 2
 # and nothing written.
-# Usage: check_rig.py RIDECOMFORT RIG_SYNTH SOURCE_DIR
+# Usage: check_rig.py RIDECOMFORT RIG_SYNTH SOURCE_DIR RIG_DUMP
 from uff_text import datasets
 import csv, json, os, shutil, subprocess, sys, tempfile
 
-rc, synth, src = sys.argv[1], sys.argv[2], sys.argv[3]
+rc, synth, src, dump = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 truth = os.path.join(src, "tests/data/rig/scooter150-perturbed.yaml")
 names = ["uniform", "mean-speed", "main-road", "urban"]
 missions = []
@@ -198,6 +198,13 @@ refused([rc, "analyze", "--frf", test, *missions, "--relinearize"], "relinearize
         "needs a vehicle model, not measured FRFs: it linearises the model again at every speed node of each mission, "
         "and noisy is one measurement at one pad speed (20 m/s)")
 refused([rc, "analyze", "--frf", test, truth, *missions], "both sources", "not both")
+# tests at several pad speeds are not combined: a second --frf is refused
+# (the noisy test at 20 m/s and the exact one, also 20 m/s: the refusal does not look at the speeds)
+for cmd in (["analyze"], ["report", "--no-animations"], ["fit", truth, "--vary", "suspension.front.damping=200:4000"]):
+    refused([rc, *cmd, "--frf", test, "--frf", os.path.join(tmp, "exact.yaml"), *missions], f"{cmd[0]} with two tests",
+            f"ridecomfort {cmd[0]}: error: --frf: expected one rig test, found {os.path.join(tmp, 'exact.yaml')} after "
+            f"{test}: a test's FRFs, measured at one pad speed, serve every mission speed, and tests at several pad "
+            "speeds are not combined")
 refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/wrong-count.yaml"), *missions],
         "malformed UFF", "wrong-count.uff:16:1: error: UFF 58 record 12: expected 12 values")
 refused([rc, "analyze", "--frf", os.path.join(src, "tests/data/bad-rig/unknown-units.yaml"), *missions],
@@ -333,6 +340,69 @@ if not run([rc, "fit", start, "--frf", two, *vary, "-o", out]).returncode:
             fail(f"two axes fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
     if not abs(fit["weighted_rms"] - 0.1118) <= 0.01:
         fail(f"two axes: weighted rms residual {fit['weighted_rms']:.4g}, expected the noise level 0.112 +- 0.01")
+# The same two axes as two CSV files (the CSV layout has one frequency axis
+# per file; `data` lists several files): every channel but saddle_z from the
+# noisy test, saddle_z from axis-b, written from what the UFF reader stored
+# (rig_dump, %.17g). analyze and fit must give what they gave on two-axes.uff.
+def dump_channels(yaml_path):
+    lines = subprocess.run([dump, yaml_path], capture_output=True, text=True, check=True).stdout.split("\n")
+    outs = lines[0].split()[1:]
+    rows = [list(map(float, l.split())) for l in lines[2:] if l.strip()]
+    return outs, rows
+
+def write_csv(path, outs, rows, keep):
+    cols, head = [], ["frequency_hz"]
+    for o, name in enumerate(outs):
+        if not keep(name):
+            continue
+        unit = "N/m" if name.endswith("tyre_load") else "(m/s^2)/m"
+        for k, pad in enumerate(("front", "rear")):
+            q = 1 + 3 * (2 * o + k)
+            cols += [q, q + 1, q + 2]
+            head += [f"{name}_{pad}_re [{unit}]", f"{name}_{pad}_im [{unit}]", f"{name}_{pad}_coherence"]
+    with open(path, "w") as f:
+        f.write(",".join(head) + "\n")
+        for r in rows:
+            f.write(",".join([repr(r[0])] + [repr(r[c]) for c in cols]) + "\n")
+
+outs_a, rows_a = dump_channels(os.path.join(tmp, "noisy.yaml"))
+outs_b, rows_b = dump_channels(os.path.join(tmp, "axis-b.yaml"))
+write_csv(os.path.join(tmp, "two-a.csv"), outs_a, rows_a, lambda n: n != "saddle_z")
+write_csv(os.path.join(tmp, "two-b.csv"), outs_b, rows_b, lambda n: n == "saddle_z")
+res_two = json.load(open(os.path.join(tmp, "frf-two-axes", "results.json")))
+two_csv = os.path.join(tmp, "two-csv.yaml")
+with open(two_csv, "w") as f:
+    f.write("data: [two-a.csv, two-b.csv]\nwheelbase: %r\nspeed: 20\nstatic_tyre_load: [%r, %r]\n"
+            % (res_two["wheelbase_m"], *res_two["missions"][0]["static_tyre_load_N"]))
+out = os.path.join(tmp, "frf-two-csv")
+if not run([rc, "analyze", "--frf", two_csv, *missions, "-o", out]).returncode:
+    res = json.load(open(os.path.join(out, "results.json")))
+    if [round(x, 9) for x in res["measured"]["band_hz"]] != [0.15, 22.9]:
+        fail(f"two CSV files: band {res['measured']['band_hz']}, expected [0.15, 22.9]")
+    got, ref = indices(out), indices(os.path.join(tmp, "frf-two-axes"))
+    for m in names:
+        for key in ("I0 [m/s^2/sqrt(m^3)]", "Q0", "adhesion_front", "adhesion_rear"):
+            # the same numbers read from CSV (repr: exact) instead of UFF: equal up to the output's rounding
+            close(float(got[m][key]), float(ref[m][key]), f"two CSV files {m} {key}", 1e-9)
+    print("two CSV files: I0 uniform %s (two-axes UFF %s)" % (got["uniform"]["I0 [m/s^2/sqrt(m^3)]"],
+                                                            ref["uniform"]["I0 [m/s^2/sqrt(m^3)]"]))
+out = os.path.join(tmp, "fit-two-csv")
+if not run([rc, "fit", start, "--frf", two_csv, *vary, "-o", out]).returncode:
+    fit = json.load(open(os.path.join(out, "fit.json")))
+    if fit["residuals"] != 2 * (14 * 228 + 2 * 176):
+        fail(f"two CSV files: fit used {fit['residuals']} residuals, expected {2 * (14 * 228 + 2 * 176)}")
+    for par in fit["parameters"]:
+        if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
+            fail(f"two CSV files fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
+# a channel in two files, and files of two formats: refused at their line
+write_csv(os.path.join(tmp, "dup-b.csv"), outs_b, rows_b, lambda n: n in ("saddle_z", "saddle_x"))
+open(os.path.join(tmp, "dup-csv.yaml"), "w").write(open(two_csv).read().replace("two-b.csv", "dup-b.csv"))
+refused([rc, "analyze", "--frf", os.path.join(tmp, "dup-csv.yaml"), *missions], "a channel in two CSV files",
+        "dup-b.csv:1:1: error: outputs.saddle_x: expected one FRF to the front pad in the data, found another here")
+open(os.path.join(tmp, "mixed.yaml"), "w").write(open(two_csv).read().replace("two-b.csv", "noisy.uff"))
+refused([rc, "analyze", "--frf", os.path.join(tmp, "mixed.yaml"), *missions], "CSV and UFF files in one test",
+        "mixed.yaml:1:19: error: data[1]: expected a CSV file as data[0] (one format per test), found noisy.uff")
+
 # axes that do not overlap: refused
 synth_test("axis-c", "--fmin", "26", "--fmax", "30", "--seed", "3")
 c_sets = [d for d in uff_datasets(os.path.join(tmp, "axis-c.uff")) if is_saddle_z(d)]
