@@ -46,7 +46,7 @@ static rc_vehicle design(int k)
 /* The engine's stages one after the other, timed separately. */
 static void stages(double seconds, rc_grid grid)
 {
-    double t[8] = { 0 };
+    double t[9] = { 0 };
     int n = 0;
     double complex_buf[RC_FRF_MAX_OUT * 2 * 2];
     (void)complex_buf;
@@ -58,7 +58,6 @@ static void stages(double seconds, rc_grid grid)
         rc_vehicle v = design(n);
         rc_model *m;
         rc_model_create(&v, &m);
-        double t7 = t[7];
         double a = cpu();
         rc_trim t0, tm[3];
         rc_trim_solve_from(m, 20, NULL, &t0);
@@ -81,17 +80,20 @@ static void stages(double seconds, rc_grid grid)
         double g = cpu();
         for (int j = 0; j < 3; j++) rc_frf_eval_grid_split(f[j], grid.n, grid.df, 4, sel, H);
         double h = cpu();
+        t[5] += h - g;
         for (int j = 0; j < 3; j++) {
             rc_frf *fl;
             rc_frf_create(&lm[j], &fl); /* LAPACK dgeev, as rc_analyze */
             rc_frf_destroy(fl);
         }
-        t[7] += cpu() - h;
+        double h2 = cpu();
+        t[7] += h2 - h;
+        rc_modes_compute(m, &t0, &l0, &md); /* LAPACK dgeev, as rc_analyze */
+        double h3 = cpu();
+        t[8] += h3 - h2;
         rc_linearize_rates(m, &t0, RC_LINEARIZE_STEP, &l0);
         for (int j = 0; j < 3; j++) rc_linearize_rates(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
-        double q = cpu();
-        t[5] += h - g;
-        t[6] += q - h - (t[7] - t7);
+        t[6] += cpu() - h3;
         for (int j = 0; j < 3; j++) rc_frf_destroy(f[j]);
         rc_model_destroy(m);
         t[0] += b - a; t[1] += c - b; t[2] += d - c; t[3] += e - d; t[4] += g - e;
@@ -100,7 +102,8 @@ static void stages(double seconds, rc_grid grid)
     printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (compact QR) %.1f, "
            "FRF set-up x3 (state space, compact QR, residues) %.1f, FRF on %d points x3: per point %.1f, over the grid %.1f\n",
            n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
-    printf("  FRF set-up x3 with LAPACK dgeev (as rc_analyze) instead of the engine's compact QR: %.1f\n", 1e6 * t[7] / n);
+    printf("  FRF set-up x3 with LAPACK dgeev (as rc_analyze) instead of the engine's compact QR: %.1f; modes with dgeev: %.1f\n",
+           1e6 * t[7] / n, 1e6 * t[8] / n);
     printf("  a damping-only design skips the trims and re-linearises the rate terms only: x4 %.1f\n", 1e6 * t[6] / n);
     printf("  so a damping-only design's stages: rates + modes + FRF set-up + grid = %.1f us\n",
            1e6 * (t[6] + t[2] + t[3] + t[5]) / n);
