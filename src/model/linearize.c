@@ -24,17 +24,34 @@ static void central(const rc_model *m, rc_state *s, double *x, double h, double 
     for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
 }
 
+/* central() for a rate x: the kinematics of the positions k done once for
+ * all of them (the same bits). */
+static void central_rate(const rc_model *m, rc_state *s, rc_kin *k, double *x, double h, double col[RC_NQ],
+                         double lc[2])
+{
+    double rp[RC_NQ], rm[RC_NQ], lp[2], lm[2], x0 = *x;
+    *x = x0 + h;
+    rc_model_residual_loads_kin(m, s, k, rp, lp);
+    *x = x0 - h;
+    rc_model_residual_loads_kin(m, s, k, rm, lm);
+    *x = x0;
+    for (int i = 0; i < RC_NQ; i++) col[i] = (rp[i] - rm[i]) / (2 * h);
+    for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
+}
+
 /* The rate terms C, C_road, Lqd, Lfd. */
 static void rate_terms(const rc_model *m, rc_state *s, double step, rc_linear *out)
 {
     double col[RC_NQ], lc[2];
+    rc_kin k;
+    rc_model_kin_positions(m, s->q, &k);
     for (int j = 0; j < RC_NQ; j++) {
-        central(m, s, &s->qd[j], 10 * step, col, lc);
+        central_rate(m, s, &k, &s->qd[j], 10 * step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->C[i * RC_NQ + j] = col[i];
         for (int w = 0; w < 2; w++) out->Lqd[w * RC_NQ + j] = lc[w];
     }
     for (int r = 0; r < 2; r++) {
-        central(m, s, &s->road_rate[r], 10 * step, col, lc);
+        central_rate(m, s, &k, &s->road_rate[r], 10 * step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + r] = -col[i];
         for (int w = 0; w < 2; w++) out->Lfd[w * 2 + r] = lc[w];
     }

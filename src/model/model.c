@@ -46,16 +46,6 @@ struct rc_model {
 };
 
 /* Kinematics of every body at (q, qd). */
-typedef struct {
-    double o[RC_NBODY][2];          /* origin, world */
-    double beta[RC_NBODY];          /* angle */
-    double cb[RC_NBODY], sb[RC_NBODY]; /* its cosine and sine */
-    double Jo[RC_NBODY][2][RC_NQ];
-    double Jb[RC_NBODY][RC_NQ];
-    double omega[RC_NBODY];         /* angular velocity */
-    double vo[RC_NBODY][2];         /* origin velocity */
-    double ao[RC_NBODY][2];         /* origin acceleration with qdd = 0 */
-} kin;
 
 static const char *const coord_names[RC_NQ] = {
     "x", "z", "pitch", "swingarm", "fork", "rear_spin", "front_spin"
@@ -91,7 +81,11 @@ static void perp(const double r[2], double out[2])
     out[1] = r[0];
 }
 
-static void kinematics(const rc_model *m, const double *q, const double *qd, kin *k)
+/* The kinematics of the coordinates q alone: origins, angles and Jacobians,
+ * and the lever arms the rates need (kin_rates). */
+typedef rc_kin kin;
+
+static void kin_positions(const rc_model *m, const double *q, kin *k)
 {
     memset(k, 0, sizeof *k);
     for (int b = 0; b < RC_NBODY; b++) {
@@ -105,50 +99,77 @@ static void kinematics(const rc_model *m, const double *q, const double *qd, kin
             k->Jo[b][0][RC_Q_X] = 1;
             k->Jo[b][1][RC_Q_Z] = 1;
             k->Jb[b][RC_Q_PITCH] = 1;
-            k->omega[b] = qd ? qd[RC_Q_PITCH] : 0;
-            if (qd) { k->vo[b][0] = qd[RC_Q_X]; k->vo[b][1] = qd[RC_Q_Z]; }
             continue;
         }
         int p = j->parent, c = j->coord;
-        double wp = k->omega[p];
         double local[2] = { j->a[0], j->a[1] };
         if (j->type == JOINT_PRISMATIC) {
             local[0] += j->d[0] * q[c];
             local[1] += j->d[1] * q[c];
         }
-        double r[2], pr[2];
+        double *r = k->r[b], *pr = k->pr[b];
         rot(k->cb[p], k->sb[p], local, r);
         perp(r, pr);
         for (int i = 0; i < 2; i++) {
             k->o[b][i] = k->o[p][i] + r[i];
             for (int n = 0; n < RC_NQ; n++)
                 k->Jo[b][i][n] = k->Jo[p][i][n] + pr[i] * k->Jb[p][n];
-            k->vo[b][i] = k->vo[p][i] + wp * pr[i];
-            k->ao[b][i] = k->ao[p][i] - wp * wp * r[i];
         }
         memcpy(k->Jb[b], k->Jb[p], sizeof k->Jb[b]);
         k->beta[b] = k->beta[p];
         k->cb[b] = k->cb[p];
         k->sb[b] = k->sb[p];
-        k->omega[b] = wp;
         if (j->type == JOINT_REVOLUTE) {
             k->beta[b] += j->sign * q[c];
             k->cb[b] = cos(k->beta[b]);
             k->sb[b] = sin(k->beta[b]);
             k->Jb[b][c] += j->sign;
+        } else {
+            rot(k->cb[p], k->sb[p], j->d, k->rd[b]);
+            perp(k->rd[b], k->prd[b]);
+            for (int i = 0; i < 2; i++) k->Jo[b][i][c] += k->rd[b][i];
+        }
+    }
+}
+
+/* The velocities and accelerations (qdd = 0) of rates qd (NULL: at rest)
+ * on the positions of k (kin_positions): every rate field written. */
+static void kin_rates(const rc_model *m, const double *qd, kin *k)
+{
+    for (int b = 0; b < RC_NBODY; b++) {
+        const joint *j = &m->joint[b];
+        if (j->type == JOINT_FLOATING) {
+            k->omega[b] = qd ? qd[RC_Q_PITCH] : 0;
+            k->vo[b][0] = qd ? qd[RC_Q_X] : 0;
+            k->vo[b][1] = qd ? qd[RC_Q_Z] : 0;
+            k->ao[b][0] = k->ao[b][1] = 0;
+            continue;
+        }
+        int p = j->parent, c = j->coord;
+        double wp = k->omega[p];
+        const double *r = k->r[b], *pr = k->pr[b];
+        for (int i = 0; i < 2; i++) {
+            k->vo[b][i] = k->vo[p][i] + wp * pr[i];
+            k->ao[b][i] = k->ao[p][i] - wp * wp * r[i];
+        }
+        k->omega[b] = wp;
+        if (j->type == JOINT_REVOLUTE) {
             if (qd) k->omega[b] += j->sign * qd[c];
         } else {
-            double rd[2], prd[2];
-            rot(k->cb[p], k->sb[p], j->d, rd);
-            perp(rd, prd);
             double qdc = qd ? qd[c] : 0;
             for (int i = 0; i < 2; i++) {
-                k->Jo[b][i][c] += rd[i];
-                k->vo[b][i] += rd[i] * qdc;
-                k->ao[b][i] += 2 * wp * prd[i] * qdc;
+                k->vo[b][i] += k->rd[b][i] * qdc;
+                k->ao[b][i] += 2 * wp * k->prd[b][i] * qdc;
             }
         }
     }
+}
+
+/* Positions, then rates: the same operations as one pass over the bodies. */
+static void kinematics(const rc_model *m, const double *q, const double *qd, kin *k)
+{
+    kin_positions(m, q, k);
+    kin_rates(m, qd, k);
 }
 
 /* Point p (local coordinates of body b): position, velocity, Jacobian (2×n),
@@ -388,6 +409,19 @@ void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, 
         }
     }
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+}
+
+void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k) { kin_positions(m, q, k); }
+
+void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2])
+{
+    kin_rates(m, s->qd, k);
+    double Q[RC_NQ], h[RC_NQ];
+    rc_forces fo;
+    forces(m, s, k, Q, h, &fo);
+    for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+    load[0] = fo.tyre_load[0];
+    load[1] = fo.tyre_load[1];
 }
 
 void rc_model_residual_loads(const rc_model *m, const rc_state *s, double *r, double load[2])

@@ -10,4 +10,26 @@
  * operations as the two calls, so the same bits, at half the cost. */
 void rc_model_residual_loads(const rc_model *m, const rc_state *s, double *r, double load[2]);
 
+/* Kinematics of the bodies at one state (model.c). */
+typedef struct rc_kin {
+    double o[RC_NBODY][2];          /* origin, world */
+    double beta[RC_NBODY];          /* angle */
+    double cb[RC_NBODY], sb[RC_NBODY]; /* its cosine and sine */
+    double Jo[RC_NBODY][2][RC_NQ];
+    double Jb[RC_NBODY][RC_NQ];
+    double omega[RC_NBODY];         /* angular velocity */
+    double vo[RC_NBODY][2];         /* origin velocity */
+    double ao[RC_NBODY][2];         /* origin acceleration with qdd = 0 */
+    double r[RC_NBODY][2], pr[RC_NBODY][2];   /* joint point from the parent's origin, its quarter turn */
+    double rd[RC_NBODY][2], prd[RC_NBODY][2]; /* prismatic: the world direction, its quarter turn */
+} rc_kin;
+
+/* The kinematics of the coordinates q alone (positions, angles, Jacobians),
+ * for evaluations that change only the rates (the rate terms of a
+ * linearisation). */
+void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k);
+/* rc_model_residual_loads at s, whose q is the one of k: the same bits, the
+ * kinematics of the positions not done again (k's rate fields are scratch). */
+void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2]);
+
 #endif
