@@ -253,21 +253,31 @@ static double damper_force(const rc_suspension *p, double v, bool nonlinear)
     return f;
 }
 
-/* Length, rate, travel and gradient d(length)/dq of a suspension element. */
-static double element(const kin *k, const spring_damper *s, const double upper[2],
-                      const double lower[2], double *rate, double dl[RC_NQ])
+/* Length, unit direction and gradient d(length)/dq of a suspension element. */
+static void element_geometry(const kin *k, const spring_damper *s, const double upper[2], const double lower[2],
+                             rc_kin_element *g)
 {
-    double p1[2], v1[2], J1[2][RC_NQ], p2[2], v2[2], J2[2][RC_NQ];
-    point(k, s->body_upper, upper, p1, v1, J1, NULL);
-    point(k, s->body_lower, lower, p2, v2, J2, NULL);
+    double p1[2], J1[2][RC_NQ], p2[2], J2[2][RC_NQ];
+    point(k, s->body_upper, upper, p1, NULL, J1, NULL);
+    point(k, s->body_lower, lower, p2, NULL, J2, NULL);
     double e[2] = { p1[0] - p2[0], p1[1] - p2[1] };
     double l = hypot(e[0], e[1]);
     e[0] /= l; e[1] /= l;
-    if (rate) *rate = e[0] * (v1[0] - v2[0]) + e[1] * (v1[1] - v2[1]);
-    if (dl)
-        for (int n = 0; n < RC_NQ; n++)
-            dl[n] = e[0] * (J1[0][n] - J2[0][n]) + e[1] * (J1[1][n] - J2[1][n]);
-    return l;
+    g->l = l;
+    g->e[0] = e[0];
+    g->e[1] = e[1];
+    for (int n = 0; n < RC_NQ; n++)
+        g->dl[n] = e[0] * (J1[0][n] - J2[0][n]) + e[1] * (J1[1][n] - J2[1][n]);
+}
+
+/* Its compression rate... as the length's rate along the unit direction. */
+static double element_rate(const kin *k, const spring_damper *s, const double upper[2], const double lower[2],
+                           const rc_kin_element *g)
+{
+    double v1[2], v2[2];
+    point(k, s->body_upper, upper, NULL, v1, NULL, NULL);
+    point(k, s->body_lower, lower, NULL, v2, NULL, NULL);
+    return g->e[0] * (v1[0] - v2[0]) + g->e[1] * (v1[1] - v2[1]);
 }
 
 typedef struct {
@@ -307,39 +317,55 @@ static void tyre(const rc_model *m, const kin *k, int wb, const rc_wheel *w, con
     if (out) { out->load = N; out->deflection = defl; out->fx = Fx; }
 }
 
-/* Generalised forces Q(state) and velocity terms h; optional element outputs. */
-static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q, double *h,
-                   rc_forces *fo)
+/* What the forces take from the positions alone: the Jacobians of the
+ * centres of mass, the generalised forces of gravity, the suspension
+ * elements' geometry and the aerodynamic centre's Jacobian. */
+static void forces_geometry(const rc_model *m, kin *k)
 {
-    memset(Q, 0, RC_NQ * sizeof *Q);
-    if (h) memset(h, 0, RC_NQ * sizeof *h);
+    memset(k->Qg, 0, sizeof k->Qg);
     for (int b = 0; b < RC_NBODY; b++) {
-        double J[2][RC_NQ], acc[2];
-        point(k, b, m->com[b], NULL, NULL, J, acc);
+        point(k, b, m->com[b], NULL, NULL, k->Jcom[b], NULL);
         double F[2] = { 0, -m->mass[b] * m->g };
-        add_force(Q, J, F);
-        if (h) {
+        add_force(k->Qg, k->Jcom[b], F);
+    }
+    for (int i = 0; i < 2; i++) {
+        const spring_damper *sd = &m->susp[i];
+        element_geometry(k, sd, sd->upper, sd->lower, &k->el[2 * i]);
+        if (sd->separate_damper) element_geometry(k, sd, sd->damper_upper, sd->damper_lower, &k->el[2 * i + 1]);
+    }
+    point(k, RC_BODY_FRAME, m->cp, NULL, NULL, k->Jcp, NULL);
+}
+
+/* Generalised forces Q(state) and velocity terms h; optional element
+ * outputs; the geometry of k by forces_geometry. */
+static void forces_rates(const rc_model *m, const rc_state *s, kin *k, double *Q, double *h, rc_forces *fo)
+{
+    memcpy(Q, k->Qg, RC_NQ * sizeof *Q);
+    if (h) {
+        memset(h, 0, RC_NQ * sizeof *h);
+        for (int b = 0; b < RC_NBODY; b++) {
+            double acc[2];
+            point(k, b, m->com[b], NULL, NULL, NULL, acc);
             /* angular velocity-product acceleration is zero in a planar tree */
             double mf[2] = { m->mass[b] * acc[0], m->mass[b] * acc[1] };
-            add_force(h, J, mf);
+            add_force(h, k->Jcom[b], mf);
         }
     }
     for (int i = 0; i < 2; i++) {
         const spring_damper *sd = &m->susp[i];
-        double rate, dl[RC_NQ];
-        double l = element(k, sd, sd->upper, sd->lower, &rate, dl);
-        double c = sd->length0 - l;
+        const rc_kin_element *g = &k->el[2 * i];
+        double c = sd->length0 - g->l;
         double fs = spring_force(sd, c);
         double F = fs;
         if (sd->separate_damper) {
-            double drate, ddl[RC_NQ];
-            element(k, sd, sd->damper_upper, sd->damper_lower, &drate, ddl);
+            const rc_kin_element *gd = &k->el[2 * i + 1];
+            double drate = element_rate(k, sd, sd->damper_upper, sd->damper_lower, gd);
             double fd = damper_force(sd->p, -drate, s->nonlinear);
-            for (int n = 0; n < RC_NQ; n++) Q[n] += fd * ddl[n];
+            for (int n = 0; n < RC_NQ; n++) Q[n] += fd * gd->dl[n];
         } else {
-            F += damper_force(sd->p, -rate, s->nonlinear);
+            F += damper_force(sd->p, -element_rate(k, sd, sd->upper, sd->lower, g), s->nonlinear);
         }
-        for (int n = 0; n < RC_NQ; n++) Q[n] += F * dl[n];
+        for (int n = 0; n < RC_NQ; n++) Q[n] += F * g->dl[n];
         if (fo) { fo->travel[i] = c; fo->spring_force[i] = fs; }
     }
     const rc_vehicle *v = &m->v;
@@ -349,13 +375,13 @@ static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q
     tyre(m, k, RC_BODY_REAR_WHEEL, &v->rear_wheel, &v->rear_tyre, s->road[RC_REAR],
          s->road_rate[RC_REAR], s->nonlinear, Q, &to[RC_REAR]);
 
-    double vcp[2], Jcp[2][RC_NQ];
-    point(k, RC_BODY_FRAME, m->cp, NULL, vcp, Jcp, NULL);
+    double vcp[2];
+    point(k, RC_BODY_FRAME, m->cp, NULL, vcp, NULL, NULL);
     double qdyn = 0.5 * v->aero.air_density * vcp[0] * fabs(vcp[0]);
     double drag = v->aero.drag_area * qdyn;
     double lift = v->aero.lift_area * fabs(qdyn);
     double Fa[2] = { -drag, lift };
-    add_force(Q, Jcp, Fa);
+    add_force(Q, k->Jcp, Fa);
 
     /* drive torque: forward (clockwise) on the wheel, reaction on the carrier */
     int carrier = v->drive_reaction_on_frame ? RC_BODY_FRAME : RC_BODY_SWINGARM;
@@ -371,6 +397,12 @@ static void forces(const rc_model *m, const rc_state *s, const kin *k, double *Q
         fo->drag = drag;
         fo->lift = lift;
     }
+}
+
+static void forces(const rc_model *m, const rc_state *s, kin *k, double *Q, double *h, rc_forces *fo)
+{
+    forces_geometry(m, k);
+    forces_rates(m, s, k, Q, h, fo);
 }
 
 static void mass_matrix(const rc_model *m, const kin *k, double *M)
@@ -411,14 +443,18 @@ void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, 
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
 }
 
-void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k) { kin_positions(m, q, k); }
+void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k)
+{
+    kin_positions(m, q, k);
+    forces_geometry(m, k);
+}
 
 void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2])
 {
     kin_rates(m, s->qd, k);
     double Q[RC_NQ], h[RC_NQ];
     rc_forces fo;
-    forces(m, s, k, Q, h, &fo);
+    forces_rates(m, s, k, Q, h, &fo);
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
     load[0] = fo.tyre_load[0];
     load[1] = fo.tyre_load[1];

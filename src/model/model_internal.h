@@ -10,7 +10,14 @@
  * operations as the two calls, so the same bits, at half the cost. */
 void rc_model_residual_loads(const rc_model *m, const rc_state *s, double *r, double load[2]);
 
-/* Kinematics of the bodies at one state (model.c). */
+/* A suspension element's length, unit direction (upper minus lower) and
+ * gradient d(length)/dq. */
+typedef struct {
+    double l, e[2], dl[RC_NQ];
+} rc_kin_element;
+
+/* Kinematics of the bodies at one state, and what the forces take from the
+ * positions alone (model.c). */
 typedef struct rc_kin {
     double o[RC_NBODY][2];          /* origin, world */
     double beta[RC_NBODY];          /* angle */
@@ -22,11 +29,15 @@ typedef struct rc_kin {
     double ao[RC_NBODY][2];         /* origin acceleration with qdd = 0 */
     double r[RC_NBODY][2], pr[RC_NBODY][2];   /* joint point from the parent's origin, its quarter turn */
     double rd[RC_NBODY][2], prd[RC_NBODY][2]; /* prismatic: the world direction, its quarter turn */
+    double Jcom[RC_NBODY][2][RC_NQ]; /* Jacobians of the centres of mass */
+    double Qg[RC_NQ];                /* generalised forces of gravity */
+    rc_kin_element el[4];            /* front spring, its damper line, rear spring, its damper line */
+    double Jcp[2][RC_NQ];            /* Jacobian of the aerodynamic centre */
 } rc_kin;
 
-/* The kinematics of the coordinates q alone (positions, angles, Jacobians),
- * for evaluations that change only the rates (the rate terms of a
- * linearisation). */
+/* The kinematics of the coordinates q alone (positions, angles, Jacobians)
+ * and the force geometry, for evaluations that change only the rates (the
+ * rate terms of a linearisation). */
 void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k);
 /* rc_model_residual_loads at s, whose q is the one of k: the same bits, the
  * kinematics of the positions not done again (k's rate fields are scratch). */
