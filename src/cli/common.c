@@ -288,12 +288,20 @@ int rc_cli_outdir_begin(const char *dir, rc_outdir **od)
 
 int rc_cli_outdir_end(rc_outdir *od, int exit_code)
 {
+    char why[1200];
+    /* the fsyncs while a signal still removes the staging tree: the swap
+     * after them is short */
+    if (exit_code == RC_EXIT_OK && rc_outdir_sync(od, why, sizeof why) != RC_OK) {
+        rc_cli_guard_outdir(NULL);
+        fprintf(stderr, "ridecomfort: error: %s\n", why);
+        rc_outdir_abort(od);
+        return RC_EXIT_FAIL;
+    }
     rc_cli_guard_outdir(NULL);
     if (exit_code != RC_EXIT_OK) {
         rc_outdir_abort(od);
         return exit_code;
     }
-    char why[1200];
     if (rc_outdir_commit(od, why, sizeof why) != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s\n", why);
         return RC_EXIT_FAIL;

@@ -361,6 +361,29 @@ static void mean_psd(int n, const double complex *hf, const double complex *hr, 
     }
 }
 
+/* rc_weighted_rms(n, df, psd, RC_W_NONE, fmax) of two PSDs in one pass: each
+ * sum the same operations in the same order (|W| = 1 exactly: y = psd), the
+ * two chains of additions side by side instead of one after the other. */
+static void rms_pair(int n, double df, const double *p0, const double *p1, double fmax, double out[2])
+{
+    double s0 = 0, s1 = 0, q0 = 0, q1 = 0;
+    for (int i = 0; i < n; i++) {
+        double f = i * df, y0 = p0[i], y1 = p1[i];
+        if (i > 0) {
+            double f0 = f - df;
+            if (f0 >= fmax) break;
+            double h = df, t = 1;
+            if (f > fmax) { h = fmax - f0; t = h / df; }
+            s0 += 0.5 * h * (2 * q0 + t * (y0 - q0));
+            s1 += 0.5 * h * (2 * q1 + t * (y1 - q1));
+        }
+        q0 = y0;
+        q1 = y1;
+    }
+    out[0] = sqrt(s0);
+    out[1] = sqrt(s1);
+}
+
 static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int k, rc_study_mission *out)
 {
     const int nf = ws->nf, j = s->mission_speed[k];
@@ -382,9 +405,9 @@ static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int 
     out->index_I0 = idx.index_I0;
     out->index_Q = idx.index_Q;
     out->index_Q0 = idx.index_Q0;
-    double fmax = (nf - 1) * s->opt.grid.df;
-    for (int t = 0; t < 2; t++)
-        out->adhesion[t] = rc_weighted_rms(nf, s->opt.grid.df, ws->g[2 + t], RC_W_NONE, fmax) / ws->static_load[j][t];
+    double fmax = (nf - 1) * s->opt.grid.df, rms[2];
+    rms_pair(nf, s->opt.grid.df, ws->g[2], ws->g[3], fmax, rms);
+    for (int t = 0; t < 2; t++) out->adhesion[t] = rms[t] / ws->static_load[j][t];
     return RC_OK;
 }
 

@@ -132,6 +132,7 @@ struct rc_outdir {
     char parent[4096];
     char name[256];
     char staging[4096];
+    bool synced;           /* rc_outdir_sync done, nothing written since */
 };
 
 struct dirent64_ {
@@ -364,13 +365,25 @@ static int swap_in(rc_outdir *o)
     return 0;
 }
 
+static int sync_staging(rc_outdir *o)
+{
+    int fd = open(o->staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    int err = fd < 0 ? errno : sync_tree(fd, 0);
+    if (fd >= 0) close(fd);
+    o->synced = !err;
+    return err;
+}
+
+rc_status rc_outdir_sync(rc_outdir *o, char *why, size_t n)
+{
+    int err = sync_staging(o);
+    return err ? io_error(why, n, "cannot write", o->dir, err) : RC_OK;
+}
+
 rc_status rc_outdir_commit(rc_outdir *o, char *why, size_t n)
 {
-    int err;
-    staging_set(o->staging, false); /* complete: synced here as a whole */
-    int fd = open(o->staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    err = fd < 0 ? errno : sync_tree(fd, 0);
-    if (fd >= 0) close(fd);
+    staging_set(o->staging, false); /* complete: synced as a whole */
+    int err = o->synced ? 0 : sync_staging(o);
     if (!err) record_owner(o);
     if (!err) err = swap_in(o);
     if (err) {

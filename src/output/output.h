@@ -11,9 +11,11 @@
  *     killed run left (PARENT/.NAME.staging-*) and creates a fresh staging
  *     directory PARENT/.NAME.staging-XXXXXX beside DIR (same file system).
  *   - The command writes everything into rc_outdir_path(o) (rc_out_open /
- *     rc_out_commit for each file: temporary name, fsync, rename).
- *   - rc_outdir_commit fsyncs every file and directory of the staging tree,
- *     then swaps it in with one
+ *     rc_out_commit for each file: temporary name, rename; no fsync per file
+ *     below the staging tree, which is synced as a whole).
+ *   - rc_outdir_sync fsyncs every file and directory of the staging tree
+ *     (interruptible: the signal guard still removes the tree);
+ *     rc_outdir_commit does it if it was not done, then swaps it in with one
  *     renameat2(RENAME_EXCHANGE) (Linux 3.15; where the file system refuses
  *     it: rename DIR away, rename staging in, the old one kept until then),
  *     fsyncs PARENT, removes the previous result (now under the staging name)
@@ -75,6 +77,9 @@ typedef struct rc_outdir rc_outdir;
 rc_status rc_outdir_begin(const char *dir, rc_outdir **out, char *why, size_t n);
 /// The staging directory to write into (borrowed, valid until commit/abort).
 const char *rc_outdir_path(const rc_outdir *o);
+/// Make the staging tree durable (fsync of every file and directory), before
+/// rc_outdir_commit, while a signal may still remove it; RC_ERR_IO with why.
+rc_status rc_outdir_sync(rc_outdir *o, char *why, size_t n);
 /// Make the staging tree durable and swap it in for DIR; frees o. On failure
 /// (RC_ERR_IO, `why` with the reason) the staging tree is removed and DIR is
 /// the previous result.
