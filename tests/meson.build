@@ -66,6 +66,11 @@ test('analyze-independent', find_program('python3'),
   args : [files('check_analyze.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 120)
 
+# simulate's frequency-domain PSDs from linearize in plain Python; same seed byte-identical
+test('simulate-independent', find_program('python3'),
+  args : [files('check_simulate.py'), ridecomfort_exe, meson.project_source_root()],
+  suite : 'cli', timeout : 300)
+
 # every shipped template x every subset of the shipped missions (and a user-written one)
 test('report-missions', find_program('python3'),
   args : [files('report_missions.py'), ridecomfort_exe, meson.project_source_root()],
