@@ -71,6 +71,8 @@ typedef struct {
     double _Complex *H_meas, *H_start, *H_fit;
     ///@}
     double *weight;                     ///< n_f × n_out × 2: gamma^2 / (1 - gamma^2), or 1
+    double *coherence;                  ///< n_f × n_out × 2: the test's gamma^2 (1 without coherence records)
+    double coherence_min;               ///< the test's threshold of low coherence (shaded in the fit figure)
 } rc_fit_result;
 
 /// Fit the parameters of o to the rig test t, starting from the values the

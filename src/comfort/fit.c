@@ -57,6 +57,7 @@ void rc_fit_result_destroy(rc_fit_result *r)
     free(r->H_start);
     free(r->H_fit);
     free(r->weight);
+    free(r->coherence);
     free(r);
 }
 
@@ -205,7 +206,9 @@ static rc_status prepare(fit_ctx *c, const rc_rig_test *t, const rc_model *m0, r
     r->H_start = malloc(cells * sizeof *r->H_start);
     r->H_fit = malloc(cells * sizeof *r->H_fit);
     r->weight = malloc(cells * sizeof *r->weight);
-    if (!r->freq || !r->H_meas || !r->H_start || !r->H_fit || !r->weight) st = RC_ERR_NOMEM;
+    r->coherence = malloc(cells * sizeof *r->coherence);
+    r->coherence_min = t->coherence_min;
+    if (!r->freq || !r->H_meas || !r->H_start || !r->H_fit || !r->weight || !r->coherence) st = RC_ERR_NOMEM;
     for (int a = 0; a < r->n_f && st == RC_OK; a++) {
         int i = idx[a];
         r->freq[a] = t->freq[i];
@@ -213,6 +216,7 @@ static rc_status prepare(fit_ctx *c, const rc_rig_test *t, const rc_model *m0, r
             size_t dst = (size_t)a * r->n_out * 2 + q, from = (size_t)i * t->n_out * 2 + q;
             double g2 = fmin(t->coh[from], 0.999);
             r->H_meas[dst] = t->H[from];
+            r->coherence[dst] = t->coh[from];
             /* a channel on its own axis is fitted at its measured points only (not where it was interpolated) */
             bool here = !t->measured || t->measured[from];
             r->weight[dst] = t->H[from] == 0 || !here ? 0 : t->has_coherence ? g2 / (1 - g2) : 1;

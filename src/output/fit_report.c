@@ -39,6 +39,21 @@ static int phase_line(const rc_fit_result *r, const double complex *H, int o, in
 
 static const char *const pad_name[2] = { "front", "rear" };
 
+/* The frequencies where output o's coherence to pad k is below the test's
+ * threshold, shaded on p (legend: an entry in p's legend). */
+static void low_coherence(rc_panel *p, const rc_fit_result *r, int o, int k, bool legend, double *x, double *y)
+{
+    if (o < 0) return;
+    for (int i = 0; i < r->n_f; i++) {
+        x[i] = r->freq[i];
+        y[i] = r->coherence[((size_t)i * r->n_out + o) * 2 + k];
+    }
+    char lab[80], csv[120];
+    snprintf(lab, sizeof lab, "\u03b3<sup>2</sup> &lt; %g", r->coherence_min);
+    snprintf(csv, sizeof csv, "coherence %s %s [1]", r->out_name[o], pad_name[k]);
+    rc_panel_flag_bands(p, legend ? lab : NULL, csv, r->n_f, x, y, r->coherence_min);
+}
+
 /* Panel (row, k): |H| of output o (saddle `axis`) to pad k, measured, start
  * and fitted; no lines when the test has no such output (o < 0). */
 static void mag_panel(rc_figure *f, int row, const rc_fit_result *r, int o, const char *axis, int k, bool legend,
@@ -62,6 +77,7 @@ static void mag_panel(rc_figure *f, int row, const rc_fit_result *r, int o, cons
         }
         rc_panel_series(p, label[s], r->n_f, x, y, s, style[s]);
     }
+    low_coherence(p, r, o, k, legend && k == 0, x, y);
 }
 
 /* Weighted log-magnitude residual of every output to pad k, rms over outputs. */
@@ -110,6 +126,7 @@ rc_figure *rc_fit_figure(const rc_fit_result *r, double width)
             int m = phase_line(r, H[s], oz, k, x, y);
             rc_panel_series(p, label[s], m, x, y, s, s == 1 ? RC_LINE_DASHED : RC_LINE_SOLID);
         }
+        low_coherence(p, r, oz, k, false, x, y);
         mag_panel(f, 2, r, ox, "x", k, false, x, y);
         p = rc_figure_panel(f, 3, k);
         snprintf(t, sizeof t, "weighted residual, %s pad", pad_name[k]);
@@ -194,9 +211,10 @@ int rc_fit_report_write(const rc_fit_result *r, const char *test_name, const cha
              "log-magnitude and phase), weighted by the coherence &#947;<sup>2</sup>/(1&#8722;&#947;<sup>2</sup>); "
              "model at %g m/s; %d Levenberg-Marquardt iterations; weighted rms residual %.4g at the start, %.4g "
              "fitted; condition number of the scaled Jacobian %.3g. Intervals: 95 %% (Student t) from the "
-             "covariance s<sup>2</sup>(J<sup>T</sup>J)<sup>&#8722;1</sup>. Written %s.",
+             "covariance s<sup>2</sup>(J<sup>T</sup>J)<sup>&#8722;1</sup>. Shaded on the FRFs: the test's coherence "
+             "&#947;<sup>2</sup> below %g (those points weigh less, not nothing). Written %s.",
              r->n_par, r->n_res, r->n_f, r->freq[0], r->freq[r->n_f - 1], r->n_out, r->speed, r->iterations,
-             r->rms_start, r->rms, r->cond, date);
+             r->rms_start, r->rms, r->cond, r->coherence_min, date);
     y += rc_text_paragraph(cr, t, 8.5, margin, y, w, false) + 8;
     y = table(cr, r, margin, y, w) + 10;
     rc_figure_draw(fig, cr, margin, y, w, fmin(560, H - margin - y));

@@ -262,6 +262,19 @@ for name in ("noisy", "magphase-uneven"):
         for m in names:
             close(float(got[m]["I0 [m/s^2/sqrt(m^3)]"]), float(model[m]["I0 [m/s^2/sqrt(m^3)]"]), f"fitted {name} {m} I0", 5e-3)
 
+# fit: the dip test's bands on the fit figure, at the measured points (0.1 Hz apart from 0.1 Hz:
+# flagged 0.1-0.6 Hz and 2.5-3.6 Hz), and the perturbed keys within their intervals
+out = os.path.join(tmp, "fit-dip")
+if not run([rc, "fit", os.path.join(src, "vehicles/scooter150.yaml"), "--frf", dip, *vary, "-o", out]).returncode:
+    rows = list(csv.reader(open(os.path.join(out, "figures", "fit-frf.csv"))))[1:]
+    bands = sorted({(r[0], round(float(r[2]), 9), round(float(r[3]), 9)) for r in rows if r[1].endswith(" below 0.8")})
+    # 6 panels shaded (|H| and phase of saddle z, |H| of saddle x, each pad), two bands each
+    if len(bands) != 12 or any((b[1], b[2]) not in ((0.1, 0.65), (2.45, 3.65)) for b in bands):
+        fail(f"fit dip: bands {bands}, expected (0.1, 0.65) and (2.45, 3.65) on 6 panels")
+    for par in json.load(open(os.path.join(out, "fit.json")))["parameters"]:
+        if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
+            fail(f"fit dip {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
+
 # A rig that does not roll the wheels (speed: 0): fit runs the model at --speed (1 m/s).
 still = synth_test("still", "--speed", "1", "--seed", "5")
 text = open(still).read().replace("speed: 1   #", "speed: 0   # not rolling;")
