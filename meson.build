@@ -25,6 +25,12 @@ add_project_arguments(cc.get_supported_arguments([
   '-fvisibility=hidden',
 ]), language : 'c')
 
+# allocation-failure build (tests/alloc): every call keeps its caller's frame,
+# so that tests/alloc/alloc_fail.c can tell which allocations a loader makes
+if get_option('alloc_fail')
+  add_project_arguments('-fno-optimize-sibling-calls', language : 'c')
+endif
+
 # libFuzzer: every object of ours carries the coverage instrumentation; the
 # harnesses (tests/fuzz) link the fuzzer's main.
 if get_option('fuzz')

@@ -35,19 +35,33 @@ test('outdir', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, 
 # the same for fit (kill -9 at 8 points, the lock held by flock(1), a full tmpfs)
 test('outdir-fit', find_program('sh'), args : [files('outdir.sh'), ridecomfort_exe, meson.project_source_root(), '8', 'fit'],
   suite : 'cli', timeout : 600)
-# allocation-failure sweeps (a -Dalloc_fail=true build): analyze, every one of
-# its allocations; report, every 250th; analyze --frf, every one
+# allocation-failure sweeps (a -Dalloc_fail=true build, tests/alloc/alloc_fail.sh):
+# analyze, every one of its allocations (8 of them also under memcheck);
+# report, every 250th and every one inside the template loader; analyze --frf
+# (rig schema, UFF 58), every one (6 under memcheck); compare, every 25th and
+# every one of its loaders (vehicle and variant, flattening, mission,
+# thresholds; 6 under memcheck); animate, every 5th and every one of the
+# renderer's set-up and the forced response; analyze of a speed-log mission,
+# every one of the mission loader (and its CSV); analyze --frf of a rig test
+# in CSV, every one. .ci/run's alloc step: about 4 CPU-minutes in all
 if get_option('alloc_fail')
-  test('alloc-fail-analyze', find_program('sh'),
-    args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'analyze'],
+  alloc_sh = files('alloc/alloc_fail.sh')
+  alloc_root = meson.project_source_root()
+  test('alloc-fail-analyze', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'analyze'],
+    env : ['LEAKS=8'], suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-report', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'report', '1', '250'],
+    env : ['LOADERS=rc_config_load_template'], suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-frf', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'frf'],
+    env : ['LEAKS=6'], suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-compare', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'compare', '1', '25'],
+    env : ['LOADERS=rc_config_load_vehicle,rc_config_flatten,rc_config_load_mission,rc_config_load_thresholds',
+           'LEAKS=6'], suite : 'alloc-fail', timeout : 1200, priority : 10)
+  test('alloc-fail-animate', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'animate', '1', '5'],
+    env : ['LOADERS=rc_renderer_create,rc_anim_forced'], suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-log', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'log', '1', '1000000'],
+    env : ['LOADERS=rc_config_load_mission'], suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-frf-csv', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'frf-csv'],
     suite : 'alloc-fail', timeout : 1200)
-  test('alloc-fail-report', find_program('sh'),
-    args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'report', '1', '250'],
-    suite : 'alloc-fail', timeout : 1200)
-  # the rig test's loaders (rig schema, UFF 58), every allocation, every 60th under memcheck
-  test('alloc-fail-frf', find_program('sh'),
-    args : [files('alloc/alloc_fail.sh'), allocfail_exe, meson.project_source_root(), 'frf'],
-    env : ['LEAKS=60'], suite : 'alloc-fail', timeout : 1200)
 endif
 subdir('bench')
 subdir('rig')

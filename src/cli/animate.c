@@ -104,11 +104,6 @@ static int parse(int argc, char **argv, animate_options *o)
     return rc;
 }
 
-static void anim_error(rc_status st, const char *why)
-{
-    const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
-    fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", rc_status_str(st), why, reason[0] ? ": " : "", reason);
-}
 
 static void list_oscillating(const rc_modes *md)
 {
@@ -191,11 +186,11 @@ int rc_cli_animate(int argc, char **argv)
         const rc_mode *mo = &md.mode[i];
         if (only ? strcmp(mo->name, only) != 0 : mo->overdamped) continue;
         st = rc_anim_mode(r, m, &t, mo, &o, modes_dir, NULL, why, sizeof why);
-        if (st != RC_OK) { anim_error(st, why); exit_code = RC_EXIT_FAIL; }
+        if (st != RC_OK) { rc_cli_status_error(st, why); exit_code = RC_EXIT_FAIL; }
     }
     if (!exit_code && !only) {
         st = rc_anim_forced(r, m, &t, &lin, &road, &o, forced_dir, sine ? "sine" : "bump", why, sizeof why);
-        if (st != RC_OK) { anim_error(st, why); exit_code = RC_EXIT_FAIL; }
+        if (st != RC_OK) { rc_cli_status_error(st, why); exit_code = RC_EXIT_FAIL; }
     }
     exit_code = rc_cli_outdir_end(od, exit_code);
     rc_renderer_destroy(r);

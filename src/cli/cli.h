@@ -135,8 +135,16 @@ int rc_cli_date(const char *cmd, const char *opt, const char *fixed, const char 
 int rc_cli_linear_model(const char *path, const rc_vehicle *v, double speed, rc_model **m, rc_trim *t, rc_linear *lin);
 /// After a trim failure of the vehicle v read from path (NULL: nothing) at speed
 /// (m/s): a note naming the key behind what the trim found (src/cli/trim_hint.c)
-/// at its file:line:col, and the likely cause.
-void rc_cli_trim_hint(const char *path, const rc_vehicle *v, double speed);
+/// at its file:line:col, and the likely cause. False when no check applies
+/// (v trims at speed and no static check fails: nothing printed).
+bool rc_cli_trim_hint(const char *path, const rc_vehicle *v, double speed);
+/// As rc_cli_trim_hint for a design: v is path's vehicle with the overrides
+/// ov[0..n); a key an override sets is named "override PATH=VALUE" instead of
+/// by its file line.
+bool rc_cli_trim_hint_design(const char *path, const rc_vehicle *v, double speed, const rc_override *ov, int n);
+/// After an analysis of v (read from path) failed to trim: the hint at the
+/// first of opt's linearisation speed and correlated speeds at which a check applies.
+bool rc_cli_trim_hint_analysis(const char *path, const rc_vehicle *v, const rc_analysis_options *opt);
 /// Print line `line` of file with a caret under column col (1-based).
 void rc_cli_print_source_line(const char *file, int line, int col);
 
@@ -164,6 +172,11 @@ int rc_cli_outdir_begin(const char *dir, rc_outdir **od);
 int rc_cli_outdir_end(rc_outdir *od, int exit_code);
 /// "ridecomfort: error: WHAT: <the system's reason for the last write failure>".
 void rc_cli_write_error(const char *what);
+/// A failed writing step: "ridecomfort: error: out of memory" alone for
+/// RC_ERR_NOMEM (the step's why names files of the staging directory, which the
+/// user never sees), else "ridecomfort: error: STATUS: WHY[: the system's reason,
+/// unless WHY has it]".
+void rc_cli_status_error(rc_status st, const char *why);
 
 int rc_cli_modes(int argc, char **argv);
 int rc_cli_linearize(int argc, char **argv);

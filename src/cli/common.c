@@ -356,8 +356,9 @@ int rc_cli_analysis(const rc_frf_source *src, const char *vehicle_file, const rc
         rc_cli_validity_notes(*r);
         return RC_EXIT_OK;
     }
-    fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", v->name, rc_status_str(st), why);
-    if (st == RC_ERR_NO_TRIM && !src->measured) rc_cli_trim_hint(vehicle_file, v, opt->frf_speed);
+    bool nomem = st == RC_ERR_NOMEM; /* then the why of the failed step may be empty or cut short */
+    fprintf(stderr, "ridecomfort: error: %s: %s%s%s\n", v->name, rc_status_str(st), nomem ? "" : ": ", nomem ? "" : why);
+    if (st == RC_ERR_NO_TRIM && !src->measured) rc_cli_trim_hint_analysis(vehicle_file, v, opt);
     return rc_cli_exit_status(st);
 }
 
@@ -371,4 +372,16 @@ int rc_cli_write_results_json(const char *dir, const rc_vehicle *v, const rc_res
         return -1;
     }
     return rc_out_commit(&of);
+}
+
+void rc_cli_status_error(rc_status st, const char *why)
+{
+    if (st == RC_ERR_NOMEM) {
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(st));
+        return;
+    }
+    const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
+    if (strstr(why, reason)) reason = ""; /* the why names it already */
+    fprintf(stderr, "ridecomfort: error: %s%s%s%s%s\n", rc_status_str(st), why[0] ? ": " : "", why,
+            reason[0] ? ": " : "", reason);
 }

@@ -147,12 +147,15 @@ static int check_work(const compare_options *o, const loaded *ds, const rc_missi
     return rc_cli_check_work("compare", ms, o->n_missions, &opt, o->n_files, o->n_files, 0, p, o->allow_large);
 }
 
-/* Analysis of one design: modes at the given speed, |H*| at each mission's mean speed, static sag. */
-static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms, rc_cmp_design *out)
+/* Analysis of one design (read from path): modes at the given speed, |H*| at
+ * each mission's mean speed, static sag; a trim failure names its key. */
+static int analyze_one(const compare_options *o, const char *path, loaded *d, const rc_mission *ms,
+                       rc_cmp_design *out)
 {
     rc_analysis_options opt = analysis_options(o, ms);
-    if (!d->measured && rc_model_create(&d->vehicle, &d->model) != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: cannot build the model\n", d->vehicle.name);
+    rc_status sm = d->measured ? RC_OK : rc_model_create(&d->vehicle, &d->model);
+    if (sm != RC_OK) {
+        fprintf(stderr, "ridecomfort: error: %s: %s\n", d->vehicle.name, rc_status_str(sm));
         return RC_EXIT_FAIL;
     }
     char why[400];
@@ -161,10 +164,10 @@ static int analyze_one(const compare_options *o, loaded *d, const rc_mission *ms
     /* a rig test has no static sag (the rig does not measure it) */
     out->set.static_sag[0] = out->set.static_sag[1] = NAN;
     if (st == RC_OK && !d->measured) st = rc_static_sag(d->model, out->set.static_sag, why, sizeof why);
-    if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", d->vehicle.name, rc_status_str(st), why);
-        return rc_cli_exit_status(st);
-    }
+    if (st == RC_ERR_NOMEM) fprintf(stderr, "ridecomfort: error: %s: %s\n", d->vehicle.name, rc_status_str(st));
+    else if (st != RC_OK) fprintf(stderr, "ridecomfort: error: %s: %s: %s\n", d->vehicle.name, rc_status_str(st), why);
+    if (st == RC_ERR_NO_TRIM && !d->measured) rc_cli_trim_hint_analysis(path, &d->vehicle, &opt);
+    if (st != RC_OK) return rc_cli_exit_status(st);
     out->vehicle = &d->vehicle;
     out->set.r = d->r;
     return RC_EXIT_OK;
@@ -205,7 +208,7 @@ static int write_files(const char *dir, const rc_comparison *c)
     }
     rc_status st = rc_comparison_write_pdf(c, dir, why, sizeof why);
     if (st != RC_OK) {
-        fprintf(stderr, "ridecomfort: error: %s: %s\n", rc_status_str(st), why);
+        rc_cli_status_error(st, why);
         return RC_EXIT_FAIL;
     }
     return RC_EXIT_OK;
@@ -247,13 +250,16 @@ int rc_cli_compare_run(rc_cli_compare_job *job)
     rc_thresholds th;
     rc_mission ms[MAX_MISSIONS];
     char date[16];
-    if (!ds || !cd) rc = RC_EXIT_FAIL;
+    if (!ds || !cd) {
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(RC_ERR_NOMEM));
+        rc = RC_EXIT_FAIL;
+    }
     if (!rc) rc = load_inputs(&o, ds, ms, &th);
     if (!rc) rc = check_work(&o, ds, ms);
     if (!rc) rc = rc_cli_date("compare", o.date, NULL, o.files[0], date);
     for (int i = 0; i < o.n_files && !rc; i++) {
         cd[i].file = o.names[i] ? o.names[i] : o.files[i];
-        rc = analyze_one(&o, &ds[i], ms, &cd[i]);
+        rc = analyze_one(&o, o.files[i], &ds[i], ms, &cd[i]);
     }
     if (!rc) rc = evaluate(&o, &th, cd, ds);
     rc_comparison c = { &cd[0], o.n_files - 1, cd + 1, o.thresholds ? &th : NULL, date, o.dpi };

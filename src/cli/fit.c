@@ -339,6 +339,17 @@ static int write_outputs(const fit_cli *o, rc_outdir *od, const rc_vehicle_sourc
     return bad ? RC_EXIT_FAIL : RC_EXIT_OK;
 }
 
+/* The start vehicle (the file's values) did not trim at the model speed:
+ * the key behind it at its file:line:col. */
+static void start_trim_hint(const fit_cli *o, const rc_vehicle_source *src, const rc_rig_test *t)
+{
+    static rc_vehicle v;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_vehicle_source_apply(src, NULL, 0, &v, &d);
+    rc_diag_list_clear(&d);
+    if (st == RC_OK) rc_cli_trim_hint(o->vehicle, &v, t->speed > 0 ? t->speed : o->fo.speed);
+}
+
 int rc_cli_fit(int argc, char **argv)
 {
     fit_cli o;
@@ -368,6 +379,7 @@ int rc_cli_fit(int argc, char **argv)
     if (st == RC_ERR_INPUT && d.n) rc = rc_cli_load_failed(o.vehicle, st, &d);
     else if (st != RC_OK) {
         fprintf(stderr, "ridecomfort fit: error: %s: %s\n", rc_status_str(st), why);
+        if (st == RC_ERR_NO_TRIM) start_trim_hint(&o, src, &t);
         rc = rc_cli_exit_status(st);
     }
     rc_diag_list_clear(&d);

@@ -646,6 +646,24 @@ static int check_work(const optimize_options *o, const rc_mission *ms, const rc_
                              base->wheelbase, o->allow_large);
 }
 
+/* The design x did not trim: the hint at the modal speed or the first
+ * mission mean speed at which a check applies, a key --vary sets named by
+ * its override (path=value). */
+static void trim_hint(const optimize_options *o, const rc_vehicle_source *src, const rc_mission *ms,
+                      const rc_opt_problem *p, const double *x)
+{
+    rc_override ov[RC_OPT_MAX_PARAMS];
+    for (int i = 0; i < p->n_params; i++) ov[i] = (rc_override){ p->param[i].path, x[i], "--vary", 0, 0 };
+    static rc_vehicle v;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_vehicle_source_apply(src, ov, p->n_params, &v, &d);
+    rc_diag_list_clear(&d);
+    if (st != RC_OK) return;
+    bool done = rc_cli_trim_hint_design(o->vehicle, &v, o->speed, ov, p->n_params);
+    for (int k = 0; k < o->n_missions && !done; k++)
+        done = rc_cli_trim_hint_design(o->vehicle, &v, rc_speed_mean(&ms[k].speed), ov, p->n_params);
+}
+
 static int search(const optimize_options *o, const rc_vehicle_source *src, const rc_mission *ms, const rc_opt_problem *p,
                   rc_opt_result *res, path_log *log)
 {
@@ -695,6 +713,7 @@ static int search(const optimize_options *o, const rc_vehicle_source *src, const
     if (res->best.status != RC_OK || res->best.violation > 0) {
         fprintf(stderr, "ridecomfort optimize: error: no feasible design found in %d designs (best: %s, relative "
                 "violation %.3g)\n", res->evaluations, status_text(&res->best), res->best.violation);
+        if (res->best.status == RC_ERR_NO_TRIM) trim_hint(o, src, ms, p, res->best.x);
         return RC_EXIT_NUMERIC;
     }
     rc_cli_note("%s: %.6g at the start, %.6g at the optimum; %d iterations, %d restarts, %d designs%s", p->objective,

@@ -162,9 +162,7 @@ static int write_report(const report_options *o, const report_inputs *in, const 
                            o->frames };
     rc_status st = rc_report_write(&ri, stage, why, sizeof why);
     if (st != RC_OK) {
-        const char *reason = st == RC_ERR_IO ? rc_out_last_error() : "";
-        fprintf(stderr, "ridecomfort: error: %s%s%s%s%s\n", rc_status_str(st), why[0] ? ": " : "", why,
-                reason[0] ? ": " : "", reason);
+        rc_cli_status_error(st, why);
         return exit_status(st);
     }
     if (rc_cli_write_results_json(stage, &in->v, r)) {

@@ -145,6 +145,7 @@ typedef struct {
     const rc_study_grid *grid;
     double t0;
     bool bar;
+    long no_trim, first_no_trim; /* designs that did not trim, the first of them (-1: none) */
 } run_state;
 
 static double now(void)
@@ -160,6 +161,7 @@ static int on_row(void *user, long i, const rc_study_result *res)
     double x[RC_STUDY_MAX_AXES];
     for (int a = 0; a < r->meta->n_axes; a++) x[a] = rc_study_grid_value(r->grid, i, a);
     rc_sweep_csv_row(r->f, r->meta, i, x, res);
+    if (res->status == RC_ERR_NO_TRIM && r->no_trim++ == 0) r->first_no_trim = i;
     return ferror(r->f) ? -1 : 0;
 }
 
@@ -217,8 +219,10 @@ static int describe(const sweep_options *o, const rc_vehicle_source *src, const 
     return 0;
 }
 
-/* Compute the designs and write DIR: sweep.csv, then shard.json or sweep.json and figures. */
-static int write_outputs(const sweep_options *o, const rc_study_grid *g, const rc_sweep_meta *m, int k, int n)
+/* Compute the designs and write DIR: sweep.csv, then shard.json or sweep.json
+ * and figures; *rs says which designs did not trim. */
+static int write_outputs(const sweep_options *o, const rc_study_grid *g, const rc_sweep_meta *m, int k, int n,
+                         run_state *rs)
 {
     long first, count;
     rc_study_shard_range(rc_study_grid_size(g), k, n, &first, &count);
@@ -234,10 +238,10 @@ static int write_outputs(const sweep_options *o, const rc_study_grid *g, const r
         return rc_cli_outdir_end(od, RC_EXIT_FAIL);
     }
     rc_sweep_csv_header(csv.f, m);
-    run_state rs = { csv.f, m, g, now(), rc_cli_show_progress() };
+    *rs = (run_state){ csv.f, m, g, now(), rc_cli_show_progress(), 0, -1 };
     rc_cli_info("sweep: %ld designs (%ld to %ld of %ld) on %d threads", count, first, first + count - 1,
                 rc_study_grid_size(g), o->jobs);
-    rc_status st = rc_study_grid_run(g, first, count, o->jobs, on_row, on_progress, &rs);
+    rc_status st = rc_study_grid_run(g, first, count, o->jobs, on_row, on_progress, rs);
     char why[600] = "";
     int bad = st != RC_OK || fflush(csv.f) != 0 || ferror(csv.f);
     if (bad) snprintf(why, sizeof why, "%s", st == RC_ERR_NOMEM ? "out of memory" : "cannot write sweep.csv");
@@ -269,6 +273,35 @@ static int check_work(const sweep_options *o, const rc_vehicle_source *src, cons
     return rc_cli_check_work("sweep", ms, o->n_missions, &opt, 1, 1, 0, v.wheelbase, o->allow_large);
 }
 
+/* A trim failure of the vehicle file with the overrides ov[0..n) (none: the
+ * base design): the hint at the first of the modal speed and the missions'
+ * mean speeds at which a check applies. */
+static void trim_hint(const sweep_options *o, const rc_vehicle_source *src, const rc_override *ov, int n,
+                      const rc_mission *ms)
+{
+    static rc_vehicle v;
+    rc_diag_list d = { 0 };
+    rc_status st = rc_vehicle_source_apply(src, ov, n, &v, &d);
+    rc_diag_list_clear(&d);
+    if (st != RC_OK) return;
+    bool done = rc_cli_trim_hint_design(o->vehicle, &v, o->speed, ov, n);
+    for (int k = 0; k < o->n_missions && !done; k++)
+        done = rc_cli_trim_hint_design(o->vehicle, &v, rc_speed_mean(&ms[k].speed), ov, n);
+}
+
+/* After the sweep: how many designs did not trim, and the hint for the first. */
+static void note_no_trim(const sweep_options *o, const rc_vehicle_source *src, const rc_study_axis *ax,
+                         const rc_study_grid *g, const run_state *rs, const rc_mission *ms)
+{
+    if (rs->no_trim == 0 || rc_cli_verbosity < 0) return;
+    rc_cli_note("%ld of %ld designs did not trim (status no_trim in sweep.csv); the first is design %ld:",
+                rs->no_trim, rc_study_grid_size(g), rs->first_no_trim);
+    rc_override ov[RC_STUDY_MAX_AXES];
+    for (int a = 0; a < o->n_set; a++)
+        ov[a] = (rc_override){ ax[a].path, rc_study_grid_value(g, rs->first_no_trim, a), ax[a].origin, 0, 0 };
+    trim_hint(o, src, ov, o->n_set, ms);
+}
+
 static int run(sweep_options *o, rc_study_axis *ax)
 {
     int k, n, rc;
@@ -295,6 +328,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
     rc_status s = rc_study_create(src, ms, o->n_missions, &so, &st, why, sizeof why);
     if (s != RC_OK) {
         fprintf(stderr, "ridecomfort sweep: error: %s: %s: %s\n", o->vehicle, rc_status_str(s), why);
+        if (s == RC_ERR_NO_TRIM) trim_hint(o, src, NULL, 0, ms);
         rc = rc_cli_exit_status(s);
         goto done;
     }
@@ -310,7 +344,9 @@ static int run(sweep_options *o, rc_study_axis *ax)
         rc = RC_EXIT_FAIL;
         goto done;
     }
-    rc = write_outputs(o, g, &meta, k, n);
+    run_state rs;
+    rc = write_outputs(o, g, &meta, k, n, &rs);
+    if (!rc) note_no_trim(o, src, ax, g, &rs, ms);
 done:
     rc_sweep_meta_clear(&meta);
     rc_study_grid_destroy(g);

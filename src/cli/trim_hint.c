@@ -4,7 +4,9 @@
  * which element (rc_trim_failure, no YAML in the numerical core); this maps
  * the element to its key, asks the vehicle file where the key is written
  * (rc_vehicle_source_mark) and tries the likely fix on a copy of the vehicle
- * (a stiffness written in kN/m where N/m is expected: the value times 1000). */
+ * (a stiffness written in kN/m where N/m is expected: the value times 1000).
+ * A design of a sweep or a search is the file with overrides: a key one of
+ * them sets is named by the override (path=value), the others by the file. */
 #include <stdio.h>
 #include <string.h>
 
@@ -27,9 +29,34 @@ static bool trims(const rc_vehicle *v, double speed, rc_trim *t)
     return ok;
 }
 
-/* "FILE:L:C: note: KEY = VALUE UNIT: TEXT" with the source line, or where the key is missing. */
-static void note_at(const char *path, const char *key, double value, const char *unit, const char *text)
+/* Where the vehicle came from: its file and the overrides applied to it. */
+typedef struct {
+    const char *path;
+    const rc_override *ov;
+    int n_ov;
+} origin;
+
+/* The override that sets key (the key itself or an element of it:
+ * suspension.front.curve[2][1] sets suspension.front.curve), or NULL. */
+static const rc_override *override_of(const origin *o, const char *key)
 {
+    size_t n = strlen(key);
+    for (int i = o->n_ov - 1; i >= 0; i--) /* the last one written wins */
+        if (!strncmp(o->ov[i].path, key, n) && (o->ov[i].path[n] == 0 || o->ov[i].path[n] == '['))
+            return &o->ov[i];
+    return NULL;
+}
+
+/* "FILE:L:C: note: KEY = VALUE UNIT: TEXT" with the source line, or where the
+ * key is missing; "override PATH=VALUE: note: ..." for a key an override sets. */
+static void note_at(const origin *o, const char *key, double value, const char *unit, const char *text)
+{
+    const rc_override *ov = override_of(o, key);
+    if (ov) {
+        fprintf(stderr, "override %s=%.10g: note: %s = %g %s: %s\n", ov->path, ov->value, key, value, unit, text);
+        return;
+    }
+    const char *path = o->path;
     rc_vehicle_source *src = NULL;
     rc_diag_list d = { 0 };
     const char *file = path;
@@ -46,7 +73,7 @@ static void note_at(const char *path, const char *key, double value, const char 
 }
 
 /* A spring too soft for its load: kN/m written for N/m, or the stiffness it needs. */
-static void soft_spring(const char *path, const rc_vehicle *v, double speed, int e, const rc_trim_failure *f)
+static void soft_spring(const origin *at, const rc_vehicle *v, double speed, int e, const rc_trim_failure *f)
 {
     char key[64], text[400];
     const rc_suspension *p = e ? &v->rear : &v->front;
@@ -63,7 +90,7 @@ static void soft_spring(const char *path, const rc_vehicle *v, double speed, int
         else
             snprintf(text, sizeof text, "the curve is too soft for the load of about %.0f N on the %s spring",
                      f->found, end_name[e]);
-        note_at(path, key, p->curve_force[p->n_curve - 1], "N (last curve force)", text);
+        note_at(at, key, p->curve_force[p->n_curve - 1], "N (last curve force)", text);
         return;
     }
     q->stiffness *= 1000;
@@ -76,10 +103,10 @@ static void soft_spring(const char *path, const rc_vehicle *v, double speed, int
         snprintf(text, sizeof text, "too soft for the load of about %.0f N on the %s spring: with this preload "
                  "and stroke it needs at least %.0f N/m", f->found, end_name[e],
                  (f->found - p->preload) / p->stroke);
-    note_at(path, key, p->stiffness, "N/m", text);
+    note_at(at, key, p->stiffness, "N/m", text);
 }
 
-static void flat_tyre(const char *path, const rc_vehicle *v, double speed, int e)
+static void flat_tyre(const origin *at, const rc_vehicle *v, double speed, int e)
 {
     char key[64], text[400];
     rc_vehicle w = *v;
@@ -93,10 +120,10 @@ static void flat_tyre(const char *path, const rc_vehicle *v, double speed, int e
                  "which the vehicle trims", k, q->radial_stiffness, q->radial_stiffness);
     else
         snprintf(text, sizeof text, "too soft for the %s tyre's load", end_name[e]);
-    note_at(path, key, k, "N/m", text);
+    note_at(at, key, k, "N/m", text);
 }
 
-static void tyre_off(const char *path, const rc_vehicle *v, double speed, int e)
+static void tyre_off(const origin *at, const rc_vehicle *v, double speed, int e)
 {
     char text[400];
     rc_vehicle w = *v;
@@ -105,21 +132,22 @@ static void tyre_off(const char *path, const rc_vehicle *v, double speed, int e)
     if (v->aero.lift_area > 0 && trims(&w, speed, &t)) {
         snprintf(text, sizeof text, "the lift at %g m/s lifts the %s tyre off the road (without it the vehicle "
                  "trims); lift_area is Cl*A in m^2, positive upwards", speed, end_name[e]);
-        note_at(path, "aerodynamics.lift_area", v->aero.lift_area, "m^2", text);
+        note_at(at, "aerodynamics.lift_area", v->aero.lift_area, "m^2", text);
         return;
     }
     snprintf(text, sizeof text, "the %s tyre carries no load: check the centres of mass against the wheelbase "
              "(x forward from the rear contact point)", end_name[e]);
-    note_at(path, "bodies.frame.center_of_mass[0]", v->frame.com.x, "m", text);
+    note_at(at, "bodies.frame.center_of_mass[0]", v->frame.com.x, "m", text);
 }
 
-void rc_cli_trim_hint(const char *path, const rc_vehicle *v, double speed)
+/* What the trim of v at speed found (RC_TRIM_FOUND_NOTHING: it trims and no
+ * static check fails, or no model). */
+static rc_trim_failure diagnose(const rc_vehicle *v, double speed)
 {
-    if (!path) return;
+    rc_trim_failure f = { 0 };
     rc_model *m;
-    if (rc_model_create(v, &m) != RC_OK) return;
+    if (rc_model_create(v, &m) != RC_OK) return f;
     rc_trim t;
-    rc_trim_failure f;
     if (rc_trim_solve(m, speed, &t) != RC_OK) f = t.failure;
     else rc_trim_static_check(m, speed, &f, NULL, 0);
     /* on the bump stop: the static load says by how much */
@@ -129,18 +157,46 @@ void rc_cli_trim_hint(const char *path, const rc_vehicle *v, double speed)
         if (s.check != RC_TRIM_FOUND_NOTHING) f = s;
     }
     rc_model_destroy(m);
+    return f;
+}
+
+static bool hint(const origin *at, const rc_vehicle *v, double speed)
+{
+    rc_trim_failure f = diagnose(v, speed);
     switch (f.check) {
     case RC_TRIM_SAG_BEYOND_STROKE:
-    case RC_TRIM_ON_BUMP_STOP: soft_spring(path, v, speed, f.end, &f); break;
-    case RC_TRIM_TYRE_FLAT: flat_tyre(path, v, speed, f.end); break;
-    case RC_TRIM_TYRE_OFF: tyre_off(path, v, speed, f.end); break;
+    case RC_TRIM_ON_BUMP_STOP: soft_spring(at, v, speed, f.end, &f); return true;
+    case RC_TRIM_TYRE_FLAT: flat_tyre(at, v, speed, f.end); return true;
+    case RC_TRIM_TYRE_OFF: tyre_off(at, v, speed, f.end); return true;
     case RC_TRIM_ON_TOP_OUT: {
         char key[64];
         const rc_suspension *p = f.end ? &v->rear : &v->front;
         snprintf(key, sizeof key, "suspension.%s.preload", end_name[f.end]);
-        note_at(path, key, p->preload, "N", "the spring's preload is above the load it carries at rest");
-        break;
+        note_at(at, key, p->preload, "N", "the spring's preload is above the load it carries at rest");
+        return true;
     }
-    default: break;
+    default: return false;
     }
+}
+
+bool rc_cli_trim_hint(const char *path, const rc_vehicle *v, double speed)
+{
+    if (!path) return false;
+    origin o = { path, NULL, 0 };
+    return hint(&o, v, speed);
+}
+
+bool rc_cli_trim_hint_design(const char *path, const rc_vehicle *v, double speed, const rc_override *ov, int n)
+{
+    if (!path) return false;
+    origin o = { path, ov, n };
+    return hint(&o, v, speed);
+}
+
+bool rc_cli_trim_hint_analysis(const char *path, const rc_vehicle *v, const rc_analysis_options *opt)
+{
+    if (rc_cli_trim_hint(path, v, opt->frf_speed)) return true;
+    for (int k = 0; k < opt->n_speeds; k++)
+        if (opt->speeds[k] != opt->frf_speed && rc_cli_trim_hint(path, v, opt->speeds[k])) return true;
+    return false;
 }

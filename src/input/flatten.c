@@ -9,36 +9,39 @@
 
 #include "yaml_tree.h"
 
-static void add(rc_flat_list *l, const char *path, const char *value)
+/* One leaf; an allocation failure is recorded in L (the load fails: a list
+ * with a leaf missing would show a difference that is not there). */
+static void add(rc_loader *L, rc_flat_list *l, const char *path, const char *value)
 {
+    if (L->nomem) return;
     if (l->n == l->cap) {
         size_t cap = l->cap ? 2 * l->cap : 64;
         rc_flat_entry *items = realloc(l->items, cap * sizeof *items);
-        if (!items) return;
+        if (!items) { rc_nomem(L); return; }
         l->items = items;
         l->cap = cap;
     }
     char *p = strdup(path), *v = strdup(value);
-    if (!p || !v) { free(p); free(v); return; }
+    if (!p || !v) { free(p); free(v); rc_nomem(L); return; }
     l->items[l->n++] = (rc_flat_entry){ p, v };
 }
 
-static void walk(const rc_node *n, const char *path, rc_flat_list *out)
+static void walk(rc_loader *L, const rc_node *n, const char *path, rc_flat_list *out)
 {
     char p[600];
     if (n->type == RC_N_SCALAR) {
-        add(out, path, n->text ? n->text : "");
+        add(L, out, path, n->text ? n->text : "");
     } else if (n->type == RC_N_MAP) {
-        if (n->n == 0) add(out, path, "{}");
+        if (n->n == 0) add(L, out, path, "{}");
         for (int i = 0; i < n->n; i++) {
             rc_join_path(p, sizeof p, path, n->keys[i]->text);
-            walk(n->vals[i], p, out);
+            walk(L, n->vals[i], p, out);
         }
     } else {
-        if (n->n == 0) add(out, path, "[]");
+        if (n->n == 0) add(L, out, path, "[]");
         for (int i = 0; i < n->n; i++) {
             snprintf(p, sizeof p, "%s[%d]", path, i);
-            walk(n->vals[i], p, out);
+            walk(L, n->vals[i], p, out);
         }
     }
 }
@@ -49,8 +52,10 @@ rc_status rc_config_flatten(const char *path, rc_flat_list *out, rc_diag_list *d
     rc_loader L = { .diags = diags };
     rc_node *root = rc_yaml_load_tree(&L, path, 0);
     rc_status st = root ? RC_OK : rc_parse_status(&L);
-    if (root) walk(root, "", out);
-    return rc_finish_loading(&L, root, path, st);
+    if (root) walk(&L, root, "", out);
+    st = rc_finish_loading(&L, root, path, st);
+    if (st != RC_OK) rc_flat_list_clear(out);
+    return st;
 }
 
 void rc_flat_list_clear(rc_flat_list *l)

@@ -264,6 +264,7 @@ static void read_file(rc_loader *L, const char *path, rc_fn_list *out)
     const char *file = rc_intern_file(L, path);
     char line[65536];
     column *c = calloc(MAX_COLS, sizeof *c);
+    if (!c) rc_nomem(L);
     int nc = 0, ln = 0, rows = 0, cap = 0;
     double prev = -1;
     while (c && fgets(line, sizeof line, f)) {
@@ -296,7 +297,7 @@ static void read_file(rc_loader *L, const char *path, rc_fn_list *out)
     }
     fclose(f);
     free(c);
-    if (!L->errors && rows < 2) {
+    if (!L->errors && !L->nomem && rows < 2) {
         rc_node m = rc_file_mark(file, ln > 0 ? ln : 1, 1);
         rc_err(L, &m, "CSV: expected a header and at least 2 rows, found %d row(s)", rows);
     }

@@ -521,6 +521,7 @@ static frames *frames_alloc(int w, int h, int n)
         f->rgb[k] = malloc((size_t)w * h * 4);
         if (!f->rgb[k]) { f->n = k; break; }
     }
+    if (!f->rgb) f->n = 0; /* no frame list, no frames: the callers see n below the frames asked for */
     return f;
 }
 

@@ -575,7 +575,7 @@ rc_status rc_comparison_write_pdf(const rc_comparison *c, const char *dir, char 
     if (st == RC_OK && rc_out_mkdirs(figdir) != 0) { st = RC_ERR_IO; snprintf(why, n, "cannot create %s", figdir); }
     for (int i = 0; i < s->n_fig && st == RC_OK; i++)
         if (rc_figure_write(s->fig[i], figdir, c->dpi) != 0) {
-            st = RC_ERR_IO;
+            st = rc_out_last_status();
             snprintf(why, n, "cannot write figure %s in %s%s%s", rc_figure_name(s->fig[i]), figdir,
                      rc_out_last_error()[0] ? ": " : "", rc_out_last_error());
         }

@@ -38,6 +38,11 @@ int rc_out_nomem(void)
     return fail(ENOMEM);
 }
 
+rc_status rc_out_last_status(void)
+{
+    return last_errno == ENOMEM ? RC_ERR_NOMEM : RC_ERR_IO;
+}
+
 int rc_out_mkdirs(const char *dir)
 {
     char p[4096];

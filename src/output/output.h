@@ -68,6 +68,9 @@ const char *rc_out_last_error(void);
 /// Record an allocation failure of a writer as the last error ("out of
 /// memory"); returns -1.
 int rc_out_nomem(void);
+/// The status of the last rc_out_* failure in this thread: RC_ERR_NOMEM when it
+/// was an allocation failure, else RC_ERR_IO.
+rc_status rc_out_last_status(void);
 
 typedef struct rc_outdir rc_outdir;
 

@@ -665,7 +665,7 @@ static rc_status write_figures(const rc_report_input *in, const figure_set *fs, 
         if (fs->fig[i] && rc_figure_write(fs->fig[i], figdir, in->dpi) != 0) {
             snprintf(why, n, "cannot write figure %s in %s%s%s", rc_figure_name(fs->fig[i]), figdir,
                      rc_out_last_error()[0] ? ": " : "", rc_out_last_error());
-            return RC_ERR_IO;
+            return rc_out_last_status();
         }
     for (int i = 0; i < in->tpl->n_sections; i++)
         if (fs->td[i] && rc_time_domain_write(fs->td[i], figdir, in->dpi) != 0) {
