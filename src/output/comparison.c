@@ -18,6 +18,7 @@
 #include "rc_version.h"
 #include "figures.h"
 #include "plot.h"
+#include "report_measured.h"
 #include "text.h"
 
 #define BODY RC_LAYOUT_BODY
@@ -538,6 +539,8 @@ static void variant_section(rc_layout *L, const rc_comparison *c, int v, int si)
     differences_table(L, c, d);
     modes_table(L, c, d);
     results_table(L, c, d, -1);
+    /* a rig test: which missions' indices rest on its low-coherence frequencies */
+    rc_measured_coherence_note(L, d->set.r);
     for (int k = 0; k < c->base->set.r->n_missions; k++) results_table(L, c, d, k);
 }
 

@@ -173,6 +173,10 @@ if not run([rc, "compare", truth, "--frf", dip, *missions[:2], "-o", out]).retur
                                   text=True).stdout.split())
     if "Shaded: the frequencies where the coherence of dip's channel is below its threshold 0.8" not in txt:
         fail("compare dip: the overlay's caption does not say what is shaded")
+    # the variant's page says which missions rest on low coherence, with report's numbers
+    for m in names[:1]:   # missions[:2]: the uniform mission only
+        if f"{m} \u2021 {100 * shares[m]:.2g} %" not in txt:
+            fail(f"compare dip: the variant page lacks the low-coherence share of {m}")
 
 # Byte-identical runs.
 a, b = os.path.join(tmp, "rep-a"), os.path.join(tmp, "rep-b")
