@@ -5,9 +5,11 @@ test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 valgrind = find_program('valgrind', required : false)
 if valgrind.found()
   # animations of 8 frames a loop (RC_TEST_FRAMES, honoured by cli.sh): a report's
-  # 4 x 48 llvmpipe frames take most of an hour under memcheck
+  # 4 x 48 llvmpipe frames take most of an hour under memcheck; report-missions
+  # renders each shipped mission alone, all together and the user-written one
+  # instead of every subset (RC_TEST_MISSION_SUBSETS, report_missions.py)
   add_test_setup('valgrind', exe_wrapper : [find_program('valgrind-wrap.sh')], timeout_multiplier : 30,
-    env : {'RC_TEST_FRAMES' : '8'})
+    env : {'RC_TEST_FRAMES' : '8', 'RC_TEST_MISSION_SUBSETS' : 'few'})
 endif
 
 foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig', 'ride', 'simulate']

@@ -57,6 +57,13 @@ def check_figures(figdir, what):
 shipped = sorted(glob.glob(os.path.join(src, "vehicles/missions/*.yaml")))
 user = os.path.join(src, "tests/data/missions/commute.yaml")
 subsets = [list(c) for n in range(1, len(shipped) + 1) for c in itertools.combinations(shipped, n)] + [[user]]
+# RC_TEST_MISSION_SUBSETS=few (set by the valgrind setup, where one report takes
+# minutes under memcheck): each shipped mission alone, all of them together and
+# the user-written one, instead of every subset; the checks of each run are the same
+few = os.environ.get("RC_TEST_MISSION_SUBSETS") == "few"
+if few:
+    subsets = [s for s in subsets if len(s) in (1, len(shipped))]
+    print("RC_TEST_MISSION_SUBSETS=few: %d mission sets per template (single missions, all, user-written)" % len(subsets))
 templates = sorted(glob.glob(os.path.join(src, "templates/*.yaml")))
 vehicle = os.path.join(src, "vehicles/scooter150.yaml")
 fail = []
@@ -95,5 +102,5 @@ with tempfile.TemporaryDirectory() as tmp:
             subprocess.run(["rm", "-rf", out])
 for f in fail:
     print("FAIL:", f)
-print("%d reports, %d failures" % (runs, len(fail)))
+print("%d reports, %d failures%s" % (runs, len(fail), " (fewer mission sets: RC_TEST_MISSION_SUBSETS=few)" if few else ""))
 sys.exit(1 if fail else 0)

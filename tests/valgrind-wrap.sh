@@ -9,7 +9,8 @@
 # its report goes to stderr. Third-party leaks and loader noise are suppressed
 # by tests/valgrind.supp (each entry with its reason).
 # RC_TEST_FRAMES (set by the setup) makes the drivers render short animation
-# loops; what they check is unchanged.
+# loops, RC_TEST_MISSION_SUBSETS=few makes report-missions run fewer mission
+# sets; what they check of each run is unchanged.
 here=$(cd "$(dirname "$0")" && pwd)
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite --suppressions=$here/valgrind.supp"
 case $(basename "$1") in
