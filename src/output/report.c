@@ -159,8 +159,12 @@ static void title_page(doc *d)
     for (int k = 0; k < r->n_missions; k++) {
         const rc_mission_result *m = &r->missions[k];
         rc_text_escape(m->mission.name, e, sizeof e);
-        snprintf(line, sizeof line, "\u2022 %s: I = %.3g m/s<sup>2</sup> (%s), I<sub>0</sub> = %.1f, Q<sub>0</sub> = %.1f",
-                 e, m->idx.index_I, m->band, m->idx.index_I0, m->idx.index_Q0);
+        char coh[160] = "";
+        if (rc_measured_low_coherence_mark(r, k))  /* a rig test's indices resting on low-coherence data */
+            snprintf(coh, sizeof coh, "; \u2021 %.2g %% of I<sup>2</sup> from frequencies of coherence below %g",
+                     100 * m->low_coherence_share, r->coherence_min);
+        snprintf(line, sizeof line, "\u2022 %s: I = %.3g m/s<sup>2</sup> (%s), I<sub>0</sub> = %.1f, Q<sub>0</sub> = %.1f%s",
+                 e, m->idx.index_I, m->band, m->idx.index_I0, m->idx.index_Q0, coh);
         d->L.y += rc_text_paragraph(d->L.cr, line, BODY, d->L.margin + 8, d->L.y, W - 8, false) + 2;
     }
 }

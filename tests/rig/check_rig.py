@@ -134,7 +134,7 @@ if not run([rc, "report", "--frf", dip, *missions, "--no-animations", "-o", out]
         if want not in txt:
             fail(f"report dip: the index note lacks {want!r}")
     for want in ("Shaded: the frequencies where that panel's channel has a coherence", "threshold 0.8",
-                 "these indices rest on low-coherence data"):
+                 "these indices rest on low-coherence data", "from frequencies of coherence below 0.8"):
         if want not in txt:
             fail(f"report dip: the text lacks {want!r}")
     # the FRF figure's CSV: each panel's coherence on the grid and its bands,
