@@ -263,7 +263,10 @@ static void record_owner(const rc_outdir *o)
     if (lstat(o->dir, &cur) == 0)
         len += snprintf(text + len, sizeof text - (size_t)len, "%llu %llu\n", (unsigned long long)cur.st_dev,
                         (unsigned long long)cur.st_ino);
-    if (ftruncate(o->lock_fd, 0) == 0 && pwrite(o->lock_fd, text, (size_t)len, 0) == len) fsync(o->lock_fd);
+    /* the new lines first, then cut what is left of the old ones: a kill in
+     * between leaves both DIRs named (truncating first left an empty lock
+     * file for the next run, which then refused DIR; outdir-fit, loaded) */
+    if (pwrite(o->lock_fd, text, (size_t)len, 0) == len && ftruncate(o->lock_fd, len) == 0) fsync(o->lock_fd);
 }
 
 static bool owned(const rc_outdir *o, const struct stat *st)
