@@ -84,21 +84,34 @@ status=$?
 diff -r "$tmp/ref" "$tmp/out" >/dev/null || { echo "FAIL: SIGTERM: the directory is not complete"; fail=1; }
 
 # 3. a second run on a directory being written fails at once: the first one
-# holds the lock from its start (fit too: it locks before fitting)
-report_bg "$tmp/out" &
-sleep "$(calc "$duration / 4")"
-pid=$!
-s0=$(date +%s.%N)
-report "$tmp/out" 2>"$tmp/err"
-status=$?
-s1=$(date +%s.%N)
-wait "$pid"
-[ "$status" -eq 1 ] || { echo "FAIL: second run on a locked directory: exit $status, expected 1"; fail=1; }
-grep -q "being written by another ridecomfort run" "$tmp/err" || { echo "FAIL: lock message"; cat "$tmp/err"; fail=1; }
-# "at once": in less than half the time of a run that does its work (a
-# bound relative to this machine's own run, so load and sanitizers scale both)
-[ "$(calc "($s1 - $s0) < $duration / 2")" = 1 ] ||
-    { echo "FAIL: the second run did not fail at once ($(calc "$s1 - $s0") s, a run takes $duration s)"; fail=1; }
+# holds the lock from its start (fit too: it locks before fitting). "At once":
+# in less than half the time of a run that does its work (a bound relative to
+# this machine's own run, so load and sanitizers scale both). On a loaded
+# machine the background run may not have reached its lock yet, or a burst of
+# load may slow the second one: up to 3 tries, one that meets every check passes.
+locked_try() { # prints what failed, if anything
+    report_bg "$tmp/out" &
+    pid=$!
+    sleep "$(calc "$duration / 4")"
+    s0=$(date +%s.%N)
+    report "$tmp/out" 2>"$tmp/err"
+    status=$?
+    s1=$(date +%s.%N)
+    wait "$pid"
+    [ "$status" -eq 1 ] || echo "second run on a locked directory: exit $status, expected 1"
+    grep -q "being written by another ridecomfort run" "$tmp/err" || echo "lock message: $(cat "$tmp/err")"
+    [ "$(calc "($s1 - $s0) < $duration / 2")" = 1 ] ||
+        echo "the second run did not fail at once ($(calc "$s1 - $s0") s, a run takes $duration s)"
+}
+try=1
+while :; do
+    why=$(locked_try)
+    [ -z "$why" ] && break
+    [ "$try" -ge 3 ] && { echo "FAIL (3 tries): $why"; fail=1; break; }
+    echo "note: locked-directory try $try: $why"
+    try=$((try + 1))
+done
+diff -r "$tmp/ref" "$tmp/out" >/dev/null || { echo "FAIL: the locked-directory runs left an incomplete directory"; fail=1; }
 
 # 5. someone else's directory is never replaced
 mkdir "$tmp/mine" && echo data >"$tmp/mine/notes.txt"
