@@ -22,4 +22,11 @@ test('paper-targets', fit_scooter,
 test('fit-reproduce', fit_scooter,
   args : ['reproduce', meson.current_source_dir() / 'scooter150-stage1.yaml', meson.project_source_root(),
           '2000', '0', meson.project_source_root() / 'vehicles' / 'scooter150.yaml'],
+  # The 2000-evaluation Nelder-Mead path depends on the last bits of LAPACK's
+  # results, which differ between OpenBLAS kernels: with the Haswell/Zen kernels
+  # (OPENBLAS_CORETYPE=Haswell) fork_offset refits to 0.0260, not the shipped
+  # 0.0308. The shipped fit was run with the SkylakeX kernels, and the Nehalem
+  # kernels (SSE4.2, every x86-64 CPU since 2008) follow the same path, so the
+  # reproduction is checked with those on any machine.
+  env : {'OPENBLAS_CORETYPE' : 'Nehalem'},
   suite : ['unit', 'slow'], timeout : 300)
