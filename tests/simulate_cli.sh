@@ -56,6 +56,16 @@ run --road very_good,nowhere -o "$tmp/e" 2>/dev/null
 s=$?
 set -e
 [ "$s" = 2 ] && [ ! -e "$tmp/e" ] || { echo "FAIL: --road very_good,nowhere: exit $s or output written"; exit 1; }
+# the work estimate, checked before any work (src/cli/simulate.c): 3 roads x
+# (1200 s + the 3 s lead-in) = 3609 simulated seconds, above the 3600 limit
+set +e
+"$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/vehicles/missions/mean-speed.yaml" \
+    --duration 1200 --road very_good,good,average -o "$tmp/w" 2>"$tmp/w.err"
+s=$?
+set -e
+[ "$s" = 2 ] && [ ! -e "$tmp/w" ] || { echo "FAIL: 3609 simulated seconds: exit $s or output written"; exit 1; }
+grep -q "expected at most 3600 simulated seconds (3 roads x (duration + 3 s lead-in)), found 3609: .* or --allow-large" \
+    "$tmp/w.err" || { echo "FAIL: work estimate message: $(cat "$tmp/w.err")"; exit 1; }
 # a timed speed log is replayed (10 s of it here), and says so
 "$rc" -q simulate "$src/vehicles/scooter150.yaml" --mission "$src/tests/data/missions/replay.yaml" --duration 10 -o "$tmp/r"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['speed_source'] == 'log replay' and d['duration_s'] == 10, d['speed_source']" "$tmp/r/simulation.json"

@@ -26,6 +26,9 @@ Integrate the non-linear model in time over a synthesised road with a speed hist
 *--seed* _N_
 	seed of the road's random phases (MT19937, 0 to 4294967295) (default: 1)
 
+*--allow-large*
+	allow more than 3600 simulated seconds in all (lead-ins and every road counted)
+
 *--road* _CLASS[,CLASS]_
 	road class instead of the mission's (very\_good ... very\_poor, ISO 8608 A-H); several, comma-separated (e.g. very\_good,average: the paper's Fig. 11), each ridden with the same speed history and seed; the first road's results at the top level of simulation.json, every road's in its _roads_, the other roads' files named -_class_
 

@@ -14,11 +14,18 @@
 #include "ridecomfort/ride.h"
 #include "sim_figures.h"
 
+/* The work estimate: simulated seconds over all roads, each with its 3 s
+ * lead-in; about 0.9-1.3 s of CPU per simulated minute (README, benchmark),
+ * so the limit is about a minute of CPU. --duration itself is at most 36000. */
+#define RC_SIM_WORK_LIMIT 3600.0
+#define RC_SIM_WORK_TEXT "3600"
+
 #define CSV_DECIMATE 2 /* time_history.csv keeps every 2nd sample: 200 Hz of the 400 Hz record */
 
 typedef struct {
     const char *vehicle, *mission, *dir, *road;
     double duration, seed;
+    bool allow_large;
 } sim_args;
 
 static int parse(int argc, char **argv, sim_args *a)
@@ -35,6 +42,8 @@ static int parse(int argc, char **argv, sim_args *a)
           "(speed.time_column or speed.sample_rate) is replayed, for its own length by default", .min = 4, .max = 36000 },
         { .name = "seed", .type = RC_OPT_NUMBER, .to.num = &a->seed, .metavar = "N", .def = "1",
           .help = "seed of the road's random phases (MT19937, 0 to 4294967295)", .min = -1, .max = 4294967295.0 },
+        { .name = "allow-large", .type = RC_OPT_FLAG, .to.flag = &a->allow_large,
+          .help = "allow more than " RC_SIM_WORK_TEXT " simulated seconds in all (lead-ins and every road counted)" },
         { .name = "road", .type = RC_OPT_STRING, .to.str = &a->road, .metavar = "CLASS[,CLASS]",
           .help = "road class instead of the mission's (very_good ... very_poor, ISO 8608 A-H); several, "
           "comma-separated (e.g. very_good,average: the paper's Fig. 11), each ridden with the same speed "
@@ -317,6 +326,18 @@ static int parse_roads(const char *list, const rc_mission *ms, sim_runs *s)
     }
 }
 
+/* checked before any work: every road rides the whole journey */
+static int check_work(const sim_args *a, int n_roads)
+{
+    double lead_in = rc_ride_defaults().lead_in, work = n_roads * (a->duration + lead_in);
+    rc_cli_info("work estimate: %g simulated seconds (limit %g)", work, RC_SIM_WORK_LIMIT);
+    if (a->allow_large || work <= RC_SIM_WORK_LIMIT) return RC_EXIT_OK;
+    fprintf(stderr, "ridecomfort simulate: error: expected at most %g simulated seconds (%d road%s x (duration + "
+            "%g s lead-in)), found %g: use a shorter --duration, fewer roads, or --allow-large\n",
+            RC_SIM_WORK_LIMIT, n_roads, n_roads == 1 ? "" : "s", lead_in, work);
+    return RC_EXIT_INPUT;
+}
+
 static int ride_all(const rc_model *m, const sim_args *a, const rc_vehicle *v, const rc_ride_options *o, sim_runs *s)
 {
     for (int k = 0; k < s->n; k++) {
@@ -344,6 +365,7 @@ static int run(const sim_args *pa, const rc_vehicle *v, const rc_mission *ms, co
     sim_runs s;
     memset(&s, 0, sizeof s);
     int rc = parse_roads(a.road, ms, &s);
+    if (!rc) rc = check_work(&a, s.n);
     if (rc) return rc;
     rc_model *m;
     if (rc_model_create(v, &m) != RC_OK) return RC_EXIT_FAIL;
