@@ -140,26 +140,28 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
     return unstable ? RC_ERR_UNSTABLE : RC_OK;
 }
 
-rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
-                           rc_modes *out)
+/* fast: the compact QR of eigen.c first, LAPACK's dgeev when its checks fail */
+static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, bool fast,
+                               rc_modes *out)
 {
     memset(out, 0, sizeof *out);
     rc_statespace ss;
     rc_status st = rc_statespace_build(lin, &ss);
     if (st != RC_OK) return st;
     double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
-    if ((st = rc_statespace_eigen(&ss, lam, V)) != RC_OK) return st;
+    if (!(fast && rc_eigen_small(ss.ns, ss.A, lam, V)) && (st = rc_statespace_eigen(&ss, lam, V)) != RC_OK)
+        return st;
     return modes_from_eigen(m, t, &ss, lam, V, out);
+}
+
+rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                           rc_modes *out)
+{
+    return modes_compute(m, t, lin, false, out);
 }
 
 rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                                 rc_modes *out)
 {
-    memset(out, 0, sizeof *out);
-    rc_statespace ss;
-    rc_status st = rc_statespace_build(lin, &ss);
-    if (st != RC_OK) return st;
-    double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
-    if (!rc_eigen_small(ss.ns, ss.A, lam, V) && (st = rc_statespace_eigen(&ss, lam, V)) != RC_OK) return st;
-    return modes_from_eigen(m, t, &ss, lam, V, out);
+    return modes_compute(m, t, lin, true, out);
 }
