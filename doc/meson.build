@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Manual pages (scdoc sources, roff generated at build time) and bash completion.
 scdoc = find_program('scdoc')
 man_pages = []

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The stages, in data-flow order: input -> model -> comfort -> output -> cli.
 subdir('input')
 subdir('model')

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Default design-review report: every figure and table of the method.
 # Placeholders: {vehicle} {speed} {speeds} {missions} {mission} {frequency}
 # {date} {tool} {road}. Mission paths are relative to this file.

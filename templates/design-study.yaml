@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A design study: the indices, then I0 over parameter sweeps drawn by the
 # design engine of `ridecomfort sweep` (each `set:` item as `sweep --set`
 # takes it: PATH=LO:HI:N or PATH=v1,v2,...; any numeric key of the vehicle

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Two-page summary: the index table and the three most telling figures.
 title: Ride comfort summary
 paper: A4

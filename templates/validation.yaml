@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Validation of the linear method against the time-domain simulation of the
 # non-linear model (paper section 4.5, Fig. 11). Not part of the default
 # design-review template: the two 60 s simulations add about 2 s of CPU.

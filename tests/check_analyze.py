@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Independent re-computation of `ridecomfort analyze` from `ridecomfort
 # linearize` output, in plain Python (no code shared with the C library):
 # FRFs by Gaussian elimination, wheelbase filtering, road PSDs, mission means

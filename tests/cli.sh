@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI contract: exit statuses, diagnostics with file:line:col, JSON output.
 # Usage: cli.sh RIDECOMFORT SOURCE_DIR
 set -u

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 test_args = ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"']
 
 # `meson test -C build --setup valgrind` runs every C test program under
@@ -167,3 +168,12 @@ test('api-docs', find_program('sh'),
 # name explains a step); the script's allow-list names each exception and why.
 test('function-length', find_program('python3'),
   args : [files('check_function_length.py'), meson.project_source_root()], suite : 'style')
+
+# Every tracked source, script and build file carries the GPL-3.0-or-later SPDX
+# line (C, Python, shell, meson, templates, suppressions, man page sources; the
+# script's docstring lists what is exempt and why); its self-test shows it fails
+# on a file without the line.
+test('spdx', find_program('python3'),
+  args : [files('check_spdx.py'), meson.project_source_root()], suite : 'style')
+test('spdx-self-test', find_program('python3'),
+  args : [files('check_spdx.py'), '--self-test'], suite : 'style')

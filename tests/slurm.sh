@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A sweep as a Slurm job array: a single-node Slurm (munged, slurmctld,
 # slurmd, all in a temporary folder) is started, four array tasks each run one
 # shard, `merge` joins them and the result must equal the single-process run

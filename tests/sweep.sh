@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sweep and merge: rows equal single `analyze` runs to the printed digits,
 # files byte-identical for any --jobs and for shards merged (also by GNU
 # parallel when installed), every bad input exit 2 with nothing written.

@@ -1,4 +1,5 @@
 ridecomfort-sweep(1)
+; SPDX-License-Identifier: GPL-3.0-or-later
 
 # NAME
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The public headers (installed) and the generated version header.
 ver = meson.project_version().split('.')
 version_conf = configuration_data()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The command line: the only code that prints or exits.
 ridecomfort_exe_sources = files(
     'main.c',

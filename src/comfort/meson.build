@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Comfort: road PSDs, ISO weightings, missions and their speed weights, mean
 # PSDs and indices, and the analysis pipeline. Numerical core as src/model.
 comfort_lib = static_library('rccomfort', files(

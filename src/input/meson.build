@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Input: YAML files (node tree, one schema per file kind), the CSV speed log
 # and diagnostics. The only code with yaml.h.
 input_lib = static_library('rcinput', files(

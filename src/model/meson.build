@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Model: the vehicle, its non-linear equations, trim, linearisation, the
 # first-order form, modes, FRFs and the periodic forced response.
 # Numerical core: no YAML, Cairo or GL headers. Complex products and quotients

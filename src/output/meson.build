@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Output: JSON and CSV results, atomic files, the plotting module, figures and
 # the report (the only Cairo/Pango code), and apart from them the OSMesa
 # renderer and the animation encoders (the only GL code).

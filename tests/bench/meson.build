@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Built, not run as a test: `./build/tests/bench/bench` prints its figures.
 executable('bench', 'bench.c',
   c_args : ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"'],

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The fit of the reference scooter (issue 10): `fit_scooter fit VEHICLE` runs
 # it (CPU-bound: run it niced); `fit_scooter check` measures the paper's
 # targets, and the test `paper-targets` checks vehicles/scooter150.yaml.

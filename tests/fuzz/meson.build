@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer harnesses, one per loader. The normal suite runs each one (through
 # driver.c, without libFuzzer) over its seed corpus and tests/fuzz/regressions/<name>/,
 # where every input a campaign found to crash, time out or exhaust memory is kept.

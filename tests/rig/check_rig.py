@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Measured FRFs end to end. A synthetic rig test of a perturbed scooter
 # (tests/data/rig/scooter150-perturbed.yaml, read only by tests/rig_synth and
 # by the comparisons below) is written as UFF 58 in each form the reader

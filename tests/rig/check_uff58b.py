@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Binary UFF 58b against ASCII 58. Every hand-written ASCII file of
 # tests/data/rig (one per header variant the reader accepts) is rewritten
 # here as binary 58b (ID line "    58b" + byte ordering, floating point format

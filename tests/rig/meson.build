@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The synthetic rig test generator (UFF 58 with noise and coherence) behind
 # the measured-FRF tests and the shipped example in vehicles/rig/.
 rig_synth = executable('rig_synth', 'rig_synth.c',
