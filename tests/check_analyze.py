@@ -8,6 +8,9 @@
 # Usage: check_analyze.py RIDECOMFORT SOURCE_DIR
 import cmath, json, math, os, subprocess, sys, tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from linear_frf import frf, road_psd  # noqa: E402
+
 rc, src = sys.argv[1], sys.argv[2]
 vehicle = os.path.join(src, "vehicles/scooter150.yaml")
 names = ["uniform", "mean-speed", "main-road", "urban"]
@@ -30,44 +33,6 @@ def close(got, want, what, rtol=5e-3, atol=0.0):
 def linearize(speed):
     p = subprocess.run([rc, "linearize", vehicle, "--speed", repr(speed)], check=True, capture_output=True, text=True)
     return json.loads(p.stdout)
-
-def solve(A, b):
-    n = len(A)
-    M = [row[:] + [b[i]] for i, row in enumerate(A)]
-    for c in range(n):
-        piv = max(range(c, n), key=lambda r: abs(M[r][c]))
-        M[c], M[piv] = M[piv], M[c]
-        for r in range(c + 1, n):
-            f = M[r][c] / M[c][c]
-            for k in range(c, n + 1):
-                M[r][k] -= f * M[c][k]
-    x = [0j] * n
-    for r in range(n - 1, -1, -1):
-        x[r] = (M[r][n] - sum(M[r][k] * x[k] for k in range(r + 1, n))) / M[r][r]
-    return x
-
-def frf(lin, f):
-    """Saddle x and z accelerations per unit front and rear road input."""
-    if f == 0:
-        return {"saddle_x": (0j, 0j), "saddle_z": (0j, 0j)}
-    w = 2 * math.pi * f
-    n = len(lin["M"])
-    Z = [[lin["K"][i][j] - w * w * lin["M"][i][j] + 1j * w * lin["C"][i][j] for j in range(n)] for i in range(n)]
-    rows = {o["name"]: o["row"] for o in lin["outputs"]}
-    out = {}
-    q = [solve(Z, [lin["K_road"][i][k] + 1j * w * lin["C_road"][i][k] for i in range(n)]) for k in range(2)]
-    for name in ("saddle_x", "saddle_z"):
-        out[name] = tuple(-w * w * sum(rows[name][i] * q[k][i] for i in range(n)) for k in range(2))
-    return out
-
-def road_psd(f, V, S0=64e-6, n0=1 / (2 * math.pi), n1=2.0, n2=1.5):
-    """Paper eq. 19 read per Hz (conventions.md, Road): G(n) per cycle/m at
-    n = f / V, divided by V; the average road of Table 2."""
-    if f <= 0:
-        return 0.0
-    n = f / V
-    e = n1 if n <= n0 else n2
-    return S0 * (n / n0) ** (-e) / V
 
 def weighting(f, kind):
     s = 2j * math.pi * f

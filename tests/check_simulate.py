@@ -15,6 +15,7 @@
 import cmath, filecmp, json, math, os, subprocess, sys, tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from linear_frf import frf, road_psd  # noqa: E402
 rc, src = sys.argv[1], sys.argv[2]
 vehicle = os.path.join(src, "vehicles/scooter150.yaml")
 mission = os.path.join(src, "vehicles/missions/mean-speed.yaml")
@@ -27,38 +28,6 @@ def run(name, seed):
     subprocess.run([rc, "simulate", vehicle, "--mission", mission, "--road", "very_good,average", "--seed",
                     str(seed), "-q", "-o", out], check=True)
     return out
-
-
-def solve(A, b):
-    n = len(A)
-    M = [row[:] + [b[i]] for i, row in enumerate(A)]
-    for c in range(n):
-        piv = max(range(c, n), key=lambda r: abs(M[r][c]))
-        M[c], M[piv] = M[piv], M[c]
-        for r in range(c + 1, n):
-            f = M[r][c] / M[c][c]
-            for k in range(c, n + 1):
-                M[r][k] -= f * M[c][k]
-    x = [0j] * n
-    for r in range(n - 1, -1, -1):
-        x[r] = (M[r][n] - sum(M[r][k] * x[k] for k in range(r + 1, n))) / M[r][r]
-    return x
-
-
-def frf(lin, f):
-    """Saddle x and z accelerations per unit front and rear road input."""
-    w = 2 * math.pi * f
-    n = len(lin["M"])
-    Z = [[lin["K"][i][j] - w * w * lin["M"][i][j] + 1j * w * lin["C"][i][j] for j in range(n)] for i in range(n)]
-    rows = {o["name"]: o["row"] for o in lin["outputs"]}
-    q = [solve(Z, [lin["K_road"][i][k] + 1j * w * lin["C_road"][i][k] for i in range(n)]) for k in range(2)]
-    return {name: tuple(-w * w * sum(rows[name][i] * q[k][i] for i in range(n)) for k in range(2))
-            for name in ("saddle_x", "saddle_z")}
-
-
-def road_psd(f, V, S0, n0=1 / (2 * math.pi), n1=2.0, n2=1.5):
-    n = f / V
-    return S0 * (n / n0) ** (-(n1 if n <= n0 else n2)) / V
 
 
 def beta_pdf(V, a=4.0, b=4.0, lo=5.0, hi=35.0):

@@ -196,6 +196,21 @@ static void const_speed(const void *ctx, double t, double *v, double *a)
     *a = 0;
 }
 
+/* Simulation options for a sine road at constant speed *V: the road starts
+ * 3.3 m ahead of the trim's contact points (the same road_start for every sine
+ * test), `duration` s. */
+static rc_sim_options sine_options(const sine_road *road, const double *V, double duration)
+{
+    rc_sim_options o = rc_sim_defaults();
+    o.duration = duration;
+    o.road = sine_eval;
+    o.road_ctx = road;
+    o.road_start = 3.3;
+    o.speed = const_speed;
+    o.speed_ctx = V;
+    return o;
+}
+
 /* A 1 mm sine road of 5 m wavelength at 20 m/s (4 Hz): after 4 s the saddle's
  * vertical acceleration is A Im((H_f e^{i th_f} + H_r e^{i th_r}) e^{i w t}),
  * th the road phase at each wheel's start position, H the linear FRF at the
@@ -205,13 +220,7 @@ static void test_sine(const rc_model *m, double wavelength)
 {
     double V = 20;
     sine_road road = { 1e-3, wavelength };
-    rc_sim_options o = rc_sim_defaults();
-    o.duration = 9;
-    o.road = sine_eval;
-    o.road_ctx = &road;
-    o.road_start = 3.3;
-    o.speed = const_speed;
-    o.speed_ctx = &V;
+    rc_sim_options o = sine_options(&road, &V, 9);
     o.linear_elements = true;
     rc_trim t;
     rc_trim_solve(m, V, &t);
@@ -804,13 +813,7 @@ static sine_response friction_sine(const double damping[2], double friction, dou
     rc_model_create(&v, &m);
     double V = 10;
     sine_road road = { amp, V / f };
-    rc_sim_options o = rc_sim_defaults();
-    o.duration = 8;
-    o.road = sine_eval;
-    o.road_ctx = &road;
-    o.road_start = 3.3;
-    o.speed = const_speed;
-    o.speed_ctx = &V;
+    rc_sim_options o = sine_options(&road, &V, 8);
     o.speed_gain = o.speed_igain = 0;
     o.linear_elements = friction == 0;
     rc_sim_result *r;

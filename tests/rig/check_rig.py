@@ -346,18 +346,24 @@ if not run([rc, "analyze", "--frf", two, *missions, "-o", out]).returncode:
             close(float(got[m][key]), float(model[m][key]), f"two axes {m} {key}", 5e-3)
     print("two axes: I0 uniform %s (model %s)" % (got["uniform"]["I0 [m/s^2/sqrt(m^3)]"], model["uniform"]["I0 [m/s^2/sqrt(m^3)]"]))
 refused([rc, "analyze", "--frf", two, *missions, "--fmax", "23"], "two axes beyond the intersection", "not extrapolated")
-out = os.path.join(tmp, "fit-two-axes")
-if not run([rc, "fit", start, "--frf", two, *vary, "-o", out]).returncode:
+def check_fit_two_axes(test_path, name, what):
+    """fit of the two-axes test: the residual count of the two frequency axes,
+    every parameter within its ci95 of the truth, the rms at the noise level."""
+    out = os.path.join(tmp, name)
+    if run([rc, "fit", start, "--frf", test_path, *vary, "-o", out]).returncode:
+        return
     fit = json.load(open(os.path.join(out, "fit.json")))
     # residuals at measured points only: 14 channels x 228 points of 0.2-22.9 Hz (every 0.1 Hz) and the two
     # saddle_z channels x 176 points of 0.15-22.9 Hz (every 0.13 Hz), two residuals each
     if fit["residuals"] != 2 * (14 * 228 + 2 * 176):
-        fail(f"two axes: fit used {fit['residuals']} residuals, expected {2 * (14 * 228 + 2 * 176)}")
+        fail(f"{what}: fit used {fit['residuals']} residuals, expected {2 * (14 * 228 + 2 * 176)}")
     for par in fit["parameters"]:
         if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
-            fail(f"two axes fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
+            fail(f"{what} fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
     if not abs(fit["weighted_rms"] - 0.1118) <= 0.01:
-        fail(f"two axes: weighted rms residual {fit['weighted_rms']:.4g}, expected the noise level 0.112 +- 0.01")
+        fail(f"{what}: weighted rms residual {fit['weighted_rms']:.4g}, expected the noise level 0.112 +- 0.01")
+
+check_fit_two_axes(two, "fit-two-axes", "two axes")
 # The same two axes as two CSV files (the CSV layout has one frequency axis
 # per file; `data` lists several files): every channel but saddle_z from the
 # noisy test, saddle_z from axis-b, written from what the UFF reader stored
@@ -404,14 +410,7 @@ if not run([rc, "analyze", "--frf", two_csv, *missions, "-o", out]).returncode:
             close(float(got[m][key]), float(ref[m][key]), f"two CSV files {m} {key}", 1e-9)
     print("two CSV files: I0 uniform %s (two-axes UFF %s)" % (got["uniform"]["I0 [m/s^2/sqrt(m^3)]"],
                                                             ref["uniform"]["I0 [m/s^2/sqrt(m^3)]"]))
-out = os.path.join(tmp, "fit-two-csv")
-if not run([rc, "fit", start, "--frf", two_csv, *vary, "-o", out]).returncode:
-    fit = json.load(open(os.path.join(out, "fit.json")))
-    if fit["residuals"] != 2 * (14 * 228 + 2 * 176):
-        fail(f"two CSV files: fit used {fit['residuals']} residuals, expected {2 * (14 * 228 + 2 * 176)}")
-    for par in fit["parameters"]:
-        if not abs(par["value"] - want[par["path"]]) <= par["ci95"]:
-            fail(f"two CSV files fit {par['path']}: {par['value']:.6g} +- {par['ci95']:.3g}, true {want[par['path']]:g}")
+check_fit_two_axes(two_csv, "fit-two-csv", "two CSV files")
 # a channel in two files, and files of two formats: refused at their line
 write_csv(os.path.join(tmp, "dup-b.csv"), outs_b, rows_b, lambda n: n in ("saddle_z", "saddle_x"))
 open(os.path.join(tmp, "dup-csv.yaml"), "w").write(open(two_csv).read().replace("two-b.csv", "dup-b.csv"))
