@@ -2,30 +2,35 @@
 /* Linearisation about a trim by central differences of the residual
  * r(q, qd, qdd, f, fd) = M qdd + h - Q. Truncation error is O(step^2 r''')
  * and rounding O(eps |r| / step); with |r| ~ 1e3 N and r''' ~ 1e6 per unit^3
- * the default step 1e-5 keeps both below 1e-8 relative (checked by test). */
+ * the default step 1e-5 keeps both below 1e-8 relative (checked by test).
+ * The kinematics of the trim's coordinates are made once: a difference in a
+ * coordinate recomputes only the bodies it moves (rc_model_kin_update), one
+ * in a rate or a road input none; the same bits as a whole evaluation. */
 #include "ridecomfort/linearize.h"
 
 #include "model_internal.h"
 
-#include <stdio.h>
 #include <string.h>
 
-/* d r / d x and d(tyre loads) / d x for the scalar x at *x, by central
- * differences of half-width h, from one model evaluation per side. */
-static void central(const rc_model *m, rc_state *s, double *x, double h, double col[RC_NQ], double lc[2])
+/* d r / d q_c and d(tyre loads) / d q_c by central differences of
+ * half-width h about the coordinates of k0 (k scratch). */
+static void central_coord(const rc_model *m, rc_state *s, const rc_kin *k0, rc_kin *k, int c, double h,
+                          double col[RC_NQ], double lc[2])
 {
-    double rp[RC_NQ], rm[RC_NQ], lp[2], lm[2], x0 = *x;
-    *x = x0 + h;
-    rc_model_residual_loads(m, s, rp, lp);
-    *x = x0 - h;
-    rc_model_residual_loads(m, s, rm, lm);
-    *x = x0;
+    double rp[RC_NQ], rm[RC_NQ], lp[2], lm[2], x0 = s->q[c];
+    s->q[c] = x0 + h;
+    rc_model_kin_update(m, s->q, c, k0, k);
+    rc_model_residual_loads_kin(m, s, k, rp, lp);
+    s->q[c] = x0 - h;
+    rc_model_kin_update(m, s->q, c, k0, k);
+    rc_model_residual_loads_kin(m, s, k, rm, lm);
+    s->q[c] = x0;
     for (int i = 0; i < RC_NQ; i++) col[i] = (rp[i] - rm[i]) / (2 * h);
     for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
 }
 
-/* central() for a rate x: the kinematics of the positions k done once for
- * all of them (the same bits). */
+/* The same for an x that moves no body (a rate, a road input): the
+ * kinematics of the positions k done once for all of them. */
 static void central_rate(const rc_model *m, rc_state *s, rc_kin *k, double *x, double h, double col[RC_NQ],
                          double lc[2])
 {
@@ -39,21 +44,44 @@ static void central_rate(const rc_model *m, rc_state *s, rc_kin *k, double *x, d
     for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
 }
 
-/* The rate terms C, C_road, Lqd, Lfd. */
-static void rate_terms(const rc_model *m, rc_state *s, double step, rc_linear *out)
+/* The rate terms C, C_road, Lqd, Lfd on the positions k of s->q. */
+static void rate_terms(const rc_model *m, rc_state *s, rc_kin *k, double step, rc_linear *out)
 {
     double col[RC_NQ], lc[2];
-    rc_kin k;
-    rc_model_kin_positions(m, s->q, &k);
     for (int j = 0; j < RC_NQ; j++) {
-        central_rate(m, s, &k, &s->qd[j], 10 * step, col, lc);
+        central_rate(m, s, k, &s->qd[j], 10 * step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->C[i * RC_NQ + j] = col[i];
         for (int w = 0; w < 2; w++) out->Lqd[w * RC_NQ + j] = lc[w];
     }
     for (int r = 0; r < 2; r++) {
-        central_rate(m, s, &k, &s->road_rate[r], 10 * step, col, lc);
+        central_rate(m, s, k, &s->road_rate[r], 10 * step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + r] = -col[i];
         for (int w = 0; w < 2; w++) out->Lfd[w * 2 + r] = lc[w];
+    }
+}
+
+/* "NAME_x" or "NAME_z" into dst (n bytes), cut as snprintf cuts it. */
+static void output_name(char *dst, size_t n, const char *name, char axis)
+{
+    size_t len = strlen(name), k = len < n - 1 ? len : n - 1;
+    memcpy(dst, name, k);
+    if (k < n - 1) dst[k++] = '_';
+    if (k < n - 1) dst[k++] = axis;
+    dst[k] = 0;
+}
+
+/* The output rows D: each comfort point's x and z. */
+static void output_rows(const rc_model *m, const rc_kin *k, rc_linear *out)
+{
+    const rc_vehicle *v = rc_model_vehicle(m);
+    for (int p = 0; p < v->n_points; p++) {
+        double pos[2], J[2 * RC_NQ];
+        rc_model_point_kin(m, k, v->points[p].body, v->points[p].position, pos, J);
+        for (int a = 0; a < 2; a++) {
+            int row = out->n_out++;
+            output_name(out->out_name[row], sizeof out->out_name[row], v->points[p].name, a ? 'z' : 'x');
+            memcpy(&out->D[row * RC_NQ], &J[a * RC_NQ], RC_NQ * sizeof(double));
+        }
     }
 }
 
@@ -62,40 +90,34 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
     memset(out, 0, sizeof *out);
     out->n = RC_NQ;
     rc_state s = t->state;
-    rc_model_mass_matrix(m, s.q, out->M);
+    rc_kin k0, k;
+    rc_model_kin_positions(m, s.q, &k0);
+    rc_model_mass_matrix_kin(m, &k0, out->M);
     double col[RC_NQ], lc[2];
     for (int j = 0; j < RC_NQ; j++) {
-        central(m, &s, &s.q[j], step, col, lc);
+        central_coord(m, &s, &k0, &k, j, step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->K[i * RC_NQ + j] = col[i];
         for (int w = 0; w < 2; w++) out->Lq[w * RC_NQ + j] = lc[w];
     }
     for (int r = 0; r < 2; r++) {
-        central(m, &s, &s.road[r], step, col, lc);
+        central_rate(m, &s, &k0, &s.road[r], step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->K_road[i * 2 + r] = -col[i];
         for (int w = 0; w < 2; w++) out->Lf[w * 2 + r] = lc[w];
     }
-    rate_terms(m, &s, step, out);
+    rate_terms(m, &s, &k0, step, out);
     out->static_load[0] = t->forces.tyre_load[0];
     out->static_load[1] = t->forces.tyre_load[1];
     out->wheelbase = t->wheelbase;
     out->speed = t->speed;
-    const rc_vehicle *v = rc_model_vehicle(m);
-    for (int p = 0; p < v->n_points; p++) {
-        double pos[2], J[2 * RC_NQ];
-        rc_model_point(m, v->points[p].body, v->points[p].position, s.q, pos, J);
-        for (int a = 0; a < 2; a++) {
-            int row = out->n_out++;
-            snprintf(out->out_name[row], sizeof out->out_name[row], "%s_%c",
-                     v->points[p].name, a ? 'z' : 'x');
-            memcpy(&out->D[row * RC_NQ], &J[a * RC_NQ], RC_NQ * sizeof(double));
-        }
-    }
+    output_rows(m, &k0, out);
     return RC_OK;
 }
 
 rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin)
 {
     rc_state s = t->state;
-    rate_terms(m, &s, step, lin);
+    rc_kin k;
+    rc_model_kin_positions(m, s.q, &k);
+    rate_terms(m, &s, &k, step, lin);
     return RC_OK;
 }

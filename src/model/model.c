@@ -6,6 +6,7 @@
 #include "model_internal.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_interp.h>
@@ -43,6 +44,8 @@ struct rc_model {
     spring_damper susp[2];          /* RC_FRONT, RC_REAR */
     double cp[2];                   /* centre of pressure, frame local */
     double g;                       /* m/s^2 */
+    unsigned full_mask[RC_NQ], moved_mask[RC_NQ]; /* kin_update: bodies coordinate c changes */
+    _Atomic(rc_model_cache *) cache;  /* a solver's scratch, rc_model_cache_take */
 };
 
 /* Kinematics of every body at (q, qd). */
@@ -85,51 +88,56 @@ static void perp(const double r[2], double out[2])
  * and the lever arms the rates need (kin_rates). */
 typedef rc_kin kin;
 
+/* Body b of kin_positions from its parent's fields (the fields it does not
+ * write are zero, as kin_positions leaves them). */
+static void kin_body(const rc_model *m, const double *q, kin *k, int b)
+{
+    const joint *j = &m->joint[b];
+    if (j->type == JOINT_FLOATING) {
+        k->o[b][0] = q[RC_Q_X];
+        k->o[b][1] = q[RC_Q_Z];
+        k->beta[b] = q[RC_Q_PITCH];
+        k->cb[b] = cos(k->beta[b]);
+        k->sb[b] = sin(k->beta[b]);
+        k->Jo[b][0][RC_Q_X] = 1;
+        k->Jo[b][1][RC_Q_Z] = 1;
+        k->Jb[b][RC_Q_PITCH] = 1;
+        return;
+    }
+    int p = j->parent, c = j->coord;
+    double local[2] = { j->a[0], j->a[1] };
+    if (j->type == JOINT_PRISMATIC) {
+        local[0] += j->d[0] * q[c];
+        local[1] += j->d[1] * q[c];
+    }
+    double *r = k->r[b], *pr = k->pr[b];
+    rot(k->cb[p], k->sb[p], local, r);
+    perp(r, pr);
+    for (int i = 0; i < 2; i++) {
+        k->o[b][i] = k->o[p][i] + r[i];
+        for (int n = 0; n < RC_NQ; n++)
+            k->Jo[b][i][n] = k->Jo[p][i][n] + pr[i] * k->Jb[p][n];
+    }
+    memcpy(k->Jb[b], k->Jb[p], sizeof k->Jb[b]);
+    k->beta[b] = k->beta[p];
+    k->cb[b] = k->cb[p];
+    k->sb[b] = k->sb[p];
+    if (j->type == JOINT_REVOLUTE) {
+        k->beta[b] += j->sign * q[c];
+        k->cb[b] = cos(k->beta[b]);
+        k->sb[b] = sin(k->beta[b]);
+        k->Jb[b][c] += j->sign;
+    } else {
+        rot(k->cb[p], k->sb[p], j->d, k->rd[b]);
+        perp(k->rd[b], k->prd[b]);
+        for (int i = 0; i < 2; i++) k->Jo[b][i][c] += k->rd[b][i];
+    }
+}
+
 static void kin_positions(const rc_model *m, const double *q, kin *k)
 {
     memset(k, 0, sizeof *k);
-    for (int b = 0; b < RC_NBODY; b++) {
-        const joint *j = &m->joint[b];
-        if (j->type == JOINT_FLOATING) {
-            k->o[b][0] = q[RC_Q_X];
-            k->o[b][1] = q[RC_Q_Z];
-            k->beta[b] = q[RC_Q_PITCH];
-            k->cb[b] = cos(k->beta[b]);
-            k->sb[b] = sin(k->beta[b]);
-            k->Jo[b][0][RC_Q_X] = 1;
-            k->Jo[b][1][RC_Q_Z] = 1;
-            k->Jb[b][RC_Q_PITCH] = 1;
-            continue;
-        }
-        int p = j->parent, c = j->coord;
-        double local[2] = { j->a[0], j->a[1] };
-        if (j->type == JOINT_PRISMATIC) {
-            local[0] += j->d[0] * q[c];
-            local[1] += j->d[1] * q[c];
-        }
-        double *r = k->r[b], *pr = k->pr[b];
-        rot(k->cb[p], k->sb[p], local, r);
-        perp(r, pr);
-        for (int i = 0; i < 2; i++) {
-            k->o[b][i] = k->o[p][i] + r[i];
-            for (int n = 0; n < RC_NQ; n++)
-                k->Jo[b][i][n] = k->Jo[p][i][n] + pr[i] * k->Jb[p][n];
-        }
-        memcpy(k->Jb[b], k->Jb[p], sizeof k->Jb[b]);
-        k->beta[b] = k->beta[p];
-        k->cb[b] = k->cb[p];
-        k->sb[b] = k->sb[p];
-        if (j->type == JOINT_REVOLUTE) {
-            k->beta[b] += j->sign * q[c];
-            k->cb[b] = cos(k->beta[b]);
-            k->sb[b] = sin(k->beta[b]);
-            k->Jb[b][c] += j->sign;
-        } else {
-            rot(k->cb[p], k->sb[p], j->d, k->rd[b]);
-            perp(k->rd[b], k->prd[b]);
-            for (int i = 0; i < 2; i++) k->Jo[b][i][c] += k->rd[b][i];
-        }
-    }
+    for (int b = 0; b < RC_NBODY; b++) kin_body(m, q, k, b);
 }
 
 /* The velocities and accelerations (qdd = 0) of rates qd (NULL: at rest)
@@ -320,20 +328,94 @@ static void tyre(const rc_model *m, const kin *k, int wb, const rc_wheel *w, con
 /* What the forces take from the positions alone: the Jacobians of the
  * centres of mass, the generalised forces of gravity, the suspension
  * elements' geometry and the aerodynamic centre's Jacobian. */
-static void forces_geometry(const rc_model *m, kin *k)
+/* Body b's centre-of-mass Jacobian and its weight's generalised force (the
+ * term add_force adds). */
+static void body_geometry(const rc_model *m, kin *k, int b)
+{
+    point(k, b, m->com[b], NULL, NULL, k->Jcom[b], NULL);
+    double F[2] = { 0, -m->mass[b] * m->g };
+    for (int n = 0; n < RC_NQ; n++) k->Qgb[b][n] = k->Jcom[b][0][n] * F[0] + k->Jcom[b][1][n] * F[1];
+}
+
+/* Gravity's generalised forces: the bodies' terms summed in body order, as
+ * add_force on each body in turn. */
+static void gravity_sum(kin *k)
 {
     memset(k->Qg, 0, sizeof k->Qg);
+    for (int b = 0; b < RC_NBODY; b++)
+        for (int n = 0; n < RC_NQ; n++) k->Qg[n] += k->Qgb[b][n];
+}
+
+/* Suspension element i's geometry (its spring line, and its damper line if separate). */
+static void suspension_geometry(const rc_model *m, kin *k, int i)
+{
+    const spring_damper *sd = &m->susp[i];
+    element_geometry(k, sd, sd->upper, sd->lower, &k->el[2 * i]);
+    if (sd->separate_damper) element_geometry(k, sd, sd->damper_upper, sd->damper_lower, &k->el[2 * i + 1]);
+}
+
+static void forces_geometry(const rc_model *m, kin *k)
+{
+    for (int b = 0; b < RC_NBODY; b++) body_geometry(m, k, b);
+    gravity_sum(k);
+    for (int i = 0; i < 2; i++) suspension_geometry(m, k, i);
+    point(k, RC_BODY_FRAME, m->cp, NULL, NULL, k->Jcp, NULL);
+}
+
+/* k = base (kin_positions and forces_geometry at q but for coordinate c)
+ * at q: the bodies the coordinate turns or shifts recomputed, the others
+ * kept, so the same bits as kin_positions and forces_geometry at q. */
+static void kin_update(const rc_model *m, const double *q, int c, const kin *base, kin *k)
+{
+    memcpy(k, base, sizeof *k);
+    unsigned full = m->full_mask[c], moved = m->moved_mask[c];
     for (int b = 0; b < RC_NBODY; b++) {
-        point(k, b, m->com[b], NULL, NULL, k->Jcom[b], NULL);
-        double F[2] = { 0, -m->mass[b] * m->g };
-        add_force(k->Qg, k->Jcom[b], F);
+        if (full >> b & 1) {
+            kin_body(m, q, k, b);
+        } else if (moved >> b & 1) {   /* shifted: the origin only */
+            const joint *j = &m->joint[b];
+            if (j->type == JOINT_FLOATING) {
+                k->o[b][0] = q[RC_Q_X];
+                k->o[b][1] = q[RC_Q_Z];
+            } else {
+                for (int i = 0; i < 2; i++) k->o[b][i] = k->o[j->parent][i] + k->r[b][i];
+            }
+        }
     }
+    for (int b = 0; b < RC_NBODY; b++)
+        if (full >> b & 1) body_geometry(m, k, b);
+    if (full) gravity_sum(k);
     for (int i = 0; i < 2; i++) {
         const spring_damper *sd = &m->susp[i];
-        element_geometry(k, sd, sd->upper, sd->lower, &k->el[2 * i]);
-        if (sd->separate_damper) element_geometry(k, sd, sd->damper_upper, sd->damper_lower, &k->el[2 * i + 1]);
+        if ((full | moved) >> sd->body_upper & 1 || (full | moved) >> sd->body_lower & 1) suspension_geometry(m, k, i);
     }
-    point(k, RC_BODY_FRAME, m->cp, NULL, NULL, k->Jcp, NULL);
+    if (full & 1u << RC_BODY_FRAME) point(k, RC_BODY_FRAME, m->cp, NULL, NULL, k->Jcp, NULL);
+}
+
+/* Which bodies coordinate c turns or moves in its joint (full_mask: every
+ * field of kin_body changes) and which it only shifts (moved_mask: the
+ * origin), from the kinematic tree. */
+static void setup_masks(rc_model *m)
+{
+    for (int c = 0; c < RC_NQ; c++) {
+        unsigned full = 0, moved = 0;
+        for (int b = 0; b < RC_NBODY; b++) {
+            const joint *j = &m->joint[b];
+            bool f, mv;
+            if (j->type == JOINT_FLOATING) {
+                f = c == RC_Q_PITCH;
+                mv = f || c == RC_Q_X || c == RC_Q_Z;
+            } else {
+                bool pf = full >> j->parent & 1, pm = moved >> j->parent & 1;
+                f = pf || j->coord == c;
+                mv = pf || pm || (j->type == JOINT_PRISMATIC && j->coord == c);
+            }
+            if (f) full |= 1u << b;
+            if (mv && !f) moved |= 1u << b;
+        }
+        m->full_mask[c] = full;
+        m->moved_mask[c] = moved;
+    }
 }
 
 /* Generalised forces Q(state) and velocity terms h; optional element
@@ -470,6 +552,44 @@ void rc_model_residual_loads(const rc_model *m, const rc_state *s, double *r, do
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
     load[0] = fo.tyre_load[0];
     load[1] = fo.tyre_load[1];
+}
+
+void rc_model_kin_update(const rc_model *m, const double *q, int c, const rc_kin *base, rc_kin *k)
+{
+    kin_update(m, q, c, base, k);
+}
+
+void rc_model_residual_forces_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, rc_forces *fo)
+{
+    kin_rates(m, s->qd, k);
+    double Q[RC_NQ], h[RC_NQ];
+    memset(fo, 0, sizeof *fo);
+    forces_rates(m, s, k, Q, h, fo);
+    for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+}
+
+void rc_model_mass_matrix_kin(const rc_model *m, const rc_kin *k, double *M)
+{
+    mass_matrix(m, k, M);
+}
+
+void rc_model_point_kin(const rc_model *m, const rc_kin *k, rc_body_id b, rc_vec2 design, double pos[2], double *J)
+{
+    double p[2] = { design.x - m->origin[b][0], design.z - m->origin[b][1] };
+    double Jp[2][RC_NQ];
+    point(k, (int)b, p, pos, NULL, Jp, NULL);
+    if (J) memcpy(J, Jp, sizeof Jp);
+}
+
+rc_model_cache *rc_model_cache_take(const rc_model *m)
+{
+    return atomic_exchange(&((rc_model *)m)->cache, NULL);
+}
+
+void rc_model_cache_put(const rc_model *m, rc_model_cache *c)
+{
+    rc_model_cache *none = NULL;
+    if (c && !atomic_compare_exchange_strong(&((rc_model *)m)->cache, &none, c)) c->destroy(c);
 }
 
 /* Cholesky factorisation and solve of the n×n SPD matrix A (overwritten) for b. */
@@ -694,6 +814,8 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     setup_joints(m, up);
     setup_bodies(m);
     setup_suspension_mounts(m, up);
+    setup_masks(m);
+    atomic_init(&m->cache, NULL);
     rc_status st = setup_spring(&m->susp[RC_FRONT], &v->front);
     if (st == RC_OK) st = setup_spring(&m->susp[RC_REAR], &v->rear);
     if (st != RC_OK) { rc_model_destroy(m); return st; }
@@ -707,6 +829,8 @@ void rc_model_destroy(rc_model *m)
     for (int i = 0; i < 2; i++) {
         if (m->susp[i].curve) gsl_interp_free(m->susp[i].curve);
     }
+    rc_model_cache *c = atomic_load(&m->cache);
+    if (c) c->destroy(c);
     free(m);
 }
 

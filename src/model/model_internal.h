@@ -31,6 +31,7 @@ typedef struct rc_kin {
     double rd[RC_NBODY][2], prd[RC_NBODY][2]; /* prismatic: the world direction, its quarter turn */
     double Jcom[RC_NBODY][2][RC_NQ]; /* Jacobians of the centres of mass */
     double Qg[RC_NQ];                /* generalised forces of gravity */
+    double Qgb[RC_NBODY][RC_NQ];     /* each body's term of Qg */
     rc_kin_element el[4];            /* front spring, its damper line, rear spring, its damper line */
     double Jcp[2][RC_NQ];            /* Jacobian of the aerodynamic centre */
 } rc_kin;
@@ -42,5 +43,26 @@ void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k);
 /* rc_model_residual_loads at s, whose q is the one of k: the same bits, the
  * kinematics of the positions not done again (k's rate fields are scratch). */
 void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2]);
+
+/* k = base (rc_model_kin_positions at q but for coordinate c) at q: only
+ * what coordinate c changes recomputed, the same bits as
+ * rc_model_kin_positions at q. */
+void rc_model_kin_update(const rc_model *m, const double *q, int c, const rc_kin *base, rc_kin *k);
+/* The residual (no accelerations) and rc_model_forces at s, whose q is the
+ * one of k: the same bits as the two calls (k's rate fields are scratch). */
+void rc_model_residual_forces_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, rc_forces *fo);
+/* rc_model_mass_matrix and rc_model_point at the q of k. */
+void rc_model_mass_matrix_kin(const rc_model *m, const rc_kin *k, double *M);
+void rc_model_point_kin(const rc_model *m, const rc_kin *k, rc_body_id b, rc_vec2 design, double pos[2], double *J);
+
+/* Scratch memory a solver keeps with a model between calls (the trim's GSL
+ * solver): one slot, thread-safe. take: the kept one or NULL (then the
+ * caller makes its own); put: kept, or destroyed when the slot is taken
+ * meanwhile (another thread) or at rc_model_destroy. */
+typedef struct rc_model_cache {
+    void (*destroy)(struct rc_model_cache *c);
+} rc_model_cache;
+rc_model_cache *rc_model_cache_take(const rc_model *m);
+void rc_model_cache_put(const rc_model *m, rc_model_cache *c);
 
 #endif

@@ -4,9 +4,12 @@
  * the drive torque; GSL's scaled hybrid (Powell) solver. */
 #include "ridecomfort/trim.h"
 
+#include "model_internal.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multiroots.h>
@@ -23,7 +26,13 @@ typedef struct {
     double full[NU];        /* all unknowns; inactive ones keep their guess */
     int unknown[NU], nu;    /* active unknowns */
     int equation[RC_NQ], ne;/* active equations */
+    bool have_base;         /* base: the kinematics of the coordinates of base_u */
+    double base_u[NU];
+    rc_kin base, scratch;
 } trim_ctx;
+
+/* The coordinate of each unknown; -1: a rate or the torque, which move no body. */
+static const int coord_of[NU] = { RC_Q_Z, RC_Q_PITCH, RC_Q_SWINGARM, RC_Q_FORK, -1, -1, -1 };
 
 static void unpack_full(const trim_ctx *c, const double *u, rc_state *s)
 {
@@ -38,21 +47,43 @@ static void unpack_full(const trim_ctx *c, const double *u, rc_state *s)
     s->drive_torque = u[U_TORQUE];
 }
 
-static void unpack(const trim_ctx *c, const gsl_vector *x, rc_state *s)
+static bool same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* The kinematics of the coordinates of u (state s): the base's when u has
+ * its coordinates, the base's with one coordinate recomputed when it differs
+ * in one, else made again as the new base. The same bits every way. */
+static rc_kin *kin_at(trim_ctx *c, const double *u, const rc_state *s)
 {
-    double u[NU];
-    memcpy(u, c->full, sizeof u);
-    for (int i = 0; i < c->nu; i++) u[c->unknown[i]] = gsl_vector_get(x, (size_t)i);
-    unpack_full(c, u, s);
+    int moved = -1, n = 0;
+    for (int j = 0; j < NU && c->have_base; j++)
+        if (coord_of[j] >= 0 && !same_bits(u[j], c->base_u[j])) { moved = j; n++; }
+    if (!c->have_base || n > 1) {
+        rc_model_kin_positions(c->m, s->q, &c->base);
+        memcpy(c->base_u, u, sizeof c->base_u);
+        c->have_base = true;
+        return &c->base;
+    }
+    if (n == 0) return &c->base;
+    rc_model_kin_update(c->m, s->q, coord_of[moved], &c->base, &c->scratch);
+    return &c->scratch;
+}
+
+/* rc_model_residual (no accelerations) at the unknowns u, the same bits. */
+static void residual_at(trim_ctx *c, const double *u, double r[RC_NQ])
+{
+    rc_state s;
+    unpack_full(c, u, &s);
+    double load[2];
+    rc_model_residual_loads_kin(c->m, &s, kin_at(c, u, &s), r, load);
 }
 
 static int residual(const gsl_vector *x, void *params, gsl_vector *f)
 {
-    const trim_ctx *c = params;
-    rc_state s;
-    unpack(c, x, &s);
-    double r[RC_NQ];
-    rc_model_residual(c->m, &s, NULL, r);
+    trim_ctx *c = params;
+    double u[NU], r[RC_NQ];
+    memcpy(u, c->full, sizeof u);
+    for (int i = 0; i < c->nu; i++) u[c->unknown[i]] = gsl_vector_get(x, (size_t)i);
+    residual_at(c, u, r);
     for (int i = 0; i < c->ne; i++) {
         double ri = r[c->equation[i]];
         if (!isfinite(ri)) return GSL_EBADFUNC;
@@ -66,17 +97,17 @@ static int residual(const gsl_vector *x, void *params, gsl_vector *f)
 static void find_structure(trim_ctx *c)
 {
     double J[RC_NQ][NU];
+    rc_state s0;
+    unpack_full(c, c->full, &s0);
+    kin_at(c, c->full, &s0); /* the base for the differences and the solver's first evaluation */
     for (int j = 0; j < NU; j++) {
         double u[NU], rp[RC_NQ], rm[RC_NQ];
         double h = 1e-6 * fmax(1.0, fabs(c->full[j]));
-        rc_state s;
         memcpy(u, c->full, sizeof u);
         u[j] += h;
-        unpack_full(c, u, &s);
-        rc_model_residual(c->m, &s, NULL, rp);
+        residual_at(c, u, rp);
         u[j] -= 2 * h;
-        unpack_full(c, u, &s);
-        rc_model_residual(c->m, &s, NULL, rm);
+        residual_at(c, u, rm);
         for (int i = 0; i < RC_NQ; i++) J[i][j] = rp[i] - rm[i];
     }
     c->nu = c->ne = 0;
@@ -99,16 +130,50 @@ static double max_abs(const gsl_vector *f)
     return mx;
 }
 
+/* The solver and its start vector for n unknowns, kept with the model
+ * between solves (gsl_multiroot_fsolver_set initialises all of its state). */
+typedef struct {
+    rc_model_cache base;
+    size_t n;
+    gsl_multiroot_fsolver *s;
+    gsl_vector *u;
+} solver_cache;
+
+static void solver_cache_destroy(rc_model_cache *p)
+{
+    solver_cache *sc = (solver_cache *)p;
+    gsl_multiroot_fsolver_free(sc->s);
+    gsl_vector_free(sc->u);
+    free(sc);
+}
+
+/* The model's kept solver for n unknowns, or a new one; NULL: no memory. */
+static solver_cache *solver_get(const rc_model *m, size_t n)
+{
+    solver_cache *sc = (solver_cache *)rc_model_cache_take(m);
+    if (sc && sc->n == n) return sc;
+    if (sc) solver_cache_destroy(&sc->base);
+    sc = calloc(1, sizeof *sc);
+    if (!sc) return NULL;
+    sc->base.destroy = solver_cache_destroy;
+    sc->n = n;
+    sc->u = gsl_vector_calloc(n);
+    sc->s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
+    if (!sc->u || !sc->s) { solver_cache_destroy(&sc->base); return NULL; }
+    return sc;
+}
+
 /* One solve from the initial guess in c->full. */
 static int solve_from(trim_ctx *c, double tol, int *iters)
 {
     find_structure(c);
     if (c->nu != c->ne || c->nu == 0) return GSL_EINVAL;
     const size_t n = (size_t)c->nu;
-    gsl_vector *u = gsl_vector_calloc(n);
     gsl_multiroot_function fn = { residual, n, c };
-    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
-    if (!u || !s) { gsl_vector_free(u); gsl_multiroot_fsolver_free(s); return GSL_ENOMEM; }
+    solver_cache *sc = solver_get(c->m, n);
+    if (!sc) return GSL_ENOMEM;
+    gsl_vector *u = sc->u;
+    gsl_multiroot_fsolver *s = sc->s;
     for (int i = 0; i < c->nu; i++) gsl_vector_set(u, (size_t)i, c->full[c->unknown[i]]);
     int status = gsl_multiroot_fsolver_set(s, &fn, u);
     int it = 0;
@@ -122,8 +187,7 @@ static int solve_from(trim_ctx *c, double tol, int *iters)
     if (ok)
         for (int i = 0; i < c->nu; i++) c->full[c->unknown[i]] = gsl_vector_get(s->x, (size_t)i);
     *iters = it;
-    gsl_multiroot_fsolver_free(s);
-    gsl_vector_free(u);
+    rc_model_cache_put(c->m, &sc->base);
     return ok ? GSL_SUCCESS : GSL_EMAXITER;
 }
 
@@ -235,14 +299,16 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     }
     unpack_full(&c, c.full, &out->state);
     out->iterations = iters;
+    /* residual, forces and contact points from one kinematics (the same bits
+     * as rc_model_residual, rc_model_forces and rc_model_point) */
     double r[RC_NQ];
-    rc_model_residual(m, &out->state, NULL, r);
+    rc_kin *k = kin_at(&c, c.full, &out->state);
+    rc_model_residual_forces_kin(m, &out->state, k, r, &out->forces);
     for (int i = 0; i < RC_NQ; i++) out->residual = fmax(out->residual, fabs(r[i]));
-    rc_model_forces(m, &out->state, &out->forces);
     double pf[2], pr[2];
     rc_vec2 fa = rc_vehicle_front_axle(v), ra = { 0, v->rear_wheel.radius };
-    rc_model_point(m, RC_BODY_FRONT_WHEEL, fa, out->state.q, pf, NULL);
-    rc_model_point(m, RC_BODY_REAR_WHEEL, ra, out->state.q, pr, NULL);
+    rc_model_point_kin(m, k, RC_BODY_FRONT_WHEEL, fa, pf, NULL);
+    rc_model_point_kin(m, k, RC_BODY_REAR_WHEEL, ra, pr, NULL);
     out->wheelbase = pf[0] - pr[0];
     return check_contacts(v, speed, out);
 }
