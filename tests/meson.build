@@ -8,9 +8,12 @@ if valgrind.found()
   # animations of 8 frames a loop (RC_TEST_FRAMES, honoured by cli.sh): a report's
   # 4 x 48 llvmpipe frames take most of an hour under memcheck; report-missions
   # renders each shipped mission alone, all together and the user-written one
-  # instead of every subset (RC_TEST_MISSION_SUBSETS, report_missions.py)
+  # instead of every subset (RC_TEST_MISSION_SUBSETS, report_missions.py); the
+  # unit test simulate cuts its rides to 16 s of record (RC_TEST_SIM_SECONDS,
+  # test_simulate.c: 46 s of integration are about an hour under memcheck) and
+  # does not apply the checks of statistics tuned for the long records
   add_test_setup('valgrind', exe_wrapper : [find_program('valgrind-wrap.sh')], timeout_multiplier : 30,
-    env : {'RC_TEST_FRAMES' : '8', 'RC_TEST_MISSION_SUBSETS' : 'few'})
+    env : {'RC_TEST_FRAMES' : '8', 'RC_TEST_MISSION_SUBSETS' : 'few', 'RC_TEST_SIM_SECONDS' : '16'})
 endif
 
 foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'road', 'frf', 'mission', 'analysis', 'plot', 'anim', 'forced', 'rig', 'ride', 'simulate']

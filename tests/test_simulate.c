@@ -10,6 +10,25 @@
 #include "ridecomfort/frf.h"
 #include "ridecomfort/ride.h"
 
+/* RC_TEST_SIM_SECONDS=S (set only by `meson test --setup valgrind`, where the
+ * 46 s of integration take about an hour under memcheck): every ride of the
+ * statistical tests (rc_ride: Welch PSDs, speed control, replay, friction and
+ * stop journeys) longer than S s is cut to S s of record, the same code paths
+ * on a shorter journey. The checks of a statistic whose tolerance was set for
+ * the long record (PSD ratios, Monte Carlo error, KS, the asymmetric damper's
+ * mean shift, the stop's peak-penetration ratio) are then
+ * counted and not applied (STAT); every other check is. The normal suite runs
+ * the full durations and applies every check. */
+static double short_s;
+static int stat_skipped;
+
+static double ride_s(double d)
+{
+    return short_s > 0 && d > short_s ? short_s : d;
+}
+
+#define STAT(check) do { if (short_s > 0) stat_skipped++; else { check; } } while (0)
+
 static rc_model *load(const char *name, rc_vehicle *v)
 {
     char path[512];
@@ -117,7 +136,7 @@ static void test_linear_psd(const rc_model *m)
     const double dur[2] = { 60, 240 }, tol[2] = { 0.10, 0.05 };
     for (int k = 0; k < 2; k++) {
         rc_ride_options o = rc_ride_defaults();
-        o.duration = dur[k];
+        o.duration = ride_s(dur[k]);
         o.linear_elements = true;
         rc_ride_result *r;
         char why[256];
@@ -142,16 +161,16 @@ static void test_linear_psd(const rc_model *m)
         fprintf(stderr, "constant 20 m/s, %g s: 1-15 Hz simulated / expected Welch x %.4f z %.4f, x 1-2 Hz %.4f "
                 "(%.4f of the PSD itself), rms log ratio %.4f, I time %.4f frequency %.4f\n", dur[k], q[0], q[1], q12,
                 band_e(r, e, 0, 1, 2, true) / band(r, 0, 1, 2, false), rms[k], r->I_time, r->I_frequency);
-        CHECK_NEAR(q[0], 1, tol[k], 0);
-        CHECK_NEAR(q[1], 1, tol[k], 0);
-        if (k == 1) CHECK_NEAR(q12, 1, 0.20, 0);
+        STAT(CHECK_NEAR(q[0], 1, tol[k], 0));
+        STAT(CHECK_NEAR(q[1], 1, tol[k], 0));
+        if (k == 1) STAT(CHECK_NEAR(q12, 1, 0.20, 0));
         I_t = r->I_time;
         I_f = r->I_frequency;
         free(e);
         rc_ride_result_destroy(r);
     }
-    CHECK(rms[0] / rms[1] > 1.5, "Monte Carlo error 60 s %g, 240 s %g", rms[0], rms[1]);
-    CHECK_NEAR(I_t, I_f, 0.05, 0);
+    STAT(CHECK(rms[0] / rms[1] > 1.5, "Monte Carlo error 60 s %g, 240 s %g", rms[0], rms[1]));
+    STAT(CHECK_NEAR(I_t, I_f, 0.05, 0));
 }
 
 /* Same seed: byte-identical histories; another seed: different. */
@@ -484,7 +503,7 @@ static void test_damper_curve(void)
 static rc_ride_result *ride_linear(const rc_model *m, const rc_mission *ms, double duration, double lambda_min)
 {
     rc_ride_options o = rc_ride_defaults();
-    o.duration = duration;
+    o.duration = ride_s(duration);
     o.linear_elements = true;
     o.road.lambda_min = lambda_min;
     rc_ride_result *r;
@@ -560,12 +579,12 @@ static void test_default_run(const rc_model *m)
     for (int a = 0; a < 2; a++) {
         double q = band(r, a, 1, 15.01, true) / band(r, a, 1, 15.01, false);
         fprintf(stderr, "default run, saddle %c: 1-15 Hz %.3f", a ? 'z' : 'x', q);
-        CHECK_NEAR(q, 1, 0.15, 0);
+        STAT(CHECK_NEAR(q, 1, 0.15, 0));
         for (int k = 0; k < 4; k++) {
             double b = band(r, a, lo[k], hi[k], true) / band(r, a, lo[k], hi[k], false);
             fprintf(stderr, ", %g-%g Hz %.3f", lo[k], hi[k], b);
-            if (k < 3) CHECK_NEAR(b, 1, 0.30, 0);
-            else if (a == 1) CHECK_NEAR(b, 1, 0.50, 0);
+            if (k < 3) STAT(CHECK_NEAR(b, 1, 0.30, 0));
+            else if (a == 1) STAT(CHECK_NEAR(b, 1, 0.50, 0));
         }
         fprintf(stderr, "\n");
     }
@@ -575,11 +594,11 @@ static void test_default_run(const rc_model *m)
     fprintf(stderr, "default run, x 1-2 Hz: speed history alone %.4f of the linear PSD (z %.4g), road run minus it "
             "%.4f; flat x power %.4g against a_ref's 4 s Welch %.4g and whole-record %.4g (m/s^2)^2\n",
             hx / fd_x, hz / band(r, 1, 1, 2, false), excess, hx * r->df, w4, whole);
-    CHECK_NEAR(excess, 1, 0.50, 0);
-    CHECK(hx / fd_x > 0.5, "the speed history's x PSD on 1-2 Hz %g of the linear one", hx / fd_x);
-    CHECK(hz / band(r, 1, 1, 2, false) < 0.01, "the speed history's z PSD on 1-2 Hz");
-    CHECK_NEAR(hx * r->df, w4, 0.30, 0);
-    CHECK(whole < 1e-2 * w4, "a_ref's own 1-2 Hz power %g against the 4 s Welch %g", whole, w4);
+    STAT(CHECK_NEAR(excess, 1, 0.50, 0));
+    STAT(CHECK(hx / fd_x > 0.5, "the speed history's x PSD on 1-2 Hz %g of the linear one", hx / fd_x));
+    STAT(CHECK(hz / band(r, 1, 1, 2, false) < 0.01, "the speed history's z PSD on 1-2 Hz"));
+    STAT(CHECK_NEAR(hx * r->df, w4, 0.30, 0));
+    STAT(CHECK(whole < 1e-2 * w4, "a_ref's own 1-2 Hz power %g against the 4 s Welch %g", whole, w4));
     rc_ride_result_destroy(r);
     rc_ride_result_destroy(flat);
 }
@@ -604,10 +623,10 @@ static void test_low_speed_band(const rc_model *m)
         fprintf(stderr, "5-8 m/s, shortest wavelength %g m: z 8-15 Hz ratio %.4g, band to %.3g Hz at 5 m/s\n",
                 lambda[k], q, r->profile->omega_max * ms.speed.vmin);
         if (k == 0) {
-            CHECK_NEAR(q, 1, 0.20, 0);
+            STAT(CHECK_NEAR(q, 1, 0.20, 0));
             CHECK(r->profile->omega_max * ms.speed.vmin >= 20 - 1e-9, "band %g Hz", r->profile->omega_max * 5);
         } else {
-            CHECK(q < 0.5, "1 m band: ratio %g", q);
+            STAT(CHECK(q < 0.5, "1 m band: ratio %g", q));
         }
         rc_ride_result_destroy(r);
     }
@@ -640,7 +659,7 @@ static void test_speed_control(const rc_model *m)
     const double dur[2] = { 20, 60 };
     for (int k = 0; k < 2; k++) {
         rc_ride_options o = rc_ride_defaults();
-        o.duration = dur[k];
+        o.duration = ride_s(dur[k]);
         o.frequency_domain = false;
         rc_ride_result *r;
         char why[256];
@@ -704,7 +723,7 @@ static rc_ride_result *ride_vehicle(const rc_vehicle *v, const char *road, doubl
     rc_road_from_class(road, &ms.road);
     ms.road.S0 *= scale;
     rc_ride_options o = rc_ride_defaults();
-    o.duration = dur;
+    o.duration = ride_s(dur);
     o.linear_elements = linear;
     o.frequency_domain = false;
     rc_ride_result *r = NULL;
@@ -914,7 +933,7 @@ static void test_asymmetric_damper(void)
     fprintf(stderr, "asymmetric fork damper: mean travel %.5g against %.5g m: shift %.4g m, closed form %.4g m "
             "(<f_d> %.4g N), travel %.4g to %.4g m\n", ma, mb, ma - mb, want, fd, a->travel_min[0], a->travel_max[0]);
     CHECK(want > 0 && ma - mb > 0, "the fork should pack down: shift %g, expected %g", ma - mb, want);
-    CHECK_NEAR(ma - mb, want, 0.05, 0);
+    STAT(CHECK_NEAR(ma - mb, want, 0.05, 0));
     rc_ride_result_destroy(a);
     rc_ride_result_destroy(b);
 }
@@ -952,7 +971,7 @@ static void test_bump_stop(void)
     CHECK(pen > 0, "the stop did not engage (%g)", pen);
     CHECK(v.front.bumper_stiffness * pen <= 1.5 * load_max, "stop force %g, peak load %g",
           v.front.bumper_stiffness * pen, load_max);
-    CHECK(pen_free > 1.5 * pen, "without the stop %g, with %g", pen_free, pen);
+    STAT(CHECK(pen_free > 1.5 * pen, "without the stop %g, with %g", pen_free, pen));
     rc_ride_result_destroy(a);
     rc_ride_result_destroy(b);
 }
@@ -1012,7 +1031,7 @@ static void test_replay(const rc_model *m)
     rc_diag_list_clear(&dl);
     CHECK(st == RC_OK && g2.n == 0 && !g2.t, "untimed log: %s, %d samples", rc_status_str(st), g2.n);
     rc_ride_options o = rc_ride_defaults();
-    o.duration = 60;
+    o.duration = ride_s(60);
     o.replay = &g;
     rc_ride_result *r;
     char why[256];
@@ -1038,7 +1057,7 @@ static void test_replay(const rc_model *m)
     fprintf(stderr, "replay: max |v - v_log| %.4f m/s, KS to the log %.4f, to the mission histogram %.4f\n",
             dev, ks, r->ks_distance);
     CHECK(dev < 0.35, "deviation %g m/s", dev);
-    CHECK(ks < 0.03, "KS %g", ks);
+    STAT(CHECK(ks < 0.03, "KS %g", ks));
     free(v);
     free(lv);
     rc_ride_result_destroy(r);
@@ -1062,6 +1081,8 @@ static void test_replay(const rc_model *m)
 
 int main(void)
 {
+    const char *ss = getenv("RC_TEST_SIM_SECONDS");
+    short_s = ss ? atof(ss) : 0;
     test_damper_curve();
     test_friction_force();
     test_friction_small_amplitude();
@@ -1084,5 +1105,8 @@ int main(void)
     test_speed_control(m);
     test_replay(m);
     rc_model_destroy(m);
+    if (short_s > 0)
+        fprintf(stderr, "RC_TEST_SIM_SECONDS=%g: rides cut to %g s, %d statistical check(s) of the long records not "
+                "applied\n", short_s, short_s, stat_skipped);
     return CHECK_DONE();
 }

@@ -10,7 +10,9 @@
 # by tests/valgrind.supp (each entry with its reason).
 # RC_TEST_FRAMES (set by the setup) makes the drivers render short animation
 # loops, RC_TEST_MISSION_SUBSETS=few makes report-missions run fewer mission
-# sets; what they check of each run is unchanged.
+# sets, RC_TEST_SIM_SECONDS makes test_simulate cut its rides (and leave out
+# the checks of statistics tuned for the long records, see test_simulate.c);
+# what they check of each run is otherwise unchanged.
 here=$(cd "$(dirname "$0")" && pwd)
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite --suppressions=$here/valgrind.supp"
 case $(basename "$1") in
