@@ -124,18 +124,22 @@ for k, (args, msg) in enumerate(cases):
     if os.path.exists(o):
         fail(f"optimize {' '.join(args)}: {o} written on invalid input")
 
-# the work estimate before any design: the start and up to min(--max-evaluations, (N + 1) x
-# (iterations + 1) + iterations x (N + 2)) designs of the engine (each 401 frequency points x
-# (1 + 1 mission) terms, analysis.h): --max-iterations 100000 and --max-evaluations 1000000 with
-# one parameter is 1 + 500002 designs, 4e8 terms, beyond RC_WORK_LIMIT 5e7: status 2, nothing written
+# the work estimate before any design: the start and up to min(--max-evaluations, scan + (1 +
+# --starts) x ((N + 1) x (iterations + 1) + iterations x (N + 2))) designs of the engine for one
+# parameter (each 401 frequency points x (1 + 1 mission) terms, analysis.h): --max-iterations
+# 100000 with --starts 0 (no scan) is 1 + 500002 designs, 4e8 terms, beyond RC_WORK_LIMIT 5e7:
+# status 2, nothing written; with the default 3 starts, 17 + 4 x 500002 designs, above
+# --max-evaluations 1000000: 1 + 1000000
 o = os.path.join(tmp, "large")
 large = ["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@urban", "--max-iterations", "100000",
          "--max-evaluations", "1000000"]
-p = run(["optimize"] + base + [o] + large)
-if p.returncode != 2 or "--allow-large" not in p.stderr or "500003 designs" not in p.stderr:
-    fail(f"optimize over the work limit: status {p.returncode}, expected 2 naming --allow-large: {p.stderr.strip()}")
-if os.path.exists(o):
-    fail("optimize over the work limit: output written")
+for extra, designs in ((["--starts", "0"], "500003 designs"), ([], "1000001 designs")):
+    p = run(["optimize"] + base + [o] + large + extra)
+    if p.returncode != 2 or "--allow-large" not in p.stderr or designs not in p.stderr:
+        fail(f"optimize over the work limit {extra}: status {p.returncode}, expected 2 naming --allow-large and "
+             f"{designs}: {p.stderr.strip()}")
+    if os.path.exists(o):
+        fail("optimize over the work limit: output written")
 # --allow-large lifts it (the search converges long before the iteration limit)
 p = run(["optimize"] + base + [o] + large + ["--allow-large", "--tolerance", "1e-3"])
 if p.returncode != 0 or not os.path.exists(os.path.join(o, "optimum.yaml")):

@@ -120,6 +120,10 @@ test('optimize', executable('test_optimize', 'test_optimize.c', c_args : test_ar
     dependencies : [ridecomfort_dep], include_directories : pub_inc),
   suite : 'unit', timeout : 120)
 
+# Built, not run: `./build/tests/optimize_study` prints the README's optimize study
+executable('optimize_study', 'optimize_study.c', c_args : test_args,
+  dependencies : [ridecomfort_dep], include_directories : pub_inc)
+
 test('optimize-cli', find_program('python3'),
   args : [files('check_optimize.py'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)

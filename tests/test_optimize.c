@@ -65,6 +65,7 @@ typedef struct {
     double step[2];   /* the grid spacing of each parameter */
     double best[2], f_best;
     int feasible;     /* feasible grid points */
+    int failed;       /* grid points without results */
 } sweep;
 
 static void fine_sweep(const rc_opt_context *c, const rc_opt_problem *p, int n, sweep *w)
@@ -75,7 +76,8 @@ static void fine_sweep(const rc_opt_context *c, const rc_opt_problem *p, int n, 
         for (int j = 0; j < n; j++) {
             double x[2] = { p->param[0].lo + w->step[0] * i, p->param[1].lo + w->step[1] * j };
             rc_opt_eval e;
-            CHECK(rc_opt_evaluate(c, p, x, &e, NULL) == RC_OK && e.status == RC_OK, "sweep point %g, %g", x[0], x[1]);
+            CHECK(rc_opt_evaluate(c, p, x, &e, NULL) == RC_OK, "sweep point %g, %g", x[0], x[1]);
+            if (e.status != RC_OK) { w->failed++; continue; }  /* no trim, or a mode gone */
             if (e.violation != 0) continue;
             w->feasible++;
             if (e.objective < w->f_best) {
@@ -205,6 +207,66 @@ static void rear_suspension(const rc_opt_context *c)
     check_constrained("sag limit, coarse runs", &r, &w);
 }
 
+/* Active constraints of other kinds, each against a 41 x 41 sweep computed here (the README's
+ * study, tests/optimize_study.c, has them with the four paper missions; the objective and
+ * constraints below are urban or vehicle results, so the same numbers):
+ *  - bounce frequency at least 2.5 Hz over rider mass 50-110 kg x rear stiffness 8-24 kN/m:
+ *    a heavier rider and a softer spring lower I0 and the frequency; along the limit two
+ *    local optima, at 110 kg (I0 226.55) and at 93.5 kg on the 8 kN/m bound (219.06). Without
+ *    the scan's starts the search from the file's design ends at the first (measured before:
+ *    226.55, 11 and 21 spacings from the sweep's best, iteration limit reached);
+ *  - bounce damping ratio at least 0.2 over front x rear damping: the unconstrained optimum
+ *    (316, 806 N s/m) has 0.14, the optimum lies on the curved limit inside the box. From the
+ *    file's design, and from 4/6 and 1/6 of the ranges (806.67, 500 N s/m; one of a 5 x 5 grid
+ *    of starts), where the search without the boundary search and the scan stopped short along
+ *    the limit (measured before: 509.9, 799.2 N s/m, I0 257.42, 3.4 spacings from the sweep's
+ *    best);
+ *  - front adhesion index at most 0.435 over front damping x front stiffness: a small
+ *    feasible island (103 of 1681 grid points), the optimum on its edge at the stiffness
+ *    bound. */
+static void check_active(const char *what, const rc_opt_result *r, const sweep *w, const rc_opt_constraint *k)
+{
+    double v = r->best.con_value[0];
+    CHECK(r->best.status == RC_OK && r->best.violation == 0 && (k->op == RC_CON_LE ? v <= k->bound : v >= k->bound),
+          "%s: constraint %s %.12g against %g", what, k->result, v, k->bound);
+    /* active: within 1e-6 relative of its limit */
+    CHECK_NEAR(v, k->bound, 1e-6, 0);
+    check_against_sweep(what, r, w);
+}
+
+static void other_constraints(const rc_opt_context *c)
+{
+    static const struct {
+        const char *what, *a, *b;
+        double alo, ahi, blo, bhi, x0a, x0b;
+        rc_opt_constraint con;
+    } cases[] = {
+        { "bounce frequency >= 2.5 Hz", "bodies.rider.mass", "suspension.rear.stiffness", 50, 110, 8000, 24000, 75,
+          16000, { "modes.bounce.frequency_hz", -1, RC_CON_GE, 2.5 } },
+        { "bounce damping ratio >= 0.2", "suspension.front.damping", "suspension.rear.damping", 20, 1200, 300, 1500,
+          750, 1350, { "modes.bounce.damping_ratio", -1, RC_CON_GE, 0.2 } },
+        { "bounce damping ratio >= 0.2, from 806.67, 500", "suspension.front.damping", "suspension.rear.damping", 20,
+          1200, 300, 1500, 20 + 1180.0 * 4 / 6, 300 + 1200.0 / 6, { "modes.bounce.damping_ratio", -1, RC_CON_GE, 0.2 } },
+        { "front adhesion <= 0.435", "suspension.front.damping", "suspension.front.stiffness", 100, 1500, 8000, 30000,
+          750, 17650, { "adhesion_index.front", 0, RC_CON_LE, 0.435 } },
+    };
+    sweep w;
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        rc_opt_problem p = problem(cases[k].a, cases[k].alo, cases[k].ahi, cases[k].b, cases[k].blo, cases[k].bhi);
+        p.n_constraints = 1;
+        p.con[0] = cases[k].con;
+        /* the same problem from another start: the same sweep */
+        if (k == 0 || strcmp(cases[k].a, cases[k - 1].a) || strcmp(cases[k].b, cases[k - 1].b) ||
+            strcmp(cases[k].con.result, cases[k - 1].con.result))
+            fine_sweep(c, &p, 41, &w);
+        /* the constraint is active: part of the box is infeasible */
+        CHECK(w.feasible > 0 && w.feasible + w.failed < 41 * 41, "%s: %d feasible grid points", cases[k].what, w.feasible);
+        rc_opt_result r;
+        optimize(c, &p, cases[k].x0a, cases[k].x0b, &r);
+        check_active(cases[k].what, &r, &w, &p.con[0]);
+    }
+}
+
 int main(void)
 {
     rc_vehicle_source *src = NULL;
@@ -228,6 +290,7 @@ int main(void)
     check_engine(&c, &p, study, ws);
     interior(&c);
     rear_suspension(&c);
+    other_constraints(&c);
 
     /* bad input: an unknown path is an input error with its diagnostic */
     rc_opt_problem bad = p;

@@ -13,7 +13,7 @@ ridecomfort-optimize - Nelder-Mead search for the best design within bounds and 
 
 Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints by an extreme barrier: DIR/optimum.yaml (a variant that extends the input), optimum.json, path.csv, convergence.{pdf,svg,png,csv} and DIR/compare/ (compare of the optimum against the input).
 
-Stopping rule: each simplex run starts a fresh simplex at the best design found so far, its first step *--initial-step* of each parameter's range, and ends when the simplex size (in the bounded coordinates) is below *--tolerance*. The search restarts until a run finds no better design (converged), or stops, not converged, at *--max-iterations* simplex iterations (over all runs) or *--max-evaluations* designs. The same inputs give the same designs and the same output bytes.
+A local search from the file's design, then a scan of the box (a grid of 17, 9 x 9 or 5 x 5 x 5 designs for 1, 2, 3 parameters, 32 N Halton points beyond) and a local search from each of its best *--starts* local minima. Stopping rule of a local search: rounds of a fresh simplex at its best design, its first step *--initial-step* of each parameter's range, ending when the simplex size (in the bounded coordinates) is below *--tolerance*, followed, when a constraint is active there, by a simplex along that constraint's boundary (each design projected onto it by solving for one parameter); rounds repeat until one finds no better design (converged), or stop, not converged, at *--max-iterations* simplex iterations (of that local search) or *--max-evaluations* designs (in all). The same inputs give the same designs and the same output bytes.
 
 # OPTIONS
 
@@ -30,7 +30,10 @@ Stopping rule: each simplex run starts a fresh simplex at the best design found 
 	output directory (created)
 
 *--max-iterations* _N_
-	simplex iterations at most, over all restarts (default: 400)
+	simplex iterations at most in each local search (over its restarts and boundary searches) (default: 400)
+
+*--starts* _N_
+	local searches from the best local minima of the scan after the one from the file's design (0: no scan), 0 to 8 (default: 3)
 
 *--max-evaluations* _N_
 	designs evaluated at most, the start besides (default: 2000)

@@ -28,7 +28,7 @@ typedef struct {
     int n_constraints;
     const char *missions[MAX_MISSIONS];
     int n_missions;
-    int max_iterations, max_evaluations;
+    int max_iterations, max_evaluations, starts;
     double tolerance, initial_step, speed, dpi;
     bool allow_large;
 } optimize_options;
@@ -75,7 +75,7 @@ static void record(void *user, const rc_opt_eval *e)
 
 static int parse(int argc, char **argv, optimize_options *o)
 {
-    *o = (optimize_options){ .max_iterations = 400, .max_evaluations = 2000, .tolerance = 1e-5, .initial_step = 0.25,
+    *o = (optimize_options){ .max_iterations = 400, .max_evaluations = 2000, .starts = 3, .tolerance = 1e-5, .initial_step = 0.25,
                              .speed = 20, .dpi = 150 };
     const rc_cli_option opts[] = {
         { .name = "vary", .type = RC_OPT_STRINGS, .to.str = o->vary, .metavar = "PATH=LO:HI",
@@ -91,7 +91,11 @@ static int parse(int argc, char **argv, optimize_options *o)
         { .name = "output", .short_name = 'o', .type = RC_OPT_STRING, .to.str = &o->dir, .metavar = "DIR",
           .help = "output directory (created)" },
         { .name = "max-iterations", .type = RC_OPT_INT, .to.i = &o->max_iterations, .metavar = "N", .def = "400",
-          .help = "simplex iterations at most, over all restarts", .min = 1, .max = 100000 },
+          .help = "simplex iterations at most in each local search (over its restarts and boundary searches)", .min = 1,
+          .max = 100000 },
+        { .name = "starts", .type = RC_OPT_INT, .to.i = &o->starts, .metavar = "N", .def = "3",
+          .help = "local searches from the best local minima of the scan after the one from the file's design "
+                  "(0: no scan)", .min = 0, .max = RC_OPT_MAX_STARTS },
         { .name = "max-evaluations", .type = RC_OPT_INT, .to.i = &o->max_evaluations, .metavar = "N", .def = "2000",
           .help = "designs evaluated at most (the start besides)", .min = 1, .max = 10000000 },
         { .name = "tolerance", .type = RC_OPT_NUMBER, .to.num = &o->tolerance, .metavar = "T", .def = "1e-5",
@@ -113,10 +117,11 @@ static int parse(int argc, char **argv, optimize_options *o)
         "Nelder-Mead simplex (GSL) over the varied keys within their bounds, constraints by an extreme\n"
         "barrier: DIR/optimum.yaml (a variant that extends the input), optimum.json, path.csv,\n"
         "convergence.{pdf,svg,png,csv} and DIR/compare/ (compare of the optimum against the input).\n"
-        "Stopping rule: each simplex run starts fresh at the best design so far (first step\n"
-        "--initial-step of each range) and ends when its size is below --tolerance; the search\n"
-        "restarts until a run finds no better design (converged), or stops at --max-iterations\n"
-        "or --max-evaluations (not converged).",
+        "A local search from the file's design, then a scan of the box and local searches from its\n"
+        "best local minima (--starts). Each local search: rounds of a fresh simplex at its best design\n"
+        "(first step --initial-step of each range, ending when its size is below --tolerance) and,\n"
+        "when a constraint is active there, a simplex along that constraint's boundary, until a\n"
+        "round finds no better design (converged), or --max-iterations or --max-evaluations.",
         opts, RC_CLI_COUNT(opts), 1, 1,
         "Results: I, I0, Q, Q0, weighted_rms_x, weighted_rms_z, adhesion_index.front|rear,\n"
         "point_weighted_rms.<output>, modes.<mode>.frequency_hz|damping_ratio, static_sag.front|rear.\n"
@@ -250,6 +255,7 @@ static int build_problem(const optimize_options *o, const rc_vehicle_source *src
     p->max_iterations = o->max_iterations;
     p->max_evaluations = o->max_evaluations;
     p->initial_step = o->initial_step;
+    p->starts = o->starts;
     p->n_params = o->n_vary;
     int rc = RC_EXIT_OK;
     for (int i = 0; i < o->n_vary && !rc; i++) {
@@ -291,16 +297,27 @@ static const char *status_text(const rc_opt_eval *e)
     return e->status == RC_ERR_INPUT ? "missing result" : rc_status_str(e->status);
 }
 
+/* The local search of a design: "scan", "start" or "scan-K". */
+static const char *search_text(int k)
+{
+    static char buf[24];
+    if (k < 0) return "scan";
+    if (k == 0) return "start";
+    snprintf(buf, sizeof buf, "scan-%d", k);
+    return buf;
+}
+
 static void write_path_csv(FILE *f, const rc_opt_problem *p, const path_log *log)
 {
-    fputs("evaluation,iteration,restart", f);
+    fputs("evaluation,search,stage,iteration,restart", f);
     for (int i = 0; i < p->n_params; i++) fprintf(f, ",%s", p->param[i].path);
     fprintf(f, ",%s [%s]", p->objective, rc_result_unit(p->objective));
     for (int i = 0; i < p->n_constraints; i++) fprintf(f, ",%s [%s]", p->con[i].result, rc_result_unit(p->con[i].result));
     fputs(",violation,merit,simplex_size [rad],status\n", f);
     for (int k = 0; k < log->n; k++) {
         const rc_opt_eval *e = &log->e[k];
-        fprintf(f, "%d,%d,%d", e->evaluation, e->iteration, e->restart);
+        fprintf(f, "%d,%s,%s,%d,%d", e->evaluation, search_text(e->search), e->stage ? "boundary" : "simplex",
+                e->iteration, e->restart);
         for (int i = 0; i < p->n_params; i++) fprintf(f, ",%.10g", e->x[i]);
         if (e->status == RC_OK) fprintf(f, ",%.10g", e->objective);
         else fputc(',', f);
@@ -553,6 +570,8 @@ static void write_optimum_json(FILE *f, const rc_opt_problem *p, const rc_missio
     json_eval(&j, "optimum", p, &res->best);
     rc_json_key(&j, "iterations"); rc_json_number(&j, res->iterations);
     rc_json_key(&j, "restarts"); rc_json_number(&j, res->restarts);
+    rc_json_key(&j, "searches"); rc_json_number(&j, res->searches);
+    rc_json_key(&j, "scan_designs"); rc_json_number(&j, res->scanned);
     rc_json_key(&j, "evaluations"); rc_json_number(&j, res->evaluations);
     rc_json_key(&j, "converged"); rc_json_bool(&j, res->converged);
     rc_json_end_object(&j);
@@ -628,16 +647,26 @@ static bool engine_problem(const rc_opt_problem *p)
     return ok;
 }
 
-/* The work estimate before the search: the start, and at most
- * --max-evaluations designs or, if fewer, N + 1 to start each simplex run (a
- * run takes at least one iteration: at most iterations + 1 runs) and N + 2 per
- * simplex iteration (reflection, expansion or contraction, and a shrink of N),
- * each through the design engine or a full analysis, and the two analyses of
- * the compare sheet. */
+/* Designs of one local search at most: each simplex run starts with at most N + 1 designs,
+ * each iteration takes at most N + 2 (reflection, expansion or contraction, and a shrink of
+ * N); with two or more parameters a boundary search may follow each run: N designs for its
+ * set-up and up to 12 per point of its simplex (the projection), so 12 (N + 1) to start a
+ * run and 12 (N + 2) an iteration. A round takes at least one iteration, and each round has at
+ * most three runs that take none (the last round's, its boundary search's first and the one
+ * cut short by the limit): at most 3 (iterations + 1) runs. */
+static double search_designs(double n, double it)
+{
+    if (n < 2) return (n + 1) * (it + 1) + it * (n + 2);
+    return 3 * (it + 1) * (12 * (n + 1) + n) + it * 12 * (n + 2);
+}
+
+/* The work estimate before the search: the start, and at most --max-evaluations designs or,
+ * if fewer, the scan and 1 + --starts local searches of search_designs, each through the
+ * design engine or a full analysis, and the two analyses of the compare sheet. */
 static int check_work(const optimize_options *o, const rc_mission *ms, const rc_opt_problem *p, const rc_vehicle *base)
 {
-    double n = p->n_params, it = o->max_iterations;
-    double designs = 1 + fmin((double)o->max_evaluations, (n + 1) * (it + 1) + it * (n + 2));
+    double n = p->n_params, it = o->max_iterations, scan = o->starts ? rc_opt_scan_size(p->n_params) : 0;
+    double designs = 1 + fmin((double)o->max_evaluations, scan + (1 + o->starts) * search_designs(n, it));
     bool engine = engine_problem(p);
     rc_analysis_options opt = rc_analysis_defaults();
     opt.frf_speed = o->speed;
@@ -716,8 +745,9 @@ static int search(const optimize_options *o, const rc_vehicle_source *src, const
         if (res->best.status == RC_ERR_NO_TRIM) trim_hint(o, src, ms, p, res->best.x);
         return RC_EXIT_NUMERIC;
     }
-    rc_cli_note("%s: %.6g at the start, %.6g at the optimum; %d iterations, %d restarts, %d designs%s", p->objective,
-                res->start.objective, res->best.objective, res->iterations, res->restarts, res->evaluations,
+    rc_cli_note("%s: %.6g at the start, %.6g at the optimum; %d local searches, %d iterations, %d restarts, %d designs%s",
+                p->objective, res->start.objective, res->best.objective, res->searches, res->iterations, res->restarts,
+                res->evaluations,
                 res->converged ? "" : " (iteration or evaluation limit reached)");
     return RC_EXIT_OK;
 }
