@@ -110,11 +110,11 @@ cases = [
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I9"], "expected a result"),
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0@motorway"], "expected a mission of this run"),
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I0", "--constraint", "I0 < 3"], "expected 'RESULT"),
-    # not a result of the design engine: every design a full analysis; 50 iterations keep the
-    # estimate (1 + 2 x 51 + 50 x 3 designs and the compare sheet's 2: 255 analyses of one
-    # mission, 3.2e7 terms) within the work limit, so the start design tells
+    # not a result of the design engine: every design a full analysis; 50 iterations and no scan
+    # keep the estimate (1 + 2 x 51 + 50 x 3 designs and the compare sheet's 2: 255 analyses of
+    # one mission, 3.2e7 terms) within the work limit, so the start design tells
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "modes.wobble.frequency_hz",
-      "--max-iterations", "50"], "lacks"),
+      "--max-iterations", "50", "--starts", "0"], "lacks"),
 ]
 for k, (args, msg) in enumerate(cases):
     o = os.path.join(tmp, f"bad{k}")

@@ -49,7 +49,7 @@ static const study_problem problems[] = {
     { "bounce damping", "suspension.front.damping", "suspension.rear.damping", 20, 1200, 300, 1500, "I0", 3,
       "modes.bounce.damping_ratio", -1, RC_CON_GE, 0.20, 750, 1350 },
     { "rider position", "bodies.rider.center_of_mass[0]", "suspension.rear.damping", 0.45, 0.65, 300, 1500, "Q0", -1,
-      "adhesion_index.rear", -1, RC_CON_LE, 0.365, 0.5565, 1350 },
+      "adhesion_index.rear", -1, RC_CON_LE, 0.36, 0.5565, 1350 },
     { "adh B", "suspension.front.damping", "suspension.front.stiffness", 100, 1500, 8000, 30000, "I0", 3,
       "adhesion_index.front", 3, RC_CON_LE, 0.435, 750, 17650 },
     { "freq B", "suspension.front.stiffness", "suspension.rear.stiffness", 8000, 30000, 8000, 24000, "I0", 3,

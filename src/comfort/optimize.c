@@ -551,7 +551,10 @@ static void scan_point(int n, int k, double *t)
 
 /* The scan's neighbourhood: max-norm distance in fractions of the ranges (one grid spacing,
  * or the mean spacing of the Halton points). */
-static double scan_radius(int n) { return n <= 3 ? 1.0 / (n == 1 ? 16 : n == 2 ? 8 : 4) + 1e-9 : pow(rc_opt_scan_size(n), -1.0 / n); }
+static double scan_radius(int n)
+{
+    return n <= 3 ? 1.0 / (n == 1 ? 16 : n == 2 ? 8 : 4) + 1e-9 : pow(rc_opt_scan_size(n), -1.0 / n);
+}
 
 typedef struct {
     rc_opt_eval *e;
