@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -174,8 +175,64 @@ static void remove_tree_at(int parent_fd, const char *name, int depth)
     unlinkat(parent_fd, name, AT_REMOVEDIR);
 }
 
-/* fsync every file and directory under fd (then fd itself); 0 or an errno. */
-static int sync_tree(int fd, int depth)
+/* The descriptors of a tree's files and directories, fsynced together: each
+ * fsync of a file whose journal transaction is already committed still
+ * waits for a flush of the disk's cache (about 3-4 ms each here, 22 in a
+ * row 60-80 ms for a sweep's directory), and flushes asked for at the same
+ * time are served together (22 on as many threads: 2-6 ms). */
+enum { SYNC_BATCH = 64 };
+
+typedef struct {
+    int fd[SYNC_BATCH];
+    int n;
+    bool quiet0;       /* fd[0]'s failure not reported (the lock file's, as before) */
+    atomic_int next;
+    atomic_int err;
+} sync_batch;
+
+static void *sync_worker(void *arg)
+{
+    sync_batch *b = arg;
+    for (int i; (i = atomic_fetch_add(&b->next, 1)) < b->n;)
+        if (fsync(b->fd[i]) != 0 && !(i == 0 && b->quiet0)) {
+            int zero = 0;
+            atomic_compare_exchange_strong(&b->err, &zero, errno);
+        }
+    return NULL;
+}
+
+/* fsync the batch's descriptors at once (on a thread each, on this thread
+ * alone if none can be started), close them; 0 or the first errno. */
+static int sync_flush(sync_batch *b)
+{
+    atomic_init(&b->next, 0);
+    pthread_t th[SYNC_BATCH];
+    pthread_attr_t at;
+    bool have_at = pthread_attr_init(&at) == 0;
+    /* a system call each: little stack (the static TLS, OpenBLAS's 60 KiB, is on it too) */
+    bool small = have_at && pthread_attr_setstacksize(&at, 1 << 18) == 0;
+    int nt = 0;
+    while (nt + 1 < b->n && (pthread_create(&th[nt], small ? &at : NULL, sync_worker, b) == 0 ||
+                             (small && pthread_create(&th[nt], NULL, sync_worker, b) == 0)))
+        nt++;
+    if (have_at) pthread_attr_destroy(&at);
+    sync_worker(b);
+    for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
+    for (int i = 0; i < b->n; i++) close(b->fd[i]);
+    b->n = 0;
+    b->quiet0 = false;
+    return atomic_load(&b->err);
+}
+
+static int sync_add(sync_batch *b, int fd)
+{
+    b->fd[b->n++] = fd;
+    return b->n == SYNC_BATCH ? sync_flush(b) : 0;
+}
+
+/* Every file and directory under fd (then fd itself) into the batch; fd
+ * is the batch's from then on. 0 or an errno. */
+static int sync_collect(sync_batch *b, int fd, int depth)
 {
     char buf[4096] __attribute__((aligned(8)));
     long nread;
@@ -188,13 +245,31 @@ static int sync_tree(int fd, int depth)
             int c = openat(fd, d->d_name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
             if (c < 0) { err = errno; break; }
             struct stat st;
-            if (fstat(c, &st) == 0 && S_ISDIR(st.st_mode) && depth < 16) err = sync_tree(c, depth + 1);
-            else if (fsync(c) != 0) err = errno;
-            close(c);
+            if (fstat(c, &st) == 0 && S_ISDIR(st.st_mode) && depth < 16) err = sync_collect(b, c, depth + 1);
+            else err = sync_add(b, c);
         }
     if (nread < 0 && !err) err = errno;
-    if (!err && fsync(fd) != 0) err = errno;
-    return err;
+    int e = sync_add(b, fd);
+    return err ? err : e;
+}
+
+/* fsync every file and directory under fd (then fd itself) and, when it is
+ * open, the file `also`, whose failure is not reported: all at once (both
+ * stay open); 0 or an errno. */
+static int sync_tree(int fd, int also)
+{
+    sync_batch b = { .n = 0 };
+    atomic_init(&b.err, 0);
+    int top = dup(fd);
+    if (top < 0) return errno;
+    int other = also >= 0 ? dup(also) : -1;
+    if (other >= 0) {
+        b.fd[b.n++] = other;
+        b.quiet0 = true;
+    }
+    int err = sync_collect(&b, top, 0);
+    int e = sync_flush(&b);
+    return err ? err : e;
 }
 
 static int io_error(char *why, size_t n, const char *what, const char *path, int err)
@@ -266,7 +341,7 @@ static void record_owner(const rc_outdir *o)
     /* the new lines first, then cut what is left of the old ones: a kill in
      * between leaves both DIRs named (truncating first left an empty lock
      * file for the next run, which then refused DIR; outdir-fit, loaded) */
-    if (pwrite(o->lock_fd, text, (size_t)len, 0) == len && ftruncate(o->lock_fd, len) == 0) fsync(o->lock_fd);
+    if (pwrite(o->lock_fd, text, (size_t)len, 0) == len) ftruncate(o->lock_fd, len); /* synced with the tree */
 }
 
 static bool owned(const rc_outdir *o, const struct stat *st)
@@ -373,10 +448,13 @@ static int swap_in(rc_outdir *o)
     return 0;
 }
 
+/* The owner lines written (record_owner), then the staging tree and the
+ * lock file synced together. */
 static int sync_staging(rc_outdir *o)
 {
+    record_owner(o);
     int fd = open(o->staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    int err = fd < 0 ? errno : sync_tree(fd, 0);
+    int err = fd < 0 ? errno : sync_tree(fd, o->lock_fd);
     if (fd >= 0) close(fd);
     o->synced = !err;
     return err;
@@ -392,7 +470,6 @@ rc_status rc_outdir_commit(rc_outdir *o, char *why, size_t n)
 {
     staging_set(o->staging, false); /* complete: synced as a whole */
     int err = o->synced ? 0 : sync_staging(o);
-    if (!err) record_owner(o);
     if (!err) err = swap_in(o);
     if (err) {
         rc_status st = io_error(why, n, "cannot write", o->dir, err);
