@@ -3,6 +3,7 @@
  * of paper eq. 25-27. */
 #include <complex.h>
 #include "ridecomfort/mission.h"
+#include "mission_private.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -231,57 +232,89 @@ struct rc_mission_weights {
 
 /* The nodes of consecutive frequencies are the same whenever their plan is
  * (above the road's corner speed range the panels change only every few
- * frequencies): they are reused, the same values. e^(i x) as cos x + i sin x,
- * what cexp gives for a purely imaginary argument (exp(0) = 1 exactly). */
-static rc_status compute_moments(rc_mission_weights *mw, double p0)
+ * frequencies): they are reused, the same values (fill_nodes depends on
+ * the plan alone, so frequencies computed in separate ranges get the same
+ * bits too). e^(i x) as cos x + i sin x, what cexp gives for a purely
+ * imaginary argument (exp(0) = 1 exactly). The sums in locals, each the
+ * same additions in the same order as into mw->mom. */
+static void moments_at(rc_mission_weights *mw, int i, const double *v, const double *w, int n, double *scratch)
 {
-    double *v = malloc(RC_MAX_SPEED_NODES * sizeof *v), *w = malloc(RC_MAX_SPEED_NODES * sizeof *w);
+    const double p0 = mw->p0, f = i * mw->grid.df, om = 2 * M_PI * f;
+    double complex *e0 = (double complex *)scratch, *d = e0 + n;
+    double wa = 0;
+    for (int j = 0; j < n; j++) { /* the calls first: no sum kept across them */
+        double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
+        double x = om * p0 / v[j], sn = sin(x), cs = cos(x);
+        e0[j] = g * complex_of(cs, sn);
+        d[j] = I * om / v[j];
+        wa += g;
+    }
+    double complex M[TAYLOR_TERMS] = { 0 };
+    for (int j = 0; j < n; j++) {
+        double complex e = e0[j];
+        for (int t = 0; t < TAYLOR_TERMS; t++) { M[t] += e; e *= d[j]; }
+    }
+    memcpy(&mw->mom[i * TAYLOR_TERMS], M, sizeof M);
+    mw->wa[i] = wa;
+}
+
+rc_status rc_mission_weights_fill(rc_mission_weights *mw, int i0, int i1)
+{
+    /* nodes and weights, then each node's e^(i x) and step of the moments */
+    double *v = malloc(6 * RC_MAX_SPEED_NODES * sizeof *v), *w = v + RC_MAX_SPEED_NODES;
     gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
     node_plan plan[2];
-    if (!v || !w || !table) { free(v); free(w); gsl_integration_glfixed_table_free(table); return RC_ERR_NOMEM; }
-    mw->p0 = p0;
+    if (!v || !table) { free(v); gsl_integration_glfixed_table_free(table); return RC_ERR_NOMEM; }
     int n = 0, cur = 0;
     bool have = false;
-    for (int i = 0; i < mw->grid.n; i++) {
-        double f = i * mw->grid.df, om = 2 * M_PI * f;
-        double complex *M = &mw->mom[i * TAYLOR_TERMS];
-        memset(M, 0, TAYLOR_TERMS * sizeof *M);
-        mw->wa[i] = 0;
-        if (f == 0) continue;
-        plan_nodes(&mw->m, f, p0 + 0.5, &plan[cur]);
+    for (int i = i0; i < i1; i++) {
+        double f = i * mw->grid.df;
+        if (f == 0) {
+            memset(&mw->mom[i * TAYLOR_TERMS], 0, TAYLOR_TERMS * sizeof *mw->mom);
+            mw->wa[i] = 0;
+            continue;
+        }
+        plan_nodes(&mw->m, f, mw->p0 + 0.5, &plan[cur]);
         if (!have || !same_plan(&plan[cur], &plan[1 - cur])) {
             n = fill_nodes(&mw->m, &plan[cur], table, v, w);
             have = true;
             cur = 1 - cur;
         }
-        for (int j = 0; j < n; j++) {
-            double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
-            double x = om * p0 / v[j], sn = sin(x), cs = cos(x);
-            double complex e = g * complex_of(cs, sn), d = I * om / v[j];
-            mw->wa[i] += g;
-            for (int t = 0; t < TAYLOR_TERMS; t++) { M[t] += e; e *= d; }
-        }
+        moments_at(mw, i, v, w, n, w + RC_MAX_SPEED_NODES);
     }
     gsl_integration_glfixed_table_free(table);
     free(v);
-    free(w);
     return RC_OK;
 }
 
-rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,
-                                    rc_mission_weights **out)
+static rc_status compute_moments(rc_mission_weights *mw, double p0)
+{
+    mw->p0 = p0;
+    return rc_mission_weights_fill(mw, 0, mw->grid.n);
+}
+
+rc_status rc_mission_weights_alloc(const rc_mission *m, rc_grid grid, double wheelbase, rc_mission_weights **out)
 {
     *out = NULL;
     rc_mission_weights *mw = calloc(1, sizeof *mw);
     if (!mw) return RC_ERR_NOMEM;
     mw->m = *m;
     mw->grid = grid;
+    mw->p0 = wheelbase;
     mw->wa = calloc((size_t)grid.n, sizeof *mw->wa);
     mw->mom = calloc((size_t)grid.n * TAYLOR_TERMS, sizeof *mw->mom);
-    rc_status st = (mw->wa && mw->mom) ? compute_moments(mw, wheelbase) : RC_ERR_NOMEM;
-    if (st != RC_OK) { rc_mission_weights_destroy(mw); return st; }
+    if (!mw->wa || !mw->mom) { rc_mission_weights_destroy(mw); return RC_ERR_NOMEM; }
     *out = mw;
     return RC_OK;
+}
+
+rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,
+                                    rc_mission_weights **out)
+{
+    rc_status st = rc_mission_weights_alloc(m, grid, wheelbase, out);
+    if (st == RC_OK) st = compute_moments(*out, wheelbase);
+    if (st != RC_OK) { rc_mission_weights_destroy(*out); *out = NULL; }
+    return st;
 }
 
 void rc_mission_weights_destroy(rc_mission_weights *mw)

@@ -18,6 +18,7 @@
 #include "ridecomfort/comfort.h"
 #include "ridecomfort/frf.h"
 #include "ridecomfort/modes.h"
+#include "mission_private.h"
 
 enum { N_OUT = 4 };   /* saddle x, saddle z, front tyre load, rear tyre load */
 
@@ -139,48 +140,62 @@ static rc_status base_weights(rc_study *s)
     return st;
 }
 
-/* Mission k's weights at the base's wheelbase p and its |W|^2. */
-static rc_status setup_mission(rc_study *s, int k, double p)
-{
-    const rc_mission *m = &s->missions[k];
-    const size_t nf = (size_t)s->opt.grid.n;
-    rc_status st = rc_mission_weights_create(m, s->opt.grid, p, &s->weights[k]);
-    for (size_t i = 0; i < nf && st == RC_OK; i++) {
-        double wx = rc_weighting_mag(m->weight_x, i * s->opt.grid.df);
-        double wz = rc_weighting_mag(m->weight_z, i * s->opt.grid.df);
-        s->w2[(2 * k) * nf + i] = wx * wx;
-        s->w2[(2 * k + 1) * nf + i] = wz * wz;
-    }
-    return st;
-}
+/* The set-up's work in parts: mission k's weights and |W|^2 at the
+ * frequencies of one range (SETUP_CHUNK of them), every part alone. */
+enum { SETUP_CHUNK = 48 };
 
 typedef struct {
     rc_study *s;
-    double wheelbase;
+    int chunks;                 /* per mission */
     atomic_int next;
-    rc_status st[RC_STUDY_MAX_MISSIONS];
+    atomic_int st[RC_STUDY_MAX_MISSIONS]; /* rc_status of each mission's parts */
 } setup_work;
+
+static rc_status setup_part(rc_study *s, int k, int i0, int i1)
+{
+    const rc_mission *m = &s->missions[k];
+    const size_t nf = (size_t)s->opt.grid.n;
+    for (int i = i0; i < i1; i++) {
+        double wx = rc_weighting_mag(m->weight_x, i * s->opt.grid.df);
+        double wz = rc_weighting_mag(m->weight_z, i * s->opt.grid.df);
+        s->w2[(2 * k) * nf + (size_t)i] = wx * wx;
+        s->w2[(2 * k + 1) * nf + (size_t)i] = wz * wz;
+    }
+    return rc_mission_weights_fill(s->weights[k], i0, i1);
+}
 
 static void *setup_worker(void *arg)
 {
     setup_work *w = arg;
-    for (int k; (k = atomic_fetch_add(&w->next, 1)) < w->s->n_missions;) w->st[k] = setup_mission(w->s, k, w->wheelbase);
+    for (int t; (t = atomic_fetch_add(&w->next, 1)) < w->s->n_missions * w->chunks;) {
+        int k = t / w->chunks, i0 = t % w->chunks * SETUP_CHUNK, i1 = i0 + SETUP_CHUNK;
+        rc_status st = setup_part(w->s, k, i0, i1 < w->s->opt.grid.n ? i1 : w->s->opt.grid.n);
+        if (st != RC_OK) atomic_store(&w->st[k], (int)st);
+    }
     return NULL;
 }
 
-/* Every mission's set-up, on up to opt.jobs threads (each mission alone, so
- * the same bits for any count); the first failing mission's status. */
+/* Every mission's weights about the base's wheelbase, in parts on up to
+ * opt.jobs threads (the same bits for any count); the first failing
+ * mission's status. */
 static rc_status setup_missions(rc_study *s, double wheelbase)
 {
-    setup_work w = { .s = s, .wheelbase = wheelbase };
+    setup_work w = { .s = s, .chunks = (s->opt.grid.n + SETUP_CHUNK - 1) / SETUP_CHUNK };
+    for (int k = 0; k < s->n_missions; k++) {
+        atomic_init(&w.st[k], RC_OK);
+        rc_status st = rc_mission_weights_alloc(&s->missions[k], s->opt.grid, wheelbase, &s->weights[k]);
+        if (st != RC_OK) return st;
+    }
     atomic_init(&w.next, 0);
     pthread_t th[RC_STUDY_MAX_MISSIONS];
-    int nt = 0, want = s->opt.jobs < s->n_missions ? s->opt.jobs : s->n_missions;
+    int nt = 0, parts = s->n_missions * w.chunks;
+    int want = s->opt.jobs < parts ? s->opt.jobs : parts;
+    if (want > RC_STUDY_MAX_MISSIONS) want = RC_STUDY_MAX_MISSIONS;
     while (nt + 1 < want && pthread_create(&th[nt], NULL, setup_worker, &w) == 0) nt++;
     setup_worker(&w);
     for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
     for (int k = 0; k < s->n_missions; k++)
-        if (w.st[k] != RC_OK) return w.st[k];
+        if (atomic_load(&w.st[k]) != RC_OK) return (rc_status)atomic_load(&w.st[k]);
     return RC_OK;
 }
 
