@@ -2,12 +2,15 @@
 /* Plotting: tick generation, log scales, contour extraction on analytic
  * fields, and a rendered figure against a reference image. */
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 #include <cairo.h>
 
 #include "check.h"
+#include "numfmt.h"
 #include "plot.h"
 
 static void test_ticks(void)
@@ -188,8 +191,74 @@ static void test_flag_bands(void)
     rc_figure_destroy(f);
 }
 
+/* rc_fmt_g against snprintf's "%.*g" itself (the text every result file
+ * had from fprintf): the same string for every precision 1-15 of doubles
+ * of every magnitude, of random bit patterns, near powers of ten, of
+ * exact halves at the last digit (left to snprintf) and of the values of
+ * a sweep's columns. */
+static int fmt_mismatches;
+
+static void fmt_one(double x, int prec)
+{
+    char want[64], got[64];
+    snprintf(want, sizeof want, "%.*g", prec, x);
+    int n = rc_fmt_g(got, sizeof got, prec, x);
+    if ((strcmp(want, got) || n != (int)strlen(want)) && fmt_mismatches++ < 10)
+        fprintf(stderr, "rc_fmt_g(%d, %a): '%s', snprintf '%s'\n", prec, x, got, want);
+}
+
+static uint64_t rng_state = 0x9e3779b97f4a7c15ULL;
+
+static uint64_t rng(void) /* xorshift64*: the same sequence on every run */
+{
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return rng_state * 2685821657736338717ULL;
+}
+
+static void test_numfmt(void)
+{
+    for (int i = 0; i < 300000; i++) {
+        uint64_t bits = rng();
+        double x;
+        memcpy(&x, &bits, sizeof x);            /* any double, NaN and infinities too */
+        double m = ldexp((double)(rng() >> 11), -53) + 0.5;
+        double y = ldexp(m, (int)(rng() % 160) - 80); /* 1e-24 .. 1e24 */
+        fmt_one(x, 1 + i % 15);
+        fmt_one(y, 1 + i % 15);
+        fmt_one(-y, 10);
+        fmt_one(y, 10);
+        fmt_one(y, 15);
+    }
+    for (int e = -30; e <= 40; e++)
+        for (int prec = 1; prec <= 15; prec++) {
+            double p = pow(10, e);
+            fmt_one(p, prec);
+            fmt_one(nextafter(p, 0), prec);
+            fmt_one(nextafter(p, INFINITY), prec);
+            fmt_one(9.5 * p, prec);
+            fmt_one(0.95 * p, prec);
+        }
+    /* halves: 0.5, 2.5, 1234567890.5 and their neighbours (ties to even in snprintf) */
+    for (int k = 0; k < 2000; k++)
+        for (int prec = 1; prec <= 15; prec++) {
+            double h = (2 * k + 1) * 0.5;
+            fmt_one(h, prec);
+            fmt_one(nextafter(h, 0), prec);
+            fmt_one(ldexp(h, -(k % 12)), prec);
+            fmt_one(1234567890.5 + k, prec);
+        }
+    static const double special[] = { 0.0, -0.0, 1, -1, 0.1, 1e-5, 1e-4, 9.9999999995e-5, 123456789012, 1e15,
+                                      4.35e-3, 1.0 / 3, 2.0 / 3, M_PI, 1e-310, 5e-324, 1.7976931348623157e308 };
+    for (size_t k = 0; k < sizeof special / sizeof *special; k++)
+        for (int prec = 1; prec <= 15; prec++) { fmt_one(special[k], prec); fmt_one(-special[k], prec); }
+    CHECK(fmt_mismatches == 0, "%d texts differ from snprintf's", fmt_mismatches);
+}
+
 int main(void)
 {
+    test_numfmt();
     test_ticks();
     test_contours();
     test_render();

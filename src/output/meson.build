@@ -6,6 +6,7 @@ output_inc = include_directories('.')
 output_lib = static_library('rcoutput', files(
     'json.c',
     'output.c',
+    'numfmt.c',
     'results_io.c',
     'sweep_io.c',
     'text.c',

@@ -13,6 +13,7 @@
 #include <cairo-svg.h>
 #include <pango/pangocairo.h>
 
+#include "numfmt.h"
 #include "output.h"
 #include "plot_internal.h"
 #include "png_out.h"
@@ -222,6 +223,33 @@ static void plain(const char *m, char *out, size_t n)
     out[k] = 0;
 }
 
+/* One CSV line "i,prefix name,x,y,x_name,y_name" as fprintf's "%d,%s,%.10g,%.10g,%s,%s\n"
+ * writes it (y NAN: empty); the names are plain() texts (under 160 bytes). */
+static void csv_point(FILE *o, int i, const char *name, const char *prefix, double x, double y, const char *xs,
+                      const char *ys)
+{
+    char b[800];
+    size_t k = (size_t)snprintf(b, 16, "%d,", i); /* panel numbers: a few digits */
+    size_t lp = strlen(prefix), ls = strlen(name), lx = strlen(xs), ly = strlen(ys);
+    if (lp + ls + lx + ly + 100 > sizeof b) {
+        if (isnan(y)) fprintf(o, "%d,%s%s,%.10g,,%s,%s\n", i, prefix, name, x, xs, ys);
+        else fprintf(o, "%d,%s%s,%.10g,%.10g,%s,%s\n", i, prefix, name, x, y, xs, ys);
+        return;
+    }
+    memcpy(b + k, prefix, lp); k += lp;
+    memcpy(b + k, name, ls); k += ls;
+    b[k++] = ',';
+    k += (size_t)rc_fmt_g(b + k, 40, 10, x);
+    b[k++] = ',';
+    if (!isnan(y)) k += (size_t)rc_fmt_g(b + k, 40, 10, y);
+    b[k++] = ',';
+    memcpy(b + k, xs, lx); k += lx;
+    b[k++] = ',';
+    memcpy(b + k, ys, ly); k += ly;
+    b[k++] = '\n';
+    fwrite(b, 1, k, o);
+}
+
 /* The values behind a panel's shaded bands, then each band's ends. */
 static void bands_csv(FILE *o, int i, const flag_bands *b, const char *xs)
 {
@@ -231,6 +259,25 @@ static void bands_csv(FILE *o, int i, const flag_bands *b, const char *xs)
     double lo, hi;
     for (int j = rc_plot_next_band(b, 0, &lo, &hi); j >= 0; j = rc_plot_next_band(b, j, &lo, &hi))
         fprintf(o, "%d,%s below %.10g,%.10g,%.10g,%s,band end %s\n", i, vs, b->threshold, lo, hi, xs, xs);
+}
+
+/* A contour panel's grid, then its values by index ("%d,value %s,%d,%.10g,index,%s"). */
+static void contour_csv(FILE *o, int i, const contour *c, const char *xs, const char *ys)
+{
+    char zs[160];
+    plain(c->csv_name, zs, sizeof zs);
+    for (int jy = 0; jy < c->ny; jy++)
+        for (int jx = 0; jx < c->nx; jx++)
+            if (isnan(c->x[jx]) || isnan(c->y[jy]))
+                fprintf(o, "%d,grid %s,%.10g,%.10g,%s,%s\n", i, zs, c->x[jx], c->y[jy], xs, ys);
+            else csv_point(o, i, zs, "grid ", c->x[jx], c->y[jy], xs, ys);
+    for (int jy = 0; jy < c->ny; jy++)
+        for (int jx = 0; jx < c->nx; jx++) {
+            /* a grid point without a value (a failed design of a sweep) is an empty cell, never NaN;
+             * the index as %.10g: the digits of %d below 10^10 */
+            double zv = c->z[jy * c->nx + jx];
+            csv_point(o, i, zs, "value ", jy * c->nx + jx, isfinite(zv) ? zv : NAN, "index", zs);
+        }
 }
 
 void rc_figure_csv(const rc_figure *f, FILE *o)
@@ -243,8 +290,11 @@ void rc_figure_csv(const rc_figure *f, FILE *o)
         plain(p->y.csv ? p->y.csv : p->y.label, ys, sizeof ys);
         for (int k = 0; k < p->ns; k++) {
             plain(p->s[k].label, sn, sizeof sn);
-            for (int j = 0; j < p->s[k].n; j++)
-                fprintf(o, "%d,%s,%.10g,%.10g,%s,%s\n", i, sn[0] ? sn : "series", p->s[k].x[j], p->s[k].y[j], xs, ys);
+            for (int j = 0; j < p->s[k].n; j++) {
+                double y = p->s[k].y[j];
+                if (isnan(y)) fprintf(o, "%d,%s,%.10g,%.10g,%s,%s\n", i, sn[0] ? sn : "series", p->s[k].x[j], y, xs, ys);
+                else csv_point(o, i, sn[0] ? sn : "series", "", p->s[k].x[j], y, xs, ys);
+            }
         }
         for (int k = 0; k < p->nvec; k++) {
             plain(p->vec[k].label, sn, sizeof sn);
@@ -260,21 +310,7 @@ void rc_figure_csv(const rc_figure *f, FILE *o)
             fprintf(o, "%d,point %s,%.10g,%.10g,%s,%s\n", i, sn, p->mk[k].x, p->mk[k].y, xs, ys);
         }
         if (p->fb) bands_csv(o, i, p->fb, xs);
-        if (p->ct) {
-            char zs[160];
-            plain(p->ct->csv_name, zs, sizeof zs);
-            for (int jy = 0; jy < p->ct->ny; jy++)
-                for (int jx = 0; jx < p->ct->nx; jx++)
-                    fprintf(o, "%d,grid %s,%.10g,%.10g,%s,%s\n", i, zs, p->ct->x[jx], p->ct->y[jy], xs, ys);
-            for (int jy = 0; jy < p->ct->ny; jy++)
-                for (int jx = 0; jx < p->ct->nx; jx++)
-                {
-                    /* a grid point without a value (a failed design of a sweep) is an empty cell, never NaN */
-                    double zv = p->ct->z[jy * p->ct->nx + jx];
-                    if (isfinite(zv)) fprintf(o, "%d,value %s,%d,%.10g,index,%s\n", i, zs, jy * p->ct->nx + jx, zv, zs);
-                    else fprintf(o, "%d,value %s,%d,,index,%s\n", i, zs, jy * p->ct->nx + jx, zs);
-                }
-        }
+        if (p->ct) contour_csv(o, i, p->ct, xs, ys);
     }
 }
 
@@ -328,10 +364,9 @@ int rc_figure_write(rc_figure *f, const char *dir, double dpi)
 int rc_figure_write_parts(rc_figure *f, const char *dir, double dpi, int parts)
 {
     if (!rc_figure_ok(f)) return rc_out_nomem(); /* something is missing: write nothing */
-    bool svg = parts & RC_FIGURE_SVG, others = parts & RC_FIGURE_OTHERS;
-    int bad = (others ? render(f, dir, "pdf", dpi) : 0) | (svg ? render(f, dir, "svg", dpi) : 0);
-    if (!others) return bad ? -1 : 0;
-    bad |= render(f, dir, "png", dpi);
+    int bad = (parts & RC_FIGURE_PDF ? render(f, dir, "pdf", dpi) : 0) | (parts & RC_FIGURE_SVG ? render(f, dir, "svg", dpi) : 0);
+    if (parts & RC_FIGURE_PNG) bad |= render(f, dir, "png", dpi);
+    if (!(parts & RC_FIGURE_CSV)) return bad ? -1 : 0;
     char name[160];
     snprintf(name, sizeof name, "%s.csv", f->name);
     rc_outfile o;

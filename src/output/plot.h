@@ -101,11 +101,13 @@ void rc_panel_contour(rc_panel *p, int nx, int ny, const double *x, const double
 
 /// Write DIR/<name>.pdf, .svg, .png (at dpi) and .csv. Returns 0 or -1.
 int rc_figure_write(rc_figure *f, const char *dir, double dpi);
-/// Parts of rc_figure_write: RC_FIGURE_SVG the SVG file, RC_FIGURE_OTHERS
-/// the PDF, PNG and CSV files. Cairo numbers the SVG's groups from a
-/// process-wide counter of surfaces, so SVGs are written in a fixed order on
-/// one thread; the other files may be written on any.
-enum { RC_FIGURE_SVG = 1, RC_FIGURE_OTHERS = 2 };
+/// Parts of rc_figure_write: RC_FIGURE_SVG, _PDF, _PNG and _CSV the files
+/// (written in the order PDF, SVG, PNG, CSV), RC_FIGURE_OTHERS all but the
+/// SVG. Cairo numbers the SVG's groups from a process-wide counter of
+/// surfaces, so SVGs are written in a fixed order on one thread before any
+/// other surface is made; the other files may be written on any, the CSV
+/// (no Cairo) at any time.
+enum { RC_FIGURE_SVG = 1, RC_FIGURE_PDF = 2, RC_FIGURE_PNG = 4, RC_FIGURE_CSV = 8, RC_FIGURE_OTHERS = 14 };
 int rc_figure_write_parts(rc_figure *f, const char *dir, double dpi, int parts);
 /// Draw into a cairo context in the rectangle (x, y, w, h) in the context's
 /// units (points).

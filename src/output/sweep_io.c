@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "numfmt.h"
 #include "output.h"
 #include "plot.h"
 
@@ -74,10 +75,12 @@ void rc_sweep_meta_clear(rc_sweep_meta *m)
 
 /* ---- text ---- */
 
-/* The shortest decimal text that reads back as exactly x. */
+/* The shortest decimal text of 15 to 17 digits that reads back as exactly x. */
 static void exact(double x, char *out, size_t n)
 {
-    for (int prec = 15; prec <= 17; prec++) {
+    rc_fmt_g(out, n, 15, x == 0 ? 0.0 : x);
+    if (strtod(out, NULL) == x) return;
+    for (int prec = 16; prec <= 17; prec++) {
         snprintf(out, n, "%.*g", prec, x == 0 ? 0.0 : x);
         if (strtod(out, NULL) == x) return;
     }
@@ -292,7 +295,13 @@ void rc_sweep_csv_header(FILE *f, const rc_sweep_meta *m)
     fputs(",message\n", f);
 }
 
-static void num(FILE *f, double x) { fprintf(f, ",%.10g", x == 0 ? 0.0 : x); }
+static void num(FILE *f, double x)
+{
+    char b[40];
+    b[0] = ',';
+    rc_fmt_g(b + 1, sizeof b - 1, 10, x == 0 ? 0.0 : x);
+    fputs(b, f);
+}
 
 void rc_sweep_csv_row(FILE *f, const rc_sweep_meta *m, long i, const double *x, const rc_study_result *r)
 {
@@ -300,9 +309,11 @@ void rc_sweep_csv_row(FILE *f, const rc_sweep_meta *m, long i, const double *x, 
     for (int a = 0; a < m->n_axes; a++) {
         char b[40];
         exact(x[a], b, sizeof b);
-        fprintf(f, ",%s", b);
+        fputc(',', f);
+        fputs(b, f);
     }
-    fprintf(f, ",%s", rc_study_status_name(r->status));
+    fputc(',', f);
+    fputs(rc_study_status_name(r->status), f);
     bool ok = r->status == RC_OK;
     for (int k = 0; k < RC_STUDY_N_MODES; k++) {
         if (ok && r->has_mode[k]) { num(f, r->mode_freq_hz[k]); num(f, r->mode_damping[k]); }
@@ -675,33 +686,52 @@ static rc_figure *map_figure(const summary *s, int k, const char *name, double w
     return f;
 }
 
+/* The files of the figures as tasks: first every CSV (no Cairo: during the
+ * SVGs), then the PNGs and the PDFs (after the SVGs, see write_figures). */
+enum { TASK_KINDS = 3 };
+static const int task_part[TASK_KINDS] = { RC_FIGURE_CSV, RC_FIGURE_PNG, RC_FIGURE_PDF };
+
 typedef struct {
     const char *figdir;
     int n;
     rc_figure *f[RC_STUDY_MAX_MISSIONS];
     atomic_int next;
-    bool bad[RC_STUDY_MAX_MISSIONS], nomem[RC_STUDY_MAX_MISSIONS];
+    pthread_mutex_t lock;
+    pthread_cond_t svgs_written;
+    bool svg_done;
+    bool bad[RC_STUDY_MAX_MISSIONS][TASK_KINDS + 1], nomem[RC_STUDY_MAX_MISSIONS][TASK_KINDS + 1];
 } figure_work;
 
-/* Figure k's files of `parts`; its failure recorded in w. */
-static void write_figure(figure_work *w, int k, int parts)
+/* Figure k's file(s) `parts`; its failure recorded in w's slot j (one
+ * writer each). */
+static void write_figure(figure_work *w, int k, int parts, int j)
 {
     bool bad = !w->f[k] || rc_figure_write_parts(w->f[k], w->figdir, 100, parts) != 0;
-    if (bad && !w->bad[k]) w->nomem[k] = !w->f[k] || !strcmp(rc_out_last_error(), "out of memory");
-    w->bad[k] |= bad;
+    if (bad) w->nomem[k][j] = !w->f[k] || !strcmp(rc_out_last_error(), "out of memory");
+    w->bad[k][j] = bad;
 }
 
 static void *figure_worker(void *arg)
 {
     figure_work *w = arg;
-    for (int k; (k = atomic_fetch_add(&w->next, 1)) < w->n;) write_figure(w, k, RC_FIGURE_OTHERS);
+    for (int t; (t = atomic_fetch_add(&w->next, 1)) < TASK_KINDS * w->n;) {
+        int kind = t / w->n, k = t % w->n;
+        if (kind > 0) { /* Cairo's: not before the SVGs are all written */
+            pthread_mutex_lock(&w->lock);
+            while (!w->svg_done) pthread_cond_wait(&w->svgs_written, &w->lock);
+            pthread_mutex_unlock(&w->lock);
+        }
+        write_figure(w, k, task_part[kind], kind + 1);
+    }
     return NULL;
 }
 
-/* The line plot of one parameter or each mission's I0 map: the SVGs in
- * order on this thread (plot.h), the other files on up to `jobs` threads,
- * each figure's its own, so the same bytes for any count. An allocation
- * failure in a thread is recorded in this one (rc_out_last_error). */
+/* The line plot of one parameter or each mission's I0 map. Cairo numbers
+ * the SVGs' groups from its process-wide count of surfaces (plot.h), so
+ * the SVGs are written in order on this thread before any other surface
+ * is made; meanwhile up to jobs - 1 threads write the CSVs, then all write
+ * the PNGs and PDFs, each file alone, so the same bytes for any count. An
+ * allocation failure in a thread is recorded in this one (rc_out_last_error). */
 static int write_figures(const char *dir, const summary *s, int jobs, char *why, size_t nwhy)
 {
     if (s->n_eff == 0 || !s->z) return 0;
@@ -715,21 +745,31 @@ static int write_figures(const char *dir, const summary *s, int jobs, char *why,
         file_stem(s->m->mission[k], stem, sizeof stem);
         snprintf(name, sizeof name, "sweep-I0-%s", stem);
         w.f[k] = s->n_eff == 1 ? line_figure(s, "sweep-I0", 480) : map_figure(s, k, name, 0);
-        write_figure(&w, k, RC_FIGURE_SVG);
     }
     atomic_init(&w.next, 0);
+    pthread_mutex_init(&w.lock, NULL);
+    pthread_cond_init(&w.svgs_written, NULL);
     pthread_t th[RC_STUDY_MAX_MISSIONS];
-    int nt = 0, want = jobs < w.n ? jobs : w.n;
+    int nt = 0, want = jobs < TASK_KINDS * w.n ? jobs : TASK_KINDS * w.n;
+    if (want > RC_STUDY_MAX_MISSIONS) want = RC_STUDY_MAX_MISSIONS;
     while (nt + 1 < want && pthread_create(&th[nt], NULL, figure_worker, &w) == 0) nt++;
+    for (int k = 0; k < w.n; k++) write_figure(&w, k, RC_FIGURE_SVG, 0);
+    pthread_mutex_lock(&w.lock);
+    w.svg_done = true;
+    pthread_cond_broadcast(&w.svgs_written);
+    pthread_mutex_unlock(&w.lock);
     figure_worker(&w);
     for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
+    pthread_cond_destroy(&w.svgs_written);
+    pthread_mutex_destroy(&w.lock);
     int bad = 0;
     for (int k = 0; k < w.n; k++) {
-        if (w.bad[k] && !bad) {
-            if (w.nomem[k]) rc_out_nomem();
-            snprintf(why, nwhy, "cannot write the figures in %s", figdir);
-            bad = -1;
-        }
+        for (int j = 0; j <= TASK_KINDS; j++)
+            if (w.bad[k][j] && !bad) {
+                if (w.nomem[k][j]) rc_out_nomem();
+                snprintf(why, nwhy, "cannot write the figures in %s", figdir);
+                bad = -1;
+            }
         rc_figure_destroy(w.f[k]);
     }
     return bad;
