@@ -56,6 +56,8 @@ thread_dep = dependency('threads')
 dl_dep = dependency('dl')
 webp_dep = dependency('libwebpmux', required : false)
 pangocairo_dep = dependency('pangocairo')
+# FcInit on a thread of its own before the first figure (src/output/text.c)
+fontconfig_dep = dependency('fontconfig')
 
 summary({
   'libyaml' : yaml_dep.version(),
@@ -64,6 +66,7 @@ summary({
   'GSL' : gsl_dep.version(),
   'Cairo' : cairo_dep.version(),
   'Pango' : pangocairo_dep.version(),
+  'Fontconfig' : fontconfig_dep.version(),
   'OSMesa' : osmesa_dep.version(),
   'giflib' : gif_dep.found(),
   'WebP (animated)' : webp_dep.found(),

@@ -8,7 +8,7 @@ subdir('output')
 ridecomfort_lib = library('ridecomfort',
   link_whole : [input_lib, model_lib, comfort_lib, output_lib, anim_lib],
   dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, png_dep, pangocairo_dep,
-                  gif_dep, thread_dep, dl_dep, webp_dep],
+                  fontconfig_dep, gif_dep, thread_dep, dl_dep, webp_dep],
   version : meson.project_version(),
   soversion : meson.project_version().split('.')[0],
   install : true)

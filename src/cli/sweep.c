@@ -332,6 +332,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
         rc = rc_cli_exit_status(s);
         goto done;
     }
+    if (!o->shard) rc_sweep_figures_prepare(); /* Fontconfig beside the grid's checks (one core) */
     s = rc_study_grid_create(st, src, ax, o->n_set, o->allow_large, &g, &d);
     if (s != RC_OK) {
         if (s == RC_ERR_NOMEM) fprintf(stderr, "ridecomfort sweep: error: out of memory\n");
@@ -348,6 +349,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
     rc = write_outputs(o, g, &meta, k, n, &rs);
     if (!rc) note_no_trim(o, src, ax, g, &rs, ms);
 done:
+    rc_sweep_figures_prepared();
     rc_sweep_meta_clear(&meta);
     rc_study_grid_destroy(g);
     rc_study_destroy(st);

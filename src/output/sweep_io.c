@@ -16,6 +16,7 @@
 #include "numfmt.h"
 #include "output.h"
 #include "plot.h"
+#include "text.h"
 
 /* ---- identity ---- */
 
@@ -746,6 +747,7 @@ static int write_figures(const char *dir, const summary *s, int jobs, char *why,
         snprintf(name, sizeof name, "sweep-I0-%s", stem);
         w.f[k] = s->n_eff == 1 ? line_figure(s, "sweep-I0", 480) : map_figure(s, k, name, 0);
     }
+    rc_text_prepare_wait();
     atomic_init(&w.next, 0);
     pthread_mutex_init(&w.lock, NULL);
     pthread_cond_init(&w.svgs_written, NULL);
@@ -774,6 +776,9 @@ static int write_figures(const char *dir, const summary *s, int jobs, char *why,
     }
     return bad;
 }
+
+void rc_sweep_figures_prepare(void) { rc_text_prepare_start(); }
+void rc_sweep_figures_prepared(void) { rc_text_prepare_wait(); }
 
 int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text, const rc_sweep_meta *m,
                     const char *date, int jobs, char *why, size_t nwhy)

@@ -62,6 +62,12 @@ int rc_sweep_read_shard(const char *path, char **meta_text, int *k, int *n, long
 /// From the complete CSV at csv_path: DIR/sweep.json and DIR/figures/ (date
 /// for the PDF metadata), the figures on up to `jobs` threads (the same
 /// bytes for any count). 0 or -1 with why.
+/// Start what the figures need first (Fontconfig's set-up, rc_text_prepare_start)
+/// on a thread of its own, to overlap other work; rc_sweep_finish waits for
+/// it before its figures, rc_sweep_figures_prepared at the latest (both from
+/// the thread that started it).
+void rc_sweep_figures_prepare(void);
+void rc_sweep_figures_prepared(void);
 int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text, const rc_sweep_meta *m,
                     const char *date, int jobs, char *why, size_t nwhy);
 

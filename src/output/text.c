@@ -1,9 +1,35 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "text.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fontconfig/fontconfig.h>
+
+/* Fontconfig's configuration and font list (about 24M instructions, every
+ * process's first text), loaded on a thread of its own while the caller
+ * does other work; Pango's font maps then find it loaded. */
+static pthread_t prepare_thread;
+static bool preparing;
+
+static void *prepare(void *arg)
+{
+    (void)arg;
+    FcInit();
+    return NULL;
+}
+
+void rc_text_prepare_start(void)
+{
+    if (!preparing) preparing = pthread_create(&prepare_thread, NULL, prepare, NULL) == 0;
+}
+
+void rc_text_prepare_wait(void)
+{
+    if (preparing) pthread_join(prepare_thread, NULL);
+    preparing = false;
+}
 
 void rc_text_setup(cairo_t *cr, bool raster)
 {

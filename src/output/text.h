@@ -9,6 +9,11 @@
 
 #define RC_TEXT_FONT "DejaVu Sans"
 
+/// Fontconfig's set-up started on a thread of its own (rc_text_prepare_wait
+/// joins it; both from one thread, the wait before that thread's first text
+/// and before the process ends). Nothing drawn depends on it.
+void rc_text_prepare_start(void);
+void rc_text_prepare_wait(void);
 /// Font options for reproducible output (no hinting), and Pango's default
 /// font map at 72 dpi so that sizes are points on every surface.
 void rc_text_setup(cairo_t *cr, bool raster);
