@@ -73,6 +73,12 @@ bool rc_figure_ok(const rc_figure *f)
     return true;
 }
 
+void rc_figure_on_svg_surface(rc_figure *f, void (*fn)(void *), void *user)
+{
+    f->svg_made = fn;
+    f->svg_made_user = user;
+}
+
 void rc_figure_set_date(rc_figure *f, const char *iso8601) { snprintf(f->date, sizeof f->date, "%s", iso8601); }
 
 rc_panel *rc_figure_panel(rc_figure *f, int row, int col)
@@ -337,6 +343,7 @@ static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
         cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "ridecomfort");
     } else {
         s = cairo_svg_surface_create_for_stream(write_stream, o.f, f->w, f->h);
+        if (f->svg_made) f->svg_made(f->svg_made_user);
     }
     cairo_t *cr = cairo_create(s);
     rc_text_setup(cr, png);

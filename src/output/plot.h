@@ -109,6 +109,10 @@ int rc_figure_write(rc_figure *f, const char *dir, double dpi);
 /// (no Cairo) at any time.
 enum { RC_FIGURE_SVG = 1, RC_FIGURE_PDF = 2, RC_FIGURE_PNG = 4, RC_FIGURE_CSV = 8, RC_FIGURE_OTHERS = 14 };
 int rc_figure_write_parts(rc_figure *f, const char *dir, double dpi, int parts);
+/// fn(user) once the figure's SVG surface exists, before anything is drawn
+/// on it (from then on other surfaces may be made without changing this
+/// SVG's numbers, see above); NULL: none.
+void rc_figure_on_svg_surface(rc_figure *f, void (*fn)(void *), void *user);
 /// Draw into a cairo context in the rectangle (x, y, w, h) in the context's
 /// units (points).
 void rc_figure_draw(rc_figure *f, cairo_t *cr, double x, double y, double w, double h);

@@ -699,7 +699,7 @@ typedef struct {
     atomic_int next;
     pthread_mutex_t lock;
     pthread_cond_t svgs_written;
-    bool svg_done;
+    bool svg_done;              /* every SVG surface made (svgs_made) */
     bool bad[RC_STUDY_MAX_MISSIONS][TASK_KINDS + 1], nomem[RC_STUDY_MAX_MISSIONS][TASK_KINDS + 1];
 } figure_work;
 
@@ -727,12 +727,22 @@ static void *figure_worker(void *arg)
     return NULL;
 }
 
+static void svgs_made(void *arg)
+{
+    figure_work *w = arg;
+    pthread_mutex_lock(&w->lock);
+    w->svg_done = true;
+    pthread_cond_broadcast(&w->svgs_written);
+    pthread_mutex_unlock(&w->lock);
+}
+
 /* The line plot of one parameter or each mission's I0 map. Cairo numbers
  * the SVGs' groups from its process-wide count of surfaces (plot.h), so
- * the SVGs are written in order on this thread before any other surface
- * is made; meanwhile up to jobs - 1 threads write the CSVs, then all write
- * the PNGs and PDFs, each file alone, so the same bytes for any count. An
- * allocation failure in a thread is recorded in this one (rc_out_last_error). */
+ * the SVGs' surfaces are made in order on this thread before any other
+ * surface; meanwhile up to jobs - 1 threads write the CSVs, and from the
+ * moment the last SVG's surface exists all write the PNGs and PDFs, each
+ * file alone, so the same bytes for any count. An allocation failure in a
+ * thread is recorded in this one (rc_out_last_error). */
 static int write_figures(const char *dir, const summary *s, int jobs, char *why, size_t nwhy)
 {
     if (s->n_eff == 0 || !s->z) return 0;
@@ -755,11 +765,10 @@ static int write_figures(const char *dir, const summary *s, int jobs, char *why,
     int nt = 0, want = jobs < TASK_KINDS * w.n ? jobs : TASK_KINDS * w.n;
     if (want > RC_STUDY_MAX_MISSIONS) want = RC_STUDY_MAX_MISSIONS;
     while (nt + 1 < want && pthread_create(&th[nt], NULL, figure_worker, &w) == 0) nt++;
+    /* the other files from the moment the last SVG's surface exists */
+    if (w.f[w.n - 1]) rc_figure_on_svg_surface(w.f[w.n - 1], svgs_made, &w);
     for (int k = 0; k < w.n; k++) write_figure(&w, k, RC_FIGURE_SVG, 0);
-    pthread_mutex_lock(&w.lock);
-    w.svg_done = true;
-    pthread_cond_broadcast(&w.svgs_written);
-    pthread_mutex_unlock(&w.lock);
+    svgs_made(&w); /* also when the last figure is missing or its SVG failed */
     figure_worker(&w);
     for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
     pthread_cond_destroy(&w.svgs_written);
