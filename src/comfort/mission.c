@@ -4,6 +4,7 @@
 #include <complex.h>
 #include "ridecomfort/mission.h"
 #include "mission_private.h"
+#include "road_private.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -243,7 +244,7 @@ static void moments_at(rc_mission_weights *mw, int i, const double *v, const dou
     double complex *e0 = (double complex *)scratch, *d = e0 + n;
     double wa = 0;
     for (int j = 0; j < n; j++) { /* the calls first: no sum kept across them */
-        double g = w[j] * rc_road_psd_hz(&mw->m.road, f, v[j]);
+        double g = w[j] * rc_road_psd_hz_inline(&mw->m.road, f, v[j]); /* no call through the PLT */
         double x = om * p0 / v[j], sn = sin(x), cs = cos(x);
         e0[j] = g * complex_of(cs, sn);
         d[j] = I * om / v[j];

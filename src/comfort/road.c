@@ -2,6 +2,7 @@
 /* Road roughness: one PSD model per cycle/m for the paper's classes, ISO 8608
  * and explicit parameters (conventions.md, Road). */
 #include "ridecomfort/road.h"
+#include "road_private.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -39,12 +40,7 @@ rc_status rc_road_from_class(const char *name, rc_road *out)
     return RC_ERR_INPUT;
 }
 
-double rc_road_spatial_psd(const rc_road *r, double n)
-{
-    if (!(n > 0)) return 0;
-    double w = n <= r->n0 ? r->n1 : r->n2;
-    return r->S0 * pow(n / r->n0, -w);
-}
+double rc_road_spatial_psd(const rc_road *r, double n) { return rc_road_spatial_psd_inline(r, n); }
 
 double rc_road_wavenumber_psd(const rc_road *r, double k)
 {
@@ -53,8 +49,7 @@ double rc_road_wavenumber_psd(const rc_road *r, double k)
 
 double rc_road_psd_hz(const rc_road *r, double freq_hz, double speed_mps)
 {
-    if (freq_hz <= 0) return 0;
-    return rc_road_spatial_psd(r, freq_hz / speed_mps) / speed_mps;
+    return rc_road_psd_hz_inline(r, freq_hz, speed_mps);
 }
 
 double rc_road_reference_level(const rc_road *r) { return rc_road_spatial_psd(r, RC_ROAD_OMEGA0); }
