@@ -100,6 +100,50 @@ for f in ("convergence.pdf", "convergence.svg", "convergence.png", "convergence.
     if not os.path.exists(os.path.join(out, f)):
         fail(f"{f} missing")
 
+# the command against a fine `ridecomfort sweep` of the same box (41 x 41, urban), as the issue
+# checks it: the optimum feasible, no worse than the sweep's best feasible design (1e-9
+# relative: the same evaluation) and within one grid spacing of it in each parameter. Two
+# active limits of different kinds (tests/test_optimize.c and the README's study have them
+# with their numbers): a bounce frequency at least 2.5 Hz (two local optima along the limit,
+# the better at 93.5 kg on the 8 kN/m bound, far from the file's 75 kg, 16 kN/m) and a front
+# adhesion index at most 0.435 (a small feasible island, its best point on the 30 kN/m bound).
+def sweep_best(d, a, b, objective, con, op, bound):
+    best = None
+    for r in csv.DictReader(open(os.path.join(d, "sweep.csv"))):
+        if r["status"] != "ok":
+            continue
+        val = {k.split(" [")[0]: v for k, v in r.items()}
+        c = float(val[con])
+        if (c <= bound) if op == "<=" else (c >= bound):
+            o = float(val[objective])
+            if best is None or o < best[0]:
+                best = (o, float(val[a]), float(val[b]))
+    return best
+
+
+fine = [("bodies.rider.mass", 50, 110, "suspension.rear.stiffness", 8000, 24000, "modes.bounce.frequency_hz",
+         "bounce_frequency", ">=", 2.5),
+        ("suspension.front.damping", 100, 1500, "suspension.front.stiffness", 8000, 30000, "adhesion_index.front",
+         "urban_adhesion_front", "<=", 0.435)]
+for k, (a, alo, ahi, b, blo, bhi, con, column, op, bound) in enumerate(fine):
+    sd, od = os.path.join(tmp, f"fine-sweep{k}"), os.path.join(tmp, f"fine-opt{k}")
+    p = run(["sweep", vehicle, "--set", f"{a}={alo}:{ahi}:41", "--set", f"{b}={blo}:{bhi}:41", "--mission", urban,
+             "-o", sd])
+    q = run(["optimize", vehicle, "--vary", f"{a}={alo}:{ahi}", "--vary", f"{b}={blo}:{bhi}", "--minimize", "I0@urban",
+             "--constraint", f"{con} {op} {bound}", "--mission", urban, "--date", "2026-01-01", "-o", od])
+    if p.returncode or q.returncode:
+        fail(f"fine sweep {con}: sweep status {p.returncode}, optimize {q.returncode}: {p.stderr} {q.stderr}")
+        continue
+    best = sweep_best(sd, a, b, "urban_I0", column, op, bound)
+    opt = json.load(open(os.path.join(od, "optimum.json")))["optimum"]
+    x, v = [opt["parameters"][a], opt["parameters"][b]], opt["constraints"][0]
+    h = [(ahi - alo) / 40, (bhi - blo) / 40]
+    if opt["violation"] != 0 or not ((v <= bound) if op == "<=" else (v >= bound)):
+        fail(f"fine sweep {con}: the optimum breaks the constraint: {v}")
+    if opt["objective"] > best[0] * (1 + 1e-9) or abs(x[0] - best[1]) > h[0] or abs(x[1] - best[2]) > h[1]:
+        fail(f"fine sweep {con}: optimum {x}, I0 {opt['objective']}, against the sweep's best {best[1:]}, I0 {best[0]} "
+             f"(spacing {h})")
+
 # bad options: status 2, a message, nothing written
 base = [vehicle, "--mission", urban, "-o"]
 cases = [
