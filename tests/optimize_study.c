@@ -8,7 +8,10 @@
  * reference optimum: the sweep refined twice around its best feasible point
  * (41 x 41 over +-2 spacings, then over +-2 of those: resolution 1/100 of the
  * sweep's spacing). `optimize_study explore K` prints the objective and
- * constraint of problem K on a 9 x 9 grid. README, "Optimising a design". */
+ * constraint of problem K on a 9 x 9 grid; `optimize_study starts [K]` runs each problem from
+ * 25 starts (a 5 x 5 grid at 1/6 ... 5/6 of each range). OPT_STUDY_DUMP=1 prints every
+ * design (evaluation, search, stage, iteration, parameters, objective, constraint,
+ * violation), OPT_STUDY_X0=A,B sets the start. README, "Optimising a design". */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -164,6 +167,9 @@ static void starts(const rc_opt_context *c, int k, int n)
             rc_opt_result r;
             if (rc_optimize(c, &p, x0, &r, NULL, NULL, NULL) != RC_OK) continue;
             total++;
+            if (getenv("OPT_STUDY_DUMP"))
+                printf("  from %g, %g: %g, %g, %.6f, %d designs, %d searches, %d iterations, converged %d\n", x0[0], x0[1],
+                       r.best.x[0], r.best.x[1], r.best.objective, r.evaluations, r.searches, r.iterations, r.converged);
             bool ok = r.best.status == RC_OK && r.best.violation == 0 && r.best.objective <= g.f_best * (1 + 1e-9) &&
                       fabs(r.best.x[0] - ref.best[0]) <= h[0] && fabs(r.best.x[1] - ref.best[1]) <= h[1];
             good += ok;
@@ -199,6 +205,7 @@ static void start_of(const rc_vehicle_source *src, const study_problem *s, doubl
     (void)src;
     x0[0] = s->x0a;
     x0[1] = s->x0b;
+    if (getenv("OPT_STUDY_X0")) sscanf(getenv("OPT_STUDY_X0"), "%lf,%lf", &x0[0], &x0[1]);
 }
 
 static void study(const rc_opt_context *c, int k, int n)

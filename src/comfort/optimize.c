@@ -206,6 +206,8 @@ typedef struct {
     int con, j;
     double grad[RC_OPT_MAX_PARAMS]; /* d slack / d x_i at the local optimum */
     double last[RC_OPT_MAX_PARAMS]; /* the last design projected onto the boundary (feasible) */
+    bool held[RC_OPT_MAX_PARAMS];   /* parameters held at a bound they are within 1e-3 of the range of */
+    int n_free;                     /* parameters of the boundary search's simplex */
     struct { double v[RC_OPT_MAX_PARAMS], merit; } cache[RC_OPT_CACHE];  /* the last projections */
     int n_cache, next_cache;
     /* optima of the earlier local searches */
@@ -338,9 +340,18 @@ static bool boundary_setup(search *s)
         if (h >= 0 && h < least) { least = h; s->con = k; }
     }
     if (s->con < 0 || p->n_params < 2 || at.violation > 0) return false;
-    double most = 0;
+    memcpy(s->last, at.x, sizeof s->last);
     for (int i = 0; i < p->n_params; i++) {
         const rc_opt_param *q = &p->param[i];
+        double t = (at.x[i] - q->lo) / (q->hi - q->lo);
+        s->held[i] = t < 1e-3 || t > 1 - 1e-3;
+        if (s->held[i]) s->last[i] = t < 0.5 ? q->lo : q->hi;
+    }
+    double most = 0;
+    s->n_free = 0;
+    for (int i = 0; i < p->n_params; i++) {
+        const rc_opt_param *q = &p->param[i];
+        if (s->held[i]) continue;
         double d = 1e-4 * (q->hi - q->lo) * (at.x[i] < 0.5 * (q->lo + q->hi) ? 1 : -1), x[RC_OPT_MAX_PARAMS];
         memcpy(x, at.x, sizeof x);
         x[i] += d;
@@ -349,9 +360,12 @@ static bool boundary_setup(search *s)
         double g = (slack(p, s->con, &e) - least) / d;
         if (!isfinite(g)) return false;
         s->grad[i] = g;
+        s->n_free++;
         if (fabs(g) * (q->hi - q->lo) > most) { most = fabs(g) * (q->hi - q->lo); s->j = i; }
     }
-    memcpy(s->last, at.x, sizeof s->last);
+    s->n_free--;              /* j is solved for */
+    for (int i = 0; i < p->n_params; i++)
+        if (s->held[i]) s->grad[i] = 0;
     return most > 0;
 }
 
@@ -418,7 +432,7 @@ static double project(search *s, double *x)
 /* project, remembering the last few projections: the simplex re-evaluates some points. */
 static double project_cached(search *s, const double *v, double *x)
 {
-    int m = s->p->n_params - 1;
+    int m = s->n_free;
     for (int k = 0; k < s->n_cache; k++)
         if (!memcmp(s->cache[k].v, v, (size_t)m * sizeof *v)) return s->cache[k].merit;
     double merit = project(s, x);
@@ -436,32 +450,52 @@ static double boundary_fn(const gsl_vector *v, void *params)
     search *s = params;
     double x[RC_OPT_MAX_PARAMS];
     for (int i = 0, k = 0; i < s->p->n_params; i++)
-        x[i] = i == s->j ? s->last[i] : to_x(&s->p->param[i], gsl_vector_get(v, (size_t)k++));
+        x[i] = i == s->j || s->held[i] ? s->last[i] : to_x(&s->p->param[i], gsl_vector_get(v, (size_t)k++));
     double vv[RC_OPT_MAX_PARAMS];
-    for (size_t k = 0; k + 1 < (size_t)s->p->n_params; k++) vv[k] = gsl_vector_get(v, k);
+    for (size_t k = 0; k < (size_t)s->n_free; k++) vv[k] = gsl_vector_get(v, k);
     double m = project_cached(s, vv, x);
     return s->error != RC_OK ? GSL_NAN : m;
 }
 
-/* Nelder-Mead along the active constraint: the simplex in the other parameters, each design
- * projected onto the boundary (project), first steps 5 % of each range, restarted from the
- * best design until a run finds nothing better. Its designs improve s->local only if better. */
+/* The boundary search's base design: this search's best, held parameters at their bounds. */
+static void boundary_base(search *s)
+{
+    memcpy(s->last, s->local.x, sizeof s->last);
+    for (int i = 0; i < s->p->n_params; i++) {
+        const rc_opt_param *q = &s->p->param[i];
+        if (s->held[i]) s->last[i] = s->last[i] < 0.5 * (q->lo + q->hi) ? q->lo : q->hi;
+    }
+}
+
+/* Nelder-Mead along the active constraint: the simplex in the other parameters (those within
+ * 1e-3 of the range of a bound held at it), each design projected onto the boundary
+ * (project), first steps 5 % of each range, restarted from the best design until a run finds
+ * nothing better; with no parameter left, the one design projected. Its designs improve
+ * s->local only if better. */
 static rc_status boundary_search(search *s, bool *converged)
 {
     *converged = true;
     s->stage = 1;
     if (!boundary_setup(s)) { s->stage = 0; return s->error; }
-    const size_t m = (size_t)s->p->n_params - 1;
+    s->n_cache = s->next_cache = 0;
+    const size_t m = (size_t)s->n_free;
+    if (m == 0) {
+        double x[RC_OPT_MAX_PARAMS];
+        boundary_base(s);
+        memcpy(x, s->last, sizeof x);
+        project(s, x);
+        s->stage = 0;
+        return s->error;
+    }
     gsl_vector *v = gsl_vector_alloc(m), *step = gsl_vector_alloc(m);
     rc_status st = v && step ? RC_OK : RC_ERR_NOMEM;
     gsl_multimin_function f = { boundary_fn, m, s };
-    s->n_cache = s->next_cache = 0;
     for (int run = 0; st == RC_OK; run++) {
         double before = s->local.merit;
-        memcpy(s->last, s->local.x, sizeof s->last);
+        boundary_base(s);
         for (int i = 0, k = 0; i < s->p->n_params; i++) {
-            if (i == s->j) continue;
-            double ui = to_u(&s->p->param[i], s->local.x[i]);
+            if (i == s->j || s->held[i]) continue;
+            double ui = to_u(&s->p->param[i], s->last[i]);
             gsl_vector_set(v, (size_t)k, ui);
             gsl_vector_set(step, (size_t)k++, first_step(&s->p->param[i], 0.05, ui, run % 2));
         }
