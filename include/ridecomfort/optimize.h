@@ -135,7 +135,8 @@ typedef struct {
 /// slack below 1e-3) and N >= 2, a boundary search: Nelder-Mead in the other
 /// N - 1 parameters with each design projected onto that constraint's boundary
 /// by solving for the parameter its slack is most sensitive to (secant and
-/// Illinois steps to a slack of 0 to 2e-9 relative, feasible side). Rounds
+/// Illinois steps to a slack of 0 to 2e-9 relative, feasible side; a parameter
+/// within 1e-3 of its range of a bound held at that bound). Rounds
 /// repeat until one finds no better design (by 1e-9 relative: converged), or
 /// max_iterations (per local search) or max_evaluations (in all, never more
 /// designs than that, the start besides) end it, not converged. A search from
