@@ -124,8 +124,10 @@ static void kin_body(const rc_model *m, const double *q, kin *k, int b)
     k->sb[b] = k->sb[p];
     if (j->type == JOINT_REVOLUTE) {
         k->beta[b] += j->sign * q[c];
-        k->cb[b] = cos(k->beta[b]);
-        k->sb[b] = sin(k->beta[b]);
+        if (memcmp(&k->beta[b], &k->beta[p], sizeof k->beta[b])) { /* else the parent's, the same bits */
+            k->cb[b] = cos(k->beta[b]);
+            k->sb[b] = sin(k->beta[b]);
+        }
         k->Jb[b][c] += j->sign;
     } else {
         rot(k->cb[p], k->sb[p], j->d, k->rd[b]);
@@ -182,8 +184,8 @@ static void kinematics(const rc_model *m, const double *q, const double *qd, kin
 
 /* Point p (local coordinates of body b): position, velocity, Jacobian (2×n),
  * acceleration with qdd = 0. Any output may be NULL. */
-static void point(const kin *k, int b, const double p[2], double pos[2], double vel[2],
-                  double J[2][RC_NQ], double acc[2])
+static void point(const kin *restrict k, int b, const double p[2], double *restrict pos, double *restrict vel,
+                  double (*restrict J)[RC_NQ], double *restrict acc)
 {
     double r[2], pr[2];
     rot(k->cb[b], k->sb[b], p, r);
@@ -200,12 +202,14 @@ static void point(const kin *k, int b, const double p[2], double pos[2], double 
 }
 
 /* Generalised force of a force F applied at a point with Jacobian J. */
-static void add_force(double *Q, double J[2][RC_NQ], const double F[2])
+static void add_force(double *restrict Q, double (*restrict J)[RC_NQ], const double F[2])
 {
-    for (int n = 0; n < RC_NQ; n++) Q[n] += J[0][n] * F[0] + J[1][n] * F[1];
+    double t[RC_NQ]; /* the terms first: two loops the compiler vectorises */
+    for (int n = 0; n < RC_NQ; n++) t[n] = J[0][n] * F[0] + J[1][n] * F[1];
+    for (int n = 0; n < RC_NQ; n++) Q[n] += t[n];
 }
 
-static void add_torque(double *Q, const double *Jb, double tau)
+static void add_torque(double *restrict Q, const double *restrict Jb, double tau)
 {
     for (int n = 0; n < RC_NQ; n++) Q[n] += Jb[n] * tau;
 }

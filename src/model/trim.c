@@ -82,12 +82,12 @@ static int residual(const gsl_vector *x, void *params, gsl_vector *f)
     trim_ctx *c = params;
     double u[NU], r[RC_NQ];
     memcpy(u, c->full, sizeof u);
-    for (int i = 0; i < c->nu; i++) u[c->unknown[i]] = gsl_vector_get(x, (size_t)i);
+    for (int i = 0; i < c->nu; i++) u[c->unknown[i]] = x->data[(size_t)i * x->stride];
     residual_at(c, u, r);
     for (int i = 0; i < c->ne; i++) {
         double ri = r[c->equation[i]];
         if (!isfinite(ri)) return GSL_EBADFUNC;
-        gsl_vector_set(f, (size_t)i, ri);
+        f->data[(size_t)i * f->stride] = ri;
     }
     return GSL_SUCCESS;
 }
@@ -126,7 +126,7 @@ static void find_structure(trim_ctx *c)
 static double max_abs(const gsl_vector *f)
 {
     double mx = 0;
-    for (size_t i = 0; i < f->size; i++) mx = fmax(mx, fabs(gsl_vector_get(f, i)));
+    for (size_t i = 0; i < f->size; i++) mx = fmax(mx, fabs(f->data[i * f->stride]));
     return mx;
 }
 
