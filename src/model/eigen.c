@@ -17,7 +17,9 @@
 
 typedef struct {
     int n;
-    double H[N][N], V[N][N];
+    double H[N][N];
+    double V[N][N]; /* transposed: V[j][i] is component i of column j, so
+                     * that the column operations run over contiguous rows */
     double d[N], e[N], ort[N], scale[N];
 } eig;
 
@@ -82,15 +84,15 @@ static void orthes(eig *s)
         H[m][m - 1] = scale * g;
     }
     for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) V[i][j] = i == j ? 1.0 : 0.0;
+        for (int j = 0; j < n; j++) V[j][i] = i == j ? 1.0 : 0.0;
     for (int m = high - 1; m >= 1; m--) {
         if (H[m][m - 1] == 0) continue;
         for (int i = m + 1; i <= high; i++) ort[i] = H[i][m - 1];
         for (int j = m; j <= high; j++) {
             double g = 0;
-            for (int i = m; i <= high; i++) g += ort[i] * V[i][j];
+            for (int i = m; i <= high; i++) g += ort[i] * V[j][i];
             g = (g / ort[m]) / H[m][m - 1]; /* double division avoids underflow */
-            for (int i = m; i <= high; i++) V[i][j] += g * ort[i];
+            for (int i = m; i <= high; i++) V[j][i] += g * ort[i];
         }
     }
 }
@@ -132,16 +134,38 @@ static void real_pair(eig *s, int n, double p, double w, double z, double x)
         H[i][n] = q * H[i][n] - pp * z;
     }
     for (int i = 0; i < nn; i++) {
-        z = V[i][n - 1];
-        V[i][n - 1] = q * z + pp * V[i][n];
-        V[i][n] = q * V[i][n] - pp * z;
+        z = V[n - 1][i];
+        V[n - 1][i] = q * z + pp * V[n][i];
+        V[n][i] = q * V[n][i] - pp * z;
     }
+}
+
+/* The reflection of step k of qr_step applied to columns k..k+2 (k..k+1
+ * when last) of the transformations, over contiguous rows of s->V. */
+static void reflect_v(eig *s, int k, bool notlast, double x, double y, double z, double q, double r)
+{
+    const int nn = s->n;
+    double *v0 = s->V[k], *v1 = s->V[k + 1], *v2 = s->V[k + 2 < N ? k + 2 : k];
+    if (notlast)
+        for (int i = 0; i < nn; i++) {
+            double p = x * v0[i] + y * v1[i];
+            p += z * v2[i];
+            v2[i] -= p * r;
+            v0[i] -= p;
+            v1[i] -= p * q;
+        }
+    else
+        for (int i = 0; i < nn; i++) {
+            double p = x * v0[i] + y * v1[i];
+            v0[i] -= p;
+            v1[i] -= p * q;
+        }
 }
 
 /* One double-shift QR step on rows l..n (shifts from x, y, w). */
 static void qr_step(eig *s, int l, int n, double x, double y, double w)
 {
-    double (*H)[N] = s->H, (*V)[N] = s->V;
+    double (*H)[N] = s->H;
     const int nn = s->n;
     double p = 0, q = 0, r = 0, z;
     int m = n - 2;
@@ -207,15 +231,7 @@ static void qr_step(eig *s, int l, int n, double x, double y, double w)
             H[i][k] -= p;
             H[i][k + 1] -= p * q;
         }
-        for (int i = 0; i < nn; i++) {
-            p = x * V[i][k] + y * V[i][k + 1];
-            if (notlast) {
-                p += z * V[i][k + 2];
-                V[i][k + 2] -= p * r;
-            }
-            V[i][k] -= p;
-            V[i][k + 1] -= p * q;
-        }
+        reflect_v(s, k, notlast, x, y, z, q, r);
     }
 }
 
@@ -375,41 +391,49 @@ static void vectors(eig *s, double norm)
         else if (s->e[n] < 0) back_complex(s, n, norm);
     }
     double (*H)[N] = s->H, (*V)[N] = s->V;
-    for (int j = nn - 1; j >= 0; j--)
-        for (int i = 0; i < nn; i++) {
-            double z = 0;
-            for (int k = 0; k <= j; k++) z += V[i][k] * H[k][j];
-            V[i][j] = z;
-        }
+    for (int j = nn - 1; j >= 0; j--) {
+        double z[N] = { 0 };
+        for (int k = 0; k <= j; k++)
+            for (int i = 0; i < nn; i++) z[i] += V[k][i] * H[k][j];
+        for (int i = 0; i < nn; i++) V[j][i] = z[i];
+    }
 }
 
 static double cnorm1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
 
 /* |A v - lam v| small against |A| |v| for every pair (catches a failed QR);
- * |.| of a complex number as |re| + |im|, within a factor sqrt 2 of the modulus. */
+ * |.| of a complex number as |re| + |im|, within a factor sqrt 2 of the
+ * modulus. Row i of the residuals of all pairs at once: the real and
+ * imaginary parts of V's row j side by side as doubles, each sum in the
+ * order of the pair-by-pair loop, so that it vectorises across pairs. */
 static bool check(int n, const double *A, const double complex *lam, const double complex *V)
 {
-    double anorm = 0;
+    double anorm = 0, vmax[N], rmax[N];
     for (int i = 0; i < n; i++) {
         double r = 0;
         for (int j = 0; j < n; j++) r += fabs(A[i * n + j]);
         anorm = fmax(anorm, r);
     }
     for (int k = 0; k < n; k++) {
-        double vmax = 0, rmax = 0;
-        for (int i = 0; i < n; i++) vmax = fmax(vmax, cnorm1(V[i * n + k]));
-        if (!(vmax > 0) || !isfinite(vmax)) return false;
-        for (int i = 0; i < n; i++) {
-            double rr = -(creal(lam[k]) * creal(V[i * n + k]) - cimag(lam[k]) * cimag(V[i * n + k]));
-            double ri = -(creal(lam[k]) * cimag(V[i * n + k]) + cimag(lam[k]) * creal(V[i * n + k]));
-            for (int j = 0; j < n; j++) {
-                rr += A[i * n + j] * creal(V[j * n + k]);
-                ri += A[i * n + j] * cimag(V[j * n + k]);
-            }
-            rmax = fmax(rmax, fabs(rr) + fabs(ri));
-        }
-        if (!(rmax <= 1e-10 * (anorm + cnorm1(lam[k])) * vmax)) return false;
+        vmax[k] = 0;
+        rmax[k] = 0;
+        for (int i = 0; i < n; i++) vmax[k] = fmax(vmax[k], cnorm1(V[i * n + k]));
+        if (!(vmax[k] > 0) || !isfinite(vmax[k])) return false;
     }
+    for (int i = 0; i < n; i++) {
+        double acc[2 * N];
+        for (int k = 0; k < n; k++) {
+            acc[2 * k] = -(creal(lam[k]) * creal(V[i * n + k]) - cimag(lam[k]) * cimag(V[i * n + k]));
+            acc[2 * k + 1] = -(creal(lam[k]) * cimag(V[i * n + k]) + cimag(lam[k]) * creal(V[i * n + k]));
+        }
+        for (int j = 0; j < n; j++) {
+            const double a = A[i * n + j], *v = (const double *)&V[j * n];
+            for (int c = 0; c < 2 * n; c++) acc[c] += a * v[c];
+        }
+        for (int k = 0; k < n; k++) rmax[k] = fmax(rmax[k], fabs(acc[2 * k]) + fabs(acc[2 * k + 1]));
+    }
+    for (int k = 0; k < n; k++)
+        if (!(rmax[k] <= 1e-10 * (anorm + cnorm1(lam[k])) * vmax[k])) return false;
     return true;
 }
 
@@ -447,9 +471,9 @@ bool rc_eigen_small(int n, const double *A, double complex *lam, double complex 
         lam[j] = s.d[j] + I * s.e[j];
         for (int k = 0; k < n; k++) {
             double sc = s.scale[k];
-            if (s.e[j] == 0) V[k * n + j] = sc * s.V[k][j];
-            else if (s.e[j] > 0) V[k * n + j] = sc * s.V[k][j] + I * (sc * s.V[k][j + 1]);
-            else V[k * n + j] = sc * s.V[k][j - 1] - I * (sc * s.V[k][j]);
+            if (s.e[j] == 0) V[k * n + j] = sc * s.V[j][k];
+            else if (s.e[j] > 0) V[k * n + j] = sc * s.V[j][k] + I * (sc * s.V[j + 1][k]);
+            else V[k * n + j] = sc * s.V[j - 1][k] - I * (sc * s.V[j][k]);
         }
     }
     /* each vector scaled by a power of 2 (exactly) to a largest |re| + |im|

@@ -363,12 +363,46 @@ static void grid_sums(const rc_frf *f, const grid_terms *t, int n_sel, int m, co
     grid_chunk(f, t, n_sel, m, om, hr, hi);
 }
 
+/* grid_store for si = 1 (each output's values contiguous), on the real and
+ * imaginary parts so that it vectorises: what the compiler makes of the
+ * complex expressions below (s = i om purely imaginary, x = hr + i hi, the
+ * constants lf, lfd real; no product with a known zero is formed), so the
+ * same bits: s x = (-(om hi), om hr), x + lf + s lfd = (hr + lf, hi + om lfd). */
+static void grid_store_split(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
+                             double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t sj, double complex *H)
+{
+    for (int j = 0; j < n_sel; j++) {
+        int o = sel[j];
+        for (int w = 0; w < 2; w++) {
+            double *h = (double *)&H[(size_t)i0 + (size_t)(2 * j + w) * sj];
+            const double *xr = hr[j][w], *xi = hi[j][w];
+            if (o < f->n_acc) {
+                for (int i = 0; i < m; i++) {
+                    h[2 * i] = -(om[i] * xi[i]);
+                    h[2 * i + 1] = om[i] * xr[i];
+                }
+            } else {
+                double lf = f->Lf[(o - f->n_acc) * 2 + w], lfd = f->Lfd[(o - f->n_acc) * 2 + w];
+                for (int i = 0; i < m; i++) {
+                    h[2 * i] = xr[i] + lf;
+                    h[2 * i + 1] = xi[i] + om[i] * lfd;
+                }
+            }
+            if (i0 == 0) h[0] = h[1] = 0; /* the FRF at 0 Hz is 0 */
+        }
+    }
+}
+
 /* The chunk's sums as FRF values: output j, input w at frequency i0 + i in
  * H[(i0 + i) * si + (2 j + w) * sj]. */
 static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
                        double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t si, size_t sj,
                        double complex *H)
 {
+    if (si == 1) {
+        grid_store_split(f, n_sel, sel, i0, m, om, hr, hi, sj, H);
+        return;
+    }
     for (int j = 0; j < n_sel; j++) {
         int o = sel[j];
         for (int w = 0; w < 2; w++) {
