@@ -3,6 +3,7 @@
 #include "ridecomfort/comfort.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 void rc_mean_psd(int n, const double complex *hf, const double complex *hr, const double *wa,
@@ -37,46 +38,112 @@ rc_indices rc_indices_compute(const rc_mission *m, int n, double df, const doubl
     return rc_indices_compute_w(m, n, df, NULL, NULL, gxx, gzz);
 }
 
+/* The trapezoid sums of rc_indices_compute_w over [0, fmax]: the weighted
+ * PSDs ax = kx^2 Wx^2 Gxx, az (the same for z), l = ax + az, q = ax^2 + az^2
+ * at every frequency i df; interval [f0, f0 + h] ending at f = i df (the
+ * last one cut at fmax, its end value interpolated) adds
+ * 0.5 h (p + p + t (y - p)) to the sum of y (p its value at f0). */
+typedef struct {
+    double kx2, kz2, df, fmax;
+    int cut;                             /* the first i whose interval is cut: i df > fmax */
+    const double *wx2, *wz2, *gxx, *gzz; /* wx2, wz2: the squared weightings, or NULL */
+    const rc_mission *m;
+} index_input;
+
+static void index_values(const index_input *in, int i, double *ax, double *az)
+{
+    double f = i * in->df, Wx2, Wz2;
+    if (in->wx2) {
+        Wx2 = in->wx2[i];
+        Wz2 = in->wz2[i];
+    } else {
+        double wx = rc_weighting_mag(in->m->weight_x, f), wz = rc_weighting_mag(in->m->weight_z, f);
+        Wx2 = wx * wx;
+        Wz2 = wz * wz;
+    }
+    *ax = in->kx2 * Wx2 * in->gxx[i];
+    *az = in->kz2 * Wz2 * in->gzz[i];
+}
+
+/* The first i >= 1 whose interval starts at or past fmax (n if none), and
+ * with cut set, the first one that ends past fmax: f0 = i df - df and
+ * f = i df grow with i, so a guess moved to where the test changes. */
+static bool past(int i, double df, double fmax, bool cut) { return cut ? i * df > fmax : i * df - df >= fmax; }
+
+static int index_end(int n, double df, double fmax, bool cut)
+{
+    double g = fmax / df + (cut ? 0 : 1);
+    int e = g >= n ? n : g >= 1 ? (int)g : 1; /* NaN: 1 */
+    while (e > 1 && past(e - 1, df, fmax, cut)) e--;
+    while (e < n && !past(e, df, fmax, cut)) e++;
+    return e;
+}
+
+#define INDEX_CHUNK 64
+
+/* Intervals c0..c1-1 (c1 - c0 <= INDEX_CHUNK) added to s[4] (l, q, ax, az):
+ * values and terms frequency by frequency in arrays, so that they vectorise,
+ * then the four sums in the order of the frequencies, so the same bits as one
+ * loop doing it all. */
+static void index_chunk(const index_input *in, int c0, int c1, double s[4])
+{
+    double ax[INDEX_CHUNK + 1], az[INDEX_CHUNK + 1], l[INDEX_CHUNK + 1], q[INDEX_CHUNK + 1];
+    double tl[INDEX_CHUNK], tq[INDEX_CHUNK], tx[INDEX_CHUNK], tz[INDEX_CHUNK];
+    const int m = c1 - c0;
+    if (in->wx2) {
+        const int i0 = c0 - 1;
+        const double kx2 = in->kx2, kz2 = in->kz2;
+        for (int k = 0; k <= m; k++) {
+            ax[k] = kx2 * in->wx2[i0 + k] * in->gxx[i0 + k];
+            az[k] = kz2 * in->wz2[i0 + k] * in->gzz[i0 + k];
+        }
+    } else {
+        for (int k = 0; k <= m; k++) index_values(in, c0 - 1 + k, &ax[k], &az[k]);
+    }
+    for (int k = 0; k <= m; k++) {
+        l[k] = ax[k] + az[k];
+        q[k] = ax[k] * ax[k] + az[k] * az[k];
+    }
+    const double df = in->df, fmax = in->fmax;
+    const int kc = in->cut < c0 ? 0 : in->cut > c1 ? m : in->cut - c0;
+    for (int k = 0; k < kc; k++) { /* whole intervals: h = df, t = 1 (t y = y exactly) */
+        tl[k] = 0.5 * df * (l[k] + l[k] + (l[k + 1] - l[k]));
+        tq[k] = 0.5 * df * (q[k] + q[k] + (q[k + 1] - q[k]));
+        tx[k] = 0.5 * df * (ax[k] + ax[k] + (ax[k + 1] - ax[k]));
+        tz[k] = 0.5 * df * (az[k] + az[k] + (az[k + 1] - az[k]));
+    }
+    for (int k = kc; k < m; k++) { /* cut at fmax */
+        double f = (c0 + k) * df, f0 = f - df, h = fmax - f0, t = h / df;
+        tl[k] = 0.5 * h * (l[k] + l[k] + t * (l[k + 1] - l[k]));
+        tq[k] = 0.5 * h * (q[k] + q[k] + t * (q[k + 1] - q[k]));
+        tx[k] = 0.5 * h * (ax[k] + ax[k] + t * (ax[k + 1] - ax[k]));
+        tz[k] = 0.5 * h * (az[k] + az[k] + t * (az[k + 1] - az[k]));
+    }
+    for (int k = 0; k < m; k++) {
+        s[0] += tl[k];
+        s[1] += tq[k];
+        s[2] += tx[k];
+        s[3] += tz[k];
+    }
+}
+
 rc_indices rc_indices_compute_w(const rc_mission *m, int n, double df, const double *wx2,
                                 const double *wz2, const double *gxx, const double *gzz)
 {
     rc_indices r = { 0 };
-    double lin = 0, quad = 0, ix = 0, iz = 0, prev_l = 0, prev_q = 0, prev_x = 0, prev_z = 0;
-    double kx2 = m->kx * m->kx, kz2 = m->kz * m->kz, fmax = m->freq_max;
-    for (int i = 0; i < n; i++) {
-        double f = i * df;
-        double Wx2, Wz2;
-        if (wx2) {
-            Wx2 = wx2[i];
-            Wz2 = wz2[i];
-        } else {
-            double wx = rc_weighting_mag(m->weight_x, f), wz = rc_weighting_mag(m->weight_z, f);
-            Wx2 = wx * wx;
-            Wz2 = wz * wz;
-        }
-        double ax = kx2 * Wx2 * gxx[i], az = kz2 * Wz2 * gzz[i];
-        double l = ax + az, q = ax * ax + az * az;
-        if (i > 0) {
-            double f0 = f - df;
-            if (f0 >= fmax) break;
-            double h = df, t = 1;
-            if (f > fmax) { h = fmax - f0; t = h / df; }
-            /* trapezoid on [f0, f0 + h], the end value interpolated */
-            lin += 0.5 * h * (prev_l + prev_l + t * (l - prev_l));
-            quad += 0.5 * h * (prev_q + prev_q + t * (q - prev_q));
-            ix += 0.5 * h * (prev_x + prev_x + t * (ax - prev_x));
-            iz += 0.5 * h * (prev_z + prev_z + t * (az - prev_z));
-        }
-        prev_l = l; prev_q = q; prev_x = ax; prev_z = az;
-    }
-    r.index_I = sqrt(lin);
-    r.index_Q = pow(quad, 0.25);
+    index_input in = { m->kx * m->kx, m->kz * m->kz, df, m->freq_max, 0, wx2, wz2, gxx, gzz, m };
+    double s[4] = { 0, 0, 0, 0 }; /* lin, quad, ix, iz */
+    const int end = n > 1 ? index_end(n, df, in.fmax, false) : n;
+    in.cut = n > 1 ? index_end(n, df, in.fmax, true) : n;
+    for (int c0 = 1; c0 < end; c0 += INDEX_CHUNK) index_chunk(&in, c0, end - c0 < INDEX_CHUNK ? end : c0 + INDEX_CHUNK, s);
+    r.index_I = sqrt(s[0]);
+    r.index_Q = pow(s[1], 0.25);
     /* normalised by the road's level at Omega0 = 1/(2 pi) cycle/m, m^3, for every road type */
     double level = rc_road_reference_level(&m->road);
     r.index_I0 = r.index_I / sqrt(level);
     r.index_Q0 = r.index_Q / sqrt(level);
-    r.rms_x = sqrt(ix);
-    r.rms_z = sqrt(iz);
+    r.rms_x = sqrt(s[2]);
+    r.rms_z = sqrt(s[3]);
     return r;
 }
 
