@@ -6,6 +6,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "trapezoid.h"
+
 void rc_mean_psd(int n, const double complex *hf, const double complex *hr, const double *wa,
                  const double complex *w, double *psd, double *psd_nowb)
 {
@@ -65,13 +67,12 @@ static void index_values(const index_input *in, int i, double *ax, double *az)
     *az = in->kz2 * Wz2 * in->gzz[i];
 }
 
-/* The first i >= 1 whose interval starts at or past fmax (n if none), and
- * with cut set, the first one that ends past fmax: f0 = i df - df and
- * f = i df grow with i, so a guess moved to where the test changes. */
 static bool past(int i, double df, double fmax, bool cut) { return cut ? i * df > fmax : i * df - df >= fmax; }
 
-static int index_end(int n, double df, double fmax, bool cut)
+/* f - df and f = i df grow with i: a guess moved to where the test changes. */
+int rc_trapezoid_first(int n, double df, double fmax, bool cut)
 {
+    if (n <= 1) return n;
     double g = fmax / df + (cut ? 0 : 1);
     int e = g >= n ? n : g >= 1 ? (int)g : 1; /* NaN: 1 */
     while (e > 1 && past(e - 1, df, fmax, cut)) e--;
@@ -133,8 +134,8 @@ rc_indices rc_indices_compute_w(const rc_mission *m, int n, double df, const dou
     rc_indices r = { 0 };
     index_input in = { m->kx * m->kx, m->kz * m->kz, df, m->freq_max, 0, wx2, wz2, gxx, gzz, m };
     double s[4] = { 0, 0, 0, 0 }; /* lin, quad, ix, iz */
-    const int end = n > 1 ? index_end(n, df, in.fmax, false) : n;
-    in.cut = n > 1 ? index_end(n, df, in.fmax, true) : n;
+    const int end = rc_trapezoid_first(n, df, in.fmax, false);
+    in.cut = rc_trapezoid_first(n, df, in.fmax, true);
     for (int c0 = 1; c0 < end; c0 += INDEX_CHUNK) index_chunk(&in, c0, end - c0 < INDEX_CHUNK ? end : c0 + INDEX_CHUNK, s);
     r.index_I = sqrt(s[0]);
     r.index_Q = pow(s[1], 0.25);

@@ -19,6 +19,7 @@
 #include "ridecomfort/frf.h"
 #include "ridecomfort/modes.h"
 #include "mission_private.h"
+#include "trapezoid.h"
 
 enum { N_OUT = 4 };   /* saddle x, saddle z, front tyre load, rear tyre load */
 
@@ -376,24 +377,33 @@ static void mean_psd(int n, const double complex *hf, const double complex *hr, 
     }
 }
 
-/* rc_weighted_rms(n, df, psd, RC_W_NONE, fmax) of two PSDs in one pass: each
- * sum the same operations in the same order (|W| = 1 exactly: y = psd), the
- * two chains of additions side by side instead of one after the other. */
+/* rc_weighted_rms(n, df, psd, RC_W_NONE, fmax) of two PSDs: each sum the
+ * same operations in the same order (|W| = 1 exactly: y = psd), the terms
+ * of the whole intervals (h = df, t = 1 exactly) computed side by side so
+ * that they vectorise, the interval cut at fmax (f > fmax) on its own, the
+ * two chains of additions side by side. */
 static void rms_pair(int n, double df, const double *p0, const double *p1, double fmax, double out[2])
 {
-    double s0 = 0, s1 = 0, q0 = 0, q1 = 0;
-    for (int i = 0; i < n; i++) {
-        double f = i * df, y0 = p0[i], y1 = p1[i];
-        if (i > 0) {
-            double f0 = f - df;
-            if (f0 >= fmax) break;
-            double h = df, t = 1;
-            if (f > fmax) { h = fmax - f0; t = h / df; }
-            s0 += 0.5 * h * (2 * q0 + t * (y0 - q0));
-            s1 += 0.5 * h * (2 * q1 + t * (y1 - q1));
+    enum { CH = 64 };
+    double s0 = 0, s1 = 0;
+    const int end = rc_trapezoid_first(n, df, fmax, false), cut = rc_trapezoid_first(end, df, fmax, true);
+    for (int c0 = 1; c0 < cut; c0 += CH) {
+        int m = cut - c0 < CH ? cut - c0 : CH;
+        double t0[CH], t1[CH];
+        for (int k = 0; k < m; k++) {
+            int i = c0 + k;
+            t0[k] = 0.5 * df * (2 * p0[i - 1] + (p0[i] - p0[i - 1]));
+            t1[k] = 0.5 * df * (2 * p1[i - 1] + (p1[i] - p1[i - 1]));
         }
-        q0 = y0;
-        q1 = y1;
+        for (int k = 0; k < m; k++) {
+            s0 += t0[k];
+            s1 += t1[k];
+        }
+    }
+    for (int i = cut; i < end; i++) {
+        double f0 = i * df - df, h = fmax - f0, t = h / df;
+        s0 += 0.5 * h * (2 * p0[i - 1] + t * (p0[i] - p0[i - 1]));
+        s1 += 0.5 * h * (2 * p1[i - 1] + t * (p1[i] - p1[i - 1]));
     }
     out[0] = sqrt(s0);
     out[1] = sqrt(s1);

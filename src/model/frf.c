@@ -57,9 +57,16 @@ static bool modal_solve_small(int ns, const double complex *V, const rc_statespa
         if (p != k)
             for (int c = k; c < nc; c++) { double complex t = a[k][c]; a[k][c] = a[p][c]; a[p][c] = t; }
         double complex inv = 1 / a[k][k];
+        const double *ak = (const double *)a[k];
         for (int r = k + 1; r < ns; r++) {
             double complex l = a[r][k] * inv;
-            for (int c = k + 1; c < nc; c++) a[r][c] -= l * a[k][c];
+            double lr = creal(l), li = cimag(l), *ar = (double *)a[r];
+            /* a[r][c] -= l * a[k][c], the product as -fcx-limited-range forms it */
+            for (int c = k + 1; c < nc; c++) {
+                double pr = lr * ak[2 * c] - li * ak[2 * c + 1], pi = lr * ak[2 * c + 1] + li * ak[2 * c];
+                ar[2 * c] -= pr;
+                ar[2 * c + 1] -= pi;
+            }
         }
     }
     for (int j = 0; j < 4; j++)

@@ -51,6 +51,15 @@ static int cmp_modes(const void *pa, const void *pb)
     return (ka > kb) - (ka < kb);
 }
 
+/* snprintf(dst, n, "%s", src) without the formatting machinery. */
+static void copy_name(char *dst, size_t n, const char *src)
+{
+    size_t len = strlen(src);
+    if (len >= n) len = n - 1;
+    memcpy(dst, src, len);
+    dst[len] = 0;
+}
+
 static void name_modes(rc_modes *out)
 {
     static const char *const base[] = { "bounce", "pitch", "front hop", "rear hop", "surge",
@@ -75,7 +84,7 @@ static void name_modes(rc_modes *out)
     for (int i = 0; i < out->n; i++) {
         rc_mode *md = &out->mode[i];
         int c = ++count[md->kind];
-        if (c == 1) snprintf(md->name, sizeof md->name, "%s", base[md->kind]);
+        if (c == 1) copy_name(md->name, sizeof md->name, base[md->kind]); /* as "%s" */
         else snprintf(md->name, sizeof md->name, "%s %d", base[md->kind], c);
     }
 }
