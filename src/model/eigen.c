@@ -373,7 +373,7 @@ static void back_complex(eig *s, int n, double norm)
                 cdiv(-r - y * H[i][n - 1], -sv - y * H[i][n], z, q, &H[i + 1][n - 1], &H[i + 1][n]);
             }
         }
-        double t = fmax(fabs(H[i][n - 1]), fabs(H[i][n]));
+        double t = rc_fmax(fabs(H[i][n - 1]), fabs(H[i][n]));
         if ((EPS * t) * t > 1)
             for (int j = i; j <= n; j++) {
                 H[j][n - 1] /= t;
@@ -412,12 +412,12 @@ static bool check(int n, const double *A, const double complex *lam, const doubl
     for (int i = 0; i < n; i++) {
         double r = 0;
         for (int j = 0; j < n; j++) r += fabs(A[i * n + j]);
-        anorm = fmax(anorm, r);
+        anorm = rc_fmax(anorm, r);
     }
     for (int k = 0; k < n; k++) {
         vmax[k] = 0;
         rmax[k] = 0;
-        for (int i = 0; i < n; i++) vmax[k] = fmax(vmax[k], cnorm1(V[i * n + k]));
+        for (int i = 0; i < n; i++) vmax[k] = rc_fmax(vmax[k], cnorm1(V[i * n + k]));
         if (!(vmax[k] > 0) || !isfinite(vmax[k])) return false;
     }
     for (int i = 0; i < n; i++) {
@@ -430,7 +430,7 @@ static bool check(int n, const double *A, const double complex *lam, const doubl
             const double a = A[i * n + j], *v = (const double *)&V[j * n];
             for (int c = 0; c < 2 * n; c++) acc[c] += a * v[c];
         }
-        for (int k = 0; k < n; k++) rmax[k] = fmax(rmax[k], fabs(acc[2 * k]) + fabs(acc[2 * k + 1]));
+        for (int k = 0; k < n; k++) rmax[k] = rc_fmax(rmax[k], fabs(acc[2 * k]) + fabs(acc[2 * k + 1]));
     }
     for (int k = 0; k < n; k++)
         if (!(rmax[k] <= 1e-10 * (anorm + cnorm1(lam[k])) * vmax[k])) return false;
@@ -443,7 +443,7 @@ static bool check(int n, const double *A, const double complex *lam, const doubl
 static bool distinct(const eig *s)
 {
     double big = 0;
-    for (int i = 0; i < s->n; i++) big = fmax(big, fabs(s->d[i]) + fabs(s->e[i]));
+    for (int i = 0; i < s->n; i++) big = rc_fmax(big, fabs(s->d[i]) + fabs(s->e[i]));
     for (int i = 0; i < s->n; i++)
         for (int j = i + 1; j < s->n; j++)
             if (!(fabs(s->d[i] - s->d[j]) + fabs(s->e[i] - s->e[j]) > 1e-6 * big)) return false;
@@ -480,7 +480,7 @@ bool rc_eigen_small(int n, const double *A, double complex *lam, double complex 
      * in [0.5, 1), as comparable in size as dgeev's unit vectors */
     for (int j = 0; j < n; j++) {
         double big = 0;
-        for (int k = 0; k < n; k++) big = fmax(big, fabs(creal(V[k * n + j])) + fabs(cimag(V[k * n + j])));
+        for (int k = 0; k < n; k++) big = rc_fmax(big, fabs(creal(V[k * n + j])) + fabs(cimag(V[k * n + j])));
         int e;
         if (!(big > 0) || !isfinite(big)) return false;
         frexp(big, &e);

@@ -16,4 +16,9 @@
  * |A v - lam v| <= 1e-10 (|A| + |lam|) |v| (the caller then uses dgeev). */
 bool rc_eigen_small(int n, const double *A, double complex *lam, double complex *V);
 
+/* fmax(a, b) inline (libm's is a call): NaN only when both are NaN, else
+ * the larger; the same value as fmax for every pair but (+0, -0), which
+ * the callers (magnitudes: fabs, cabs, sums of them) never have. */
+static inline double rc_fmax(double a, double b) { return a != a ? b : b > a ? b : a; }
+
 #endif

@@ -37,7 +37,7 @@ static bool modal_solve_small(int ns, const double complex *V, const rc_statespa
     for (int r = 0; r < ns; r++) {
         for (int c = 0; c < ns; c++) {
             a[r][c] = V[r * ns + c];
-            big = fmax(big, fabs(creal(a[r][c])) + fabs(cimag(a[r][c])));
+            big = rc_fmax(big, fabs(creal(a[r][c])) + fabs(cimag(a[r][c])));
         }
         for (int w = 0; w < 2; w++) {
             a[r][ns + w] = ss->B0[r * 2 + w];
@@ -69,12 +69,23 @@ static bool modal_solve_small(int ns, const double complex *V, const rc_statespa
             }
         }
     }
-    for (int j = 0; j < 4; j++)
-        for (int r = ns - 1; r >= 0; r--) {
-            double complex acc = a[r][ns + j];
-            for (int c = r + 1; c < ns; c++) acc -= a[r][c] * X[c * 4 + j];
-            X[r * 4 + j] = acc / a[r][r];
+    /* back-substitution of the four right-hand sides side by side, each in
+     * the order of its own loop (the products as -fcx-limited-range forms them) */
+    for (int r = ns - 1; r >= 0; r--) {
+        double accr[4], acci[4];
+        for (int j = 0; j < 4; j++) {
+            accr[j] = creal(a[r][ns + j]);
+            acci[j] = cimag(a[r][ns + j]);
         }
+        for (int c = r + 1; c < ns; c++) {
+            const double are = creal(a[r][c]), aim = cimag(a[r][c]), *x = (const double *)&X[c * 4];
+            for (int j = 0; j < 4; j++) {
+                accr[j] -= are * x[2 * j] - aim * x[2 * j + 1];
+                acci[j] -= are * x[2 * j + 1] + aim * x[2 * j];
+            }
+        }
+        for (int j = 0; j < 4; j++) X[r * 4 + j] = (accr[j] + I * acci[j]) / a[r][r];
+    }
     for (int k = 0; k < ns * 4; k++)
         if (!isfinite(creal(X[k])) || !isfinite(cimag(X[k]))) return false;
     return true;
@@ -113,7 +124,7 @@ static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, c
     f->ns = ns;
     f->n_acc = lin->n_out;
     double scale = 0;
-    for (int k = 0; k < ns; k++) scale = fmax(scale, cabs(f->lam[k]));
+    for (int k = 0; k < ns; k++) scale = rc_fmax(scale, cabs(f->lam[k]));
     for (int k = 0; k < ns; k++)
         if (creal(f->lam[k]) > 1e-9 * scale) return RC_ERR_UNSTABLE;
 

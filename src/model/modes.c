@@ -97,7 +97,7 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
     rc_body_kin bk[RC_NBODY];
     rc_model_bodies(m, t->state.q, bk);
     double scale = 0;
-    for (int j = 0; j < ns; j++) scale = fmax(scale, cabs(lam_all[j]));
+    for (int j = 0; j < ns; j++) scale = rc_fmax(scale, cabs(lam_all[j]));
     bool unstable = false;
     for (int j = 0; j < ns; j++) {
         double complex lam = lam_all[j];
@@ -124,11 +124,11 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
         md->energy.front_unsprung = e.front / tot;
         md->energy.rear_unsprung = e.rear / tot;
         md->energy.longitudinal = lng / tot;
-        double best = fmax(fmax(vert, e.front), fmax(e.rear, lng));
+        double best = rc_fmax(rc_fmax(vert, e.front), rc_fmax(e.rear, lng));
         if (best == vert) md->kind = RC_MODE_BOUNCE; /* bounce or pitch: decided below */
         else if (best == e.front) md->kind = RC_MODE_FRONT_HOP;
         else if (best == e.rear) md->kind = RC_MODE_REAR_HOP;
-        else if (e.surge >= fmax(e.spin_front, e.spin_rear)) md->kind = RC_MODE_SURGE;
+        else if (e.surge >= rc_fmax(e.spin_front, e.spin_rear)) md->kind = RC_MODE_SURGE;
         else md->kind = e.spin_front > e.spin_rear ? RC_MODE_FRONT_SPIN : RC_MODE_REAR_SPIN;
 
         /* shape: coordinate amplitudes q = v / lambda, largest non-cyclic one 1 at phase 0 */
