@@ -161,7 +161,7 @@ static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
     rc_statespace ss;
     rc_status st = rc_statespace_build(lin, &ss);
     if (st != RC_OK) return st;
-    rc_frf *f = calloc(1, sizeof *f);
+    rc_frf *f = malloc(sizeof *f); /* every field read is written: lam, X0, X1, R for the ns modes */
     if (!f) return RC_ERR_NOMEM;
     double complex V[RC_NS_MAX * RC_NS_MAX];
     st = RC_ERR_EIGEN;
