@@ -91,6 +91,7 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
     out->n = RC_NQ;
     rc_state s = t->state;
     rc_kin k0, k;
+    k.synced = 0; /* scratch of rc_model_kin_update */
     rc_model_kin_positions(m, s.q, &k0);
     rc_model_mass_matrix_kin(m, &k0, out->M);
     double col[RC_NQ], lc[2];

@@ -369,10 +369,46 @@ static void forces_geometry(const rc_model *m, kin *k)
 /* k = base (kin_positions and forces_geometry at q but for coordinate c)
  * at q: the bodies the coordinate turns or shifts recomputed, the others
  * kept, so the same bits as kin_positions and forces_geometry at q. */
+/* Whether suspension element i has a body of mask. */
+static bool element_in(const rc_model *m, int i, unsigned mask)
+{
+    return (mask >> m->susp[i].body_upper & 1) || (mask >> m->susp[i].body_lower & 1);
+}
+
+/* The fields of k that kin_update changed for the bodies of k's dirty masks,
+ * back from base (k equals base elsewhere). */
+static void kin_restore(const rc_model *m, const kin *base, kin *k)
+{
+    unsigned full = k->dirty_full, any = full | k->dirty_moved;
+    for (int b = 0; b < RC_NBODY; b++) {
+        if (any >> b & 1) memcpy(k->o[b], base->o[b], sizeof k->o[b]);
+        if (!(full >> b & 1)) continue;
+        k->beta[b] = base->beta[b];
+        k->cb[b] = base->cb[b];
+        k->sb[b] = base->sb[b];
+        memcpy(k->Jo[b], base->Jo[b], sizeof k->Jo[b]);
+        memcpy(k->Jb[b], base->Jb[b], sizeof k->Jb[b]);
+        memcpy(k->r[b], base->r[b], sizeof k->r[b]);
+        memcpy(k->pr[b], base->pr[b], sizeof k->pr[b]);
+        memcpy(k->rd[b], base->rd[b], sizeof k->rd[b]);
+        memcpy(k->prd[b], base->prd[b], sizeof k->prd[b]);
+        memcpy(k->Jcom[b], base->Jcom[b], sizeof k->Jcom[b]);
+        memcpy(k->Qgb[b], base->Qgb[b], sizeof k->Qgb[b]);
+    }
+    if (full) memcpy(k->Qg, base->Qg, sizeof k->Qg);
+    for (int i = 0; i < 2; i++)
+        if (element_in(m, i, any)) memcpy(&k->el[2 * i], &base->el[2 * i], 2 * sizeof k->el[0]);
+    if (full & 1u << RC_BODY_FRAME) memcpy(k->Jcp, base->Jcp, sizeof k->Jcp);
+}
+
 static void kin_update(const rc_model *m, const double *q, int c, const kin *base, kin *k)
 {
-    memcpy(k, base, sizeof *k);
+    if (base->stamp && k->synced == base->stamp) kin_restore(m, base, k);
+    else memcpy(k, base, sizeof *k);
     unsigned full = m->full_mask[c], moved = m->moved_mask[c];
+    k->synced = base->stamp;
+    k->dirty_full = full;
+    k->dirty_moved = moved;
     for (int b = 0; b < RC_NBODY; b++) {
         if (full >> b & 1) {
             kin_body(m, q, k, b);
@@ -389,10 +425,8 @@ static void kin_update(const rc_model *m, const double *q, int c, const kin *bas
     for (int b = 0; b < RC_NBODY; b++)
         if (full >> b & 1) body_geometry(m, k, b);
     if (full) gravity_sum(k);
-    for (int i = 0; i < 2; i++) {
-        const spring_damper *sd = &m->susp[i];
-        if ((full | moved) >> sd->body_upper & 1 || (full | moved) >> sd->body_lower & 1) suspension_geometry(m, k, i);
-    }
+    for (int i = 0; i < 2; i++)
+        if (element_in(m, i, full | moved)) suspension_geometry(m, k, i);
     if (full & 1u << RC_BODY_FRAME) point(k, RC_BODY_FRAME, m->cp, NULL, NULL, k->Jcp, NULL);
 }
 
@@ -529,10 +563,13 @@ void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, 
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
 }
 
+static atomic_ulong kin_stamps; /* the last stamp given (rc_kin.stamp) */
+
 void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k)
 {
     kin_positions(m, q, k);
     forces_geometry(m, k);
+    k->stamp = atomic_fetch_add(&kin_stamps, 1) + 1;
 }
 
 void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2])

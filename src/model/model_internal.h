@@ -34,6 +34,11 @@ typedef struct rc_kin {
     double Qgb[RC_NBODY][RC_NQ];     /* each body's term of Qg */
     rc_kin_element el[4];            /* front spring, its damper line, rear spring, its damper line */
     double Jcp[2][RC_NQ];            /* Jacobian of the aerodynamic centre */
+    unsigned long stamp;             /* rc_model_kin_positions' stamp of these positions, 0: none */
+    /* as rc_model_kin_update's scratch: equal to the kinematics stamped synced
+     * but for the bodies of dirty_full and dirty_moved (0: unknown) */
+    unsigned long synced;
+    unsigned dirty_full, dirty_moved;
 } rc_kin;
 
 /* The kinematics of the coordinates q alone (positions, angles, Jacobians)
@@ -46,7 +51,9 @@ void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k
 
 /* k = base (rc_model_kin_positions at q but for coordinate c) at q: only
  * what coordinate c changes recomputed, the same bits as
- * rc_model_kin_positions at q. */
+ * rc_model_kin_positions at q. k is scratch whose synced field must be 0 at
+ * its first use; later calls on the same base restore only what the previous
+ * one changed. */
 void rc_model_kin_update(const rc_model *m, const double *q, int c, const rc_kin *base, rc_kin *k);
 /* The residual (no accelerations) and rc_model_forces at s, whose q is the
  * one of k: the same bits as the two calls (k's rate fields are scratch). */
