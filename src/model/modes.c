@@ -97,13 +97,17 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
     rc_body_kin bk[RC_NBODY];
     rc_model_bodies(m, t->state.q, bk);
     double scale = 0;
-    for (int j = 0; j < ns; j++) scale = rc_fmax(scale, cabs(lam_all[j]));
+    double mag[RC_NS_MAX]; /* |lam|, each once */
+    for (int j = 0; j < ns; j++) {
+        mag[j] = cabs(lam_all[j]);
+        scale = rc_fmax(scale, mag[j]);
+    }
     bool unstable = false;
     for (int j = 0; j < ns; j++) {
         double complex lam = lam_all[j];
         double wr_j = creal(lam), wi_j = cimag(lam);
         if (wi_j < 0) continue;
-        if (cabs(lam) < 1e-9) continue; /* free rigid-body motion */
+        if (mag[j] < 1e-9) continue; /* free rigid-body motion */
         double complex v[RC_NQ];
         for (int k = 0; k < n; k++) v[k] = V[(np + k) * ns + j];
         rc_mode *md = &out->mode[out->n++];
@@ -111,7 +115,7 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
         md->eigen_im = wi_j;
         md->overdamped = wi_j <= 1e-12 * scale;
         md->frequency_hz = md->overdamped ? 0 : wi_j / (2 * M_PI);
-        md->damping_ratio = md->overdamped ? 1 : -wr_j / cabs(lam);
+        md->damping_ratio = md->overdamped ? 1 : -wr_j / mag[j];
         if (wr_j > 1e-9 * scale) unstable = true;
 
         energy_parts e;
@@ -133,11 +137,15 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
 
         /* shape: coordinate amplitudes q = v / lambda, largest non-cyclic one 1 at phase 0 */
         double complex q[RC_NQ], ref = 0;
+        double aref = 0; /* cabs(ref) */
         for (int k = 0; k < n; k++) {
             q[k] = v[k] / lam;
-            if (!rc_coord_is_cyclic(k) && cabs(q[k]) > cabs(ref)) ref = q[k];
+            if (!rc_coord_is_cyclic(k)) {
+                double a = cabs(q[k]);
+                if (a > aref) { ref = q[k]; aref = a; }
+            }
         }
-        if (cabs(ref) == 0) ref = 1;
+        if (aref == 0) ref = 1;
         for (int k = 0; k < n; k++) {
             double complex z = q[k] / ref;
             md->shape_re[k] = creal(z);
