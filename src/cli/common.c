@@ -249,13 +249,38 @@ int rc_cli_check_work(const char *cmd, const rc_mission *ms, int n_missions, con
 /* ---- the output directory being written, removed on SIGINT/SIGTERM ---- */
 
 static rc_outdir *volatile guarded;
+/* Set while the finished tree is swapped in (or an unfinished one removed):
+ * a signal then only waits, and is raised again once that is done, so the
+ * directory is never left half-swapped. */
+static volatile sig_atomic_t swapping, pending_signal;
 
 static void on_signal(int sig)
 {
+    if (swapping) {
+        pending_signal = sig;
+        return;
+    }
     rc_outdir *o = guarded;
     if (o) rc_outdir_abort_signal_safe(o);
     signal(sig, SIG_DFL);
     raise(sig);
+}
+
+static void swap_begin(void)
+{
+    swapping = 1;
+    rc_cli_guard_outdir(NULL);
+}
+
+/* the signal that came during the swap, now that the directory is whole */
+static void swap_end(void)
+{
+    swapping = 0;
+    int sig = pending_signal;
+    if (sig) {
+        signal(sig, SIG_DFL);
+        raise(sig);
+    }
 }
 
 void rc_cli_guard_outdir(rc_outdir *o)
@@ -292,21 +317,25 @@ int rc_cli_outdir_end(rc_outdir *od, int exit_code)
     /* the fsyncs while a signal still removes the staging tree: the swap
      * after them is short */
     if (exit_code == RC_EXIT_OK && rc_outdir_sync(od, why, sizeof why) != RC_OK) {
-        rc_cli_guard_outdir(NULL);
+        swap_begin();
         fprintf(stderr, "ridecomfort: error: %s\n", why);
         rc_outdir_abort(od);
+        swap_end();
         return RC_EXIT_FAIL;
     }
-    rc_cli_guard_outdir(NULL);
+    swap_begin();
     if (exit_code != RC_EXIT_OK) {
         rc_outdir_abort(od);
+        swap_end();
         return exit_code;
     }
+    int status = RC_EXIT_OK;
     if (rc_outdir_commit(od, why, sizeof why) != RC_OK) {
         fprintf(stderr, "ridecomfort: error: %s\n", why);
-        return RC_EXIT_FAIL;
+        status = RC_EXIT_FAIL;
     }
-    return RC_EXIT_OK;
+    swap_end();
+    return status;
 }
 
 void rc_cli_write_error(const char *what)
