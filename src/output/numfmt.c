@@ -29,11 +29,19 @@ static bool scaled(double a, int k, long double *y)
     return true;
 }
 
+/* Whether long double arithmetic really carries 64 significant bits at run
+ * time: valgrind, for one, computes x87 operations in double precision. */
+static bool extended_at_run_time(void)
+{
+    volatile long double one = 1.0L, tiny = 0x1p-63L;
+    return one + tiny != one;
+}
+
 /* The prec digits of a rounded to nearest and its decimal exponent; false
  * when the rounding is too close to call (or out of the exact range). */
 static bool digits_of(double a, int prec, uint64_t *n, int *x10)
 {
-    if (LDBL_MANT_DIG < 64) return false;
+    if (LDBL_MANT_DIG < 64 || !extended_at_run_time()) return false;
     const long double lo = pow10l_[prec - 1], hi = pow10l_[prec];
     int X = (int)floor(ilogb(a) * 0.30102999566398120); /* floor(log10 a) or one less */
     long double y;
