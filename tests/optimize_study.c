@@ -20,6 +20,7 @@
 
 #include "ridecomfort/config.h"
 #include "ridecomfort/optimize.h"
+#include "opt_grid.h"
 
 #define N_MISSIONS 4
 
@@ -86,30 +87,13 @@ static rc_opt_problem make_problem(const study_problem *s)
     return p;
 }
 
-typedef struct {
-    double best[2], f_best, con;
-    int feasible, failed;
-} grid_best;
+typedef opt_grid grid_best;
 
 /* The best feasible point of an n x n grid over [lo, hi] of each parameter (clipped to the box). */
 static void grid(const rc_opt_context *c, const rc_opt_problem *p, const double lo[2], const double hi[2], int n,
                  grid_best *g)
 {
-    *g = (grid_best){ .f_best = INFINITY };
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
-            double x[2] = { lo[0] + (hi[0] - lo[0]) * i / (n - 1), lo[1] + (hi[1] - lo[1]) * j / (n - 1) };
-            rc_opt_eval e;
-            if (rc_opt_evaluate(c, p, x, &e, NULL) != RC_OK || e.status != RC_OK) { g->failed++; continue; }
-            if (e.violation != 0) continue;
-            g->feasible++;
-            if (e.objective < g->f_best) {
-                g->f_best = e.objective;
-                g->best[0] = x[0];
-                g->best[1] = x[1];
-                g->con = e.con_value[0];
-            }
-        }
+    opt_grid_best(c, p, lo, hi, n, NULL, g);
 }
 
 /* The grid refined around its best point: +-2 spacings, twice. */

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "opt_grid.h"
 #include "ridecomfort/config.h"
 #include "ridecomfort/optimize.h"
 
@@ -68,24 +69,16 @@ typedef struct {
     int failed;       /* grid points without results */
 } sweep;
 
+static void evaluate_failed(const double x[2]) { CHECK(0, "sweep point %g, %g: rc_opt_evaluate failed", x[0], x[1]); }
+
 static void fine_sweep(const rc_opt_context *c, const rc_opt_problem *p, int n, sweep *w)
 {
-    *w = (sweep){ .n = n, .f_best = INFINITY };
-    for (int k = 0; k < 2; k++) w->step[k] = (p->param[k].hi - p->param[k].lo) / (n - 1);
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
-            double x[2] = { p->param[0].lo + w->step[0] * i, p->param[1].lo + w->step[1] * j };
-            rc_opt_eval e;
-            CHECK(rc_opt_evaluate(c, p, x, &e, NULL) == RC_OK, "sweep point %g, %g", x[0], x[1]);
-            if (e.status != RC_OK) { w->failed++; continue; }  /* no trim, or a mode gone */
-            if (e.violation != 0) continue;
-            w->feasible++;
-            if (e.objective < w->f_best) {
-                w->f_best = e.objective;
-                w->best[0] = x[0];
-                w->best[1] = x[1];
-            }
-        }
+    double lo[2] = { p->param[0].lo, p->param[1].lo }, hi[2] = { p->param[0].hi, p->param[1].hi };
+    opt_grid g;
+    opt_grid_best(c, p, lo, hi, n, evaluate_failed, &g);
+    *w = (sweep){ .n = n, .best = { g.best[0], g.best[1] }, .f_best = g.f_best, .feasible = g.feasible,
+                  .failed = g.failed };
+    for (int k = 0; k < 2; k++) w->step[k] = (hi[k] - lo[k]) / (n - 1);
 }
 
 static void report(const char *what, const rc_opt_result *r, const sweep *w)

@@ -17,12 +17,15 @@
 #error "RC_BUILD_ROOT must be defined by the build"
 #endif
 
+static const char own_dir_anchor = 0; /* an object of this library, for dladdr */
+
 /* Directory of the object this function is linked into (the shared
  * library, or an executable linking the static libraries), resolved. */
+
 static int own_dir(char *out, size_t n)
 {
     Dl_info info;
-    if (!dladdr((void *)own_dir, &info) || !info.dli_fname) return -1;
+    if (!dladdr(&own_dir_anchor, &info) || !info.dli_fname) return -1;
     char *real = realpath(info.dli_fname, NULL);
     if (!real) return -1;
     char *slash = strrchr(real, '/');
