@@ -3,7 +3,8 @@
  * paper missions: each stage's microseconds per design, designs per second
  * of the engine on one and on two threads, the ratio to plain loops over the
  * single-design APIs (rc_analyze, rc_design_indices), and the wall time of a
- * whole `ridecomfort sweep` of 21 x 21 front and rear dampings.
+ * whole `ridecomfort sweep` of 21 x 21 front and rear dampings; and the engine
+ * over 21 x 21 front and rear spring stiffnesses, where every design is re-trimmed.
  * Usage: bench_study [SOURCE_DIR [SECONDS [RIDECOMFORT]]] */
 #include <stdio.h>
 #include <stdlib.h>
@@ -147,6 +148,13 @@ int main(int argc, char **argv)
     rc_study_grid *g;
     if (rc_study_grid_create(st, vs, ax, 2, false, &g, &d) != RC_OK) return 1;
 
+    double sk[21];
+    for (int i = 0; i < 21; i++) sk[i] = 8000 + 1100 * i;
+    rc_study_axis ak[2] = { { "suspension.front.stiffness", 21, sk, "bench", 0, 0 },
+                            { "suspension.rear.stiffness", 21, sk, "bench", 0, 0 } };
+    rc_study_grid *gk;
+    if (rc_study_grid_create(st, vs, ak, 2, false, &gk, &d) != RC_OK) return 1;
+
     stages(seconds / 2, so.grid);
 
     /* the engine over the 441 designs, repeated, on 1 and 2 threads */
@@ -161,6 +169,14 @@ int main(int argc, char **argv)
         rate[jobs - 1] = n / (now() - t0);
         if (jobs == 1) rate_cpu = n / (cpu() - c0);
     }
+    /* designs that need new trims: 21x21 front and rear spring stiffness, 8-30 kN/m */
+    long nk = 0;
+    double ck = cpu();
+    while (cpu() - ck < seconds / 2) {
+        rc_study_grid_run(gk, 0, 441, 1, row_sink, NULL, &sum);
+        nk += 441;
+    }
+    double rate_retrim = nk / (cpu() - ck);
     /* plain loops over the single-design APIs */
     rc_analysis_options ao = rc_analysis_defaults();
     ao.n_speeds = 0;
@@ -200,6 +216,8 @@ int main(int argc, char **argv)
     printf("  1 thread: %.0f designs/s of CPU time (%.1f us per design), %.0f designs/s wall\n", rate_cpu, 1e6 / rate_cpu,
            rate[0]);
     printf("  2 threads: %.0f designs/s wall (%.2fx the 1-thread wall rate)\n", rate[1], rate[1] / rate[0]);
+    printf("engine, 21x21 front and rear spring stiffness 8-30 kN/m (every design re-trimmed), 1 thread: "
+           "%.0f designs/s of CPU time (%.1f us per design)\n", rate_retrim, 1e6 / rate_retrim);
     printf("plain loop over rc_analyze (FRF at 20 m/s, modes, 4 missions): %.1f designs/s CPU; engine %.0fx\n",
            rate_analyze, rate_cpu / rate_analyze);
     printf("plain loop over rc_design_indices (I0, Q0 only): %.0f designs/s CPU; engine %.2fx\n", rate_indices,
@@ -220,6 +238,7 @@ int main(int argc, char **argv)
     printf("ridecomfort sweep 21x21 dampings, 4 missions, figures, all cores: %.3f s wall (best of 3)\n", best);
     printf("checksum: %.6g\n", sum);
     rc_study_grid_destroy(g);
+    rc_study_grid_destroy(gk);
     rc_study_destroy(st);
     rc_vehicle_source_destroy(vs);
     return 0;
