@@ -7,6 +7,7 @@
 #include "road_private.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <gsl/gsl_integration.h>
@@ -229,6 +230,7 @@ struct rc_mission_weights {
     double p0;                         /* m, expansion point */
     double *wa;                        /* n */
     double complex *mom;               /* n × TAYLOR_TERMS */
+    _Atomic(struct node_entry *) *kept; /* n: nodes kept by rc_mission_weights_exact, or NULL */
 };
 
 /* The nodes of consecutive frequencies are the same whenever their plan is
@@ -288,6 +290,99 @@ rc_status rc_mission_weights_fill(rc_mission_weights *mw, int i0, int i1)
     return RC_OK;
 }
 
+/* One frequency's nodes and road terms g = w G(f, v) under one plan: kept
+ * for the exact weights of later designs with that plan (immutable once
+ * published; each value depends on the frequency and the plan alone). */
+typedef struct node_entry {
+    node_plan plan;
+    int n;
+    double *v, *g;                     /* into data: n each */
+    double data[];
+} node_entry;
+
+/* The weights at frequency f about the wheelbase p itself: the zeroth
+ * moments alone (dp = 0 makes every other term +-0), the same operations
+ * in the same order as moments_at's. */
+static void exact_sum(double f, double p, const node_entry *e, double *wa, double complex *wi)
+{
+    const double om = 2 * M_PI * f;
+    double a = 0, re = 0, im = 0;
+    for (int j = 0; j < e->n; j++) {
+        double x = om * p / e->v[j], sn = sin(x), cs = cos(x);
+        re += e->g[j] * cs;
+        im += e->g[j] * sn;
+        a += e->g[j];
+    }
+    *wa = a;
+    *wi = complex_of(0 + re, 0 + im); /* as the series' sum from 0 */
+}
+
+/* One thread's nodes of the plan it filled last. */
+typedef struct {
+    node_plan plan;
+    bool have;
+    int n;
+    double *v, *w;
+    gsl_integration_glfixed_table *table;
+} node_buf;
+
+/* Frequency i's entry under plan pl: mw's kept one when it has pl, else a
+ * new one (*fresh) from b's nodes, refilled when b holds another plan. */
+static node_entry *entry_at(const rc_mission_weights *mw, int i, const node_plan *pl, node_buf *b, bool *fresh)
+{
+    node_entry *e = atomic_load_explicit(&mw->kept[i], memory_order_acquire);
+    *fresh = !e || !same_plan(&e->plan, pl);
+    if (!*fresh) return e;
+    if (!b->have || !same_plan(&b->plan, pl)) {
+        b->n = fill_nodes(&mw->m, pl, b->table, b->v, b->w);
+        b->plan = *pl;
+        b->have = true;
+    }
+    if (!(e = malloc(sizeof *e + 2 * (size_t)b->n * sizeof *e->data))) return NULL;
+    e->plan = *pl;
+    e->n = b->n;
+    e->v = e->data;
+    e->g = e->data + b->n;
+    const double f = i * mw->grid.df;
+    for (int j = 0; j < b->n; j++) {
+        e->v[j] = b->v[j];
+        e->g[j] = b->w[j] * rc_road_psd_hz_inline(&mw->m.road, f, b->v[j]);
+    }
+    return e;
+}
+
+/* Keep e at frequency i unless another thread kept one first. */
+static void keep(const rc_mission_weights *mw, int i, node_entry *e)
+{
+    node_entry *none = NULL;
+    if (!atomic_compare_exchange_strong_explicit(&mw->kept[i], &none, e, memory_order_acq_rel,
+                                                 memory_order_acquire))
+        free(e);
+}
+
+rc_status rc_mission_weights_exact(const rc_mission_weights *mw, double p, double *wa, double complex *w)
+{
+    node_buf b = { .have = false };
+    b.v = malloc(2 * RC_MAX_SPEED_NODES * sizeof *b.v);
+    b.w = b.v + RC_MAX_SPEED_NODES;
+    b.table = gsl_integration_glfixed_table_alloc(GL_ORDER);
+    rc_status st = b.v && b.table ? RC_OK : RC_ERR_NOMEM;
+    for (int i = 0; i < mw->grid.n && st == RC_OK; i++) {
+        double f = i * mw->grid.df;
+        if (f == 0) { wa[i] = 0; w[i] = 0; continue; }
+        node_plan pl;
+        bool fresh;
+        plan_nodes(&mw->m, f, p + 0.5, &pl);
+        node_entry *e = entry_at(mw, i, &pl, &b, &fresh);
+        if (!e) { st = RC_ERR_NOMEM; break; }
+        exact_sum(f, p, e, &wa[i], &w[i]);
+        if (fresh) keep(mw, i, e);
+    }
+    gsl_integration_glfixed_table_free(b.table);
+    free(b.v);
+    return st;
+}
+
 static rc_status compute_moments(rc_mission_weights *mw, double p0)
 {
     mw->p0 = p0;
@@ -304,7 +399,8 @@ rc_status rc_mission_weights_alloc(const rc_mission *m, rc_grid grid, double whe
     mw->p0 = wheelbase;
     mw->wa = calloc((size_t)grid.n, sizeof *mw->wa);
     mw->mom = calloc((size_t)grid.n * TAYLOR_TERMS, sizeof *mw->mom);
-    if (!mw->wa || !mw->mom) { rc_mission_weights_destroy(mw); return RC_ERR_NOMEM; }
+    mw->kept = calloc((size_t)grid.n, sizeof *mw->kept);
+    if (!mw->wa || !mw->mom || !mw->kept) { rc_mission_weights_destroy(mw); return RC_ERR_NOMEM; }
     *out = mw;
     return RC_OK;
 }
@@ -321,6 +417,8 @@ rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wh
 void rc_mission_weights_destroy(rc_mission_weights *mw)
 {
     if (!mw) return;
+    for (int i = 0; mw->kept && i < mw->grid.n; i++) free(atomic_load(&mw->kept[i]));
+    free(mw->kept);
     free(mw->wa);
     free(mw->mom);
     free(mw);

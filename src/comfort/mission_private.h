@@ -15,4 +15,11 @@ rc_status rc_mission_weights_alloc(const rc_mission *m, rc_grid grid, double whe
  * may be filled at the same time on different threads. */
 rc_status rc_mission_weights_fill(rc_mission_weights *mw, int i0, int i1);
 
+/* mw's mission's weights at wheelbase p: what rc_mission_weights_create
+ * about p then _eval at p give, bit for bit, from the zeroth moments
+ * alone. The nodes and road terms of each frequency are kept in mw for
+ * later calls with the same node plan; safe to call from several threads
+ * at once while nothing else changes mw. Errors: RC_ERR_NOMEM. */
+rc_status rc_mission_weights_exact(const rc_mission_weights *mw, double p, double *wa, double _Complex *w);
+
 #endif

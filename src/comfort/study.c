@@ -349,11 +349,7 @@ static rc_status weights_at(const rc_study *s, int k, double p, double *wa, doub
 {
     if (rc_mission_weights_covers(s->weights[k], p))
         return rc_mission_weights_eval(s->weights[k], p, wa, w); /* reads only (covers) */
-    rc_mission_weights *mw;
-    rc_status st = rc_mission_weights_create(&s->missions[k], s->opt.grid, p, &mw);
-    if (st == RC_OK) st = rc_mission_weights_eval(mw, p, wa, w);
-    rc_mission_weights_destroy(mw);
-    return st;
+    return rc_mission_weights_exact(s->weights[k], p, wa, w);
 }
 
 /* rc_mean_psd (comfort.c) without the no-wheelbase-filtering limit, written
