@@ -26,6 +26,15 @@ foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'roa
   test(t, exe, suite : 'unit', timeout : 120)
 endforeach
 
+# the FRF grid's code paths (portable, AVX2 + FMA, AVX-512) bit for bit:
+# private to the model's static library, linked here
+exe = executable('test_frf_paths', 'test_frf_paths.c',
+  c_args : test_args,
+  link_with : [model_lib],
+  dependencies : [ridecomfort_dep, m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep],
+  include_directories : [pub_inc, include_directories('../src/model')])
+test('frf-paths', exe, suite : 'unit', timeout : 120)
+
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
 # implausible speeds and frequencies: options and files, exit 2, file:line:col

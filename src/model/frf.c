@@ -13,6 +13,7 @@
 #include <lapacke.h>
 
 #include "eigen.h"
+#include "frf_paths.h"
 #include "statespace.h"
 
 struct rc_frf {
@@ -291,9 +292,9 @@ GRID_INLINE void grid_single(const rc_frf *f, const grid_terms *t, int n_sel, in
             double Ar = t->ar[j][w][k], Ai = t->ai[j][w][k], Br = t->br[j][w][k], Bi = t->bi[j][w][k];
             double *xr = hr[j][w], *xi = hi[j][w];
             for (int i = 0; i < m; i++) {
-                double pr = Ar - om[i] * Bi, pi = Ai + om[i] * Br;
-                xr[i] += pr * gr[i] - pi * gi[i];
-                xi[i] += pr * gi[i] + pi * gr[i];
+                double pr = fma(-om[i], Bi, Ar), pi = fma(om[i], Br, Ai);
+                xr[i] = fma(-pi, gi[i], fma(pr, gr[i], xr[i]));
+                xi[i] = fma(pi, gr[i], fma(pr, gi[i], xi[i]));
             }
         }
 }
@@ -318,22 +319,20 @@ GRID_INLINE void grid_pair(const rc_frf *f, const grid_terms *t, int n_sel, int 
             double C2r = t->cr[j][w][k], C2i = t->ci[j][w][k];
             double *xr = hr[j][w], *xi = hi[j][w];
             for (int i = 0; i < m; i++) {
-                double nr = (C0r - om2[i] * C2r) - om[i] * C1i, ni = (C0i - om2[i] * C2i) + om[i] * C1r;
-                xr[i] += nr * gr[i] - ni * gi[i];
-                xi[i] += nr * gi[i] + ni * gr[i];
+                double nr = fma(-om[i], C1i, fma(-om2[i], C2r, C0r)), ni = fma(om[i], C1r, fma(-om2[i], C2i, C0i));
+                xr[i] = fma(-ni, gi[i], fma(nr, gr[i], xr[i]));
+                xi[i] = fma(ni, gr[i], fma(nr, gi[i], xi[i]));
             }
         }
 }
 
 /* One chunk of m frequencies om[] (rad/s): sums over the modes into hr, hi
- * [j][input][m]. Plain loops over the frequencies, the same operations in the
- * same order for every lane, so the compiler's vector code (SSE2, or AVX2
- * where target_clones picks it) gives the same bits as the scalar one. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
-__attribute__((target_clones("avx512f", "avx2", "default")))
-#endif
-static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
-                       double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+ * [j][input][m]. Plain loops over the frequencies with fma(), the same
+ * operations in the same order for every lane, so the compiler's vector code
+ * (AVX-512 or AVX2 with FMA below) gives the same bits as the scalar one
+ * (libm's fma() calls in the default variant). */
+GRID_INLINE void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
+                            double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
 {
     for (int j = 0; j < n_sel; j++)
         for (int w = 0; w < 2; w++)
@@ -349,36 +348,100 @@ static void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int m, c
 #define GRID_UNROLL
 #endif
 
+static void grid_chunk_default(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
+                               double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+    grid_chunk(f, t, n_sel, m, om, hr, hi);
+}
+
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#include <immintrin.h>
+__attribute__((target("avx512f"))) static void grid_chunk_avx512(const rc_frf *f, const grid_terms *t, int n_sel,
+                                                                 int m, const double *om,
+                                                                 double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+    grid_chunk(f, t, n_sel, m, om, hr, hi);
+}
+
+__attribute__((target("avx2,fma"))) static void grid_chunk_avx2(const rc_frf *f, const grid_terms *t, int n_sel,
+                                                                int m, const double *om,
+                                                                double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
+{
+    grid_chunk(f, t, n_sel, m, om, hr, hi);
+}
+
 #define GRID4_NAME grid4_avx512
 #define GRID4_W 8
+#define GRID4_JW 8
 #define GRID4_ATTR __attribute__((target("avx512f")))
+#define GRID4_FMA(a, b, c) ((GRID4_V)_mm512_fmadd_pd((__m512d)(a), (__m512d)(b), (__m512d)(c)))
+#define GRID4_FNMA(a, b, c) ((GRID4_V)_mm512_fnmadd_pd((__m512d)(a), (__m512d)(b), (__m512d)(c)))
+#define GRID4_SET1(x) ((GRID4_V)_mm512_set1_pd(x))
 #include "frf_grid4.h"
 #undef GRID4_NAME
 #undef GRID4_W
+#undef GRID4_JW
 #undef GRID4_ATTR
+#undef GRID4_FMA
+#undef GRID4_FNMA
+#undef GRID4_SET1
 #define GRID4_NAME grid4_avx2
 #define GRID4_W 4
-#define GRID4_ATTR __attribute__((target("avx2")))
+#define GRID4_JW 4
+#define GRID4_ATTR __attribute__((target("avx2,fma")))
+#define GRID4_FMA(a, b, c) ((GRID4_V)_mm256_fmadd_pd((__m256d)(a), (__m256d)(b), (__m256d)(c)))
+#define GRID4_FNMA(a, b, c) ((GRID4_V)_mm256_fnmadd_pd((__m256d)(a), (__m256d)(b), (__m256d)(c)))
+#define GRID4_SET1(x) ((GRID4_V)_mm256_set1_pd(x))
 #include "frf_grid4.h"
 #undef GRID4_NAME
 #undef GRID4_W
+#undef GRID4_JW
 #undef GRID4_ATTR
+#undef GRID4_FMA
+#undef GRID4_FNMA
+#undef GRID4_SET1
 #define GRID4_DISPATCH 1
 #endif
 
-/* The sums of one chunk (all GRID_CHUNK frequencies, om[] padded past m):
- * four outputs by AVX-512 or AVX2 when this CPU has them (runtime
- * dispatch, as target_clones), else and for other counts by grid_chunk:
- * the same bits either way. */
-static void grid_sums(const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
+bool rc_frf_grid_path_available(rc_frf_grid_path p)
+{
+    switch (p) {
+    case RC_FRF_GRID_DEFAULT: return true;
+#ifdef GRID4_DISPATCH
+    case RC_FRF_GRID_AVX2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case RC_FRF_GRID_AVX512: return __builtin_cpu_supports("avx512f");
+#endif
+    default: return false;
+    }
+}
+
+/* The best path this CPU has (runtime dispatch). */
+static rc_frf_grid_path grid_best(void)
+{
+    if (rc_frf_grid_path_available(RC_FRF_GRID_AVX512)) return RC_FRF_GRID_AVX512;
+    if (rc_frf_grid_path_available(RC_FRF_GRID_AVX2)) return RC_FRF_GRID_AVX2;
+    return RC_FRF_GRID_DEFAULT;
+}
+
+/* The sums of one chunk (all GRID_CHUNK frequencies, om[] padded past m) on
+ * path p: four outputs by grid4, other counts by grid_chunk; the same bits
+ * on every path. */
+static void grid_sums(rc_frf_grid_path p, const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
                       double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
 {
 #ifdef GRID4_DISPATCH
-    if (n_sel == 4 && __builtin_cpu_supports("avx512f")) { grid4_avx512(f, t, om, hr, hi); return; }
-    if (n_sel == 4 && __builtin_cpu_supports("avx2")) { grid4_avx2(f, t, om, hr, hi); return; }
+    if (p == RC_FRF_GRID_AVX512) {
+        if (n_sel == 4) grid4_avx512(f, t, om, hr, hi);
+        else grid_chunk_avx512(f, t, n_sel, m, om, hr, hi);
+        return;
+    }
+    if (p == RC_FRF_GRID_AVX2) {
+        if (n_sel == 4) grid4_avx2(f, t, om, hr, hi);
+        else grid_chunk_avx2(f, t, n_sel, m, om, hr, hi);
+        return;
+    }
 #endif
-    grid_chunk(f, t, n_sel, m, om, hr, hi);
+    grid_chunk_default(f, t, n_sel, m, om, hr, hi);
 }
 
 /* grid_store for si = 1 (each output's values contiguous), on the real and
@@ -442,8 +505,8 @@ static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m
     }
 }
 
-static void eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, size_t si, size_t sj,
-                      double complex *H)
+static void eval_grid(rc_frf_grid_path p, const rc_frf *f, int n, double df, int n_sel, const int *sel, size_t si,
+                      size_t sj, double complex *H)
 {
     grid_terms t;
     grid_prepare(f, n_sel, sel, &t);
@@ -452,7 +515,7 @@ static void eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *s
         int m = n - i0 < GRID_CHUNK ? n - i0 : GRID_CHUNK;
         for (int i = 0; i < m; i++) om[i] = 2 * M_PI * ((i0 + i) * df);
         for (int i = m; i < GRID_CHUNK; i++) om[i] = om[m - 1]; /* computed, not stored */
-        grid_sums(f, &t, n_sel, m, om, hr, hi);
+        grid_sums(p, f, &t, n_sel, m, om, hr, hi);
         grid_store(f, n_sel, sel, i0, m, om, hr, hi, si, sj, H);
     }
 }
@@ -463,11 +526,18 @@ void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *s
         for (int i = 0; i < n; i++) rc_frf_eval_outputs(f, i * df, n_sel, sel, &H[(size_t)i * n_sel * 2]);
         return;
     }
-    eval_grid(f, n, df, n_sel, sel, (size_t)n_sel * 2, 1, H);
+    eval_grid(grid_best(), f, n, df, n_sel, sel, (size_t)n_sel * 2, 1, H);
 }
 
 void rc_frf_eval_grid_split(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)
 {
+    rc_frf_eval_grid_split_path(grid_best(), f, n, df, n_sel, sel, H);
+}
+
+void rc_frf_eval_grid_split_path(rc_frf_grid_path p, const rc_frf *f, int n, double df, int n_sel, const int *sel,
+                                 double complex *H)
+{
+    if (!rc_frf_grid_path_available(p)) p = RC_FRF_GRID_DEFAULT;
     if (n_sel > GRID_MAX_SEL) {
         double complex h[RC_FRF_MAX_OUT * 2];
         for (int i = 0; i < n; i++) {
@@ -476,7 +546,7 @@ void rc_frf_eval_grid_split(const rc_frf *f, int n, double df, int n_sel, const 
         }
         return;
     }
-    eval_grid(f, n, df, n_sel, sel, 1, (size_t)n, H);
+    eval_grid(p, f, n, df, n_sel, sel, 1, (size_t)n, H);
 }
 
 void rc_frf_eval(const rc_frf *f, double freq_hz, double complex *H)
