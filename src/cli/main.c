@@ -8,6 +8,11 @@
 #include "cli.h"
 #include "rc_version.h"
 
+/* OpenBLAS's own (no header declares it): stops its worker threads, which
+ * otherwise spin on sched_yield for about 2^28 cycles after the library
+ * loads, taking a core's share from our threads. Weak: absent in other BLAS. */
+extern int blas_thread_shutdown_(void) __attribute__((weak));
+
 typedef struct {
     const char *name;
     int (*run)(int argc, char **argv);
@@ -62,6 +67,7 @@ int main(int argc, char **argv)
 {
     /* the matrices are small: OpenBLAS threads would only add overhead */
     openblas_set_num_threads(1);
+    if (blas_thread_shutdown_) blas_thread_shutdown_();
     /* animation frames are megabytes each: keep freed blocks in the heap
      * instead of returning them to the kernel every frame */
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
