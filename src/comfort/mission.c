@@ -181,13 +181,16 @@ static bool same_plan(const node_plan *a, const node_plan *b)
     return true;
 }
 
+/* Whether a beta density's nodes are graded at vmin (largest u), at vmax. */
+static bool grade_lo(const rc_speed_density *sd) { return sd->kind == RC_SPEED_BETA && sd->a != 1; }
+static bool grade_hi(const rc_speed_density *sd) { return sd->kind == RC_SPEED_BETA && sd->b != 1; }
+
 static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integration_glfixed_table *table,
                       double *v, double *w)
 {
     const rc_speed_density *sd = &m->speed;
     const beta_const bc = beta_constants(sd);
-    bool grade_lo = sd->kind == RC_SPEED_BETA && sd->a != 1; /* at vmin: largest u */
-    bool grade_hi = sd->kind == RC_SPEED_BETA && sd->b != 1; /* at vmax: smallest u */
+    const bool lo = grade_lo(sd), hi = grade_hi(sd);
     int k = 0;
     for (int p = 0; p + 1 < pl->nb; p++) {
         double c = pl->br[p], d = pl->br[p + 1];
@@ -197,8 +200,8 @@ static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integr
         double h = (ub - ua) / P;
         for (int q = 0; q < P; q++) {
             double a = ua + q * h, b = q == P - 1 ? ub : ua + (q + 1) * h;
-            bool at_vmax = grade_hi && q == 0 && d == sd->vmax;
-            bool at_vmin = grade_lo && q == P - 1 && c == sd->vmin;
+            bool at_vmax = hi && q == 0 && d == sd->vmax;
+            bool at_vmin = lo && q == P - 1 && c == sd->vmin;
             if (at_vmax && at_vmin) {
                 double mid = 0.5 * (a + b);
                 k = graded(sd, &bc, table, a, mid, true, v, w, k);
@@ -233,61 +236,156 @@ struct rc_mission_weights {
     _Atomic(struct node_entry *) *kept; /* n: nodes kept by rc_mission_weights_exact, or NULL */
 };
 
+enum { MB = 32 }; /* nodes per block of the moments' terms */
+
+/* The moments M[t] += e d^t of n nodes, e = er + i ei, d = +0 + i di (what
+ * I * om / v is), the terms of MB nodes side by side so that they
+ * vectorise: each product as -fcx-limited-range forms it (re = a c - b d,
+ * im = a d + b c, c = +0 as in d), each sum in the order of the nodes. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static void accumulate(int n, const double *er0, const double *ei0, const double *di, double M[2 * TAYLOR_TERMS])
+{
+    const double c = 0;
+    for (int j0 = 0; j0 < n; j0 += MB) {
+        const int m = n - j0 < MB ? n - j0 : MB;
+        double er[TAYLOR_TERMS][MB], ei[TAYLOR_TERMS][MB];
+        memcpy(er[0], &er0[j0], (size_t)m * sizeof *er0);
+        memcpy(ei[0], &ei0[j0], (size_t)m * sizeof *ei0);
+        for (int t = 1; t < TAYLOR_TERMS; t++)
+            for (int k = 0; k < m; k++) {
+                double a = er[t - 1][k], b = ei[t - 1][k], d = di[j0 + k];
+                er[t][k] = a * c - b * d;
+                ei[t][k] = a * d + b * c;
+            }
+        for (int k = 0; k < m; k++)
+            for (int t = 0; t < TAYLOR_TERMS; t++) {
+                M[2 * t] += er[t][k];
+                M[2 * t + 1] += ei[t][k];
+            }
+    }
+}
+
+/* What one series keeps while a range of frequencies is filled: its nodes
+ * (v, w) under the plan it filled last (cur: where the next plan goes),
+ * the phases at them (road PSD, cos and sin of 2 pi f p0 / v, 2 pi f / v)
+ * and the moments' terms. */
+typedef struct {
+    node_plan plan[2];
+    int cur, n;
+    bool have;
+    double *v, *w, *psd, *cs, *sn, *di, *er, *ei;
+} fill_state;
+
+enum { FILL_ARRAYS = 8 };
+
+/* Whether series a and b have the same nodes under the same plan and the
+ * same phases at them: the same p0, speed range, grading and road. */
+static bool same_phases(const rc_mission_weights *a, const rc_mission_weights *b)
+{
+    const rc_speed_density *x = &a->m.speed, *y = &b->m.speed;
+    const rc_road *r = &a->m.road, *q = &b->m.road;
+    return a->p0 == b->p0 && a->grid.df == b->grid.df && x->vmin == y->vmin && x->vmax == y->vmax
+           && grade_lo(x) == grade_lo(y) && grade_hi(x) == grade_hi(y) && r->S0 == q->S0 && r->n0 == q->n0
+           && r->n1 == q->n1 && r->n2 == q->n2;
+}
+
 /* The nodes of consecutive frequencies are the same whenever their plan is
  * (above the road's corner speed range the panels change only every few
  * frequencies): they are reused, the same values (fill_nodes depends on
  * the plan alone, so frequencies computed in separate ranges get the same
- * bits too). e^(i x) as cos x + i sin x, what cexp gives for a purely
- * imaginary argument (exp(0) = 1 exactly). The sums in locals, each the
- * same additions in the same order as into mw->mom. */
-static void moments_at(rc_mission_weights *mw, int i, const double *v, const double *w, int n, double *scratch)
+ * bits too). */
+static void nodes_at(const rc_mission_weights *mw, double f, const gsl_integration_glfixed_table *table, fill_state *st)
 {
-    const double p0 = mw->p0, f = i * mw->grid.df, om = 2 * M_PI * f;
-    double complex *e0 = (double complex *)scratch, *d = e0 + n;
+    plan_nodes(&mw->m, f, mw->p0 + 0.5, &st->plan[st->cur]);
+    if (!st->have || !same_plan(&st->plan[st->cur], &st->plan[1 - st->cur])) {
+        st->n = fill_nodes(&mw->m, &st->plan[st->cur], table, st->v, st->w);
+        st->have = true;
+        st->cur = 1 - st->cur;
+    }
+}
+
+/* e^(i x) as cos x + i sin x, what cexp gives for a purely imaginary
+ * argument (exp(0) = 1 exactly). */
+static void phases_at(const rc_mission_weights *mw, double f, fill_state *st)
+{
+    const double om = 2 * M_PI * f;
+    for (int j = 0; j < st->n; j++) {
+        double x = om * mw->p0 / st->v[j];
+        st->psd[j] = rc_road_psd_hz_inline(&mw->m.road, f, st->v[j]); /* no call through the PLT */
+        st->sn[j] = sin(x);
+        st->cs[j] = cos(x);
+        st->di[j] = om / st->v[j];
+    }
+}
+
+/* Frequency i's moments from st's nodes and ph's phases: e = g e^(i x) =
+ * (g cs, g sn), g = w G(f, v); each sum in the order of the nodes. */
+static void moments_at(rc_mission_weights *mw, int i, const fill_state *ph, fill_state *st)
+{
     double wa = 0;
-    for (int j = 0; j < n; j++) { /* the calls first: no sum kept across them */
-        double g = w[j] * rc_road_psd_hz_inline(&mw->m.road, f, v[j]); /* no call through the PLT */
-        double x = om * p0 / v[j], sn = sin(x), cs = cos(x);
-        e0[j] = g * complex_of(cs, sn);
-        d[j] = I * om / v[j];
+    for (int j = 0; j < st->n; j++) {
+        double g = st->w[j] * ph->psd[j];
+        st->er[j] = g * ph->cs[j];
+        st->ei[j] = g * ph->sn[j];
         wa += g;
     }
-    double complex M[TAYLOR_TERMS] = { 0 };
-    for (int j = 0; j < n; j++) {
-        double complex e = e0[j];
-        for (int t = 0; t < TAYLOR_TERMS; t++) { M[t] += e; e *= d[j]; }
-    }
-    memcpy(&mw->mom[i * TAYLOR_TERMS], M, sizeof M);
+    double M[2 * TAYLOR_TERMS] = { 0 };
+    accumulate(st->n, st->er, st->ei, ph->di, M);
+    for (int t = 0; t < TAYLOR_TERMS; t++) mw->mom[i * TAYLOR_TERMS + t] = complex_of(M[2 * t], M[2 * t + 1]);
     mw->wa[i] = wa;
+}
+
+/* The series (of st[k]) whose phases series k uses at this frequency: the
+ * first with the same phases and, now, the same plan. */
+static int phase_source(rc_mission_weights *const *mw, const fill_state *st, int k)
+{
+    for (int q = 0; q < k; q++)
+        if (same_phases(mw[q], mw[k]) && same_plan(&st[q].plan[1 - st[q].cur], &st[k].plan[1 - st[k].cur]))
+            return q;
+    return k;
+}
+
+static void fill_at(rc_mission_weights *const *mw, int n, int i, const gsl_integration_glfixed_table *table,
+                    fill_state *st)
+{
+    const double f = i * mw[0]->grid.df;
+    int src[RC_MAX_FILL_SERIES];
+    for (int k = 0; k < n; k++) {
+        if (f == 0) {
+            memset(&mw[k]->mom[i * TAYLOR_TERMS], 0, TAYLOR_TERMS * sizeof *mw[k]->mom);
+            mw[k]->wa[i] = 0;
+            continue;
+        }
+        nodes_at(mw[k], f, table, &st[k]);
+        if ((src[k] = phase_source(mw, st, k)) == k) phases_at(mw[k], f, &st[k]);
+        moments_at(mw[k], i, &st[src[k]], &st[k]);
+    }
+}
+
+rc_status rc_mission_weights_fill_all(rc_mission_weights *const *mw, int n, int i0, int i1)
+{
+    if (n < 1 || n > RC_MAX_FILL_SERIES) return RC_ERR_INPUT;
+    fill_state st[RC_MAX_FILL_SERIES];
+    double *buf = malloc((size_t)n * FILL_ARRAYS * RC_MAX_SPEED_NODES * sizeof *buf);
+    gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
+    if (!buf || !table) { free(buf); gsl_integration_glfixed_table_free(table); return RC_ERR_NOMEM; }
+    for (int k = 0; k < n; k++) {
+        double *a[FILL_ARRAYS];
+        for (int q = 0; q < FILL_ARRAYS; q++) a[q] = buf + ((size_t)k * FILL_ARRAYS + q) * RC_MAX_SPEED_NODES;
+        st[k] = (fill_state){ .v = a[0], .w = a[1], .psd = a[2], .cs = a[3], .sn = a[4], .di = a[5],
+                              .er = a[6], .ei = a[7] };
+    }
+    for (int i = i0; i < i1; i++) fill_at(mw, n, i, table, st);
+    gsl_integration_glfixed_table_free(table);
+    free(buf);
+    return RC_OK;
 }
 
 rc_status rc_mission_weights_fill(rc_mission_weights *mw, int i0, int i1)
 {
-    /* nodes and weights, then each node's e^(i x) and step of the moments */
-    double *v = malloc(6 * RC_MAX_SPEED_NODES * sizeof *v), *w = v + RC_MAX_SPEED_NODES;
-    gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
-    node_plan plan[2];
-    if (!v || !table) { free(v); gsl_integration_glfixed_table_free(table); return RC_ERR_NOMEM; }
-    int n = 0, cur = 0;
-    bool have = false;
-    for (int i = i0; i < i1; i++) {
-        double f = i * mw->grid.df;
-        if (f == 0) {
-            memset(&mw->mom[i * TAYLOR_TERMS], 0, TAYLOR_TERMS * sizeof *mw->mom);
-            mw->wa[i] = 0;
-            continue;
-        }
-        plan_nodes(&mw->m, f, mw->p0 + 0.5, &plan[cur]);
-        if (!have || !same_plan(&plan[cur], &plan[1 - cur])) {
-            n = fill_nodes(&mw->m, &plan[cur], table, v, w);
-            have = true;
-            cur = 1 - cur;
-        }
-        moments_at(mw, i, v, w, n, w + RC_MAX_SPEED_NODES);
-    }
-    gsl_integration_glfixed_table_free(table);
-    free(v);
-    return RC_OK;
+    return rc_mission_weights_fill_all(&mw, 1, i0, i1);
 }
 
 /* One frequency's nodes and road terms g = w G(f, v) under one plan: kept

@@ -15,6 +15,13 @@ rc_status rc_mission_weights_alloc(const rc_mission *m, rc_grid grid, double whe
  * may be filled at the same time on different threads. */
 rc_status rc_mission_weights_fill(rc_mission_weights *mw, int i0, int i1);
 
+/* rc_mission_weights_fill of each of n series (1..RC_MAX_FILL_SERIES), the
+ * same bits: series about the same wheelbase whose missions have the same
+ * speed range, grading and road share the road PSD and phases at their
+ * (then the same) speed nodes. Errors: RC_ERR_NOMEM, RC_ERR_INPUT (n). */
+#define RC_MAX_FILL_SERIES 16
+rc_status rc_mission_weights_fill_all(rc_mission_weights *const *mw, int n, int i0, int i1);
+
 /* mw's mission's weights at wheelbase p: what rc_mission_weights_create
  * about p then _eval at p give, bit for bit, from the zeroth moments
  * alone. The nodes and road terms of each frequency are kept in mw for

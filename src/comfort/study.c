@@ -141,63 +141,63 @@ static rc_status base_weights(rc_study *s)
     return st;
 }
 
-/* The set-up's work in parts: mission k's weights and |W|^2 at the
+/* The set-up's work in parts: every mission's weights and |W|^2 at the
  * frequencies of one range (SETUP_CHUNK of them), every part alone. */
-enum { SETUP_CHUNK = 48 };
+enum { SETUP_CHUNK = 32 };
 
 typedef struct {
     rc_study *s;
-    int chunks;                 /* per mission */
+    int parts;
     atomic_int next;
-    atomic_int st[RC_STUDY_MAX_MISSIONS]; /* rc_status of each mission's parts */
+    atomic_int st;              /* rc_status of a failed part */
 } setup_work;
 
-static rc_status setup_part(rc_study *s, int k, int i0, int i1)
+static rc_status setup_part(rc_study *s, int i0, int i1)
 {
-    const rc_mission *m = &s->missions[k];
     const size_t nf = (size_t)s->opt.grid.n;
-    for (int i = i0; i < i1; i++) {
-        double wx = rc_weighting_mag(m->weight_x, i * s->opt.grid.df);
-        double wz = rc_weighting_mag(m->weight_z, i * s->opt.grid.df);
-        s->w2[(2 * k) * nf + (size_t)i] = wx * wx;
-        s->w2[(2 * k + 1) * nf + (size_t)i] = wz * wz;
+    for (int k = 0; k < s->n_missions; k++) {
+        const rc_mission *m = &s->missions[k];
+        for (int i = i0; i < i1; i++) {
+            double wx = rc_weighting_mag(m->weight_x, i * s->opt.grid.df);
+            double wz = rc_weighting_mag(m->weight_z, i * s->opt.grid.df);
+            s->w2[(2 * k) * nf + (size_t)i] = wx * wx;
+            s->w2[(2 * k + 1) * nf + (size_t)i] = wz * wz;
+        }
     }
-    return rc_mission_weights_fill(s->weights[k], i0, i1);
+    return rc_mission_weights_fill_all(s->weights, s->n_missions, i0, i1);
 }
 
 static void *setup_worker(void *arg)
 {
     setup_work *w = arg;
-    for (int t; (t = atomic_fetch_add(&w->next, 1)) < w->s->n_missions * w->chunks;) {
-        int k = t / w->chunks, i0 = t % w->chunks * SETUP_CHUNK, i1 = i0 + SETUP_CHUNK;
-        rc_status st = setup_part(w->s, k, i0, i1 < w->s->opt.grid.n ? i1 : w->s->opt.grid.n);
-        if (st != RC_OK) atomic_store(&w->st[k], (int)st);
+    for (int t; (t = atomic_fetch_add(&w->next, 1)) < w->parts;) {
+        int i0 = t * SETUP_CHUNK, i1 = i0 + SETUP_CHUNK;
+        rc_status st = setup_part(w->s, i0, i1 < w->s->opt.grid.n ? i1 : w->s->opt.grid.n);
+        if (st != RC_OK) atomic_store(&w->st, (int)st);
     }
     return NULL;
 }
 
 /* Every mission's weights about the base's wheelbase, in parts on up to
- * opt.jobs threads (the same bits for any count); the first failing
- * mission's status. */
+ * opt.jobs threads (the same bits for any count). */
 static rc_status setup_missions(rc_study *s, double wheelbase)
 {
-    setup_work w = { .s = s, .chunks = (s->opt.grid.n + SETUP_CHUNK - 1) / SETUP_CHUNK };
+    const int chunks = (s->opt.grid.n + SETUP_CHUNK - 1) / SETUP_CHUNK;
+    setup_work w = { .s = s, .parts = s->n_missions ? chunks : 0 };
     for (int k = 0; k < s->n_missions; k++) {
-        atomic_init(&w.st[k], RC_OK);
         rc_status st = rc_mission_weights_alloc(&s->missions[k], s->opt.grid, wheelbase, &s->weights[k]);
         if (st != RC_OK) return st;
     }
     atomic_init(&w.next, 0);
+    atomic_init(&w.st, RC_OK);
     pthread_t th[RC_STUDY_MAX_MISSIONS];
-    int nt = 0, parts = s->n_missions * w.chunks;
-    int want = s->opt.jobs < parts ? s->opt.jobs : parts;
+    int nt = 0;
+    int want = s->opt.jobs < w.parts ? s->opt.jobs : w.parts;
     if (want > RC_STUDY_MAX_MISSIONS) want = RC_STUDY_MAX_MISSIONS;
     while (nt + 1 < want && pthread_create(&th[nt], NULL, setup_worker, &w) == 0) nt++;
     setup_worker(&w);
     for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
-    for (int k = 0; k < s->n_missions; k++)
-        if (atomic_load(&w.st[k]) != RC_OK) return (rc_status)atomic_load(&w.st[k]);
-    return RC_OK;
+    return (rc_status)atomic_load(&w.st);
 }
 
 rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
