@@ -283,9 +283,9 @@ GRID_INLINE void grid_single(const rc_frf *f, const grid_terms *t, int n_sel, in
     double gr[GRID_CHUNK], gi[GRID_CHUNK];
     double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
     for (int i = 0; i < m; i++) {
-        double b = om[i] - li, d = a * a + b * b;
-        gr[i] = a / d;
-        gi[i] = -b / d;
+        double b = om[i] - li, r = 1 / (a * a + b * b);
+        gr[i] = a * r;
+        gi[i] = -b * r;
     }
     for (int j = 0; j < n_sel; j++)
         for (int w = 0; w < 2; w++) {
@@ -308,9 +308,9 @@ GRID_INLINE void grid_pair(const rc_frf *f, const grid_terms *t, int n_sel, int 
     double gr[GRID_CHUNK], gi[GRID_CHUNK], om2[GRID_CHUNK];
     double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
     for (int i = 0; i < m; i++) {
-        double dr = a * a + (li - om[i]) * (li + om[i]), di = 2 * a * om[i], d = dr * dr + di * di;
-        gr[i] = dr / d;
-        gi[i] = -di / d;
+        double dr = a * a + (li - om[i]) * (li + om[i]), di = 2 * a * om[i], r = 1 / (dr * dr + di * di);
+        gr[i] = dr * r;
+        gi[i] = -di * r;
         om2[i] = om[i] * om[i];
     }
     for (int j = 0; j < n_sel; j++)

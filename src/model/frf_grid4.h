@@ -25,14 +25,14 @@ GRID4_ATTR static inline int GRID4_G(const rc_frf *f, const grid_terms *t, GRID4
         double a = -creal(f->lam[k]), li = cimag(f->lam[k]);
         at[nt] = k;
         if (t->pair[k]) {
-            GRID4_V dr = a * a + (li - om) * (li + om), di = 2 * a * om, d = dr * dr + di * di;
-            gr[nt] = dr / d;
-            gi[nt] = -di / d;
+            GRID4_V dr = a * a + (li - om) * (li + om), di = 2 * a * om, r = 1 / (dr * dr + di * di);
+            gr[nt] = dr * r;
+            gi[nt] = -di * r;
             k++;
         } else {
-            GRID4_V b = om - li, d = a * a + b * b;
-            gr[nt] = a / d;
-            gi[nt] = -b / d;
+            GRID4_V b = om - li, r = 1 / (a * a + b * b);
+            gr[nt] = a * r;
+            gi[nt] = -b * r;
         }
     }
     return nt;
