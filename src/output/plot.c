@@ -73,12 +73,6 @@ bool rc_figure_ok(const rc_figure *f)
     return true;
 }
 
-void rc_figure_on_svg_surface(rc_figure *f, void (*fn)(void *), void *user)
-{
-    f->svg_made = fn;
-    f->svg_made_user = user;
-}
-
 void rc_figure_set_date(rc_figure *f, const char *iso8601) { snprintf(f->date, sizeof f->date, "%s", iso8601); }
 
 rc_panel *rc_figure_panel(rc_figure *f, int row, int col)
@@ -325,42 +319,107 @@ static cairo_status_t write_stream(void *closure, const unsigned char *data, uns
     return fwrite(data, 1, len, closure) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
+/* One file of a figure being written: the open file and its surface. */
+typedef struct {
+    rc_figure *f;
+    rc_outfile o;
+    cairo_surface_t *s;
+    double dpi;          /* PNG: pixels per inch; 0: a vector surface */
+} render_job;
+
+struct rc_figure_svg {
+    render_job j;
+};
+
+/* Open DIR/<name>.<ext> and make its surface: 0, or -1 with nothing left open. */
+static int render_begin(render_job *j, rc_figure *f, const char *dir, const char *ext, double dpi)
 {
     char name[160];
     snprintf(name, sizeof name, "%s.%s", f->name, ext);
-    rc_outfile o;
-    if (rc_out_open(&o, dir, name)) return -1;
-    cairo_surface_t *s;
-    bool png = !strcmp(ext, "png");
-    if (png) {
+    if (rc_out_open(&j->o, dir, name)) return -1;
+    j->f = f;
+    j->dpi = !strcmp(ext, "png") ? dpi : 0;
+    if (j->dpi > 0) {
         double k = dpi / 72;
-        s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(f->w * k), (int)ceil(f->h * k));
+        j->s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(f->w * k), (int)ceil(f->h * k));
     } else if (!strcmp(ext, "pdf")) {
-        s = cairo_pdf_surface_create_for_stream(write_stream, o.f, f->w, f->h);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, f->date);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, f->date);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "ridecomfort");
+        j->s = cairo_pdf_surface_create_for_stream(write_stream, j->o.f, f->w, f->h);
+        cairo_pdf_surface_set_metadata(j->s, CAIRO_PDF_METADATA_CREATE_DATE, f->date);
+        cairo_pdf_surface_set_metadata(j->s, CAIRO_PDF_METADATA_MOD_DATE, f->date);
+        cairo_pdf_surface_set_metadata(j->s, CAIRO_PDF_METADATA_CREATOR, "ridecomfort");
     } else {
-        s = cairo_svg_surface_create_for_stream(write_stream, o.f, f->w, f->h);
-        if (f->svg_made) f->svg_made(f->svg_made_user);
+        j->s = cairo_svg_surface_create_for_stream(write_stream, j->o.f, f->w, f->h);
     }
-    cairo_t *cr = cairo_create(s);
+    return 0;
+}
+
+/* Draw the figure on j's surface, finish it and commit the file. 0 or -1. */
+static int render_end(render_job *j)
+{
+    bool png = j->dpi > 0;
+    cairo_t *cr = cairo_create(j->s);
     rc_text_setup(cr, png);
-    if (png) cairo_scale(cr, dpi / 72, dpi / 72);
+    if (png) cairo_scale(cr, j->dpi / 72, j->dpi / 72);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
-    rc_figure_draw(f, cr, 0, 0, f->w, f->h);
+    rc_figure_draw(j->f, cr, 0, 0, j->f->w, j->f->h);
     cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
-    cairo_surface_flush(s);
-    if (png && st == CAIRO_STATUS_SUCCESS) st = rc_png_write(s, o.f);
-    cairo_surface_finish(s);
-    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
-    cairo_surface_destroy(s);
-    if (st == CAIRO_STATUS_NO_MEMORY || rc_text_nomem) { rc_text_nomem = false; rc_out_abort(&o); return rc_out_nomem(); }
-    if (st != CAIRO_STATUS_SUCCESS) { rc_out_abort(&o); return -1; }
-    return rc_out_commit(&o);
+    cairo_surface_flush(j->s);
+    if (png && st == CAIRO_STATUS_SUCCESS) st = rc_png_write(j->s, j->o.f);
+    cairo_surface_finish(j->s);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(j->s);
+    cairo_surface_destroy(j->s);
+    if (st == CAIRO_STATUS_NO_MEMORY || rc_text_nomem) { rc_text_nomem = false; rc_out_abort(&j->o); return rc_out_nomem(); }
+    if (st != CAIRO_STATUS_SUCCESS) { rc_out_abort(&j->o); return -1; }
+    return rc_out_commit(&j->o);
+}
+
+static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
+{
+    render_job j;
+    return render_begin(&j, f, dir, ext, dpi) ? -1 : render_end(&j);
+}
+
+/* Cairo numbers every surface it makes from one process-wide count, and an
+ * SVG's group carries its surface's number. A one-page SVG of ours takes
+ * three numbers when its surface is made (the SVG surface, its paginated
+ * wrapper, the page's recording) and two when finished (the page's analysis
+ * surface, the next page's recording; nothing we draw needs a fallback
+ * image). The two taken here on empty surfaces leave the count where
+ * writing the whole SVG would. */
+static bool take_finish_numbers(void)
+{
+    bool ok = true;
+    for (int i = 0; i < 2; i++) {
+        cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 0, 0);
+        ok = ok && cairo_surface_status(s) == CAIRO_STATUS_SUCCESS; /* an error surface takes no number */
+        cairo_surface_destroy(s);
+    }
+    return ok;
+}
+
+rc_figure_svg *rc_figure_svg_begin(rc_figure *f, const char *dir)
+{
+    if (!rc_figure_ok(f)) { rc_out_nomem(); return NULL; } /* something is missing: write nothing */
+    rc_figure_svg *b = malloc(sizeof *b);
+    if (!b) { rc_out_nomem(); return NULL; }
+    if (render_begin(&b->j, f, dir, "svg", 0) != 0) { free(b); return NULL; }
+    if (!take_finish_numbers()) {
+        cairo_surface_destroy(b->j.s);
+        rc_out_abort(&b->j.o);
+        free(b);
+        rc_out_nomem();
+        return NULL;
+    }
+    return b;
+}
+
+int rc_figure_svg_end(rc_figure_svg *b)
+{
+    int bad = render_end(&b->j);
+    free(b);
+    return bad;
 }
 
 int rc_figure_write(rc_figure *f, const char *dir, double dpi)

@@ -104,15 +104,20 @@ int rc_figure_write(rc_figure *f, const char *dir, double dpi);
 /// Parts of rc_figure_write: RC_FIGURE_SVG, _PDF, _PNG and _CSV the files
 /// (written in the order PDF, SVG, PNG, CSV), RC_FIGURE_OTHERS all but the
 /// SVG. Cairo numbers the SVG's groups from a process-wide counter of
-/// surfaces, so SVGs are written in a fixed order on one thread before any
-/// other surface is made; the other files may be written on any, the CSV
-/// (no Cairo) at any time.
+/// surfaces, so SVGs are begun (rc_figure_svg_begin) or written in a fixed
+/// order before any other surface is made; the other files may be written
+/// on any thread, the CSV (no Cairo) at any time.
 enum { RC_FIGURE_SVG = 1, RC_FIGURE_PDF = 2, RC_FIGURE_PNG = 4, RC_FIGURE_CSV = 8, RC_FIGURE_OTHERS = 14 };
 int rc_figure_write_parts(rc_figure *f, const char *dir, double dpi, int parts);
-/// fn(user) once the figure's SVG surface exists, before anything is drawn
-/// on it (from then on other surfaces may be made without changing this
-/// SVG's numbers, see above); NULL: none.
-void rc_figure_on_svg_surface(rc_figure *f, void (*fn)(void *), void *user);
+/// The SVG of f begun: DIR/<name>.svg open and its surface made, Cairo's
+/// count of surfaces left where writing the whole SVG would (plot.c); SVGs
+/// begun in a fixed order get the numbers of writing them one after another
+/// in that order, and may then be drawn on any thread beside any surface.
+/// NULL when it failed (rc_out_last_error says why; nothing is left open).
+typedef struct rc_figure_svg rc_figure_svg;
+rc_figure_svg *rc_figure_svg_begin(rc_figure *f, const char *dir);
+/// Draw the begun SVG, finish and commit its file; frees j. 0 or -1.
+int rc_figure_svg_end(rc_figure_svg *j);
 /// Draw into a cairo context in the rectangle (x, y, w, h) in the context's
 /// units (points).
 void rc_figure_draw(rc_figure *f, cairo_t *cr, double x, double y, double w, double h);

@@ -88,8 +88,6 @@ struct rc_figure {
     double w, h;
     int rows, cols;
     bool align_columns;  /* the plot areas of a column share their left and right edges */
-    void (*svg_made)(void *); /* rc_figure_on_svg_surface */
-    void *svg_made_user;
     rc_panel panel[MAX_PANELS];
 };
 

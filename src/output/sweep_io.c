@@ -6,7 +6,6 @@
 
 #include <math.h>
 #include <pthread.h>
-#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdint.h>
@@ -687,62 +686,69 @@ static rc_figure *map_figure(const summary *s, int k, const char *name, double w
     return f;
 }
 
-/* The files of the figures as tasks: first every CSV (no Cairo: during the
- * SVGs), then the PNGs and the PDFs (after the SVGs, see write_figures). */
-enum { TASK_KINDS = 3 };
-static const int task_part[TASK_KINDS] = { RC_FIGURE_CSV, RC_FIGURE_PNG, RC_FIGURE_PDF };
+/* The files of the figures as tasks: every PNG, then the SVGs (begun
+ * before, see write_figures), the PDFs and the CSVs. The calling thread
+ * takes them from the front, the others from the back: the PNGs' raster
+ * glyphs are then drawn once, in one thread's font map, and the vector
+ * files share another's. */
+enum { TASK_KINDS = 4, TASK_SVG = 1 };
+static const int task_part[TASK_KINDS] = { RC_FIGURE_PNG, RC_FIGURE_SVG, RC_FIGURE_PDF, RC_FIGURE_CSV };
 
 typedef struct {
     const char *figdir;
     int n;
     rc_figure *f[RC_STUDY_MAX_MISSIONS];
-    atomic_int next;
+    rc_figure_svg *svg[RC_STUDY_MAX_MISSIONS]; /* begun; NULL: failed */
     pthread_mutex_t lock;
-    pthread_cond_t svgs_written;
-    bool svg_done;              /* every SVG surface made (svgs_made) */
-    bool bad[RC_STUDY_MAX_MISSIONS][TASK_KINDS + 1], nomem[RC_STUDY_MAX_MISSIONS][TASK_KINDS + 1];
+    int front, back;             /* the tasks not yet taken: [front, back) */
+    bool bad[RC_STUDY_MAX_MISSIONS][TASK_KINDS], nomem[RC_STUDY_MAX_MISSIONS][TASK_KINDS];
 } figure_work;
 
-/* Figure k's file(s) `parts`; its failure recorded in w's slot j (one
- * writer each). */
-static void write_figure(figure_work *w, int k, int parts, int j)
+/* Task `kind` of figure k; its failure recorded in its slot (one writer each). */
+static void write_figure(figure_work *w, int k, int kind)
 {
-    bool bad = !w->f[k] || rc_figure_write_parts(w->f[k], w->figdir, 100, parts) != 0;
-    if (bad) w->nomem[k][j] = !w->f[k] || !strcmp(rc_out_last_error(), "out of memory");
-    w->bad[k][j] = bad;
+    if (kind == TASK_SVG && !w->svg[k]) { w->bad[k][kind] = true; return; } /* nomem set by begin_svgs */
+    bool bad = kind == TASK_SVG ? rc_figure_svg_end(w->svg[k]) != 0
+             : !w->f[k] || rc_figure_write_parts(w->f[k], w->figdir, 100, task_part[kind]) != 0;
+    if (bad) w->nomem[k][kind] = !w->f[k] || !strcmp(rc_out_last_error(), "out of memory");
+    w->bad[k][kind] = bad;
+}
+
+/* The next task from the front or the back; -1: none left. */
+static int take_task(figure_work *w, bool front)
+{
+    pthread_mutex_lock(&w->lock);
+    int t = w->front < w->back ? (front ? w->front++ : --w->back) : -1;
+    pthread_mutex_unlock(&w->lock);
+    return t;
+}
+
+static void work_from(figure_work *w, bool front)
+{
+    for (int t; (t = take_task(w, front)) >= 0;) write_figure(w, t % w->n, t / w->n);
 }
 
 static void *figure_worker(void *arg)
 {
-    figure_work *w = arg;
-    for (int t; (t = atomic_fetch_add(&w->next, 1)) < TASK_KINDS * w->n;) {
-        int kind = t / w->n, k = t % w->n;
-        if (kind > 0) { /* Cairo's: not before the SVGs are all written */
-            pthread_mutex_lock(&w->lock);
-            while (!w->svg_done) pthread_cond_wait(&w->svgs_written, &w->lock);
-            pthread_mutex_unlock(&w->lock);
-        }
-        write_figure(w, k, task_part[kind], kind + 1);
-    }
+    work_from(arg, false);
     return NULL;
 }
 
-static void svgs_made(void *arg)
+/* The SVGs begun in order on this thread before any other surface exists
+ * (Cairo numbers the SVGs' groups from its count of surfaces, plot.h); one
+ * that fails to begin fails its SVG task. */
+static void begin_svgs(figure_work *w)
 {
-    figure_work *w = arg;
-    pthread_mutex_lock(&w->lock);
-    w->svg_done = true;
-    pthread_cond_broadcast(&w->svgs_written);
-    pthread_mutex_unlock(&w->lock);
+    for (int k = 0; k < w->n; k++) {
+        w->svg[k] = w->f[k] ? rc_figure_svg_begin(w->f[k], w->figdir) : NULL;
+        if (!w->svg[k]) w->nomem[k][TASK_SVG] = !w->f[k] || !strcmp(rc_out_last_error(), "out of memory");
+    }
 }
 
-/* The line plot of one parameter or each mission's I0 map. Cairo numbers
- * the SVGs' groups from its process-wide count of surfaces (plot.h), so
- * the SVGs' surfaces are made in order on this thread before any other
- * surface; meanwhile up to jobs - 1 threads write the CSVs, and from the
- * moment the last SVG's surface exists all write the PNGs and PDFs, each
- * file alone, so the same bytes for any count. An allocation failure in a
- * thread is recorded in this one (rc_out_last_error). */
+/* The line plot of one parameter or each mission's I0 map. Once the SVGs
+ * are begun, up to `jobs` threads (this one included) take the files one
+ * at a time, each file alone, so the same bytes for any count. An
+ * allocation failure in a thread is recorded in this one (rc_out_last_error). */
 static int write_figures(const char *dir, const summary *s, int jobs, char *why, size_t nwhy)
 {
     if (s->n_eff == 0 || !s->z) return 0;
@@ -758,24 +764,19 @@ static int write_figures(const char *dir, const summary *s, int jobs, char *why,
         w.f[k] = s->n_eff == 1 ? line_figure(s, "sweep-I0", 480) : map_figure(s, k, name, 0);
     }
     rc_text_prepare_wait();
-    atomic_init(&w.next, 0);
+    begin_svgs(&w);
     pthread_mutex_init(&w.lock, NULL);
-    pthread_cond_init(&w.svgs_written, NULL);
+    w.back = TASK_KINDS * w.n;
     pthread_t th[RC_STUDY_MAX_MISSIONS];
     int nt = 0, want = jobs < TASK_KINDS * w.n ? jobs : TASK_KINDS * w.n;
     if (want > RC_STUDY_MAX_MISSIONS) want = RC_STUDY_MAX_MISSIONS;
     while (nt + 1 < want && pthread_create(&th[nt], NULL, figure_worker, &w) == 0) nt++;
-    /* the other files from the moment the last SVG's surface exists */
-    if (w.f[w.n - 1]) rc_figure_on_svg_surface(w.f[w.n - 1], svgs_made, &w);
-    for (int k = 0; k < w.n; k++) write_figure(&w, k, RC_FIGURE_SVG, 0);
-    svgs_made(&w); /* also when the last figure is missing or its SVG failed */
-    figure_worker(&w);
+    work_from(&w, true);
     for (int i = 0; i < nt; i++) pthread_join(th[i], NULL);
-    pthread_cond_destroy(&w.svgs_written);
     pthread_mutex_destroy(&w.lock);
     int bad = 0;
     for (int k = 0; k < w.n; k++) {
-        for (int j = 0; j <= TASK_KINDS; j++)
+        for (int j = 0; j < TASK_KINDS; j++)
             if (w.bad[k][j] && !bad) {
                 if (w.nomem[k][j]) rc_out_nomem();
                 snprintf(why, nwhy, "cannot write the figures in %s", figdir);
