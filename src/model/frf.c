@@ -243,6 +243,9 @@ typedef struct {
     double ar[GRID_MAX_SEL][2][RC_NS_MAX], ai[GRID_MAX_SEL][2][RC_NS_MAX];
     double br[GRID_MAX_SEL][2][RC_NS_MAX], bi[GRID_MAX_SEL][2][RC_NS_MAX];
     double cr[GRID_MAX_SEL][2][RC_NS_MAX], ci[GRID_MAX_SEL][2][RC_NS_MAX];
+    /* a single mode's A and B, apart from the pairs' (grid4 loads either) */
+    double sar[GRID_MAX_SEL][2][RC_NS_MAX], sai[GRID_MAX_SEL][2][RC_NS_MAX];
+    double sbr[GRID_MAX_SEL][2][RC_NS_MAX], sbi[GRID_MAX_SEL][2][RC_NS_MAX];
     bool pair[RC_NS_MAX];                /* k starts a conjugate pair */
 } grid_terms;
 
@@ -260,19 +263,19 @@ static void grid_prepare(const rc_frf *f, int n_sel, const int *sel, grid_terms 
         for (int w = 0; w < 2; w++)
             for (int k = 0; k < f->ns; k++) {
                 const double complex *R = &f->R[sel[j] * f->ns];
-                double complex a = R[k] * f->X0[k * 2 + w], b = R[k] * f->X1[k * 2 + w], c = 0;
-                if (t->pair[k]) {
-                    double complex a2 = R[k + 1] * f->X0[(k + 1) * 2 + w], b2 = R[k + 1] * f->X1[(k + 1) * 2 + w];
-                    double complex l1 = f->lam[k], l2 = f->lam[k + 1];
-                    c = b + b2;
-                    double complex c1 = a + a2 - b * l2 - b2 * l1, c0 = -(a * l2 + a2 * l1);
-                    a = c0;
-                    b = c1;
+                double complex a = R[k] * f->X0[k * 2 + w], b = R[k] * f->X1[k * 2 + w];
+                if (!t->pair[k]) {
+                    t->sar[j][w][k] = creal(a); t->sai[j][w][k] = cimag(a);
+                    t->sbr[j][w][k] = creal(b); t->sbi[j][w][k] = cimag(b);
+                    continue;
                 }
-                t->ar[j][w][k] = creal(a); t->ai[j][w][k] = cimag(a);
-                t->br[j][w][k] = creal(b); t->bi[j][w][k] = cimag(b);
+                double complex a2 = R[k + 1] * f->X0[(k + 1) * 2 + w], b2 = R[k + 1] * f->X1[(k + 1) * 2 + w];
+                double complex l1 = f->lam[k], l2 = f->lam[k + 1];
+                double complex c = b + b2, c1 = a + a2 - b * l2 - b2 * l1, c0 = -(a * l2 + a2 * l1);
+                t->ar[j][w][k] = creal(c0); t->ai[j][w][k] = cimag(c0);
+                t->br[j][w][k] = creal(c1); t->bi[j][w][k] = cimag(c1);
                 t->cr[j][w][k] = creal(c); t->ci[j][w][k] = cimag(c);
-                if (t->pair[k]) k++;
+                k++;
             }
 }
 
@@ -289,7 +292,7 @@ GRID_INLINE void grid_single(const rc_frf *f, const grid_terms *t, int n_sel, in
     }
     for (int j = 0; j < n_sel; j++)
         for (int w = 0; w < 2; w++) {
-            double Ar = t->ar[j][w][k], Ai = t->ai[j][w][k], Br = t->br[j][w][k], Bi = t->bi[j][w][k];
+            double Ar = t->sar[j][w][k], Ai = t->sai[j][w][k], Br = t->sbr[j][w][k], Bi = t->sbi[j][w][k];
             double *xr = hr[j][w], *xi = hi[j][w];
             for (int i = 0; i < m; i++) {
                 double pr = fma(-om[i], Bi, Ar), pi = fma(om[i], Br, Ai);

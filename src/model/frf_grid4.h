@@ -53,15 +53,26 @@ GRID4_ATTR static void GRID4_NAME(const rc_frf *f, const grid_terms *t, const do
             for (int q = 0; q < GRID4_JW; q++) xr[q] = xi[q] = zero;
             for (int n = 0; n < nt; n++) {
                 const int k = at[n];
-                GRID_UNROLL
-                for (int q = 0; q < GRID4_JW; q++) {
-                    const int j = (jw0 + q) >> 1, w = (jw0 + q) & 1;
-                    GRID4_V nr = GRID4_FNMA(om, GRID4_SET1(t->bi[j][w][k]),
-                                            GRID4_FNMA(om2, GRID4_SET1(t->cr[j][w][k]), GRID4_SET1(t->ar[j][w][k])));
-                    GRID4_V ni = GRID4_FMA(om, GRID4_SET1(t->br[j][w][k]),
-                                           GRID4_FNMA(om2, GRID4_SET1(t->ci[j][w][k]), GRID4_SET1(t->ai[j][w][k])));
-                    xr[q] = GRID4_FNMA(ni, gi[n], GRID4_FMA(nr, gr[n], xr[q]));
-                    xi[q] = GRID4_FMA(ni, gr[n], GRID4_FMA(nr, gi[n], xi[q]));
+                if (t->pair[k]) {
+                    GRID_UNROLL
+                    for (int q = 0; q < GRID4_JW; q++) {
+                        const int j = (jw0 + q) >> 1, w = (jw0 + q) & 1;
+                        GRID4_V nr = GRID4_FNMA(om, GRID4_SET1(t->bi[j][w][k]),
+                                                GRID4_FNMA(om2, GRID4_SET1(t->cr[j][w][k]), GRID4_SET1(t->ar[j][w][k])));
+                        GRID4_V ni = GRID4_FMA(om, GRID4_SET1(t->br[j][w][k]),
+                                               GRID4_FNMA(om2, GRID4_SET1(t->ci[j][w][k]), GRID4_SET1(t->ai[j][w][k])));
+                        xr[q] = GRID4_FNMA(ni, gi[n], GRID4_FMA(nr, gr[n], xr[q]));
+                        xi[q] = GRID4_FMA(ni, gr[n], GRID4_FMA(nr, gi[n], xi[q]));
+                    }
+                } else {
+                    GRID_UNROLL
+                    for (int q = 0; q < GRID4_JW; q++) {
+                        const int j = (jw0 + q) >> 1, w = (jw0 + q) & 1;
+                        GRID4_V pr = GRID4_FNMA(om, GRID4_SET1(t->sbi[j][w][k]), GRID4_SET1(t->sar[j][w][k]));
+                        GRID4_V pi = GRID4_FMA(om, GRID4_SET1(t->sbr[j][w][k]), GRID4_SET1(t->sai[j][w][k]));
+                        xr[q] = GRID4_FNMA(pi, gi[n], GRID4_FMA(pr, gr[n], xr[q]));
+                        xi[q] = GRID4_FMA(pi, gr[n], GRID4_FMA(pr, gi[n], xi[q]));
+                    }
                 }
             }
             GRID_UNROLL
