@@ -78,6 +78,23 @@ static double speed_pdf(const rc_speed_density *d, const beta_const *c, double v
     return exp(lp);
 }
 
+/* speed_pdf of a beta density other than the uniform one, given
+ * lx = log(v - vmin) and ly = log(vmax - v): the same operations. */
+static double beta_pdf_logs(const rc_speed_density *d, const beta_const *c, double v, double lx, double ly)
+{
+    if (v < d->vmin || v > d->vmax) return 0;
+    double x = v - d->vmin, y = d->vmax - v;
+    double lp = (d->a - 1) * lx + (d->b - 1) * ly - c->lnbeta - c->lnL;
+    if ((x == 0 && d->a > 1) || (y == 0 && d->b > 1)) return 0;
+    return exp(lp);
+}
+
+/* Whether speed_pdf takes logs of the node: a beta density but the uniform one. */
+static bool pdf_logs(const rc_speed_density *d)
+{
+    return d->kind != RC_SPEED_HISTOGRAM && !(d->a == 1 && d->b == 1);
+}
+
 double rc_speed_pdf(const rc_speed_density *d, double v)
 {
     beta_const c = beta_constants(d);
@@ -116,16 +133,15 @@ static int cmp_double(const void *pa, const void *pb)
     return (a > b) - (a < b);
 }
 
-/* Gauss-Legendre in u = 1/V on [a, b] (u), appended to (v, w) with the
- * Jacobian dV = du / u^2 and the density. */
-static int panel(const rc_speed_density *sd, const beta_const *bc, const gsl_integration_glfixed_table *t,
-                 double a, double b, double *v, double *w, int k)
+/* Gauss-Legendre in u = 1/V on [a, b] (u), appended to (v, jac) with the
+ * Jacobian dV = du / u^2 (the density comes after: node_weights). */
+static int panel(const gsl_integration_glfixed_table *t, double a, double b, double *v, double *jac, int k)
 {
     for (size_t i = 0; i < GL_ORDER && k < RC_MAX_SPEED_NODES; i++) {
         double ui, wi;
         gsl_integration_glfixed_point(a, b, i, &ui, &wi, t);
         v[k] = 1 / ui;
-        w[k] = wi / (ui * ui) * speed_pdf(sd, bc, v[k]);
+        jac[k] = wi / (ui * ui);
         k++;
     }
     return k;
@@ -133,13 +149,13 @@ static int panel(const rc_speed_density *sd, const beta_const *bc, const gsl_int
 
 /* [a, b] (u) as panels shrinking geometrically (by 2) towards one end, where
  * a beta density has its power-law behaviour. */
-static int graded(const rc_speed_density *sd, const beta_const *bc, const gsl_integration_glfixed_table *t,
-                  double a, double b, bool toward_a, double *v, double *w, int k)
+static int graded(const gsl_integration_glfixed_table *t, double a, double b, bool toward_a, double *v, double *jac,
+                  int k)
 {
     double prev = toward_a ? a : b;
     for (int g = GRADING_LEVELS; g >= 0; g--) {
         double x = toward_a ? a + (b - a) * ldexp(1, -g) : b - (b - a) * ldexp(1, -g);
-        k = toward_a ? panel(sd, bc, t, prev, x, v, w, k) : panel(sd, bc, t, x, prev, v, w, k);
+        k = toward_a ? panel(t, prev, x, v, jac, k) : panel(t, x, prev, v, jac, k);
         prev = x;
     }
     return k;
@@ -185,11 +201,10 @@ static bool same_plan(const node_plan *a, const node_plan *b)
 static bool grade_lo(const rc_speed_density *sd) { return sd->kind == RC_SPEED_BETA && sd->a != 1; }
 static bool grade_hi(const rc_speed_density *sd) { return sd->kind == RC_SPEED_BETA && sd->b != 1; }
 
-static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integration_glfixed_table *table,
-                      double *v, double *w)
+/* The nodes of plan pl for m's grading: speeds v and Jacobians jac. */
+static int plan_points(const rc_speed_density *sd, const node_plan *pl, const gsl_integration_glfixed_table *table,
+                       double *v, double *jac)
 {
-    const rc_speed_density *sd = &m->speed;
-    const beta_const bc = beta_constants(sd);
     const bool lo = grade_lo(sd), hi = grade_hi(sd);
     int k = 0;
     for (int p = 0; p + 1 < pl->nb; p++) {
@@ -204,16 +219,39 @@ static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integr
             bool at_vmin = lo && q == P - 1 && c == sd->vmin;
             if (at_vmax && at_vmin) {
                 double mid = 0.5 * (a + b);
-                k = graded(sd, &bc, table, a, mid, true, v, w, k);
-                k = graded(sd, &bc, table, mid, b, false, v, w, k);
+                k = graded(table, a, mid, true, v, jac, k);
+                k = graded(table, mid, b, false, v, jac, k);
             } else if (at_vmax || at_vmin) {
-                k = graded(sd, &bc, table, a, b, at_vmax, v, w, k);
+                k = graded(table, a, b, at_vmax, v, jac, k);
             } else {
-                k = panel(sd, &bc, table, a, b, v, w, k);
+                k = panel(table, a, b, v, jac, k);
             }
         }
     }
     return k;
+}
+
+/* The nodes' weights w = jac p(v) (w may be jac: in place). */
+static void node_weights(const rc_speed_density *sd, int n, const double *v, const double *jac, double *w)
+{
+    const beta_const bc = beta_constants(sd);
+    for (int k = 0; k < n; k++) w[k] = jac[k] * speed_pdf(sd, &bc, v[k]);
+}
+
+/* node_weights of a density with pdf_logs, given the nodes' logs. */
+static void node_weights_logs(const rc_speed_density *sd, int n, const double *v, const double *jac,
+                              const double *lx, const double *ly, double *w)
+{
+    const beta_const bc = beta_constants(sd);
+    for (int k = 0; k < n; k++) w[k] = jac[k] * beta_pdf_logs(sd, &bc, v[k], lx[k], ly[k]);
+}
+
+static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integration_glfixed_table *table,
+                      double *v, double *w)
+{
+    int n = plan_points(&m->speed, pl, table, v, w);
+    node_weights(&m->speed, n, v, w, w);
+    return n;
 }
 
 int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w)
@@ -275,35 +313,52 @@ typedef struct {
     node_plan plan[2];
     int cur, n;
     bool have;
-    double *v, *w, *psd, *cs, *sn, *di, *er, *ei;
+    double *v, *w, *jac, *lx, *ly, *psd, *cs, *sn, *di, *er, *ei;
 } fill_state;
 
-enum { FILL_ARRAYS = 8 };
+enum { FILL_ARRAYS = 11 };
 
-/* Whether series a and b have the same nodes under the same plan and the
- * same phases at them: the same p0, speed range, grading and road. */
+/* Whether series a and b have the same nodes under the same plan, the same
+ * logs there and the same phases: the same p0, speed range, grading, kind
+ * of density (pdf_logs) and road. */
 static bool same_phases(const rc_mission_weights *a, const rc_mission_weights *b)
 {
     const rc_speed_density *x = &a->m.speed, *y = &b->m.speed;
     const rc_road *r = &a->m.road, *q = &b->m.road;
     return a->p0 == b->p0 && a->grid.df == b->grid.df && x->vmin == y->vmin && x->vmax == y->vmax
-           && grade_lo(x) == grade_lo(y) && grade_hi(x) == grade_hi(y) && r->S0 == q->S0 && r->n0 == q->n0
+           && grade_lo(x) == grade_lo(y) && grade_hi(x) == grade_hi(y) && pdf_logs(x) == pdf_logs(y) && r->S0 == q->S0 && r->n0 == q->n0
            && r->n1 == q->n1 && r->n2 == q->n2;
 }
 
 /* The nodes of consecutive frequencies are the same whenever their plan is
  * (above the road's corner speed range the panels change only every few
- * frequencies): they are reused, the same values (fill_nodes depends on
- * the plan alone, so frequencies computed in separate ranges get the same
- * bits too). */
-static void nodes_at(const rc_mission_weights *mw, double f, const gsl_integration_glfixed_table *table, fill_state *st)
+ * frequencies): they are reused, the same values (they depend on the plan
+ * alone, so frequencies computed in separate ranges get the same bits too).
+ * Series st's nodes under its new plan (at cur) unless it has them: the
+ * points and logs of src's (the same plan) when src is not st. */
+static void nodes_at(const rc_mission_weights *mw, const gsl_integration_glfixed_table *table, fill_state *st,
+                     const fill_state *src)
 {
-    plan_nodes(&mw->m, f, mw->p0 + 0.5, &st->plan[st->cur]);
-    if (!st->have || !same_plan(&st->plan[st->cur], &st->plan[1 - st->cur])) {
-        st->n = fill_nodes(&mw->m, &st->plan[st->cur], table, st->v, st->w);
-        st->have = true;
-        st->cur = 1 - st->cur;
+    if (st->have && same_plan(&st->plan[st->cur], &st->plan[1 - st->cur])) return;
+    const rc_speed_density *sd = &mw->m.speed;
+    const bool logs = pdf_logs(sd);
+    if (src != st) {
+        st->n = src->n;
+        memcpy(st->v, src->v, (size_t)st->n * sizeof *st->v);
+        memcpy(st->jac, src->jac, (size_t)st->n * sizeof *st->jac);
+        if (logs) memcpy(st->lx, src->lx, (size_t)st->n * sizeof *st->lx);
+        if (logs) memcpy(st->ly, src->ly, (size_t)st->n * sizeof *st->ly);
+    } else {
+        st->n = plan_points(sd, &st->plan[st->cur], table, st->v, st->jac);
+        for (int k = 0; logs && k < st->n; k++) {
+            st->lx[k] = log(st->v[k] - sd->vmin);
+            st->ly[k] = log(sd->vmax - st->v[k]);
+        }
     }
+    if (logs) node_weights_logs(sd, st->n, st->v, st->jac, st->lx, st->ly, st->w);
+    else node_weights(sd, st->n, st->v, st->jac, st->w);
+    st->have = true;
+    st->cur = 1 - st->cur;
 }
 
 /* e^(i x) as cos x + i sin x, what cexp gives for a purely imaginary
@@ -337,12 +392,14 @@ static void moments_at(rc_mission_weights *mw, int i, const fill_state *ph, fill
     mw->wa[i] = wa;
 }
 
-/* The series (of st[k]) whose phases series k uses at this frequency: the
- * first with the same phases and, now, the same plan. */
-static int phase_source(rc_mission_weights *const *mw, const fill_state *st, int k)
+/* Series k's plan at f (into st[k] at cur) and the series whose nodes and
+ * phases it shares: the first before it with the same phases and now the
+ * same plan, else k. */
+static int plan_at(rc_mission_weights *const *mw, double f, fill_state *st, int k)
 {
+    plan_nodes(&mw[k]->m, f, mw[k]->p0 + 0.5, &st[k].plan[st[k].cur]);
     for (int q = 0; q < k; q++)
-        if (same_phases(mw[q], mw[k]) && same_plan(&st[q].plan[1 - st[q].cur], &st[k].plan[1 - st[k].cur]))
+        if (same_phases(mw[q], mw[k]) && same_plan(&st[q].plan[1 - st[q].cur], &st[k].plan[st[k].cur]))
             return q;
     return k;
 }
@@ -351,16 +408,16 @@ static void fill_at(rc_mission_weights *const *mw, int n, int i, const gsl_integ
                     fill_state *st)
 {
     const double f = i * mw[0]->grid.df;
-    int src[RC_MAX_FILL_SERIES];
     for (int k = 0; k < n; k++) {
         if (f == 0) {
             memset(&mw[k]->mom[i * TAYLOR_TERMS], 0, TAYLOR_TERMS * sizeof *mw[k]->mom);
             mw[k]->wa[i] = 0;
             continue;
         }
-        nodes_at(mw[k], f, table, &st[k]);
-        if ((src[k] = phase_source(mw, st, k)) == k) phases_at(mw[k], f, &st[k]);
-        moments_at(mw[k], i, &st[src[k]], &st[k]);
+        int q = plan_at(mw, f, st, k);
+        nodes_at(mw[k], table, &st[k], &st[q]);
+        if (q == k) phases_at(mw[k], f, &st[k]);
+        moments_at(mw[k], i, &st[q], &st[k]);
     }
 }
 
@@ -374,8 +431,8 @@ rc_status rc_mission_weights_fill_all(rc_mission_weights *const *mw, int n, int 
     for (int k = 0; k < n; k++) {
         double *a[FILL_ARRAYS];
         for (int q = 0; q < FILL_ARRAYS; q++) a[q] = buf + ((size_t)k * FILL_ARRAYS + q) * RC_MAX_SPEED_NODES;
-        st[k] = (fill_state){ .v = a[0], .w = a[1], .psd = a[2], .cs = a[3], .sn = a[4], .di = a[5],
-                              .er = a[6], .ei = a[7] };
+        st[k] = (fill_state){ .v = a[0], .w = a[1], .jac = a[2], .lx = a[3], .ly = a[4], .psd = a[5], .cs = a[6],
+                              .sn = a[7], .di = a[8], .er = a[9], .ei = a[10] };
     }
     for (int i = i0; i < i1; i++) fill_at(mw, n, i, table, st);
     gsl_integration_glfixed_table_free(table);
