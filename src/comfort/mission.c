@@ -133,32 +133,46 @@ static int cmp_double(const void *pa, const void *pb)
     return (a > b) - (a < b);
 }
 
-/* Gauss-Legendre in u = 1/V on [a, b] (u), appended to (v, jac) with the
- * Jacobian dV = du / u^2 (the density comes after: node_weights). */
-static int panel(const gsl_integration_glfixed_table *t, double a, double b, double *v, double *jac, int k)
+/* Speed nodes being made: speeds v and Jacobians jac (n so far), and when
+ * pa is not NULL each panel's ends in u (pa, pb) and first node (pk; then
+ * pk[np] = n). */
+typedef struct {
+    double *v, *jac;
+    int n, np;
+    double *pa, *pb;
+    int *pk;
+} points;
+
+enum { MAX_PANELS = RC_MAX_SPEED_NODES / GL_ORDER + 2 }; /* panels with a node */
+
+/* Gauss-Legendre in u = 1/V on [a, b] (u), appended to o with the Jacobian
+ * dV = du / u^2 (the density comes after: node_weights). */
+static void panel(const gsl_integration_glfixed_table *t, double a, double b, points *o)
 {
-    for (size_t i = 0; i < GL_ORDER && k < RC_MAX_SPEED_NODES; i++) {
+    if (o->pa && o->n < RC_MAX_SPEED_NODES) {
+        o->pa[o->np] = a;
+        o->pb[o->np] = b;
+        o->pk[o->np++] = o->n;
+    }
+    for (size_t i = 0; i < GL_ORDER && o->n < RC_MAX_SPEED_NODES; i++) {
         double ui, wi;
         gsl_integration_glfixed_point(a, b, i, &ui, &wi, t);
-        v[k] = 1 / ui;
-        jac[k] = wi / (ui * ui);
-        k++;
+        o->v[o->n] = 1 / ui;
+        o->jac[o->n++] = wi / (ui * ui);
     }
-    return k;
 }
 
 /* [a, b] (u) as panels shrinking geometrically (by 2) towards one end, where
  * a beta density has its power-law behaviour. */
-static int graded(const gsl_integration_glfixed_table *t, double a, double b, bool toward_a, double *v, double *jac,
-                  int k)
+static void graded(const gsl_integration_glfixed_table *t, double a, double b, bool toward_a, points *o)
 {
     double prev = toward_a ? a : b;
     for (int g = GRADING_LEVELS; g >= 0; g--) {
         double x = toward_a ? a + (b - a) * ldexp(1, -g) : b - (b - a) * ldexp(1, -g);
-        k = toward_a ? panel(t, prev, x, v, jac, k) : panel(t, x, prev, v, jac, k);
+        if (toward_a) panel(t, prev, x, o);
+        else panel(t, x, prev, o);
         prev = x;
     }
-    return k;
 }
 
 /* The pieces between breaks (vmin, vmax, histogram edges, the road's corner
@@ -201,12 +215,12 @@ static bool same_plan(const node_plan *a, const node_plan *b)
 static bool grade_lo(const rc_speed_density *sd) { return sd->kind == RC_SPEED_BETA && sd->a != 1; }
 static bool grade_hi(const rc_speed_density *sd) { return sd->kind == RC_SPEED_BETA && sd->b != 1; }
 
-/* The nodes of plan pl for m's grading: speeds v and Jacobians jac. */
-static int plan_points(const rc_speed_density *sd, const node_plan *pl, const gsl_integration_glfixed_table *table,
-                       double *v, double *jac)
+/* The nodes of plan pl for sd's grading into o (from none). */
+static void plan_points(const rc_speed_density *sd, const node_plan *pl, const gsl_integration_glfixed_table *table,
+                        points *o)
 {
     const bool lo = grade_lo(sd), hi = grade_hi(sd);
-    int k = 0;
+    o->n = o->np = 0;
     for (int p = 0; p + 1 < pl->nb; p++) {
         double c = pl->br[p], d = pl->br[p + 1];
         if (!(d > c)) continue;
@@ -219,16 +233,16 @@ static int plan_points(const rc_speed_density *sd, const node_plan *pl, const gs
             bool at_vmin = lo && q == P - 1 && c == sd->vmin;
             if (at_vmax && at_vmin) {
                 double mid = 0.5 * (a + b);
-                k = graded(table, a, mid, true, v, jac, k);
-                k = graded(table, mid, b, false, v, jac, k);
+                graded(table, a, mid, true, o);
+                graded(table, mid, b, false, o);
             } else if (at_vmax || at_vmin) {
-                k = graded(table, a, b, at_vmax, v, jac, k);
+                graded(table, a, b, at_vmax, o);
             } else {
-                k = panel(table, a, b, v, jac, k);
+                panel(table, a, b, o);
             }
         }
     }
-    return k;
+    if (o->pa) o->pk[o->np] = o->n;
 }
 
 /* The nodes' weights w = jac p(v) (w may be jac: in place). */
@@ -249,9 +263,10 @@ static void node_weights_logs(const rc_speed_density *sd, int n, const double *v
 static int fill_nodes(const rc_mission *m, const node_plan *pl, const gsl_integration_glfixed_table *table,
                       double *v, double *w)
 {
-    int n = plan_points(&m->speed, pl, table, v, w);
-    node_weights(&m->speed, n, v, w, w);
-    return n;
+    points o = { .v = v, .jac = w };
+    plan_points(&m->speed, pl, table, &o);
+    node_weights(&m->speed, o.n, v, w, w);
+    return o.n;
 }
 
 int rc_speed_nodes(const rc_mission *m, double freq_hz, double wheelbase, double *v, double *w)
@@ -314,20 +329,30 @@ typedef struct {
     int cur, n;
     bool have;
     double *v, *w, *jac, *lx, *ly, *psd, *cs, *sn, *di, *er, *ei;
+    int np;                   /* the nodes' panels: ends pa, pb (u), first nodes pk */
+    double *pa, *pb;
+    int *pk;
 } fill_state;
 
 enum { FILL_ARRAYS = 11 };
 
+/* Whether series a and b have the same phases at the same nodes: the
+ * same p0, frequencies and road. */
+static bool same_point_phases(const rc_mission_weights *a, const rc_mission_weights *b)
+{
+    const rc_road *r = &a->m.road, *q = &b->m.road;
+    return a->p0 == b->p0 && a->grid.df == b->grid.df && r->S0 == q->S0 && r->n0 == q->n0 && r->n1 == q->n1
+           && r->n2 == q->n2;
+}
+
 /* Whether series a and b have the same nodes under the same plan, the same
- * logs there and the same phases: the same p0, speed range, grading, kind
- * of density (pdf_logs) and road. */
+ * logs there and the same phases: also the same speed range, grading and
+ * kind of density (pdf_logs). */
 static bool same_phases(const rc_mission_weights *a, const rc_mission_weights *b)
 {
     const rc_speed_density *x = &a->m.speed, *y = &b->m.speed;
-    const rc_road *r = &a->m.road, *q = &b->m.road;
-    return a->p0 == b->p0 && a->grid.df == b->grid.df && x->vmin == y->vmin && x->vmax == y->vmax
-           && grade_lo(x) == grade_lo(y) && grade_hi(x) == grade_hi(y) && pdf_logs(x) == pdf_logs(y) && r->S0 == q->S0 && r->n0 == q->n0
-           && r->n1 == q->n1 && r->n2 == q->n2;
+    return same_point_phases(a, b) && x->vmin == y->vmin && x->vmax == y->vmax && grade_lo(x) == grade_lo(y)
+           && grade_hi(x) == grade_hi(y) && pdf_logs(x) == pdf_logs(y);
 }
 
 /* The nodes of consecutive frequencies are the same whenever their plan is
@@ -344,12 +369,19 @@ static void nodes_at(const rc_mission_weights *mw, const gsl_integration_glfixed
     const bool logs = pdf_logs(sd);
     if (src != st) {
         st->n = src->n;
+        st->np = src->np;
         memcpy(st->v, src->v, (size_t)st->n * sizeof *st->v);
         memcpy(st->jac, src->jac, (size_t)st->n * sizeof *st->jac);
         if (logs) memcpy(st->lx, src->lx, (size_t)st->n * sizeof *st->lx);
         if (logs) memcpy(st->ly, src->ly, (size_t)st->n * sizeof *st->ly);
+        memcpy(st->pa, src->pa, (size_t)st->np * sizeof *st->pa);
+        memcpy(st->pb, src->pb, (size_t)st->np * sizeof *st->pb);
+        memcpy(st->pk, src->pk, (size_t)(st->np + 1) * sizeof *st->pk);
     } else {
-        st->n = plan_points(sd, &st->plan[st->cur], table, st->v, st->jac);
+        points o = { .v = st->v, .jac = st->jac, .pa = st->pa, .pb = st->pb, .pk = st->pk };
+        plan_points(sd, &st->plan[st->cur], table, &o);
+        st->n = o.n;
+        st->np = o.np;
         for (int k = 0; logs && k < st->n; k++) {
             st->lx[k] = log(st->v[k] - sd->vmin);
             st->ly[k] = log(sd->vmax - st->v[k]);
@@ -361,17 +393,47 @@ static void nodes_at(const rc_mission_weights *mw, const gsl_integration_glfixed
     st->cur = 1 - st->cur;
 }
 
-/* e^(i x) as cos x + i sin x, what cexp gives for a purely imaginary
- * argument (exp(0) = 1 exactly). */
-static void phases_at(const rc_mission_weights *mw, double f, fill_state *st)
+/* Nodes j0 <= j < j1's phases. e^(i x) as cos x + i sin x, what cexp
+ * gives for a purely imaginary argument (exp(0) = 1 exactly). */
+static void phases_range(const rc_mission_weights *mw, double f, fill_state *st, int j0, int j1)
 {
     const double om = 2 * M_PI * f;
-    for (int j = 0; j < st->n; j++) {
+    for (int j = j0; j < j1; j++) {
         double x = om * mw->p0 / st->v[j];
         st->psd[j] = rc_road_psd_hz_inline(&mw->m.road, f, st->v[j]); /* no call through the PLT */
         st->sn[j] = sin(x);
         st->cs[j] = cos(x);
         st->di[j] = om / st->v[j];
+    }
+}
+
+/* Where ref has panel i of st (the same ends and nodes), from *pos on; -1: nowhere. */
+static int find_panel(const fill_state *ref, const fill_state *st, int i, int *pos)
+{
+    for (int j = *pos; j < ref->np; j++)
+        if (ref->pa[j] == st->pa[i] && ref->pb[j] == st->pb[i]
+            && ref->pk[j + 1] - ref->pk[j] == st->pk[i + 1] - st->pk[i]) {
+            *pos = j + 1;
+            return j;
+        }
+    return -1;
+}
+
+/* st's phases at frequency f: where ref (NULL: none; the same phases at the
+ * same nodes) has a panel of st, copied (the same nodes: the same values),
+ * the others computed. */
+static void phases_at(const rc_mission_weights *mw, double f, fill_state *st, const fill_state *ref)
+{
+    if (!ref) { phases_range(mw, f, st, 0, st->n); return; }
+    int pos = 0;
+    for (int i = 0; i < st->np; i++) {
+        int j = find_panel(ref, st, i, &pos), k0 = st->pk[i], m = st->pk[i + 1] - k0;
+        if (j < 0) { phases_range(mw, f, st, k0, k0 + m); continue; }
+        size_t bytes = (size_t)m * sizeof(double);
+        memcpy(&st->psd[k0], &ref->psd[ref->pk[j]], bytes);
+        memcpy(&st->sn[k0], &ref->sn[ref->pk[j]], bytes);
+        memcpy(&st->cs[k0], &ref->cs[ref->pk[j]], bytes);
+        memcpy(&st->di[k0], &ref->di[ref->pk[j]], bytes);
     }
 }
 
@@ -404,19 +466,29 @@ static int plan_at(rc_mission_weights *const *mw, double f, fill_state *st, int 
     return k;
 }
 
+/* A series before k that computed its own phases at this frequency (src[r]
+ * = r) with the same phases at the same nodes as k, or NULL. */
+static const fill_state *phase_ref(rc_mission_weights *const *mw, const fill_state *st, const int *src, int k)
+{
+    for (int r = 0; r < k; r++)
+        if (src[r] == r && same_point_phases(mw[r], mw[k])) return &st[r];
+    return NULL;
+}
+
 static void fill_at(rc_mission_weights *const *mw, int n, int i, const gsl_integration_glfixed_table *table,
                     fill_state *st)
 {
     const double f = i * mw[0]->grid.df;
+    int src[RC_MAX_FILL_SERIES];
     for (int k = 0; k < n; k++) {
         if (f == 0) {
             memset(&mw[k]->mom[i * TAYLOR_TERMS], 0, TAYLOR_TERMS * sizeof *mw[k]->mom);
             mw[k]->wa[i] = 0;
             continue;
         }
-        int q = plan_at(mw, f, st, k);
+        int q = src[k] = plan_at(mw, f, st, k);
         nodes_at(mw[k], table, &st[k], &st[q]);
-        if (q == k) phases_at(mw[k], f, &st[k]);
+        if (q == k) phases_at(mw[k], f, &st[k], phase_ref(mw, st, src, k));
         moments_at(mw[k], i, &st[q], &st[k]);
     }
 }
@@ -425,19 +497,24 @@ rc_status rc_mission_weights_fill_all(rc_mission_weights *const *mw, int n, int 
 {
     if (n < 1 || n > RC_MAX_FILL_SERIES) return RC_ERR_INPUT;
     fill_state st[RC_MAX_FILL_SERIES];
-    double *buf = malloc((size_t)n * FILL_ARRAYS * RC_MAX_SPEED_NODES * sizeof *buf);
+    const size_t per = FILL_ARRAYS * RC_MAX_SPEED_NODES + 2 * MAX_PANELS;
+    double *buf = malloc((size_t)n * per * sizeof *buf);
+    int *pk = malloc((size_t)n * MAX_PANELS * sizeof *pk);
     gsl_integration_glfixed_table *table = gsl_integration_glfixed_table_alloc(GL_ORDER);
-    if (!buf || !table) { free(buf); gsl_integration_glfixed_table_free(table); return RC_ERR_NOMEM; }
-    for (int k = 0; k < n; k++) {
-        double *a[FILL_ARRAYS];
-        for (int q = 0; q < FILL_ARRAYS; q++) a[q] = buf + ((size_t)k * FILL_ARRAYS + q) * RC_MAX_SPEED_NODES;
+    rc_status st_ = buf && pk && table ? RC_OK : RC_ERR_NOMEM;
+    for (int k = 0; k < n && st_ == RC_OK; k++) {
+        double *a[FILL_ARRAYS], *b = buf + (size_t)k * per;
+        for (int q = 0; q < FILL_ARRAYS; q++) a[q] = b + (size_t)q * RC_MAX_SPEED_NODES;
         st[k] = (fill_state){ .v = a[0], .w = a[1], .jac = a[2], .lx = a[3], .ly = a[4], .psd = a[5], .cs = a[6],
-                              .sn = a[7], .di = a[8], .er = a[9], .ei = a[10] };
+                              .sn = a[7], .di = a[8], .er = a[9], .ei = a[10],
+                              .pa = b + FILL_ARRAYS * RC_MAX_SPEED_NODES,
+                              .pb = b + FILL_ARRAYS * RC_MAX_SPEED_NODES + MAX_PANELS, .pk = pk + k * MAX_PANELS };
     }
-    for (int i = i0; i < i1; i++) fill_at(mw, n, i, table, st);
+    for (int i = i0; i < i1 && st_ == RC_OK; i++) fill_at(mw, n, i, table, st);
     gsl_integration_glfixed_table_free(table);
     free(buf);
-    return RC_OK;
+    free(pk);
+    return st_;
 }
 
 rc_status rc_mission_weights_fill(rc_mission_weights *mw, int i0, int i1)
