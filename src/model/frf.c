@@ -426,7 +426,7 @@ static rc_frf_grid_path grid_best(void)
     return RC_FRF_GRID_DEFAULT;
 }
 
-/* The sums of one chunk (all GRID_CHUNK frequencies, om[] padded past m) on
+/* The sums of one chunk (m frequencies, om[] padded past m to GRID_CHUNK) on
  * path p: four outputs by grid4, other counts by grid_chunk; the same bits
  * on every path. */
 static void grid_sums(rc_frf_grid_path p, const rc_frf *f, const grid_terms *t, int n_sel, int m, const double *om,
@@ -434,12 +434,12 @@ static void grid_sums(rc_frf_grid_path p, const rc_frf *f, const grid_terms *t, 
 {
 #ifdef GRID4_DISPATCH
     if (p == RC_FRF_GRID_AVX512) {
-        if (n_sel == 4) grid4_avx512(f, t, om, hr, hi);
+        if (n_sel == 4) grid4_avx512(f, t, m, om, hr, hi);
         else grid_chunk_avx512(f, t, n_sel, m, om, hr, hi);
         return;
     }
     if (p == RC_FRF_GRID_AVX2) {
-        if (n_sel == 4) grid4_avx2(f, t, om, hr, hi);
+        if (n_sel == 4) grid4_avx2(f, t, m, om, hr, hi);
         else grid_chunk_avx2(f, t, n_sel, m, om, hr, hi);
         return;
     }

@@ -38,10 +38,10 @@ GRID4_ATTR static inline int GRID4_G(const rc_frf *f, const grid_terms *t, GRID4
     return nt;
 }
 
-GRID4_ATTR static void GRID4_NAME(const rc_frf *f, const grid_terms *t, const double *om_all,
+GRID4_ATTR static void GRID4_NAME(const rc_frf *f, const grid_terms *t, int m, const double *om_all,
                                   double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK])
 {
-    for (int i0 = 0; i0 < GRID_CHUNK; i0 += GRID4_W) {
+    for (int i0 = 0; i0 < m; i0 += GRID4_W) { /* the blocks that hold the m frequencies */
         GRID4_V om, gr[RC_NS_MAX], gi[RC_NS_MAX], zero = { 0 };
         int at[RC_NS_MAX];
         memcpy(&om, &om_all[i0], sizeof om);
