@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Plotting: tick generation, log scales, contour extraction on analytic
- * fields, and a rendered figure against a reference image. */
+ * fields, a rendered figure against a reference image, and SVGs begun
+ * ahead (rc_figure_svg_begin) against SVGs written one after another. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -11,6 +12,7 @@
 
 #include "check.h"
 #include "numfmt.h"
+#include "output.h"
 #include "plot.h"
 
 static void test_ticks(void)
@@ -80,9 +82,9 @@ static void test_contours(void)
     CHECK(rc_contour_segments(N, N, x, y, z, 5, seg, 4 * N * N) == 0, "outside");
 }
 
-static rc_figure *sample_figure(void)
+static rc_figure *sample_figure(const char *name)
 {
-    rc_figure *f = rc_figure_create("sample", 360, 240, 1, 2);
+    rc_figure *f = rc_figure_create(name, 360, 240, 1, 2);
     enum { N = 200 };
     double x[N], a[N], b[N], lx[N], ly[N];
     for (int i = 0; i < N; i++) {
@@ -115,7 +117,7 @@ static void test_render(void)
 {
     char dir[] = "/tmp/rc-plot-XXXXXX";
     CHECK(mkdtemp(dir) != NULL, "mkdtemp");
-    rc_figure *f = sample_figure();
+    rc_figure *f = sample_figure("sample");
     CHECK(rc_figure_write(f, dir, 100) == 0, "write");
     rc_figure_destroy(f);
     char png[256], golden[1024];
@@ -165,6 +167,66 @@ static void test_render(void)
 
 /* Shaded bands: the CSV has every point's value and each band's ends,
  * half-way to the unflagged neighbours (hand-computed below). */
+/* DIR/NAME.svg into buf (NUL-terminated); its bytes, -1 when unreadable. */
+static long read_svg(const char *dir, const char *name, char *buf, size_t n)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s.svg", dir, name);
+    FILE *f = fopen(path, "rb");
+    if (!f) return -1;
+    size_t k = fread(buf, 1, n - 1, f);
+    fclose(f);
+    buf[k] = 0;
+    return (long)k;
+}
+
+/* The number of the SVG's group (id="surfaceN"), replaced by 0 in buf; -1: none. */
+static long take_group_number(char *buf)
+{
+    char *p = strstr(buf, "id=\"surface");
+    if (!p) return -1;
+    char *digits = p + strlen("id=\"surface"), *end;
+    long v = strtol(digits, &end, 10);
+    memmove(digits + 1, end, strlen(end) + 1);
+    *digits = '0';
+    return v;
+}
+
+/* Two SVGs begun in order, then drawn in the other order with another
+ * surface made between, against the same two written one after another:
+ * the files are the same but for the groups' numbers (Cairo's process-wide
+ * count of surfaces), and those are one offset apart in both ways. Fails
+ * when rc_figure_svg_begin leaves the count elsewhere than writing would. */
+static void test_svg_begin(void)
+{
+    char dir[] = "/tmp/rc-plot-XXXXXX", serial[64], begun[64];
+    CHECK(mkdtemp(dir) != NULL, "mkdtemp");
+    snprintf(serial, sizeof serial, "%s/serial", dir);
+    snprintf(begun, sizeof begun, "%s/begun", dir);
+    rc_figure *a = sample_figure("first"), *b = sample_figure("second");
+    rc_panel_title(rc_figure_panel(b, 0, 1), "b) log, second");
+    CHECK(rc_out_mkdirs(serial) == 0 && rc_out_mkdirs(begun) == 0, "mkdirs");
+    CHECK(rc_figure_write_parts(a, serial, 100, RC_FIGURE_SVG) == 0, "serial first");
+    CHECK(rc_figure_write_parts(b, serial, 100, RC_FIGURE_SVG) == 0, "serial second");
+    rc_figure_svg *ja = rc_figure_svg_begin(a, begun), *jb = rc_figure_svg_begin(b, begun);
+    CHECK(ja && jb, "begin");
+    cairo_surface_destroy(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 10, 10));
+    CHECK(jb && rc_figure_svg_end(jb) == 0, "end second");
+    CHECK(ja && rc_figure_svg_end(ja) == 0, "end first");
+    static char sa[1 << 20], sb[1 << 20], ba[1 << 20], bb[1 << 20];
+    CHECK(read_svg(serial, "first", sa, sizeof sa) > 0 && read_svg(serial, "second", sb, sizeof sb) > 0 &&
+          read_svg(begun, "first", ba, sizeof ba) > 0 && read_svg(begun, "second", bb, sizeof bb) > 0, "read");
+    long nsa = take_group_number(sa), nsb = take_group_number(sb), nba = take_group_number(ba), nbb = take_group_number(bb);
+    CHECK(nsa > 0 && nsb > nsa && nba > 0, "group numbers %ld %ld %ld %ld", nsa, nsb, nba, nbb);
+    CHECK(nbb - nba == nsb - nsa, "spacing begun %ld, written one after another %ld", nbb - nba, nsb - nsa);
+    CHECK(!strcmp(sa, ba) && !strcmp(sb, bb), "begun SVGs differ from those written one after another");
+    rc_figure_destroy(a);
+    rc_figure_destroy(b);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    CHECK(system(cmd) == 0, "cleanup");
+}
+
 static void test_flag_bands(void)
 {
     rc_figure *f = rc_figure_create("bands", 200, 100, 1, 1);
@@ -262,6 +324,7 @@ int main(void)
     test_ticks();
     test_contours();
     test_render();
+    test_svg_begin();
     test_flag_bands();
     return CHECK_DONE();
 }

@@ -385,9 +385,11 @@ static int render(rc_figure *f, const char *dir, const char *ext, double dpi)
  * SVG's group carries its surface's number. A one-page SVG of ours takes
  * three numbers when its surface is made (the SVG surface, its paginated
  * wrapper, the page's recording) and two when finished (the page's analysis
- * surface, the next page's recording; nothing we draw needs a fallback
+ * surface, the next page's recording); drawing takes none (the plotting
+ * code makes no surface or group, and nothing it draws needs a fallback
  * image). The two taken here on empty surfaces leave the count where
- * writing the whole SVG would. */
+ * writing the whole SVG would (Cairo 1.16: the sweeps' SVGs are byte for
+ * byte those of writing them one after another). */
 static bool take_finish_numbers(void)
 {
     bool ok = true;
