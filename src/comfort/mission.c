@@ -289,35 +289,111 @@ struct rc_mission_weights {
     _Atomic(struct node_entry *) *kept; /* n: nodes kept by rc_mission_weights_exact, or NULL */
 };
 
-enum { MB = 32 }; /* nodes per block of the moments' terms */
+/* The moments M[t] += e d^t of nodes, e = er + i ei, d = +0 + i di (what
+ * I * om / v is): each product as -fcx-limited-range forms it (re = a c -
+ * b d, im = a d + b c, c = +0 as in d), each sum in the order of the nodes. */
+static void node_terms(double M[2 * TAYLOR_TERMS], double er, double ei, double di)
+{
+    const double c = 0;
+    for (int t = 0; t < TAYLOR_TERMS; t++) {
+        M[2 * t] += er;
+        M[2 * t + 1] += ei;
+        double a = er, b = ei;
+        er = a * c - b * di;
+        ei = a * di + b * c;
+    }
+}
 
-/* The moments M[t] += e d^t of n nodes, e = er + i ei, d = +0 + i di (what
- * I * om / v is), the terms of MB nodes side by side so that they
- * vectorise: each product as -fcx-limited-range forms it (re = a c - b d,
- * im = a d + b c, c = +0 as in d), each sum in the order of the nodes. */
+#if defined(__GNUC__)
+/* Four nodes side by side (so that they vectorise): their terms in vectors,
+ * then added to the sums node after node by a 4 x 4 transpose. */
+typedef double v4d __attribute__((vector_size(4 * sizeof(double))));
+#if defined(__clang__)
+#define SHUF(a, b, i, j, k, l) __builtin_shufflevector(a, b, i, j, k, l)
+#else
+typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
+#define SHUF(a, b, i, j, k, l) __builtin_shuffle(a, b, (v4i){ i, j, k, l })
+#endif
+
+/* The sums of terms 0-3 and 4-7 (re, im) side by side, terms 8 alone. */
+typedef struct {
+    v4d r0, r1, i0, i1;
+    double r8, i8;
+} moment_sums;
+
+/* *s + lane 0 of x[0..3] as a vector, then + lane 1, 2, 3: each of the
+ * four sums in the order of the nodes. */
+static inline void add_lanes(v4d *s, const v4d *x)
+{
+    v4d t0 = SHUF(x[0], x[1], 0, 4, 2, 6), t1 = SHUF(x[0], x[1], 1, 5, 3, 7);
+    v4d t2 = SHUF(x[2], x[3], 0, 4, 2, 6), t3 = SHUF(x[2], x[3], 1, 5, 3, 7);
+    *s += SHUF(t0, t2, 0, 1, 4, 5);
+    *s += SHUF(t1, t3, 0, 1, 4, 5);
+    *s += SHUF(t0, t2, 2, 3, 6, 7);
+    *s += SHUF(t1, t3, 2, 3, 6, 7);
+}
+
+/* Nodes k..k+3's terms into S. */
+static inline void terms4(moment_sums *S, const double *er0, const double *ei0, const double *di, int k)
+{
+    v4d R[TAYLOR_TERMS], J[TAYLOR_TERMS], D, c = { 0, 0, 0, 0 };
+    memcpy(&R[0], &er0[k], sizeof R[0]);
+    memcpy(&J[0], &ei0[k], sizeof J[0]);
+    memcpy(&D, &di[k], sizeof D);
+    for (int t = 1; t < TAYLOR_TERMS; t++) {
+        R[t] = R[t - 1] * c - J[t - 1] * D;
+        J[t] = R[t - 1] * D + J[t - 1] * c;
+    }
+    add_lanes(&S->r0, &R[0]);
+    add_lanes(&S->r1, &R[4]);
+    add_lanes(&S->i0, &J[0]);
+    add_lanes(&S->i1, &J[4]);
+    for (int q = 0; q < 4; q++) {
+        S->r8 += R[8][q];
+        S->i8 += J[8][q];
+    }
+}
+
+static void sums_load(moment_sums *S, const double *M)
+{
+    for (int t = 0; t < 4; t++) {
+        S->r0[t] = M[2 * t];
+        S->r1[t] = M[2 * t + 8];
+        S->i0[t] = M[2 * t + 1];
+        S->i1[t] = M[2 * t + 9];
+    }
+    S->r8 = M[16];
+    S->i8 = M[17];
+}
+
+static void sums_store(const moment_sums *S, double *M)
+{
+    for (int t = 0; t < 4; t++) {
+        M[2 * t] = S->r0[t];
+        M[2 * t + 8] = S->r1[t];
+        M[2 * t + 1] = S->i0[t];
+        M[2 * t + 9] = S->i1[t];
+    }
+    M[16] = S->r8;
+    M[17] = S->i8;
+}
+#endif
+
+/* node_terms of n nodes in order. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-static void accumulate(int n, const double *er0, const double *ei0, const double *di, double M[2 * TAYLOR_TERMS])
+static void accumulate(int n, const double *er, const double *ei, const double *di, double M[2 * TAYLOR_TERMS])
 {
-    const double c = 0;
-    for (int j0 = 0; j0 < n; j0 += MB) {
-        const int m = n - j0 < MB ? n - j0 : MB;
-        double er[TAYLOR_TERMS][MB], ei[TAYLOR_TERMS][MB];
-        memcpy(er[0], &er0[j0], (size_t)m * sizeof *er0);
-        memcpy(ei[0], &ei0[j0], (size_t)m * sizeof *ei0);
-        for (int t = 1; t < TAYLOR_TERMS; t++)
-            for (int k = 0; k < m; k++) {
-                double a = er[t - 1][k], b = ei[t - 1][k], d = di[j0 + k];
-                er[t][k] = a * c - b * d;
-                ei[t][k] = a * d + b * c;
-            }
-        for (int k = 0; k < m; k++)
-            for (int t = 0; t < TAYLOR_TERMS; t++) {
-                M[2 * t] += er[t][k];
-                M[2 * t + 1] += ei[t][k];
-            }
-    }
+    int k = 0;
+#if defined(__GNUC__)
+    _Static_assert(TAYLOR_TERMS == 9, "the sums are laid out for 9 terms");
+    moment_sums S;
+    sums_load(&S, M);
+    for (; k + 4 <= n; k += 4) terms4(&S, er, ei, di, k);
+    sums_store(&S, M);
+#endif
+    for (; k < n; k++) node_terms(M, er[k], ei[k], di[k]);
 }
 
 /* What one series keeps while a range of frequencies is filled: its nodes
