@@ -404,36 +404,48 @@ static double cnorm1(double complex z) { return fabs(creal(z)) + fabs(cimag(z));
 /* |A v - lam v| small against |A| |v| for every pair (catches a failed QR);
  * |.| of a complex number as |re| + |im|, within a factor sqrt 2 of the
  * modulus. Row i of the residuals of all pairs at once: the real and
- * imaginary parts of V's row j side by side as doubles, each sum in the
- * order of the pair-by-pair loop, so that it vectorises across pairs. */
+ * imaginary parts of the checked columns of V's row j side by side as
+ * doubles, each sum in the order of the pair-by-pair loop, so that it
+ * vectorises across pairs. The second of a conjugate pair is not checked:
+ * rc_eigen_small makes its lam and v the exact conjugates of the first's,
+ * so its residual is the exact conjugate of the first's (A real). */
 static bool check(int n, const double *A, const double complex *lam, const double complex *V)
 {
-    double anorm = 0, vmax[N], rmax[N];
+    double anorm = 0, vmax[N], rmax[N], W[N][2 * N];
+    int col[N], nk = 0;
+    for (int k = 0; k < n; k++)
+        if (cimag(lam[k]) >= 0) col[nk++] = k;
     for (int i = 0; i < n; i++) {
         double r = 0;
         for (int j = 0; j < n; j++) r += fabs(A[i * n + j]);
         anorm = rc_fmax(anorm, r);
     }
-    for (int k = 0; k < n; k++) {
-        vmax[k] = 0;
-        rmax[k] = 0;
-        for (int i = 0; i < n; i++) vmax[k] = rc_fmax(vmax[k], cnorm1(V[i * n + k]));
-        if (!(vmax[k] > 0) || !isfinite(vmax[k])) return false;
+    for (int c = 0; c < nk; c++) {
+        vmax[c] = 0;
+        rmax[c] = 0;
+        for (int i = 0; i < n; i++) {
+            double complex v = V[i * n + col[c]];
+            vmax[c] = rc_fmax(vmax[c], cnorm1(v));
+            W[i][2 * c] = creal(v);
+            W[i][2 * c + 1] = cimag(v);
+        }
+        if (!(vmax[c] > 0) || !isfinite(vmax[c])) return false;
     }
     for (int i = 0; i < n; i++) {
         double acc[2 * N];
-        for (int k = 0; k < n; k++) {
-            acc[2 * k] = -(creal(lam[k]) * creal(V[i * n + k]) - cimag(lam[k]) * cimag(V[i * n + k]));
-            acc[2 * k + 1] = -(creal(lam[k]) * cimag(V[i * n + k]) + cimag(lam[k]) * creal(V[i * n + k]));
+        for (int c = 0; c < nk; c++) {
+            const double lr = creal(lam[col[c]]), li = cimag(lam[col[c]]), vr = W[i][2 * c], vi = W[i][2 * c + 1];
+            acc[2 * c] = -(lr * vr - li * vi);
+            acc[2 * c + 1] = -(lr * vi + li * vr);
         }
         for (int j = 0; j < n; j++) {
-            const double a = A[i * n + j], *v = (const double *)&V[j * n];
-            for (int c = 0; c < 2 * n; c++) acc[c] += a * v[c];
+            const double a = A[i * n + j], *v = W[j];
+            for (int c = 0; c < 2 * nk; c++) acc[c] += a * v[c];
         }
-        for (int k = 0; k < n; k++) rmax[k] = rc_fmax(rmax[k], fabs(acc[2 * k]) + fabs(acc[2 * k + 1]));
+        for (int c = 0; c < nk; c++) rmax[c] = rc_fmax(rmax[c], fabs(acc[2 * c]) + fabs(acc[2 * c + 1]));
     }
-    for (int k = 0; k < n; k++)
-        if (!(rmax[k] <= 1e-10 * (anorm + cnorm1(lam[k])) * vmax[k])) return false;
+    for (int c = 0; c < nk; c++)
+        if (!(rmax[c] <= 1e-10 * (anorm + cnorm1(lam[col[c]])) * vmax[c])) return false;
     return true;
 }
 
