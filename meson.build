@@ -24,6 +24,10 @@ add_project_arguments(cc.get_supported_arguments([
   '-Wno-unused-parameter',
   # Only declarations marked RC_API (include/ridecomfort/api.h) are exported.
   '-fvisibility=hidden',
+  # No fused multiply-adds but the ones the code asks for (fma(), intrinsics):
+  # GCC's default in ISO C mode, and Clang's with it, so that the FRF grid's
+  # run-time paths give the same bits (test frf-paths).
+  '-ffp-contract=off',
 ]), language : 'c')
 
 # allocation-failure build (tests/alloc): every call keeps its caller's frame,

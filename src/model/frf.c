@@ -345,7 +345,9 @@ GRID_INLINE void grid_chunk(const rc_frf *f, const grid_terms *t, int n_sel, int
         else grid_single(f, t, n_sel, m, om, k, hr, hi);
 }
 
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__clang__)
+#define GRID_UNROLL _Pragma("unroll 8")
+#elif defined(__GNUC__)
 #define GRID_UNROLL _Pragma("GCC unroll 8")
 #else
 #define GRID_UNROLL
@@ -357,7 +359,7 @@ static void grid_chunk_default(const rc_frf *f, const grid_terms *t, int n_sel, 
     grid_chunk(f, t, n_sel, m, om, hr, hi);
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__) /* GCC and Clang */
 #include <immintrin.h>
 __attribute__((target("avx512f"))) static void grid_chunk_avx512(const rc_frf *f, const grid_terms *t, int n_sel,
                                                                  int m, const double *om,
