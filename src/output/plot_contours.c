@@ -87,7 +87,7 @@ void rc_plot_draw_contours(cairo_t *cr, const frame *fr, const contour *c, const
 {
     int max = 4 * c->nx * c->ny;
     rc_segment *seg = malloc((size_t)max * sizeof *seg);
-    if (!seg) return;
+    if (!seg) { rc_text_nomem = true; return; } /* the map without its lines: the writer fails instead */
     for (int l = 0; l < c->nlev; l++) {
         int n = rc_contour_segments(c->nx, c->ny, c->x, c->y, c->z, c->levels[l], seg, max);
         if (n > max) n = max;

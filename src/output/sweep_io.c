@@ -779,7 +779,7 @@ static int write_figures(const char *dir, const summary *s, int jobs, char *why,
         for (int j = 0; j < TASK_KINDS; j++)
             if (w.bad[k][j] && !bad) {
                 if (w.nomem[k][j]) rc_out_nomem();
-                snprintf(why, nwhy, "cannot write the figures in %s", figdir);
+                snprintf(why, nwhy, "%s", w.nomem[k][j] ? "out of memory" : "cannot write the figures"); /* the caller names DIR */
                 bad = -1;
             }
         rc_figure_destroy(w.f[k]);
@@ -796,7 +796,7 @@ int rc_sweep_finish(const char *dir, const char *csv_path, const char *meta_text
     (void)date;
     why[0] = 0;
     summary s;
-    if (summary_init(&s, m) != 0) { snprintf(why, nwhy, "out of memory for the figures"); free(s.z); return -1; }
+    if (summary_init(&s, m) != 0) { snprintf(why, nwhy, "out of memory"); free(s.z); return -1; }
     int bad = read_csv(csv_path, &s, why, nwhy);
     if (!bad) bad = write_figures(dir, &s, jobs, why, nwhy);
     if (!bad && write_json(dir, meta_text, &s) != 0) { snprintf(why, nwhy, "cannot write %s/sweep.json", dir); bad = -1; }

@@ -19,8 +19,9 @@ void rc_text_prepare_wait(void);
 void rc_text_setup(cairo_t *cr, bool raster);
 /// A layout of markup at `size` points; width > 0 wraps at that width.
 /* Sticky: set when an allocation failed in this thread's text layout (the
- * text was drawn incomplete); a writer checks and clears it before it commits
- * a file, and fails with "out of memory" instead. */
+ * text was drawn incomplete) or in other drawing that cannot report it (a
+ * contour map's lines); a writer checks and clears it before it commits a
+ * file, and fails with "out of memory" instead. */
 extern _Thread_local bool rc_text_nomem;
 PangoLayout *rc_text_layout(cairo_t *cr, const char *markup, double size, bool bold, double width);
 /// Extent of markup (points).
