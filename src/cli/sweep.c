@@ -176,7 +176,8 @@ static void on_progress(void *user, long done, long total)
     fflush(stderr);
 }
 
-/* The sweep's description: inputs by content, parameters, options. */
+/* The sweep's description: inputs by content, parameters, options; 0, -1
+ * when an input cannot be read again, -2 when out of memory. */
 static int describe(const sweep_options *o, const rc_vehicle_source *src, const rc_study *st, const rc_study_axis *ax,
                     const rc_mission *ms, char (*files)[1024], long designs, rc_sweep_meta *m)
 {
@@ -208,7 +209,7 @@ static int describe(const sweep_options *o, const rc_vehicle_source *src, const 
     for (int a = 0; a < o->n_set; a++) {
         snprintf(m->path[a], sizeof m->path[a], "%s", ax[a].path);
         m->n[a] = ax[a].n;
-        if (!(m->values[a] = malloc((size_t)ax[a].n * sizeof *m->values[a]))) return -1;
+        if (!(m->values[a] = malloc((size_t)ax[a].n * sizeof *m->values[a]))) return -2;
         m->n_axes = a + 1;
         memcpy(m->values[a], ax[a].values, (size_t)ax[a].n * sizeof *m->values[a]);
         m->has_ref[a] = rc_vehicle_source_value(src, ax[a].path, &m->ref[a]);
@@ -340,8 +341,10 @@ static int run(sweep_options *o, rc_study_axis *ax)
         rc = s == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
         goto done;
     }
-    if (describe(o, src, st, ax, ms, files, rc_study_grid_size(g), &meta) != 0) {
-        fprintf(stderr, "ridecomfort sweep: error: cannot read the inputs again to record their hashes\n");
+    int dr = describe(o, src, st, ax, ms, files, rc_study_grid_size(g), &meta);
+    if (dr != 0) {
+        fprintf(stderr, "ridecomfort sweep: error: %s\n",
+                dr == -2 ? "out of memory" : "cannot read the inputs again to record their hashes");
         rc = RC_EXIT_FAIL;
         goto done;
     }

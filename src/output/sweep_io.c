@@ -4,6 +4,7 @@
  * what makes a merge of shards byte-identical to a single run. */
 #include "sweep_io.h"
 
+#include <errno.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdbool.h>
@@ -518,6 +519,14 @@ static int summary_row(summary *s, char **f, int nf)
     return 0;
 }
 
+/* The next line of f into *line; 1, 0 at the end, -1 when out of memory. */
+static int next_line(FILE *f, char **line, size_t *cap)
+{
+    errno = 0;
+    if (getline(line, cap, f) >= 0) return 1;
+    return errno == ENOMEM ? -1 : 0;
+}
+
 static int read_csv(const char *csv_path, summary *s, char *why, size_t nwhy)
 {
     FILE *f = fopen(csv_path, "rb");
@@ -526,8 +535,9 @@ static int read_csv(const char *csv_path, summary *s, char *why, size_t nwhy)
     size_t cap = 0;
     int nmax = 1 + s->m->n_axes + 1 + 2 * RC_STUDY_N_MODES + 6 * s->m->n_missions + 2;
     char **field = malloc((size_t)nmax * sizeof *field);
-    int bad = !field || getline(&line, &cap, f) < 0; /* header */
-    while (!bad && getline(&line, &cap, f) >= 0) {
+    int got = field ? next_line(f, &line, &cap) : -1; /* header */
+    int bad = got <= 0;
+    while (!bad && (got = next_line(f, &line, &cap)) > 0) {
         int nf = split_csv(line, field, nmax);
         if (summary_row(s, field, nf) != 0) {
             snprintf(why, nwhy, "%s: row %ld: expected design %ld with %d columns", csv_path, s->rows + 1, s->rows,
@@ -535,7 +545,11 @@ static int read_csv(const char *csv_path, summary *s, char *why, size_t nwhy)
             bad = 1;
         }
     }
-    if (!bad && s->rows != s->m->designs) {
+    if (got < 0) {
+        snprintf(why, nwhy, "out of memory");
+        rc_out_nomem();
+        bad = 1;
+    } else if (!bad && s->rows != s->m->designs) {
         snprintf(why, nwhy, "%s: expected %ld designs, found %ld", csv_path, s->m->designs, s->rows);
         bad = 1;
     } else if (bad && !why[0]) snprintf(why, nwhy, "%s: cannot be read", csv_path);
