@@ -7,14 +7,14 @@ subdir('output')
 
 ridecomfort_lib = library('ridecomfort',
   link_whole : [input_lib, model_lib, comfort_lib, output_lib, anim_lib],
-  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, zlib_dep, pangocairo_dep,
+  dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, png_dep, pangocairo_dep,
                   fontconfig_dep, gif_dep, thread_dep, dl_dep, webp_dep],
   version : meson.project_version(),
   soversion : meson.project_version().split('.')[0],
   install : true)
 ridecomfort_dep = declare_dependency(link_with : ridecomfort_lib,
   include_directories : pub_inc,
-  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, zlib_dep, pangocairo_dep])
+  dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, png_dep, pangocairo_dep])
 
 # The OSMesa renderer as a plugin loaded on first use (src/output/render_plugin.h).
 render_plugin = shared_module('ridecomfort-render', render_plugin_src,

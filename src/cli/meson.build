@@ -32,6 +32,6 @@ if get_option('alloc_fail')
     include_directories : [pub_inc, version_inc, output_inc],
     link_whole : [input_lib, model_lib, comfort_lib, output_lib, anim_lib],
     link_args : ['-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup', '-rdynamic'],
-    dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, zlib_dep, pangocairo_dep, fontconfig_dep,
+    dependencies : [m_dep, yaml_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, cairo_dep, png_dep, pangocairo_dep, fontconfig_dep,
                     osmesa_dep, gif_dep, thread_dep, webp_dep])
 endif

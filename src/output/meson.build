@@ -3,7 +3,6 @@
 # the report (the only Cairo/Pango code), and apart from them the OSMesa
 # renderer and the animation encoders (the only GL code).
 output_inc = include_directories('.')
-zlib_dep = dependency('zlib')   # png_out.c writes the PNG files with zlib directly
 output_lib = static_library('rcoutput', files(
     'json.c',
     'output.c',
@@ -30,7 +29,7 @@ output_lib = static_library('rcoutput', files(
     'comparison_io.c',
   ),
   include_directories : [pub_inc, version_inc],
-  dependencies : [m_dep, cairo_dep, zlib_dep, pangocairo_dep, fontconfig_dep, lapacke_dep, thread_dep])
+  dependencies : [m_dep, cairo_dep, png_dep, pangocairo_dep, fontconfig_dep, lapacke_dep, thread_dep])
 
 anim_args = webp_dep.found() ? ['-DRC_HAVE_WEBP=1'] : []
 anim_lib = static_library('rcanim', files('render_loader.c', 'anim.c'),

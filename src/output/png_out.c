@@ -1,130 +1,89 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* PNG files written with zlib directly: the bytes libpng wrote with the
- * same settings (IHDR, a white bKGD, the rows with the "up" filter deflated
- * at level 3 with a 32 KiB window, memLevel 8 and the default strategy, in
- * IDAT chunks of 8192 bytes as libpng's buffer cut them, IEND), without
- * libpng's per-row work: each row converted and filtered in one pass. */
+/* PNG files by libpng: rows converted from Cairo's native-endian xRGB words
+ * to RGB bytes one at a time; libpng's errors come back through longjmp to
+ * rc_png_write and never print. */
 #include "png_out.h"
 
-#include <stdbool.h>
+#include <setjmp.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <zlib.h>
+#include <png.h>
 
-#define IDAT_SIZE 8192 /* libpng's PNG_ZBUF_SIZE: where it cut the IDAT chunks */
+typedef struct {
+    FILE *f;
+    volatile cairo_status_t status; /* what failed: set by the handlers, read after longjmp */
+} png_sink;
 
-static void put_u32(unsigned char *p, uint32_t v)
+static void on_error(png_structp p, png_const_charp msg)
 {
-    p[0] = (unsigned char)(v >> 24);
-    p[1] = (unsigned char)(v >> 16);
-    p[2] = (unsigned char)(v >> 8);
-    p[3] = (unsigned char)v;
+    png_sink *k = png_get_error_ptr(p);
+    if (k->status == CAIRO_STATUS_SUCCESS)
+        k->status = msg && strstr(msg, "memory") ? CAIRO_STATUS_NO_MEMORY : CAIRO_STATUS_WRITE_ERROR;
+    png_longjmp(p, 1);
 }
 
-/* One chunk: length, type, data, CRC of type and data. 0 or -1. */
-static int put_chunk(FILE *f, const char *type, const unsigned char *data, uint32_t n)
-{
-    unsigned char head[8], tail[4];
-    put_u32(head, n);
-    memcpy(head + 4, type, 4);
-    uLong crc = crc32(0, head + 4, 4);
-    if (n) crc = crc32(crc, data, n); /* crc32 of a NULL buffer is the initial value */
-    put_u32(tail, (uint32_t)crc);
-    bool ok = fwrite(head, 1, 8, f) == 8 && (n == 0 || fwrite(data, 1, n, f) == n) && fwrite(tail, 1, 4, f) == 4;
-    return ok ? 0 : -1;
-}
+static void on_warning(png_structp p, png_const_charp msg) { (void)p; (void)msg; }
 
-/* Where red, green and blue are in the bytes of Cairo's native-endian xRGB word. */
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-enum { AT_R = 1, AT_G = 2, AT_B = 3 };
-#else
-enum { AT_R = 2, AT_G = 1, AT_B = 0 };
-#endif
-
-/* Row src of w xRGB words "up"-filtered against prev (the row above; zeros
- * above the first) into out: the filter type, then RGB bytes. The bytes'
- * differences first, all of them (vectorised), then the colours picked. */
-static void up_row(const unsigned char *restrict src, const unsigned char *restrict prev, int w,
-                   unsigned char *restrict diff, unsigned char *restrict out)
+static void on_write(png_structp p, png_bytep data, png_size_t n)
 {
-    size_t n = 4 * (size_t)w;
-    for (size_t i = 0; i < n; i++) diff[i] = (unsigned char)(src[i] - prev[i]);
-    out[0] = 2; /* up */
-    for (size_t x = 0; x < (size_t)w; x++) {
-        out[1 + 3 * x] = diff[4 * x + AT_R];
-        out[2 + 3 * x] = diff[4 * x + AT_G];
-        out[3 + 3 * x] = diff[4 * x + AT_B];
+    png_sink *k = png_get_io_ptr(p);
+    if (fwrite(data, 1, n, k->f) != n) {
+        k->status = CAIRO_STATUS_WRITE_ERROR;
+        png_error(p, "write error");
     }
 }
 
-/* Deflate z's input with `flush` as libpng's png_compress_IDAT did: a
- * full buffer is an IDAT, and Z_FINISH's end (possibly empty) is the last. */
-static cairo_status_t deflate_out(z_stream *z, unsigned char *buf, int flush, FILE *f)
+static void on_flush(png_structp p) { (void)p; }
+
+static void rgb_row(const unsigned char *src, int w, unsigned char *dst)
 {
-    for (;;) {
-        int e = deflate(z, flush);
-        if (z->avail_out == 0) {
-            if (put_chunk(f, "IDAT", buf, IDAT_SIZE) != 0) return CAIRO_STATUS_WRITE_ERROR;
-            z->next_out = buf;
-            z->avail_out = IDAT_SIZE;
-            if (e == Z_OK && flush != Z_NO_FLUSH) continue;
-        }
-        if (e == Z_OK && flush == Z_NO_FLUSH) {
-            if (z->avail_in == 0) return CAIRO_STATUS_SUCCESS;
-        } else if (e == Z_STREAM_END && flush == Z_FINISH) {
-            bool ok = put_chunk(f, "IDAT", buf, IDAT_SIZE - z->avail_out) == 0;
-            return ok ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-        } else {
-            return CAIRO_STATUS_NO_MEMORY; /* zlib fails only for memory here */
-        }
+    for (int x = 0; x < w; x++) {
+        uint32_t px;
+        memcpy(&px, src + 4 * (size_t)x, sizeof px);
+        dst[3 * x] = (unsigned char)(px >> 16);
+        dst[3 * x + 1] = (unsigned char)(px >> 8);
+        dst[3 * x + 2] = (unsigned char)px;
     }
 }
 
-/* The header chunks, the rows and IEND; zero (a row of zeros), diff, row
- * and zbuf are the work buffers. */
-static cairo_status_t write_png(cairo_surface_t *s, FILE *f, z_stream *z, const unsigned char *zero,
-                                unsigned char *diff, unsigned char *row, unsigned char *zbuf)
+/* The header chunks and rows (an error longjmps out, its status in the sink). */
+static void write_png(png_structp p, png_infop info, cairo_surface_t *s, unsigned char *row)
 {
     const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
     const int stride = cairo_image_surface_get_stride(s);
     const unsigned char *data = cairo_image_surface_get_data(s);
-    static const unsigned char sig[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n' };
-    unsigned char ihdr[13] = { 0 }, bkgd[6] = { 0, 0xff, 0, 0xff, 0, 0xff }; /* white, 16 bits per channel */
-    put_u32(ihdr, (uint32_t)w);
-    put_u32(ihdr + 4, (uint32_t)h);
-    ihdr[8] = 8; /* bits per channel */
-    ihdr[9] = 2; /* RGB; deflate, adaptive filtering, no interlace: 0 */
-    if (fwrite(sig, 1, 8, f) != 8 || put_chunk(f, "IHDR", ihdr, 13) || put_chunk(f, "bKGD", bkgd, 6))
-        return CAIRO_STATUS_WRITE_ERROR;
-    z->next_out = zbuf;
-    z->avail_out = IDAT_SIZE;
-    cairo_status_t st = CAIRO_STATUS_SUCCESS;
-    for (int y = 0; y < h && st == CAIRO_STATUS_SUCCESS; y++) {
-        const unsigned char *src = data + (size_t)y * (size_t)stride;
-        up_row(src, y ? src - stride : zero, w, diff, row);
-        z->next_in = row;
-        z->avail_in = (uInt)(3 * (size_t)w + 1);
-        st = deflate_out(z, zbuf, Z_NO_FLUSH, f);
+    png_set_IHDR(p, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_color_16 white = { 0, 0xff, 0xff, 0xff, 0 };
+    png_set_bKGD(p, info, &white);
+    png_set_filter(p, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_level(p, 3);
+    png_set_compression_strategy(p, 0); /* Z_DEFAULT_STRATEGY */
+    png_write_info(p, info);
+    for (int y = 0; y < h; y++) {
+        rgb_row(data + (size_t)y * (size_t)stride, w, row);
+        png_write_row(p, row);
     }
-    if (st == CAIRO_STATUS_SUCCESS) st = deflate_out(z, zbuf, Z_FINISH, f);
-    if (st == CAIRO_STATUS_SUCCESS && put_chunk(f, "IEND", NULL, 0) != 0) st = CAIRO_STATUS_WRITE_ERROR;
-    return st;
+    png_write_end(p, info);
 }
 
 cairo_status_t rc_png_write(cairo_surface_t *s, FILE *f)
 {
     if (cairo_image_surface_get_format(s) != CAIRO_FORMAT_RGB24) return CAIRO_STATUS_INVALID_FORMAT;
-    if (cairo_image_surface_get_width(s) < 1 || cairo_image_surface_get_height(s) < 1) return CAIRO_STATUS_INVALID_SIZE;
-    size_t w = (size_t)cairo_image_surface_get_width(s);
-    unsigned char *zero = calloc(4 * w, 1), *diff = malloc(4 * w), *row = malloc(3 * w + 1), *zbuf = malloc(IDAT_SIZE);
-    z_stream z = { 0 };
-    bool ready = zero && diff && row && zbuf && deflateInit2(&z, 3, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) == Z_OK;
-    cairo_status_t st = ready ? write_png(s, f, &z, zero, diff, row, zbuf) : CAIRO_STATUS_NO_MEMORY;
-    if (ready) deflateEnd(&z);
-    free(zero);
-    free(diff);
+    int w = cairo_image_surface_get_width(s);
+    unsigned char *row = malloc(3 * (size_t)(w > 0 ? w : 1));
+    png_sink k = { f, CAIRO_STATUS_SUCCESS };
+    png_structp p = row ? png_create_write_struct(PNG_LIBPNG_VER_STRING, &k, on_error, on_warning) : NULL;
+    png_infop info = p ? png_create_info_struct(p) : NULL;
+    if (!info) {
+        png_destroy_write_struct(p ? &p : NULL, NULL);
+        free(row);
+        return CAIRO_STATUS_NO_MEMORY;
+    }
+    png_set_write_fn(p, &k, on_write, on_flush);
+    if (setjmp(png_jmpbuf(p)) == 0) write_png(p, info, s, row);
+    png_destroy_write_struct(&p, &info);
     free(row);
-    free(zbuf);
-    return st;
+    return k.status;
 }
