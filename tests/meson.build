@@ -35,6 +35,15 @@ exe = executable('test_frf_paths', 'test_frf_paths.c',
   include_directories : [pub_inc, include_directories('../src/model')])
 test('frf-paths', exe, suite : 'unit', timeout : 120)
 
+# the interleaved eigen-decompositions and FRF set-up give one problem's bits:
+# private to the model's static library, linked here
+exe = executable('test_eigen_batch', 'test_eigen_batch.c',
+  c_args : test_args,
+  link_with : [model_lib],
+  dependencies : [ridecomfort_dep, m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep],
+  include_directories : [pub_inc, include_directories('../src/model')])
+test('eigen-batch', exe, suite : 'unit', timeout : 120)
+
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
 # implausible speeds and frequencies: options and files, exit 2, file:line:col

@@ -20,5 +20,6 @@ comfort_lib = static_library('rccomfort', files(
     'optimize.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
-  include_directories : [pub_inc],
+  # frf_batch.h: the engine's FRFs of a design created together (study.c)
+  include_directories : [pub_inc, include_directories('../model')],
   dependencies : [m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep, thread_dep])

@@ -18,6 +18,7 @@
 #include "ridecomfort/comfort.h"
 #include "ridecomfort/frf.h"
 #include "ridecomfort/modes.h"
+#include "frf_batch.h"
 #include "mission_private.h"
 #include "trapezoid.h"
 
@@ -286,59 +287,93 @@ static void take_modes(const rc_modes *md, rc_study_result *res)
             }
 }
 
-/* FRFs of the four outputs on the grid into ws->H for speed j. */
-static rc_status frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_linear *lin, int j)
+/* The rows of the four outputs in lin's FRFs; false when one is missing. */
+static bool frf_select(const rc_linear *lin, int sel[N_OUT])
 {
-    int sel[N_OUT] = { -1, -1, lin->n_out, lin->n_out + 1 };
+    sel[0] = sel[1] = -1;
+    sel[2] = lin->n_out;
+    sel[3] = lin->n_out + 1;
     for (int o = 0; o < lin->n_out; o++) {
         if (!strcmp(lin->out_name[o], "saddle_x")) sel[0] = o;
         if (!strcmp(lin->out_name[o], "saddle_z")) sel[1] = o;
     }
-    if (sel[0] < 0 || sel[1] < 0) return RC_ERR_SINGULAR;
-    rc_frf *f;
-    rc_status st = rc_frf_create_fast(lin, &f);
-    if (st != RC_OK) return st;
-    double complex *H = &ws->H[(size_t)j * ws->nf * N_OUT * 2];
-    rc_frf_eval_grid_split(f, ws->nf, s->opt.grid.df, N_OUT, sel, H);
-    rc_frf_destroy(f);
-    return RC_OK;
+    return sel[0] >= 0 && sel[1] >= 0;
 }
 
-/* Trims, modes and FRFs at every speed; false after a failure (in res). */
+/* FRFs of the four outputs on the grid into ws->H for the np speeds js[],
+ * created together (their QRs interleaved, the same bits as one by one);
+ * false after the first failure in speed order (in res). */
+static bool frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_linear *lin, const int *js, int np,
+                        rc_study_result *res)
+{
+    const rc_linear *lp[RC_FRF_BATCH_MAX] = { 0 };
+    rc_frf *f[RC_FRF_BATCH_MAX];
+    rc_status st[RC_FRF_BATCH_MAX];
+    for (int i = 0; i < np; i++) lp[i] = &lin[i];
+    rc_frf_create_fast_n(np, lp, f, st);
+    bool ok = true;
+    for (int i = 0; i < np; i++) {
+        int sel[N_OUT];
+        rc_status e = !frf_select(&lin[i], sel) ? RC_ERR_SINGULAR : st[i];
+        if (ok && e != RC_OK) {
+            fail(res, e, s->speed[js[i]], NULL);
+            ok = false;
+        }
+        double complex *H = &ws->H[(size_t)js[i] * ws->nf * N_OUT * 2];
+        if (ok) rc_frf_eval_grid_split(f[i], ws->nf, s->opt.grid.df, N_OUT, sel, H);
+        rc_frf_destroy(f[i]);
+    }
+    return ok;
+}
+
+/* Trim and linearisation at speed j into *tt, *lin (the trim's status). */
+static rc_status trim_lin(const rc_study *s, const rc_model *m, bool damping_only, int j, const rc_trim *t0,
+                          rc_trim *tt, rc_linear *lin)
+{
+    if (damping_only) {
+        /* dampers do no work at trim: the base's trim and every term but
+         * the rate terms are this design's, bit for bit */
+        *tt = s->base_trim[j];
+        *lin = s->base_lin[j];
+        rc_linearize_rates(m, tt, RC_LINEARIZE_STEP, lin);
+        return RC_OK;
+    }
+    /* as analyze: the modal-table speed from the solver's own start, the
+     * others from that trim, so every row equals analyze's digits */
+    rc_status ts = rc_trim_solve_from(m, s->speed[j], j ? &t0->state : NULL, tt);
+    if (ts == RC_OK) rc_linearize(m, tt, RC_LINEARIZE_STEP, lin);
+    return ts;
+}
+
+/* Trims, modes and FRFs at every speed; false after a failure (in res), the
+ * first in speed order as if each speed's FRFs were made before the next trim. */
 static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_model *m, bool damping_only,
                          rc_study_result *res)
 {
     rc_trim t0, t;
-    rc_linear lin;
+    rc_linear lin[RC_FRF_BATCH_MAX];
+    int js[RC_FRF_BATCH_MAX], np = 0;
     for (int j = 0; j < s->n_speeds; j++) {
         rc_trim *tt = j ? &t : &t0;
-        if (damping_only) {
-            /* dampers do no work at trim: the base's trim and every term but
-             * the rate terms are this design's, bit for bit */
-            *tt = s->base_trim[j];
-            lin = s->base_lin[j];
-            rc_linearize_rates(m, tt, RC_LINEARIZE_STEP, &lin);
-        } else {
-            /* as analyze: the modal-table speed from the solver's own start, the
-             * others from that trim, so every row equals analyze's digits */
-            rc_status ts = rc_trim_solve_from(m, s->speed[j], j ? &t0.state : NULL, tt);
-            if (ts != RC_OK) { fail(res, ts, s->speed[j], tt->message); return false; }
-            rc_linearize(m, tt, RC_LINEARIZE_STEP, &lin);
+        rc_linear *l = &lin[np];
+        rc_status ts = trim_lin(s, m, damping_only, j, &t0, tt, l);
+        if (ts != RC_OK) { /* reported after the earlier speeds' FRFs */
+            if (frf_outputs(s, ws, lin, js, np, res)) fail(res, ts, s->speed[j], tt->message);
+            return false;
         }
-        rc_status st;
         if (j == 0) {
             rc_modes md;
-            st = rc_modes_compute_fast(m, tt, &lin, &md);
+            rc_status st = rc_modes_compute_fast(m, tt, l, &md);
             if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
             take_modes(&md, res);
         }
-        if (s->speed_has_frf[j] && (st = frf_outputs(s, ws, &lin, j)) != RC_OK) {
-            fail(res, st, s->speed[j], NULL);
-            return false;
-        }
         ws->wheelbase[j] = tt->wheelbase;
-        ws->static_load[j][0] = lin.static_load[0];
-        ws->static_load[j][1] = lin.static_load[1];
+        ws->static_load[j][0] = l->static_load[0];
+        ws->static_load[j][1] = l->static_load[1];
+        if (s->speed_has_frf[j]) js[np++] = j;
+        if ((np == RC_FRF_BATCH_MAX || (j == s->n_speeds - 1 && np > 0)) && !frf_outputs(s, ws, lin, js, np, res))
+            return false;
+        if (np == RC_FRF_BATCH_MAX) np = 0;
     }
     return true;
 }

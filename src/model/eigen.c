@@ -21,6 +21,10 @@ typedef struct {
     double V[N][N]; /* transposed: V[j][i] is component i of column j, so
                      * that the column operations run over contiguous rows */
     double d[N], e[N], ort[N], scale[N];
+    /* hqr's iteration, resumable (hqr_next, hqr_reflect): active rows
+     * 0..hn, its QR step on rows sl..hn from row sm, next reflection sk */
+    int hn, iter, total, sl, sm, sk;
+    double norm, exshift, sp, sq, sr, c[5];
 } eig;
 
 /* EISPACK balanc, scaling only: B = D^-1 A D with D a diagonal of powers of 2. */
@@ -162,11 +166,11 @@ static void reflect_v(eig *s, int k, bool notlast, double x, double y, double z,
         }
 }
 
-/* One double-shift QR step on rows l..n (shifts from x, y, w). */
-static void qr_step(eig *s, int l, int n, double x, double y, double w)
+/* The start of a double-shift QR step on rows l..n (shifts from x, y, w):
+ * the row sm where it begins and its first reflection's p, q, r. */
+static void qr_start(eig *s, int l, int n, double x, double y, double w)
 {
     double (*H)[N] = s->H;
-    const int nn = s->n;
     double p = 0, q = 0, r = 0, z;
     int m = n - 2;
     for (;; m--) {
@@ -189,113 +193,200 @@ static void qr_step(eig *s, int l, int n, double x, double y, double w)
         H[i][i - 2] = 0;
         if (i > m + 2) H[i][i - 3] = 0;
     }
-    for (int k = m; k <= n - 1; k++) {
-        bool notlast = k != n - 1;
-        if (k != m) {
-            p = H[k][k - 1];
-            q = H[k + 1][k - 1];
-            r = notlast ? H[k + 2][k - 1] : 0.0;
-            x = fabs(p) + fabs(q) + fabs(r);
-            if (x == 0) continue;
-            p /= x;
-            q /= x;
-            r /= x;
+    s->sl = l;
+    s->sm = s->sk = m;
+    s->sp = p;
+    s->sq = q;
+    s->sr = r;
+}
+
+/* The coefficients of reflection sk of the current QR step into s->c
+ * (x, y, z, q, r); false when it is skipped (a zero column). */
+static bool reflect_coef(eig *s)
+{
+    double (*H)[N] = s->H;
+    const int n = s->hn, k = s->sk, m = s->sm;
+    const bool notlast = k != n - 1;
+    double p = s->sp, q = s->sq, r = s->sr, x = 0;
+    if (k != m) {
+        p = H[k][k - 1];
+        q = H[k + 1][k - 1];
+        r = notlast ? H[k + 2][k - 1] : 0.0;
+        x = fabs(p) + fabs(q) + fabs(r);
+        if (x == 0) return false;
+        p /= x;
+        q /= x;
+        r /= x;
+    }
+    double sv = sqrt(p * p + q * q + r * r);
+    if (p < 0) sv = -sv;
+    if (sv == 0) return false;
+    if (k != m) H[k][k - 1] = -sv * x;
+    else if (s->sl != m) H[k][k - 1] = -H[k][k - 1];
+    p += sv;
+    s->c[0] = p / sv;
+    s->c[1] = q / sv;
+    s->c[2] = r / sv;
+    s->c[3] = q / p;
+    s->c[4] = r / p;
+    return true;
+}
+
+/* Reflection sk applied to the rows and columns of H and to V. */
+static void reflect_apply(eig *s)
+{
+    double (*H)[N] = s->H;
+    const int nn = s->n, n = s->hn, k = s->sk;
+    const bool notlast = k != n - 1;
+    const double x = s->c[0], y = s->c[1], z = s->c[2], q = s->c[3], r = s->c[4];
+    for (int j = k; j < nn; j++) {
+        double p = H[k][j] + q * H[k + 1][j];
+        if (notlast) {
+            p += r * H[k + 2][j];
+            H[k + 2][j] -= p * z;
         }
-        double sv = sqrt(p * p + q * q + r * r);
-        if (p < 0) sv = -sv;
-        if (sv == 0) continue;
-        if (k != m) H[k][k - 1] = -sv * x;
-        else if (l != m) H[k][k - 1] = -H[k][k - 1];
-        p += sv;
-        x = p / sv;
-        y = q / sv;
-        z = r / sv;
-        q /= p;
-        r /= p;
-        for (int j = k; j < nn; j++) {
-            p = H[k][j] + q * H[k + 1][j];
-            if (notlast) {
-                p += r * H[k + 2][j];
-                H[k + 2][j] -= p * z;
-            }
-            H[k][j] -= p * x;
-            H[k + 1][j] -= p * y;
+        H[k][j] -= p * x;
+        H[k + 1][j] -= p * y;
+    }
+    int top = n < k + 3 ? n : k + 3;
+    for (int i = 0; i <= top; i++) {
+        double p = x * H[i][k] + y * H[i][k + 1];
+        if (notlast) {
+            p += z * H[i][k + 2];
+            H[i][k + 2] -= p * r;
         }
-        int top = n < k + 3 ? n : k + 3;
-        for (int i = 0; i <= top; i++) {
-            p = x * H[i][k] + y * H[i][k + 1];
-            if (notlast) {
-                p += z * H[i][k + 2];
-                H[i][k + 2] -= p * r;
-            }
-            H[i][k] -= p;
-            H[i][k + 1] -= p * q;
+        H[i][k] -= p;
+        H[i][k + 1] -= p * q;
+    }
+    reflect_v(s, k, notlast, x, y, z, q, r);
+}
+
+/* Past reflection sk: false when the step is done. */
+static bool reflect_next(eig *s) { return s->sk++ != s->hn - 1; }
+
+/* Reflection sk of the current QR step; false when the step is done. */
+static bool hqr_reflect(eig *s)
+{
+    if (reflect_coef(s)) reflect_apply(s);
+    return reflect_next(s);
+}
+
+/* Shifts of the next QR step on rows l..n (exceptional ones at 10, 30). */
+static void qr_shift(eig *s, int l, int n)
+{
+    double (*H)[N] = s->H;
+    double x = H[n][n], y = H[n - 1][n - 1], w = H[n][n - 1] * H[n - 1][n];
+    if (s->iter == 10) { /* Wilkinson's ad hoc shift */
+        s->exshift += x;
+        for (int i = 0; i <= n; i++) H[i][i] -= x;
+        double sv = fabs(H[n][n - 1]) + fabs(H[n - 1][n - 2]);
+        x = y = 0.75 * sv;
+        w = -0.4375 * sv * sv;
+    }
+    if (s->iter == 30) { /* MATLAB's ad hoc shift */
+        double sv = (y - x) / 2;
+        sv = sv * sv + w;
+        if (sv > 0) {
+            sv = sqrt(sv);
+            if (y < x) sv = -sv;
+            sv = x - w / ((y - x) / 2 + sv);
+            for (int i = 0; i <= n; i++) H[i][i] -= sv;
+            s->exshift += sv;
+            x = y = w = 0.964;
         }
-        reflect_v(s, k, notlast, x, y, z, q, r);
+    }
+    s->iter++;
+    qr_start(s, l, n, x, y, w);
+}
+
+/* Two roots at (n-1, n): a real pair rotated to triangular form, or a complex one. */
+static void deflate_pair(eig *s, int n)
+{
+    double (*H)[N] = s->H;
+    double w = H[n][n - 1] * H[n - 1][n], p = (H[n - 1][n - 1] - H[n][n]) / 2, q = p * p + w;
+    double z = sqrt(fabs(q));
+    H[n][n] += s->exshift;
+    H[n - 1][n - 1] += s->exshift;
+    double x = H[n][n];
+    if (q >= 0) {
+        real_pair(s, n, p, w, z, x);
+    } else {
+        s->d[n - 1] = s->d[n] = x + p;
+        s->e[n - 1] = z;
+        s->e[n] = -z;
     }
 }
 
-/* Francis QR to quasi-triangular form: eigenvalues in d + i e. */
-static bool hqr(eig *s, double norm)
+static void hqr_init(eig *s, double norm)
+{
+    s->hn = s->n - 1;
+    s->iter = s->total = 0;
+    s->exshift = 0;
+    s->norm = norm;
+}
+
+/* Francis QR to quasi-triangular form, eigenvalues in d + i e: the roots
+ * that split off at the bottom, until a QR step is due (1, set up for
+ * hqr_reflect), all roots are found (0) or the iteration limit is hit (-1). */
+static int hqr_next(eig *s)
 {
     double (*H)[N] = s->H;
-    int n = s->n - 1, iter = 0, total = 0;
-    double exshift = 0;
-    while (n >= 0) {
+    while (s->hn >= 0) {
+        const int n = s->hn;
         int l = n;
         for (; l > 0; l--) {
             double sv = fabs(H[l - 1][l - 1]) + fabs(H[l][l]);
-            if (sv == 0) sv = norm;
+            if (sv == 0) sv = s->norm;
             if (fabs(H[l][l - 1]) < EPS * sv) break;
         }
         if (l == n) {
-            H[n][n] += exshift;
+            H[n][n] += s->exshift;
             s->d[n] = H[n][n];
             s->e[n] = 0;
-            n--;
-            iter = 0;
+            s->hn--;
+            s->iter = 0;
         } else if (l == n - 1) {
-            double w = H[n][n - 1] * H[n - 1][n], p = (H[n - 1][n - 1] - H[n][n]) / 2, q = p * p + w;
-            double z = sqrt(fabs(q));
-            H[n][n] += exshift;
-            H[n - 1][n - 1] += exshift;
-            double x = H[n][n];
-            if (q >= 0) {
-                real_pair(s, n, p, w, z, x);
-            } else {
-                s->d[n - 1] = s->d[n] = x + p;
-                s->e[n - 1] = z;
-                s->e[n] = -z;
-            }
-            n -= 2;
-            iter = 0;
+            deflate_pair(s, n);
+            s->hn -= 2;
+            s->iter = 0;
         } else {
-            if (++total > MAX_ITER_PER_ROOT * s->n) return false;
-            double x = H[n][n], y = H[n - 1][n - 1], w = H[n][n - 1] * H[n - 1][n];
-            if (iter == 10) { /* Wilkinson's ad hoc shift */
-                exshift += x;
-                for (int i = 0; i <= n; i++) H[i][i] -= x;
-                double sv = fabs(H[n][n - 1]) + fabs(H[n - 1][n - 2]);
-                x = y = 0.75 * sv;
-                w = -0.4375 * sv * sv;
-            }
-            if (iter == 30) { /* MATLAB's ad hoc shift */
-                double sv = (y - x) / 2;
-                sv = sv * sv + w;
-                if (sv > 0) {
-                    sv = sqrt(sv);
-                    if (y < x) sv = -sv;
-                    sv = x - w / ((y - x) / 2 + sv);
-                    for (int i = 0; i <= n; i++) H[i][i] -= sv;
-                    exshift += sv;
-                    x = y = w = 0.964;
-                }
-            }
-            iter++;
-            qr_step(s, l, n, x, y, w);
+            if (++s->total > MAX_ITER_PER_ROOT * s->n) return -1;
+            qr_shift(s, l, n);
+            return 1;
         }
     }
-    return true;
+    return 0;
+}
+
+static bool hqr(eig *s, double norm)
+{
+    hqr_init(s, norm);
+    int st;
+    while ((st = hqr_next(s)) > 0)
+        while (hqr_reflect(s)) continue;
+    return st == 0;
+}
+
+/* hqr of cnt problems side by side: one reflection of each in turn, so that
+ * their independent chains of divisions and roots overlap; each problem's
+ * operations are those of hqr alone, in its order. ok[i] as hqr's answer. */
+static void hqr_n(int cnt, eig *const *s, const double *norm, bool *ok)
+{
+    int st[RC_EIGEN_BATCH_MAX], live = 0;
+    for (int i = 0; i < cnt; i++) {
+        hqr_init(s[i], norm[i]);
+        st[i] = hqr_next(s[i]);
+        live += st[i] > 0;
+    }
+    bool apply[RC_EIGEN_BATCH_MAX];
+    while (live > 0) {
+        for (int i = 0; i < cnt; i++) apply[i] = st[i] > 0 && reflect_coef(s[i]);
+        for (int i = 0; i < cnt; i++)
+            if (apply[i]) reflect_apply(s[i]);
+        for (int i = 0; i < cnt; i++)
+            if (st[i] > 0 && !reflect_next(s[i]) && (st[i] = hqr_next(s[i])) <= 0) live--;
+    }
+    for (int i = 0; i < cnt; i++) ok[i] = st[i] == 0;
 }
 
 /* Back-substitution of the real eigenvector of root n in the triangular form. */
@@ -462,30 +553,37 @@ static bool distinct(const eig *s)
     return true;
 }
 
-bool rc_eigen_small(int n, const double *A, double complex *lam, double complex *V)
+/* Balanced Hessenberg form of A in *s and its norm; false for bad input. */
+static bool prepare(eig *s, int n, const double *A, double *norm)
 {
     if (n < 1 || n > N) return false;
-    eig s;
-    s.n = n;
+    s->n = n;
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++) {
-            s.H[i][j] = A[i * n + j];
-            if (!isfinite(s.H[i][j])) return false;
+            s->H[i][j] = A[i * n + j];
+            if (!isfinite(s->H[i][j])) return false;
         }
-    balance(&s);
-    orthes(&s);
-    double norm = 0;
+    balance(s);
+    orthes(s);
+    *norm = 0;
     for (int i = 0; i < n; i++)
-        for (int j = i > 0 ? i - 1 : 0; j < n; j++) norm += fabs(s.H[i][j]);
-    if (!hqr(&s, norm) || norm == 0 || !distinct(&s)) return false;
-    vectors(&s, norm);
+        for (int j = i > 0 ? i - 1 : 0; j < n; j++) *norm += fabs(s->H[i][j]);
+    return true;
+}
+
+/* After hqr: the eigenvectors, scaled and checked, into lam and V. */
+static bool finish(eig *s, double norm, const double *A, double complex *lam, double complex *V)
+{
+    const int n = s->n;
+    if (norm == 0 || !distinct(s)) return false;
+    vectors(s, norm);
     for (int j = 0; j < n; j++) {
-        lam[j] = s.d[j] + I * s.e[j];
+        lam[j] = s->d[j] + I * s->e[j];
         for (int k = 0; k < n; k++) {
-            double sc = s.scale[k];
-            if (s.e[j] == 0) V[k * n + j] = sc * s.V[j][k];
-            else if (s.e[j] > 0) V[k * n + j] = sc * s.V[j][k] + I * (sc * s.V[j + 1][k]);
-            else V[k * n + j] = sc * s.V[j - 1][k] - I * (sc * s.V[j][k]);
+            double sc = s->scale[k];
+            if (s->e[j] == 0) V[k * n + j] = sc * s->V[j][k];
+            else if (s->e[j] > 0) V[k * n + j] = sc * s->V[j][k] + I * (sc * s->V[j + 1][k]);
+            else V[k * n + j] = sc * s->V[j - 1][k] - I * (sc * s->V[j][k]);
         }
     }
     /* each vector scaled by a power of 2 (exactly) to a largest |re| + |im|
@@ -500,4 +598,33 @@ bool rc_eigen_small(int n, const double *A, double complex *lam, double complex 
         for (int k = 0; k < n; k++) V[k * n + j] = creal(V[k * n + j]) * sc + I * (cimag(V[k * n + j]) * sc);
     }
     return check(n, A, lam, V);
+}
+
+bool rc_eigen_small(int n, const double *A, double complex *lam, double complex *V)
+{
+    eig s;
+    double norm;
+    if (!prepare(&s, n, A, &norm) || !hqr(&s, norm)) return false;
+    return finish(&s, norm, A, lam, V);
+}
+
+void rc_eigen_small_n(int cnt, const int *n, const double *const *A, double complex *const *lam,
+                      double complex *const *V, bool *ok)
+{
+    eig s[RC_EIGEN_BATCH_MAX], *live[RC_EIGEN_BATCH_MAX];
+    double norm[RC_EIGEN_BATCH_MAX];
+    int idx[RC_EIGEN_BATCH_MAX], m = 0;
+    bool conv[RC_EIGEN_BATCH_MAX];
+    for (int i = 0; i < cnt; i++) {
+        ok[i] = false;
+        if (i < RC_EIGEN_BATCH_MAX && prepare(&s[i], n[i], A[i], &norm[m])) {
+            live[m] = &s[i];
+            idx[m++] = i;
+        }
+    }
+    hqr_n(m, live, norm, conv);
+    for (int j = 0; j < m; j++) {
+        const int i = idx[j];
+        ok[i] = conv[j] && finish(&s[i], norm[j], A[i], lam[i], V[i]);
+    }
 }

@@ -16,6 +16,14 @@
  * |A v - lam v| <= 1e-10 (|A| + |lam|) |v| (the caller then uses dgeev). */
 bool rc_eigen_small(int n, const double *A, double complex *lam, double complex *V);
 
+#define RC_EIGEN_BATCH_MAX 4
+
+/* rc_eigen_small of cnt <= RC_EIGEN_BATCH_MAX problems (A[i] of order n[i]
+ * into lam[i], V[i]; ok[i] its answer), their QR iterations interleaved:
+ * each problem's bits are those of rc_eigen_small alone. */
+void rc_eigen_small_n(int cnt, const int *n, const double *const *A, double complex *const *lam,
+                      double complex *const *V, bool *ok);
+
 /* fmax(a, b) inline (libm's is a call): NaN only when both are NaN, else
  * the larger; the same value as fmax for every pair but (+0, -0), which
  * the callers (magnitudes: fabs, cabs, sums of them) never have. */

@@ -13,6 +13,7 @@
 #include <lapacke.h>
 
 #include "eigen.h"
+#include "frf_batch.h"
 #include "frf_paths.h"
 #include "statespace.h"
 
@@ -154,6 +155,17 @@ static rc_status frf_from_modes(const rc_linear *lin, const rc_statespace *ss, c
     return RC_OK;
 }
 
+/* The rest of frf_create once the compact QR has answered (ok). */
+static rc_status frf_finish(const rc_linear *lin, const rc_statespace *ss, bool ok, double complex *V, rc_frf *f)
+{
+    rc_status st = ok ? frf_from_modes(lin, ss, V, true, f) : RC_ERR_EIGEN;
+    if (st == RC_ERR_EIGEN || st == RC_ERR_SINGULAR) {
+        st = rc_statespace_eigen(ss, f->lam, V);
+        if (st == RC_OK) st = frf_from_modes(lin, ss, V, false, f);
+    }
+    return st;
+}
+
 /* fast: the compact QR of eigen.c first, dgeev when it declines (or its
  * eigenvectors are too close to dependent for the modal solve). */
 static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
@@ -165,15 +177,42 @@ static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
     rc_frf *f = malloc(sizeof *f); /* every field read is written: lam, X0, X1, R for the ns modes */
     if (!f) return RC_ERR_NOMEM;
     double complex V[RC_NS_MAX * RC_NS_MAX];
-    st = RC_ERR_EIGEN;
-    if (fast && rc_eigen_small(ss.ns, ss.A, f->lam, V)) st = frf_from_modes(lin, &ss, V, true, f);
-    if (st == RC_ERR_EIGEN || st == RC_ERR_SINGULAR) {
-        st = rc_statespace_eigen(&ss, f->lam, V);
-        if (st == RC_OK) st = frf_from_modes(lin, &ss, V, false, f);
-    }
+    st = frf_finish(lin, &ss, fast && rc_eigen_small(ss.ns, ss.A, f->lam, V), V, f);
     if (st != RC_OK) { free(f); return st; }
     *out = f;
     return RC_OK;
+}
+
+_Static_assert(RC_FRF_BATCH_MAX == RC_EIGEN_BATCH_MAX, "one eigen batch per FRF batch");
+
+void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st)
+{
+    rc_statespace ss[RC_EIGEN_BATCH_MAX];
+    double complex V[RC_EIGEN_BATCH_MAX][RC_NS_MAX * RC_NS_MAX], *lam[RC_EIGEN_BATCH_MAX] = { 0 },
+                                                                 *vp[RC_EIGEN_BATCH_MAX] = { 0 };
+    const double *A[RC_EIGEN_BATCH_MAX] = { 0 };
+    int n[RC_EIGEN_BATCH_MAX] = { 0 }, idx[RC_EIGEN_BATCH_MAX], m = 0;
+    bool ok[RC_EIGEN_BATCH_MAX];
+    for (int i = 0; i < cnt; i++) {
+        if (i >= RC_EIGEN_BATCH_MAX) { st[i] = frf_create(lin[i], true, &out[i]); continue; }
+        out[i] = NULL;
+        st[i] = rc_statespace_build(lin[i], &ss[i]);
+        if (st[i] == RC_OK && !(out[i] = malloc(sizeof *out[i]))) st[i] = RC_ERR_NOMEM;
+        if (st[i] != RC_OK) continue;
+        n[m] = ss[i].ns;
+        A[m] = ss[i].A;
+        lam[m] = out[i]->lam;
+        vp[m] = V[m];
+        idx[m++] = i;
+    }
+    rc_eigen_small_n(m, n, A, lam, vp, ok);
+    for (int j = 0; j < m; j++) {
+        const int i = idx[j];
+        if ((st[i] = frf_finish(lin[i], &ss[i], ok[j], V[j], out[i])) != RC_OK) {
+            free(out[i]);
+            out[i] = NULL;
+        }
+    }
 }
 
 rc_status rc_frf_create(const rc_linear *lin, rc_frf **out) { return frf_create(lin, false, out); }

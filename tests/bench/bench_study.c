@@ -15,6 +15,7 @@
 #include "ridecomfort/ridecomfort.h"
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/frf.h"
+#include "frf_batch.h"
 
 static double now(void)
 {
@@ -47,7 +48,7 @@ static rc_vehicle design(int k)
 /* The engine's stages one after the other, timed separately. */
 static void stages(double seconds, rc_grid grid)
 {
-    double t[9] = { 0 };
+    double t[10] = { 0 };
     int n = 0;
     double complex_buf[RC_FRF_MAX_OUT * 2 * 2];
     (void)complex_buf;
@@ -73,8 +74,13 @@ static void stages(double seconds, rc_grid grid)
         rc_modes_compute_fast(m, &t0, &l0, &md);
         double d = cpu();
         rc_frf *f[3];
-        for (int j = 0; j < 3; j++) rc_frf_create_fast(&lm[j], &f[j]); /* the engine's FRFs */
+        rc_status sf[3];
+        const rc_linear *lp[3] = { &lm[0], &lm[1], &lm[2] };
+        if (n % 2) rc_frf_create_fast_n(3, lp, f, sf); /* the engine's FRFs, their QRs interleaved */
+        else
+            for (int j = 0; j < 3; j++) rc_frf_create_fast(&lm[j], &f[j]); /* the same bits one by one */
         double e = cpu();
+        t[n % 2 ? 9 : 3] += e - d;
         int sel[4] = { 0, 1, lm[0].n_out, lm[0].n_out + 1 };
         for (int j = 0; j < 3; j++)
             for (int i = 0; i < grid.n; i++) rc_frf_eval_outputs(f[j], i * grid.df, 4, sel, &H[(size_t)i * 8]);
@@ -97,17 +103,19 @@ static void stages(double seconds, rc_grid grid)
         t[6] += cpu() - h3;
         for (int j = 0; j < 3; j++) rc_frf_destroy(f[j]);
         rc_model_destroy(m);
-        t[0] += b - a; t[1] += c - b; t[2] += d - c; t[3] += e - d; t[4] += g - e;
+        t[0] += b - a; t[1] += c - b; t[2] += d - c; t[4] += g - e;
         n++;
     }
     printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (compact QR) %.1f, "
            "FRF set-up x3 (state space, compact QR, residues) %.1f, FRF on %d points x3: per point %.1f, over the grid %.1f\n",
-           n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[3] / n, grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
+           n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[9] / (n / 2), grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
+    printf("  FRF set-up x3 (as the engine: rc_frf_create_fast_n, the QRs interleaved; every other design) above; "
+           "3 x rc_frf_create_fast instead (the others): %.1f\n", 1e6 * t[3] / ((n + 1) / 2));
     printf("  FRF set-up x3 with LAPACK dgeev (as rc_analyze) instead of the engine's compact QR: %.1f; modes with dgeev: %.1f\n",
            1e6 * t[7] / n, 1e6 * t[8] / n);
     printf("  a damping-only design skips the trims and re-linearises the rate terms only: x4 %.1f\n", 1e6 * t[6] / n);
     printf("  so a damping-only design's stages: rates + modes + FRF set-up + grid = %.1f us\n",
-           1e6 * (t[6] + t[2] + t[3] + t[5]) / n);
+           1e6 * ((t[6] + t[2] + t[5]) / n + t[9] / (n / 2)));
     free(H);
 }
 

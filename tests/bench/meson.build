@@ -6,4 +6,7 @@ executable('bench', 'bench.c',
 executable('bench_study', 'bench_study.c',
   c_args : ['-DRC_SOURCE_DIR="' + meson.project_source_root() + '"',
             '-DRC_CLI="' + ridecomfort_exe.full_path() + '"'],
-  dependencies : [ridecomfort_dep])
+  # rc_frf_create_fast_n is private to the model's static library: linked here
+  link_with : [model_lib],
+  include_directories : [pub_inc, include_directories('../../src/model')],
+  dependencies : [ridecomfort_dep, m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep])

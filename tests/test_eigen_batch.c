@@ -1,0 +1,158 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The interleaved eigen-decompositions (rc_eigen_small_n) and FRF set-up
+ * (rc_frf_create_fast_n) give the bits of one problem at a time: the state
+ * matrices of three shipped vehicles at four speeds, in batches of 4, 3 and
+ * 2, with problems that decline (a NaN, a doubled spectrum) among them; and
+ * the FRFs of three speeds with a mass matrix that is not positive definite
+ * among them. Linked with the model's static library (both are private). */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "check.h"
+#include "ridecomfort/ridecomfort.h"
+#include "ridecomfort/frf.h"
+#include "eigen.h"
+#include "frf_batch.h"
+#include "statespace.h"
+
+enum { NV = 3, NS = 4, NP = NV * NS + 2 };
+
+static const char *const vehicles[NV] = { "scooter150", "sport-touring", "scooter150-refit1" };
+static const double speeds[NS] = { 8, 14, 20, 26 };
+
+static rc_linear lin[NV * NS];
+static double A[NP][RC_NS_MAX * RC_NS_MAX];
+static int order[NP];
+
+/* The linearisations of every vehicle at every speed and their state matrices. */
+static int load(void)
+{
+    int np = 0;
+    for (int v = 0; v < NV; v++) {
+        char path[512];
+        snprintf(path, sizeof path, "%s/vehicles/%s.yaml", RC_SOURCE_DIR, vehicles[v]);
+        rc_vehicle veh;
+        rc_diag_list d = { 0 };
+        rc_model *m;
+        rc_status st = rc_config_load_vehicle(path, &veh, &d);
+        rc_diag_list_clear(&d);
+        CHECK(st == RC_OK && rc_model_create(&veh, &m) == RC_OK, "%s", vehicles[v]);
+        if (st != RC_OK) continue;
+        for (int j = 0; j < NS; j++) {
+            rc_trim t;
+            rc_statespace ss;
+            rc_linear *l = &lin[v * NS + j];
+            bool ok = rc_trim_solve(m, speeds[j], &t) == RC_OK && rc_linearize(m, &t, RC_LINEARIZE_STEP, l) == RC_OK &&
+                      rc_statespace_build(l, &ss) == RC_OK;
+            CHECK(ok, "%s at %g m/s", vehicles[v], speeds[j]);
+            memcpy(A[np], ss.A, sizeof ss.A);
+            order[np++] = ss.ns;
+        }
+        rc_model_destroy(m);
+    }
+    return np;
+}
+
+/* Two problems that rc_eigen_small declines, of order 10: a NaN entry, and
+ * blockdiag(P, P) under the similarity [[I, E], [0, I]] (E diagonal), whose
+ * eigenvalues are P's twice (not distinct) but whose form is dense. */
+static void declining(int np)
+{
+    double (*N)[10] = (double (*)[10])A[np], (*D)[10] = (double (*)[10])A[np + 1];
+    const double P[5][5] = { { -1, 2, 0, 0.5, 0 }, { -3, -0.4, 1, 0, 0 }, { 0, -1, -2, 1, 0.3 },
+                             { 0.2, 0, -1, -0.5, 2 }, { 0, 0.1, 0, -4, -1 } };
+    memset(A[np], 0, sizeof A[np]);
+    memset(A[np + 1], 0, sizeof A[np + 1]);
+    for (int i = 0; i < 10; i++) N[i][(i + 1) % 10] = 1;
+    N[3][4] = NAN;
+    for (int i = 0; i < 5; i++)
+        for (int j = 0; j < 5; j++) {
+            D[i][j] = D[i + 5][j + 5] = P[i][j];
+            D[i][j + 5] = P[i][j] * (j + 1) - (i + 1) * P[i][j]; /* -P E + E P, upper right */
+        }
+    order[np] = order[np + 1] = 10;
+}
+
+/* rc_eigen_small_n of the problems idx[0..cnt-1] against rc_eigen_small of each. */
+static void batch(int cnt, const int *idx)
+{
+    const double *a[RC_EIGEN_BATCH_MAX];
+    double complex lam[RC_EIGEN_BATCH_MAX][RC_NS_MAX], V[RC_EIGEN_BATCH_MAX][RC_NS_MAX * RC_NS_MAX];
+    double complex *lp[RC_EIGEN_BATCH_MAX], *vp[RC_EIGEN_BATCH_MAX];
+    int n[RC_EIGEN_BATCH_MAX];
+    bool ok[RC_EIGEN_BATCH_MAX];
+    for (int i = 0; i < cnt; i++) {
+        a[i] = A[idx[i]];
+        n[i] = order[idx[i]];
+        lp[i] = lam[i];
+        vp[i] = V[i];
+    }
+    rc_eigen_small_n(cnt, n, a, lp, vp, ok);
+    for (int i = 0; i < cnt; i++) {
+        double complex l1[RC_NS_MAX], V1[RC_NS_MAX * RC_NS_MAX];
+        bool ok1 = rc_eigen_small(n[i], a[i], l1, V1);
+        CHECK(ok[i] == ok1, "problem %d (slot %d of %d): batched %d, alone %d", idx[i], i, cnt, ok[i], ok1);
+        if (!ok1 || !ok[i]) continue;
+        CHECK(memcmp(l1, lam[i], (size_t)n[i] * sizeof l1[0]) == 0, "problem %d: eigenvalues differ", idx[i]);
+        CHECK(memcmp(V1, V[i], (size_t)n[i] * n[i] * sizeof V1[0]) == 0, "problem %d: eigenvectors differ", idx[i]);
+    }
+}
+
+/* H of f at a few frequencies, bit for bit equal to g's. */
+static bool same_frf(const rc_frf *f, const rc_frf *g)
+{
+    const double fr[4] = { 0.37, 1.3, 7.1, 15.2 };
+    for (int k = 0; k < 4; k++) {
+        double complex Hf[RC_FRF_MAX_OUT * 2], Hg[RC_FRF_MAX_OUT * 2];
+        rc_frf_eval(f, fr[k], Hf);
+        rc_frf_eval(g, fr[k], Hg);
+        if (memcmp(Hf, Hg, (size_t)rc_frf_n_outputs(f) * 2 * sizeof Hf[0])) return false;
+    }
+    return true;
+}
+
+/* rc_frf_create_fast_n of three speeds against rc_frf_create_fast of each. */
+static void frf_batch(const rc_linear *l0, const rc_linear *l1, const rc_linear *l2)
+{
+    const rc_linear *lp[3] = { l0, l1, l2 };
+    rc_frf *f[3];
+    rc_status st[3];
+    rc_frf_create_fast_n(3, lp, f, st);
+    for (int i = 0; i < 3; i++) {
+        rc_frf *g;
+        rc_status sg = rc_frf_create_fast(lp[i], &g);
+        CHECK(st[i] == sg, "FRF %d: batched status %d, alone %d", i, st[i], sg);
+        CHECK((f[i] != NULL) == (st[i] == RC_OK), "FRF %d: made exactly when RC_OK", i);
+        if (st[i] == RC_OK && sg == RC_OK) CHECK(same_frf(f[i], g), "FRF %d differs", i);
+        rc_frf_destroy(f[i]);
+        rc_frf_destroy(g);
+    }
+}
+
+int main(void)
+{
+    const int np = load();
+    if (np != NV * NS) return CHECK_DONE();
+    declining(np);
+    /* each vehicle's four speeds, then mixed batches of three and two */
+    for (int v = 0; v < NV; v++) batch(4, (const int[]){ v * NS, v * NS + 1, v * NS + 2, v * NS + 3 });
+    batch(3, (const int[]){ 0, NS + 1, 2 * NS + 3 });
+    batch(3, (const int[]){ 2 * NS + 2, 3, NS });
+    batch(2, (const int[]){ NS + 3, 1 });
+    /* with the declining ones first, between and last */
+    batch(4, (const int[]){ np, 2, np + 1, NS + 2 });
+    batch(3, (const int[]){ 2 * NS, np + 1, np });
+    batch(2, (const int[]){ 2 * NS + 1, np + 1 });
+    double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
+    CHECK(!rc_eigen_small(10, A[np], lam, V), "the NaN matrix declined");
+    CHECK(!rc_eigen_small(10, A[np + 1], lam, V), "the doubled spectrum declined");
+    /* FRFs: the engine's three speeds, and with a mass matrix not SPD */
+    frf_batch(&lin[0], &lin[1], &lin[3]);
+    frf_batch(&lin[NS + 1], &lin[NS + 2], &lin[NS + 3]);
+    rc_linear bad = lin[2];
+    bad.M[0] = -1;
+    frf_batch(&lin[2 * NS], &bad, &lin[2 * NS + 2]);
+    return CHECK_DONE();
+}
