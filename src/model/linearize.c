@@ -5,7 +5,9 @@
  * the default step 1e-5 keeps both below 1e-8 relative (checked by test).
  * The kinematics of the trim's coordinates are made once: a difference in a
  * coordinate recomputes only the bodies it moves (rc_model_kin_update), one
- * in a rate or a road input none; the same bits as a whole evaluation. */
+ * in a rate or a road input none, and the sums of the terms that do not
+ * read that input are taken from an evaluation at the trim; the same bits
+ * as a whole evaluation. */
 #include "ridecomfort/linearize.h"
 
 #include "model_internal.h"
@@ -29,35 +31,45 @@ static void central_coord(const rc_model *m, rc_state *s, const rc_kin *k0, rc_k
     for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
 }
 
-/* The same for an x that moves no body (a rate, a road input): the
- * kinematics of the positions k done once for all of them. */
-static void central_rate(const rc_model *m, rc_state *s, rc_kin *k, double *x, double h, double col[RC_NQ],
-                         double lc[2])
+/* The same for input in at *x, which moves no body (a rate, a road input):
+ * on the positions k, the sums before its first term from base, the
+ * evaluation at s recorded by rc_model_residual_loads_rec. */
+static void central_input(const rc_model *m, rc_state *s, rc_kin *k, const rc_eval_sums *base, double *x, int in,
+                          double h, double col[RC_NQ], double lc[2])
 {
     double rp[RC_NQ], rm[RC_NQ], lp[2], lm[2], x0 = *x;
     *x = x0 + h;
-    rc_model_residual_loads_kin(m, s, k, rp, lp);
+    rc_model_residual_loads_one(m, s, k, base, in, rp, lp);
     *x = x0 - h;
-    rc_model_residual_loads_kin(m, s, k, rm, lm);
+    rc_model_residual_loads_one(m, s, k, base, in, rm, lm);
     *x = x0;
     for (int i = 0; i < RC_NQ; i++) col[i] = (rp[i] - rm[i]) / (2 * h);
     for (int w = 0; w < 2; w++) lc[w] = (lp[w] - lm[w]) / (2 * h);
 }
 
-/* The rate terms C, C_road, Lqd, Lfd on the positions k of s->q. */
-static void rate_terms(const rc_model *m, rc_state *s, rc_kin *k, double step, rc_linear *out)
+/* The rate terms C, C_road, Lqd, Lfd on the positions k of s->q (base: the
+ * evaluation at s). */
+static void rate_terms(const rc_model *m, rc_state *s, rc_kin *k, const rc_eval_sums *base, double step,
+                       rc_linear *out)
 {
     double col[RC_NQ], lc[2];
     for (int j = 0; j < RC_NQ; j++) {
-        central_rate(m, s, k, &s->qd[j], 10 * step, col, lc);
+        central_input(m, s, k, base, &s->qd[j], j, 10 * step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->C[i * RC_NQ + j] = col[i];
         for (int w = 0; w < 2; w++) out->Lqd[w * RC_NQ + j] = lc[w];
     }
     for (int r = 0; r < 2; r++) {
-        central_rate(m, s, k, &s->road_rate[r], 10 * step, col, lc);
+        central_input(m, s, k, base, &s->road_rate[r], RC_IN_ROAD_FRONT + r, 10 * step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->C_road[i * 2 + r] = -col[i];
         for (int w = 0; w < 2; w++) out->Lfd[w * 2 + r] = lc[w];
     }
+}
+
+/* The evaluation at s on k, recorded. */
+static void record_base(const rc_model *m, const rc_state *s, rc_kin *k, rc_eval_sums *base)
+{
+    double r[RC_NQ], load[2];
+    rc_model_residual_loads_rec(m, s, k, base, r, load);
 }
 
 /* "NAME_x" or "NAME_z" into dst (n bytes), cut as snprintf cuts it. */
@@ -100,12 +112,14 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
         for (int i = 0; i < RC_NQ; i++) out->K[i * RC_NQ + j] = col[i];
         for (int w = 0; w < 2; w++) out->Lq[w * RC_NQ + j] = lc[w];
     }
+    rc_eval_sums base;
+    record_base(m, &s, &k0, &base);
     for (int r = 0; r < 2; r++) {
-        central_rate(m, &s, &k0, &s.road[r], step, col, lc);
+        central_input(m, &s, &k0, &base, &s.road[r], RC_IN_ROAD_FRONT + r, step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->K_road[i * 2 + r] = -col[i];
         for (int w = 0; w < 2; w++) out->Lf[w * 2 + r] = lc[w];
     }
-    rate_terms(m, &s, &k0, step, out);
+    rate_terms(m, &s, &k0, &base, step, out);
     out->static_load[0] = t->forces.tyre_load[0];
     out->static_load[1] = t->forces.tyre_load[1];
     out->wheelbase = t->wheelbase;
@@ -119,6 +133,8 @@ rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, r
     rc_state s = t->state;
     rc_kin k;
     rc_model_kin_positions(m, s.q, &k);
-    rate_terms(m, &s, &k, step, lin);
+    rc_eval_sums base;
+    record_base(m, &s, &k, &base);
+    rate_terms(m, &s, &k, &base, step, lin);
     return RC_OK;
 }

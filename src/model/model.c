@@ -456,45 +456,61 @@ static void setup_masks(rc_model *m)
     }
 }
 
-/* Generalised forces Q(state) and velocity terms h; optional element
- * outputs; the geometry of k by forces_geometry. */
-static void forces_rates(const rc_model *m, const rc_state *s, kin *k, double *Q, double *h, rc_forces *fo)
-{
-    memcpy(Q, k->Qg, RC_NQ * sizeof *Q);
-    if (h) {
-        memset(h, 0, RC_NQ * sizeof *h);
-        for (int b = 0; b < RC_NBODY; b++) {
-            double acc[2];
-            point(k, b, m->com[b], NULL, NULL, NULL, acc);
-            /* angular velocity-product acceleration is zero in a planar tree */
-            double mf[2] = { m->mass[b] * acc[0], m->mass[b] * acc[1] };
-            add_force(h, k->Jcom[b], mf);
-        }
-    }
-    for (int i = 0; i < 2; i++) {
-        const spring_damper *sd = &m->susp[i];
-        const rc_kin_element *g = &k->el[2 * i];
-        double c = sd->length0 - g->l;
-        double fs = spring_force(sd, c);
-        double F = fs;
-        if (sd->separate_damper) {
-            const rc_kin_element *gd = &k->el[2 * i + 1];
-            double drate = element_rate(k, sd, sd->damper_upper, sd->damper_lower, gd);
-            double fd = damper_force(sd->p, -drate, s->nonlinear);
-            for (int n = 0; n < RC_NQ; n++) Q[n] += fd * gd->dl[n];
-        } else {
-            F += damper_force(sd->p, -element_rate(k, sd, sd->upper, sd->lower, g), s->nonlinear);
-        }
-        for (int n = 0; n < RC_NQ; n++) Q[n] += F * g->dl[n];
-        if (fo) { fo->travel[i] = c; fo->spring_force[i] = fs; }
-    }
-    const rc_vehicle *v = &m->v;
-    tyre_out to[2];
-    tyre(m, k, RC_BODY_FRONT_WHEEL, &v->front_wheel, &v->front_tyre, s->road[RC_FRONT],
-         s->road_rate[RC_FRONT], s->nonlinear, Q, &to[RC_FRONT]);
-    tyre(m, k, RC_BODY_REAR_WHEEL, &v->rear_wheel, &v->rear_tyre, s->road[RC_REAR],
-         s->road_rate[RC_REAR], s->nonlinear, Q, &to[RC_REAR]);
+/* The force stages in the order Q sums them. */
+enum { ST_SUSP_FRONT, ST_SUSP_REAR, ST_TYRE_FRONT, ST_TYRE_REAR, ST_AERO, ST_TORQUE };
+_Static_assert(ST_TORQUE + 1 == RC_EVAL_STAGES, "stages");
 
+/* Body b's term of the velocity terms h (its centre of mass's acceleration
+ * with qdd = 0; the angular velocity-product term is zero in a planar tree). */
+static inline void h_term(const rc_model *m, kin *k, int b, double *h)
+{
+    double acc[2];
+    point(k, b, m->com[b], NULL, NULL, NULL, acc);
+    double mf[2] = { m->mass[b] * acc[0], m->mass[b] * acc[1] };
+    add_force(h, k->Jcom[b], mf);
+}
+
+/* Suspension element i's spring, damper and bumper forces into Q. */
+static inline void suspension_force(const rc_model *m, const rc_state *s, const kin *k, int i, double *Q, rc_forces *fo)
+{
+    const spring_damper *sd = &m->susp[i];
+    const rc_kin_element *g = &k->el[2 * i];
+    double c = sd->length0 - g->l;
+    double fs = spring_force(sd, c);
+    double F = fs;
+    if (sd->separate_damper) {
+        const rc_kin_element *gd = &k->el[2 * i + 1];
+        double drate = element_rate(k, sd, sd->damper_upper, sd->damper_lower, gd);
+        double fd = damper_force(sd->p, -drate, s->nonlinear);
+        for (int n = 0; n < RC_NQ; n++) Q[n] += fd * gd->dl[n];
+    } else {
+        F += damper_force(sd->p, -element_rate(k, sd, sd->upper, sd->lower, g), s->nonlinear);
+    }
+    for (int n = 0; n < RC_NQ; n++) Q[n] += F * g->dl[n];
+    fo->travel[i] = c;
+    fo->spring_force[i] = fs;
+}
+
+/* Wheel w's tyre forces into Q. */
+static inline void tyre_force(const rc_model *m, const rc_state *s, const kin *k, int w, double *Q, rc_forces *fo)
+{
+    const rc_vehicle *v = &m->v;
+    tyre_out to;
+    if (w == RC_FRONT)
+        tyre(m, k, RC_BODY_FRONT_WHEEL, &v->front_wheel, &v->front_tyre, s->road[RC_FRONT],
+             s->road_rate[RC_FRONT], s->nonlinear, Q, &to);
+    else
+        tyre(m, k, RC_BODY_REAR_WHEEL, &v->rear_wheel, &v->rear_tyre, s->road[RC_REAR],
+             s->road_rate[RC_REAR], s->nonlinear, Q, &to);
+    fo->tyre_load[w] = to.load;
+    fo->tyre_deflection[w] = to.deflection;
+    fo->tyre_long[w] = to.fx;
+}
+
+/* Drag and lift at the aerodynamic centre into Q. */
+static inline void aero_force(const rc_model *m, kin *k, double *Q, rc_forces *fo)
+{
+    const rc_vehicle *v = &m->v;
     double vcp[2];
     point(k, RC_BODY_FRAME, m->cp, NULL, vcp, NULL, NULL);
     double qdyn = 0.5 * v->aero.air_density * vcp[0] * fabs(vcp[0]);
@@ -502,21 +518,62 @@ static void forces_rates(const rc_model *m, const rc_state *s, kin *k, double *Q
     double lift = v->aero.lift_area * fabs(qdyn);
     double Fa[2] = { -drag, lift };
     add_force(Q, k->Jcp, Fa);
+    fo->drag = drag;
+    fo->lift = lift;
+}
 
-    /* drive torque: forward (clockwise) on the wheel, reaction on the carrier */
-    int carrier = v->drive_reaction_on_frame ? RC_BODY_FRAME : RC_BODY_SWINGARM;
+/* Drive torque: forward (clockwise) on the wheel, reaction on the carrier. */
+static void torque_force(const rc_model *m, const rc_state *s, const kin *k, double *Q)
+{
+    int carrier = m->v.drive_reaction_on_frame ? RC_BODY_FRAME : RC_BODY_SWINGARM;
     add_torque(Q, k->Jb[RC_BODY_REAR_WHEEL], -s->drive_torque);
     add_torque(Q, k->Jb[carrier], s->drive_torque);
+}
 
-    if (fo) {
-        for (int i = 0; i < 2; i++) {
-            fo->tyre_load[i] = to[i].load;
-            fo->tyre_deflection[i] = to[i].deflection;
-            fo->tyre_long[i] = to[i].fx;
-        }
-        fo->drag = drag;
-        fo->lift = lift;
+/* Generalised forces Q(state), velocity terms h (NULL: none) and the
+ * element outputs fo, on the geometry of k by forces_geometry, summed in
+ * a fixed order: h over the bodies, Q from gravity over the stages. With
+ * from, h from body hb and Q from stage qs on, the sums before them and
+ * the outputs of the stages before qs taken from from; rec (or NULL)
+ * records the sums and outputs. */
+static void forces_stages(const rc_model *m, const rc_state *s, kin *k, int hb, int qs, const rc_eval_sums *from,
+                          rc_eval_sums *rec, double *Q, double *h, rc_forces *fo)
+{
+    if (from) {
+        memcpy(Q, from->Q[qs], RC_NQ * sizeof *Q);
+        if (h) memcpy(h, from->h[hb], RC_NQ * sizeof *h);
+        *fo = from->fo;
+    } else {
+        memcpy(Q, k->Qg, RC_NQ * sizeof *Q);
+        if (h) memset(h, 0, RC_NQ * sizeof *h);
     }
+    for (int b = hb; h && b < RC_NBODY; b++) {
+        if (rec) memcpy(rec->h[b], h, sizeof rec->h[b]);
+        h_term(m, k, b, h);
+    }
+    if (rec && h) memcpy(rec->h[RC_NBODY], h, sizeof rec->h[RC_NBODY]);
+    for (int st = qs; st <= ST_SUSP_REAR; st++) {
+        if (rec) memcpy(rec->Q[st], Q, sizeof rec->Q[st]);
+        suspension_force(m, s, k, st - ST_SUSP_FRONT, Q, fo);
+    }
+    for (int st = qs > ST_TYRE_FRONT ? qs : ST_TYRE_FRONT; st <= ST_TYRE_REAR; st++) {
+        if (rec) memcpy(rec->Q[st], Q, sizeof rec->Q[st]);
+        tyre_force(m, s, k, st - ST_TYRE_FRONT, Q, fo);
+    }
+    if (rec) memcpy(rec->Q[ST_AERO], Q, sizeof rec->Q[ST_AERO]);
+    if (qs <= ST_AERO) aero_force(m, k, Q, fo);
+    if (rec) memcpy(rec->Q[ST_TORQUE], Q, sizeof rec->Q[ST_TORQUE]);
+    if (qs <= ST_TORQUE) torque_force(m, s, k, Q);
+    if (rec) {
+        memcpy(rec->Q[RC_EVAL_STAGES], Q, sizeof rec->Q[RC_EVAL_STAGES]);
+        rec->fo = *fo;
+    }
+}
+
+static void forces_rates(const rc_model *m, const rc_state *s, kin *k, double *Q, double *h, rc_forces *fo)
+{
+    rc_forces local;
+    forces_stages(m, s, k, 0, 0, NULL, NULL, Q, h, fo ? fo : &local);
 }
 
 static void forces(const rc_model *m, const rc_state *s, kin *k, double *Q, double *h, rc_forces *fo)
@@ -578,6 +635,53 @@ void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k
     double Q[RC_NQ], h[RC_NQ];
     rc_forces fo;
     forces_rates(m, s, k, Q, h, &fo);
+    for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+    load[0] = fo.tyre_load[0];
+    load[1] = fo.tyre_load[1];
+}
+
+void rc_model_residual_loads_rec(const rc_model *m, const rc_state *s, rc_kin *k, rc_eval_sums *rec, double *r,
+                                 double load[2])
+{
+    kin_rates(m, s->qd, k);
+    double Q[RC_NQ], h[RC_NQ];
+    rc_forces fo;
+    forces_stages(m, s, k, 0, 0, NULL, rec, Q, h, &fo);
+    for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
+    load[0] = fo.tyre_load[0];
+    load[1] = fo.tyre_load[1];
+}
+
+/* The first body whose h term and the first force stage that read input
+ * in: a rate moves the bodies of its coordinate's masks (kin_rates of the
+ * others reads no other rate), a road input a tyre, the torque its stage. */
+static void first_reader(const rc_model *m, int in, int *hb, int *qs)
+{
+    *hb = RC_NBODY;
+    if (in >= RC_NQ) {
+        *qs = in == RC_IN_TORQUE ? ST_TORQUE : in == RC_IN_ROAD_FRONT ? ST_TYRE_FRONT : ST_TYRE_REAR;
+        return;
+    }
+    unsigned mask = m->full_mask[in] | m->moved_mask[in];
+    for (int b = RC_NBODY - 1; b >= 0; b--)
+        if (mask >> b & 1) *hb = b;
+    if (element_in(m, RC_FRONT, mask)) *qs = ST_SUSP_FRONT;
+    else if (element_in(m, RC_REAR, mask)) *qs = ST_SUSP_REAR;
+    else if (mask >> RC_BODY_FRONT_WHEEL & 1) *qs = ST_TYRE_FRONT;
+    else if (mask >> RC_BODY_REAR_WHEEL & 1) *qs = ST_TYRE_REAR;
+    else if (mask & 1u << RC_BODY_FRAME) *qs = ST_AERO;
+    else *qs = RC_EVAL_STAGES;
+}
+
+void rc_model_residual_loads_one(const rc_model *m, const rc_state *s, rc_kin *k, const rc_eval_sums *from, int in,
+                                 double *r, double load[2])
+{
+    int hb, qs;
+    first_reader(m, in, &hb, &qs);
+    kin_rates(m, s->qd, k);
+    double Q[RC_NQ], h[RC_NQ];
+    rc_forces fo;
+    forces_stages(m, s, k, hb, qs, from, NULL, Q, h, &fo);
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
     load[0] = fo.tyre_load[0];
     load[1] = fo.tyre_load[1];

@@ -45,9 +45,33 @@ typedef struct rc_kin {
  * and the force geometry, for evaluations that change only the rates (the
  * rate terms of a linearisation). */
 void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k);
+/* The partial sums of a residual evaluation: h before each body's term
+ * (and after the last), Q before each force stage (suspension front, rear,
+ * tyre front, rear, aerodynamics, drive torque; and after the last), and
+ * the stages' outputs. */
+#define RC_EVAL_STAGES 6
+typedef struct {
+    double h[RC_NBODY + 1][RC_NQ];
+    double Q[RC_EVAL_STAGES + 1][RC_NQ];
+    rc_forces fo;
+} rc_eval_sums;
+
+/* Inputs of rc_model_residual_loads_one: a rate qd[c] (0 .. RC_NQ-1), a
+ * road input (height or rate) of the front or rear wheel, the drive torque. */
+enum { RC_IN_ROAD_FRONT = RC_NQ, RC_IN_ROAD_REAR, RC_IN_TORQUE };
+
 /* rc_model_residual_loads at s, whose q is the one of k: the same bits, the
  * kinematics of the positions not done again (k's rate fields are scratch). */
 void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2]);
+
+/* rc_model_residual_loads_kin, its partial sums recorded in rec. */
+void rc_model_residual_loads_rec(const rc_model *m, const rc_state *s, rc_kin *k, rc_eval_sums *rec, double *r,
+                                 double load[2]);
+/* rc_model_residual_loads_kin at s, which differs from the state from was
+ * recorded at (on kinematics of the same bits as k) in input in alone: the
+ * sums before the first term that reads it taken from from; the same bits. */
+void rc_model_residual_loads_one(const rc_model *m, const rc_state *s, rc_kin *k, const rc_eval_sums *from, int in,
+                                 double *r, double load[2]);
 
 /* k = base (rc_model_kin_positions at q but for coordinate c) at q: only
  * what coordinate c changes recomputed, the same bits as

@@ -29,10 +29,16 @@ typedef struct {
     bool have_base;         /* base: the kinematics of the coordinates of base_u */
     double base_u[NU];
     rc_kin base, scratch;
+    bool have_sums;         /* sums: the evaluation at sums_u, its residual sums_r */
+    double sums_u[NU], sums_r[RC_NQ];
+    rc_eval_sums sums;
 } trim_ctx;
 
 /* The coordinate of each unknown; -1: a rate or the torque, which move no body. */
 static const int coord_of[NU] = { RC_Q_Z, RC_Q_PITCH, RC_Q_SWINGARM, RC_Q_FORK, -1, -1, -1 };
+
+/* The input of rc_model_residual_loads_one of each unknown; -1: a coordinate. */
+static const int input_of[NU] = { -1, -1, -1, -1, RC_Q_REAR_SPIN, RC_Q_FRONT_SPIN, RC_IN_TORQUE };
 
 static void unpack_full(const trim_ctx *c, const double *u, rc_state *s)
 {
@@ -68,13 +74,46 @@ static rc_kin *kin_at(trim_ctx *c, const double *u, const rc_state *s)
     return &c->scratch;
 }
 
-/* rc_model_residual (no accelerations) at the unknowns u, the same bits. */
+/* The unknown in which u differs from sums_u: -1 none, -2 a coordinate, more
+ * than one or no sums. */
+static int sums_diff(const trim_ctx *c, const double *u)
+{
+    if (!c->have_sums) return -2;
+    int d = -1;
+    for (int j = 0; j < NU; j++)
+        if (!same_bits(u[j], c->sums_u[j])) {
+            if (d != -1 || input_of[j] < 0) return -2;
+            d = j;
+        }
+    return d;
+}
+
+/* rc_model_residual (no accelerations) at the unknowns u, the same bits:
+ * at sums_u the kept residual, in one rate or the torque from sums. */
 static void residual_at(trim_ctx *c, const double *u, double r[RC_NQ])
 {
+    int d = sums_diff(c, u);
+    if (d == -1) {
+        memcpy(r, c->sums_r, sizeof c->sums_r);
+        return;
+    }
     rc_state s;
     unpack_full(c, u, &s);
     double load[2];
-    rc_model_residual_loads_kin(c->m, &s, kin_at(c, u, &s), r, load);
+    rc_kin *k = kin_at(c, u, &s);
+    if (d >= 0) rc_model_residual_loads_one(c->m, &s, k, &c->sums, input_of[d], r, load);
+    else rc_model_residual_loads_kin(c->m, &s, k, r, load);
+}
+
+/* The evaluation at the guess c->full, kept for residual_at. */
+static void record_guess(trim_ctx *c)
+{
+    rc_state s;
+    unpack_full(c, c->full, &s);
+    double load[2];
+    rc_model_residual_loads_rec(c->m, &s, kin_at(c, c->full, &s), &c->sums, c->sums_r, load);
+    memcpy(c->sums_u, c->full, sizeof c->sums_u);
+    c->have_sums = true;
 }
 
 static int residual(const gsl_vector *x, void *params, gsl_vector *f)
@@ -97,9 +136,7 @@ static int residual(const gsl_vector *x, void *params, gsl_vector *f)
 static void find_structure(trim_ctx *c)
 {
     double J[RC_NQ][NU];
-    rc_state s0;
-    unpack_full(c, c->full, &s0);
-    kin_at(c, c->full, &s0); /* the base for the differences and the solver's first evaluation */
+    record_guess(c); /* the base for the differences and the solver's first evaluation */
     for (int j = 0; j < NU; j++) {
         double u[NU], rp[RC_NQ], rm[RC_NQ];
         double h = 1e-6 * fmax(1.0, fabs(c->full[j]));
