@@ -22,7 +22,8 @@ typedef struct {
                      * that the column operations run over contiguous rows */
     double d[N], e[N], ort[N], scale[N];
     /* hqr's iteration, resumable (hqr_next, hqr_reflect): active rows
-     * 0..hn, its QR step on rows sl..hn from row sm, next reflection sk */
+     * 0..hn, its QR step on rows sl..hn from row sm, next reflection sk,
+     * the step's first p, q, r (sp, sq, sr), the reflection's x, y, z, q, r (c) */
     int hn, iter, total, sl, sm, sk;
     double norm, exshift, sp, sq, sr, c[5];
 } eig;

@@ -20,7 +20,8 @@ bool rc_eigen_small(int n, const double *A, double complex *lam, double complex 
 
 /* rc_eigen_small of cnt <= RC_EIGEN_BATCH_MAX problems (A[i] of order n[i]
  * into lam[i], V[i]; ok[i] its answer), their QR iterations interleaved:
- * each problem's bits are those of rc_eigen_small alone. */
+ * each problem's bits are those of rc_eigen_small alone. Problems past
+ * RC_EIGEN_BATCH_MAX are not solved (ok false). */
 void rc_eigen_small_n(int cnt, const int *n, const double *const *A, double complex *const *lam,
                       double complex *const *V, bool *ok);
 
