@@ -131,20 +131,74 @@ static int residual(const gsl_vector *x, void *params, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
+/* find_structure's kinematics: at the coordinates key of a guess and at
+ * its 8 coordinate differences, kept with the model (a design's later trims
+ * start from its first trim's coordinates). */
+typedef struct {
+    bool have;
+    double key[U_FORK + 1];
+    rc_kin base, diff[U_FORK + 1][2];
+} structure_kin;
+
+/* Whether sk holds the kinematics of the coordinates of u. */
+static bool structure_kin_hit(const structure_kin *sk, const double *u)
+{
+    if (!sk->have) return false;
+    for (int j = 0; j <= U_FORK; j++)
+        if (!same_bits(u[j], sk->key[j])) return false;
+    return true;
+}
+
+/* The base kinematics of the guess, from sk when it holds them, else made
+ * and kept in sk. */
+static void guess_kin(trim_ctx *c, structure_kin *sk, bool hit)
+{
+    if (hit) {
+        c->base = sk->base;
+        memcpy(c->base_u, c->full, sizeof c->base_u);
+        c->have_base = true;
+        return;
+    }
+    rc_state s0;
+    unpack_full(c, c->full, &s0);
+    kin_at(c, c->full, &s0);
+    sk->base = c->base;
+    memcpy(sk->key, c->full, sizeof sk->key);
+    sk->have = true;
+}
+
+/* The residual at u, which differs from the guess in coordinate unknown j
+ * (side 0: +h, 1: -h): on sk's kinematics, made from the guess's unless hit. */
+static void coord_diff_residual(trim_ctx *c, structure_kin *sk, bool hit, const double *u, int j, int side,
+                                double r[RC_NQ])
+{
+    rc_state s;
+    unpack_full(c, u, &s);
+    rc_kin *k = &sk->diff[j][side];
+    if (!hit) rc_model_kin_update(c->m, s.q, coord_of[j], &c->base, k);
+    double load[2];
+    rc_model_residual_loads_kin(c->m, &s, k, r, load);
+}
+
 /* Mark unknowns no equation depends on and equations no unknown enters
  * (exact zeros of a central-difference Jacobian at the guess). */
-static void find_structure(trim_ctx *c)
+static void find_structure(trim_ctx *c, structure_kin *sk)
 {
     double J[RC_NQ][NU];
+    bool hit = structure_kin_hit(sk, c->full);
+    if (!hit) sk->have = false;
+    guess_kin(c, sk, hit);
     record_guess(c); /* the base for the differences and the solver's first evaluation */
     for (int j = 0; j < NU; j++) {
         double u[NU], rp[RC_NQ], rm[RC_NQ];
         double h = 1e-6 * fmax(1.0, fabs(c->full[j]));
         memcpy(u, c->full, sizeof u);
         u[j] += h;
-        residual_at(c, u, rp);
+        if (coord_of[j] >= 0) coord_diff_residual(c, sk, hit, u, j, 0, rp);
+        else residual_at(c, u, rp);
         u[j] -= 2 * h;
-        residual_at(c, u, rm);
+        if (coord_of[j] >= 0) coord_diff_residual(c, sk, hit, u, j, 1, rm);
+        else residual_at(c, u, rm);
         for (int i = 0; i < RC_NQ; i++) J[i][j] = rp[i] - rm[i];
     }
     c->nu = c->ne = 0;
@@ -167,13 +221,15 @@ static double max_abs(const gsl_vector *f)
     return mx;
 }
 
-/* The solver and its start vector for n unknowns, kept with the model
- * between solves (gsl_multiroot_fsolver_set initialises all of its state). */
+/* The solver and its start vector for n unknowns and find_structure's
+ * kinematics, kept with the model between solves
+ * (gsl_multiroot_fsolver_set initialises all of the solver's state). */
 typedef struct {
     rc_model_cache base;
     size_t n;
     gsl_multiroot_fsolver *s;
     gsl_vector *u;
+    structure_kin kin;
 } solver_cache;
 
 static void solver_cache_destroy(rc_model_cache *p)
@@ -184,31 +240,39 @@ static void solver_cache_destroy(rc_model_cache *p)
     free(sc);
 }
 
-/* The model's kept solver for n unknowns, or a new one; NULL: no memory. */
-static solver_cache *solver_get(const rc_model *m, size_t n)
+/* The model's kept cache, or a new one; NULL: no memory. */
+static solver_cache *cache_take(const rc_model *m)
 {
     solver_cache *sc = (solver_cache *)rc_model_cache_take(m);
-    if (sc && sc->n == n) return sc;
-    if (sc) solver_cache_destroy(&sc->base);
-    sc = calloc(1, sizeof *sc);
+    if (sc) return sc;
+    sc = malloc(sizeof *sc); /* not calloc: the kinematics are written before read */
     if (!sc) return NULL;
     sc->base.destroy = solver_cache_destroy;
-    sc->n = n;
-    sc->u = gsl_vector_calloc(n);
-    sc->s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
-    if (!sc->u || !sc->s) { solver_cache_destroy(&sc->base); return NULL; }
+    sc->n = 0;
+    sc->s = NULL;
+    sc->u = NULL;
+    sc->kin.have = false;
+    for (int j = 0; j <= U_FORK; j++) sc->kin.diff[j][0].synced = sc->kin.diff[j][1].synced = 0;
     return sc;
 }
 
-/* One solve from the initial guess in c->full. */
-static int solve_from(trim_ctx *c, double tol, int *iters)
+/* sc's solver and start vector for n unknowns, made when they are for
+ * another n; false: no memory. */
+static bool solver_for(solver_cache *sc, size_t n)
 {
-    find_structure(c);
-    if (c->nu != c->ne || c->nu == 0) return GSL_EINVAL;
-    const size_t n = (size_t)c->nu;
+    if (sc->s && sc->u && sc->n == n) return true;
+    gsl_multiroot_fsolver_free(sc->s);
+    gsl_vector_free(sc->u);
+    sc->n = n;
+    sc->u = gsl_vector_calloc(n);
+    sc->s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
+    return sc->u && sc->s;
+}
+
+/* The iterations of a solve of c's n unknowns from c->full with sc's solver. */
+static int iterate(trim_ctx *c, solver_cache *sc, size_t n, double tol, int *iters)
+{
     gsl_multiroot_function fn = { residual, n, c };
-    solver_cache *sc = solver_get(c->m, n);
-    if (!sc) return GSL_ENOMEM;
     gsl_vector *u = sc->u;
     gsl_multiroot_fsolver *s = sc->s;
     for (int i = 0; i < c->nu; i++) gsl_vector_set(u, (size_t)i, c->full[c->unknown[i]]);
@@ -224,8 +288,21 @@ static int solve_from(trim_ctx *c, double tol, int *iters)
     if (ok)
         for (int i = 0; i < c->nu; i++) c->full[c->unknown[i]] = gsl_vector_get(s->x, (size_t)i);
     *iters = it;
-    rc_model_cache_put(c->m, &sc->base);
     return ok ? GSL_SUCCESS : GSL_EMAXITER;
+}
+
+/* One solve from the initial guess in c->full. */
+static int solve_from(trim_ctx *c, double tol, int *iters)
+{
+    solver_cache *sc = cache_take(c->m);
+    if (!sc) return GSL_ENOMEM;
+    find_structure(c, &sc->kin);
+    int status = c->nu != c->ne || c->nu == 0 ? GSL_EINVAL : GSL_SUCCESS;
+    const size_t n = (size_t)c->nu;
+    if (status == GSL_SUCCESS && !solver_for(sc, n)) status = GSL_ENOMEM;
+    if (status == GSL_SUCCESS) status = iterate(c, sc, n, tol, iters);
+    rc_model_cache_put(c->m, &sc->base);
+    return status;
 }
 
 static void sunk_guess(trim_ctx *c, double sink)
