@@ -17,6 +17,20 @@
 
 enum { U_Z, U_PITCH, U_SWINGARM, U_FORK, U_RSPIN, U_FSPIN, U_TORQUE, NU };
 
+/* find_structure's kinematics: at the coordinates key of a guess and at
+ * its 8 coordinate differences, kept with the model (a design's later trims
+ * start from its first trim's coordinates), and at the coordinate
+ * differences of GSL's first Jacobian. */
+typedef struct {
+    bool have;
+    double key[U_FORK + 1];
+    rc_kin base, diff[U_FORK + 1][2];
+    /* the base with one coordinate unknown at fd_x (GSL's difference columns) */
+    bool fd_have[U_FORK + 1];
+    double fd_x[U_FORK + 1];
+    rc_kin fd[U_FORK + 1];
+} structure_kin;
+
 /* Unknowns or equations that are structurally absent (a wheel with zero slip
  * stiffness has no defined spin rate; without longitudinal forces the surge
  * equation is identically zero) are left out, so the solved system is square. */
@@ -32,6 +46,7 @@ typedef struct {
     bool have_sums;         /* sums: the evaluation at sums_u, its residual sums_r */
     double sums_u[NU], sums_r[RC_NQ];
     rc_eval_sums sums;
+    structure_kin *sk;      /* the kept kinematics of the solve's guess */
 } trim_ctx;
 
 /* The coordinate of each unknown; -1: a rate or the torque, which move no body. */
@@ -55,6 +70,18 @@ static void unpack_full(const trim_ctx *c, const double *u, rc_state *s)
 
 static bool same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
+/* sk's slot for the base with coordinate unknown j at x, when the base is
+ * sk's: *hit when it holds them. NULL: another base. */
+static rc_kin *fd_slot(trim_ctx *c, int j, double x, bool *hit)
+{
+    structure_kin *sk = c->sk;
+    if (!sk || !sk->have || sk->base.stamp != c->base.stamp) return NULL;
+    *hit = sk->fd_have[j] && same_bits(sk->fd_x[j], x);
+    sk->fd_have[j] = true;
+    sk->fd_x[j] = x;
+    return &sk->fd[j];
+}
+
 /* The kinematics of the coordinates of u (state s): the base's when u has
  * its coordinates, the base's with one coordinate recomputed when it differs
  * in one, else made again as the new base. The same bits every way. */
@@ -70,8 +97,12 @@ static rc_kin *kin_at(trim_ctx *c, const double *u, const rc_state *s)
         return &c->base;
     }
     if (n == 0) return &c->base;
-    rc_model_kin_update(c->m, s->q, coord_of[moved], &c->base, &c->scratch);
-    return &c->scratch;
+    bool hit = false;
+    rc_kin *k = fd_slot(c, moved, u[moved], &hit);
+    if (hit) return k;
+    if (!k) k = &c->scratch;
+    rc_model_kin_update(c->m, s->q, coord_of[moved], &c->base, k);
+    return k;
 }
 
 /* The unknown in which u differs from sums_u: -1 none, -2 a coordinate, more
@@ -131,15 +162,6 @@ static int residual(const gsl_vector *x, void *params, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
-/* find_structure's kinematics: at the coordinates key of a guess and at
- * its 8 coordinate differences, kept with the model (a design's later trims
- * start from its first trim's coordinates). */
-typedef struct {
-    bool have;
-    double key[U_FORK + 1];
-    rc_kin base, diff[U_FORK + 1][2];
-} structure_kin;
-
 /* Whether sk holds the kinematics of the coordinates of u. */
 static bool structure_kin_hit(const structure_kin *sk, const double *u)
 {
@@ -165,6 +187,7 @@ static void guess_kin(trim_ctx *c, structure_kin *sk, bool hit)
     sk->base = c->base;
     memcpy(sk->key, c->full, sizeof sk->key);
     sk->have = true;
+    memset(sk->fd_have, 0, sizeof sk->fd_have);
 }
 
 /* The residual at u, which differs from the guess in coordinate unknown j
@@ -252,7 +275,8 @@ static solver_cache *cache_take(const rc_model *m)
     sc->s = NULL;
     sc->u = NULL;
     sc->kin.have = false;
-    for (int j = 0; j <= U_FORK; j++) sc->kin.diff[j][0].synced = sc->kin.diff[j][1].synced = 0;
+    for (int j = 0; j <= U_FORK; j++)
+        sc->kin.diff[j][0].synced = sc->kin.diff[j][1].synced = sc->kin.fd[j].synced = 0;
     return sc;
 }
 
@@ -296,11 +320,13 @@ static int solve_from(trim_ctx *c, double tol, int *iters)
 {
     solver_cache *sc = cache_take(c->m);
     if (!sc) return GSL_ENOMEM;
+    c->sk = &sc->kin;
     find_structure(c, &sc->kin);
     int status = c->nu != c->ne || c->nu == 0 ? GSL_EINVAL : GSL_SUCCESS;
     const size_t n = (size_t)c->nu;
     if (status == GSL_SUCCESS && !solver_for(sc, n)) status = GSL_ENOMEM;
     if (status == GSL_SUCCESS) status = iterate(c, sc, n, tol, iters);
+    c->sk = NULL;
     rc_model_cache_put(c->m, &sc->base);
     return status;
 }
