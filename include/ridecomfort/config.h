@@ -31,8 +31,9 @@ RC_API rc_status rc_config_load_mission_log(const char *path, rc_mission *m, rc_
 /// The files a mission is read from: files[0] the mission file (path), then
 /// the CSV speed log it names (`distribution: log`), resolved as
 /// rc_config_load_mission does; for recording their content (sweep shards).
-/// Returns the count (at most max), or -1 when the file cannot be parsed or
-/// max is too small (validate it with rc_config_load_mission for diagnostics).
+/// Returns the count (at most max), -1 when the file cannot be parsed or
+/// max is too small (validate it with rc_config_load_mission for diagnostics),
+/// or -2 when memory ran out.
 RC_API int rc_config_mission_files(const char *path, char (*files)[RC_MISSION_FILE_LEN], int max);
 
 /// Read and validate a report template; mission paths are resolved relative

@@ -36,7 +36,10 @@ static int parse_set(const char *arg, char *origin, size_t no, char *path, size_
     snprintf(origin, no, "--set %s", arg);
     char why[400];
     rc_status st = rc_study_axis_parse(arg, path, np, values, n, why, sizeof why);
-    if (st == RC_ERR_NOMEM) return RC_EXIT_FAIL;
+    if (st == RC_ERR_NOMEM) {
+        fprintf(stderr, "ridecomfort sweep: error: out of memory\n");
+        return RC_EXIT_FAIL;
+    }
     if (st != RC_OK) {
         fprintf(stderr, "ridecomfort sweep: error: %s: %s\n", origin, why);
         return RC_EXIT_INPUT;
@@ -197,7 +200,7 @@ static int describe(const sweep_options *o, const rc_vehicle_source *src, const 
         if (rc_sweep_hash_file(files[k], m->mission_hash[k]) != 0) return -1;
         static char used[2][RC_MISSION_FILE_LEN]; /* the mission file and its speed log */
         int nu = rc_config_mission_files(files[k], used, 2);
-        if (nu < 1) return -1;
+        if (nu < 1) return nu == -2 ? -2 : -1;
         if (nu == 2) {
             snprintf(m->mission_log[k], sizeof m->mission_log[k], "%s", used[1]);
             if (rc_sweep_hash_file(used[1], m->mission_log_hash[k]) != 0) return -1;
@@ -266,7 +269,10 @@ static int check_work(const sweep_options *o, const rc_vehicle_source *src, cons
     rc_diag_list d = { 0 };
     rc_status st = rc_vehicle_source_apply(src, NULL, 0, &v, &d);
     rc_diag_list_clear(&d);
-    if (st != RC_OK) return RC_EXIT_OK; /* loaded and validated before: cannot fail but for memory */
+    if (st != RC_OK) { /* loaded and validated before: cannot fail but for memory */
+        fprintf(stderr, "ridecomfort sweep: error: %s\n", rc_status_str(st));
+        return rc_cli_exit_status(st);
+    }
     rc_analysis_options opt = rc_analysis_defaults();
     opt.grid = so->grid;
     opt.frf_speed = so->frf_speed;
@@ -328,7 +334,7 @@ static int run(sweep_options *o, rc_study_axis *ax)
     char why[300];
     rc_status s = rc_study_create(src, ms, o->n_missions, &so, &st, why, sizeof why);
     if (s != RC_OK) {
-        fprintf(stderr, "ridecomfort sweep: error: %s: %s: %s\n", o->vehicle, rc_status_str(s), why);
+        fprintf(stderr, "ridecomfort sweep: error: %s: %s%s%s\n", o->vehicle, rc_status_str(s), why[0] ? ": " : "", why);
         if (s == RC_ERR_NO_TRIM) trim_hint(o, src, NULL, 0, ms);
         rc = rc_cli_exit_status(s);
         goto done;

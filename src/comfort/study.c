@@ -111,6 +111,12 @@ static void plan_speeds(rc_study *s)
     }
 }
 
+/* Why the base design failed at speed v (nothing to add to out of memory). */
+static void base_failed(char *why, size_t n, double v, rc_status st, const char *message)
+{
+    if (st != RC_ERR_NOMEM) snprintf(why, n, "base design at %g m/s%s%s", v, message[0] ? ": " : "", message);
+}
+
 /* The base's trims and linearisations at every speed, as linear_chain makes them. */
 static rc_status base_chain(rc_study *s, char *why, size_t n)
 {
@@ -119,7 +125,7 @@ static rc_status base_chain(rc_study *s, char *why, size_t n)
     for (int j = 0; j < s->n_speeds && st == RC_OK; j++) {
         rc_trim *t = &s->base_trim[j];
         st = rc_trim_solve_from(m, s->speed[j], j ? &s->base_trim[0].state : NULL, t);
-        if (st != RC_OK) snprintf(why, n, "base design at %g m/s: %s", s->speed[j], t->message);
+        if (st != RC_OK) base_failed(why, n, s->speed[j], st, t->message);
         else rc_linearize(m, t, RC_LINEARIZE_STEP, &s->base_lin[j]);
     }
     rc_model_destroy(m);
@@ -224,7 +230,7 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
     if (st == RC_OK) st = rc_model_create(&s->base, &m);
     if (st == RC_OK) {
         st = rc_trim_solve(m, opt->frf_speed, &t);
-        if (st != RC_OK) snprintf(why, n, "base design at %g m/s: %s", opt->frf_speed, t.message);
+        if (st != RC_OK) base_failed(why, n, opt->frf_speed, st, t.message);
     }
     rc_model_destroy(m);
     if (st == RC_OK) {
@@ -489,6 +495,8 @@ rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const
     if (st != RC_OK) return st;
     if (linear_chain(s, ws, m, damping_only(&s->base, v), res))
         for (int k = 0; k < s->n_missions && st == RC_OK; k++) st = mission_indices(s, ws, k, &res->mission[k]);
+    else if (res->status == RC_ERR_NOMEM)
+        st = RC_ERR_NOMEM; /* the run's failure, not the design's */
     rc_model_destroy(m);
     return st;
 }

@@ -336,6 +336,7 @@ int rc_config_mission_files(const char *path, char (*files)[RC_MISSION_FILE_LEN]
             n = 2;
         }
     }
+    if (L.nomem) n = -2;
     rc_finish_loading(&L, root, path, RC_OK);
     rc_diag_list_clear(&d);
     return n;
