@@ -582,6 +582,9 @@ static void forces(const rc_model *m, const rc_state *s, kin *k, double *Q, doub
     forces_rates(m, s, k, Q, h, fo);
 }
 
+/* The upper triangle summed, the lower one its mirror: each term of M[c][r]
+ * is the one of M[r][c] to the bit (the products commute, and the angle
+ * Jacobians are 0 or +-1, so (I Jb_c) Jb_r is exactly (I Jb_r) Jb_c). */
 static void mass_matrix(const rc_model *m, const kin *k, double *M)
 {
     memset(M, 0, RC_NQ * RC_NQ * sizeof *M);
@@ -589,10 +592,12 @@ static void mass_matrix(const rc_model *m, const kin *k, double *M)
         double J[2][RC_NQ];
         point(k, b, m->com[b], NULL, NULL, J, NULL);
         for (int r = 0; r < RC_NQ; r++)
-            for (int c = 0; c < RC_NQ; c++)
+            for (int c = r; c < RC_NQ; c++)
                 M[r * RC_NQ + c] += m->mass[b] * (J[0][r] * J[0][c] + J[1][r] * J[1][c])
                                   + m->inertia[b] * k->Jb[b][r] * k->Jb[b][c];
     }
+    for (int r = 1; r < RC_NQ; r++)
+        for (int c = 0; c < r; c++) M[r * RC_NQ + c] = M[c * RC_NQ + r];
 }
 
 void rc_model_mass_matrix(const rc_model *m, const double *q, double *M)
@@ -663,7 +668,8 @@ static void first_reader(const rc_model *m, int in, int *hb, int *qs)
         return;
     }
     unsigned mask = m->full_mask[in] | m->moved_mask[in];
-    for (int b = RC_NBODY - 1; b >= 0; b--)
+    /* x and z rates move the velocities only, which no h term reads (kin_rates) */
+    for (int b = RC_NBODY - 1; b >= 0 && in != RC_Q_X && in != RC_Q_Z; b--)
         if (mask >> b & 1) *hb = b;
     if (element_in(m, RC_FRONT, mask)) *qs = ST_SUSP_FRONT;
     else if (element_in(m, RC_REAR, mask)) *qs = ST_SUSP_REAR;
