@@ -68,7 +68,7 @@ test('outdir-fit', find_program('sh'), args : [files('outdir.sh'), ridecomfort_e
 # renderer's set-up and the forced response; analyze of a speed-log mission,
 # every one of the mission loader (and its CSV); analyze --frf of a rig test
 # in CSV, every one; a 2 x 2 sweep, every one (out of memory in the engine is
-# the run's error, not a failed design). .ci/run's alloc step: about 4 CPU-minutes in all
+# the run's error, not a failed design); optimize, every 61st. .ci/run's alloc step: about 4 CPU-minutes in all
 if get_option('alloc_fail')
   alloc_sh = files('alloc/alloc_fail.sh')
   alloc_root = meson.project_source_root()
@@ -86,6 +86,8 @@ if get_option('alloc_fail')
   test('alloc-fail-log', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'log', '1', '1000000'],
     env : ['LOADERS=rc_config_load_mission'], suite : 'alloc-fail', timeout : 1200)
   test('alloc-fail-sweep', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'sweep'],
+    suite : 'alloc-fail', timeout : 1200)
+  test('alloc-fail-optimize', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'optimize', '1', '61'],
     suite : 'alloc-fail', timeout : 1200)
   test('alloc-fail-frf-csv', find_program('sh'), args : [alloc_sh, allocfail_exe, alloc_root, 'frf-csv'],
     suite : 'alloc-fail', timeout : 1200)

@@ -99,7 +99,8 @@ RC_API bool rc_opt_engine_result(const char *name);
 /// Evaluate one design at parameter values x: through c->study when it is
 /// given and every result of p is rc_opt_engine_result, else by rc_analyze. A design whose overrides the
 /// schema rejects gives RC_ERR_INPUT with diagnostics in *diags (may be NULL);
-/// a numerical failure is recorded in e->status and is not an error.
+/// a numerical failure is recorded in e->status and is not an error; out of
+/// memory is (RC_ERR_NOMEM).
 RC_API rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, const double *x, rc_opt_eval *e,
                                  rc_diag_list *diags);
 

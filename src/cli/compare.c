@@ -101,14 +101,15 @@ static int load_inputs(compare_options *o, loaded *ds, rc_mission *ms, rc_thresh
     for (int i = 0; i < o->n_files; i++) {
         rc_diag_list d = { 0 };
         int e;
+        const char *shown = o->names[i] ? o->names[i] : o->files[i]; /* optimize's variant: not its staging path */
         if (i >= o->n_vehicles) {
             ds[i].measured = true;
-            e = rc_cli_load_failed(o->files[i], rc_config_load_rig(o->files[i], &ds[i].test, &d), &d);
+            e = rc_cli_load_failed(shown, rc_config_load_rig(o->files[i], &ds[i].test, &d), &d);
             if (e > bad) bad = e;
             snprintf(ds[i].vehicle.name, sizeof ds[i].vehicle.name, "%s (rig test)", ds[i].test.name);
-        } else if ((e = rc_cli_load_vehicle(o->files[i], &ds[i].vehicle))) {
+        } else if ((e = rc_cli_load_failed(shown, rc_config_load_vehicle(o->files[i], &ds[i].vehicle, &d), &d))) {
             if (e > bad) bad = e;
-        } else if ((e = rc_cli_load_failed(o->files[i], rc_config_flatten(o->files[i], &ds[i].flat, &d), &d)) && e > bad)
+        } else if ((e = rc_cli_load_failed(shown, rc_config_flatten(o->files[i], &ds[i].flat, &d), &d)) && e > bad)
             bad = e;
         rc_diag_list_clear(&d);
     }

@@ -173,7 +173,8 @@ static int parse_vary(const char *text, const rc_vehicle_source *src, rc_opt_par
         rc_vehicle v;
         rc_diag_list d = { 0 };
         rc_status st = rc_vehicle_source_apply(src, &ov, 1, &v, &d);
-        if (st != RC_OK) rc_cli_print_diags(&d);
+        if (st == RC_ERR_NOMEM) fprintf(stderr, "ridecomfort optimize: error: out of memory\n");
+        else if (st != RC_OK) rc_cli_print_diags(&d);
         rc_diag_list_clear(&d);
         if (st != RC_OK) return st == RC_ERR_NOMEM ? RC_EXIT_FAIL : RC_EXIT_INPUT;
     }
@@ -614,8 +615,10 @@ static int write_outputs(const outputs *w, const char *dir)
         if (rc) return rc;
     }
     rc_figure *f = convergence_figure(w->p, w->log);
-    if (!f || rc_figure_write(f, dir, w->o->dpi) != 0) {
-        fprintf(stderr, "ridecomfort: error: cannot write %s/convergence.*\n", dir);
+    if (!f || !rc_figure_ok(f) || rc_figure_write(f, dir, w->o->dpi) != 0) {
+        bool nomem = !f || !rc_figure_ok(f) || rc_out_last_status() == RC_ERR_NOMEM;
+        if (nomem) fprintf(stderr, "ridecomfort: error: out of memory\n");
+        else fprintf(stderr, "ridecomfort: error: cannot write %s/convergence.*\n", w->o->dir); /* not the staging tree */
         rc_figure_destroy(f);
         return RC_EXIT_FAIL;
     }
@@ -708,10 +711,15 @@ static int search(const optimize_options *o, const rc_vehicle_source *src, const
     rc_study_options so = rc_study_defaults();
     so.frf_speed = o->speed;
     char why[300];
-    if (rc_study_create(src, ms, o->n_missions, &so, &study, why, sizeof why) == RC_OK &&
-        rc_study_workspace_create(study, &ws) == RC_OK) {
+    rc_status se = rc_study_create(src, ms, o->n_missions, &so, &study, why, sizeof why);
+    if (se == RC_OK) se = rc_study_workspace_create(study, &ws);
+    if (se == RC_OK) {
         ctx.study = study;
         ctx.ws = ws;
+    } else if (se == RC_ERR_NOMEM) { /* any other failure: every design by a full analysis */
+        rc_study_destroy(study);
+        fprintf(stderr, "ridecomfort: error: %s\n", rc_status_str(se));
+        return RC_EXIT_FAIL;
     }
     rc_cli_info("designs evaluated by %s", ctx.study && rc_opt_engine_result(p->objective) ? "the sweep engine (if every "
                 "constraint's result is one of it)" : "a full analysis");

@@ -178,7 +178,7 @@ rc_status rc_opt_evaluate(const rc_opt_context *c, const rc_opt_problem *p, cons
     if (st != RC_OK) return st;
     /* RC_ERR_INPUT here: the design lacks a named result (a mode gone overdamped) */
     e->status = engine_serves(c, p) ? engine_results(c, p, &v, e) : design_results(c, p, &v, e);
-    return RC_OK;
+    return e->status == RC_ERR_NOMEM ? RC_ERR_NOMEM : RC_OK; /* the run's failure, not the design's */
 }
 
 /* ---- the search ---- */

@@ -20,7 +20,8 @@
 #   speed-log mission), report (also the template and the report), animate
 #   (the four oscillating modes and the bump response, 8 frames at 160x90), compare (two
 #   vehicles, the thresholds file), sweep (2 x 2 designs, stiffness and damping,
-#   so trims, linearisations and FRFs in the engine), frf (analyze of a rig test: the rig schema
+#   so trims, linearisations and FRFs in the engine), optimize (two parameters,
+#   30 designs through the engine, the convergence figure and the compare sheet), frf (analyze of a rig test: the rig schema
 #   and its UFF file) or frf-csv (a rig test whose FRFs are a CSV file: the
 #   reference scooter's frf.csv written by analyze, as tests/rig/check_rig.py does)
 set -u
@@ -42,6 +43,8 @@ run() {
         --thresholds "$src/vehicles/thresholds.yaml" --date 2026-01-01 -q -o "$tmp/out" ;;
     sweep) $vg "$rc" sweep "$v" --set suspension.front.stiffness=16000,18000 --set suspension.rear.damping=900,1350 \
         --mission "$m" --jobs 1 -q -o "$tmp/out" ;;
+    optimize) $vg "$rc" optimize "$v" --vary suspension.front.damping=300:1200 --vary suspension.rear.stiffness=12000:20000 \
+        --minimize I0@urban --mission "$m" --max-evaluations 30 --date 2026-01-01 -q -o "$tmp/out" ;;
     frf) $vg "$rc" analyze --frf "$src/vehicles/rig/scooter150-rig.yaml" --mission "$m" -o "$tmp/out" ;;
     frf-csv) $vg "$rc" analyze --frf "$tmp/rig.yaml" --mission "$m" -o "$tmp/out" ;;
     *) echo "unknown command $cmd"; exit 1 ;;
