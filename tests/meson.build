@@ -26,23 +26,17 @@ foreach t : ['study', 'model', 'modes', 'config', 'mutations', 'weighting', 'roa
   test(t, exe, suite : 'unit', timeout : 120)
 endforeach
 
-# the FRF grid's code paths (portable, AVX2 + FMA, AVX-512) bit for bit:
-# private to the model's static library, linked here
-exe = executable('test_frf_paths', 'test_frf_paths.c',
-  c_args : test_args,
-  link_with : [model_lib],
-  dependencies : [ridecomfort_dep, m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep],
-  include_directories : [pub_inc, include_directories('../src/model')])
-test('frf-paths', exe, suite : 'unit', timeout : 120)
-
-# the interleaved eigen-decompositions and FRF set-up give one problem's bits:
-# private to the model's static library, linked here
-exe = executable('test_eigen_batch', 'test_eigen_batch.c',
-  c_args : test_args,
-  link_with : [model_lib],
-  dependencies : [ridecomfort_dep, m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep],
-  include_directories : [pub_inc, include_directories('../src/model')])
-test('eigen-batch', exe, suite : 'unit', timeout : 120)
+# tests of code private to the model's static library, linked here: the FRF
+# grid's code paths (portable, AVX2 + FMA, AVX-512) bit for bit; the
+# interleaved eigen-decompositions and FRF set-up give one problem's bits
+foreach t : [['frf-paths', 'test_frf_paths'], ['eigen-batch', 'test_eigen_batch']]
+  exe = executable(t[1], t[1] + '.c',
+    c_args : test_args,
+    link_with : [model_lib],
+    dependencies : [ridecomfort_dep, m_dep, lapacke_dep, openblas_dep, gsl_dep, fftw_dep],
+    include_directories : [pub_inc, include_directories('../src/model')])
+  test(t[0], exe, suite : 'unit', timeout : 120)
+endforeach
 
 test('cli', find_program('sh'), args : [files('cli.sh'), ridecomfort_exe, meson.project_source_root()],
   suite : 'cli', timeout : 600)
