@@ -37,17 +37,19 @@ done
 grep -qi nan "$tmp/j1/sweep.csv" "$tmp/j1/sweep.json" && { echo "FAIL: NaN in the sweep files"; fail=1; }
 
 # a row equals `analyze` of the same design (written as a variant file) to every printed digit
-printf 'extends: %s\nsuspension:\n  front: {damping: 625}\n  rear: {damping: 1350}\n' "$veh" > "$tmp/variant.yaml"
-run "analyze variant" "$rc" analyze "$tmp/variant.yaml" $missions -o "$tmp/analyze"
-python3 - "$tmp/j1/sweep.csv" "$tmp/analyze" <<'PY' || fail=1
+row_is_analyze() { # sweep.csv, key, value, key, value (front and rear suspension)
+    printf 'extends: %s\nsuspension:\n  front: {%s: %s}\n  rear: {%s: %s}\n' "$veh" "$2" "$3" "$4" "$5" > "$tmp/variant.yaml"
+    rm -rf "$tmp/analyze"
+    run "analyze variant" "$rc" analyze "$tmp/variant.yaml" $missions -o "$tmp/analyze"
+    python3 - "$1" "$tmp/analyze" "suspension.front.$2" "$3" "suspension.rear.$4" "$5" <<'PY' || fail=1
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 def differ(a, b):
     # the same 10 printed digits, or a difference in the last one: the mission
-    # weights of a sweep are a Taylor series in the wheelbase (remainder < 6e-11
+    # weights of a sweep are a Taylor series in the wheelbase (remainder < 3e-11
     # relative, mission.h) where analyze computes them at the wheelbase itself
     return abs(float(a) - float(b)) > 3e-10 * abs(float(b))
-row = [r for r in rows if r["suspension.front.damping [N s/m]"] == "625" and r["suspension.rear.damping [N s/m]"] == "1350"][0]
+row = [r for r in rows if [r[k] for k in r if k.split(" ")[0] in (sys.argv[3], sys.argv[5])] == [sys.argv[4], sys.argv[6]]][0]
 bad = 0
 for ind in csv.DictReader(open(sys.argv[2] + "/indices.csv")):
     m = ind["mission"]
@@ -65,6 +67,13 @@ for md in csv.DictReader(open(sys.argv[2] + "/modes.csv")):
                 print("FAIL: %s%s: sweep %s, analyze %s" % (k, a, row[k + a], md[b])); bad = 1
 sys.exit(bad)
 PY
+}
+row_is_analyze "$tmp/j1/sweep.csv" damping 625 damping 1350
+# a design that needs new trims, whose wheelbase is 11-16 mm shorter than the
+# base's: its mission weights from the series (2 pi f_max |dp| / v_min <= 0.4)
+run "sweep stiffness" "$rc" sweep "$veh" --set suspension.front.stiffness=8000,17650 --set suspension.rear.stiffness=30000 \
+    $missions -o "$tmp/stiff" --jobs 1
+row_is_analyze "$tmp/stiff/sweep.csv" stiffness 8000 stiffness 30000
 
 # three parameters (small multiples), a list and a geometry key (through the schema walk)
 three="--set suspension.front.stiffness=14000:20000:3 --set suspension.rear.damping=1000,1500 --set geometry.swingarm_pivot[1]=0.43:0.47:3"

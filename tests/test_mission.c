@@ -102,6 +102,23 @@ static void test_weights_vs_direct(void)
         double worst = 0;
         for (int i = 0; i < g.n; i++) worst = fmax(worst, cabs(w3[i] - w2[i]) / fmax(wa2[i], 1e-300));
         CHECK(worst < 1e-9, "%s: wheelbase series error %g", files[k], worst);
+        /* and inside the series' range (2 pi f_max |dp| / v_min = 0.50 at
+         * dp = 0.02, f_max = 20 Hz, v_min = 5 m/s), without recomputing: the
+         * series' remainder is 0.5^12/12! = 5e-12 of wa (mission.h); the
+         * quadratures at 1.30 and 1.32 differ by up to 1.7e-10 of wa (their
+         * panels follow the wheelbase), hence the 1e-9 of the check above
+         * (a 4-term series fails it by 1e-7) */
+        rc_mission_weights *mw4;
+        double wa4[401];
+        double complex w4[401];
+        CHECK(rc_mission_weights_covers(mw, 1.32), "%s: the series covers dp = 0.02", files[k]);
+        rc_mission_weights_create(&m, g, 1.32, &mw4);
+        rc_mission_weights_eval(mw4, 1.32, wa4, w4);
+        rc_mission_weights_eval(mw, 1.32, wa, w3);
+        worst = 0;
+        for (int i = 0; i < g.n; i++) worst = fmax(worst, cabs(w3[i] - w4[i]) / fmax(wa4[i], 1e-300));
+        CHECK(worst < 1e-9, "%s: wheelbase series error %g at dp = 0.02", files[k], worst);
+        rc_mission_weights_destroy(mw4);
         rc_mission_weights_destroy(mw);
         rc_mission_weights_destroy(mw2);
     }

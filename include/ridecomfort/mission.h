@@ -105,7 +105,7 @@ typedef struct rc_mission_weights rc_mission_weights;
 
 /// The weights w_a, w_r, w_i of paper eq. 25-27 on a grid, for wheelbases
 /// near `wheelbase`: moments of a Taylor series in the wheelbase, so a sweep
-/// does not redo the speed quadrature (series remainder < 6e-11 relative;
+/// does not redo the speed quadrature (series remainder < 3e-11 relative;
 /// beyond its range the moments are recomputed at the new wheelbase).
 /// Errors: RC_ERR_NOMEM.
 RC_API rc_status rc_mission_weights_create(const rc_mission *m, rc_grid grid, double wheelbase,

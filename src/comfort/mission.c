@@ -25,8 +25,8 @@ static inline double complex complex_of(double re, double im)
 
 #define GL_ORDER RC_SPEED_GL_ORDER
 #define GRADING_LEVELS 12
-#define TAYLOR_TERMS 9      /* moments j = 0..8: remainder x^9/9! < 6e-11 for x <= 0.3 */
-#define TAYLOR_RANGE 0.3    /* max  2 pi f_max |dp| / vmin  before recomputing */
+#define TAYLOR_TERMS 12     /* moments j = 0..11: remainder x^12/12! < 3e-11 for x <= 0.7 */
+#define TAYLOR_RANGE 0.7    /* max  2 pi f_max |dp| / vmin  before recomputing */
 
 rc_mission rc_mission_defaults(void)
 {
@@ -315,10 +315,12 @@ typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
 #define SHUF(a, b, i, j, k, l) __builtin_shuffle(a, b, (v4i){ i, j, k, l })
 #endif
 
-/* The sums of terms 0-3 and 4-7 (re, im) side by side, terms 8 alone. */
+/* The sums of terms 4g..4g+3 (re, im) side by side in r[g], i[g]. */
+enum { TAYLOR_GROUPS = TAYLOR_TERMS / 4 };
+_Static_assert(TAYLOR_TERMS % 4 == 0, "the sums are laid out in groups of four terms");
+
 typedef struct {
-    v4d r0, r1, i0, i1;
-    double r8, i8;
+    v4d r[TAYLOR_GROUPS], i[TAYLOR_GROUPS];
 } moment_sums;
 
 /* *s + lane 0 of x[0..3] as a vector, then + lane 1, 2, 3: each of the
@@ -344,38 +346,28 @@ static inline void terms4(moment_sums *S, const double *er0, const double *ei0, 
         R[t] = R[t - 1] * c - J[t - 1] * D;
         J[t] = R[t - 1] * D + J[t - 1] * c;
     }
-    add_lanes(&S->r0, &R[0]);
-    add_lanes(&S->r1, &R[4]);
-    add_lanes(&S->i0, &J[0]);
-    add_lanes(&S->i1, &J[4]);
-    for (int q = 0; q < 4; q++) {
-        S->r8 += R[8][q];
-        S->i8 += J[8][q];
+    for (int g = 0; g < TAYLOR_GROUPS; g++) {
+        add_lanes(&S->r[g], &R[4 * g]);
+        add_lanes(&S->i[g], &J[4 * g]);
     }
 }
 
 static void sums_load(moment_sums *S, const double *M)
 {
-    for (int t = 0; t < 4; t++) {
-        S->r0[t] = M[2 * t];
-        S->r1[t] = M[2 * t + 8];
-        S->i0[t] = M[2 * t + 1];
-        S->i1[t] = M[2 * t + 9];
-    }
-    S->r8 = M[16];
-    S->i8 = M[17];
+    for (int g = 0; g < TAYLOR_GROUPS; g++)
+        for (int t = 0; t < 4; t++) {
+            S->r[g][t] = M[2 * (4 * g + t)];
+            S->i[g][t] = M[2 * (4 * g + t) + 1];
+        }
 }
 
 static void sums_store(const moment_sums *S, double *M)
 {
-    for (int t = 0; t < 4; t++) {
-        M[2 * t] = S->r0[t];
-        M[2 * t + 8] = S->r1[t];
-        M[2 * t + 1] = S->i0[t];
-        M[2 * t + 9] = S->i1[t];
-    }
-    M[16] = S->r8;
-    M[17] = S->i8;
+    for (int g = 0; g < TAYLOR_GROUPS; g++)
+        for (int t = 0; t < 4; t++) {
+            M[2 * (4 * g + t)] = S->r[g][t];
+            M[2 * (4 * g + t) + 1] = S->i[g][t];
+        }
 }
 #endif
 
@@ -387,7 +379,6 @@ static void accumulate(int n, const double *er, const double *ei, const double *
 {
     int k = 0;
 #if defined(__GNUC__)
-    _Static_assert(TAYLOR_TERMS == 9, "the sums are laid out for 9 terms");
     moment_sums S;
     sums_load(&S, M);
     for (; k + 4 <= n; k += 4) terms4(&S, er, ei, di, k);
