@@ -127,6 +127,14 @@ int main(void)
     check_error("geometry.swingarm_pivot", 1, "found a sequence");
     check_error("geometry.swingarm_pivot[2]", 1, "geometry.swingarm_pivot: expected an index from 0 to 1, found [2]");
     check_error("geometry.wheelbase[0]", 1, "geometry.wheelbase: expected a sequence to index with [0], found a scalar");
+    /* an index into a key the file leaves out (the reference scooter has a
+     * linear rear spring, no curve), and into a key the schema does not know */
+    check_error("suspension.rear.curve[2][1]", 1900,
+                "suspension.rear.curve: expected a sequence to index with [2], found no 'curve' in the vehicle");
+    check_error("bodies.rider.position[0]", 1, "bodies.rider.position: expected one of mass, center_of_mass, "
+                "pitch_inertia, found unknown key 'position'");
+    check_error("bodies.rider.center_of_mas[0]", 1,
+                "bodies.rider.center_of_mas: expected a known key (did you mean 'center_of_mass'?)");
     check_error("geometry.wheelbase.x", 1, "geometry.wheelbase: expected a mapping with key 'x', found a scalar");
     check_error("suspension..front", 1, "expected a key path like");
     check_error("suspension.front.damping[", 1, "expected a key path like");

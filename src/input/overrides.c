@@ -176,8 +176,39 @@ static rc_node *child_key(rc_loader *L, rc_node *m, const segment *s, bool last,
     return v;
 }
 
+/* An absent key `path` (the last segment s, in map m) that the override
+ * indexes with [index]: the schema's verdict when it does not know the key
+ * (its did-you-mean), else that the vehicle leaves the key out. */
+static void absent_indexed(rc_loader *L, rc_node *root, const char *vpath, rc_node *m, const segment *s, int index,
+                           const rc_override *ov, const rc_node *at, const char *path)
+{
+    rc_node *k = new_node(RC_N_SCALAR, s->key, ov), *v = new_node(RC_N_SCALAR, "0", ov);
+    if (!k || !v || !map_append(m, k, v)) {
+        rc_node_free(k);
+        rc_node_free(v);
+        rc_nomem(L);
+        return;
+    }
+    rc_diag_list d = { 0 };
+    rc_loader W = { .diags = &d };
+    memcpy(W.extends, L->extends, sizeof W.extends);
+    rc_vehicle veh;
+    rc_vehicle_walk(&W, root, vpath, &veh);
+    char unknown[100];
+    snprintf(unknown, sizeof unknown, "found unknown key '%s'", s->key);
+    const char *verdict = NULL;
+    for (size_t i = 0; i < d.n && !verdict; i++)
+        if (strstr(d.items[i].message, unknown)) verdict = d.items[i].message;
+    if (W.nomem) rc_nomem(L);
+    else if (verdict) rc_err(L, at, "%s", verdict);
+    else
+        rc_err(L, at, "%s: expected a sequence to index with [%d], found no '%s' in the vehicle (its files leave it "
+               "out: write it there to vary one of its entries)", path, index, s->key);
+    rc_diag_list_clear(&d);
+}
+
 /* Write one override into the tree; the node it set, or NULL after an error. */
-static rc_node *apply_one(rc_loader *L, rc_node *root, const rc_override *ov)
+static rc_node *apply_one(rc_loader *L, rc_node *root, const char *vpath, const rc_override *ov)
 {
     rc_node at = { .file = ov->origin ? ov->origin : "override", .line = ov->line, .col = ov->col };
     segment seg[16];
@@ -200,6 +231,10 @@ static rc_node *apply_one(rc_loader *L, rc_node *root, const rc_override *ov)
             }
             size_t l = strlen(done);
             snprintf(done + l, sizeof done - l, "%s%s", l ? "." : "", s->key);
+            if (!last && !seg[i + 1].key[0] && rc_map_find(n, s->key) < 0) {
+                absent_indexed(L, root, vpath, n, s, seg[i + 1].index, ov, &at, done);
+                return NULL;
+            }
             n = child_key(L, n, s, last, ov, done);
             if (!n) return NULL;
         } else {
@@ -246,7 +281,7 @@ rc_status rc_vehicle_source_apply(const rc_vehicle_source *s, const rc_override 
     rc_node *set[64];
     int n_set = 0;
     for (int i = 0; i < n; i++) {
-        rc_node *leaf = apply_one(&L, root, &ov[i]);
+        rc_node *leaf = apply_one(&L, root, s->path, &ov[i]);
         if (leaf && n_set < 64) set[n_set++] = leaf;
     }
     if (!L.errors) rc_vehicle_walk(&L, root, s->path, v);
@@ -331,7 +366,7 @@ bool rc_vehicle_source_unit(const rc_vehicle_source *s, const char *path, char *
     memcpy(L.extends, s->extends, sizeof L.extends);
     rc_node *root = rc_node_copy(s->root);
     rc_override ov = { path, 1, NULL, 0, 0 };
-    rc_node *added = root ? apply_one(&L, root, &ov) : NULL;
+    rc_node *added = root ? apply_one(&L, root, s->path, &ov) : NULL;
     bool ok = false;
     if (added) {
         rc_vehicle v;
