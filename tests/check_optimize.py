@@ -149,6 +149,7 @@ base = [vehicle, "--mission", urban, "-o"]
 cases = [
     (["--vary", "suspension.rear.dampng=300:1500", "--minimize", "I0"], "did you mean 'damping'"),
     (["--vary", "suspension.rear.damping=1500:300", "--minimize", "I0"], "expected finite bounds LO < HI"),
+    (["--vary", "suspension.rear.damping=0x10:1500", "--minimize", "I0"], "expected finite bounds LO < HI, found '0x10:1500'"),
     (["--vary", "suspension.rear.damping", "--minimize", "I0"], "expected PATH=LO:HI"),
     (["--vary", "suspension.rear.damping=-5:300", "--minimize", "I0"], "non-negative"),
     (["--vary", "suspension.rear.damping=300:1500", "--minimize", "I9"], "expected a result"),

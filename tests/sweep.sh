@@ -138,7 +138,11 @@ bad "name: expected a numeric key of the vehicle schema" $S --set name=1,2
 bad "suspension.front: expected a numeric key of the vehicle schema, found a mapping" $S --set suspension.front=1,2
 bad "geometry.swingarm_pivot: expected an index from 0 to 1, found [2]" $S --set "geometry.swingarm_pivot[2]=1,2"
 bad "expected a range LO:HI:N, found '500:1000'" $S --set suspension.front.damping=500:1000
-bad "expected a finite number, found 'x'" $S --set suspension.front.damping=500:x:3
+bad "expected a finite decimal number, found 'x'" $S --set suspension.front.damping=500:x:3
+bad "expected a finite decimal number, found '0x10'" $S --set suspension.front.damping=0x10,500
+bad "expected a finite decimal number, found ' 5'" $S --set "suspension.front.damping= 5,500"
+bad "suspension.rear.curve: expected a sequence to index with [2], found no 'curve' in the vehicle" \
+    $S --set "suspension.rear.curve[2][1]=900,1000"
 bad "expected PATH=LO:HI:N or PATH=v1,v2,..." $S --set suspension.front.damping
 bad "expected distinct values" $S --set suspension.front.damping=500,500
 bad "expected a non-negative number (damping coefficient in N s/m), found -100" $S --set suspension.front.damping=-100:100:3

@@ -139,9 +139,12 @@ static int parse(int argc, char **argv, optimize_options *o)
 
 /* ---- option values ---- */
 
+/* A finite number in the vehicle files' decimal notation (no hexadecimal,
+ * no spaces, no inf or nan). */
 static int strict_number(const char *s, double *out)
 {
     char *end;
+    if (s[strspn(s, "0123456789+-.eE")]) return -1;
     errno = 0;
     double v = strtod(s, &end);
     if (end == s || *end || errno || !isfinite(v)) return -1;

@@ -9,18 +9,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A finite number of t[0..len); false with why. */
+/* A finite number of t[0..len) in the vehicle files' decimal notation (no
+ * hexadecimal, no spaces, no inf or nan); false with why. */
 static bool spec_number(const char *t, size_t len, double *x, char *why, size_t nwhy)
 {
     char buf[64], *end;
-    if (len > 0 && len < sizeof buf) {
+    if (len > 0 && len < sizeof buf && strspn(t, "0123456789+-.eE") >= len) {
         memcpy(buf, t, len);
         buf[len] = 0;
         errno = 0;
         *x = strtod(buf, &end);
         if (!*end && !errno && isfinite(*x)) return true;
     }
-    snprintf(why, nwhy, "expected a finite number, found '%.*s'", (int)len, t);
+    snprintf(why, nwhy, "expected a finite decimal number, found '%.*s'", (int)len, t);
     return false;
 }
 
