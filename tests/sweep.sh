@@ -23,13 +23,17 @@ same() { # description, dir, dir
     diff -r "$2" "$3" >"$tmp/diff" 2>&1 || { echo "FAIL: $1: $2 and $3 differ"; head -n 5 "$tmp/diff"; fail=1; }
 }
 
-# two parameters: jobs 1 and 2, and three shards merged in any order, give the same bytes
-run "sweep --jobs 1" "$rc" sweep "$veh" $two $missions -o "$tmp/j1" --jobs 1
-run "sweep --jobs 2" "$rc" sweep "$veh" $two $missions -o "$tmp/j2" --jobs 2
-same "jobs 1 vs 2" "$tmp/j1" "$tmp/j2"
-for k in 1 2 3; do run "shard $k/3" "$rc" sweep "$veh" $two $missions -o "$tmp/sh$k" --shard $k/3 --jobs 1; done
-run "merge" "$rc" merge "$tmp/sh3" "$tmp/sh1" "$tmp/sh2" -o "$tmp/merged"
-same "3 shards merged vs whole" "$tmp/j1" "$tmp/merged"
+split_same() { # name, output dir, sweep arguments: --jobs 1 and 2, and three shards merged in any order, give the same bytes
+    name=$1; out=$2; shift 2
+    run "$name --jobs 1" "$rc" sweep "$veh" "$@" -o "$out" --jobs 1
+    run "$name --jobs 2" "$rc" sweep "$veh" "$@" -o "$out.j2" --jobs 2
+    same "$name, jobs 1 vs 2" "$out" "$out.j2"
+    for k in 1 2 3; do run "$name shard $k/3" "$rc" sweep "$veh" "$@" -o "$out.sh$k" --shard $k/3 --jobs 1; done
+    run "$name merge" "$rc" merge "$out.sh3" "$out.sh1" "$out.sh2" -o "$out.merged"
+    same "$name, 3 shards merged vs whole" "$out" "$out.merged"
+}
+
+split_same "two parameters" "$tmp/j1" $two $missions
 for f in sweep.csv sweep.json figures/sweep-I0-main-road.pdf figures/sweep-I0-urban.png figures/sweep-I0-uniform.csv; do
     [ -s "$tmp/j1/$f" ] || { echo "FAIL: $f missing"; fail=1; }
 done
@@ -37,18 +41,21 @@ done
 grep -qi nan "$tmp/j1/sweep.csv" "$tmp/j1/sweep.json" && { echo "FAIL: NaN in the sweep files"; fail=1; }
 
 # a row equals `analyze` of the same design (written as a variant file) to every printed digit
-row_is_analyze() { # sweep.csv, key, value, key, value (front and rear suspension)
-    printf 'extends: %s\nsuspension:\n  front: {%s: %s}\n  rear: {%s: %s}\n' "$veh" "$2" "$3" "$4" "$5" > "$tmp/variant.yaml"
+row_is_analyze() { # sweep.csv, the variant's keys (YAML), path, value, path, value
+    printf 'extends: %s\n%b\n' "$veh" "$2" > "$tmp/variant.yaml"
     rm -rf "$tmp/analyze"
     run "analyze variant" "$rc" analyze "$tmp/variant.yaml" $missions -o "$tmp/analyze"
-    python3 - "$1" "$tmp/analyze" "suspension.front.$2" "$3" "suspension.rear.$4" "$5" <<'PY' || fail=1
-import csv, sys
+    python3 - "$1" "$tmp/analyze" "$3" "$4" "$5" "$6" <<'PY' || fail=1
+import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 def differ(a, b):
-    # the same 10 printed digits, or a difference in the last one: the mission
-    # weights of a sweep are a Taylor series in the wheelbase (remainder < 3e-11
-    # relative, mission.h) where analyze computes them at the wheelbase itself
-    return abs(float(a) - float(b)) > 3e-10 * abs(float(b))
+    # the same 10 printed digits, or a difference of one in the last one: the
+    # mission weights of a sweep are a Taylor series in the wheelbase (remainder
+    # < 3e-11 of w_a, mission.h) on the speed nodes of the series' wheelbase,
+    # where analyze computes them on the nodes of the wheelbase itself
+    x, y = float(a), float(b)
+    unit = 10 ** (math.floor(math.log10(abs(y))) - 9) if y else 1e-300
+    return abs(x - y) > 1.001 * unit
 row = [r for r in rows if [r[k] for k in r if k.split(" ")[0] in (sys.argv[3], sys.argv[5])] == [sys.argv[4], sys.argv[6]]][0]
 bad = 0
 for ind in csv.DictReader(open(sys.argv[2] + "/indices.csv")):
@@ -68,12 +75,23 @@ for md in csv.DictReader(open(sys.argv[2] + "/modes.csv")):
 sys.exit(bad)
 PY
 }
-row_is_analyze "$tmp/j1/sweep.csv" damping 625 damping 1350
+row_is_analyze "$tmp/j1/sweep.csv" "suspension:\n  front: {damping: 625}\n  rear: {damping: 1350}" \
+    suspension.front.damping 625 suspension.rear.damping 1350
 # a design that needs new trims, whose wheelbase is 11-16 mm shorter than the
 # base's: its mission weights from the series (2 pi f_max |dp| / v_min <= 0.4)
 run "sweep stiffness" "$rc" sweep "$veh" --set suspension.front.stiffness=8000,17650 --set suspension.rear.stiffness=30000 \
     $missions -o "$tmp/stiff" --jobs 1
-row_is_analyze "$tmp/stiff/sweep.csv" stiffness 8000 stiffness 30000
+row_is_analyze "$tmp/stiff/sweep.csv" "suspension:\n  front: {stiffness: 8000}\n  rear: {stiffness: 30000}" \
+    suspension.front.stiffness 8000 suspension.rear.stiffness 30000
+# wheelbases beyond the reach of the base's series (1.30 m +- 28 mm): series
+# about the wheelbases of a lattice, made by the first design that needs one;
+# every file the same for any --jobs and for shards merged
+split_same "wheelbases" "$tmp/wb1" --set geometry.wheelbase=1.15,1.21,1.26,1.39,1.45 --set suspension.rear.damping=900,1350 \
+    $missions
+for p in 1.15 1.45; do
+    row_is_analyze "$tmp/wb1/sweep.csv" "geometry: {wheelbase: $p}\nsuspension:\n  rear: {damping: 1350}" \
+        geometry.wheelbase $p suspension.rear.damping 1350
+done
 
 # three parameters (small multiples), a list and a geometry key (through the schema walk)
 three="--set suspension.front.stiffness=14000:20000:3 --set suspension.rear.damping=1000,1500 --set geometry.swingarm_pivot[1]=0.43:0.47:3"
@@ -164,12 +182,12 @@ run "allow-large" "$rc" sweep "$veh" --mission "$ms/urban.yaml" -o "$tmp/large" 
 # a bad vehicle file: its file:line:col
 bad "$src/tests/data/bad/" "$rc" sweep "$(ls "$src"/tests/data/bad/*.yaml | head -n 1)" --set suspension.front.damping=1,2 -o "$tmp/bad"
 M="$rc merge -o $tmp/bad"
-bad "missing shard 2 of 3" $M "$tmp/sh1" "$tmp/sh3"
-bad "expected each shard once, found shard 1 again" $M "$tmp/sh1" "$tmp/sh1" "$tmp/sh2" "$tmp/sh3"
+bad "missing shard 2 of 3" $M "$tmp/j1.sh1" "$tmp/j1.sh3"
+bad "expected each shard once, found shard 1 again" $M "$tmp/j1.sh1" "$tmp/j1.sh1" "$tmp/j1.sh2" "$tmp/j1.sh3"
 bad "found no shard.json" $M "$tmp/j1"
 run "foreign shard" "$rc" sweep "$veh" --set suspension.front.damping=500:1000:5 --set suspension.rear.damping=900,1350,1801 \
     $missions -o "$tmp/foreign" --shard 2/3
-bad "expected a shard of the same sweep as" $M "$tmp/sh1" "$tmp/foreign" "$tmp/sh3"
+bad "expected a shard of the same sweep as" $M "$tmp/j1.sh1" "$tmp/foreign" "$tmp/j1.sh3"
 # a mission's CSV speed log is an input too: shards computed with another log (same mission
 # file, one speed changed) are refused, shards with the same log merge
 mkdir -p "$tmp/logA" "$tmp/logB"
@@ -183,10 +201,10 @@ run "log shard 2/2, other log" "$rc" sweep "$veh" $L --mission "$tmp/logB/log.ya
 grep -q '"speed_log_fnv1a64"' "$tmp/logsh1/shard.json" || { echo "FAIL: shard.json does not record the speed log's hash"; fail=1; }
 run "merge, same speed log" "$rc" merge "$tmp/logsh1" "$tmp/logsh2" -o "$tmp/logm"
 bad "expected a shard of the same sweep as" $M "$tmp/logsh1" "$tmp/logsh2b"
-cp -r "$tmp/sh2" "$tmp/cut" && head -n 3 "$tmp/sh2/sweep.csv" > "$tmp/cut/sweep.csv"
-bad "(an incomplete shard)" $M "$tmp/sh1" "$tmp/cut" "$tmp/sh3"
-cp -r "$tmp/sh2" "$tmp/trunc" && head -c -20 "$tmp/sh2/sweep.csv" > "$tmp/trunc/sweep.csv"
-bad "an incomplete or edited shard" $M "$tmp/sh1" "$tmp/trunc" "$tmp/sh3"
+cp -r "$tmp/j1.sh2" "$tmp/cut" && head -n 3 "$tmp/j1.sh2/sweep.csv" > "$tmp/cut/sweep.csv"
+bad "(an incomplete shard)" $M "$tmp/j1.sh1" "$tmp/cut" "$tmp/j1.sh3"
+cp -r "$tmp/j1.sh2" "$tmp/trunc" && head -c -20 "$tmp/j1.sh2/sweep.csv" > "$tmp/trunc/sweep.csv"
+bad "an incomplete or edited shard" $M "$tmp/j1.sh1" "$tmp/trunc" "$tmp/j1.sh3"
 
 [ $fail -eq 0 ] && echo "sweep: all checks passed"
 exit $fail

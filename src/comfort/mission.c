@@ -723,6 +723,12 @@ void rc_mission_weights_destroy(rc_mission_weights *mw)
     free(mw);
 }
 
+double rc_mission_weights_reach(const rc_mission_weights *mw)
+{
+    double fmax = (mw->grid.n - 1) * mw->grid.df;
+    return TAYLOR_RANGE * mw->m.speed.vmin / (2 * M_PI * fmax);
+}
+
 bool rc_mission_weights_covers(const rc_mission_weights *mw, double p)
 {
     double fmax = (mw->grid.n - 1) * mw->grid.df;

@@ -29,4 +29,8 @@ rc_status rc_mission_weights_fill_all(rc_mission_weights *const *mw, int n, int 
  * at once while nothing else changes mw. Errors: RC_ERR_NOMEM. */
 rc_status rc_mission_weights_exact(const rc_mission_weights *mw, double p, double *wa, double _Complex *w);
 
+/* How far (m) from its own wheelbase rc_mission_weights_covers the series:
+ * 2 pi f_max |dp| / v_min up to the series' range. */
+double rc_mission_weights_reach(const rc_mission_weights *mw);
+
 #endif

@@ -24,6 +24,11 @@
 
 enum { N_OUT = 4 };   /* saddle x, saddle z, front tyre load, rear tyre load */
 
+/* The lattice of mission series: h is LATTICE_STEP times the smallest reach
+ * of a base series (each then covers the h / 2 about its wheelbase). */
+enum { LATTICE_HALF = 32 };
+#define LATTICE_STEP 1.5
+
 struct rc_study {
     const rc_vehicle_source *src;
     rc_vehicle base;
@@ -41,6 +46,9 @@ struct rc_study {
     rc_linear base_lin[RC_STUDY_MAX_MISSIONS + 1]; /* and its linearisations */
     double *wa0;                /* n_missions × n_f: the weights at the base's mission wheelbases */
     double complex *w0;         /* n_missions × n_f */
+    /* series about wheelbases p0 + q h, 0 < |q| <= LATTICE_HALF, for designs beyond the base's */
+    double lattice_p0, lattice_h;
+    _Atomic(struct weight_set *) lattice[2 * LATTICE_HALF + 1];
 };
 
 struct rc_study_workspace {
@@ -81,10 +89,13 @@ rc_study_options rc_study_defaults(void)
     return o;
 }
 
+static void weight_set_destroy(struct weight_set *set);
+
 void rc_study_destroy(rc_study *s)
 {
     if (!s) return;
     for (int k = 0; k < s->n_missions; k++) rc_mission_weights_destroy(s->weights[k]);
+    for (int q = 0; q < 2 * LATTICE_HALF + 1; q++) weight_set_destroy(atomic_load(&s->lattice[q]));
     free(s->w2);
     free(s->wa0);
     free(s->w0);
@@ -207,6 +218,17 @@ static rc_status setup_missions(rc_study *s, double wheelbase)
     return (rc_status)atomic_load(&w.st);
 }
 
+/* The lattice about the base series' wheelbase p0, none of its series made. */
+static void plan_lattice(rc_study *s, double p0)
+{
+    s->lattice_p0 = p0;
+    s->lattice_h = 0;
+    for (int k = 0; k < s->n_missions; k++) {
+        double h = LATTICE_STEP * rc_mission_weights_reach(s->weights[k]);
+        if (k == 0 || h < s->lattice_h) s->lattice_h = h;
+    }
+}
+
 rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missions, int n_missions,
                           const rc_study_options *opt, rc_study **out, char *why, size_t n)
 {
@@ -218,6 +240,7 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
     }
     rc_study *s = calloc(1, sizeof *s);
     if (!s) return RC_ERR_NOMEM;
+    for (int q = 0; q < 2 * LATTICE_HALF + 1; q++) atomic_init(&s->lattice[q], NULL);
     s->src = src;
     s->opt = *opt;
     rc_diag_list d = { 0 };
@@ -238,6 +261,7 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
         for (int k = 0; k < n_missions; k++) s->missions[k] = missions[k];
         s->n_missions = n_missions;
         st = setup_missions(s, t.wheelbase);
+        plan_lattice(s, t.wheelbase);
     }
     if (st != RC_OK) { rc_study_destroy(s); return st; }
     plan_speeds(s);
@@ -384,13 +408,68 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
     return true;
 }
 
-/* Weights of mission k at wheelbase p: the shared series when it covers p,
- * else computed for this design alone (so no result depends on another). */
+/* The weights of every mission about one wheelbase. */
+typedef struct weight_set {
+    rc_mission_weights *mw[RC_STUDY_MAX_MISSIONS];
+} weight_set;
+
+static void weight_set_destroy(weight_set *set)
+{
+    if (!set) return;
+    for (int k = 0; k < RC_STUDY_MAX_MISSIONS; k++) rc_mission_weights_destroy(set->mw[k]);
+    free(set);
+}
+
+/* Every mission's series about wheelbase p, all missions filled at once
+ * (the same bits as one by one). */
+static rc_status weight_set_create(const rc_study *s, double p, weight_set **out)
+{
+    weight_set *set = *out = calloc(1, sizeof *set);
+    rc_status st = set ? RC_OK : RC_ERR_NOMEM;
+    for (int k = 0; k < s->n_missions && st == RC_OK; k++)
+        st = rc_mission_weights_alloc(&s->missions[k], s->opt.grid, p, &set->mw[k]);
+    if (st == RC_OK) st = rc_mission_weights_fill_all(set->mw, s->n_missions, 0, s->opt.grid.n);
+    if (st != RC_OK) { weight_set_destroy(set); *out = NULL; }
+    return st;
+}
+
+/* The series about the lattice wheelbase nearest to p, p0 + q h: made by
+ * the first design that needs them and kept (their values depend on q
+ * alone, not on which design or thread made them); NULL beyond the lattice. */
+static rc_status lattice_set(const rc_study *s, double p, const weight_set **out)
+{
+    *out = NULL;
+    double q = floor((p - s->lattice_p0) / s->lattice_h + 0.5);
+    if (!(s->lattice_h > 0) || !(fabs(q) <= LATTICE_HALF)) return RC_OK;
+    _Atomic(weight_set *) *slot = (_Atomic(weight_set *) *)&s->lattice[(int)q + LATTICE_HALF];
+    weight_set *set = atomic_load_explicit(slot, memory_order_acquire);
+    if (!set) {
+        rc_status st = weight_set_create(s, s->lattice_p0 + q * s->lattice_h, &set);
+        if (st != RC_OK) return st;
+        weight_set *none = NULL;
+        if (!atomic_compare_exchange_strong_explicit(slot, &none, set, memory_order_acq_rel, memory_order_acquire)) {
+            weight_set_destroy(set);
+            set = none;
+        }
+    }
+    *out = set;
+    return RC_OK;
+}
+
+/* Weights of mission k at wheelbase p: from the base's series when it
+ * covers p, else from the lattice's, else computed for this design alone
+ * (no result depends on another design or on the order of designs). */
 static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double complex *w)
 {
-    if (rc_mission_weights_covers(s->weights[k], p))
-        return rc_mission_weights_eval(s->weights[k], p, wa, w); /* reads only (covers) */
-    return rc_mission_weights_exact(s->weights[k], p, wa, w);
+    rc_mission_weights *mw = s->weights[k];
+    if (!rc_mission_weights_covers(mw, p)) {
+        const weight_set *set;
+        rc_status st = lattice_set(s, p, &set);
+        if (st != RC_OK) return st;
+        if (!set || !rc_mission_weights_covers(set->mw[k], p)) return rc_mission_weights_exact(mw, p, wa, w);
+        mw = set->mw[k];
+    }
+    return rc_mission_weights_eval(mw, p, wa, w); /* reads only (covers) */
 }
 
 /* rc_mean_psd (comfort.c) without the no-wheelbase-filtering limit, written

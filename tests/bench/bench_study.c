@@ -4,7 +4,9 @@
  * of the engine on one and on two threads, the ratio to plain loops over the
  * single-design APIs (rc_analyze, rc_design_indices), and the wall time of a
  * whole `ridecomfort sweep` of 21 x 21 front and rear dampings; and the engine
- * over 21 x 21 front and rear spring stiffnesses, where every design is re-trimmed.
+ * over 21 x 21 front and rear spring stiffnesses, where every design is re-trimmed,
+ * and over 21 wheelbases x 21 rear dampings, whose mission weights come from the
+ * lattice of series (study.c).
  * Usage: bench_study [SOURCE_DIR [SECONDS [RIDECOMFORT]]] */
 #include <stdio.h>
 #include <stdlib.h>
@@ -163,6 +165,13 @@ int main(int argc, char **argv)
     rc_study_grid *gk;
     if (rc_study_grid_create(st, vs, ak, 2, false, &gk, &d) != RC_OK) return 1;
 
+    double wb[21];
+    for (int i = 0; i < 21; i++) wb[i] = 1.2 + 0.01 * i;
+    rc_study_axis aw[2] = { { "geometry.wheelbase", 21, wb, "bench", 0, 0 },
+                            { "suspension.rear.damping", 21, rd, "bench", 0, 0 } };
+    rc_study_grid *gw;
+    if (rc_study_grid_create(st, vs, aw, 2, false, &gw, &d) != RC_OK) return 1;
+
     stages(seconds / 2, so.grid);
 
     /* the engine over the 441 designs, repeated, on 1 and 2 threads */
@@ -185,6 +194,17 @@ int main(int argc, char **argv)
         nk += 441;
     }
     double rate_retrim = nk / (cpu() - ck);
+    /* wheelbases 1.20-1.40 m: the first pass makes the lattice's mission series */
+    double cw = cpu();
+    rc_study_grid_run(gw, 0, 441, 1, row_sink, NULL, &sum);
+    double first_wb = cpu() - cw;
+    long nw = 0;
+    cw = cpu();
+    while (cpu() - cw < seconds / 2) {
+        rc_study_grid_run(gw, 0, 441, 1, row_sink, NULL, &sum);
+        nw += 441;
+    }
+    double rate_wb = nw / (cpu() - cw);
     /* plain loops over the single-design APIs */
     rc_analysis_options ao = rc_analysis_defaults();
     ao.n_speeds = 0;
@@ -226,6 +246,9 @@ int main(int argc, char **argv)
     printf("  2 threads: %.0f designs/s wall (%.2fx the 1-thread wall rate)\n", rate[1], rate[1] / rate[0]);
     printf("engine, 21x21 front and rear spring stiffness 8-30 kN/m (every design re-trimmed), 1 thread: "
            "%.0f designs/s of CPU time (%.1f us per design)\n", rate_retrim, 1e6 / rate_retrim);
+    printf("engine, 21 wheelbases 1.20-1.40 m x 21 rear dampings (re-trimmed, mission weights from series about a "
+           "lattice of wheelbases), 1 thread: first pass %.1f ms (the series made), then %.0f designs/s of CPU time "
+           "(%.1f us per design)\n", 1e3 * first_wb, rate_wb, 1e6 / rate_wb);
     printf("plain loop over rc_analyze (FRF at 20 m/s, modes, 4 missions): %.1f designs/s CPU; engine %.0fx\n",
            rate_analyze, rate_cpu / rate_analyze);
     printf("plain loop over rc_design_indices (I0, Q0 only): %.0f designs/s CPU; engine %.2fx\n", rate_indices,
@@ -247,6 +270,7 @@ int main(int argc, char **argv)
     printf("checksum: %.6g\n", sum);
     rc_study_grid_destroy(g);
     rc_study_grid_destroy(gk);
+    rc_study_grid_destroy(gw);
     rc_study_destroy(st);
     rc_vehicle_source_destroy(vs);
     return 0;
