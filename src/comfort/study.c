@@ -261,7 +261,7 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
         for (int k = 0; k < n_missions; k++) s->missions[k] = missions[k];
         s->n_missions = n_missions;
         st = setup_missions(s, t.wheelbase);
-        plan_lattice(s, t.wheelbase);
+        if (st == RC_OK) plan_lattice(s, t.wheelbase);
     }
     if (st != RC_OK) { rc_study_destroy(s); return st; }
     plan_speeds(s);
@@ -439,8 +439,9 @@ static rc_status weight_set_create(const rc_study *s, double p, weight_set **out
 static rc_status lattice_set(const rc_study *s, double p, const weight_set **out)
 {
     *out = NULL;
+    if (!(s->lattice_h > 0)) return RC_OK;
     double q = floor((p - s->lattice_p0) / s->lattice_h + 0.5);
-    if (!(s->lattice_h > 0) || !(fabs(q) <= LATTICE_HALF)) return RC_OK;
+    if (!(fabs(q) <= LATTICE_HALF)) return RC_OK;
     _Atomic(weight_set *) *slot = (_Atomic(weight_set *) *)&s->lattice[(int)q + LATTICE_HALF];
     weight_set *set = atomic_load_explicit(slot, memory_order_acquire);
     if (!set) {
