@@ -19,8 +19,9 @@
 #   COMMAND: analyze (loading, analysis, results), log (analyze with a
 #   speed-log mission), report (also the template and the report), animate
 #   (the four oscillating modes and the bump response, 8 frames at 160x90), compare (two
-#   vehicles, the thresholds file), sweep (2 x 2 designs, stiffness and damping,
-#   so trims, linearisations and FRFs in the engine), optimize (two parameters,
+#   vehicles, the thresholds file), sweep (2 x 2 designs, wheelbase and damping,
+#   so trims, linearisations and FRFs in the engine, and for 1.40 m the
+#   mission series of a lattice wheelbase), optimize (two parameters,
 #   30 designs through the engine, the convergence figure and the compare sheet), frf (analyze of a rig test: the rig schema
 #   and its UFF file) or frf-csv (a rig test whose FRFs are a CSV file: the
 #   reference scooter's frf.csv written by analyze, as tests/rig/check_rig.py does)
@@ -41,7 +42,7 @@ run() {
     animate) $vg "$rc" animate "$v" --frames 8 --size 160x90 -q -o "$tmp/out" ;;
     compare) $vg "$rc" compare "$v" "$src/vehicles/scooter150-soft-front.yaml" --mission "$m" \
         --thresholds "$src/vehicles/thresholds.yaml" --date 2026-01-01 -q -o "$tmp/out" ;;
-    sweep) $vg "$rc" sweep "$v" --set suspension.front.stiffness=16000,18000 --set suspension.rear.damping=900,1350 \
+    sweep) $vg "$rc" sweep "$v" --set geometry.wheelbase=1.30,1.40 --set suspension.rear.damping=900,1350 \
         --mission "$m" --jobs 1 -q -o "$tmp/out" ;;
     optimize) $vg "$rc" optimize "$v" --vary suspension.front.damping=300:1200 --vary suspension.rear.stiffness=12000:20000 \
         --minimize I0@urban --mission "$m" --max-evaluations 30 --date 2026-01-01 -q -o "$tmp/out" ;;
