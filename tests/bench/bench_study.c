@@ -8,6 +8,7 @@
  * and over 21 wheelbases x 21 rear dampings, whose mission weights come from the
  * lattice of series (study.c).
  * Usage: bench_study [SOURCE_DIR [SECONDS [RIDECOMFORT]]] */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -129,6 +130,28 @@ static int row_sink(void *user, long i, const rc_study_result *r)
     return 0;
 }
 
+/* Designs per second of passes over the 441 designs of a grid on `jobs`
+ * threads for about `seconds` of wall time: over all passes (CPU time of
+ * this thread and wall time) and in the fastest pass (a shared host only
+ * ever slows a pass down). */
+typedef struct {
+    double cpu, wall, best_cpu, best_wall;
+} pass_rates;
+
+static pass_rates grid_rates(rc_study_grid *g, int jobs, double seconds, double *sum)
+{
+    long n = 0;
+    double t0 = now(), c0 = cpu(), bw = 1e30, bc = 1e30;
+    while (now() - t0 < seconds) {
+        double a = now(), b = cpu();
+        rc_study_grid_run(g, 0, 441, jobs, row_sink, NULL, sum);
+        bw = fmin(bw, now() - a);
+        bc = fmin(bc, cpu() - b);
+        n += 441;
+    }
+    return (pass_rates){ n / (cpu() - c0), n / (now() - t0), 441 / bc, 441 / bw };
+}
+
 int main(int argc, char **argv)
 {
     const char *src = argc > 1 ? argv[1] : RC_SOURCE_DIR;
@@ -175,36 +198,15 @@ int main(int argc, char **argv)
     stages(seconds / 2, so.grid);
 
     /* the engine over the 441 designs, repeated, on 1 and 2 threads */
-    double rate[2], rate_cpu = 0, sum = 0;
-    for (int jobs = 1; jobs <= 2; jobs++) {
-        long n = 0;
-        double t0 = now(), c0 = cpu();
-        while (now() - t0 < seconds) {
-            rc_study_grid_run(g, 0, 441, jobs, row_sink, NULL, &sum);
-            n += 441;
-        }
-        rate[jobs - 1] = n / (now() - t0);
-        if (jobs == 1) rate_cpu = n / (cpu() - c0);
-    }
+    double sum = 0;
+    pass_rates r1 = grid_rates(g, 1, seconds, &sum), r2 = grid_rates(g, 2, seconds, &sum);
     /* designs that need new trims: 21x21 front and rear spring stiffness, 8-30 kN/m */
-    long nk = 0;
-    double ck = cpu();
-    while (cpu() - ck < seconds / 2) {
-        rc_study_grid_run(gk, 0, 441, 1, row_sink, NULL, &sum);
-        nk += 441;
-    }
-    double rate_retrim = nk / (cpu() - ck);
+    pass_rates rk = grid_rates(gk, 1, seconds / 2, &sum);
     /* wheelbases 1.20-1.40 m: the first pass makes the lattice's mission series */
     double cw = cpu();
     rc_study_grid_run(gw, 0, 441, 1, row_sink, NULL, &sum);
     double first_wb = cpu() - cw;
-    long nw = 0;
-    cw = cpu();
-    while (cpu() - cw < seconds / 2) {
-        rc_study_grid_run(gw, 0, 441, 1, row_sink, NULL, &sum);
-        nw += 441;
-    }
-    double rate_wb = nw / (cpu() - cw);
+    pass_rates rw = grid_rates(gw, 1, seconds / 2, &sum);
     /* plain loops over the single-design APIs */
     rc_analysis_options ao = rc_analysis_defaults();
     ao.n_speeds = 0;
@@ -241,18 +243,21 @@ int main(int argc, char **argv)
 
     printf("study set-up (mission weights, base trim): %.1f ms\n", 1e3 * t_setup);
     printf("engine, 21x21 dampings x 4 missions (trim, linearise, modes, FRFs, indices, adhesion):\n");
-    printf("  1 thread: %.0f designs/s of CPU time (%.1f us per design), %.0f designs/s wall\n", rate_cpu, 1e6 / rate_cpu,
-           rate[0]);
-    printf("  2 threads: %.0f designs/s wall (%.2fx the 1-thread wall rate)\n", rate[1], rate[1] / rate[0]);
+    printf("  1 thread: %.0f designs/s of CPU time (%.1f us per design), %.0f designs/s wall; fastest pass %.0f "
+           "designs/s of CPU time (%.1f us)\n", r1.cpu, 1e6 / r1.cpu, r1.wall, r1.best_cpu, 1e6 / r1.best_cpu);
+    printf("  2 threads: %.0f designs/s wall (%.2fx the 1-thread wall rate); fastest pass %.0f designs/s wall "
+           "(%.2fx the fastest 1-thread pass)\n", r2.wall, r2.wall / r1.wall, r2.best_wall, r2.best_wall / r1.best_wall);
     printf("engine, 21x21 front and rear spring stiffness 8-30 kN/m (every design re-trimmed), 1 thread: "
-           "%.0f designs/s of CPU time (%.1f us per design)\n", rate_retrim, 1e6 / rate_retrim);
+           "%.0f designs/s of CPU time (%.1f us per design); fastest pass %.0f (%.1f us)\n", rk.cpu, 1e6 / rk.cpu,
+           rk.best_cpu, 1e6 / rk.best_cpu);
     printf("engine, 21 wheelbases 1.20-1.40 m x 21 rear dampings (re-trimmed, mission weights from series about a "
            "lattice of wheelbases), 1 thread: first pass %.1f ms (the series made), then %.0f designs/s of CPU time "
-           "(%.1f us per design)\n", 1e3 * first_wb, rate_wb, 1e6 / rate_wb);
+           "(%.1f us per design); fastest pass %.0f (%.1f us)\n", 1e3 * first_wb, rw.cpu, 1e6 / rw.cpu, rw.best_cpu,
+           1e6 / rw.best_cpu);
     printf("plain loop over rc_analyze (FRF at 20 m/s, modes, 4 missions): %.1f designs/s CPU; engine %.0fx\n",
-           rate_analyze, rate_cpu / rate_analyze);
+           rate_analyze, r1.cpu / rate_analyze);
     printf("plain loop over rc_design_indices (I0, Q0 only): %.0f designs/s CPU; engine %.2fx\n", rate_indices,
-           rate_cpu / rate_indices);
+           r1.cpu / rate_indices);
     /* the whole command, process start included */
     char cmd[4096];
     snprintf(cmd, sizeof cmd, "rm -rf /tmp/rc-bench-sweep && %s sweep %s/vehicles/scooter150.yaml "
