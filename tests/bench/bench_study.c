@@ -152,6 +152,18 @@ static pass_rates grid_rates(rc_study_grid *g, int jobs, double seconds, double 
     return (pass_rates){ n / (cpu() - c0), n / (now() - t0), 441 / bc, 441 / bw };
 }
 
+/* The 21 x 21 grid of two parameters' values a and b, or NULL. */
+static rc_study_grid *grid21(const rc_study *st, const rc_vehicle_source *vs, const char *pa, const double *a,
+                             const char *pb, const double *b)
+{
+    rc_study_axis ax[2] = { { pa, 21, a, "bench", 0, 0 }, { pb, 21, b, "bench", 0, 0 } };
+    rc_diag_list d = { 0 };
+    rc_study_grid *g;
+    rc_status s = rc_study_grid_create(st, vs, ax, 2, false, &g, &d);
+    rc_diag_list_clear(&d);
+    return s == RC_OK ? g : NULL;
+}
+
 int main(int argc, char **argv)
 {
     const char *src = argc > 1 ? argv[1] : RC_SOURCE_DIR;
@@ -176,24 +188,12 @@ int main(int argc, char **argv)
     t_setup = now() - t_setup;
     double fd[21], rd[21];
     for (int i = 0; i < 21; i++) { fd[i] = 500 + 25 * i; rd[i] = 900 + 45 * i; }
-    rc_study_axis ax[2] = { { "suspension.front.damping", 21, fd, "bench", 0, 0 },
-                            { "suspension.rear.damping", 21, rd, "bench", 0, 0 } };
-    rc_study_grid *g;
-    if (rc_study_grid_create(st, vs, ax, 2, false, &g, &d) != RC_OK) return 1;
-
-    double sk[21];
-    for (int i = 0; i < 21; i++) sk[i] = 8000 + 1100 * i;
-    rc_study_axis ak[2] = { { "suspension.front.stiffness", 21, sk, "bench", 0, 0 },
-                            { "suspension.rear.stiffness", 21, sk, "bench", 0, 0 } };
-    rc_study_grid *gk;
-    if (rc_study_grid_create(st, vs, ak, 2, false, &gk, &d) != RC_OK) return 1;
-
-    double wb[21];
-    for (int i = 0; i < 21; i++) wb[i] = 1.2 + 0.01 * i;
-    rc_study_axis aw[2] = { { "geometry.wheelbase", 21, wb, "bench", 0, 0 },
-                            { "suspension.rear.damping", 21, rd, "bench", 0, 0 } };
-    rc_study_grid *gw;
-    if (rc_study_grid_create(st, vs, aw, 2, false, &gw, &d) != RC_OK) return 1;
+    double sk[21], wb[21];
+    for (int i = 0; i < 21; i++) { sk[i] = 8000 + 1100 * i; wb[i] = 1.2 + 0.01 * i; }
+    rc_study_grid *g = grid21(st, vs, "suspension.front.damping", fd, "suspension.rear.damping", rd);
+    rc_study_grid *gk = grid21(st, vs, "suspension.front.stiffness", sk, "suspension.rear.stiffness", sk);
+    rc_study_grid *gw = grid21(st, vs, "geometry.wheelbase", wb, "suspension.rear.damping", rd);
+    if (!g || !gk || !gw) return 1;
 
     stages(seconds / 2, so.grid);
 
