@@ -723,16 +723,17 @@ void rc_mission_weights_destroy(rc_mission_weights *mw)
     free(mw);
 }
 
+/* The grid's last frequency (Hz). */
+static double grid_fmax(const rc_mission_weights *mw) { return (mw->grid.n - 1) * mw->grid.df; }
+
 double rc_mission_weights_reach(const rc_mission_weights *mw)
 {
-    double fmax = (mw->grid.n - 1) * mw->grid.df;
-    return TAYLOR_RANGE * mw->m.speed.vmin / (2 * M_PI * fmax);
+    return TAYLOR_RANGE * mw->m.speed.vmin / (2 * M_PI * grid_fmax(mw));
 }
 
 bool rc_mission_weights_covers(const rc_mission_weights *mw, double p)
 {
-    double fmax = (mw->grid.n - 1) * mw->grid.df;
-    return !(2 * M_PI * fmax * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE);
+    return !(2 * M_PI * grid_fmax(mw) * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE);
 }
 
 rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double complex *w)
