@@ -295,8 +295,39 @@ static void test_trim_diagnosis(void)
     }
 }
 
+/* A trim from an earlier trim's state takes the structure the model's first
+ * solve found (which unknowns and equations are absent) instead of finding
+ * it again: the same bits, iterations and wheelbase as on a fresh model,
+ * which finds it at that guess. The 2-DOF vehicle has no longitudinal force
+ * (slip stiffness 0: both spin rates, the torque and the surge equation
+ * absent); the scooter and the sport-touring motorcycle the full system. */
+static void test_trim_kept_structure(void)
+{
+    const char *files[3] = { "tests/data/twodof.yaml", "vehicles/scooter150.yaml", "vehicles/sport-touring.yaml" };
+    for (int k = 0; k < 3; k++) {
+        rc_vehicle v;
+        rc_model *m = load(files[k], &v);
+        rc_trim t0;
+        CHECK(rc_trim_solve(m, 20, &t0) == RC_OK, "%s", t0.message);
+        const double speeds[3] = { 5, 12.5, 35 };
+        for (int j = 0; j < 3; j++) {
+            rc_model *fresh;
+            CHECK(rc_model_create(&v, &fresh) == RC_OK, "model");
+            rc_trim a, b;
+            CHECK(rc_trim_solve_from(m, speeds[j], &t0.state, &a) == RC_OK, "%s", a.message);
+            CHECK(rc_trim_solve_from(fresh, speeds[j], &t0.state, &b) == RC_OK, "%s", b.message);
+            CHECK(!memcmp(&a.state, &b.state, sizeof a.state) && a.iterations == b.iterations &&
+                      !memcmp(&a.wheelbase, &b.wheelbase, sizeof a.wheelbase),
+                  "%s at %g m/s: kept structure %d iterations, z %.17g; found %d, z %.17g", files[k], speeds[j], a.iterations, a.state.q[RC_Q_Z], b.iterations, b.state.q[RC_Q_Z]);
+            rc_model_destroy(fresh);
+        }
+        rc_model_destroy(m);
+    }
+}
+
 int main(void)
 {
+    test_trim_kept_structure();
     test_trim_diagnosis();
     test_spring_forms();
     test_free_length();

@@ -22,7 +22,7 @@ enum { U_Z, U_PITCH, U_SWINGARM, U_FORK, U_RSPIN, U_FSPIN, U_TORQUE, NU };
  * start from its first trim's coordinates), and at the coordinate
  * differences of GSL's first Jacobian. */
 typedef struct {
-    bool have;
+    bool have, diffs;       /* diffs: diff holds the differences about key */
     double key[U_FORK + 1];
     rc_kin base, diff[U_FORK + 1][2];
     /* the base with one coordinate unknown at fd_x (GSL's difference columns) */
@@ -187,6 +187,7 @@ static void guess_kin(trim_ctx *c, structure_kin *sk, bool hit)
     sk->base = c->base;
     memcpy(sk->key, c->full, sizeof sk->key);
     sk->have = true;
+    sk->diffs = false;
     memset(sk->fd_have, 0, sizeof sk->fd_have);
 }
 
@@ -208,10 +209,11 @@ static void coord_diff_residual(trim_ctx *c, structure_kin *sk, bool hit, const 
 static void find_structure(trim_ctx *c, structure_kin *sk)
 {
     double J[RC_NQ][NU];
-    bool hit = structure_kin_hit(sk, c->full);
+    bool hit = structure_kin_hit(sk, c->full) && sk->diffs;
     if (!hit) sk->have = false;
     guess_kin(c, sk, hit);
     record_guess(c); /* the base for the differences and the solver's first evaluation */
+    sk->diffs = true;
     for (int j = 0; j < NU; j++) {
         double u[NU], rp[RC_NQ], rm[RC_NQ];
         double h = 1e-6 * fmax(1.0, fabs(c->full[j]));
@@ -244,15 +246,24 @@ static double max_abs(const gsl_vector *f)
     return mx;
 }
 
-/* The solver and its start vector for n unknowns and find_structure's
- * kinematics, kept with the model between solves
- * (gsl_multiroot_fsolver_set initialises all of the solver's state). */
+/* Which unknowns and equations a solve keeps (find_structure's). */
+typedef struct {
+    int unknown[NU], nu;
+    int equation[RC_NQ], ne;
+} trim_structure;
+
+/* The solver and its start vector for n unknowns, find_structure's
+ * kinematics and the structure of the model's last converged solve, kept
+ * with the model between solves (gsl_multiroot_fsolver_set initialises all
+ * of the solver's state). */
 typedef struct {
     rc_model_cache base;
     size_t n;
     gsl_multiroot_fsolver *s;
     gsl_vector *u;
     structure_kin kin;
+    bool have_structure;
+    trim_structure structure;
 } solver_cache;
 
 static void solver_cache_destroy(rc_model_cache *p)
@@ -274,7 +285,8 @@ static solver_cache *cache_take(const rc_model *m)
     sc->n = 0;
     sc->s = NULL;
     sc->u = NULL;
-    sc->kin.have = false;
+    sc->kin.have = sc->kin.diffs = false;
+    sc->have_structure = false;
     for (int j = 0; j <= U_FORK; j++)
         sc->kin.diff[j][0].synced = sc->kin.diff[j][1].synced = sc->kin.fd[j].synced = 0;
     return sc;
@@ -315,17 +327,45 @@ static int iterate(trim_ctx *c, solver_cache *sc, size_t n, double tol, int *ite
     return ok ? GSL_SUCCESS : GSL_EMAXITER;
 }
 
-/* One solve from the initial guess in c->full. */
-static int solve_from(trim_ctx *c, double tol, int *iters)
+/* The kept structure of the model's last converged solve in c, with the
+ * evaluation at the guess that find_structure records (the same bits). */
+static void kept_structure(trim_ctx *c, solver_cache *sc)
+{
+    structure_kin *sk = &sc->kin;
+    bool hit = structure_kin_hit(sk, c->full);
+    if (!hit) sk->have = false;
+    guess_kin(c, sk, hit);
+    record_guess(c);
+    memcpy(c->unknown, sc->structure.unknown, sizeof c->unknown);
+    memcpy(c->equation, sc->structure.equation, sizeof c->equation);
+    c->nu = sc->structure.nu;
+    c->ne = sc->structure.ne;
+}
+
+/* One solve from the initial guess in c->full. A guess from an earlier
+ * trim (from_trim) takes the structure of the model's last converged solve:
+ * which unknowns and equations are absent follows from the vehicle (a tyre
+ * without slip stiffness, no longitudinal force), not from the speed or
+ * the trim it starts from. */
+static int solve_from(trim_ctx *c, double tol, bool from_trim, int *iters)
 {
     solver_cache *sc = cache_take(c->m);
     if (!sc) return GSL_ENOMEM;
     c->sk = &sc->kin;
-    find_structure(c, &sc->kin);
+    bool kept = from_trim && sc->have_structure;
+    if (kept) kept_structure(c, sc);
+    else find_structure(c, &sc->kin);
     int status = c->nu != c->ne || c->nu == 0 ? GSL_EINVAL : GSL_SUCCESS;
     const size_t n = (size_t)c->nu;
     if (status == GSL_SUCCESS && !solver_for(sc, n)) status = GSL_ENOMEM;
     if (status == GSL_SUCCESS) status = iterate(c, sc, n, tol, iters);
+    if (status == GSL_SUCCESS && !kept) {
+        memcpy(sc->structure.unknown, c->unknown, sizeof c->unknown);
+        memcpy(sc->structure.equation, c->equation, sizeof c->equation);
+        sc->structure.nu = c->nu;
+        sc->structure.ne = c->ne;
+        sc->have_structure = true;
+    }
     c->sk = NULL;
     rc_model_cache_put(c->m, &sc->base);
     return status;
@@ -421,13 +461,13 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
         c.full[U_RSPIN] = guess->qd[RC_Q_REAR_SPIN] * r;
         c.full[U_FSPIN] = guess->qd[RC_Q_FRONT_SPIN] * r;
         c.full[U_TORQUE] = guess->drive_torque;
-        status = solve_from(&c, tol, &iters);
+        status = solve_from(&c, tol, true, &iters);
         found = status == GSL_SUCCESS;
         square |= status != GSL_EINVAL;
     }
     for (size_t i = 0; i < sizeof sinks / sizeof *sinks && !found && status != GSL_ENOMEM; i++) {
         sunk_guess(&c, sinks[i]);
-        status = solve_from(&c, tol, &iters);
+        status = solve_from(&c, tol, false, &iters);
         found = status == GSL_SUCCESS;
         square |= status != GSL_EINVAL;
     }
