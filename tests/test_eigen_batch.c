@@ -4,7 +4,10 @@
  * matrices of three shipped vehicles at four speeds, in batches of 4, 3 and
  * 2, with problems that decline (a NaN, a doubled spectrum) among them; and
  * the FRFs of three speeds with a mass matrix that is not positive definite
- * among them. Linked with the model's static library (both are private). */
+ * among them; and the engine's linearisation without the cyclic
+ * coordinates' columns (rc_linearize_noncyclic) giving the state space,
+ * FRF and modes of rc_linearize, bit for bit. Linked with the model's static
+ * library (all are private). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +18,8 @@
 #include "ridecomfort/frf.h"
 #include "eigen.h"
 #include "frf_batch.h"
+#include "linearize_private.h"
+#include "ridecomfort/modes.h"
 #include "statespace.h"
 
 enum { NV = 3, NS = 4, NP = NV * NS + 2 };
@@ -25,6 +30,43 @@ static const double speeds[NS] = { 8, 14, 20, 26 };
 static rc_linear lin[NV * NS];
 static double A[NP][RC_NS_MAX * RC_NS_MAX];
 static int order[NP];
+
+static bool same_frf(const rc_frf *f, const rc_frf *g);
+
+/* rc_linearize_noncyclic against rc_linearize's *full at the trim t of m: every
+ * term the same bits but the cyclic coordinates' columns of K and Lq, which
+ * are 0; the same state space, fast FRF and fast modes, bit for bit. */
+static void noncyclic(const rc_model *m, const rc_trim *t, const rc_linear *full, const char *what)
+{
+    rc_linear l;
+    CHECK(rc_linearize_noncyclic(m, t, RC_LINEARIZE_STEP, &l) == RC_OK, "%s", what);
+    rc_linear f = *full;
+    bool zeros = true;
+    for (int c = 0; c < RC_NQ; c++) {
+        if (!rc_coord_is_cyclic(c)) continue;
+        for (int i = 0; i < RC_NQ; i++) {
+            zeros &= l.K[i * RC_NQ + c] == 0;
+            f.K[i * RC_NQ + c] = 0;
+        }
+        for (int w = 0; w < 2; w++) {
+            zeros &= l.Lq[w * RC_NQ + c] == 0;
+            f.Lq[w * RC_NQ + c] = 0;
+        }
+    }
+    CHECK(zeros, "%s: the cyclic columns are 0", what);
+    CHECK(memcmp(&f, &l, sizeof l) == 0, "%s: a term other than the cyclic columns differs", what);
+    rc_statespace sf, sl;
+    CHECK(rc_statespace_build(full, &sf) == RC_OK && rc_statespace_build(&l, &sl) == RC_OK &&
+              memcmp(&sf, &sl, sizeof sf) == 0, "%s: state spaces differ", what);
+    rc_frf *hf = NULL, *hl = NULL;
+    CHECK(rc_frf_create_fast(full, &hf) == RC_OK && rc_frf_create_fast(&l, &hl) == RC_OK && same_frf(hf, hl),
+          "%s: FRFs differ", what);
+    rc_frf_destroy(hf);
+    rc_frf_destroy(hl);
+    rc_modes mf, ml;
+    CHECK(rc_modes_compute_fast(m, t, full, &mf) == RC_OK && rc_modes_compute_fast(m, t, &l, &ml) == RC_OK &&
+              memcmp(&mf, &ml, sizeof mf) == 0, "%s: modes differ", what);
+}
 
 /* The linearisations of every vehicle at every speed and their state matrices. */
 static int load(void)
@@ -47,6 +89,9 @@ static int load(void)
             bool ok = rc_trim_solve(m, speeds[j], &t) == RC_OK && rc_linearize(m, &t, RC_LINEARIZE_STEP, l) == RC_OK &&
                       rc_statespace_build(l, &ss) == RC_OK;
             CHECK(ok, "%s at %g m/s", vehicles[v], speeds[j]);
+            char what[96];
+            snprintf(what, sizeof what, "%s at %g m/s", vehicles[v], speeds[j]);
+            if (ok) noncyclic(m, &t, l, what);
             memcpy(A[np], ss.A, sizeof ss.A);
             order[np++] = ss.ns;
         }

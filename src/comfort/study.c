@@ -19,6 +19,7 @@
 #include "ridecomfort/frf.h"
 #include "ridecomfort/modes.h"
 #include "frf_batch.h"
+#include "linearize_private.h"
 #include "mission_private.h"
 #include "trapezoid.h"
 
@@ -371,7 +372,7 @@ static rc_status trim_lin(const rc_study *s, const rc_model *m, bool damping_onl
     /* as analyze: the modal-table speed from the solver's own start, the
      * others from that trim, so every row equals analyze's digits */
     rc_status ts = rc_trim_solve_from(m, s->speed[j], j ? &t0->state : NULL, tt);
-    if (ts == RC_OK) rc_linearize(m, tt, RC_LINEARIZE_STEP, lin);
+    if (ts == RC_OK) rc_linearize_noncyclic(m, tt, RC_LINEARIZE_STEP, lin); /* what the FRFs and modes read */
     return ts;
 }
 

@@ -9,9 +9,11 @@
  * read that input are taken from an evaluation at the trim; the same bits
  * as a whole evaluation. */
 #include "ridecomfort/linearize.h"
+#include "linearize_private.h"
 
 #include "model_internal.h"
 
+#include <stdbool.h>
 #include <string.h>
 
 /* d r / d q_c and d(tyre loads) / d q_c by central differences of
@@ -97,7 +99,9 @@ static void output_rows(const rc_model *m, const rc_kin *k, rc_linear *out)
     }
 }
 
-rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out)
+/* rc_linearize; cyclic false: the columns of the cyclic coordinates in K and
+ * Lq left 0 instead of differenced. */
+static rc_status linearize(const rc_model *m, const rc_trim *t, double step, bool cyclic, rc_linear *out)
 {
     memset(out, 0, sizeof *out);
     out->n = RC_NQ;
@@ -108,6 +112,7 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
     rc_model_mass_matrix_kin(m, &k0, out->M);
     double col[RC_NQ], lc[2];
     for (int j = 0; j < RC_NQ; j++) {
+        if (!cyclic && rc_coord_is_cyclic(j)) continue;
         central_coord(m, &s, &k0, &k, j, step, col, lc);
         for (int i = 0; i < RC_NQ; i++) out->K[i * RC_NQ + j] = col[i];
         for (int w = 0; w < 2; w++) out->Lq[w * RC_NQ + j] = lc[w];
@@ -126,6 +131,16 @@ rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_line
     out->speed = t->speed;
     output_rows(m, &k0, out);
     return RC_OK;
+}
+
+rc_status rc_linearize(const rc_model *m, const rc_trim *t, double step, rc_linear *out)
+{
+    return linearize(m, t, step, true, out);
+}
+
+rc_status rc_linearize_noncyclic(const rc_model *m, const rc_trim *t, double step, rc_linear *out)
+{
+    return linearize(m, t, step, false, out);
 }
 
 rc_status rc_linearize_rates(const rc_model *m, const rc_trim *t, double step, rc_linear *lin)
