@@ -19,6 +19,7 @@
 #include "ridecomfort/analysis.h"
 #include "ridecomfort/frf.h"
 #include "frf_batch.h"
+#include "linearize_private.h"
 
 static double now(void)
 {
@@ -70,8 +71,8 @@ static void stages(double seconds, rc_grid grid)
         for (int j = 0; j < 3; j++) rc_trim_solve_from(m, sp[j], &t0.state, &tm[j]);
         double b = cpu();
         rc_linear l0, lm[3];
-        rc_linearize(m, &t0, RC_LINEARIZE_STEP, &l0);
-        for (int j = 0; j < 3; j++) rc_linearize(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
+        rc_linearize_noncyclic(m, &t0, RC_LINEARIZE_STEP, &l0); /* as the engine */
+        for (int j = 0; j < 3; j++) rc_linearize_noncyclic(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
         double c = cpu();
         rc_modes md;
         rc_modes_compute_fast(m, &t0, &l0, &md);
@@ -109,7 +110,7 @@ static void stages(double seconds, rc_grid grid)
         t[0] += b - a; t[1] += c - b; t[2] += d - c; t[4] += g - e;
         n++;
     }
-    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 %.1f, modes (compact QR) %.1f, "
+    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 (no cyclic positions, as the engine) %.1f, modes (compact QR) %.1f, "
            "FRF set-up x3 (state space, compact QR, residues) %.1f, FRF on %d points x3: per point %.1f, over the grid %.1f\n",
            n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[9] / (n / 2), grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
     printf("  FRF set-up x3 (as the engine: rc_frf_create_fast_n, the QRs interleaved; every other design) above; "
