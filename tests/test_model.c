@@ -295,9 +295,9 @@ static void test_trim_diagnosis(void)
     }
 }
 
-/* A trim from an earlier trim's state takes the structure the model's first
- * solve found (which unknowns and equations are absent) instead of finding
- * it again: the same bits, iterations and wheelbase as on a fresh model,
+/* A trim from an earlier trim's state takes the structure the model's last
+ * converged solve found (which unknowns and equations are absent) instead of
+ * finding it again: the same bits, iterations and wheelbase as on a fresh model,
  * which finds it at that guess. The 2-DOF vehicle has no longitudinal force
  * (slip stiffness 0: both spin rates, the torque and the surge equation
  * absent); the scooter and the sport-touring motorcycle the full system. */
@@ -318,7 +318,8 @@ static void test_trim_kept_structure(void)
             CHECK(rc_trim_solve_from(fresh, speeds[j], &t0.state, &b) == RC_OK, "%s", b.message);
             CHECK(!memcmp(&a.state, &b.state, sizeof a.state) && a.iterations == b.iterations &&
                       !memcmp(&a.wheelbase, &b.wheelbase, sizeof a.wheelbase),
-                  "%s at %g m/s: kept structure %d iterations, z %.17g; found %d, z %.17g", files[k], speeds[j], a.iterations, a.state.q[RC_Q_Z], b.iterations, b.state.q[RC_Q_Z]);
+                  "%s at %g m/s: kept structure %d iterations, z %.17g; found %d, z %.17g", files[k], speeds[j],
+                  a.iterations, a.state.q[RC_Q_Z], b.iterations, b.state.q[RC_Q_Z]);
             rc_model_destroy(fresh);
         }
         rc_model_destroy(m);

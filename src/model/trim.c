@@ -31,6 +31,12 @@ typedef struct {
     rc_kin fd[U_FORK + 1];
 } structure_kin;
 
+/* Which unknowns and equations a solve keeps (find_structure's). */
+typedef struct {
+    int unknown[NU], nu;    /* active unknowns */
+    int equation[RC_NQ], ne;/* active equations */
+} trim_structure;
+
 /* Unknowns or equations that are structurally absent (a wheel with zero slip
  * stiffness has no defined spin rate; without longitudinal forces the surge
  * equation is identically zero) are left out, so the solved system is square. */
@@ -38,8 +44,7 @@ typedef struct {
     const rc_model *m;
     double speed;
     double full[NU];        /* all unknowns; inactive ones keep their guess */
-    int unknown[NU], nu;    /* active unknowns */
-    int equation[RC_NQ], ne;/* active equations */
+    trim_structure st;      /* the active unknowns and equations */
     bool have_base;         /* base: the kinematics of the coordinates of base_u */
     double base_u[NU];
     rc_kin base, scratch;
@@ -152,10 +157,10 @@ static int residual(const gsl_vector *x, void *params, gsl_vector *f)
     trim_ctx *c = params;
     double u[NU], r[RC_NQ];
     memcpy(u, c->full, sizeof u);
-    for (int i = 0; i < c->nu; i++) u[c->unknown[i]] = x->data[(size_t)i * x->stride];
+    for (int i = 0; i < c->st.nu; i++) u[c->st.unknown[i]] = x->data[(size_t)i * x->stride];
     residual_at(c, u, r);
-    for (int i = 0; i < c->ne; i++) {
-        double ri = r[c->equation[i]];
+    for (int i = 0; i < c->st.ne; i++) {
+        double ri = r[c->st.equation[i]];
         if (!isfinite(ri)) return GSL_EBADFUNC;
         f->data[(size_t)i * f->stride] = ri;
     }
@@ -191,6 +196,15 @@ static void guess_kin(trim_ctx *c, structure_kin *sk, bool hit)
     memset(sk->fd_have, 0, sizeof sk->fd_have);
 }
 
+/* The guess's kinematics (sk's when hit) and its evaluation, recorded: the
+ * base for the differences and the solver's first evaluation. */
+static void guess_eval(trim_ctx *c, structure_kin *sk, bool hit)
+{
+    if (!hit) sk->have = false;
+    guess_kin(c, sk, hit);
+    record_guess(c);
+}
+
 /* The residual at u, which differs from the guess in coordinate unknown j
  * (side 0: +h, 1: -h): on sk's kinematics, made from the guess's unless hit. */
 static void coord_diff_residual(trim_ctx *c, structure_kin *sk, bool hit, const double *u, int j, int side,
@@ -210,9 +224,7 @@ static void find_structure(trim_ctx *c, structure_kin *sk)
 {
     double J[RC_NQ][NU];
     bool hit = structure_kin_hit(sk, c->full) && sk->diffs;
-    if (!hit) sk->have = false;
-    guess_kin(c, sk, hit);
-    record_guess(c); /* the base for the differences and the solver's first evaluation */
+    guess_eval(c, sk, hit);
     sk->diffs = true;
     for (int j = 0; j < NU; j++) {
         double u[NU], rp[RC_NQ], rm[RC_NQ];
@@ -226,16 +238,16 @@ static void find_structure(trim_ctx *c, structure_kin *sk)
         else residual_at(c, u, rm);
         for (int i = 0; i < RC_NQ; i++) J[i][j] = rp[i] - rm[i];
     }
-    c->nu = c->ne = 0;
+    c->st.nu = c->st.ne = 0;
     for (int j = 0; j < NU; j++) {
         int any = 0;
         for (int i = 0; i < RC_NQ; i++) any |= J[i][j] != 0;
-        if (any) c->unknown[c->nu++] = j;
+        if (any) c->st.unknown[c->st.nu++] = j;
     }
     for (int i = 0; i < RC_NQ; i++) {
         int any = 0;
         for (int j = 0; j < NU; j++) any |= J[i][j] != 0;
-        if (any) c->equation[c->ne++] = i;
+        if (any) c->st.equation[c->st.ne++] = i;
     }
 }
 
@@ -245,12 +257,6 @@ static double max_abs(const gsl_vector *f)
     for (size_t i = 0; i < f->size; i++) mx = fmax(mx, fabs(f->data[i * f->stride]));
     return mx;
 }
-
-/* Which unknowns and equations a solve keeps (find_structure's). */
-typedef struct {
-    int unknown[NU], nu;
-    int equation[RC_NQ], ne;
-} trim_structure;
 
 /* The solver and its start vector for n unknowns, find_structure's
  * kinematics and the structure of the model's last converged solve, kept
@@ -311,7 +317,7 @@ static int iterate(trim_ctx *c, solver_cache *sc, size_t n, double tol, int *ite
     gsl_multiroot_function fn = { residual, n, c };
     gsl_vector *u = sc->u;
     gsl_multiroot_fsolver *s = sc->s;
-    for (int i = 0; i < c->nu; i++) gsl_vector_set(u, (size_t)i, c->full[c->unknown[i]]);
+    for (int i = 0; i < c->st.nu; i++) gsl_vector_set(u, (size_t)i, c->full[c->st.unknown[i]]);
     int status = gsl_multiroot_fsolver_set(s, &fn, u);
     int it = 0;
     while (status == GSL_SUCCESS && it < 500) {
@@ -322,7 +328,7 @@ static int iterate(trim_ctx *c, solver_cache *sc, size_t n, double tol, int *ite
     }
     int ok = status == GSL_SUCCESS && max_abs(s->f) < tol;
     if (ok)
-        for (int i = 0; i < c->nu; i++) c->full[c->unknown[i]] = gsl_vector_get(s->x, (size_t)i);
+        for (int i = 0; i < c->st.nu; i++) c->full[c->st.unknown[i]] = gsl_vector_get(s->x, (size_t)i);
     *iters = it;
     return ok ? GSL_SUCCESS : GSL_EMAXITER;
 }
@@ -331,15 +337,8 @@ static int iterate(trim_ctx *c, solver_cache *sc, size_t n, double tol, int *ite
  * evaluation at the guess that find_structure records (the same bits). */
 static void kept_structure(trim_ctx *c, solver_cache *sc)
 {
-    structure_kin *sk = &sc->kin;
-    bool hit = structure_kin_hit(sk, c->full);
-    if (!hit) sk->have = false;
-    guess_kin(c, sk, hit);
-    record_guess(c);
-    memcpy(c->unknown, sc->structure.unknown, sizeof c->unknown);
-    memcpy(c->equation, sc->structure.equation, sizeof c->equation);
-    c->nu = sc->structure.nu;
-    c->ne = sc->structure.ne;
+    guess_eval(c, &sc->kin, structure_kin_hit(&sc->kin, c->full));
+    c->st = sc->structure;
 }
 
 /* One solve from the initial guess in c->full. A guess from an earlier
@@ -355,15 +354,12 @@ static int solve_from(trim_ctx *c, double tol, bool from_trim, int *iters)
     bool kept = from_trim && sc->have_structure;
     if (kept) kept_structure(c, sc);
     else find_structure(c, &sc->kin);
-    int status = c->nu != c->ne || c->nu == 0 ? GSL_EINVAL : GSL_SUCCESS;
-    const size_t n = (size_t)c->nu;
+    int status = c->st.nu != c->st.ne || c->st.nu == 0 ? GSL_EINVAL : GSL_SUCCESS;
+    const size_t n = (size_t)c->st.nu;
     if (status == GSL_SUCCESS && !solver_for(sc, n)) status = GSL_ENOMEM;
     if (status == GSL_SUCCESS) status = iterate(c, sc, n, tol, iters);
     if (status == GSL_SUCCESS && !kept) {
-        memcpy(sc->structure.unknown, c->unknown, sizeof c->unknown);
-        memcpy(sc->structure.equation, c->equation, sizeof c->equation);
-        sc->structure.nu = c->nu;
-        sc->structure.ne = c->ne;
+        sc->structure = c->st;
         sc->have_structure = true;
     }
     c->sk = NULL;
@@ -393,7 +389,7 @@ static void no_trim_failure(const rc_model *m, double speed, const trim_ctx *c, 
     if (!square) {
         snprintf(out->message, sizeof out->message,
                  "the trim equations are structurally singular at %g m/s (%d unknowns for %d equations)",
-                 speed, c->nu, c->ne);
+                 speed, c->st.nu, c->st.ne);
         return;
     }
     /* what the statics say, when they say something */
