@@ -285,7 +285,7 @@ struct rc_mission_weights {
     rc_grid grid;
     double p0;                         /* m, expansion point */
     double *wa;                        /* n */
-    double complex *mom;               /* n × TAYLOR_TERMS */
+    double *mom;                       /* TAYLOR_TERMS × 2 × n: term t's real parts from 2 t n, imaginary from (2 t + 1) n */
     _Atomic(struct node_entry *) *kept; /* n: nodes kept by rc_mission_weights_exact, or NULL */
 };
 
@@ -517,7 +517,11 @@ static void moments_at(rc_mission_weights *mw, int i, const fill_state *ph, fill
     }
     double M[2 * TAYLOR_TERMS] = { 0 };
     accumulate(st->n, st->er, st->ei, ph->di, M);
-    for (int t = 0; t < TAYLOR_TERMS; t++) mw->mom[i * TAYLOR_TERMS + t] = complex_of(M[2 * t], M[2 * t + 1]);
+    const size_t n = (size_t)mw->grid.n;
+    for (size_t t = 0; t < TAYLOR_TERMS; t++) {
+        mw->mom[2 * t * n + (size_t)i] = M[2 * t];
+        mw->mom[(2 * t + 1) * n + (size_t)i] = M[2 * t + 1];
+    }
     mw->wa[i] = wa;
 }
 
@@ -549,7 +553,7 @@ static void fill_at(rc_mission_weights *const *mw, int n, int i, const gsl_integ
     int src[RC_MAX_FILL_SERIES];
     for (int k = 0; k < n; k++) {
         if (f == 0) {
-            memset(&mw[k]->mom[i * TAYLOR_TERMS], 0, TAYLOR_TERMS * sizeof *mw[k]->mom);
+            for (size_t t = 0; t < 2 * TAYLOR_TERMS; t++) mw[k]->mom[t * (size_t)mw[k]->grid.n + (size_t)i] = 0;
             mw[k]->wa[i] = 0;
             continue;
         }
@@ -697,7 +701,7 @@ rc_status rc_mission_weights_alloc(const rc_mission *m, rc_grid grid, double whe
     mw->grid = grid;
     mw->p0 = wheelbase;
     mw->wa = calloc((size_t)grid.n, sizeof *mw->wa);
-    mw->mom = calloc((size_t)grid.n * TAYLOR_TERMS, sizeof *mw->mom);
+    mw->mom = calloc((size_t)grid.n * 2 * TAYLOR_TERMS, sizeof *mw->mom);
     mw->kept = calloc((size_t)grid.n, sizeof *mw->kept);
     if (!mw->wa || !mw->mom || !mw->kept) { rc_mission_weights_destroy(mw); return RC_ERR_NOMEM; }
     *out = mw;
@@ -736,23 +740,66 @@ bool rc_mission_weights_covers(const rc_mission_weights *mw, double p)
     return !(2 * M_PI * grid_fmax(mw) * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE);
 }
 
+/* The series' sums w = sum_t mom[t] c[t] (c real: each part times c[t]) of
+ * the n2 = 2 n parts of the moments md (real parts, then imaginary, stride n2
+ * per term) into w (the same planes), each from 0 in term order as the
+ * complex sum forms it; eight parts side by side in a vector. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static void series_sums(int n2, const double *md, const double c[TAYLOR_TERMS], double *w)
+{
+    typedef double v8d __attribute__((vector_size(8 * sizeof(double))));
+    int j0 = 0;
+    for (; j0 + 8 <= n2; j0 += 8) {
+        v8d acc = { 0 };
+        for (int t = 0; t < TAYLOR_TERMS; t++) {
+            v8d x;
+            memcpy(&x, &md[(size_t)t * n2 + j0], sizeof x);
+            acc += x * c[t];
+        }
+        memcpy(&w[j0], &acc, sizeof acc);
+    }
+    for (; j0 < n2; j0++) {
+        double acc = 0;
+        for (int t = 0; t < TAYLOR_TERMS; t++) acc += md[(size_t)t * n2 + j0] * c[t];
+        w[j0] = acc;
+    }
+}
+
+/* The series' factors c[t] = dp^t / t! at p, as the sums have formed them. */
+static void series_factors(const rc_mission_weights *mw, double p, double c[TAYLOR_TERMS])
+{
+    const double dp = p - mw->p0;
+    c[0] = 1;
+    for (int t = 0; t + 1 < TAYLOR_TERMS; t++) c[t + 1] = c[t] * (dp / (t + 1));
+}
+
 rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, double complex *w)
 {
     if (!rc_mission_weights_covers(mw, p)) {
         rc_status st = compute_moments(mw, p);
         if (st != RC_OK) return st;
     }
-    double dp = p - mw->p0;
-    for (int i = 0; i < mw->grid.n; i++) {
-        const double complex *M = &mw->mom[i * TAYLOR_TERMS];
-        double complex acc = 0;
-        double c = 1;
-        for (int t = 0; t < TAYLOR_TERMS; t++) {
-            acc += M[t] * c;
-            c *= dp / (t + 1);
+    double c[TAYLOR_TERMS];
+    series_factors(mw, p, c);
+    const size_t n = (size_t)mw->grid.n;
+    for (size_t i = 0; i < n; i++) {
+        double re = 0, im = 0;
+        for (size_t t = 0; t < TAYLOR_TERMS; t++) {
+            re += mw->mom[2 * t * n + i] * c[t];
+            im += mw->mom[(2 * t + 1) * n + i] * c[t];
         }
+        w[i] = complex_of(re, im);
         wa[i] = mw->wa[i];
-        w[i] = acc;
     }
     return RC_OK;
+}
+
+void rc_mission_weights_eval_planes(const rc_mission_weights *mw, double p, double *wa, double *w)
+{
+    double c[TAYLOR_TERMS];
+    series_factors(mw, p, c);
+    series_sums(2 * mw->grid.n, mw->mom, c, w);
+    memcpy(wa, mw->wa, (size_t)mw->grid.n * sizeof *wa);
 }

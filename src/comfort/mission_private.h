@@ -29,6 +29,10 @@ rc_status rc_mission_weights_fill_all(rc_mission_weights *const *mw, int n, int 
  * at once while nothing else changes mw. Errors: RC_ERR_NOMEM. */
 rc_status rc_mission_weights_exact(const rc_mission_weights *mw, double p, double *wa, double _Complex *w);
 
+/* rc_mission_weights_eval at a wheelbase p it covers (rc_mission_weights_covers),
+ * w in planes: the real parts w[0..n-1], the imaginary w[n..2n-1]; the same bits. */
+void rc_mission_weights_eval_planes(const rc_mission_weights *mw, double p, double *wa, double *w);
+
 /* How far (m) from its own wheelbase rc_mission_weights_covers the series:
  * 2 pi f_max |dp| / v_min up to the series' range. */
 double rc_mission_weights_reach(const rc_mission_weights *mw);

@@ -46,7 +46,7 @@ struct rc_study {
     rc_trim base_trim[RC_STUDY_MAX_MISSIONS + 1];  /* the base's trims at each speed, in analyze's order */
     rc_linear base_lin[RC_STUDY_MAX_MISSIONS + 1]; /* and its linearisations */
     double *wa0;                /* n_missions × n_f: the weights at the base's mission wheelbases */
-    double complex *w0;         /* n_missions × n_f */
+    double *w0;                 /* n_missions × 2 × n_f: in planes, real then imaginary parts */
     /* series about wheelbases p0 + q h, 0 < |q| <= LATTICE_HALF, for designs beyond the base's */
     double lattice_p0, lattice_h;
     _Atomic(struct weight_set *) lattice[2 * LATTICE_HALF + 1];
@@ -54,11 +54,14 @@ struct rc_study {
 
 struct rc_study_workspace {
     int nf;
-    double complex *H;          /* n_speeds × N_OUT × 2 × n_f: output, road input, frequency */
-    double complex *w;
-    double *wa, *g[N_OUT];
+    double *w;                  /* n_missions × 2 × n_f: a mission's weights (planes) when not the base's */
+    double *wa;                 /* n_missions × n_f */
+    double complex *scratch;    /* n_f */
+    double *g;                  /* n_missions × N_OUT × n_f: mission-mean PSDs of the outputs */
+    const double *wa_k[RC_STUDY_MAX_MISSIONS], *w_k[RC_STUDY_MAX_MISSIONS]; /* each mission's weights in use */
     double wheelbase[RC_STUDY_MAX_MISSIONS + 1];
     double static_load[RC_STUDY_MAX_MISSIONS + 1][2];
+    rc_status run;              /* a failure of the run (weights), not of the design */
 };
 
 const char *rc_study_mode_name(int k)
@@ -144,7 +147,7 @@ static rc_status base_chain(rc_study *s, char *why, size_t n)
     return st;
 }
 
-static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double complex *w);
+static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double *w, double complex *scratch);
 
 /* The weights at the base's wheelbase of each mission: what every design
  * with that wheelbase (damping changes) gets, evaluated once. */
@@ -152,11 +155,13 @@ static rc_status base_weights(rc_study *s)
 {
     size_t nf = (size_t)s->opt.grid.n, nm = (size_t)(s->n_missions ? s->n_missions : 1);
     s->wa0 = malloc(nm * nf * sizeof *s->wa0);
-    s->w0 = malloc(nm * nf * sizeof *s->w0);
-    if (!s->wa0 || !s->w0) return RC_ERR_NOMEM;
-    rc_status st = RC_OK;
+    s->w0 = malloc(nm * 2 * nf * sizeof *s->w0);
+    double complex *scratch = malloc(nf * sizeof *scratch);
+    rc_status st = s->wa0 && s->w0 && scratch ? RC_OK : RC_ERR_NOMEM;
     for (int k = 0; k < s->n_missions && st == RC_OK; k++)
-        st = weights_at(s, k, s->base_trim[s->mission_speed[k]].wheelbase, &s->wa0[k * nf], &s->w0[k * nf]);
+        st = weights_at(s, k, s->base_trim[s->mission_speed[k]].wheelbase, &s->wa0[k * nf], &s->w0[2 * k * nf],
+                        scratch);
+    free(scratch);
     return st;
 }
 
@@ -275,8 +280,7 @@ rc_status rc_study_create(const rc_vehicle_source *src, const rc_mission *missio
 void rc_study_workspace_destroy(rc_study_workspace *ws)
 {
     if (!ws) return;
-    free(ws->H); free(ws->w); free(ws->wa);
-    for (int o = 0; o < N_OUT; o++) free(ws->g[o]);
+    free(ws->w); free(ws->wa); free(ws->scratch); free(ws->g);
     free(ws);
 }
 
@@ -285,14 +289,13 @@ rc_status rc_study_workspace_create(const rc_study *s, rc_study_workspace **out)
     *out = NULL;
     rc_study_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return RC_ERR_NOMEM;
-    size_t nf = (size_t)s->opt.grid.n;
+    size_t nf = (size_t)s->opt.grid.n, nm = (size_t)(s->n_missions ? s->n_missions : 1);
     ws->nf = (int)nf;
-    ws->H = malloc((size_t)s->n_speeds * nf * N_OUT * 2 * sizeof *ws->H);
-    ws->w = malloc(nf * sizeof *ws->w);
-    ws->wa = malloc(nf * sizeof *ws->wa);
-    bool ok = ws->H && ws->w && ws->wa;
-    for (int o = 0; o < N_OUT; o++) ok = (ws->g[o] = malloc(nf * sizeof *ws->g[o])) && ok;
-    if (!ok) { rc_study_workspace_destroy(ws); return RC_ERR_NOMEM; }
+    ws->w = malloc(nm * 2 * nf * sizeof *ws->w);
+    ws->wa = malloc(nm * nf * sizeof *ws->wa);
+    ws->scratch = malloc(nf * sizeof *ws->scratch);
+    ws->g = malloc(nm * N_OUT * nf * sizeof *ws->g);
+    if (!ws->w || !ws->wa || !ws->scratch || !ws->g) { rc_study_workspace_destroy(ws); return RC_ERR_NOMEM; }
     *out = ws;
     return RC_OK;
 }
@@ -331,9 +334,60 @@ static bool frf_select(const rc_linear *lin, int sel[N_OUT])
     return sel[0] >= 0 && sel[1] >= 0;
 }
 
-/* FRFs of the four outputs on the grid into ws->H for the np speeds js[],
- * created together (their QRs interleaved, the same bits as one by one);
- * false after the first failure in speed order (in res). */
+static void mean_psd4(int m, const double *Hc, const double *wa, const double *w, size_t n, double *g);
+
+/* Mission k's weights at this design's wheelbase at its speed: the base's
+ * when the wheelbase is the base's (damping changes), else evaluated. */
+static rc_status mission_weights(const rc_study *s, rc_study_workspace *ws, int k)
+{
+    const size_t nf = (size_t)ws->nf;
+    const int j = s->mission_speed[k];
+    ws->wa_k[k] = &s->wa0[k * nf];
+    ws->w_k[k] = &s->w0[2 * k * nf];
+    if (ws->wheelbase[j] == s->base_trim[j].wheelbase) return RC_OK;
+    rc_status st = weights_at(s, k, ws->wheelbase[j], &ws->wa[k * nf], &ws->w[2 * k * nf], ws->scratch);
+    ws->wa_k[k] = &ws->wa[k * nf];
+    ws->w_k[k] = &ws->w[2 * k * nf];
+    return st;
+}
+
+/* The missions at one speed, fed the FRF grid a chunk at a time. */
+typedef struct {
+    const rc_study *s;
+    rc_study_workspace *ws;
+    int n, k[RC_STUDY_MAX_MISSIONS];
+} psd_feed;
+
+/* Each mission's mean PSDs of the four outputs over the chunk's frequencies. */
+static void psd_chunk(void *ctx, int i0, int m, const double *Hc)
+{
+    const psd_feed *pf = ctx;
+    rc_study_workspace *ws = pf->ws;
+    const size_t nf = (size_t)ws->nf;
+    for (int q = 0; q < pf->n; q++) {
+        const int k = pf->k[q];
+        mean_psd4(m, Hc, &ws->wa_k[k][i0], &ws->w_k[k][i0], nf, &ws->g[(size_t)k * N_OUT * nf + (size_t)i0]);
+    }
+}
+
+/* The mean PSDs of every mission at speed j from its FRF f (rows sel); the
+ * run's failure in ws->run. */
+static bool mission_psds(const rc_study *s, rc_study_workspace *ws, int j, const rc_frf *f, const int *sel)
+{
+    psd_feed pf = { s, ws, 0, { 0 } };
+    for (int k = 0; k < s->n_missions; k++)
+        if (s->mission_speed[k] == j) {
+            rc_status st = mission_weights(s, ws, k);
+            if (st != RC_OK) { ws->run = st; return false; }
+            pf.k[pf.n++] = k;
+        }
+    return pf.n == 0 || rc_frf_eval_grid_chunks(f, ws->nf, s->opt.grid.df, N_OUT, sel, psd_chunk, &pf);
+}
+
+/* FRFs of the four outputs for the np speeds js[], created together (their
+ * QRs interleaved, the same bits as one by one), and from them the mean
+ * PSDs of the missions at those speeds; false after the first failure in
+ * speed order (in res, or the run's in ws->run). */
 static bool frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_linear *lin, const int *js, int np,
                         rc_study_result *res)
 {
@@ -350,8 +404,7 @@ static bool frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_line
             fail(res, e, s->speed[js[i]], NULL);
             ok = false;
         }
-        double complex *H = &ws->H[(size_t)js[i] * ws->nf * N_OUT * 2];
-        if (ok) rc_frf_eval_grid_split(f[i], ws->nf, s->opt.grid.df, N_OUT, sel, H);
+        if (ok && !mission_psds(s, ws, js[i], f[i], sel)) ok = false;
         rc_frf_destroy(f[i]);
     }
     return ok;
@@ -458,40 +511,56 @@ static rc_status lattice_set(const rc_study *s, double p, const weight_set **out
     return RC_OK;
 }
 
-/* Weights of mission k at wheelbase p: from the base's series when it
- * covers p, else from the lattice's, else computed for this design alone
- * (no result depends on another design or on the order of designs). */
-static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double complex *w)
+/* Weights of mission k at wheelbase p, w in planes (real parts, then
+ * imaginary): from the base's series when it covers p, else from the
+ * lattice's, else computed for this design alone (through scratch, n_f);
+ * no result depends on another design or on the order of designs. */
+static rc_status weights_at(const rc_study *s, int k, double p, double *wa, double *w, double complex *scratch)
 {
-    rc_mission_weights *mw = s->weights[k];
+    const rc_mission_weights *mw = s->weights[k];
     if (!rc_mission_weights_covers(mw, p)) {
         const weight_set *set;
         rc_status st = lattice_set(s, p, &set);
         if (st != RC_OK) return st;
-        if (!set || !rc_mission_weights_covers(set->mw[k], p)) return rc_mission_weights_exact(mw, p, wa, w);
+        if (!set || !rc_mission_weights_covers(set->mw[k], p)) {
+            const int nf = s->opt.grid.n;
+            if ((st = rc_mission_weights_exact(mw, p, wa, scratch)) != RC_OK) return st;
+            for (int i = 0; i < nf; i++) {
+                w[i] = creal(scratch[i]);
+                w[nf + i] = cimag(scratch[i]);
+            }
+            return RC_OK;
+        }
         mw = set->mw[k];
     }
-    return rc_mission_weights_eval(mw, p, wa, w); /* reads only (covers) */
+    rc_mission_weights_eval_planes(mw, p, wa, w);
+    return RC_OK;
 }
 
-/* rc_mean_psd (comfort.c) without the no-wheelbase-filtering limit, written
- * on the real and imaginary parts so that it vectorises: the same operations
- * (the complex product of -fcx-limited-range: re = a c - b d, im = a d + b c),
- * so the same bits; no FMA contraction in ISO C. */
+/* rc_mean_psd (comfort.c) without the no-wheelbase-filtering limit of the
+ * four outputs over m <= RC_FRF_CHUNK frequencies of a chunk (Hc in planes,
+ * rc_frf_eval_grid_chunks) into g[o n + i], the weights w in planes (n
+ * apart): written on the real and imaginary parts so that it vectorises, the
+ * same operations (the complex product of -fcx-limited-range: re = a c - b
+ * d, im = a d + b c), so the same bits; no FMA contraction in ISO C. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-static void mean_psd(int n, const double complex *hf, const double complex *hr, const double *wa,
-                     const double complex *w, double *psd)
+static void mean_psd4(int m, const double *Hc, const double *wa, const double *w, size_t n, double *g)
 {
-    const double *f = (const double *)hf, *r = (const double *)hr, *ww = (const double *)w;
-    for (int i = 0; i < n; i++) {
-        double fr = f[2 * i], fi = f[2 * i + 1], rr = r[2 * i], ri = -r[2 * i + 1]; /* conj(hr) */
-        double af = fr * fr + fi * fi;
-        double ar = rr * rr + ri * ri;
-        double cr = fr * rr - fi * ri, ci = fr * ri + fi * rr;
-        double p = (af + ar) * wa[i] + 2 * (cr * ww[2 * i] - ci * ww[2 * i + 1]);
-        psd[i] = p < 0 ? 0 : p; /* rounding only: the exact value is a mean of |.|^2 */
+    enum { C = RC_FRF_CHUNK };
+    const double *wr = w, *wi = w + n;
+    for (int o = 0; o < N_OUT; o++) {
+        const double *f = &Hc[(2 * (2 * o)) * C], *r = &Hc[(2 * (2 * o + 1)) * C];
+        double *psd = &g[(size_t)o * n];
+        for (int i = 0; i < m; i++) {
+            double fr = f[i], fi = f[C + i], rr = r[i], ri = -r[C + i]; /* conj(hr) */
+            double af = fr * fr + fi * fi;
+            double ar = rr * rr + ri * ri;
+            double cr = fr * rr - fi * ri, ci = fr * ri + fi * rr;
+            double p = (af + ar) * wa[i] + 2 * (cr * wr[i] - ci * wi[i]);
+            psd[i] = p < 0 ? 0 : p; /* rounding only: the exact value is a mean of |.|^2 */
+        }
     }
 }
 
@@ -527,31 +596,21 @@ static void rms_pair(int n, double df, const double *p0, const double *p1, doubl
     out[1] = sqrt(s1);
 }
 
-static rc_status mission_indices(const rc_study *s, rc_study_workspace *ws, int k, rc_study_mission *out)
+/* Mission k's indices and adhesion from its mean PSDs (mission_psds). */
+static void mission_indices(const rc_study *s, const rc_study_workspace *ws, int k, rc_study_mission *out)
 {
     const int nf = ws->nf, j = s->mission_speed[k];
-    const double *wa = &s->wa0[(size_t)k * nf];
-    const double complex *w = &s->w0[(size_t)k * nf];
-    if (ws->wheelbase[j] != s->base_trim[j].wheelbase) {
-        rc_status st = weights_at(s, k, ws->wheelbase[j], ws->wa, ws->w);
-        if (st != RC_OK) return st;
-        wa = ws->wa;
-        w = ws->w;
-    }
-    const double complex *H = &ws->H[(size_t)j * nf * N_OUT * 2];
-    for (int o = 0; o < N_OUT; o++)
-        mean_psd(nf, &H[(size_t)(2 * o) * nf], &H[(size_t)(2 * o + 1) * nf], wa, w, ws->g[o]);
-    size_t nfs = (size_t)nf;
+    const size_t nfs = (size_t)nf;
+    const double *g = &ws->g[(size_t)k * N_OUT * nfs];
     rc_indices idx = rc_indices_compute_w(&s->missions[k], nf, s->opt.grid.df, &s->w2[2 * k * nfs],
-                                          &s->w2[(2 * k + 1) * nfs], ws->g[0], ws->g[1]);
+                                          &s->w2[(2 * k + 1) * nfs], &g[0 * nfs], &g[1 * nfs]);
     out->index_I = idx.index_I;
     out->index_I0 = idx.index_I0;
     out->index_Q = idx.index_Q;
     out->index_Q0 = idx.index_Q0;
     double fmax = (nf - 1) * s->opt.grid.df, rms[2];
-    rms_pair(nf, s->opt.grid.df, ws->g[2], ws->g[3], fmax, rms);
+    rms_pair(nf, s->opt.grid.df, &g[2 * nfs], &g[3 * nfs], fmax, rms);
     for (int t = 0; t < 2; t++) out->adhesion[t] = rms[t] / ws->static_load[j][t];
-    return RC_OK;
 }
 
 /* Whether v is the base with other damping coefficients only (suspension
@@ -574,8 +633,11 @@ rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const
     rc_model *m;
     rc_status st = rc_model_create(v, &m);
     if (st != RC_OK) return st;
+    ws->run = RC_OK;
     if (linear_chain(s, ws, m, damping_only(&s->base, v), res))
-        for (int k = 0; k < s->n_missions && st == RC_OK; k++) st = mission_indices(s, ws, k, &res->mission[k]);
+        for (int k = 0; k < s->n_missions; k++) mission_indices(s, ws, k, &res->mission[k]);
+    else if (ws->run != RC_OK)
+        st = ws->run;
     else if (res->status == RC_ERR_NOMEM)
         st = RC_ERR_NOMEM; /* the run's failure, not the design's */
     rc_model_destroy(m);

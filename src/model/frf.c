@@ -488,18 +488,19 @@ static void grid_sums(rc_frf_grid_path p, const rc_frf *f, const grid_terms *t, 
     grid_chunk_default(f, t, n_sel, m, om, hr, hi);
 }
 
-/* grid_store for si = 1 (each output's values contiguous), on the real and
+/* grid_store for si = 1 (each output's values contiguous; frequency i0 of
+ * output j, input w at H0[(2 j + w) sj]), on the real and
  * imaginary parts so that it vectorises: what the compiler makes of the
  * complex expressions below (s = i om purely imaginary, x = hr + i hi, the
  * constants lf, lfd real; no product with a known zero is formed), so the
  * same bits: s x = (-(om hi), om hr), x + lf + s lfd = (hr + lf, hi + om lfd). */
 static void grid_store_split(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
-                             double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t sj, double complex *H)
+                             double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t sj, double complex *H0)
 {
     for (int j = 0; j < n_sel; j++) {
         int o = sel[j];
         for (int w = 0; w < 2; w++) {
-            double *h = (double *)&H[(size_t)i0 + (size_t)(2 * j + w) * sj];
+            double *h = (double *)&H0[(size_t)(2 * j + w) * sj];
             const double *xr = hr[j][w], *xi = hi[j][w];
             if (o < f->n_acc) {
                 for (int i = 0; i < m; i++) {
@@ -518,6 +519,34 @@ static void grid_store_split(const rc_frf *f, int n_sel, const int *sel, int i0,
     }
 }
 
+/* grid_store_split's values in planes (rc_frf_eval_grid_chunks): the real
+ * and imaginary parts of output j, input w at P[2 (2 j + w) GRID_CHUNK + i]
+ * and GRID_CHUNK after it, the same operations. */
+static void grid_store_planes(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
+                              double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], double *P)
+{
+    for (int j = 0; j < n_sel; j++) {
+        int o = sel[j];
+        for (int w = 0; w < 2; w++) {
+            double *re = &P[(size_t)(2 * (2 * j + w)) * GRID_CHUNK], *im = re + GRID_CHUNK;
+            const double *xr = hr[j][w], *xi = hi[j][w];
+            if (o < f->n_acc) {
+                for (int i = 0; i < m; i++) {
+                    re[i] = -(om[i] * xi[i]);
+                    im[i] = om[i] * xr[i];
+                }
+            } else {
+                double lf = f->Lf[(o - f->n_acc) * 2 + w], lfd = f->Lfd[(o - f->n_acc) * 2 + w];
+                for (int i = 0; i < m; i++) {
+                    re[i] = xr[i] + lf;
+                    im[i] = xi[i] + om[i] * lfd;
+                }
+            }
+            if (i0 == 0) re[0] = im[0] = 0; /* the FRF at 0 Hz is 0 */
+        }
+    }
+}
+
 /* The chunk's sums as FRF values: output j, input w at frequency i0 + i in
  * H[(i0 + i) * si + (2 j + w) * sj]. */
 static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
@@ -525,7 +554,7 @@ static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m
                        double complex *H)
 {
     if (si == 1) {
-        grid_store_split(f, n_sel, sel, i0, m, om, hr, hi, sj, H);
+        grid_store_split(f, n_sel, sel, i0, m, om, hr, hi, sj, &H[i0]);
         return;
     }
     for (int j = 0; j < n_sel; j++) {
@@ -549,6 +578,14 @@ static void grid_store(const rc_frf *f, int n_sel, const int *sel, int i0, int m
     }
 }
 
+/* The angular frequencies of the chunk from i0 (m of them), padded past m
+ * to GRID_CHUNK (computed, not stored). */
+static void chunk_omega(int i0, int m, double df, double om[GRID_CHUNK])
+{
+    for (int i = 0; i < m; i++) om[i] = 2 * M_PI * ((i0 + i) * df);
+    for (int i = m; i < GRID_CHUNK; i++) om[i] = om[m - 1];
+}
+
 static void eval_grid(rc_frf_grid_path p, const rc_frf *f, int n, double df, int n_sel, const int *sel, size_t si,
                       size_t sj, double complex *H)
 {
@@ -557,11 +594,31 @@ static void eval_grid(rc_frf_grid_path p, const rc_frf *f, int n, double df, int
     double hr[GRID_MAX_SEL][2][GRID_CHUNK], hi[GRID_MAX_SEL][2][GRID_CHUNK], om[GRID_CHUNK];
     for (int i0 = 0; i0 < n; i0 += GRID_CHUNK) {
         int m = n - i0 < GRID_CHUNK ? n - i0 : GRID_CHUNK;
-        for (int i = 0; i < m; i++) om[i] = 2 * M_PI * ((i0 + i) * df);
-        for (int i = m; i < GRID_CHUNK; i++) om[i] = om[m - 1]; /* computed, not stored */
+        chunk_omega(i0, m, df, om);
         grid_sums(p, f, &t, n_sel, m, om, hr, hi);
         grid_store(f, n_sel, sel, i0, m, om, hr, hi, si, sj, H);
     }
+}
+
+_Static_assert(RC_FRF_CHUNK == GRID_CHUNK, "the chunks handed out are the grid's");
+
+bool rc_frf_eval_grid_chunks(const rc_frf *f, int n, double df, int n_sel, const int *sel, rc_frf_chunk_fn fn,
+                             void *ctx)
+{
+    if (n_sel > GRID_MAX_SEL) return false;
+    const rc_frf_grid_path p = grid_best();
+    grid_terms t;
+    grid_prepare(f, n_sel, sel, &t);
+    double hr[GRID_MAX_SEL][2][GRID_CHUNK], hi[GRID_MAX_SEL][2][GRID_CHUNK], om[GRID_CHUNK];
+    double Hc[GRID_MAX_SEL * 2 * 2 * GRID_CHUNK];
+    for (int i0 = 0; i0 < n; i0 += GRID_CHUNK) {
+        int m = n - i0 < GRID_CHUNK ? n - i0 : GRID_CHUNK;
+        chunk_omega(i0, m, df, om);
+        grid_sums(p, f, &t, n_sel, m, om, hr, hi);
+        grid_store_planes(f, n_sel, sel, i0, m, om, hr, hi, Hc);
+        fn(ctx, i0, m, Hc);
+    }
+    return true;
 }
 
 void rc_frf_eval_grid(const rc_frf *f, int n, double df, int n_sel, const int *sel, double complex *H)

@@ -202,10 +202,10 @@ static void point(const kin *restrict k, int b, const double p[2], double *restr
 }
 
 /* Generalised force of a force F applied at a point with Jacobian J. */
-static void add_force(double *restrict Q, double (*restrict J)[RC_NQ], const double F[2])
+static void add_force(double *restrict Q, const double *restrict Jx, const double *restrict Jz, const double F[2])
 {
     double t[RC_NQ]; /* the terms first: two loops the compiler vectorises */
-    for (int n = 0; n < RC_NQ; n++) t[n] = J[0][n] * F[0] + J[1][n] * F[1];
+    for (int n = 0; n < RC_NQ; n++) t[n] = Jx[n] * F[0] + Jz[n] * F[1];
     for (int n = 0; n < RC_NQ; n++) Q[n] += t[n];
 }
 
@@ -269,17 +269,24 @@ static double damper_force(const rc_suspension *p, double v, bool nonlinear)
 static void element_geometry(const kin *k, const spring_damper *s, const double upper[2], const double lower[2],
                              rc_kin_element *g)
 {
-    double p1[2], J1[2][RC_NQ], p2[2], J2[2][RC_NQ];
-    point(k, s->body_upper, upper, p1, NULL, J1, NULL);
-    point(k, s->body_lower, lower, p2, NULL, J2, NULL);
-    double e[2] = { p1[0] - p2[0], p1[1] - p2[1] };
+    const int b1 = s->body_upper, b2 = s->body_lower;
+    double r1[2], pr1[2], r2[2], pr2[2];
+    rot(k->cb[b1], k->sb[b1], upper, r1);
+    perp(r1, pr1);
+    rot(k->cb[b2], k->sb[b2], lower, r2);
+    perp(r2, pr2);
+    double e[2] = { (k->o[b1][0] + r1[0]) - (k->o[b2][0] + r2[0]), (k->o[b1][1] + r1[1]) - (k->o[b2][1] + r2[1]) };
     double l = hypot(e[0], e[1]);
     e[0] /= l; e[1] /= l;
     g->l = l;
     g->e[0] = e[0];
     g->e[1] = e[1];
-    for (int n = 0; n < RC_NQ; n++)
-        g->dl[n] = e[0] * (J1[0][n] - J2[0][n]) + e[1] * (J1[1][n] - J2[1][n]);
+    /* the two points' Jacobians (point's J) formed in the sum, not stored */
+    for (int n = 0; n < RC_NQ; n++) {
+        double j1x = k->Jo[b1][0][n] + pr1[0] * k->Jb[b1][n], j1z = k->Jo[b1][1][n] + pr1[1] * k->Jb[b1][n];
+        double j2x = k->Jo[b2][0][n] + pr2[0] * k->Jb[b2][n], j2z = k->Jo[b2][1][n] + pr2[1] * k->Jb[b2][n];
+        g->dl[n] = e[0] * (j1x - j2x) + e[1] * (j1z - j2z);
+    }
 }
 
 /* Its compression rate... as the length's rate along the unit direction. */
@@ -322,9 +329,7 @@ static void tyre(const rc_model *m, const kin *k, int wb, const rc_wheel *w, con
     }
     double e = t->rolling_resistance * rho * (vo[0] >= 0 ? 1.0 : -1.0);
     double F[2] = { Fx, N };
-    double J[2][RC_NQ];
-    memcpy(J, k->Jo[wb], sizeof J);
-    add_force(Q, J, F);
+    add_force(Q, k->Jo[wb][0], k->Jo[wb][1], F);
     add_torque(Q, k->Jb[wb], e * N + rho * Fx);
     if (out) { out->load = N; out->deflection = defl; out->fx = Fx; }
 }
@@ -467,7 +472,7 @@ static inline void h_term(const rc_model *m, kin *k, int b, double *h)
     double acc[2];
     point(k, b, m->com[b], NULL, NULL, NULL, acc);
     double mf[2] = { m->mass[b] * acc[0], m->mass[b] * acc[1] };
-    add_force(h, k->Jcom[b], mf);
+    add_force(h, k->Jcom[b][0], k->Jcom[b][1], mf);
 }
 
 /* Suspension element i's spring, damper and bumper forces into Q. */
@@ -517,7 +522,7 @@ static inline void aero_force(const rc_model *m, kin *k, double *Q, rc_forces *f
     double drag = v->aero.drag_area * qdyn;
     double lift = v->aero.lift_area * fabs(qdyn);
     double Fa[2] = { -drag, lift };
-    add_force(Q, k->Jcp, Fa);
+    add_force(Q, k->Jcp[0], k->Jcp[1], Fa);
     fo->drag = drag;
     fo->lift = lift;
 }
