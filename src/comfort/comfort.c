@@ -40,19 +40,20 @@ rc_indices rc_indices_compute(const rc_mission *m, int n, double df, const doubl
     return rc_indices_compute_w(m, n, df, NULL, NULL, gxx, gzz);
 }
 
-/* The trapezoid sums of rc_indices_compute_w over [0, fmax]: the weighted
- * PSDs ax = kx^2 Wx^2 Gxx, az (the same for z), l = ax + az, q = ax^2 + az^2
- * at every frequency i df; interval [f0, f0 + h] ending at f = i df (the
- * last one cut at fmax, its end value interpolated) adds
+/* The trapezoid sums of rc_indices_compute_w over [0, fmax] (trapezoid.h):
+ * the weighted PSDs ax = kx^2 Wx^2 Gxx, az (the same for z), l = ax + az,
+ * q = ax^2 + az^2 at every frequency i df; interval [f0, f0 + h] ending at
+ * f = i df (the last one cut at fmax, its end value interpolated) adds
  * 0.5 h (p + p + t (y - p)) to the sum of y (p its value at f0). */
-typedef struct {
-    double kx2, kz2, df, fmax;
-    int cut;                             /* the first i whose interval is cut: i df > fmax */
-    const double *wx2, *wz2, *gxx, *gzz; /* wx2, wz2: the squared weightings, or NULL */
-    const rc_mission *m;
-} index_input;
+void rc_index_plan_init(rc_index_plan *p, const rc_mission *m, int n, double df, const double *wx2,
+                        const double *wz2, const double *gxx, const double *gzz)
+{
+    *p = (rc_index_plan){ m->kx * m->kx, m->kz * m->kz, df, m->freq_max, 0, 0, wx2, wz2, gxx, gzz, m };
+    p->end = rc_trapezoid_first(n, df, p->fmax, false);
+    p->cut = rc_trapezoid_first(n, df, p->fmax, true);
+}
 
-static void index_values(const index_input *in, int i, double *ax, double *az)
+static void index_values(const rc_index_plan *in, int i, double *ax, double *az)
 {
     double f = i * in->df, Wx2, Wz2;
     if (in->wx2) {
@@ -80,16 +81,15 @@ int rc_trapezoid_first(int n, double df, double fmax, bool cut)
     return e;
 }
 
-#define INDEX_CHUNK 64
-
-/* Intervals c0..c1-1 (c1 - c0 <= INDEX_CHUNK) added to s[4] (l, q, ax, az):
- * values and terms frequency by frequency in arrays, so that they vectorise,
- * then the four sums in the order of the frequencies, so the same bits as one
- * loop doing it all. */
-static void index_chunk(const index_input *in, int c0, int c1, double s[4])
+/* The values and terms frequency by frequency in arrays, so that they
+ * vectorise, then as rows of four. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static void index_terms(const rc_index_plan *in, int c0, int c1, double t[][4])
 {
-    double ax[INDEX_CHUNK + 1], az[INDEX_CHUNK + 1], l[INDEX_CHUNK + 1], q[INDEX_CHUNK + 1];
-    double tl[INDEX_CHUNK], tq[INDEX_CHUNK], tx[INDEX_CHUNK], tz[INDEX_CHUNK];
+    double ax[RC_INDEX_CHUNK + 1], az[RC_INDEX_CHUNK + 1], l[RC_INDEX_CHUNK + 1], q[RC_INDEX_CHUNK + 1];
+    double tl[RC_INDEX_CHUNK], tq[RC_INDEX_CHUNK], tx[RC_INDEX_CHUNK], tz[RC_INDEX_CHUNK];
     const int m = c1 - c0;
     if (in->wx2) {
         const int i0 = c0 - 1;
@@ -114,29 +114,26 @@ static void index_chunk(const index_input *in, int c0, int c1, double s[4])
         tz[k] = 0.5 * df * (az[k] + az[k] + (az[k + 1] - az[k]));
     }
     for (int k = kc; k < m; k++) { /* cut at fmax */
-        double f = (c0 + k) * df, f0 = f - df, h = fmax - f0, t = h / df;
-        tl[k] = 0.5 * h * (l[k] + l[k] + t * (l[k + 1] - l[k]));
-        tq[k] = 0.5 * h * (q[k] + q[k] + t * (q[k + 1] - q[k]));
-        tx[k] = 0.5 * h * (ax[k] + ax[k] + t * (ax[k + 1] - ax[k]));
-        tz[k] = 0.5 * h * (az[k] + az[k] + t * (az[k + 1] - az[k]));
+        double f = (c0 + k) * df, f0 = f - df, h = fmax - f0, tt = h / df;
+        tl[k] = 0.5 * h * (l[k] + l[k] + tt * (l[k + 1] - l[k]));
+        tq[k] = 0.5 * h * (q[k] + q[k] + tt * (q[k + 1] - q[k]));
+        tx[k] = 0.5 * h * (ax[k] + ax[k] + tt * (ax[k + 1] - ax[k]));
+        tz[k] = 0.5 * h * (az[k] + az[k] + tt * (az[k + 1] - az[k]));
     }
     for (int k = 0; k < m; k++) {
-        s[0] += tl[k];
-        s[1] += tq[k];
-        s[2] += tx[k];
-        s[3] += tz[k];
+        t[k][0] = tl[k];
+        t[k][1] = tq[k];
+        t[k][2] = tx[k];
+        t[k][3] = tz[k];
     }
 }
 
-rc_indices rc_indices_compute_w(const rc_mission *m, int n, double df, const double *wx2,
-                                const double *wz2, const double *gxx, const double *gzz)
+/* (the clones of a function with external linkage would be exported) */
+void rc_index_terms(const rc_index_plan *p, int c0, int c1, double t[][4]) { index_terms(p, c0, c1, t); }
+
+rc_indices rc_indices_from_sums(const rc_mission *m, const double s[4])
 {
     rc_indices r = { 0 };
-    index_input in = { m->kx * m->kx, m->kz * m->kz, df, m->freq_max, 0, wx2, wz2, gxx, gzz, m };
-    double s[4] = { 0, 0, 0, 0 }; /* lin, quad, ix, iz */
-    const int end = rc_trapezoid_first(n, df, in.fmax, false);
-    in.cut = rc_trapezoid_first(n, df, in.fmax, true);
-    for (int c0 = 1; c0 < end; c0 += INDEX_CHUNK) index_chunk(&in, c0, end - c0 < INDEX_CHUNK ? end : c0 + INDEX_CHUNK, s);
     r.index_I = sqrt(s[0]);
     r.index_Q = pow(s[1], 0.25);
     /* normalised by the road's level at Omega0 = 1/(2 pi) cycle/m, m^3, for every road type */
@@ -146,6 +143,22 @@ rc_indices rc_indices_compute_w(const rc_mission *m, int n, double df, const dou
     r.rms_x = sqrt(s[2]);
     r.rms_z = sqrt(s[3]);
     return r;
+}
+
+rc_indices rc_indices_compute_w(const rc_mission *m, int n, double df, const double *wx2,
+                                const double *wz2, const double *gxx, const double *gzz)
+{
+    rc_index_plan in;
+    rc_index_plan_init(&in, m, n, df, wx2, wz2, gxx, gzz);
+    double s[4] = { 0, 0, 0, 0 }; /* lin, quad, ix, iz: each in the order of the frequencies */
+    for (int c0 = 1; c0 < in.end; c0 += RC_INDEX_CHUNK) {
+        const int c1 = in.end - c0 < RC_INDEX_CHUNK ? in.end : c0 + RC_INDEX_CHUNK;
+        double t[RC_INDEX_CHUNK][4];
+        rc_index_terms(&in, c0, c1, t);
+        for (int k = 0; k < c1 - c0; k++)
+            for (int c = 0; c < 4; c++) s[c] += t[k][c];
+    }
+    return rc_indices_from_sums(m, s);
 }
 
 double rc_weighted_rms(int n, double df, const double *psd, rc_weighting w, double fmax)

@@ -564,53 +564,97 @@ static void mean_psd4(int m, const double *Hc, const double *wa, const double *w
     }
 }
 
-/* rc_weighted_rms(n, df, psd, RC_W_NONE, fmax) of two PSDs: each sum the
- * same operations in the same order (|W| = 1 exactly: y = psd), the terms
- * of the whole intervals (h = df, t = 1 exactly) computed side by side so
- * that they vectorise, the interval cut at fmax (f > fmax) on its own, the
- * two chains of additions side by side. */
-static void rms_pair(int n, double df, const double *p0, const double *p1, double fmax, double out[2])
+/* The terms of rc_weighted_rms(n, df, psd, RC_W_NONE, fmax) of the two
+ * tyre loads' PSDs p0, p1 for intervals c0..c1-1 into t[k][0..1] (|W| = 1
+ * exactly: y = psd; intervals from cut on cut at fmax, none from end on). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static void rms_terms(double df, double fmax, int cut, int end, const double *p0, const double *p1, int c0, int c1,
+                      double t[][2])
 {
-    enum { CH = 64 };
-    double s0 = 0, s1 = 0;
-    const int end = rc_trapezoid_first(n, df, fmax, false), cut = rc_trapezoid_first(end, df, fmax, true);
-    for (int c0 = 1; c0 < cut; c0 += CH) {
-        int m = cut - c0 < CH ? cut - c0 : CH;
-        double t0[CH], t1[CH];
-        for (int k = 0; k < m; k++) {
-            int i = c0 + k;
-            t0[k] = 0.5 * df * (2 * p0[i - 1] + (p0[i] - p0[i - 1]));
-            t1[k] = 0.5 * df * (2 * p1[i - 1] + (p1[i] - p1[i - 1]));
-        }
-        for (int k = 0; k < m; k++) {
-            s0 += t0[k];
-            s1 += t1[k];
-        }
+    for (int i = c0; i < c1 && i < cut; i++) { /* whole intervals: h = df, t = 1 exactly */
+        t[i - c0][0] = 0.5 * df * (2 * p0[i - 1] + (p0[i] - p0[i - 1]));
+        t[i - c0][1] = 0.5 * df * (2 * p1[i - 1] + (p1[i] - p1[i - 1]));
     }
-    for (int i = cut; i < end; i++) {
-        double f0 = i * df - df, h = fmax - f0, t = h / df;
-        s0 += 0.5 * h * (2 * p0[i - 1] + t * (p0[i] - p0[i - 1]));
-        s1 += 0.5 * h * (2 * p1[i - 1] + t * (p1[i] - p1[i - 1]));
+    for (int i = c0 > cut ? c0 : cut; i < c1 && i < end; i++) {
+        double f0 = i * df - df, h = fmax - f0, tt = h / df;
+        t[i - c0][0] = 0.5 * h * (2 * p0[i - 1] + tt * (p0[i] - p0[i - 1]));
+        t[i - c0][1] = 0.5 * h * (2 * p1[i - 1] + tt * (p1[i] - p1[i - 1]));
     }
-    out[0] = sqrt(s0);
-    out[1] = sqrt(s1);
 }
 
-/* Mission k's indices and adhesion from its mean PSDs (mission_psds). */
-static void mission_indices(const rc_study *s, const rc_study_workspace *ws, int k, rc_study_mission *out)
+/* Up to MISSION_GROUP missions' sums side by side: per mission the four of
+ * its indices (trapezoid.h) and the two of its adhesion, each in the order
+ * of the intervals, so that their chains of additions overlap. A sum past
+ * its own last interval adds +0: a sum from +0 is never -0, so s + 0 = s
+ * exactly, the same bits as each sum alone. */
+enum { MISSION_GROUP = 4 };
+
+typedef struct {
+    double idx[MISSION_GROUP][RC_INDEX_CHUNK][4], rms[MISSION_GROUP][RC_INDEX_CHUNK][2];
+} group_terms;
+
+/* Mission q0 + q's terms of intervals c0..c1-1 (zero past its own), the
+ * adhesion sums' ending at end (the grid's), cut from cut on. */
+static void group_chunk(const rc_study *s, const rc_study_workspace *ws, const rc_index_plan *pl, int q0, int gn,
+                        int c0, int c1, group_terms *t)
 {
-    const int nf = ws->nf, j = s->mission_speed[k];
-    const size_t nfs = (size_t)nf;
-    const double *g = &ws->g[(size_t)k * N_OUT * nfs];
-    rc_indices idx = rc_indices_compute_w(&s->missions[k], nf, s->opt.grid.df, &s->w2[2 * k * nfs],
-                                          &s->w2[(2 * k + 1) * nfs], &g[0 * nfs], &g[1 * nfs]);
-    out->index_I = idx.index_I;
-    out->index_I0 = idx.index_I0;
-    out->index_Q = idx.index_Q;
-    out->index_Q0 = idx.index_Q0;
-    double fmax = (nf - 1) * s->opt.grid.df, rms[2];
-    rms_pair(nf, s->opt.grid.df, &g[2 * nfs], &g[3 * nfs], fmax, rms);
-    for (int t = 0; t < 2; t++) out->adhesion[t] = rms[t] / ws->static_load[j][t];
+    const size_t nf = (size_t)ws->nf;
+    const double df = s->opt.grid.df, fmax = (ws->nf - 1) * df;
+    const int end = rc_trapezoid_first(ws->nf, df, fmax, false), cut = rc_trapezoid_first(end, df, fmax, true);
+    for (int q = 0; q < gn; q++) {
+        const double *g = &ws->g[(size_t)(q0 + q) * N_OUT * nf];
+        const int e = c1 < pl[q].end ? c1 : pl[q].end > c0 ? pl[q].end : c0;
+        if (e > c0) rc_index_terms(&pl[q], c0, e, t->idx[q]);
+        memset(t->idx[q][e - c0], 0, (size_t)(c1 - e) * sizeof t->idx[q][0]);
+        if (c1 > end) memset(t->rms[q], 0, sizeof t->rms[q]); /* before the terms up to end */
+        rms_terms(df, fmax, cut, end, &g[2 * nf], &g[3 * nf], c0, c1, t->rms[q]);
+    }
+}
+
+static void group_results(const rc_study *s, const rc_study_workspace *ws, int q0, int gn, rc_study_result *res)
+{
+    const size_t nf = (size_t)ws->nf;
+    rc_index_plan pl[MISSION_GROUP];
+    double acc[MISSION_GROUP][4] = { { 0 } }, accr[MISSION_GROUP][2] = { { 0 } };
+    int last = ws->nf; /* the adhesion sums' end (f - df >= fmax past the grid) bounds the indices' */
+    for (int q = 0; q < gn; q++) {
+        const int k = q0 + q;
+        const double *g = &ws->g[(size_t)k * N_OUT * nf];
+        rc_index_plan_init(&pl[q], &s->missions[k], ws->nf, s->opt.grid.df, &s->w2[2 * k * nf],
+                           &s->w2[(2 * k + 1) * nf], &g[0], &g[nf]);
+        if (pl[q].end > last) last = pl[q].end;
+    }
+    group_terms t;
+    memset(&t.idx[gn], 0, (size_t)(MISSION_GROUP - gn) * sizeof t.idx[0]); /* lanes of no mission */
+    memset(&t.rms[gn], 0, (size_t)(MISSION_GROUP - gn) * sizeof t.rms[0]);
+    for (int c0 = 1; c0 < last; c0 += RC_INDEX_CHUNK) {
+        const int c1 = last - c0 < RC_INDEX_CHUNK ? last : c0 + RC_INDEX_CHUNK;
+        group_chunk(s, ws, pl, q0, gn, c0, c1, &t);
+        for (int k = 0; k < c1 - c0; k++)
+            for (int q = 0; q < MISSION_GROUP; q++) {
+                for (int c = 0; c < 4; c++) acc[q][c] += t.idx[q][k][c];
+                for (int c = 0; c < 2; c++) accr[q][c] += t.rms[q][k][c];
+            }
+    }
+    for (int q = 0; q < gn; q++) {
+        const int k = q0 + q, j = s->mission_speed[k];
+        rc_study_mission *out = &res->mission[k];
+        rc_indices idx = rc_indices_from_sums(&s->missions[k], acc[q]);
+        out->index_I = idx.index_I;
+        out->index_I0 = idx.index_I0;
+        out->index_Q = idx.index_Q;
+        out->index_Q0 = idx.index_Q0;
+        for (int w = 0; w < 2; w++) out->adhesion[w] = sqrt(accr[q][w]) / ws->static_load[j][w];
+    }
+}
+
+/* Every mission's indices and adhesion from its mean PSDs (mission_psds). */
+static void mission_results(const rc_study *s, const rc_study_workspace *ws, rc_study_result *res)
+{
+    for (int q0 = 0; q0 < s->n_missions; q0 += MISSION_GROUP)
+        group_results(s, ws, q0, s->n_missions - q0 < MISSION_GROUP ? s->n_missions - q0 : MISSION_GROUP, res);
 }
 
 /* Whether v is the base with other damping coefficients only (suspension
@@ -635,7 +679,7 @@ rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const
     if (st != RC_OK) return st;
     ws->run = RC_OK;
     if (linear_chain(s, ws, m, damping_only(&s->base, v), res))
-        for (int k = 0; k < s->n_missions; k++) mission_indices(s, ws, k, &res->mission[k]);
+        mission_results(s, ws, res);
     else if (ws->run != RC_OK)
         st = ws->run;
     else if (res->status == RC_ERR_NOMEM)

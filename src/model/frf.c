@@ -522,6 +522,9 @@ static void grid_store_split(const rc_frf *f, int n_sel, const int *sel, int i0,
 /* grid_store_split's values in planes (rc_frf_eval_grid_chunks): the real
  * and imaginary parts of output j, input w at P[2 (2 j + w) GRID_CHUNK + i]
  * and GRID_CHUNK after it, the same operations. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 static void grid_store_planes(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
                               double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], double *P)
 {
