@@ -20,6 +20,7 @@
 #include "ridecomfort/modes.h"
 #include "frf_batch.h"
 #include "linearize_private.h"
+#include "model_renew.h"
 #include "mission_private.h"
 #include "trapezoid.h"
 
@@ -61,6 +62,7 @@ struct rc_study_workspace {
     const double *wa_k[RC_STUDY_MAX_MISSIONS], *w_k[RC_STUDY_MAX_MISSIONS]; /* each mission's weights in use */
     double wheelbase[RC_STUDY_MAX_MISSIONS + 1];
     double static_load[RC_STUDY_MAX_MISSIONS + 1][2];
+    rc_model *m;                /* the last design's model, made again for the next */
     rc_status run;              /* a failure of the run (weights), not of the design */
 };
 
@@ -132,6 +134,8 @@ static void base_failed(char *why, size_t n, double v, rc_status st, const char 
     if (st != RC_ERR_NOMEM) snprintf(why, n, "base design at %g m/s%s%s", v, message[0] ? ": " : "", message);
 }
 
+static void saddle_outputs(rc_linear *lin);
+
 /* The base's trims and linearisations at every speed, as linear_chain makes them. */
 static rc_status base_chain(rc_study *s, char *why, size_t n)
 {
@@ -141,7 +145,10 @@ static rc_status base_chain(rc_study *s, char *why, size_t n)
         rc_trim *t = &s->base_trim[j];
         st = rc_trim_solve_from(m, s->speed[j], j ? &s->base_trim[0].state : NULL, t);
         if (st != RC_OK) base_failed(why, n, s->speed[j], st, t->message);
-        else rc_linearize(m, t, RC_LINEARIZE_STEP, &s->base_lin[j]);
+        else {
+            rc_linearize(m, t, RC_LINEARIZE_STEP, &s->base_lin[j]);
+            saddle_outputs(&s->base_lin[j]);
+        }
     }
     rc_model_destroy(m);
     return st;
@@ -281,6 +288,7 @@ void rc_study_workspace_destroy(rc_study_workspace *ws)
 {
     if (!ws) return;
     free(ws->w); free(ws->wa); free(ws->scratch); free(ws->g);
+    rc_model_destroy(ws->m);
     free(ws);
 }
 
@@ -319,6 +327,25 @@ static void take_modes(const rc_modes *md, rc_study_result *res)
                 res->mode_freq_hz[k] = md->mode[i].frequency_hz;
                 res->mode_damping[k] = md->mode[i].damping_ratio;
             }
+}
+
+/* lin's outputs cut to the saddle's two (rows 0, 1), the only ones the
+ * engine reads, so that the FRFs make no residues for the others (each
+ * row's the same); lin unchanged when either is missing. */
+static void saddle_outputs(rc_linear *lin)
+{
+    int row[2] = { -1, -1 };
+    for (int o = 0; o < lin->n_out; o++) {
+        if (!strcmp(lin->out_name[o], "saddle_x") && row[0] < 0) row[0] = o;
+        if (!strcmp(lin->out_name[o], "saddle_z") && row[1] < 0) row[1] = o;
+    }
+    if (row[0] < 0 || row[1] < 0) return;
+    double D[2][RC_NQ];
+    for (int r = 0; r < 2; r++) memcpy(D[r], &lin->D[row[r] * RC_NQ], sizeof D[r]);
+    memcpy(lin->D, D, sizeof D);
+    snprintf(lin->out_name[0], sizeof lin->out_name[0], "saddle_x");
+    snprintf(lin->out_name[1], sizeof lin->out_name[1], "saddle_z");
+    lin->n_out = 2;
 }
 
 /* The rows of the four outputs in lin's FRFs; false when one is missing. */
@@ -425,7 +452,10 @@ static rc_status trim_lin(const rc_study *s, const rc_model *m, bool damping_onl
     /* as analyze: the modal-table speed from the solver's own start, the
      * others from that trim, so every row equals analyze's digits */
     rc_status ts = rc_trim_solve_from(m, s->speed[j], j ? &t0->state : NULL, tt);
-    if (ts == RC_OK) rc_linearize_noncyclic(m, tt, RC_LINEARIZE_STEP, lin); /* what the FRFs and modes read */
+    if (ts == RC_OK) {
+        rc_linearize_noncyclic(m, tt, RC_LINEARIZE_STEP, lin); /* what the FRFs and modes read */
+        saddle_outputs(lin);
+    }
     return ts;
 }
 
@@ -674,9 +704,13 @@ rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const
                                 rc_study_result *res)
 {
     memset(res, 0, sizeof *res);
-    rc_model *m;
-    rc_status st = rc_model_create(v, &m);
-    if (st != RC_OK) return st;
+    rc_status st = ws->m ? rc_model_renew(ws->m, v) : rc_model_create(v, &ws->m);
+    if (st != RC_OK) {
+        rc_model_destroy(ws->m);
+        ws->m = NULL;
+        return st;
+    }
+    const rc_model *m = ws->m;
     ws->run = RC_OK;
     if (linear_chain(s, ws, m, damping_only(&s->base, v), res))
         mission_results(s, ws, res);
@@ -684,7 +718,6 @@ rc_status rc_study_eval_vehicle(const rc_study *s, rc_study_workspace *ws, const
         st = ws->run;
     else if (res->status == RC_ERR_NOMEM)
         st = RC_ERR_NOMEM; /* the run's failure, not the design's */
-    rc_model_destroy(m);
     return st;
 }
 

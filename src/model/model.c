@@ -4,6 +4,7 @@
  * equations of motion by virtual power. */
 #include "ridecomfort/model.h"
 #include "model_internal.h"
+#include "model_renew.h"
 
 #include <math.h>
 #include <stdatomic.h>
@@ -958,11 +959,9 @@ static void setup_suspension_mounts(rc_model *m, const double up[2])
 
 }
 
-rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
+/* The model of v in m (all zero but its cache slot, empty). */
+static rc_status model_setup(rc_model *m, const rc_vehicle *v)
 {
-    *out = NULL;
-    rc_model *m = calloc(1, sizeof *m);
-    if (!m) return RC_ERR_NOMEM;
     m->v = *v;
     v = &m->v;
     m->g = G_ACCEL;
@@ -974,17 +973,43 @@ rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
     atomic_init(&m->cache, NULL);
     rc_status st = setup_spring(&m->susp[RC_FRONT], &v->front);
     if (st == RC_OK) st = setup_spring(&m->susp[RC_REAR], &v->rear);
+    return st;
+}
+
+static void free_curves(rc_model *m)
+{
+    for (int i = 0; i < 2; i++)
+        if (m->susp[i].curve) gsl_interp_free(m->susp[i].curve);
+}
+
+rc_status rc_model_create(const rc_vehicle *v, rc_model **out)
+{
+    *out = NULL;
+    rc_model *m = calloc(1, sizeof *m);
+    if (!m) return RC_ERR_NOMEM;
+    rc_status st = model_setup(m, v);
     if (st != RC_OK) { rc_model_destroy(m); return st; }
     *out = m;
     return RC_OK;
 }
 
+rc_status rc_model_renew(rc_model *m, const rc_vehicle *v)
+{
+    rc_model_cache *c = rc_model_cache_take(m);
+    free_curves(m);
+    memset(m, 0, sizeof *m); /* as rc_model_create's calloc */
+    rc_status st = model_setup(m, v);
+    if (c) {
+        c->forget(c);
+        rc_model_cache_put(m, c);
+    }
+    return st;
+}
+
 void rc_model_destroy(rc_model *m)
 {
     if (!m) return;
-    for (int i = 0; i < 2; i++) {
-        if (m->susp[i].curve) gsl_interp_free(m->susp[i].curve);
-    }
+    free_curves(m);
     rc_model_cache *c = atomic_load(&m->cache);
     if (c) c->destroy(c);
     free(m);

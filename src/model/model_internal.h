@@ -92,6 +92,7 @@ void rc_model_point_kin(const rc_model *m, const rc_kin *k, rc_body_id b, rc_vec
  * meanwhile (another thread) or at rc_model_destroy. */
 typedef struct rc_model_cache {
     void (*destroy)(struct rc_model_cache *c);
+    void (*forget)(struct rc_model_cache *c); /* the model is made again (rc_model_renew): drop what it kept of it */
 } rc_model_cache;
 rc_model_cache *rc_model_cache_take(const rc_model *m);
 void rc_model_cache_put(const rc_model *m, rc_model_cache *c);

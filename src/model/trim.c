@@ -280,6 +280,16 @@ static void solver_cache_destroy(rc_model_cache *p)
     free(sc);
 }
 
+/* Nothing kept of a model: no kinematics, no structure (the solver stays). */
+static void solver_cache_forget(rc_model_cache *p)
+{
+    solver_cache *sc = (solver_cache *)p;
+    sc->kin.have = sc->kin.diffs = false;
+    sc->have_structure = false;
+    for (int j = 0; j <= U_FORK; j++)
+        sc->kin.diff[j][0].synced = sc->kin.diff[j][1].synced = sc->kin.fd[j].synced = 0;
+}
+
 /* The model's kept cache, or a new one; NULL: no memory. */
 static solver_cache *cache_take(const rc_model *m)
 {
@@ -288,13 +298,11 @@ static solver_cache *cache_take(const rc_model *m)
     sc = malloc(sizeof *sc); /* not calloc: the kinematics are written before read */
     if (!sc) return NULL;
     sc->base.destroy = solver_cache_destroy;
+    sc->base.forget = solver_cache_forget;
     sc->n = 0;
     sc->s = NULL;
     sc->u = NULL;
-    sc->kin.have = sc->kin.diffs = false;
-    sc->have_structure = false;
-    for (int j = 0; j <= U_FORK; j++)
-        sc->kin.diff[j][0].synced = sc->kin.diff[j][1].synced = sc->kin.fd[j].synced = 0;
+    solver_cache_forget(&sc->base);
     return sc;
 }
 
