@@ -6,8 +6,9 @@
  * the FRFs of three speeds with a mass matrix that is not positive definite
  * among them; and the engine's linearisation without the cyclic
  * coordinates' columns (rc_linearize_noncyclic) giving the state space,
- * FRF and modes of rc_linearize, bit for bit. Linked with the model's static
- * library (all are private). */
+ * FRF and modes of rc_linearize, bit for bit; and a model made again for
+ * another vehicle (rc_model_renew, the engine's) trimming as a new one.
+ * Linked with the model's static library (all are private). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -19,6 +20,7 @@
 #include "eigen.h"
 #include "frf_batch.h"
 #include "linearize_private.h"
+#include "model_renew.h"
 #include "ridecomfort/modes.h"
 #include "statespace.h"
 
@@ -176,8 +178,57 @@ static void frf_batch(const rc_linear *l0, const rc_linear *l1, const rc_linear 
     }
 }
 
+/* The trims at 20 m/s from the solver's own start, at 8 and 30 m/s from
+ * that trim (as the engine's), then at 20 m/s from the own start again (the
+ * guess the next vehicle's first trim starts from), on model m. */
+static void trims(rc_model *m, rc_trim t[4])
+{
+    CHECK(rc_trim_solve(m, 20, &t[0]) == RC_OK, "%s", t[0].message);
+    CHECK(rc_trim_solve_from(m, 8, &t[0].state, &t[1]) == RC_OK, "%s", t[1].message);
+    CHECK(rc_trim_solve_from(m, 30, &t[0].state, &t[2]) == RC_OK, "%s", t[2].message);
+    CHECK(rc_trim_solve(m, 20, &t[3]) == RC_OK, "%s", t[3].message);
+}
+
+/* A model trimmed for one vehicle and made again for the next trims each
+ * as a new model does, bit for bit: vehicles whose trims have different
+ * unknowns (the two-degree-of-freedom one has no slip stiffness), and the
+ * scooter with its swingarm pivot 10 mm higher (the same guess, other
+ * kinematics), in turn. */
+static void renewed(void)
+{
+    static const char *const files[] = { "tests/data/twodof.yaml", "vehicles/scooter150.yaml",
+                                         "vehicles/scooter150.yaml", "tests/data/twodof.yaml",
+                                         "vehicles/sport-touring.yaml", "vehicles/scooter150.yaml" };
+    static const double pivot_dz[] = { 0, 0, 0.01, 0, 0, 0 };
+    rc_model *m = NULL;
+    for (int k = 0; k < 6; k++) {
+        char path[512];
+        snprintf(path, sizeof path, "%s/%s", RC_SOURCE_DIR, files[k]);
+        rc_vehicle v;
+        rc_diag_list d = { 0 };
+        rc_status st = rc_config_load_vehicle(path, &v, &d);
+        rc_diag_list_clear(&d);
+        v.swingarm_pivot.z += pivot_dz[k];
+        rc_model *fresh;
+        CHECK(st == RC_OK && rc_model_create(&v, &fresh) == RC_OK, "%s", files[k]);
+        if (st != RC_OK) continue;
+        CHECK(m ? rc_model_renew(m, &v) == RC_OK : rc_model_create(&v, &m) == RC_OK, "%s made again", files[k]);
+        rc_trim a[4], b[4];
+        trims(m, a);
+        trims(fresh, b);
+        for (int j = 0; j < 4; j++)
+            CHECK(!memcmp(&a[j].state, &b[j].state, sizeof a[j].state) && a[j].iterations == b[j].iterations,
+                  "%s (pivot %+g m) after %s, trim %d: %d iterations, z %.17g; new model %d, z %.17g", files[k],
+                  pivot_dz[k], k ? files[k - 1] : "nothing", j, a[j].iterations, a[j].state.q[RC_Q_Z],
+                  b[j].iterations, b[j].state.q[RC_Q_Z]);
+        rc_model_destroy(fresh);
+    }
+    rc_model_destroy(m);
+}
+
 int main(void)
 {
+    renewed();
     const int np = load();
     if (np != NV * NS) return CHECK_DONE();
     declining(np);
