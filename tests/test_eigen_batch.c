@@ -6,7 +6,8 @@
  * the FRFs of three speeds with a mass matrix that is not positive definite
  * among them; and the engine's linearisation without the cyclic
  * coordinates' columns (rc_linearize_noncyclic) giving the state space,
- * FRF and modes of rc_linearize, bit for bit; and a model made again for
+ * FRF and modes of rc_linearize, bit for bit, and the engine's modal table
+ * (rc_modes_table_fast) those modes without shapes and names; and a model made again for
  * another vehicle (rc_model_renew, the engine's) trimming as a new one.
  * Linked with the model's static library (all are private). */
 #include <complex.h>
@@ -20,6 +21,7 @@
 #include "eigen.h"
 #include "frf_batch.h"
 #include "linearize_private.h"
+#include "modes_private.h"
 #include "model_renew.h"
 #include "ridecomfort/modes.h"
 #include "statespace.h"
@@ -68,6 +70,16 @@ static void noncyclic(const rc_model *m, const rc_trim *t, const rc_linear *full
     rc_modes mf, ml;
     CHECK(rc_modes_compute_fast(m, t, full, &mf) == RC_OK && rc_modes_compute_fast(m, t, &l, &ml) == RC_OK &&
               memcmp(&mf, &ml, sizeof mf) == 0, "%s: modes differ", what);
+    /* the engine's table: the same modes without shapes and names */
+    rc_modes mt;
+    CHECK(rc_modes_table_fast(m, t, &l, &mt) == RC_OK, "%s: modal table", what);
+    for (int i = 0; i < ml.n; i++) {
+        memset(ml.mode[i].shape_re, 0, sizeof ml.mode[i].shape_re);
+        memset(ml.mode[i].shape_im, 0, sizeof ml.mode[i].shape_im);
+        memset(ml.mode[i].name, 0, sizeof ml.mode[i].name);
+    }
+    CHECK(memcmp(&ml, &mt, sizeof ml) == 0, "%s: the modal table differs from the modes but for shapes and names",
+          what);
 }
 
 /* The linearisations of every vehicle at every speed and their state matrices. */

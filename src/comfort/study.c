@@ -21,6 +21,7 @@
 #include "frf_batch.h"
 #include "linearize_private.h"
 #include "model_renew.h"
+#include "modes_private.h"
 #include "mission_private.h"
 #include "trapezoid.h"
 
@@ -477,7 +478,7 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
         }
         if (j == 0) {
             rc_modes md;
-            rc_status st = rc_modes_compute_fast(m, tt, l, &md);
+            rc_status st = rc_modes_table_fast(m, tt, l, &md);
             if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
             take_modes(&md, res);
         }

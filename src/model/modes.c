@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "eigen.h"
+#include "modes_private.h"
 #include "statespace.h"
 
 typedef struct {
@@ -60,7 +61,8 @@ static void copy_name(char *dst, size_t n, const char *src)
     dst[len] = 0;
 }
 
-static void name_modes(rc_modes *out)
+/* The kinds of the sprung modes, and with names set every mode's name. */
+static void name_modes(rc_modes *out, bool names)
 {
     static const char *const base[] = { "bounce", "pitch", "front hop", "rear hop", "surge",
                                         "front wheel spin", "rear wheel spin", "other" };
@@ -80,6 +82,7 @@ static void name_modes(rc_modes *out)
     } else {
         for (int a = 1; a < ns; a++) out->mode[sprung[a]].kind = RC_MODE_PITCH;
     }
+    if (!names) return;
     int count[RC_MODE_OTHER + 1] = { 0 };
     for (int i = 0; i < out->n; i++) {
         rc_mode *md = &out->mode[i];
@@ -89,9 +92,31 @@ static void name_modes(rc_modes *out)
     }
 }
 
-/* The modal table from the eigen-decomposition lam_all, V of ss.A. */
+/* The shape of mode md from its rates v: coordinate amplitudes q = v /
+ * lambda, the largest non-cyclic one 1 at phase 0. */
+static void mode_shape(const double complex *v, double complex lam, rc_mode *md)
+{
+    double complex q[RC_NQ], ref = 0;
+    double aref = 0; /* cabs(ref) */
+    for (int k = 0; k < RC_NQ; k++) {
+        q[k] = v[k] / lam;
+        if (!rc_coord_is_cyclic(k)) {
+            double a = cabs(q[k]);
+            if (a > aref) { ref = q[k]; aref = a; }
+        }
+    }
+    if (aref == 0) ref = 1;
+    for (int k = 0; k < RC_NQ; k++) {
+        double complex z = q[k] / ref;
+        md->shape_re[k] = creal(z);
+        md->shape_im[k] = cimag(z);
+    }
+}
+
+/* The modal table from the eigen-decomposition lam_all, V of ss.A; the
+ * shapes and names only with full. */
 static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_statespace *ss,
-                                  const double complex *lam_all, const double complex *V, rc_modes *out)
+                                  const double complex *lam_all, const double complex *V, bool full, rc_modes *out)
 {
     const int n = RC_NQ, np = ss->np, ns = ss->ns;
     rc_body_kin bk[RC_NBODY];
@@ -134,31 +159,15 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
         else if (best == e.rear) md->kind = RC_MODE_REAR_HOP;
         else if (e.surge >= rc_fmax(e.spin_front, e.spin_rear)) md->kind = RC_MODE_SURGE;
         else md->kind = e.spin_front > e.spin_rear ? RC_MODE_FRONT_SPIN : RC_MODE_REAR_SPIN;
-
-        /* shape: coordinate amplitudes q = v / lambda, largest non-cyclic one 1 at phase 0 */
-        double complex q[RC_NQ], ref = 0;
-        double aref = 0; /* cabs(ref) */
-        for (int k = 0; k < n; k++) {
-            q[k] = v[k] / lam;
-            if (!rc_coord_is_cyclic(k)) {
-                double a = cabs(q[k]);
-                if (a > aref) { ref = q[k]; aref = a; }
-            }
-        }
-        if (aref == 0) ref = 1;
-        for (int k = 0; k < n; k++) {
-            double complex z = q[k] / ref;
-            md->shape_re[k] = creal(z);
-            md->shape_im[k] = cimag(z);
-        }
+        if (full) mode_shape(v, lam, md);
     }
     qsort(out->mode, (size_t)out->n, sizeof out->mode[0], cmp_modes);
-    name_modes(out);
+    name_modes(out, full);
     return unstable ? RC_ERR_UNSTABLE : RC_OK;
 }
 
 /* fast: the compact QR of eigen.c first, LAPACK's dgeev when its checks fail */
-static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, bool fast,
+static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, bool fast, bool full,
                                rc_modes *out)
 {
     memset(out, 0, sizeof *out);
@@ -168,17 +177,22 @@ static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_lin
     double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
     if (!(fast && rc_eigen_small(ss.ns, ss.A, lam, V)) && (st = rc_statespace_eigen(&ss, lam, V)) != RC_OK)
         return st;
-    return modes_from_eigen(m, t, &ss, lam, V, out);
+    return modes_from_eigen(m, t, &ss, lam, V, full, out);
 }
 
 rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                            rc_modes *out)
 {
-    return modes_compute(m, t, lin, false, out);
+    return modes_compute(m, t, lin, false, true, out);
 }
 
 rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                                 rc_modes *out)
 {
-    return modes_compute(m, t, lin, true, out);
+    return modes_compute(m, t, lin, true, true, out);
+}
+
+rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, rc_modes *out)
+{
+    return modes_compute(m, t, lin, true, false, out);
 }

@@ -20,6 +20,7 @@
 #include "ridecomfort/frf.h"
 #include "frf_batch.h"
 #include "linearize_private.h"
+#include "modes_private.h"
 
 static double now(void)
 {
@@ -50,6 +51,15 @@ static rc_vehicle design(int k)
 }
 
 /* The engine's stages one after the other, timed separately. */
+/* A chunk of the engine's grid consumed (its first value summed). */
+static double chunk_sum;
+static void chunk_sink(void *ctx, int i0, int m, const double *Hc)
+{
+    (void)i0;
+    (void)m;
+    *(double *)ctx += Hc[1];
+}
+
 static void stages(double seconds, rc_grid grid)
 {
     double t[10] = { 0 };
@@ -75,7 +85,7 @@ static void stages(double seconds, rc_grid grid)
         for (int j = 0; j < 3; j++) rc_linearize_noncyclic(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
         double c = cpu();
         rc_modes md;
-        rc_modes_compute_fast(m, &t0, &l0, &md);
+        rc_modes_table_fast(m, &t0, &l0, &md); /* as the engine: no shapes, no names */
         double d = cpu();
         rc_frf *f[3];
         rc_status sf[3];
@@ -89,7 +99,7 @@ static void stages(double seconds, rc_grid grid)
         for (int j = 0; j < 3; j++)
             for (int i = 0; i < grid.n; i++) rc_frf_eval_outputs(f[j], i * grid.df, 4, sel, &H[(size_t)i * 8]);
         double g = cpu();
-        for (int j = 0; j < 3; j++) rc_frf_eval_grid_split(f[j], grid.n, grid.df, 4, sel, H);
+        for (int j = 0; j < 3; j++) rc_frf_eval_grid_chunks(f[j], grid.n, grid.df, 4, sel, chunk_sink, &chunk_sum);
         double h = cpu();
         t[5] += h - g;
         for (int j = 0; j < 3; j++) {
@@ -110,8 +120,9 @@ static void stages(double seconds, rc_grid grid)
         t[0] += b - a; t[1] += c - b; t[2] += d - c; t[4] += g - e;
         n++;
     }
-    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 (no cyclic positions, as the engine) %.1f, modes (compact QR) %.1f, "
-           "FRF set-up x3 (state space, compact QR, residues) %.1f, FRF on %d points x3: per point %.1f, over the grid %.1f\n",
+    printf("stages, CPU us per design (%d designs): trim x4 %.1f, linearise x4 (no cyclic positions, as the engine) %.1f, "
+           "modes (compact QR, the engine's table) %.1f, FRF set-up x3 (state space, compact QR, residues) %.1f, "
+           "FRF on %d points x3: per point %.1f, over the grid in chunks (as the engine) %.1f\n",
            n, 1e6 * t[0] / n, 1e6 * t[1] / n, 1e6 * t[2] / n, 1e6 * t[9] / (n / 2), grid.n, 1e6 * t[4] / n, 1e6 * t[5] / n);
     printf("  FRF set-up x3 (as the engine: rc_frf_create_fast_n, the QRs interleaved; every other design) above; "
            "3 x rc_frf_create_fast instead (the others): %.1f\n", 1e6 * t[3] / ((n + 1) / 2));
