@@ -178,7 +178,7 @@ static void frf_batch(const rc_linear *l0, const rc_linear *l1, const rc_linear 
     const rc_linear *lp[3] = { l0, l1, l2 };
     rc_frf *f[3];
     rc_status st[3];
-    rc_frf_create_fast_n(3, lp, f, st, NULL);
+    rc_frf_create_fast_n(3, lp, f, st);
     for (int i = 0; i < 3; i++) {
         rc_frf *g;
         rc_status sg = rc_frf_create_fast(lp[i], &g);

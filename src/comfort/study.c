@@ -412,46 +412,19 @@ static bool mission_psds(const rc_study *s, rc_study_workspace *ws, int j, const
     return pf.n == 0 || rc_frf_eval_grid_chunks(f, ws->nf, s->opt.grid.df, N_OUT, sel, psd_chunk, &pf);
 }
 
-/* The modal table waiting for its QR: its model, trim and job. */
-typedef struct {
-    const rc_model *m;
-    const rc_trim *t0;
-    bool pending;
-    rc_modes_job job;
-} modes_pending;
-
-/* The modal table of the modal-table speed (speed 0) from its job, when
- * pending (its QR solved among an FRF batch's, or now alone); false after
- * a failure (in res). */
-static bool modes_done(const rc_study *s, const rc_model *m, const rc_trim *t0, rc_modes_job *mj, bool *pending,
-                       rc_study_result *res)
-{
-    if (!*pending) return true;
-    *pending = false;
-    rc_modes md;
-    rc_status st = rc_modes_job_table(m, t0, mj, &md);
-    if (st != RC_OK) {
-        fail(res, st, s->speed[0], NULL);
-        return false;
-    }
-    take_modes(&md, res);
-    return true;
-}
-
 /* FRFs of the four outputs for the np speeds js[], created together (their
- * QRs interleaved, the same bits as one by one, the modal table's among
- * them when pending), and from them the mean PSDs of the missions at those
- * speeds; false after the first failure in speed order, the modal table's
- * first (in res, or the run's in ws->run). */
+ * QRs interleaved, the same bits as one by one), and from them the mean
+ * PSDs of the missions at those speeds; false after the first failure in
+ * speed order (in res, or the run's in ws->run). */
 static bool frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_linear *lin, const int *js, int np,
-                        modes_pending *mp, rc_study_result *res)
+                        rc_study_result *res)
 {
     const rc_linear *lp[RC_FRF_BATCH_MAX] = { 0 };
     rc_frf *f[RC_FRF_BATCH_MAX];
     rc_status st[RC_FRF_BATCH_MAX];
     for (int i = 0; i < np; i++) lp[i] = &lin[i];
-    rc_frf_create_fast_n(np, lp, f, st, mp->pending ? &mp->job.eig : NULL);
-    bool ok = modes_done(s, mp->m, mp->t0, &mp->job, &mp->pending, res);
+    rc_frf_create_fast_n(np, lp, f, st);
+    bool ok = true;
     for (int i = 0; i < np; i++) {
         int sel[N_OUT];
         rc_status e = !frf_select(&lin[i], sel) ? RC_ERR_SINGULAR : st[i];
@@ -495,30 +468,29 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
     rc_trim t0, t;
     rc_linear lin[RC_FRF_BATCH_MAX];
     int js[RC_FRF_BATCH_MAX], np = 0;
-    modes_pending mp = { .m = m, .t0 = &t0, .pending = false };
     for (int j = 0; j < s->n_speeds; j++) {
         rc_trim *tt = j ? &t : &t0;
         rc_linear *l = &lin[np];
         rc_status ts = trim_lin(s, m, damping_only, j, &t0, tt, l);
-        if (ts != RC_OK) { /* reported after the modal table and the earlier speeds' FRFs */
-            if (frf_outputs(s, ws, lin, js, np, &mp, res)) fail(res, ts, s->speed[j], tt->message);
+        if (ts != RC_OK) { /* reported after the earlier speeds' FRFs */
+            if (frf_outputs(s, ws, lin, js, np, res)) fail(res, ts, s->speed[j], tt->message);
             return false;
         }
-        if (j == 0) { /* the modal table: its QR with the first FRFs' */
-            rc_status st = rc_modes_job_start(l, &mp.job);
+        if (j == 0) {
+            rc_modes md;
+            rc_status st = rc_modes_table_fast(m, tt, l, &md);
             if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
-            mp.pending = true;
+            take_modes(&md, res);
         }
         ws->wheelbase[j] = tt->wheelbase;
         ws->static_load[j][0] = l->static_load[0];
         ws->static_load[j][1] = l->static_load[1];
         if (s->speed_has_frf[j]) js[np++] = j;
-        if ((np == RC_FRF_BATCH_MAX || (j == s->n_speeds - 1 && np > 0)) &&
-            !frf_outputs(s, ws, lin, js, np, &mp, res))
+        if ((np == RC_FRF_BATCH_MAX || (j == s->n_speeds - 1 && np > 0)) && !frf_outputs(s, ws, lin, js, np, res))
             return false;
         if (np == RC_FRF_BATCH_MAX) np = 0;
     }
-    return modes_done(s, m, &t0, &mp.job, &mp.pending, res); /* no FRFs at all */
+    return true;
 }
 
 /* The weights of every mission about one wheelbase. */

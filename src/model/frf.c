@@ -185,7 +185,7 @@ static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
 
 _Static_assert(RC_FRF_BATCH_MAX == RC_EIGEN_BATCH_MAX, "one eigen batch per FRF batch");
 
-void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st, rc_eigen_extra *extra)
+void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st)
 {
     rc_statespace ss[RC_EIGEN_BATCH_MAX];
     double complex V[RC_EIGEN_BATCH_MAX][RC_NS_MAX * RC_NS_MAX], *lam[RC_EIGEN_BATCH_MAX] = { 0 },
@@ -205,18 +205,7 @@ void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc
         vp[m] = V[m];
         idx[m++] = i;
     }
-    const bool with = extra && !extra->solved && m < RC_EIGEN_BATCH_MAX;
-    if (with) {
-        n[m] = extra->n;
-        A[m] = extra->A;
-        lam[m] = extra->lam;
-        vp[m] = extra->V;
-    }
-    rc_eigen_small_n(m + with, n, A, lam, vp, ok);
-    if (with) {
-        extra->ok = ok[m];
-        extra->solved = true;
-    }
+    rc_eigen_small_n(m, n, A, lam, vp, ok);
     for (int j = 0; j < m; j++) {
         const int i = idx[j];
         if ((st[i] = frf_finish(lin[i], &ss[i], ok[j], V[j], out[i])) != RC_OK) {

@@ -10,21 +10,10 @@
 
 #define RC_FRF_BATCH_MAX 4
 
-/* An eigenproblem of order n to solve among an FRF batch's (the modal
- * table's): rc_eigen_small(n, A, lam, V)'s answer in ok once solved. */
-typedef struct {
-    int n;
-    const double *A;
-    double _Complex *lam, *V;
-    bool solved, ok;
-} rc_eigen_extra;
-
 /* rc_frf_create_fast of lin[0..cnt-1] (cnt <= RC_FRF_BATCH_MAX; more are made one by one) into out[i] with status
  * st[i], the compact QRs interleaved (rc_eigen_small_n): the same FRFs, bit
- * for bit, as cnt calls of rc_frf_create_fast; and extra (when not NULL nor
- * solved, and the batch has room for it) solved among them, the same bits
- * as alone. */
-void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st, rc_eigen_extra *extra);
+ * for bit, as cnt calls of rc_frf_create_fast. */
+void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st);
 
 /* The grid of rc_frf_eval_grid_split handed out a chunk at a time while it
  * is in cache: fn(ctx, i0, m, Hc) for the m <= RC_FRF_CHUNK frequencies from

@@ -167,7 +167,8 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
 }
 
 /* fast: the compact QR of eigen.c first, LAPACK's dgeev when its checks fail */
-static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, bool fast, rc_modes *out)
+static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, bool fast, bool full,
+                               rc_modes *out)
 {
     memset(out, 0, sizeof *out);
     rc_statespace ss;
@@ -176,48 +177,22 @@ static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_lin
     double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
     if (!(fast && rc_eigen_small(ss.ns, ss.A, lam, V)) && (st = rc_statespace_eigen(&ss, lam, V)) != RC_OK)
         return st;
-    return modes_from_eigen(m, t, &ss, lam, V, true, out);
+    return modes_from_eigen(m, t, &ss, lam, V, full, out);
 }
 
 rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                            rc_modes *out)
 {
-    return modes_compute(m, t, lin, false, out);
+    return modes_compute(m, t, lin, false, true, out);
 }
 
 rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                                 rc_modes *out)
 {
-    return modes_compute(m, t, lin, true, out);
-}
-
-rc_status rc_modes_job_start(const rc_linear *lin, rc_modes_job *j)
-{
-    rc_status st = rc_statespace_build(lin, &j->ss);
-    j->eig = (rc_eigen_extra){ j->ss.ns, j->ss.A, j->lam, j->V, false, false };
-    return st;
-}
-
-/* modes_compute's fast path from the state space on (no shapes, no names) */
-rc_status rc_modes_job_table(const rc_model *m, const rc_trim *t, rc_modes_job *j, rc_modes *out)
-{
-    memset(out, 0, sizeof *out);
-    if (!j->eig.solved) {
-        j->eig.ok = rc_eigen_small(j->ss.ns, j->ss.A, j->lam, j->V);
-        j->eig.solved = true;
-    }
-    rc_status st;
-    if (!j->eig.ok && (st = rc_statespace_eigen(&j->ss, j->lam, j->V)) != RC_OK) return st;
-    return modes_from_eigen(m, t, &j->ss, j->lam, j->V, false, out);
+    return modes_compute(m, t, lin, true, true, out);
 }
 
 rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, rc_modes *out)
 {
-    rc_modes_job j;
-    rc_status st = rc_modes_job_start(lin, &j);
-    if (st != RC_OK) {
-        memset(out, 0, sizeof *out);
-        return st;
-    }
-    return rc_modes_job_table(m, t, &j, out);
+    return modes_compute(m, t, lin, true, false, out);
 }
