@@ -31,6 +31,9 @@ struct rc_frf {
  * for the engine's small systems: zgesv's overhead is most of its cost here.
  * false for a pivot below 1e-13 of the largest entry of V (nearly dependent
  * eigenvectors: the caller uses dgeev and zgesv instead). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 static bool modal_solve_small(int ns, const double complex *V, const rc_statespace *ss, double complex *X)
 {
     enum { W = RC_NS_MAX + 4 };
