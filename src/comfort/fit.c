@@ -38,6 +38,7 @@
 
 #include "ridecomfort/frf.h"
 #include "ridecomfort/linearize.h"
+#include "gsl_errors.h"
 
 rc_fit_options rc_fit_defaults(void)
 {
@@ -406,7 +407,7 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
     double u[RC_FIT_MAX_PAR], chi2 = 0;
     for (int j = 0; j < r->n_par; j++) u[j] = log((r->start[j] - o->par[j].lo) / (o->par[j].hi - r->start[j]));
     gsl_matrix *J = NULL;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    rc_gsl_errors_off();
     if (st == RC_OK) st = start_check(&c, u, why, n);
     if (st == RC_OK) st = solve(&c, u, &chi2, &J, why, n);
     else if (!why[0]) snprintf(why, n, "%s", c.why);
@@ -421,7 +422,6 @@ rc_status rc_fit(const rc_vehicle_source *src, const rc_rig_test *t, const rc_fi
         }
     }
     if (st == RC_OK) st = statistics(&c, J, u, chi2, why, n);
-    gsl_set_error_handler(old);
     gsl_matrix_free(J);
     if (st == RC_OK) st = model_frf(&c, r->value, r->H_fit);
     free(c.v);

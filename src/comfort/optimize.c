@@ -11,6 +11,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multimin.h>
 
+#include "gsl_errors.h"
+
 
 rc_opt_problem rc_opt_defaults(void)
 {
@@ -665,7 +667,7 @@ rc_status rc_optimize(const rc_opt_context *c, const rc_opt_problem *p, const do
     if (out->start.status == RC_OK) s.barrier = 1e6 * (1 + fabs(out->start.objective));
     out->start.merit = merit_of(&s, &out->start);
     s.best = out->start;
-    gsl_set_error_handler_off();
+    rc_gsl_errors_off();
     int starts = p->starts < 0 ? 0 : p->starts > RC_OPT_MAX_STARTS ? RC_OPT_MAX_STARTS : p->starts;
     scan_set sc = { .n = starts ? rc_opt_scan_size(p->n_params) : 0 };
     sc.e = sc.n ? calloc((size_t)sc.n, sizeof *sc.e) : NULL;

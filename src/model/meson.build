@@ -16,6 +16,7 @@ model_lib = static_library('rcmodel', files(
     'frf.c',
     'forced.c',
     'simulate.c',
+    'gsl_errors.c',
   ),
   c_args : cc.get_supported_arguments(['-fcx-limited-range']),
   include_directories : [pub_inc],

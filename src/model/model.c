@@ -631,13 +631,27 @@ void rc_model_residual(const rc_model *m, const rc_state *s, const double *qdd, 
     for (int i = 0; i < RC_NQ; i++) r[i] = h[i] - Q[i];
 }
 
-static atomic_ulong kin_stamps; /* the last stamp given (rc_kin.stamp) */
+/* Stamps (rc_kin.stamp) unique across threads: each thread takes a block of
+ * them from the shared counter and hands them out alone, so that threads do
+ * not contend for the counter's cache line on every kinematics. */
+enum { STAMP_BLOCK = 1 << 16 };
+static atomic_ulong kin_stamps;   /* the last stamp of the last block taken */
+static _Thread_local unsigned long stamp_next, stamp_end;
+
+static unsigned long new_stamp(void)
+{
+    if (stamp_next == stamp_end) {
+        stamp_end = atomic_fetch_add(&kin_stamps, STAMP_BLOCK) + STAMP_BLOCK;
+        stamp_next = stamp_end - STAMP_BLOCK;
+    }
+    return ++stamp_next;
+}
 
 void rc_model_kin_positions(const rc_model *m, const double *q, rc_kin *k)
 {
     kin_positions(m, q, k);
     forces_geometry(m, k);
-    k->stamp = atomic_fetch_add(&kin_stamps, 1) + 1;
+    k->stamp = new_stamp();
 }
 
 void rc_model_residual_loads_kin(const rc_model *m, const rc_state *s, rc_kin *k, double *r, double load[2])

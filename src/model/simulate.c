@@ -51,6 +51,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
+#include "gsl_errors.h"
+
 #define G_ACCEL 9.80665
 #define NY (2 * RC_NQ + 3)
 #define Y_INT (2 * RC_NQ)      /* integral of the speed error, m */
@@ -313,9 +315,8 @@ rc_status rc_simulate(const rc_model *m, const rc_sim_options *opt, rc_sim_resul
     int n = (int)floor(opt->duration * opt->sample_rate + 0.5) + 1;
     rc_sim_result *r = result_alloc(m, n, opt->sample_rate);
     if (!r) return RC_ERR_NOMEM;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    rc_gsl_errors_off();
     st = integrate(&c, r, y, why, nw);
-    gsl_set_error_handler(old);
     r->evaluations = c.evaluations;
     if (st != RC_OK) { rc_sim_result_destroy(r); return st; }
     *out = r;

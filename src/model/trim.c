@@ -4,6 +4,7 @@
  * the drive torque; GSL's scaled hybrid (Powell) solver. */
 #include "ridecomfort/trim.h"
 
+#include "gsl_errors.h"
 #include "model_internal.h"
 
 #include <math.h>
@@ -450,7 +451,7 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
     double weight = rc_model_total_mass(m) * 9.80665;
     double tol = 1e-9 * weight; /* N (and N m for the moment equations) */
     trim_ctx c = { .m = m, .speed = speed };
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    rc_gsl_errors_off();
     /* initial sink: the static tyre deflection, then deeper guesses */
     double kt = v->front_tyre.radial_stiffness + v->rear_tyre.radial_stiffness;
     double sinks[] = { weight / kt, 0.02, 0.05, 0.1, 0.0 };
@@ -475,7 +476,6 @@ rc_status rc_trim_solve_from(const rc_model *m, double speed, const rc_state *gu
         found = status == GSL_SUCCESS;
         square |= status != GSL_EINVAL;
     }
-    gsl_set_error_handler(old);
     if (status == GSL_ENOMEM) return RC_ERR_NOMEM;
     if (!found) {
         no_trim_failure(m, speed, &c, square, out);
