@@ -6,7 +6,8 @@
  * the FRFs of three speeds with a mass matrix that is not positive definite
  * among them; and the engine's linearisation without the cyclic
  * coordinates' columns (rc_linearize_noncyclic) giving the state space,
- * FRF and modes of rc_linearize, bit for bit, and the engine's modal table
+ * FRF and modes of rc_linearize, bit for bit (also with a kept mass matrix
+ * factor, rc_statespace_build_with), and the engine's modal table
  * (rc_modes_table_fast) those modes without shapes and names; and a model made again for
  * another vehicle (rc_model_renew, the engine's) trimming as a new one.
  * Linked with the model's static library (all are private). */
@@ -62,6 +63,16 @@ static void noncyclic(const rc_model *m, const rc_trim *t, const rc_linear *full
     rc_statespace sf, sl;
     CHECK(rc_statespace_build(full, &sf) == RC_OK && rc_statespace_build(&l, &sl) == RC_OK &&
               memcmp(&sf, &sl, sizeof sf) == 0, "%s: state spaces differ", what);
+    /* a kept factor of the same mass matrix gives the same state space; one
+     * of another mass matrix is not taken */
+    rc_mass_factor kept, other;
+    rc_linear l2 = l;
+    l2.M[0] *= 1.5;
+    rc_statespace sk, so;
+    CHECK(rc_mass_factor_make(full, &kept) == RC_OK && rc_mass_factor_make(&l2, &other) == RC_OK &&
+              rc_statespace_build_with(&l, &kept, &sk) == RC_OK && memcmp(&sk, &sl, sizeof sk) == 0 &&
+              rc_statespace_build_with(&l, &other, &so) == RC_OK && memcmp(&so, &sl, sizeof so) == 0,
+          "%s: a state space with a kept mass factor differs", what);
     rc_frf *hf = NULL, *hl = NULL;
     CHECK(rc_frf_create_fast(full, &hf) == RC_OK && rc_frf_create_fast(&l, &hl) == RC_OK && same_frf(hf, hl),
           "%s: FRFs differ", what);
@@ -178,7 +189,7 @@ static void frf_batch(const rc_linear *l0, const rc_linear *l1, const rc_linear 
     const rc_linear *lp[3] = { l0, l1, l2 };
     rc_frf *f[3];
     rc_status st[3];
-    rc_frf_create_fast_n(3, lp, f, st);
+    rc_frf_create_fast_n(3, lp, NULL, f, st);
     for (int i = 0; i < 3; i++) {
         rc_frf *g;
         rc_status sg = rc_frf_create_fast(lp[i], &g);

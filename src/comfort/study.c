@@ -47,6 +47,11 @@ struct rc_study {
     rc_state guess;             /* the base's trim at frf_speed */
     rc_trim base_trim[RC_STUDY_MAX_MISSIONS + 1];  /* the base's trims at each speed, in analyze's order */
     rc_linear base_lin[RC_STUDY_MAX_MISSIONS + 1]; /* and its linearisations */
+    /* their mass matrices' factors (have_mf), which designs with the same mass
+     * matrix take (damping changes): no dpotrf, whose OpenBLAS buffer lock the
+     * threads contend for */
+    rc_mass_factor base_mf[RC_STUDY_MAX_MISSIONS + 1];
+    bool have_mf[RC_STUDY_MAX_MISSIONS + 1];
     double *wa0;                /* n_missions × n_f: the weights at the base's mission wheelbases */
     double *w0;                 /* n_missions × 2 × n_f: in planes, real then imaginary parts */
     /* series about wheelbases p0 + q h, 0 < |q| <= LATTICE_HALF, for designs beyond the base's */
@@ -149,6 +154,7 @@ static rc_status base_chain(rc_study *s, char *why, size_t n)
         else {
             rc_linearize(m, t, RC_LINEARIZE_STEP, &s->base_lin[j]);
             saddle_outputs(&s->base_lin[j]);
+            s->have_mf[j] = rc_mass_factor_make(&s->base_lin[j], &s->base_mf[j]) == RC_OK;
         }
     }
     rc_model_destroy(m);
@@ -412,6 +418,13 @@ static bool mission_psds(const rc_study *s, rc_study_workspace *ws, int j, const
     return pf.n == 0 || rc_frf_eval_grid_chunks(f, ws->nf, s->opt.grid.df, N_OUT, sel, psd_chunk, &pf);
 }
 
+/* The base's mass matrix factor at speed j, for a design whose mass matrix
+ * is the base's (checked bit for bit where it is used), or NULL. */
+static const rc_mass_factor *base_factor(const rc_study *s, int j)
+{
+    return s->have_mf[j] ? &s->base_mf[j] : NULL;
+}
+
 /* FRFs of the four outputs for the np speeds js[], created together (their
  * QRs interleaved, the same bits as one by one), and from them the mean
  * PSDs of the missions at those speeds; false after the first failure in
@@ -420,10 +433,14 @@ static bool frf_outputs(const rc_study *s, rc_study_workspace *ws, const rc_line
                         rc_study_result *res)
 {
     const rc_linear *lp[RC_FRF_BATCH_MAX] = { 0 };
+    const rc_mass_factor *mf[RC_FRF_BATCH_MAX] = { 0 };
     rc_frf *f[RC_FRF_BATCH_MAX];
     rc_status st[RC_FRF_BATCH_MAX];
-    for (int i = 0; i < np; i++) lp[i] = &lin[i];
-    rc_frf_create_fast_n(np, lp, f, st);
+    for (int i = 0; i < np; i++) {
+        lp[i] = &lin[i];
+        mf[i] = base_factor(s, js[i]);
+    }
+    rc_frf_create_fast_n(np, lp, mf, f, st);
     bool ok = true;
     for (int i = 0; i < np; i++) {
         int sel[N_OUT];
@@ -478,7 +495,7 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
         }
         if (j == 0) {
             rc_modes md;
-            rc_status st = rc_modes_table_fast(m, tt, l, &md);
+            rc_status st = rc_modes_table_fast_with(m, tt, l, base_factor(s, j), &md);
             if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
             take_modes(&md, res);
         }

@@ -188,7 +188,8 @@ static rc_status frf_create(const rc_linear *lin, bool fast, rc_frf **out)
 
 _Static_assert(RC_FRF_BATCH_MAX == RC_EIGEN_BATCH_MAX, "one eigen batch per FRF batch");
 
-void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st)
+void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, const rc_mass_factor *const *mf, rc_frf **out,
+                          rc_status *st)
 {
     rc_statespace ss[RC_EIGEN_BATCH_MAX];
     double complex V[RC_EIGEN_BATCH_MAX][RC_NS_MAX * RC_NS_MAX], *lam[RC_EIGEN_BATCH_MAX] = { 0 },
@@ -199,7 +200,7 @@ void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc
     for (int i = 0; i < cnt; i++) {
         if (i >= RC_EIGEN_BATCH_MAX) { st[i] = frf_create(lin[i], true, &out[i]); continue; }
         out[i] = NULL;
-        st[i] = rc_statespace_build(lin[i], &ss[i]);
+        st[i] = rc_statespace_build_with(lin[i], mf ? mf[i] : NULL, &ss[i]);
         if (st[i] == RC_OK && !(out[i] = malloc(sizeof *out[i]))) st[i] = RC_ERR_NOMEM;
         if (st[i] != RC_OK) continue;
         n[m] = ss[i].ns;

@@ -7,13 +7,17 @@
 #include <stdbool.h>
 
 #include "ridecomfort/frf.h"
+#include "statespace.h"
 
 #define RC_FRF_BATCH_MAX 4
 
 /* rc_frf_create_fast of lin[0..cnt-1] (cnt <= RC_FRF_BATCH_MAX; more are made one by one) into out[i] with status
  * st[i], the compact QRs interleaved (rc_eigen_small_n): the same FRFs, bit
- * for bit, as cnt calls of rc_frf_create_fast. */
-void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, rc_frf **out, rc_status *st);
+ * for bit, as cnt calls of rc_frf_create_fast; mf (NULL, or NULL entries)
+ * the mass matrices' factors to take when they factor lin[i]'s
+ * (rc_statespace_build_with). */
+void rc_frf_create_fast_n(int cnt, const rc_linear *const *lin, const rc_mass_factor *const *mf, rc_frf **out,
+                          rc_status *st);
 
 /* The grid of rc_frf_eval_grid_split handed out a chunk at a time while it
  * is in cache: fn(ctx, i0, m, Hc) for the m <= RC_FRF_CHUNK frequencies from

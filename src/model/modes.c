@@ -167,12 +167,12 @@ static rc_status modes_from_eigen(const rc_model *m, const rc_trim *t, const rc_
 }
 
 /* fast: the compact QR of eigen.c first, LAPACK's dgeev when its checks fail */
-static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, bool fast, bool full,
-                               rc_modes *out)
+static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_mass_factor *mf,
+                               bool fast, bool full, rc_modes *out)
 {
     memset(out, 0, sizeof *out);
     rc_statespace ss;
-    rc_status st = rc_statespace_build(lin, &ss);
+    rc_status st = rc_statespace_build_with(lin, mf, &ss);
     if (st != RC_OK) return st;
     double complex lam[RC_NS_MAX], V[RC_NS_MAX * RC_NS_MAX];
     if (!(fast && rc_eigen_small(ss.ns, ss.A, lam, V)) && (st = rc_statespace_eigen(&ss, lam, V)) != RC_OK)
@@ -183,16 +183,22 @@ static rc_status modes_compute(const rc_model *m, const rc_trim *t, const rc_lin
 rc_status rc_modes_compute(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                            rc_modes *out)
 {
-    return modes_compute(m, t, lin, false, true, out);
+    return modes_compute(m, t, lin, NULL, false, true, out);
 }
 
 rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin,
                                 rc_modes *out)
 {
-    return modes_compute(m, t, lin, true, true, out);
+    return modes_compute(m, t, lin, NULL, true, true, out);
 }
 
 rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, rc_modes *out)
 {
-    return modes_compute(m, t, lin, true, false, out);
+    return modes_compute(m, t, lin, NULL, true, false, out);
+}
+
+rc_status rc_modes_table_fast_with(const rc_model *m, const rc_trim *t, const rc_linear *lin,
+                                   const rc_mass_factor *mf, rc_modes *out)
+{
+    return modes_compute(m, t, lin, mf, true, false, out);
 }

@@ -8,20 +8,52 @@
 
 #define RC_EIGEN_LWORK_MAX 4096 /* doubles: OpenBLAS 0.3.21 dgeev asks 130 n for n <= 14 */
 
-/* M^-1 [K C K_road C_road] into X (column-major, n × nb) by LAPACK's dpotrf
- * and dpotrs called directly on column-major copies: what LAPACKE does for a
- * row-major 'L' problem (its NaN checks included), without its heap buffers
- * and transposes. Cholesky also proves M positive definite. */
-static rc_status solve_mass(const rc_linear *lin, double *X)
+/* M's checks (symmetric, no NaN in its lower triangle) and its
+ * column-major copy into L, as LAPACKE does for a row-major 'L' problem. */
+static rc_status mass_copy(const rc_linear *lin, double *L)
 {
-    const int n = RC_NQ, nb = 2 * n + 4;
-    double L[RC_NQ * RC_NQ];
-    for (int r = 0; r < n; r++) {
+    const int n = RC_NQ;
+    for (int r = 0; r < n; r++)
         for (int c = 0; c < n; c++) {
             double a = lin->M[r * n + c], b = lin->M[c * n + r];
             if (fabs(a - b) > 1e-12 * (fabs(a) + fabs(b)) + 1e-300) return RC_ERR_NOT_SPD;
             if (c <= r && isnan(a)) return RC_ERR_NOT_SPD;
             L[c * n + r] = a;
+        }
+    return RC_OK;
+}
+
+/* LAPACK's dpotrf called directly on L; it also proves M positive definite. */
+static rc_status mass_factor(double *L)
+{
+    char uplo = 'L';
+    lapack_int nn = RC_NQ, ld = RC_NQ, info = 0;
+    LAPACK_dpotrf(&uplo, &nn, L, &ld, &info);
+    return info == 0 ? RC_OK : RC_ERR_NOT_SPD;
+}
+
+rc_status rc_mass_factor_make(const rc_linear *lin, rc_mass_factor *f)
+{
+    memcpy(f->M, lin->M, sizeof f->M);
+    rc_status st = mass_copy(lin, f->L);
+    return st == RC_OK ? mass_factor(f->L) : st;
+}
+
+/* M^-1 [K C K_road C_road] into X (column-major, n × nb) by LAPACK's dpotrf
+ * and dpotrs called directly on column-major copies: what LAPACKE does for a
+ * row-major 'L' problem (its NaN checks included), without its heap buffers
+ * and transposes; dpotrf's factor taken from f when f factors this M, bit for
+ * bit (dpotrf would make the same). */
+static rc_status solve_mass(const rc_linear *lin, const rc_mass_factor *f, double *X)
+{
+    const int n = RC_NQ, nb = 2 * n + 4;
+    double L[RC_NQ * RC_NQ];
+    const bool kept = f && !memcmp(f->M, lin->M, sizeof f->M);
+    rc_status st = kept ? RC_OK : mass_copy(lin, L);
+    if (st != RC_OK) return st;
+    if (kept) memcpy(L, f->L, sizeof L);
+    for (int r = 0; r < n; r++) {
+        for (int c = 0; c < n; c++) {
             X[c * n + r] = lin->K[r * n + c];
             X[(n + c) * n + r] = lin->C[r * n + c];
         }
@@ -32,15 +64,19 @@ static rc_status solve_mass(const rc_linear *lin, double *X)
     }
     for (int k = 0; k < n * nb; k++)
         if (isnan(X[k])) return RC_ERR_NOT_SPD;
+    if (!kept && (st = mass_factor(L)) != RC_OK) return st;
     char uplo = 'L';
     lapack_int nn = n, ld = n, nrhs = nb, info = 0;
-    LAPACK_dpotrf(&uplo, &nn, L, &ld, &info);
-    if (info != 0) return RC_ERR_NOT_SPD;
     LAPACK_dpotrs(&uplo, &nn, &nrhs, L, &ld, X, &ld, &info);
     return info == 0 ? RC_OK : RC_ERR_NOT_SPD;
 }
 
 rc_status rc_statespace_build(const rc_linear *lin, rc_statespace *ss)
+{
+    return rc_statespace_build_with(lin, NULL, ss);
+}
+
+rc_status rc_statespace_build_with(const rc_linear *lin, const rc_mass_factor *f, rc_statespace *ss)
 {
     memset(ss, 0, sizeof *ss);
     const int n = RC_NQ;
@@ -49,7 +85,7 @@ rc_status rc_statespace_build(const rc_linear *lin, rc_statespace *ss)
     const int np = ss->np, ns = np + n;
     ss->ns = ns;
     double X[RC_NQ * (2 * RC_NQ + 4)]; /* column-major: X[c * n + r] */
-    rc_status st = solve_mass(lin, X);
+    rc_status st = solve_mass(lin, f, X);
     if (st != RC_OK) return st;
     for (int i = 0; i < np; i++) ss->A[i * ns + np + ss->pos[i]] = 1;
     for (int r = 0; r < n; r++) {

@@ -22,6 +22,18 @@ typedef struct {
 /// positive definite).
 rc_status rc_statespace_build(const rc_linear *lin, rc_statespace *ss);
 
+/// A mass matrix M and its Cholesky factor as dpotrf makes it (column-major
+/// lower triangle), kept for linearisations with the same M (a design that
+/// changes only damping has its base's).
+typedef struct {
+    double M[RC_NQ * RC_NQ], L[RC_NQ * RC_NQ];
+} rc_mass_factor;
+/// lin's M and its factor. Errors: RC_ERR_NOT_SPD.
+rc_status rc_mass_factor_make(const rc_linear *lin, rc_mass_factor *f);
+/// rc_statespace_build, the factor taken from f (may be NULL) when f's M is
+/// lin's, bit for bit: the same state space without calling dpotrf.
+rc_status rc_statespace_build_with(const rc_linear *lin, const rc_mass_factor *f, rc_statespace *ss);
+
 /// Eigenvalues lam[ns] and right eigenvectors V (ns×ns row-major, column k
 /// for lam[k]) of A, complex pairs expanded. Errors: RC_ERR_EIGEN.
 rc_status rc_statespace_eigen(const rc_statespace *ss, double complex *lam, double complex *V);

@@ -90,7 +90,7 @@ static void stages(double seconds, rc_grid grid)
         rc_frf *f[3];
         rc_status sf[3];
         const rc_linear *lp[3] = { &lm[0], &lm[1], &lm[2] };
-        if (n % 2) rc_frf_create_fast_n(3, lp, f, sf); /* the engine's FRFs, their QRs interleaved */
+        if (n % 2) rc_frf_create_fast_n(3, lp, NULL, f, sf); /* the engine's FRFs, their QRs interleaved */
         else
             for (int j = 0; j < 3; j++) rc_frf_create_fast(&lm[j], &f[j]); /* the same bits one by one */
         double e = cpu();
