@@ -83,7 +83,7 @@ static void noncyclic(const rc_model *m, const rc_trim *t, const rc_linear *full
               memcmp(&mf, &ml, sizeof mf) == 0, "%s: modes differ", what);
     /* the engine's table: the same modes without shapes and names */
     rc_modes mt;
-    CHECK(rc_modes_table_fast(m, t, &l, &mt) == RC_OK, "%s: modal table", what);
+    CHECK(rc_modes_table_fast(m, t, &l, NULL, &mt) == RC_OK, "%s: modal table", what);
     for (int i = 0; i < ml.n; i++) {
         memset(ml.mode[i].shape_re, 0, sizeof ml.mode[i].shape_re);
         memset(ml.mode[i].shape_im, 0, sizeof ml.mode[i].shape_im);

@@ -495,7 +495,7 @@ static bool linear_chain(const rc_study *s, rc_study_workspace *ws, const rc_mod
         }
         if (j == 0) {
             rc_modes md;
-            rc_status st = rc_modes_table_fast_with(m, tt, l, base_factor(s, j), &md);
+            rc_status st = rc_modes_table_fast(m, tt, l, base_factor(s, j), &md);
             if (st != RC_OK) { fail(res, st, s->speed[j], NULL); return false; }
             take_modes(&md, res);
         }
@@ -643,14 +643,20 @@ typedef struct {
     double idx[MISSION_GROUP][RC_INDEX_CHUNK][4], rms[MISSION_GROUP][RC_INDEX_CHUNK][2];
 } group_terms;
 
-/* Mission q0 + q's terms of intervals c0..c1-1 (zero past its own), the
- * adhesion sums' ending at end (the grid's), cut from cut on. */
-static void group_chunk(const rc_study *s, const rc_study_workspace *ws, const rc_index_plan *pl, int q0, int gn,
+/* The adhesion sums' intervals: over the whole grid (fmax its last
+ * frequency), none from end on, cut from cut on. */
+typedef struct {
+    double df, fmax;
+    int end, cut;
+} rms_plan;
+
+/* Mission q0 + q's terms of intervals c0..c1-1 (zero past its own). */
+static void group_chunk(const rc_study_workspace *ws, const rc_index_plan *pl, const rms_plan *rp, int q0, int gn,
                         int c0, int c1, group_terms *t)
 {
     const size_t nf = (size_t)ws->nf;
-    const double df = s->opt.grid.df, fmax = (ws->nf - 1) * df;
-    const int end = rc_trapezoid_first(ws->nf, df, fmax, false), cut = rc_trapezoid_first(end, df, fmax, true);
+    const double df = rp->df, fmax = rp->fmax;
+    const int end = rp->end, cut = rp->cut;
     for (int q = 0; q < gn; q++) {
         const double *g = &ws->g[(size_t)(q0 + q) * N_OUT * nf];
         const int e = c1 < pl[q].end ? c1 : pl[q].end > c0 ? pl[q].end : c0;
@@ -666,7 +672,10 @@ static void group_results(const rc_study *s, const rc_study_workspace *ws, int q
     const size_t nf = (size_t)ws->nf;
     rc_index_plan pl[MISSION_GROUP];
     double acc[MISSION_GROUP][4] = { { 0 } }, accr[MISSION_GROUP][2] = { { 0 } };
-    int last = ws->nf; /* the adhesion sums' end (f - df >= fmax past the grid) bounds the indices' */
+    rms_plan rp = { s->opt.grid.df, (ws->nf - 1) * s->opt.grid.df, 0, 0 };
+    rp.end = rc_trapezoid_first(ws->nf, rp.df, rp.fmax, false);
+    rp.cut = rc_trapezoid_first(rp.end, rp.df, rp.fmax, true);
+    int last = rp.end;
     for (int q = 0; q < gn; q++) {
         const int k = q0 + q;
         const double *g = &ws->g[(size_t)k * N_OUT * nf];
@@ -679,7 +688,7 @@ static void group_results(const rc_study *s, const rc_study_workspace *ws, int q
     memset(&t.rms[gn], 0, (size_t)(MISSION_GROUP - gn) * sizeof t.rms[0]);
     for (int c0 = 1; c0 < last; c0 += RC_INDEX_CHUNK) {
         const int c1 = last - c0 < RC_INDEX_CHUNK ? last : c0 + RC_INDEX_CHUNK;
-        group_chunk(s, ws, pl, q0, gn, c0, c1, &t);
+        group_chunk(ws, pl, &rp, q0, gn, c0, c1, &t);
         for (int k = 0; k < c1 - c0; k++)
             for (int q = 0; q < MISSION_GROUP; q++) {
                 for (int c = 0; c < 4; c++) acc[q][c] += t.idx[q][k][c];

@@ -192,13 +192,8 @@ rc_status rc_modes_compute_fast(const rc_model *m, const rc_trim *t, const rc_li
     return modes_compute(m, t, lin, NULL, true, true, out);
 }
 
-rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, rc_modes *out)
-{
-    return modes_compute(m, t, lin, NULL, true, false, out);
-}
-
-rc_status rc_modes_table_fast_with(const rc_model *m, const rc_trim *t, const rc_linear *lin,
-                                   const rc_mass_factor *mf, rc_modes *out)
+rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_mass_factor *mf,
+                              rc_modes *out)
 {
     return modes_compute(m, t, lin, mf, true, false, out);
 }

@@ -9,11 +9,9 @@
 /* rc_modes_compute_fast without the modes' shapes and names: the same
  * modes in the same order, with the same kinds, eigenvalues, frequencies,
  * damping ratios and energy fractions, bit for bit; shape_re, shape_im and
- * name are left zero. */
-rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, rc_modes *out);
-/* The same with the mass matrix's factor from mf when it factors lin's
- * (rc_statespace_build_with; mf may be NULL). */
-rc_status rc_modes_table_fast_with(const rc_model *m, const rc_trim *t, const rc_linear *lin,
-                                   const rc_mass_factor *mf, rc_modes *out);
+ * name are left zero. The mass matrix's factor is taken from mf (may be
+ * NULL) when it factors lin's (rc_statespace_build_with). */
+rc_status rc_modes_table_fast(const rc_model *m, const rc_trim *t, const rc_linear *lin, const rc_mass_factor *mf,
+                              rc_modes *out);
 
 #endif

@@ -85,7 +85,7 @@ static void stages(double seconds, rc_grid grid)
         for (int j = 0; j < 3; j++) rc_linearize_noncyclic(m, &tm[j], RC_LINEARIZE_STEP, &lm[j]);
         double c = cpu();
         rc_modes md;
-        rc_modes_table_fast(m, &t0, &l0, &md); /* as the engine: no shapes, no names */
+        rc_modes_table_fast(m, &t0, &l0, NULL, &md); /* as the engine: no shapes, no names */
         double d = cpu();
         rc_frf *f[3];
         rc_status sf[3];
