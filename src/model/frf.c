@@ -492,66 +492,57 @@ static void grid_sums(rc_frf_grid_path p, const rc_frf *f, const grid_terms *t, 
     grid_chunk_default(f, t, n_sel, m, om, hr, hi);
 }
 
-/* grid_store for si = 1 (each output's values contiguous; frequency i0 of
- * output j, input w at H0[(2 j + w) sj]), on the real and
- * imaginary parts so that it vectorises: what the compiler makes of the
- * complex expressions below (s = i om purely imaginary, x = hr + i hi, the
- * constants lf, lfd real; no product with a known zero is formed), so the
- * same bits: s x = (-(om hi), om hr), x + lf + s lfd = (hr + lf, hi + om lfd). */
-static void grid_store_split(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
-                             double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t sj, double complex *H0)
+/* The chunk's sums as FRF values on the real and imaginary parts, so that
+ * it vectorises: output j, input w at frequency i0 + i with its real part
+ * at P[(2 j + w) sjw + i si] and its imaginary part sim after it. What the
+ * compiler makes of grid_store's complex expressions (s = i om purely
+ * imaginary, x = hr + i hi, the constants lf, lfd real; no product with a
+ * known zero is formed), so the same bits: s x = (-(om hi), om hr),
+ * x + lf + s lfd = (hr + lf, hi + om lfd). */
+GRID_INLINE void grid_store_parts(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
+                                  double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], double *P, size_t sjw,
+                                  size_t si, size_t sim)
 {
     for (int j = 0; j < n_sel; j++) {
         int o = sel[j];
         for (int w = 0; w < 2; w++) {
-            double *h = (double *)&H0[(size_t)(2 * j + w) * sj];
+            double *re = &P[(size_t)(2 * j + w) * sjw], *im = re + sim;
             const double *xr = hr[j][w], *xi = hi[j][w];
             if (o < f->n_acc) {
                 for (int i = 0; i < m; i++) {
-                    h[2 * i] = -(om[i] * xi[i]);
-                    h[2 * i + 1] = om[i] * xr[i];
+                    re[i * si] = -(om[i] * xi[i]);
+                    im[i * si] = om[i] * xr[i];
                 }
             } else {
                 double lf = f->Lf[(o - f->n_acc) * 2 + w], lfd = f->Lfd[(o - f->n_acc) * 2 + w];
                 for (int i = 0; i < m; i++) {
-                    h[2 * i] = xr[i] + lf;
-                    h[2 * i + 1] = xi[i] + om[i] * lfd;
+                    re[i * si] = xr[i] + lf;
+                    im[i * si] = xi[i] + om[i] * lfd;
                 }
             }
-            if (i0 == 0) h[0] = h[1] = 0; /* the FRF at 0 Hz is 0 */
+            if (i0 == 0) re[0] = im[0] = 0; /* the FRF at 0 Hz is 0 */
         }
     }
 }
 
-/* grid_store_split's values in planes (rc_frf_eval_grid_chunks): the real
- * and imaginary parts of output j, input w at P[2 (2 j + w) GRID_CHUNK + i]
- * and GRID_CHUNK after it, the same operations. */
+/* grid_store for si = 1 (each output's values contiguous; frequency i0 of
+ * output j, input w at H0[(2 j + w) sj]). */
+static void grid_store_split(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
+                             double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], size_t sj, double complex *H0)
+{
+    grid_store_parts(f, n_sel, sel, i0, m, om, hr, hi, (double *)H0, 2 * sj, 2, 1);
+}
+
+/* The same values in planes (rc_frf_eval_grid_chunks): the real and
+ * imaginary parts of output j, input w at P[2 (2 j + w) GRID_CHUNK + i] and
+ * GRID_CHUNK after it. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 static void grid_store_planes(const rc_frf *f, int n_sel, const int *sel, int i0, int m, const double *om,
                               double hr[][2][GRID_CHUNK], double hi[][2][GRID_CHUNK], double *P)
 {
-    for (int j = 0; j < n_sel; j++) {
-        int o = sel[j];
-        for (int w = 0; w < 2; w++) {
-            double *re = &P[(size_t)(2 * (2 * j + w)) * GRID_CHUNK], *im = re + GRID_CHUNK;
-            const double *xr = hr[j][w], *xi = hi[j][w];
-            if (o < f->n_acc) {
-                for (int i = 0; i < m; i++) {
-                    re[i] = -(om[i] * xi[i]);
-                    im[i] = om[i] * xr[i];
-                }
-            } else {
-                double lf = f->Lf[(o - f->n_acc) * 2 + w], lfd = f->Lfd[(o - f->n_acc) * 2 + w];
-                for (int i = 0; i < m; i++) {
-                    re[i] = xr[i] + lf;
-                    im[i] = xi[i] + om[i] * lfd;
-                }
-            }
-            if (i0 == 0) re[0] = im[0] = 0; /* the FRF at 0 Hz is 0 */
-        }
-    }
+    grid_store_parts(f, n_sel, sel, i0, m, om, hr, hi, P, 2 * GRID_CHUNK, 1, GRID_CHUNK);
 }
 
 /* The chunk's sums as FRF values: output j, input w at frequency i0 + i in
