@@ -740,6 +740,14 @@ bool rc_mission_weights_covers(const rc_mission_weights *mw, double p)
     return !(2 * M_PI * grid_fmax(mw) * fabs(p - mw->p0) / mw->m.speed.vmin > TAYLOR_RANGE);
 }
 
+/* Part j of the series' sum (series_sums), alone. */
+static inline double series_part(int n2, const double *md, const double c[TAYLOR_TERMS], int j)
+{
+    double acc = 0;
+    for (int t = 0; t < TAYLOR_TERMS; t++) acc += md[(size_t)t * n2 + j] * c[t];
+    return acc;
+}
+
 /* The series' sums w = sum_t mom[t] c[t] (c real: each part times c[t]) of
  * the n2 = 2 n parts of the moments md (real parts, then imaginary, stride n2
  * per term) into w (the same planes), each from 0 in term order as the
@@ -760,11 +768,7 @@ static void series_sums(int n2, const double *md, const double c[TAYLOR_TERMS], 
         }
         memcpy(&w[j0], &acc, sizeof acc);
     }
-    for (; j0 < n2; j0++) {
-        double acc = 0;
-        for (int t = 0; t < TAYLOR_TERMS; t++) acc += md[(size_t)t * n2 + j0] * c[t];
-        w[j0] = acc;
-    }
+    for (; j0 < n2; j0++) w[j0] = series_part(n2, md, c, j0);
 }
 
 /* The series' factors c[t] = dp^t / t! at p, as the sums have formed them. */
@@ -783,14 +787,9 @@ rc_status rc_mission_weights_eval(rc_mission_weights *mw, double p, double *wa, 
     }
     double c[TAYLOR_TERMS];
     series_factors(mw, p, c);
-    const size_t n = (size_t)mw->grid.n;
-    for (size_t i = 0; i < n; i++) {
-        double re = 0, im = 0;
-        for (size_t t = 0; t < TAYLOR_TERMS; t++) {
-            re += mw->mom[2 * t * n + i] * c[t];
-            im += mw->mom[(2 * t + 1) * n + i] * c[t];
-        }
-        w[i] = complex_of(re, im);
+    const int n = mw->grid.n;
+    for (int i = 0; i < n; i++) {
+        w[i] = complex_of(series_part(2 * n, mw->mom, c, i), series_part(2 * n, mw->mom, c, n + i));
         wa[i] = mw->wa[i];
     }
     return RC_OK;
